@@ -1,0 +1,42 @@
+//! # rotmod
+//!
+//! Executable proof of the error model of an inertial navigation system
+//! whose accelerometer block rotates about the vertical axis
+//! (auto-compensation of accelerometer errors).
+//!
+//! The crate derives, exactly, the velocity and position errors of eqs.
+//! (7)-(8) and (18)-(26) from the model (4), (12)-(17): symbols
+//! ([`Var`]) → exact expressions ([`Expr`]) → signals in time ([`Signal`])
+//! → the model's matrices ([`model`]) → the derivation ([`derive`]) →
+//! scenarios and numbers ([`scenario`], [`evaluate`]).
+//!
+//! ```
+//! use rotmod::{derive, Variant};
+//! let d = derive(Variant::default());
+//! // Over whole periods the y channel (the rotation axis) is not modulated.
+//! assert_eq!(d.velocity_matrices().multiplicative[(1, 1)].to_string(), "D1y*T");
+//! ```
+
+// Private modules, one concept each; the public API is the `pub use` below.
+mod derivation;
+mod display;
+pub mod evaluate;
+mod expr;
+mod latex;
+pub mod model;
+mod ops;
+mod parse;
+pub mod render;
+pub mod scenario;
+mod series;
+mod signal;
+mod symbol;
+
+pub use derivation::{Derivation, ErrorMatrices, derive, static_errors};
+pub use display::{Collected, Group};
+pub use expr::{DimensionError, Expr, Func, Monomial, Rational, Trig, rational};
+pub use latex::Latex;
+pub use model::{AngleTreatment, Model, Periods, Variant};
+pub use parse::ParseError;
+pub use signal::Signal;
+pub use symbol::{Angle, Axis, Dimension, Source, Var};

@@ -1,0 +1,212 @@
+//! The model of the paper as matrices of [`Signal`]s: C(t) (12), C̃(t)
+//! exact (14) or to first order in Δφ (15)-(16), K1, K2, K0 (4), A_P (11),
+//! and the error of the acceleration in the instrument frame ΔA_P(t),
+//! either the paper's (17) or the complete one.
+//!
+//! ```
+//! use rotmod::model::{platform_to_instrument, AngleTreatment};
+//! let c = platform_to_instrument(AngleTreatment::FirstOrder);
+//! assert_eq!(c[(0, 0)].to_string(), "cos(w*t) - dphi*sin(w*t)");
+//! ```
+
+use nalgebra::{Matrix3, Vector3};
+use serde::Serialize;
+
+use crate::Func;
+use crate::expr::Expr;
+use crate::signal::Signal;
+use crate::symbol::{Angle, Axis, Var};
+
+/// Which error of the acceleration is integrated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Model {
+    /// Eq. (17): ΔA_P = C̃(K1 + K2)C·A_P + C̃·K0, the accelerometer errors
+    /// carried through the transforms (the paper's model).
+    #[default]
+    Paper,
+    /// C̃(I + K1 + K2)C·A_P + C̃·K0 − A_P: also the misresolution of the true
+    /// acceleration by the angle error Δφ.
+    Complete,
+}
+
+/// How C̃ treats the angle error Δφ.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum AngleTreatment {
+    /// Eq. (14), cos(ωt + Δφ) expanded with atoms cos Δφ, sin Δφ.
+    #[default]
+    Exact,
+    /// Eqs. (15)-(16): C̃ ≈ Cᵀ − D, linear in Δφ.
+    FirstOrder,
+}
+
+/// At which operating times T the result is stated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Periods {
+    /// T = n·2π/ω, the paper's simplification for (18)-(26).
+    #[default]
+    Whole,
+    /// Any T: atoms cos(mωT), sin(mωT) remain.
+    Any,
+}
+
+/// A choice of model, Δφ treatment and periods.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize)]
+pub struct Variant {
+    pub model: Model,
+    pub angle: AngleTreatment,
+    pub periods: Periods,
+}
+
+fn var(v: Var) -> Expr {
+    Expr::var(v)
+}
+
+/// C = C_P^O (12): instrument to platform frame, rotation by ωt about Y.
+pub fn instrument_to_platform() -> Matrix3<Signal> {
+    let (c, s) = (Signal::cos(1), Signal::sin(1));
+    let (o, l) = (Signal::default(), Signal::constant(Expr::one()));
+    Matrix3::new(
+        c.clone(),
+        o.clone(),
+        s.clone(),
+        o.clone(),
+        l,
+        o.clone(),
+        -s,
+        o,
+        c,
+    )
+}
+
+/// C̃ = C̃_O^P (14), built with the measured angle ωt + Δφ.
+pub fn platform_to_instrument(angle: AngleTreatment) -> Matrix3<Signal> {
+    let (c, s) = (Signal::cos(1), Signal::sin(1));
+    let (cos_sum, sin_sum) = match angle {
+        AngleTreatment::Exact => {
+            let cd = Signal::constant(Expr::trig(Func::Cos, 1, Angle::AngleError));
+            let sd = Signal::constant(Expr::trig(Func::Sin, 1, Angle::AngleError));
+            (&c * &cd - &s * &sd, &s * &cd + &c * &sd)
+        }
+        AngleTreatment::FirstOrder => {
+            let d = Signal::constant(var(Var::AngleError));
+            (&c - &s * &d, &s + &c * &d)
+        }
+    };
+    let (o, l) = (Signal::default(), Signal::constant(Expr::one()));
+    Matrix3::new(
+        cos_sum.clone(),
+        o.clone(),
+        -sin_sum.clone(),
+        o.clone(),
+        l,
+        o.clone(),
+        sin_sum,
+        o,
+        cos_sum,
+    )
+}
+
+/// D of (16), so that C̃ ≈ Cᵀ − D (15).
+pub fn angle_error_matrix() -> Matrix3<Signal> {
+    let d = Signal::constant(var(Var::AngleError));
+    let (c, s) = (&Signal::cos(1) * &d, &Signal::sin(1) * &d);
+    let o = Signal::default();
+    Matrix3::new(
+        s.clone(),
+        o.clone(),
+        c.clone(),
+        o.clone(),
+        o.clone(),
+        o.clone(),
+        -c,
+        o,
+        s,
+    )
+}
+
+/// K1 = diag(Δ1x, Δ1y, Δ1z), scale-factor errors (4).
+pub fn scale_factor_matrix() -> Matrix3<Expr> {
+    Matrix3::from_diagonal(&Vector3::from_fn(|i, _| var(Var::Scale(Axis::ALL[i]))))
+}
+
+/// K2, non-orthogonality angles α_ij off the diagonal (4).
+pub fn nonorthogonality_matrix() -> Matrix3<Expr> {
+    Matrix3::from_fn(|i, j| {
+        if i == j {
+            Expr::zero()
+        } else {
+            var(Var::NonOrthogonality(Axis::ALL[i], Axis::ALL[j]))
+        }
+    })
+}
+
+/// K0 = [Δ0x, Δ0y, Δ0z]ᵀ, biases (4).
+pub fn bias_vector() -> Vector3<Expr> {
+    Vector3::from_fn(|i, _| var(Var::Bias(Axis::ALL[i])))
+}
+
+/// A_P = [a_x, a_y, a_z]ᵀ, measured acceleration in the instrument frame (11).
+pub fn acceleration_vector() -> Vector3<Expr> {
+    Vector3::from_fn(|i, _| var(Var::Acceleration(Axis::ALL[i])))
+}
+
+fn constant<const R: usize, const C: usize>(
+    m: &nalgebra::SMatrix<Expr, R, C>,
+) -> nalgebra::SMatrix<Signal, R, C> {
+    m.map(Signal::constant)
+}
+
+/// ΔA_P(t), the error of the acceleration in the instrument frame.
+pub fn acceleration_error(model: Model, angle: AngleTreatment) -> Vector3<Signal> {
+    let c = instrument_to_platform();
+    let c_tilde = platform_to_instrument(angle);
+    let a = constant(&acceleration_vector());
+    let k = constant(&(scale_factor_matrix() + nonorthogonality_matrix()));
+    let k0 = constant(&bias_vector());
+    match model {
+        Model::Paper => &c_tilde * (k * (&c * &a)) + &c_tilde * k0,
+        Model::Complete => {
+            let i_plus_k = Matrix3::identity() + k;
+            &c_tilde * (i_plus_k * (&c * &a)) + &c_tilde * k0 - a
+        }
+    }
+}
+
+/// ΔA_B of the static INS (4), the block not rotating: constant in time.
+pub fn static_acceleration_error() -> Vector3<Signal> {
+    let k = scale_factor_matrix() + nonorthogonality_matrix();
+    constant(&(k * acceleration_vector() + bias_vector()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn first_order_transform_is_transpose_minus_d() {
+        let expected = instrument_to_platform().transpose() - angle_error_matrix();
+        assert_eq!(platform_to_instrument(AngleTreatment::FirstOrder), expected);
+    }
+
+    #[test]
+    fn exact_transform_expands_to_first_order() {
+        let exact = platform_to_instrument(AngleTreatment::Exact)
+            .map(|s| s.map_coefficients(Expr::first_order_in_angle_error));
+        assert_eq!(exact, platform_to_instrument(AngleTreatment::FirstOrder));
+    }
+
+    #[test]
+    fn transforms_are_inverse_without_angle_error() {
+        let c_tilde = platform_to_instrument(AngleTreatment::FirstOrder)
+            .map(|s| s.map_coefficients(|e| e.order_in_angle_error(0)));
+        assert_eq!(&c_tilde * instrument_to_platform(), Matrix3::identity());
+        // The check itself can fail: C·C is a rotation by 2ωt, not I.
+        assert_ne!(
+            instrument_to_platform() * instrument_to_platform(),
+            Matrix3::identity()
+        );
+    }
+}

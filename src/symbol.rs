@@ -1,0 +1,273 @@
+//! The symbols of the model (eqs. (4), (9)-(11)) and their physical dimensions.
+//!
+//! A [`Var`] is a polynomial variable; an [`Angle`] is an argument of a
+//! trigonometric atom (`cos(m*w*T)`, `sin(m*dphi)`). Every symbol carries a
+//! [`Dimension`] so that an expression mixing dimensions is caught.
+//!
+//! ```
+//! use rotmod::{Axis, Var};
+//! assert_eq!(Var::Bias(Axis::X).to_string(), "D0x");
+//! assert_eq!(Var::Bias(Axis::X).dimension().to_string(), "m s^-2");
+//! ```
+
+use std::fmt;
+
+/// An axis of the block, platform or instrument frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Axis {
+    X,
+    Y,
+    Z,
+}
+
+impl Axis {
+    /// The three axes, in matrix order.
+    pub const ALL: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
+
+    /// Row or column index of this axis.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// Lower-case letter used in names (`x`, `y`, `z`).
+    pub fn letter(self) -> char {
+        ['x', 'y', 'z'][self.index()]
+    }
+
+    fn from_letter(c: char) -> Option<Axis> {
+        match c {
+            'x' => Some(Axis::X),
+            'y' => Some(Axis::Y),
+            'z' => Some(Axis::Z),
+            _ => None,
+        }
+    }
+}
+
+/// Where an error term comes from (eq. (4)): the grouping a reader asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Source {
+    /// Scale-factor errors, K1.
+    ScaleFactor,
+    /// Non-orthogonality angles, K2.
+    NonOrthogonality,
+    /// Additive errors (biases), K0.
+    Bias,
+}
+
+/// A polynomial variable of the model.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Var {
+    /// Δ0i, additive error (bias) of accelerometer i, m/s².
+    Bias(Axis),
+    /// Δ1i, scale-factor error of accelerometer i, dimensionless.
+    Scale(Axis),
+    /// α_ij, non-orthogonality angle, rad.
+    NonOrthogonality(Axis, Axis),
+    /// Δφ, error of the platform angle sensor, rad.
+    AngleError,
+    /// a_iP, measured acceleration in the instrument frame, m/s².
+    Acceleration(Axis),
+    /// T, operating time, s.
+    Time,
+    /// ω, platform rate, rad/s.
+    Rate,
+    /// An explicit unknown of a claim (an illegible factor), dimensionless.
+    Unknown(String),
+}
+
+impl Var {
+    /// Physical dimension of the variable; radians count as dimensionless.
+    pub fn dimension(&self) -> Dimension {
+        match self {
+            Var::Bias(_) | Var::Acceleration(_) => Dimension::ACCELERATION,
+            Var::Scale(_) | Var::NonOrthogonality(..) | Var::AngleError | Var::Unknown(_) => {
+                Dimension::NONE
+            }
+            Var::Rate => Dimension::new(0, -1),
+            Var::Time => Dimension::new(0, 1),
+        }
+    }
+
+    /// The error source this variable belongs to, if it is an error parameter.
+    pub fn source(&self) -> Option<Source> {
+        match self {
+            Var::Bias(_) => Some(Source::Bias),
+            Var::Scale(_) => Some(Source::ScaleFactor),
+            Var::NonOrthogonality(..) => Some(Source::NonOrthogonality),
+            _ => None,
+        }
+    }
+
+    /// Parses the ASCII name of a variable (`D0x`, `D1z`, `alpha_xz`, `dphi`,
+    /// `a_y`, `w`, `T`); unknowns are written `?name` and handled by the parser.
+    pub fn from_name(name: &str) -> Option<Var> {
+        let axis = |s: &str| {
+            let mut chars = s.chars();
+            match (chars.next(), chars.next()) {
+                (Some(c), None) => Axis::from_letter(c),
+                _ => None,
+            }
+        };
+        match name {
+            "dphi" => return Some(Var::AngleError),
+            "w" => return Some(Var::Rate),
+            "T" => return Some(Var::Time),
+            _ => {}
+        }
+        if let Some(rest) = name.strip_prefix("D0") {
+            return axis(rest).map(Var::Bias);
+        }
+        if let Some(rest) = name.strip_prefix("D1") {
+            return axis(rest).map(Var::Scale);
+        }
+        if let Some(rest) = name.strip_prefix("a_") {
+            return axis(rest).map(Var::Acceleration);
+        }
+        if let Some(rest) = name.strip_prefix("alpha_") {
+            let mut chars = rest.chars();
+            if let (Some(i), Some(j), None) = (chars.next(), chars.next(), chars.next()) {
+                let (i, j) = (Axis::from_letter(i)?, Axis::from_letter(j)?);
+                if i != j {
+                    return Some(Var::NonOrthogonality(i, j));
+                }
+            }
+        }
+        None
+    }
+
+    /// LaTeX in the paper's notation.
+    pub fn latex(&self) -> String {
+        match self {
+            Var::Bias(a) => format!("\\Delta_{{0{}}}", a.letter()),
+            Var::Scale(a) => format!("\\Delta_{{1{}}}", a.letter()),
+            Var::NonOrthogonality(i, j) => format!("\\alpha_{{{}{}}}", i.letter(), j.letter()),
+            Var::AngleError => "\\Delta\\varphi".to_string(),
+            Var::Acceleration(a) => format!("a_{{{}P}}", a.letter()),
+            Var::Rate => "\\omega".to_string(),
+            Var::Time => "T".to_string(),
+            Var::Unknown(name) => match name.as_str() {
+                "kappa" | "lambda" | "mu" | "nu" | "xi" | "beta" | "gamma" => format!("\\{name}"),
+                _ => format!("\\mathrm{{{name}}}"),
+            },
+        }
+    }
+}
+
+impl fmt::Display for Var {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Var::Bias(a) => write!(f, "D0{}", a.letter()),
+            Var::Scale(a) => write!(f, "D1{}", a.letter()),
+            Var::NonOrthogonality(i, j) => write!(f, "alpha_{}{}", i.letter(), j.letter()),
+            Var::AngleError => f.write_str("dphi"),
+            Var::Acceleration(a) => write!(f, "a_{}", a.letter()),
+            Var::Rate => f.write_str("w"),
+            Var::Time => f.write_str("T"),
+            Var::Unknown(name) => write!(f, "?{name}"),
+        }
+    }
+}
+
+/// The argument of a trigonometric atom: `m*w*T` or `m*dphi`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Angle {
+    /// ωT, the platform angle at the end of the run.
+    RateTime,
+    /// Δφ, the angle-sensor error (exact model, eq. (14)).
+    AngleError,
+}
+
+impl Angle {
+    pub(crate) fn text(self) -> &'static str {
+        match self {
+            Angle::RateTime => "w*T",
+            Angle::AngleError => "dphi",
+        }
+    }
+
+    pub(crate) fn latex(self) -> &'static str {
+        match self {
+            Angle::RateTime => "\\omega T",
+            Angle::AngleError => "\\Delta\\varphi",
+        }
+    }
+}
+
+/// A physical dimension m^length · s^time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]
+pub struct Dimension {
+    pub length: i32,
+    pub time: i32,
+}
+
+impl Dimension {
+    pub const NONE: Dimension = Dimension { length: 0, time: 0 };
+    pub const ACCELERATION: Dimension = Dimension {
+        length: 1,
+        time: -2,
+    };
+    pub const VELOCITY: Dimension = Dimension {
+        length: 1,
+        time: -1,
+    };
+    pub const LENGTH: Dimension = Dimension { length: 1, time: 0 };
+
+    pub const fn new(length: i32, time: i32) -> Dimension {
+        Dimension { length, time }
+    }
+
+    /// The dimension of a product of `self` raised to `power` and `other`.
+    pub fn times(self, other: Dimension, power: i32) -> Dimension {
+        Dimension::new(
+            self.length + other.length * power,
+            self.time + other.time * power,
+        )
+    }
+}
+
+impl fmt::Display for Dimension {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut parts = Vec::new();
+        for (unit, power) in [("m", self.length), ("s", self.time)] {
+            match power {
+                0 => {}
+                1 => parts.push(unit.to_string()),
+                p => parts.push(format!("{unit}^{p}")),
+            }
+        }
+        if parts.is_empty() {
+            f.write_str("1")
+        } else {
+            f.write_str(&parts.join(" "))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_round_trip() {
+        let vars = [
+            Var::Bias(Axis::Z),
+            Var::Scale(Axis::Y),
+            Var::NonOrthogonality(Axis::Z, Axis::X),
+            Var::AngleError,
+            Var::Acceleration(Axis::X),
+            Var::Rate,
+            Var::Time,
+        ];
+        for v in vars {
+            assert_eq!(Var::from_name(&v.to_string()), Some(v));
+        }
+    }
+
+    #[test]
+    fn rejects_bad_names() {
+        for bad in ["D0q", "alpha_xx", "alpha_x", "D2x", "a_", "omega", "t"] {
+            assert_eq!(Var::from_name(bad), None, "{bad}");
+        }
+    }
+}

@@ -69,7 +69,13 @@ pub enum CheckError {
         axis: char,
         difference: String,
     },
-    #[error("{quantity} {axis} is `{value}`, of dimension {found}, not {expected}")]
+    #[error("{quantity} {axis} does not start from zero: at t = 0 it is `{value}`")]
+    Start {
+        quantity: &'static str,
+        axis: char,
+        value: String,
+    },
+    #[error("{quantity} {axis} should be in {expected}: {found}; value `{value}`")]
     Dimension {
         quantity: &'static str,
         axis: char,
@@ -107,7 +113,7 @@ impl Derivation {
         ErrorMatrices::split(&self.position_at_end())
     }
 
-    /// d/dt ΔS = ΔV and d/dt ΔV = ΔA as signals, and d/dT of the values at
+    /// ΔV and ΔS start from zero at t = 0, d/dt ΔS = ΔV and d/dt ΔV = ΔA as signals, and d/dT of the values at
     /// a general T likewise, all exactly. (At whole periods only, T is not a
     /// continuous variable: there d/dT of ΔS(T) is the mean slope, not ΔV(T).)
     pub fn check_derivatives(&self) -> Result<(), CheckError> {
@@ -118,6 +124,14 @@ impl Derivation {
         for (quantity, expected, integral, integrand) in pairs {
             for axis in Axis::ALL {
                 let (f, g) = (&integral[axis.index()], &integrand[axis.index()]);
+                let start = f.at_zero();
+                if !start.is_empty() {
+                    return Err(CheckError::Start {
+                        quantity,
+                        axis: axis.letter(),
+                        value: start.to_string(),
+                    });
+                }
                 let in_time = f.derivative() - g;
                 if !in_time.is_empty() {
                     return Err(CheckError::Derivative {
@@ -155,7 +169,7 @@ impl Derivation {
                 let found = match value.dimension() {
                     Ok(None) => continue,
                     Ok(Some(d)) if d == expected => continue,
-                    Ok(Some(d)) => d.to_string(),
+                    Ok(Some(d)) => format!("it is in {d}"),
                     Err(e) => e.to_string(),
                 };
                 return Err(CheckError::Dimension {

@@ -126,6 +126,16 @@ impl Stable {
         }
     }
 
+    /// The closed form.
+    pub fn closed(&self) -> &Expr {
+        &self.closed
+    }
+
+    /// The Taylor series in ω, `None` for a closed form with a pole at ω = 0.
+    pub fn series(&self) -> Option<&Expr> {
+        self.series.as_ref()
+    }
+
     /// The value, from the series when |ωT| < 1 and from the closed form
     /// otherwise. `None` when a variable has no value, or at ω = 0 for an
     /// expression with a pole there.
@@ -169,5 +179,10 @@ impl ClosedForms {
             ])
         };
         Some((each(&self.velocity)?, each(&self.position)?))
+    }
+
+    /// The prepared forms of ΔV (x y z) then ΔS (x y z).
+    pub fn forms(&self) -> impl Iterator<Item = &Stable> {
+        self.velocity.iter().chain(&self.position)
     }
 }

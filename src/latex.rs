@@ -84,7 +84,7 @@ fn positive_term(c: &Rational, group: Option<&str>, m: &Monomial) -> String {
     let mut out = String::new();
     match group {
         Some(sum) => {
-            if !c.is_one() {
+            if !(p.is_one() && q.is_one()) {
                 out.push_str(&fraction(
                     &[p.to_string()],
                     &[q.to_string()][..usize::from(!q.is_one())],

@@ -80,7 +80,7 @@ fn variant_json(v: Variant) -> serde_json::Value {
     json!({ "model": name(v.model), "dphi": name(v.angle), "periods": name(v.periods) })
 }
 
-fn eval(path: &PathBuf, variant: Variant, format: EvalFormat) -> Result<String, Failure> {
+fn eval(path: &std::path::Path, variant: Variant, format: EvalFormat) -> Result<String, Failure> {
     let scenario = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
     let forms = ClosedForms::new(&derive(variant));
     let (dv, ds) = forms

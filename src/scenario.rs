@@ -184,13 +184,10 @@ impl Scenario {
             let (line, column) = line_column(text, e.span().map_or(0, |s| s.start));
             let source = text.lines().nth(line - 1).unwrap_or("");
             let source = source.split('#').next().unwrap_or("").trim();
-            // A key error inside a table names the table; an error on a
-            // header line is about the header itself.
-            let table = if source.starts_with('[') {
-                None
-            } else {
-                table_at(text, line)
-            };
+            // An error inside a table names the table; on a header line
+            // (a missing key points there) the table is all there is to show.
+            let table = table_at(text, line);
+            let source = if source.starts_with('[') { "" } else { source };
             ScenarioError::Syntax {
                 file: file.to_string(),
                 line,

@@ -1,0 +1,22 @@
+//! rotmod's integration tests: one binary, one module per part of `src/`.
+//! File snapshots live in the top-level `snapshots/`.
+
+/// `insta::assert_snapshot!` with the snapshot in the top-level `snapshots/`.
+macro_rules! snapshot {
+    ($name:expr, $value:expr) => {
+        insta::with_settings!({
+            snapshot_path => "../snapshots",
+            prepend_module_to_snapshot => false,
+            omit_expression => true,
+        }, {
+            insta::assert_snapshot!($name, $value);
+        })
+    };
+}
+
+mod cli;
+mod derivation;
+mod expr;
+mod scenario;
+mod signal;
+mod strategies;

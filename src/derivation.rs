@@ -7,7 +7,7 @@
 //!
 //! ```
 //! use rotmod::{derive, Variant, AngleTreatment, Periods, Model};
-//! let d = derive(Variant { model: Model::Paper, angle: AngleTreatment::FirstOrder, periods: Periods::Whole });
+//! let d = derive(Variant::new(Model::Paper, AngleTreatment::FirstOrder, Periods::Whole));
 //! // Over whole periods the x velocity bias vanishes (errors start at zero)
 //! // and the x position bias grows only linearly in T, as 1/ω.
 //! assert_eq!(d.velocity_matrices().bias[0].to_string(), "0");
@@ -36,10 +36,18 @@ pub struct Derivation {
 
 /// Derives the errors of a rotating platform, eqs. (12)-(24).
 pub fn derive(variant: Variant) -> Derivation {
-    from_acceleration(
-        variant.periods,
-        model::acceleration_error(variant.model, variant.angle),
-    )
+    let acceleration = model::acceleration_error(variant);
+    if variant.convention.indefinite_integrals {
+        let velocity = acceleration.map(|a| a.antiderivative());
+        let position = velocity.map(|v| v.antiderivative());
+        return Derivation {
+            periods: variant.periods,
+            acceleration,
+            velocity,
+            position,
+        };
+    }
+    from_acceleration(variant.periods, acceleration)
 }
 
 /// The static INS, eqs. (5)-(8): no rotation, so C = C̃ = I.

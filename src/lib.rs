@@ -36,7 +36,7 @@ pub use derivation::{Derivation, ErrorMatrices, derive, static_errors};
 pub use display::{Collected, Group};
 pub use expr::{DimensionError, Expr, Func, Monomial, Rational, Trig, rational};
 pub use latex::Latex;
-pub use model::{AngleTreatment, Model, Periods, Variant};
+pub use model::{AngleTreatment, Convention, Model, Periods, Variant};
 pub use parse::ParseError;
 pub use signal::Signal;
 pub use symbol::{Angle, Axis, Dimension, Source, Var};

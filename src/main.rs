@@ -130,11 +130,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             model,
             format,
         } => {
-            let variant = Variant {
-                model,
-                angle: dphi,
-                periods: Periods::Any,
-            };
+            let variant = Variant::new(model, dphi, Periods::Any);
             eval(&scenario, variant, format)
         }
         Command::Derive {
@@ -144,11 +140,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             group,
             format,
         } => {
-            let variant = Variant {
-                model,
-                angle: dphi,
-                periods,
-            };
+            let variant = Variant::new(model, dphi, periods);
             let d = derive(variant);
             let title = format!(
                 "Derived errors: model {}, dphi {}, {} periods",

@@ -4,8 +4,8 @@
 //! either the paper's (17) or the complete one.
 //!
 //! ```
-//! use rotmod::model::{platform_to_instrument, AngleTreatment};
-//! let c = platform_to_instrument(AngleTreatment::FirstOrder);
+//! use rotmod::model::{platform_to_instrument, AngleTreatment, Convention};
+//! let c = platform_to_instrument(AngleTreatment::FirstOrder, Convention::default());
 //! assert_eq!(c[(0, 0)].to_string(), "cos(w*t) - dphi*sin(w*t)");
 //! ```
 
@@ -52,21 +52,87 @@ pub enum Periods {
     Any,
 }
 
-/// A choice of model, Δφ treatment and periods.
+/// Conventions a printed formula may have used instead of the paper's
+/// stated ones (the default, all `false`): tried when a claim differs, to
+/// say under which convention it would hold.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize)]
+pub struct Convention {
+    /// The platform turns the other way: φ = −ωt in (10).
+    pub reversed_rotation: bool,
+    /// The angle error enters with the opposite sign, φ̃ = φ − Δφ in (9):
+    /// the opposite sign of D in (15).
+    pub negated_angle_error: bool,
+    /// Antiderivatives taken without their constants, so the errors do not
+    /// start from zero at t = 0.
+    pub indefinite_integrals: bool,
+}
+
+impl Convention {
+    /// Every convention, the paper's first, then one change, two, three.
+    pub fn all() -> Vec<Convention> {
+        let mut all: Vec<Convention> = (0..8u8)
+            .map(|bits| Convention {
+                reversed_rotation: bits & 1 != 0,
+                negated_angle_error: bits & 2 != 0,
+                indefinite_integrals: bits & 4 != 0,
+            })
+            .collect();
+        all.sort_by_key(|c| c.changes().len());
+        all
+    }
+
+    /// What differs from the paper's stated conventions, in words.
+    pub fn changes(&self) -> Vec<&'static str> {
+        let mut out = Vec::new();
+        if self.reversed_rotation {
+            out.push("the opposite sense of rotation (phi = -w*t)");
+        }
+        if self.negated_angle_error {
+            out.push("the opposite sign of dphi (C~ = C^T + D in (15))");
+        }
+        if self.indefinite_integrals {
+            out.push(
+                "antiderivatives without their constants (errors not starting from zero at t = 0)",
+            );
+        }
+        out
+    }
+}
+
+/// A choice of model, Δφ treatment, periods and conventions.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize)]
 pub struct Variant {
     pub model: Model,
     pub angle: AngleTreatment,
     pub periods: Periods,
+    pub convention: Convention,
+}
+
+impl Variant {
+    /// A variant with the paper's stated conventions.
+    pub fn new(model: Model, angle: AngleTreatment, periods: Periods) -> Variant {
+        Variant {
+            model,
+            angle,
+            periods,
+            convention: Convention::default(),
+        }
+    }
 }
 
 fn var(v: Var) -> Expr {
     Expr::var(v)
 }
 
-/// C = C_P^O (12): instrument to platform frame, rotation by ωt about Y.
-pub fn instrument_to_platform() -> Matrix3<Signal> {
-    let (c, s) = (Signal::cos(1), Signal::sin(1));
+/// cos φ and sin φ of the platform angle φ = ±ωt (10).
+fn platform_angle(convention: Convention) -> (Signal, Signal) {
+    let sense = if convention.reversed_rotation { -1 } else { 1 };
+    (Signal::cos(1), Signal::sin(sense))
+}
+
+/// C = C_P^O (12): instrument to platform frame, rotation by φ about Y.
+pub fn instrument_to_platform(convention: Convention) -> Matrix3<Signal> {
+    let (c, s) = platform_angle(convention);
     let (o, l) = (Signal::default(), Signal::constant(Expr::one()));
     Matrix3::new(
         c.clone(),
@@ -81,20 +147,27 @@ pub fn instrument_to_platform() -> Matrix3<Signal> {
     )
 }
 
-/// C̃ = C̃_O^P (14), built with the measured angle ωt + Δφ.
-pub fn platform_to_instrument(angle: AngleTreatment) -> Matrix3<Signal> {
-    let (c, s) = (Signal::cos(1), Signal::sin(1));
-    let (cos_sum, sin_sum) = match angle {
-        AngleTreatment::Exact => {
-            let cd = Signal::constant(Expr::trig(Func::Cos, 1, Angle::AngleError));
-            let sd = Signal::constant(Expr::trig(Func::Sin, 1, Angle::AngleError));
-            (&c * &cd - &s * &sd, &s * &cd + &c * &sd)
-        }
-        AngleTreatment::FirstOrder => {
-            let d = Signal::constant(var(Var::AngleError));
-            (&c - &s * &d, &s + &c * &d)
-        }
+/// C̃ = C̃_O^P (14), built with the measured angle φ̃ = φ + Δφ (9).
+pub fn platform_to_instrument(angle: AngleTreatment, convention: Convention) -> Matrix3<Signal> {
+    let (c, s) = platform_angle(convention);
+    let sign = Expr::int(if convention.negated_angle_error {
+        -1
+    } else {
+        1
+    });
+    let (cos_error, sin_error) = match angle {
+        AngleTreatment::Exact => (
+            Expr::trig(Func::Cos, 1, Angle::AngleError),
+            Expr::trig(Func::Sin, 1, Angle::AngleError),
+        ),
+        AngleTreatment::FirstOrder => (Expr::one(), var(Var::AngleError)),
     };
+    let (cd, sd) = (
+        Signal::constant(cos_error),
+        Signal::constant(sign * sin_error),
+    );
+    let cos_sum = &c * &cd - &s * &sd;
+    let sin_sum = &s * &cd + &c * &sd;
     let (o, l) = (Signal::default(), Signal::constant(Expr::one()));
     Matrix3::new(
         cos_sum.clone(),
@@ -159,10 +232,18 @@ fn constant<const R: usize, const C: usize>(
     m.map(Signal::constant)
 }
 
+/// ΔA_O(t) (13), the error in the platform frame: (K1 + K2)C·A_P + K0.
+pub fn platform_acceleration_error(convention: Convention) -> Vector3<Signal> {
+    let c = instrument_to_platform(convention);
+    let k = constant(&(scale_factor_matrix() + nonorthogonality_matrix()));
+    k * (c * constant(&acceleration_vector())) + constant(&bias_vector())
+}
+
 /// ΔA_P(t), the error of the acceleration in the instrument frame.
-pub fn acceleration_error(model: Model, angle: AngleTreatment) -> Vector3<Signal> {
-    let c = instrument_to_platform();
-    let c_tilde = platform_to_instrument(angle);
+pub fn acceleration_error(variant: Variant) -> Vector3<Signal> {
+    let (model, angle, convention) = (variant.model, variant.angle, variant.convention);
+    let c = instrument_to_platform(convention);
+    let c_tilde = platform_to_instrument(angle, convention);
     let a = constant(&acceleration_vector());
     let k = constant(&(scale_factor_matrix() + nonorthogonality_matrix()));
     let k0 = constant(&bias_vector());
@@ -187,26 +268,43 @@ mod tests {
 
     #[test]
     fn first_order_transform_is_transpose_minus_d() {
-        let expected = instrument_to_platform().transpose() - angle_error_matrix();
-        assert_eq!(platform_to_instrument(AngleTreatment::FirstOrder), expected);
+        let paper = Convention::default();
+        let expected = instrument_to_platform(paper).transpose() - angle_error_matrix();
+        assert_eq!(
+            platform_to_instrument(AngleTreatment::FirstOrder, paper),
+            expected
+        );
+        // With the opposite sign of Δφ it is Cᵀ + D instead.
+        let negated = Convention {
+            negated_angle_error: true,
+            ..paper
+        };
+        let plus = instrument_to_platform(paper).transpose() + angle_error_matrix();
+        assert_eq!(
+            platform_to_instrument(AngleTreatment::FirstOrder, negated),
+            plus
+        );
     }
 
     #[test]
     fn exact_transform_expands_to_first_order() {
-        let exact = platform_to_instrument(AngleTreatment::Exact)
-            .map(|s| s.map_coefficients(Expr::first_order_in_angle_error));
-        assert_eq!(exact, platform_to_instrument(AngleTreatment::FirstOrder));
+        for convention in Convention::all() {
+            let exact = platform_to_instrument(AngleTreatment::Exact, convention)
+                .map(|s| s.map_coefficients(Expr::first_order_in_angle_error));
+            let first = platform_to_instrument(AngleTreatment::FirstOrder, convention);
+            assert_eq!(exact, first);
+        }
     }
 
     #[test]
     fn transforms_are_inverse_without_angle_error() {
-        let c_tilde = platform_to_instrument(AngleTreatment::FirstOrder)
-            .map(|s| s.map_coefficients(|e| e.order_in_angle_error(0)));
-        assert_eq!(&c_tilde * instrument_to_platform(), Matrix3::identity());
-        // The check itself can fail: C·C is a rotation by 2ωt, not I.
-        assert_ne!(
-            instrument_to_platform() * instrument_to_platform(),
-            Matrix3::identity()
-        );
+        for convention in Convention::all() {
+            let c_tilde = platform_to_instrument(AngleTreatment::FirstOrder, convention)
+                .map(|s| s.map_coefficients(|e| e.order_in_angle_error(0)));
+            let c = instrument_to_platform(convention);
+            assert_eq!(&c_tilde * &c, Matrix3::identity());
+            // The check itself can fail: C·C is a rotation by 2ωt, not I.
+            assert_ne!(&c * &c, Matrix3::identity());
+        }
     }
 }

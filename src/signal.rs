@@ -99,14 +99,38 @@ impl Signal {
 
     /// ∫₀ᵗ s(τ) dτ, exactly, so the result is 0 at t = 0.
     pub fn integral(&self) -> Signal {
+        let out = self.antiderivative();
+        let at_zero = out.at_zero();
+        out - Signal::constant(at_zero)
+    }
+
+    /// The antiderivative by the rules of Table 1 without their constant
+    /// (∫ sin ωt = −cos ωt / ω): not zero at t = 0 in general.
+    pub fn antiderivative(&self) -> Signal {
         let mut out = Signal::default();
         for (&(k, h), c) in &self.terms {
             for (coefficient, basis) in antiderivative(k, h) {
                 out.add(c * &coefficient, basis);
             }
         }
-        let at_zero = out.at_zero();
-        out - Signal::constant(at_zero)
+        out
+    }
+
+    /// The signal whose value at t = T is `e`: the inverse of
+    /// [`Signal::at_time`], so that a claim about a signal can be written
+    /// with T standing for t. `None` if `e` has negative powers of T.
+    pub fn from_value_at_time(e: &Expr) -> Option<Signal> {
+        let mut out = Signal::default();
+        for (m, c) in e.terms() {
+            let k = u32::try_from(m.power(&Var::Time)).ok()?;
+            let h = m.trig_of(Angle::RateTime);
+            let rest = m
+                .clone()
+                .with_power(Var::Time, 0)
+                .with_trig(Angle::RateTime, None);
+            out.add(Expr::term(c.clone(), rest), (k, h));
+        }
+        Some(out)
     }
 
     /// d/dt.

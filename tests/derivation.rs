@@ -13,11 +13,7 @@ fn variants() -> Vec<Variant> {
     for model in [Model::Paper, Model::Complete] {
         for angle in [AngleTreatment::Exact, AngleTreatment::FirstOrder] {
             for periods in [Periods::Whole, Periods::Any] {
-                out.push(Variant {
-                    model,
-                    angle,
-                    periods,
-                });
+                out.push(Variant::new(model, angle, periods));
             }
         }
     }
@@ -51,7 +47,10 @@ fn without_nonorthogonality(e: &Expr) -> Expr {
 fn snapshots_of_every_variant() {
     for v in variants() {
         let d = derive(v);
-        let title = format!("{v:?}");
+        let title = format!(
+            "{:?} model, {:?} dphi, {:?} periods",
+            v.model, v.angle, v.periods
+        );
         snapshot!(
             format!("derive-{}", label(v)),
             render::text(&d, &title, Grouping::Paper)

@@ -14,6 +14,9 @@
 //! assert_eq!(d.position_matrices().bias[0].to_string(), "-D0x*dphi*T*w^-1 - D0z*T*w^-1");
 //! ```
 
+use std::collections::HashMap;
+use std::sync::{Mutex, OnceLock};
+
 use nalgebra::{Matrix3, Vector3};
 
 use crate::expr::Expr;
@@ -36,6 +39,18 @@ pub struct Derivation {
 
 /// Derives the errors of a rotating platform, eqs. (12)-(24).
 pub fn derive(variant: Variant) -> Derivation {
+    // Claims ask for the same few variants many times: derive each once.
+    static CACHE: OnceLock<Mutex<HashMap<Variant, Derivation>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(Default::default);
+    if let Some(d) = cache.lock().expect("cache lock").get(&variant) {
+        return d.clone();
+    }
+    let d = derive_uncached(variant);
+    cache.lock().expect("cache lock").insert(variant, d.clone());
+    d
+}
+
+fn derive_uncached(variant: Variant) -> Derivation {
     let acceleration = model::acceleration_error(variant);
     if variant.convention.indefinite_integrals {
         let velocity = acceleration.map(|a| a.antiderivative());

@@ -18,6 +18,8 @@
 //! ```
 
 // Private modules, one concept each; the public API is the `pub use` below.
+pub mod check;
+mod claim;
 mod derivation;
 mod display;
 pub mod evaluate;
@@ -25,18 +27,25 @@ mod expr;
 mod latex;
 pub mod model;
 mod ops;
+mod paper;
 mod parse;
 pub mod render;
+pub mod report;
 pub mod scenario;
 mod series;
 mod signal;
 mod symbol;
+pub mod table2;
+mod verdict;
 
+pub use claim::{Assumptions, ClaimError, ClaimLine, Part, Target};
 pub use derivation::{Derivation, ErrorMatrices, derive, static_errors};
 pub use display::{Collected, Group};
 pub use expr::{DimensionError, Expr, Func, Monomial, Rational, Trig, rational};
 pub use latex::Latex;
 pub use model::{AngleTreatment, Convention, Model, Periods, Variant};
+pub use paper::{Finding, PaperClaim, paper_claims, verify_paper};
 pub use parse::ParseError;
 pub use signal::Signal;
 pub use symbol::{Angle, Axis, Dimension, Source, Var};
+pub use verdict::{Alternative, Verdict, verdict};

@@ -51,6 +51,26 @@ enum Command {
         #[arg(long, value_enum, default_value_t = DeriveFormat::Text)]
         format: DeriveFormat,
     },
+    /// Give a verdict on every printed formula of the paper.
+    Verify {
+        #[arg(long, value_enum, default_value_t = VerifyFormat::Text)]
+        format: VerifyFormat,
+    },
+    /// Check the claim blocks of derivation files (default: derivations/).
+    Check {
+        /// Files or folders of Markdown files.
+        paths: Vec<PathBuf>,
+        /// Print every claim, not only failures.
+        #[arg(long)]
+        verbose: bool,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum VerifyFormat {
+    Text,
+    Json,
+    Markdown,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -69,6 +89,8 @@ enum DeriveFormat {
 /// Exit codes: 1 for a failed check, 2 for bad input.
 enum Failure {
     Input(anyhow::Error),
+    /// A check ran and failed; the report goes to stdout.
+    Check(String),
 }
 
 fn name<T: ValueEnum>(v: T) -> String {
@@ -122,8 +144,63 @@ fn eval(path: &std::path::Path, variant: Variant, format: EvalFormat) -> Result<
     })
 }
 
+fn verify(format: VerifyFormat) -> String {
+    let findings = rotmod::verify_paper();
+    match format {
+        VerifyFormat::Text => rotmod::report::text(&findings),
+        VerifyFormat::Json => {
+            serde_json::to_string_pretty(&rotmod::report::json(&findings)).expect("JSON serialises")
+                + "\n"
+        }
+        VerifyFormat::Markdown => {
+            let mode2 = Scenario::paper_experiment();
+            let table2 = rotmod::table2::table2(&mode2.with_rate(0.0), &mode2);
+            rotmod::report::markdown(&findings, &table2)
+        }
+    }
+}
+
+fn check(paths: Vec<PathBuf>, verbose: bool) -> Result<String, Failure> {
+    let paths = if paths.is_empty() {
+        vec![PathBuf::from("derivations")]
+    } else {
+        paths
+    };
+    let mut results = Vec::new();
+    for path in &paths {
+        let files = rotmod::check::markdown_files(path)
+            .map_err(|e| Failure::Input(anyhow::anyhow!("{}: cannot read: {e}", path.display())))?;
+        for file in files {
+            let text = std::fs::read_to_string(&file).map_err(|e| {
+                Failure::Input(anyhow::anyhow!("{}: cannot read: {e}", file.display()))
+            })?;
+            results.extend(rotmod::check::check_text(
+                &text,
+                &file.display().to_string(),
+            ));
+        }
+    }
+    let failed = results.iter().filter(|r| r.failure.is_some()).count();
+    let mut out = String::new();
+    for r in results.iter().filter(|r| verbose || r.failure.is_some()) {
+        out.push_str(&format!("{r}\n"));
+    }
+    out.push_str(&format!(
+        "{} claims checked, {} failed\n",
+        results.len(),
+        failed
+    ));
+    if failed > 0 {
+        Err(Failure::Check(out))
+    } else {
+        Ok(out)
+    }
+}
+
 fn run(cli: Cli) -> Result<String, Failure> {
     match cli.command {
+        Command::Verify { format } => Ok(verify(format)),
+        Command::Check { paths, verbose } => check(paths, verbose),
         Command::Eval {
             scenario,
             dphi,
@@ -170,6 +247,10 @@ fn main() -> ExitCode {
         Err(Failure::Input(e)) => {
             eprintln!("error: {e:#}");
             ExitCode::from(2)
+        }
+        Err(Failure::Check(report)) => {
+            print!("{report}");
+            ExitCode::from(1)
         }
     }
 }

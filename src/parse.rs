@@ -4,7 +4,8 @@
 //! integers and decimals are exact (`0.5` is 1/2); `^` takes an integer
 //! (`w^-1`); division is by a single term only (a monomial), since
 //! expressions are polynomials; `cos(...)`/`sin(...)` take `m*w*T` or
-//! `m*dphi` with an integer `m`; an explicit unknown is `?name`.
+//! `m*dphi` or a sum of such (`cos(w*T + dphi)`, expanded by the angle-sum
+//! formulas), with integer multiples; an explicit unknown is `?name`.
 //!
 //! ```
 //! use rotmod::Expr;
@@ -235,27 +236,48 @@ impl<'a> Parser<'a> {
         if !self.eat(')') {
             return self.error("expected `)`");
         }
-        let angles = [
-            (Angle::RateTime, Expr::var(Var::Rate) * Expr::var(Var::Time)),
-            (Angle::AngleError, Expr::var(Var::AngleError)),
-        ];
-        for (angle, unit) in angles {
-            let multiple = arg
-                .checked_div(&unit)
-                .and_then(|k| k.as_constant())
-                .filter(|k| k.denom().is_one())
-                .and_then(|k| k.numer().to_i64());
-            if let Some(m) = multiple.filter(|_| !arg.is_empty()) {
-                return Ok(Expr::trig(func, m, angle));
+        match angle_sum(&arg) {
+            Some((rate_time, angle_error)) => Ok(trig_of_sum(func, rate_time, angle_error)),
+            None => {
+                self.pos = at;
+                self.error(format!(
+                    "cos/sin take an integer combination of `w*T` and `dphi`, not `{arg}`"
+                ))
             }
         }
-        if arg.is_empty() {
-            return Ok(Expr::trig(func, 0, Angle::RateTime));
+    }
+}
+
+/// Splits `m1*w*T + m2*dphi` into its integer multiples.
+fn angle_sum(arg: &Expr) -> Option<(i64, i64)> {
+    let rate_time = Expr::var(Var::Rate) * Expr::var(Var::Time);
+    let angle_error = Expr::var(Var::AngleError);
+    let mut multiples = (0i64, 0i64);
+    for (m, c) in arg.terms() {
+        let term = Expr::term(c.clone(), m.clone());
+        let k = |unit: &Expr| {
+            term.checked_div(unit)
+                .and_then(|k| k.as_constant())
+                .filter(|k| k.denom().is_one())
+                .and_then(|k| k.numer().to_i64())
+        };
+        if let Some(k) = k(&rate_time) {
+            multiples.0 += k;
+        } else {
+            multiples.1 += k(&angle_error)?;
         }
-        self.pos = at;
-        self.error(format!(
-            "cos/sin take an integer multiple of `w*T` or `dphi`, not `{arg}`"
-        ))
+    }
+    Some(multiples)
+}
+
+/// cos or sin of `a·ωT + b·Δφ`, by the angle-sum formulas.
+fn trig_of_sum(func: Func, a: i64, b: i64) -> Expr {
+    let c = |m, angle| Expr::trig(Func::Cos, m, angle);
+    let s = |m, angle| Expr::trig(Func::Sin, m, angle);
+    let (x, y) = (Angle::RateTime, Angle::AngleError);
+    match func {
+        Func::Cos => c(a, x) * c(b, y) - s(a, x) * s(b, y),
+        Func::Sin => s(a, x) * c(b, y) + c(a, x) * s(b, y),
     }
 }
 

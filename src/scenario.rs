@@ -140,6 +140,10 @@ struct Run {
     duration: f64,
 }
 
+/// The paper's experiment (mode 2; mode 1 is the same with rate 0), the
+/// embedded default scenario, shipped as `scenarios/paper-stim300.toml`.
+pub const PAPER_EXPERIMENT: &str = include_str!("../scenarios/paper-stim300.toml");
+
 /// The validated parameters of one run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scenario {
@@ -168,6 +172,12 @@ fn line_column(text: &str, offset: usize) -> (usize, usize) {
 }
 
 impl Scenario {
+    /// The embedded default: the paper's experiment.
+    pub fn paper_experiment() -> Scenario {
+        Scenario::parse(PAPER_EXPERIMENT, "scenarios/paper-stim300.toml (embedded)")
+            .expect("the embedded scenario is valid")
+    }
+
     /// Reads and validates a scenario file.
     pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
         let file = path.display().to_string();
@@ -274,6 +284,14 @@ impl Scenario {
     pub fn with_duration(&self, duration: f64) -> Scenario {
         Scenario {
             duration,
+            ..self.clone()
+        }
+    }
+
+    /// The same scenario with another platform rate (0: static).
+    pub fn with_rate(&self, rate: f64) -> Scenario {
+        Scenario {
+            rate,
             ..self.clone()
         }
     }

@@ -20,7 +20,7 @@ fn eval_json_has_velocity_and_position() {
     let (code, out, _) = rotmod(&[
         "eval",
         "--scenario",
-        "scenarios/paper-stim300-mode2.toml",
+        "scenarios/paper-stim300.toml",
         "--format",
         "json",
     ]);
@@ -40,7 +40,7 @@ fn bad_scenario_exits_2_with_the_file_named() {
     let dir = std::env::temp_dir().join(format!("rotmod-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("typo.toml");
-    let good = include_str!("../scenarios/paper-stim300-mode2.toml");
+    let good = include_str!("../scenarios/paper-stim300.toml");
     std::fs::write(&path, good.replace("angle_error", "angel_error")).unwrap();
     let (code, out, err) = rotmod(&["eval", "--scenario", path.to_str().unwrap()]);
     assert_eq!(code, 2);

@@ -32,6 +32,11 @@ fn canonical_strings() {
         ("D0z/w - dphi*D0x/w", "-D0x*dphi*w^-1 + D0z*w^-1"),
         ("?kappa*T/w", "T*w^-1*?kappa"),
         ("cos(dphi)*sin(dphi)", "1/2*sin(2*dphi)"),
+        ("cos(w*T + dphi)", "cos(w*T)*cos(dphi) - sin(w*T)*sin(dphi)"),
+        (
+            "sin(2*w*T - dphi) - sin(2*w*T)*cos(dphi)",
+            "-cos(2*w*T)*sin(dphi)",
+        ),
     ];
     for (input, canonical) in cases {
         assert_eq!(show(input), canonical, "{input}");
@@ -42,8 +47,8 @@ fn canonical_strings() {
 fn parse_errors() {
     insta::assert_snapshot!(show("D1q*T"), @"cannot parse `D1q*T` at column 1: unknown symbol `D1q` (write an unknown as `?D1q`)");
     insta::assert_snapshot!(show("T/(T + w)"), @"cannot parse `T/(T + w)` at column 3: can only divide by a single term without cos/sin, not `T + w`");
-    insta::assert_snapshot!(show("cos(T)"), @"cannot parse `cos(T)` at column 5: cos/sin take an integer multiple of `w*T` or `dphi`, not `T`");
-    insta::assert_snapshot!(show("cos(w*T/2)"), @"cannot parse `cos(w*T/2)` at column 5: cos/sin take an integer multiple of `w*T` or `dphi`, not `1/2*T*w`");
+    insta::assert_snapshot!(show("cos(T)"), @"cannot parse `cos(T)` at column 5: cos/sin take an integer combination of `w*T` and `dphi`, not `T`");
+    insta::assert_snapshot!(show("cos(w*T/2)"), @"cannot parse `cos(w*T/2)` at column 5: cos/sin take an integer combination of `w*T` and `dphi`, not `1/2*T*w`");
     insta::assert_snapshot!(show("(T + 1"), @"cannot parse `(T + 1` at column 7: expected `)`");
     insta::assert_snapshot!(show("T T"), @"cannot parse `T T` at column 3: unexpected trailing input");
     insta::assert_snapshot!(show("(T+w)^-1"), @"cannot parse `(T+w)^-1` at column 9: cannot raise `T + w` to a negative power");

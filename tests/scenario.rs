@@ -2,7 +2,7 @@
 
 use rotmod::scenario::Scenario;
 
-const GOOD: &str = include_str!("../scenarios/paper-stim300-mode2.toml");
+const GOOD: &str = include_str!("../scenarios/paper-stim300.toml");
 
 fn error(edit: (&str, &str)) -> String {
     assert!(

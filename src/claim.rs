@@ -7,8 +7,8 @@
 //! ```
 //!
 //! Targets: `dA[i]`, `dV[i]`, `dS[i]` (entries of ΔA_P(t), ΔV_P(T), ΔS_P(T);
-//! in `dA` the T stands for t), `dV.M[ij]`, `dV.b[i]`, `dS.M[ij]`, `dS.b[i]`
-//! (multiplicative matrix and bias, (18)-(19)), the same with a `static.`
+//! in `dA` the T stands for t), `dA.M[ij]`, `dV.M[ij]`, `dS.M[ij]` and
+//! `dA.b[i]`, `dV.b[i]`, `dS.b[i]` (multiplicative matrix and bias, (18)-(19)), the same with a `static.`
 //! prefix for the static INS (4)-(8), each optionally followed by primes for
 //! d/dT (`static.dV[x]'`); `dA_O[i]` (13); the transforms `C[ij]` (12),
 //! `Ct[ij]` (14), `D[ij]` (16, derived as Cᵀ − C̃ to first order); the model's
@@ -119,7 +119,7 @@ pub enum ClaimError {
     Formula(#[from] crate::parse::ParseError),
     #[error("the printed formula is dimensionally wrong: {0}")]
     Dimension(String),
-    #[error("the formula's terms are in {found} but {target} is in {expected}")]
+    #[error("wrong dimension: the formula's terms are in {found} but {target} is in {expected}")]
     WrongDimension {
         target: String,
         found: Dimension,
@@ -178,11 +178,11 @@ impl FromStr for Target {
         if let Some(q) = quantity(base) {
             let part = match part {
                 None => Part::Entry(one(&ix).ok_or_else(bad)?),
-                Some("M") if q > 0 => {
+                Some("M") => {
                     let (i, j) = two(&ix).ok_or_else(bad)?;
                     Part::Matrix(i, j)
                 }
-                Some("b") if q > 0 => Part::Bias(one(&ix).ok_or_else(bad)?),
+                Some("b") => Part::Bias(one(&ix).ok_or_else(bad)?),
                 _ => return Err(bad()),
             };
             return Ok(Target::Error {
@@ -299,6 +299,15 @@ fn entry(v: &Vector3<Expr>, a: Axis) -> Expr {
     v[a.index()].clone()
 }
 
+/// ΔA (at t = T), ΔV or ΔS split into matrix and bias.
+fn split(d: &crate::Derivation, quantity: usize) -> crate::ErrorMatrices {
+    match quantity {
+        0 => crate::ErrorMatrices::split(&d.acceleration.map(|s| s.at_time())),
+        1 => d.velocity_matrices(),
+        _ => d.position_matrices(),
+    }
+}
+
 impl ClaimLine {
     /// The variant the claim's assumptions select, under `convention`.
     pub fn variant(&self, convention: Convention) -> Variant {
@@ -336,21 +345,9 @@ impl ClaimLine {
                     (1, Part::Entry(a)) => entry(&d.velocity_at_end(), *a),
                     (2, Part::Entry(a)) => entry(&d.position_at_end(), *a),
                     (q, Part::Matrix(i, j)) => {
-                        let m = if *q == 1 {
-                            d.velocity_matrices()
-                        } else {
-                            d.position_matrices()
-                        };
-                        m.multiplicative[(i.index(), j.index())].clone()
+                        split(&d, *q).multiplicative[(i.index(), j.index())].clone()
                     }
-                    (q, Part::Bias(a)) => {
-                        let m = if *q == 1 {
-                            d.velocity_matrices()
-                        } else {
-                            d.position_matrices()
-                        };
-                        entry(&m.bias, *a)
-                    }
+                    (q, Part::Bias(a)) => entry(&split(&d, *q).bias, *a),
                     _ => unreachable!("the parser admits no other quantity"),
                 };
                 for _ in 0..*derivatives {

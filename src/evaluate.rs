@@ -12,7 +12,7 @@
 //! ```
 //! use rotmod::{evaluate::Stable, Expr, Var};
 //! let e: Expr = "w^-2 - w^-2*cos(w*T)".parse().unwrap();
-//! let s = Stable::new(&e);
+//! let s: Stable = Stable::new(&e);
 //! let at = |w: f64| s.eval(&|v: &Var| match v { Var::Rate => Some(w), Var::Time => Some(2.0), _ => None });
 //! assert_eq!(at(0.0), Some(2.0));
 //! // 1e-9 rad/s: the closed form alone gives 0 or garbage; the series gives T²/2.
@@ -110,19 +110,93 @@ pub fn eval_direct<R: Real>(e: &Expr, value: &dyn Fn(&Var) -> Option<R>) -> Opti
     Some(sum)
 }
 
-/// An expression prepared for stable evaluation. See the module docs.
+/// One term, its coefficient converted once: `c · Π value(v)^p · Π trig`.
 #[derive(Clone, Debug)]
-pub struct Stable {
-    closed: Expr,
-    series: Option<Expr>,
+struct CompiledTerm<R> {
+    coefficient: R,
+    powers: Vec<(usize, i32)>,
+    trig: Vec<(Angle, Func, R)>,
 }
 
-impl Stable {
+/// An expression with its coefficients in `R` and its variables numbered,
+/// for evaluation at many points.
+#[derive(Clone, Debug)]
+pub struct Compiled<R> {
+    vars: Vec<Var>,
+    terms: Vec<CompiledTerm<R>>,
+}
+
+impl<R: Real> Compiled<R> {
+    pub fn new(e: &Expr) -> Compiled<R> {
+        let mut vars: Vec<Var> = vec![Var::Rate, Var::Time, Var::AngleError];
+        let mut index = |v: &Var| match vars.iter().position(|x| x == v) {
+            Some(i) => i,
+            None => {
+                vars.push(v.clone());
+                vars.len() - 1
+            }
+        };
+        let terms = e
+            .terms()
+            .map(|(m, c)| CompiledTerm {
+                coefficient: R::from_rational(c),
+                powers: m.powers().map(|(v, p)| (index(v), p)).collect(),
+                trig: m
+                    .trig()
+                    .map(|(a, t)| (a, t.func, R::from_f64(f64::from(t.multiple))))
+                    .collect(),
+            })
+            .collect();
+        Compiled { vars, terms }
+    }
+
+    /// The value; `None` when a variable it needs has no value.
+    pub fn eval(&self, value: &dyn Fn(&Var) -> Option<R>) -> Option<R> {
+        let values: Vec<Option<R>> = self.vars.iter().map(value).collect();
+        let rate_time = match (values[0], values[1]) {
+            (Some(w), Some(t)) => Some(w * t),
+            _ => None,
+        };
+        let mut sum = R::from_f64(0.0);
+        for term in &self.terms {
+            let mut t = term.coefficient;
+            for &(i, p) in &term.powers {
+                t = t * values[i]?.powi(p);
+            }
+            for &(angle, func, k) in &term.trig {
+                let x = match angle {
+                    Angle::RateTime => rate_time?,
+                    Angle::AngleError => values[2]?,
+                } * k;
+                t = t * match func {
+                    Func::Cos => x.cos(),
+                    Func::Sin => x.sin(),
+                };
+            }
+            sum = sum + t;
+        }
+        Some(sum)
+    }
+}
+
+/// An expression prepared for stable evaluation in `R`. See the module docs.
+#[derive(Clone, Debug)]
+pub struct Stable<R = f64> {
+    closed: Expr,
+    series: Option<Expr>,
+    closed_compiled: Compiled<R>,
+    series_compiled: Option<Compiled<R>>,
+}
+
+impl<R: Real> Stable<R> {
     /// Prepares `e`; its series is exact (rational coefficients).
-    pub fn new(e: &Expr) -> Stable {
+    pub fn new(e: &Expr) -> Stable<R> {
+        let series = e.series_in_rate(SERIES_ORDER);
         Stable {
+            closed_compiled: Compiled::new(e),
+            series_compiled: series.as_ref().map(Compiled::new),
             closed: e.clone(),
-            series: e.series_in_rate(SERIES_ORDER),
+            series,
         }
     }
 
@@ -139,28 +213,28 @@ impl Stable {
     /// The value, from the series when |ωT| < 1 and from the closed form
     /// otherwise. `None` when a variable has no value, or at ω = 0 for an
     /// expression with a pole there.
-    pub fn eval<R: Real>(&self, value: &dyn Fn(&Var) -> Option<R>) -> Option<R> {
+    pub fn eval(&self, value: &dyn Fn(&Var) -> Option<R>) -> Option<R> {
         let small = match (value(&Var::Rate), value(&Var::Time)) {
             (Some(w), Some(t)) => (w * t).abs() < R::from_f64(1.0),
             _ => false,
         };
-        match (&self.series, small) {
-            (Some(series), true) => eval_direct(series, value),
-            _ => eval_direct(&self.closed, value),
+        match (&self.series_compiled, small) {
+            (Some(series), true) => series.eval(value),
+            _ => self.closed_compiled.eval(value),
         }
     }
 }
 
 /// The closed forms ΔV(T), ΔS(T) of a derivation, prepared for evaluation.
 #[derive(Clone, Debug)]
-pub struct ClosedForms {
-    velocity: [Stable; 3],
-    position: [Stable; 3],
+pub struct ClosedForms<R = f64> {
+    velocity: [Stable<R>; 3],
+    position: [Stable<R>; 3],
 }
 
-impl ClosedForms {
+impl<R: Real> ClosedForms<R> {
     /// Prepares the general-T forms of `d` (its values at t = T).
-    pub fn new(d: &crate::Derivation) -> ClosedForms {
+    pub fn new(d: &crate::Derivation) -> ClosedForms<R> {
         let prepare =
             |v: &nalgebra::Vector3<crate::Signal>| [0, 1, 2].map(|i| Stable::new(&v[i].at_time()));
         ClosedForms {
@@ -170,8 +244,8 @@ impl ClosedForms {
     }
 
     /// ΔV(T) and ΔS(T), x y z, for the given values (T among them).
-    pub fn eval<R: Real>(&self, value: &dyn Fn(&Var) -> Option<R>) -> Option<([R; 3], [R; 3])> {
-        let each = |forms: &[Stable; 3]| -> Option<[R; 3]> {
+    pub fn eval(&self, value: &dyn Fn(&Var) -> Option<R>) -> Option<([R; 3], [R; 3])> {
+        let each = |forms: &[Stable<R>; 3]| -> Option<[R; 3]> {
             Some([
                 forms[0].eval(value)?,
                 forms[1].eval(value)?,
@@ -181,8 +255,17 @@ impl ClosedForms {
         Some((each(&self.velocity)?, each(&self.position)?))
     }
 
+    /// The prepared form of ΔV (`position = false`) or ΔS along `axis`.
+    pub fn form(&self, position: bool, axis: usize) -> &Stable<R> {
+        if position {
+            &self.position[axis]
+        } else {
+            &self.velocity[axis]
+        }
+    }
+
     /// The prepared forms of ΔV (x y z) then ΔS (x y z).
-    pub fn forms(&self) -> impl Iterator<Item = &Stable> {
+    pub fn forms(&self) -> impl Iterator<Item = &Stable<R>> {
         self.velocity.iter().chain(&self.position)
     }
 }

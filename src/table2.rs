@@ -112,10 +112,12 @@ fn ideal_entry(equation: &str, velocity: bool, axis: usize) -> (Expr, String) {
     (e, format!("({equation}) row {row}"))
 }
 
-/// max over t ∈ [0, T] of |f(t)|: 256 samples per period (or 4096 in all
-/// for a static run), then a golden-section refinement around the best.
+/// max over t ∈ [0, T] of |f(t)|: 64 samples per period (or 4096 in all
+/// for a static run), enough to bracket the largest peak of a sum of a
+/// polynomial in t and harmonics at ω and 2ω, then a golden-section
+/// refinement in the bracket (to ~1e-12 of the bracket width).
 fn maximum(f: &dyn Fn(f64) -> f64, rate: f64, duration: f64) -> f64 {
-    let per_period = 256.0;
+    let per_period = 64.0;
     let n = if rate > 0.0 {
         (duration * rate / std::f64::consts::TAU * per_period)
             .ceil()

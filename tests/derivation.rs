@@ -296,7 +296,7 @@ fn series_and_closed_form_agree_where_both_are_accurate() {
         Var::Time => Some(5400.0),
         other => generic(other),
     };
-    for form in ClosedForms::new(&d).forms() {
+    for form in ClosedForms::<f64>::new(&d).forms() {
         let closed = eval_direct(form.closed(), &value).unwrap();
         let series = eval_direct(form.series().unwrap(), &value).unwrap();
         approx::assert_relative_eq!(closed, series, max_relative = 1e-13, epsilon = 1e-12);

@@ -17,6 +17,7 @@ macro_rules! snapshot {
 mod cli;
 mod derivation;
 mod expr;
+mod paper;
 mod scenario;
 mod signal;
 mod strategies;

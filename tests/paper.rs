@@ -1,0 +1,169 @@
+//! The paper's claims and their verdicts. Verdicts, solved values and
+//! differences are computed by the code and held in snapshots, never
+//! written here.
+
+use rotmod::check::check_text;
+use rotmod::scenario::Scenario;
+use rotmod::{ClaimLine, Verdict, paper_claims, report, table2, verdict, verify_paper};
+
+#[test]
+fn every_numbered_equation_has_a_claim() {
+    let claims = paper_claims();
+    for n in 1..=26 {
+        let eq = n.to_string();
+        assert!(
+            claims.iter().any(|c| c.equation == eq),
+            "equation ({n}) has no claim"
+        );
+    }
+}
+
+#[test]
+fn every_claim_is_dimensionally_consistent() {
+    for c in paper_claims() {
+        if let Some(line) = &c.claim {
+            line.check_dimension()
+                .unwrap_or_else(|e| panic!("({}) {}: {e}", c.equation, c.entry));
+        }
+    }
+}
+
+#[test]
+fn verdicts_text_and_json() {
+    let findings = verify_paper();
+    snapshot!("verify-text", report::text(&findings));
+    let json = report::json(&findings);
+    for record in json.as_array().unwrap() {
+        for key in ["equation", "entry", "verdict", "detail", "solved"] {
+            assert!(record.get(key).is_some(), "{key} missing in {record}");
+        }
+        let word = record["verdict"].as_str().unwrap();
+        assert!(
+            ["agrees", "differs", "solved", "illegible"].contains(&word),
+            "{word}"
+        );
+        assert!(record["solved"].is_object());
+    }
+    snapshot!("verify-json", serde_json::to_string_pretty(&json).unwrap());
+}
+
+#[test]
+fn errata_document_is_up_to_date() {
+    let mode2 = Scenario::paper_experiment();
+    let generated = report::markdown(
+        &verify_paper(),
+        &table2::table2(&mode2.with_rate(0.0), &mode2),
+    );
+    let committed = include_str!("../docs/errata.md");
+    assert!(
+        committed == generated,
+        "docs/errata.md is stale: regenerate it with `cargo run -- verify --format markdown > docs/errata.md` and review the diff"
+    );
+}
+
+#[test]
+fn table_2_is_recomputed_to_the_papers_rounding() {
+    let mode2 = Scenario::paper_experiment();
+    let rows = table2::table2(&mode2.with_rate(0.0), &mode2);
+    assert_eq!(rows.len(), 4);
+    for r in &rows {
+        for m in &r.modes {
+            assert!(
+                m.printed_agrees(),
+                "{} {}: recomputed {} rounds to {}, printed {}",
+                r.quantity,
+                m.formula,
+                m.recomputed,
+                m.recomputed_rounded(),
+                m.printed
+            );
+        }
+    }
+    snapshot!("table2", table2::text(&rows));
+}
+
+#[test]
+fn table_2_check_rejects_a_misprint() {
+    let mode2 = Scenario::paper_experiment();
+    let mut rows = table2::table2(&mode2.with_rate(0.0), &mode2);
+    rows[0].modes[0].printed = "125";
+    assert!(!rows[0].modes[0].printed_agrees());
+}
+
+fn line(s: &str) -> ClaimLine {
+    s.parse().unwrap()
+}
+
+#[test]
+fn a_flipped_sign_differs() {
+    let right = line("dV.M[xx] @ whole, ideal = (D1x + D1z)*T/2");
+    let flipped = line("dV.M[xx] @ whole, ideal = -(D1x + D1z)*T/2");
+    assert_eq!(verdict(&right), Verdict::Agrees);
+    assert_eq!(verdict(&flipped).word(), "differs");
+}
+
+#[test]
+fn t_instead_of_t_squared_is_dimensionally_rejected() {
+    let wrong = line("dS.M[yy] = D1y*T/2");
+    let err = wrong.check_dimension().unwrap_err();
+    insta::assert_snapshot!(err, @"wrong dimension: the formula's terms are in s but dS.M[yy] is in s^2");
+    let mixed = line("dS.b[y] = D0y*T^2/2 + D0y*T");
+    assert!(mixed.check_dimension().is_err());
+}
+
+#[test]
+fn an_unknown_factor_is_solved_from_the_derivation() {
+    // Replace a factor of every derived entry by an unknown: the solver must
+    // find a value that makes the claim agree, and substituting it must give
+    // back the derivation.
+    for target in ["dS.M[xx]", "dS.M[xz]", "dS.b[x]", "dV.M[yy]"] {
+        let base = line(&format!("{target} @ whole, first-order = 0"));
+        let derived = base.derived(Default::default()).unwrap();
+        let printed = derived.clone() * rotmod::Expr::var(rotmod::Var::Unknown("k".into()));
+        let claim = ClaimLine {
+            formula: printed.clone(),
+            ..base
+        };
+        match verdict(&claim) {
+            Verdict::Solved { values, rest, .. } => {
+                assert!(rest.is_empty(), "{target}: {rest}");
+                let k = &values["k"];
+                let back = printed
+                    .substitute(&rotmod::Var::Unknown("k".into()), k)
+                    .unwrap();
+                assert_eq!(back, derived, "{target}");
+            }
+            other => panic!("{target}: {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn the_checker_passes_true_claims_and_rejects_false_and_unparsable_ones() {
+    let doc = "# t\n```claim\nint(D0x) = D0x*T\nint(D0x) = 2*D0x*T\nint(D0x) = D0x**T\ndV.q[x] = 0\n```\n";
+    let results = check_text(doc, "t.md");
+    let report: Vec<String> = results.iter().map(|r| r.to_string()).collect();
+    insta::assert_snapshot!(report.join("\n"), @r"
+    t.md:3: ok: int(D0x) = D0x*T
+    t.md:4: FAILED: int(D0x) = 2*D0x*T: derived - claimed = -D0x*T
+    t.md:5: FAILED: int(D0x) = D0x**T: cannot parse: cannot parse `D0x**T` at column 5: unexpected `*`
+    t.md:6: FAILED: dV.q[x] = 0: cannot parse: unknown target `dV.q[x]`
+    ");
+}
+
+#[test]
+fn the_derivations_check() {
+    for file in rotmod::check::markdown_files(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/derivations"
+    )))
+    .unwrap()
+    {
+        let text = std::fs::read_to_string(&file).unwrap();
+        let results = check_text(&text, &file.display().to_string());
+        assert!(!results.is_empty(), "{} states no claims", file.display());
+        for r in results {
+            assert!(r.failure.is_none(), "{r}");
+        }
+    }
+}

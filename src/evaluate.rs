@@ -180,24 +180,33 @@ impl<R: Real> Compiled<R> {
 }
 
 /// An expression prepared for stable evaluation in `R`. See the module docs.
+/// The series is expanded on first need, since most evaluations are at
+/// |ωT| ≥ 1.
 #[derive(Clone, Debug)]
 pub struct Stable<R = f64> {
     closed: Expr,
-    series: Option<Expr>,
     closed_compiled: Compiled<R>,
-    series_compiled: Option<Compiled<R>>,
+    series: std::sync::OnceLock<Option<(Expr, Compiled<R>)>>,
 }
 
 impl<R: Real> Stable<R> {
-    /// Prepares `e`; its series is exact (rational coefficients).
+    /// Prepares `e`.
     pub fn new(e: &Expr) -> Stable<R> {
-        let series = e.series_in_rate(SERIES_ORDER);
         Stable {
             closed_compiled: Compiled::new(e),
-            series_compiled: series.as_ref().map(Compiled::new),
             closed: e.clone(),
-            series,
+            series: std::sync::OnceLock::new(),
         }
+    }
+
+    fn series_forms(&self) -> Option<&(Expr, Compiled<R>)> {
+        self.series
+            .get_or_init(|| {
+                let series = self.closed.series_in_rate(SERIES_ORDER)?;
+                let compiled = Compiled::new(&series);
+                Some((series, compiled))
+            })
+            .as_ref()
     }
 
     /// The closed form.
@@ -205,9 +214,10 @@ impl<R: Real> Stable<R> {
         &self.closed
     }
 
-    /// The Taylor series in ω, `None` for a closed form with a pole at ω = 0.
+    /// The Taylor series in ω (exact), `None` for a closed form with a pole
+    /// at ω = 0.
     pub fn series(&self) -> Option<&Expr> {
-        self.series.as_ref()
+        self.series_forms().map(|(e, _)| e)
     }
 
     /// The value, from the series when |ωT| < 1 and from the closed form
@@ -218,9 +228,9 @@ impl<R: Real> Stable<R> {
             (Some(w), Some(t)) => (w * t).abs() < R::from_f64(1.0),
             _ => false,
         };
-        match (&self.series_compiled, small) {
-            (Some(series), true) => series.eval(value),
-            _ => self.closed_compiled.eval(value),
+        match small.then(|| self.series_forms()).flatten() {
+            Some((_, series)) => series.eval(value),
+            None => self.closed_compiled.eval(value),
         }
     }
 }

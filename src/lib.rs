@@ -20,15 +20,18 @@
 // Private modules, one concept each; the public API is the `pub use` below.
 pub mod check;
 mod claim;
+pub mod dd;
 mod derivation;
 mod display;
 pub mod evaluate;
 mod expr;
 mod latex;
 pub mod model;
+pub mod numeric;
 mod ops;
 mod paper;
 mod parse;
+pub mod quadrature;
 pub mod render;
 pub mod report;
 pub mod scenario;

@@ -115,8 +115,8 @@ fn taylor(r: DoubleDouble) -> (DoubleDouble, DoubleDouble) {
         let n = n as f64;
         tc = -tc * r2 / DoubleDouble::from((2.0 * n - 1.0) * (2.0 * n));
         ts = -ts * r2 / DoubleDouble::from((2.0 * n) * (2.0 * n + 1.0));
-        c = c + tc;
-        s = s + ts;
+        c += tc;
+        s += ts;
     }
     (c, s)
 }
@@ -244,7 +244,16 @@ mod tests {
     #[test]
     fn trig_identities_hold_to_1e_31() {
         // Tolerance 1e-30: double-double keeps ~32 digits; a few roundings.
-        for x in [0.1, 0.7853981633974483, 1.0, 2.5, 3.14159, 6.0, -4.2, 100.0] {
+        for x in [
+            0.1,
+            std::f64::consts::FRAC_PI_4,
+            1.0,
+            2.5,
+            3.1,
+            6.0,
+            -4.2,
+            100.0,
+        ] {
             let (c, s) = d(x).cos_sin();
             assert!((c * c + s * s - d(1.0)).abs().to_f64() < 1e-30, "{x}");
             assert!((c.hi - x.cos()).abs() < 1e-15, "{x}");

@@ -37,6 +37,7 @@ pub mod report;
 pub mod scenario;
 mod series;
 mod signal;
+pub mod simulate;
 mod symbol;
 pub mod table2;
 mod verdict;

@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 use serde_json::json;
 
 use rotmod::evaluate::ClosedForms;
+use rotmod::evaluate::Real;
 use rotmod::render::{self, Grouping};
 use rotmod::scenario::Scenario;
 use rotmod::{AngleTreatment, Model, Periods, Variant, derive};
@@ -51,10 +52,35 @@ enum Command {
         #[arg(long, value_enum, default_value_t = DeriveFormat::Text)]
         format: DeriveFormat,
     },
-    /// Give a verdict on every printed formula of the paper.
+    /// Give a verdict on every printed formula of the paper; with
+    /// --numeric, check every closed form against quadrature instead.
     Verify {
         #[arg(long, value_enum, default_value_t = VerifyFormat::Text)]
         format: VerifyFormat,
+        /// Cross-check closed forms against double-double quadrature.
+        #[arg(long)]
+        numeric: bool,
+        /// Run length in platform periods for --numeric (any positive number).
+        #[arg(long, default_value_t = 1000.0, requires = "numeric")]
+        periods: f64,
+    },
+    /// Simulate the run sample by sample and print the error time series.
+    Simulate {
+        #[arg(long)]
+        scenario: PathBuf,
+        /// Sample rate, Hz (default: 1000, a STIM300 output rate).
+        #[arg(long, default_value_t = rotmod::simulate::SAMPLE_RATE)]
+        rate: f64,
+        #[arg(long, value_enum, default_value_t = Model::Complete)]
+        model: Model,
+        /// Number of points kept in the printed series.
+        #[arg(long, default_value_t = 200)]
+        points: usize,
+        /// Monte-Carlo: the spread of dV(T), dS(T) over this many noisy runs.
+        #[arg(long)]
+        runs: Option<usize>,
+        #[arg(long, value_enum, default_value_t = SimulateFormat::Csv)]
+        format: SimulateFormat,
     },
     /// Check the claim blocks of derivation files (default: derivations/).
     Check {
@@ -71,6 +97,12 @@ enum VerifyFormat {
     Text,
     Json,
     Markdown,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum SimulateFormat {
+    Csv,
+    Json,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -160,6 +192,129 @@ fn verify(format: VerifyFormat) -> String {
     }
 }
 
+fn verify_numeric(periods: f64, format: VerifyFormat) -> Result<String, Failure> {
+    if !(periods.is_finite() && periods > 0.0) {
+        return Err(Failure::Input(anyhow::anyhow!(
+            "--periods {periods}: must be a positive number"
+        )));
+    }
+    let all = rotmod::numeric::compare(&rotmod::numeric::cases(), periods);
+    let worst = rotmod::numeric::worst(&all).expect("there are cases");
+    let tolerance = rotmod::numeric::TOLERANCE;
+    let out = match format {
+        VerifyFormat::Json => {
+            let rows: Vec<_> = all
+                .iter()
+                .map(|c| {
+                    json!({
+                        "case": c.case, "model": name(c.model), "dphi": name(c.angle),
+                        "periods": c.periods, "quantity": c.quantity, "axis": c.axis.to_string(),
+                        "closed": c.closed.to_f64(), "quadrature": c.quadrature.to_f64(),
+                        "discrepancy": c.discrepancy,
+                    })
+                })
+                .collect();
+            serde_json::to_string_pretty(
+                &json!({ "entries": rows, "worst": worst.discrepancy, "tolerance": tolerance }),
+            )
+            .expect("JSON serialises")
+                + "\n"
+        }
+        _ => {
+            let mut out = format!(
+                "{:<24} {:<8} {:<11} {:<3} {:>24} {:>24} {:>10}\n",
+                "case", "model", "dphi", "", "closed form", "quadrature", "rel. disc."
+            );
+            for c in &all {
+                out.push_str(&format!(
+                    "{:<24} {:<8} {:<11} {}{} {:>24.16e} {:>24.16e} {:>10.2e}\n",
+                    c.case,
+                    name(c.model),
+                    name(c.angle),
+                    c.quantity,
+                    c.axis,
+                    c.closed.to_f64(),
+                    c.quadrature.to_f64(),
+                    c.discrepancy
+                ));
+            }
+            out.push_str(&format!(
+                "{} entries at {periods} periods; worst relative discrepancy {:.2e} ({} {} {} {}{}); tolerance {tolerance:.0e}\n",
+                all.len(), worst.discrepancy, worst.case, name(worst.model), name(worst.angle), worst.quantity, worst.axis
+            ));
+            out
+        }
+    };
+    if worst.discrepancy > tolerance {
+        Err(Failure::Check(out))
+    } else {
+        Ok(out)
+    }
+}
+
+fn simulate(
+    path: &std::path::Path,
+    rate: f64,
+    model: Model,
+    points: usize,
+    runs: Option<usize>,
+    format: SimulateFormat,
+) -> Result<String, Failure> {
+    let scenario = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+    if !(rate.is_finite() && rate > 0.0) {
+        return Err(Failure::Input(anyhow::anyhow!(
+            "--rate {rate}: must be a positive number of Hz"
+        )));
+    }
+    if let Some(runs) = runs {
+        if scenario.noise.is_none() {
+            return Err(Failure::Input(anyhow::anyhow!(
+                "{}: --runs needs a [noise] table in the scenario",
+                path.display()
+            )));
+        }
+        let [(vm, vs), (sm, ss)] = rotmod::simulate::monte_carlo(&scenario, model, rate, runs);
+        return Ok(match format {
+            SimulateFormat::Json => {
+                serde_json::to_string_pretty(&json!({
+                    "runs": runs, "dV_mean": vm, "dV_sd": vs, "dS_mean": sm, "dS_sd": ss,
+                }))
+                .expect("JSON serialises")
+                    + "\n"
+            }
+            SimulateFormat::Csv => format!(
+                "quantity,mean_x,mean_y,mean_z,sd_x,sd_y,sd_z\ndV,{},{},{},{},{},{}\ndS,{},{},{},{},{},{}\n",
+                vm[0], vm[1], vm[2], vs[0], vs[1], vs[2], sm[0], sm[1], sm[2], ss[0], ss[1], ss[2]
+            ),
+        });
+    }
+    let series = rotmod::simulate::simulate(&scenario, model, rate, points, 0);
+    Ok(match format {
+        SimulateFormat::Json => {
+            serde_json::to_string_pretty(&json!({
+                "t": series.time, "dV": series.velocity, "dS": series.position,
+            }))
+            .expect("JSON serialises")
+                + "\n"
+        }
+        SimulateFormat::Csv => {
+            let mut out = String::from("t,dV_x,dV_y,dV_z,dS_x,dS_y,dS_z\n");
+            for ((t, v), s) in series
+                .time
+                .iter()
+                .zip(&series.velocity)
+                .zip(&series.position)
+            {
+                out.push_str(&format!(
+                    "{t},{},{},{},{},{},{}\n",
+                    v[0], v[1], v[2], s[0], s[1], s[2]
+                ));
+            }
+            out
+        }
+    })
+}
+
 fn check(paths: Vec<PathBuf>, verbose: bool) -> Result<String, Failure> {
     let paths = if paths.is_empty() {
         vec![PathBuf::from("derivations")]
@@ -199,7 +354,20 @@ fn check(paths: Vec<PathBuf>, verbose: bool) -> Result<String, Failure> {
 
 fn run(cli: Cli) -> Result<String, Failure> {
     match cli.command {
-        Command::Verify { format } => Ok(verify(format)),
+        Command::Verify {
+            format,
+            numeric: true,
+            periods,
+        } => verify_numeric(periods, format),
+        Command::Verify { format, .. } => Ok(verify(format)),
+        Command::Simulate {
+            scenario,
+            rate,
+            model,
+            points,
+            runs,
+            format,
+        } => simulate(&scenario, rate, model, points, runs, format),
         Command::Check { paths, verbose } => check(paths, verbose),
         Command::Eval {
             scenario,

@@ -136,10 +136,10 @@ pub fn acceleration_error<R: Number>(
     let a = Vector3::from(p.acceleration);
     let k0 = Vector3::from(p.bias);
     match model {
-        Model::Paper => &back * (p.errors() * (&to_platform * a)) + &back * k0,
+        Model::Paper => back * (p.errors() * (to_platform * a)) + back * k0,
         Model::Complete => {
             let ik = Matrix3::identity() + p.errors();
-            &back * (ik * (&to_platform * a)) + &back * k0 - a
+            back * (ik * (to_platform * a)) + back * k0 - a
         }
     }
 }
@@ -165,7 +165,7 @@ pub fn gauss_legendre<R: Number>(n: usize) -> Vec<(R, R)> {
                 let nn = R::from_f64(n as f64);
                 derivative = nn * (x * p1 - p0) / (x * x - one);
                 let step = p1 / derivative;
-                x = x - step;
+                x -= step;
                 if step.abs().to_f64() < 1e-34 * x.abs().to_f64().max(1e-300) {
                     break;
                 }

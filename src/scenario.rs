@@ -100,6 +100,30 @@ struct File {
     accelerometers: Accelerometers,
     motion: Motion,
     run: Run,
+    noise: Option<NoiseFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct NoiseFile {
+    velocity_random_walk: f64,
+    bias_instability: f64,
+    correlation_time: f64,
+    seed: u64,
+}
+
+/// Sensor noise for the time-domain simulation, off unless the scenario
+/// has a `[noise]` table (all four keys then required).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Noise {
+    /// White acceleration noise as velocity random walk, m/s/√h.
+    pub velocity_random_walk: f64,
+    /// σ of the bias instability, a first-order Gauss–Markov process, m/s².
+    pub bias_instability: f64,
+    /// Its correlation time, s.
+    pub correlation_time: f64,
+    /// Seed of the random generator.
+    pub seed: u64,
 }
 
 #[derive(Deserialize)]
@@ -162,6 +186,8 @@ pub struct Scenario {
     pub acceleration: Vector3<f64>,
     /// T, s, > 0.
     pub duration: f64,
+    /// Sensor noise for `simulate`; `None` when off.
+    pub noise: Option<Noise>,
 }
 
 fn line_column(text: &str, offset: usize) -> (usize, usize) {
@@ -244,6 +270,28 @@ impl Scenario {
                 return Err(invalid(key, *value, "must be a finite number"));
             }
         }
+        if let Some(noise) = &raw.noise {
+            let keys = [
+                ("noise.velocity_random_walk", noise.velocity_random_walk),
+                ("noise.bias_instability", noise.bias_instability),
+                ("noise.correlation_time", noise.correlation_time),
+            ];
+            for (key, value) in keys {
+                if !value.is_finite() {
+                    return Err(invalid(key, value, "must be a finite number"));
+                }
+                if value < 0.0 {
+                    return Err(invalid(key, value, "must be >= 0"));
+                }
+            }
+            if noise.correlation_time == 0.0 && noise.bias_instability > 0.0 {
+                return Err(invalid(
+                    "noise.correlation_time",
+                    0.0,
+                    "must be > 0 when noise.bias_instability is set",
+                ));
+            }
+        }
         if raw.platform.rate < 0.0 {
             return Err(invalid(
                 "platform.rate",
@@ -263,6 +311,12 @@ impl Scenario {
             nonorthogonality: Matrix3::new(0.0, n.xy, n.xz, n.yx, 0.0, n.yz, n.zx, n.zy, 0.0),
             acceleration: raw.motion.acceleration.into(),
             duration: raw.run.duration,
+            noise: raw.noise.map(|n| Noise {
+                velocity_random_walk: n.velocity_random_walk,
+                bias_instability: n.bias_instability,
+                correlation_time: n.correlation_time,
+                seed: n.seed,
+            }),
         })
     }
 

@@ -17,7 +17,9 @@ macro_rules! snapshot {
 mod cli;
 mod derivation;
 mod expr;
+mod numeric;
 mod paper;
 mod scenario;
 mod signal;
+mod simulate;
 mod strategies;

@@ -34,6 +34,6 @@ fn bad_input_messages() {
     insta::assert_snapshot!(error(("rate = 0.63", "rate = -0.63")), @"paper.toml: key `platform.rate` = -0.63: must be >= 0 (reverse the axis to rotate the other way)");
     insta::assert_snapshot!(error(("rate = 0.63", "rate = \"fast\"")), @r#"paper.toml:3:8: invalid type: string "fast", expected f64 in [platform]: `rate = "fast"`"#);
     insta::assert_snapshot!(error(("[0.023, 0.0, 0.013]", "[0.023, 0.0]")), @"paper.toml:6:8: invalid length 2, expected an array of length 3 in [accelerometers]: `bias = [0.023, 0.0]`");
-    insta::assert_snapshot!(error(("[run]", "[runn]")), @"paper.toml:11:2: unknown field `runn`, expected one of `name`, `platform`, `accelerometers`, `motion`, `run` in [runn]");
+    insta::assert_snapshot!(error(("[run]", "[runn]")), @"paper.toml:11:2: unknown field `runn`, expected one of `name`, `platform`, `accelerometers`, `motion`, `run`, `noise` in [runn]");
     insta::assert_snapshot!(error(("name = ", "name == ")), @r#"paper.toml:1:7: extra `=`, expected nothing: `name == "STIM300 on a turntable (the paper's experiment; mode 1 is the same with rate 0)"`"#);
 }

@@ -82,6 +82,15 @@ enum Command {
         #[arg(long, value_enum, default_value_t = SimulateFormat::Csv)]
         format: SimulateFormat,
     },
+    /// Reproduce the paper: tables, matrices, errata, figures, report.
+    Reproduce {
+        /// Scenario file (default: the embedded paper experiment).
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        /// Output folder.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
     /// Check the claim blocks of derivation files (default: derivations/).
     Check {
         /// Files or folders of Markdown files.
@@ -354,6 +363,24 @@ fn check(paths: Vec<PathBuf>, verbose: bool) -> Result<String, Failure> {
 
 fn run(cli: Cli) -> Result<String, Failure> {
     match cli.command {
+        Command::Reproduce { scenario, out } => {
+            let scenario = match scenario {
+                Some(path) => Scenario::load(&path).map_err(|e| Failure::Input(e.into()))?,
+                None => Scenario::paper_experiment(),
+            };
+            let started = std::time::Instant::now();
+            let summary = rotmod::reproduce::reproduce(&scenario, &out, &mut |line| eprintln!("{line}"))
+                .map_err(|e| Failure::Input(e.into()))?;
+            Ok(format!(
+                "reproduced into {} in {:.1} s: {} files{}\nclaims: {} agree, {} differ, {} solved, {} illegible\nworst closed-form vs quadrature discrepancy: {:.1e}\n",
+                out.display(),
+                started.elapsed().as_secs_f64(),
+                summary.written.len(),
+                summary.pdf.map_or(String::new(), |p| format!(" and {p}")),
+                summary.agree, summary.differ, summary.solved, summary.illegible,
+                summary.worst_discrepancy
+            ))
+        }
         Command::Verify {
             format,
             numeric: true,

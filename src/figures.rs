@@ -37,7 +37,11 @@ pub struct Fig3 {
 
 fn forms(rotating: bool) -> ClosedForms {
     if rotating {
-        ClosedForms::new(&derive(Variant::new(Model::Paper, AngleTreatment::Exact, Periods::Any)))
+        ClosedForms::new(&derive(Variant::new(
+            Model::Paper,
+            AngleTreatment::Exact,
+            Periods::Any,
+        )))
     } else {
         ClosedForms::new(&static_errors())
     }
@@ -48,7 +52,10 @@ fn forms(rotating: bool) -> ClosedForms {
 pub fn fig3(scenario: &Scenario, points: usize) -> Fig3 {
     let modes = [(scenario.with_rate(0.0), false), (scenario.clone(), true)];
     let mut panels = Vec::new();
-    for (quantity, unit, position, scale) in [("velocity", "m/s", false, 1.0), ("position", "km", true, 1e-3)] {
+    for (quantity, unit, position, scale) in [
+        ("velocity", "m/s", false, 1.0),
+        ("position", "km", true, 1e-3),
+    ] {
         for (mode, (s, rotating)) in modes.iter().enumerate() {
             let f = forms(*rotating);
             let closed = [(0usize, 'x'), (2, 'z')]
@@ -64,25 +71,39 @@ pub fn fig3(scenario: &Scenario, points: usize) -> Fig3 {
                             (t / 60.0, v * scale)
                         })
                         .collect();
-                    Curve { label: format!("{quantity} error {letter}, closed form"), points: pts }
+                    Curve {
+                        label: format!("{quantity} error {letter}, closed form"),
+                        points: pts,
+                    }
                 })
                 .collect();
             let series = simulate(s, Model::Paper, SAMPLE_RATE, 60, 0);
             let simulated = [(0usize, 'x'), (2, 'z')]
                 .iter()
                 .map(|&(axis, letter)| Curve {
-                    label: format!("{quantity} error {letter}, simulated at {SAMPLE_RATE} Hz"),
+                    label: format!(
+                        "{quantity} error {letter}, simulated at {SAMPLE_RATE} Hz (every {:.0} s)",
+                        s.duration / 60.0
+                    ),
                     points: series
                         .time
                         .iter()
-                        .zip(if position { &series.position } else { &series.velocity })
+                        .zip(if position {
+                            &series.position
+                        } else {
+                            &series.velocity
+                        })
                         .map(|(t, v)| (t / 60.0, v[axis] * scale))
                         .collect(),
                 })
                 .collect();
             let letter = ["A", "B", "C", "D"][panels.len()];
             panels.push(Panel {
-                title: format!("{letter}: {quantity} error, mode {} (w = {} rad/s)", mode + 1, s.rate),
+                title: format!(
+                    "{letter}: {quantity} error, mode {} (w = {} rad/s)",
+                    mode + 1,
+                    s.rate
+                ),
                 y_label: format!("{quantity} error, {unit}"),
                 closed,
                 simulated,
@@ -134,18 +155,27 @@ pub fn fig3_svg(fig: &Fig3) -> DrawResult<String> {
                 .draw()?;
             for (curve, colour) in panel.closed.iter().zip(COLOURS) {
                 chart
-                    .draw_series(LineSeries::new(curve.points.iter().copied(), colour.stroke_width(1)))?
+                    .draw_series(LineSeries::new(
+                        curve.points.iter().copied(),
+                        colour.stroke_width(1),
+                    ))?
                     .label(curve.label.as_str())
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour));
             }
             for (curve, colour) in panel.simulated.iter().zip(COLOURS) {
                 chart
-                    .draw_series(curve.points.iter().map(|&p| Circle::new(p, 3, colour.filled())))?
+                    .draw_series(
+                        curve
+                            .points
+                            .iter()
+                            .map(|&p| Circle::new(p, 3, colour.filled())),
+                    )?
                     .label(curve.label.as_str())
                     .legend(move |(x, y)| Circle::new((x + 9, y), 3, colour.filled()));
             }
             chart
                 .configure_series_labels()
+                .position(SeriesLabelPosition::UpperLeft)
                 .background_style(WHITE.mix(0.85))
                 .border_style(BLACK)
                 .label_font(("sans-serif", 12))
@@ -173,19 +203,31 @@ pub fn efficiency(scenario: &Scenario) -> Efficiency {
         .map(|k| {
             let t = 60.0 * 1440f64.powf(k as f64 / 40.0);
             let at = |f: &ClosedForms, s: &Scenario, t: f64| {
-                f.eval(&|v: &Var| if *v == Var::Time { Some(t) } else { s.value(v) }).expect("values")
+                f.eval(&|v: &Var| if *v == Var::Time { Some(t) } else { s.value(v) })
+                    .expect("values")
             };
             let (sv, ss) = at(&sta, &stat, t);
-            let period = if scenario.rate > 0.0 { std::f64::consts::TAU / scenario.rate } else { t };
+            let period = if scenario.rate > 0.0 {
+                std::f64::consts::TAU / scenario.rate
+            } else {
+                t
+            };
             let velocity = (0..=64)
                 .map(|i| horizontal(at(&rot, scenario, (t - period * i as f64 / 64.0).max(0.0)).0))
                 .fold(0.0, f64::max);
             let (_, rs) = at(&rot, scenario, t);
-            (t / 3600.0, horizontal(sv) / velocity, horizontal(ss) / horizontal(rs))
+            (
+                t / 3600.0,
+                horizontal(sv) / velocity,
+                horizontal(ss) / horizontal(rs),
+            )
         })
         .collect();
     Efficiency { points }
 }
+
+/// Picks one ratio from an efficiency point.
+type Pick = fn(&(f64, f64, f64)) -> f64;
 
 /// Draws the efficiency figure as SVG text (log-log).
 pub fn efficiency_svg(e: &Efficiency) -> DrawResult<String> {
@@ -197,7 +239,10 @@ pub fn efficiency_svg(e: &Efficiency) -> DrawResult<String> {
         let ys = e.points.iter().flat_map(|p| [p.1, p.2]);
         let (y0, y1) = ys.fold((f64::MAX, f64::MIN), |(a, b), y| (a.min(y), b.max(y)));
         let mut chart = ChartBuilder::on(&root)
-            .caption("Auto-compensation: static error / rotating error", ("sans-serif", 18))
+            .caption(
+                "Auto-compensation: static error / rotating error",
+                ("sans-serif", 18),
+            )
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(70)
@@ -208,13 +253,23 @@ pub fn efficiency_svg(e: &Efficiency) -> DrawResult<String> {
             .y_desc("ratio static / rotating")
             .label_style(("sans-serif", 13))
             .draw()?;
-        let series: [(&str, fn(&(f64, f64, f64)) -> f64); 2] = [
+        let series: [(&str, Pick); 2] = [
             ("velocity: |dV| static / max |dV| rotating", |p| p.1),
             ("position: |dS| static / |dS| rotating", |p| p.2),
         ];
-        for ((label, pick), colour) in series.into_iter().zip(COLOURS) {
+        // The two ratios nearly coincide (both grow as ωT/2): the velocity
+        // one is drawn wide and light beneath the position one.
+        for (((label, pick), colour), width) in series.into_iter().zip(COLOURS).zip([6, 2]) {
+            let style = if width > 2 {
+                colour.mix(0.45).stroke_width(width)
+            } else {
+                colour.stroke_width(width)
+            };
             chart
-                .draw_series(LineSeries::new(e.points.iter().map(|p| (p.0, pick(p))), colour.stroke_width(2)))?
+                .draw_series(LineSeries::new(
+                    e.points.iter().map(|p| (p.0, pick(p))),
+                    style,
+                ))?
                 .label(label)
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour));
         }

@@ -369,15 +369,19 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 None => Scenario::paper_experiment(),
             };
             let started = std::time::Instant::now();
-            let summary = rotmod::reproduce::reproduce(&scenario, &out, &mut |line| eprintln!("{line}"))
-                .map_err(|e| Failure::Input(e.into()))?;
+            let summary =
+                rotmod::reproduce::reproduce(&scenario, &out, &mut |line| eprintln!("{line}"))
+                    .map_err(|e| Failure::Input(e.into()))?;
             Ok(format!(
                 "reproduced into {} in {:.1} s: {} files{}\nclaims: {} agree, {} differ, {} solved, {} illegible\nworst closed-form vs quadrature discrepancy: {:.1e}\n",
                 out.display(),
                 started.elapsed().as_secs_f64(),
                 summary.written.len(),
                 summary.pdf.map_or(String::new(), |p| format!(" and {p}")),
-                summary.agree, summary.differ, summary.solved, summary.illegible,
+                summary.agree,
+                summary.differ,
+                summary.solved,
+                summary.illegible,
                 summary.worst_discrepancy
             ))
         }

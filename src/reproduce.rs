@@ -27,7 +27,10 @@ use crate::verdict::Verdict;
 #[derive(Debug, thiserror::Error)]
 pub enum ReproduceError {
     #[error("{path}: cannot write: {reason}")]
-    Write { path: String, reason: std::io::Error },
+    Write {
+        path: String,
+        reason: std::io::Error,
+    },
     #[error("{path}: cannot draw: {reason}")]
     Draw { path: String, reason: String },
 }
@@ -71,18 +74,29 @@ pub fn table1() -> (String, String) {
         ("(3) $\\Delta A_0 \\cos\\omega t$", a0() * Signal::cos(1)),
     ];
     let v: Vec<Expr> = forms.iter().map(|(_, s)| s.integral().at_time()).collect();
-    let s: Vec<Expr> = forms.iter().map(|(_, s)| s.integral().integral().at_time()).collect();
+    let s: Vec<Expr> = forms
+        .iter()
+        .map(|(_, s)| s.integral().integral().at_time())
+        .collect();
     let mut tex = String::from(
         "% Table 1, derived by rotmod (errors from zero at t = 0; D0x stands for the error)\n\
          \\begin{tabular}{lccc}\n\\toprule\n",
     );
-    let _ = writeln!(tex, " & {} \\\\\n\\midrule", forms.iter().map(|f| f.0).collect::<Vec<_>>().join(" & "));
+    let _ = writeln!(
+        tex,
+        " & {} \\\\\n\\midrule",
+        forms.iter().map(|f| f.0).collect::<Vec<_>>().join(" & ")
+    );
     for (name, row) in [("$\\Delta V(T)$", &v), ("$\\Delta S(T)$", &s)] {
-        let cells: Vec<String> = row.iter().map(|e| format!("${}$", e.collected().latex())).collect();
+        let cells: Vec<String> = row
+            .iter()
+            .map(|e| format!("${}$", e.collected().latex()))
+            .collect();
         let _ = writeln!(tex, "{name} & {} \\\\", cells.join(" & "));
     }
     tex.push_str("\\bottomrule\n\\end{tabular}\n");
-    let mut md = String::from("| | (1) const | (2) D0x sin(wt) | (3) D0x cos(wt) |\n|---|---|---|---|\n");
+    let mut md =
+        String::from("| | (1) const | (2) D0x sin(wt) | (3) D0x cos(wt) |\n|---|---|---|---|\n");
     for (name, row) in [("dV(T)", &v), ("dS(T)", &s)] {
         let cells: Vec<String> = row.iter().map(|e| format!("`{}`", e.collected())).collect();
         let _ = writeln!(md, "| {name} | {} |", cells.join(" | "));
@@ -112,18 +126,46 @@ pub fn table2_files(rows: &[Row], is_paper: bool) -> (String, String) {
                 let _ = writeln!(
                     tex,
                     "{} & {} & {} & {} & {:.4} & {:.4} & {} & {:.2} & {:.2} \\\\",
-                    escape(&q), i + 1, m.printed, m.recomputed_rounded(), m.at_end, m.maximum, m.experiment,
-                    m.ratio_to_analysis(), m.ratio_to_maximum()
+                    escape(&q),
+                    i + 1,
+                    m.printed,
+                    m.recomputed_rounded(),
+                    m.at_end,
+                    m.maximum,
+                    m.experiment,
+                    m.ratio_to_analysis(),
+                    m.ratio_to_maximum()
                 );
                 let _ = writeln!(
                     md,
                     "| {q} | {} | {} | {} | {:.4} | {:.4} | {} | {:.2} | {:.2} |",
-                    i + 1, m.printed, m.recomputed_rounded(), m.at_end, m.maximum, m.experiment,
-                    m.ratio_to_analysis(), m.ratio_to_maximum()
+                    i + 1,
+                    m.printed,
+                    m.recomputed_rounded(),
+                    m.at_end,
+                    m.maximum,
+                    m.experiment,
+                    m.ratio_to_analysis(),
+                    m.ratio_to_maximum()
                 );
             } else {
-                let _ = writeln!(tex, "{} & {} & {:.4} & {:.4} & {:.4} \\\\", escape(&q), i + 1, m.recomputed, m.at_end, m.maximum);
-                let _ = writeln!(md, "| {q} | {} | {:.4} | {:.4} | {:.4} |", i + 1, m.recomputed, m.at_end, m.maximum);
+                let _ = writeln!(
+                    tex,
+                    "{} & {} & {:.4} & {:.4} & {:.4} \\\\",
+                    escape(&q),
+                    i + 1,
+                    m.recomputed,
+                    m.at_end,
+                    m.maximum
+                );
+                let _ = writeln!(
+                    md,
+                    "| {q} | {} | {:.4} | {:.4} | {:.4} |",
+                    i + 1,
+                    m.recomputed,
+                    m.at_end,
+                    m.maximum
+                );
             }
         }
     }
@@ -145,10 +187,26 @@ fn matrices_section(out: &mut String, title: &str, v: &ErrorMatrices, s: &ErrorM
 
 /// Every derived matrix, typeset.
 pub fn matrices_tex() -> String {
-    let first = derive(Variant::new(Model::Paper, AngleTreatment::FirstOrder, Periods::Whole));
-    let exact = derive(Variant::new(Model::Paper, AngleTreatment::Exact, Periods::Whole));
-    let any = derive(Variant::new(Model::Paper, AngleTreatment::FirstOrder, Periods::Any));
-    let complete = derive(Variant::new(Model::Complete, AngleTreatment::FirstOrder, Periods::Whole));
+    let first = derive(Variant::new(
+        Model::Paper,
+        AngleTreatment::FirstOrder,
+        Periods::Whole,
+    ));
+    let exact = derive(Variant::new(
+        Model::Paper,
+        AngleTreatment::Exact,
+        Periods::Whole,
+    ));
+    let any = derive(Variant::new(
+        Model::Paper,
+        AngleTreatment::FirstOrder,
+        Periods::Any,
+    ));
+    let complete = derive(Variant::new(
+        Model::Complete,
+        AngleTreatment::FirstOrder,
+        Periods::Whole,
+    ));
     let ideal = |m: ErrorMatrices| ErrorMatrices {
         multiplicative: m.multiplicative.map(|e| ideal_case(&e)),
         bias: m.bias.map(|e| ideal_case(&e)),
@@ -161,7 +219,12 @@ pub fn matrices_tex() -> String {
         ("Any T, first order in dphi", &any),
     ];
     for (title, d) in sections {
-        matrices_section(&mut out, title, &d.velocity_matrices(), &d.position_matrices());
+        matrices_section(
+            &mut out,
+            title,
+            &d.velocity_matrices(),
+            &d.position_matrices(),
+        );
     }
     matrices_section(
         &mut out,
@@ -174,8 +237,13 @@ pub fn matrices_tex() -> String {
 
 /// The verdicts that are not `agrees`, as a LaTeX table.
 fn verdicts_tex(findings: &[Finding]) -> String {
-    let mut out = String::from("\\begin{longtable}{lp{4.2cm}lp{8cm}}\n\\toprule\neq. & entry & verdict & detail \\\\\n\\midrule\n\\endhead\n");
-    for f in findings.iter().filter(|f| !matches!(f.verdict, Verdict::Agrees)) {
+    let mut out = String::from(
+        "\\begin{longtable}{lp{4.2cm}lp{8cm}}\n\\toprule\neq. & entry & verdict & detail \\\\\n\\midrule\n\\endhead\n",
+    );
+    for f in findings
+        .iter()
+        .filter(|f| !matches!(f.verdict, Verdict::Agrees))
+    {
         let _ = writeln!(
             out,
             "({}) & {} & {} & \\texttt{{\\footnotesize {}}} \\\\",
@@ -230,17 +298,33 @@ fn report_tex(fig: &Fig3, summary: &str) -> String {
     )
 }
 
-fn write(out: &Path, name: &str, text: &str, summary: &mut Summary, progress: &mut dyn FnMut(&str)) -> Result<(), ReproduceError> {
+fn write(
+    out: &Path,
+    name: &str,
+    text: &str,
+    summary: &mut Summary,
+    progress: &mut dyn FnMut(&str),
+) -> Result<(), ReproduceError> {
     let path = out.join(name);
-    std::fs::write(&path, text).map_err(|reason| ReproduceError::Write { path: path.display().to_string(), reason })?;
+    std::fs::write(&path, text).map_err(|reason| ReproduceError::Write {
+        path: path.display().to_string(),
+        reason,
+    })?;
     progress(&format!("wrote {}", path.display()));
     summary.written.push(path);
     Ok(())
 }
 
 /// Reproduces the paper for `scenario` into `out`.
-pub fn reproduce(scenario: &Scenario, out: &Path, progress: &mut dyn FnMut(&str)) -> Result<Summary, ReproduceError> {
-    std::fs::create_dir_all(out).map_err(|reason| ReproduceError::Write { path: out.display().to_string(), reason })?;
+pub fn reproduce(
+    scenario: &Scenario,
+    out: &Path,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Summary, ReproduceError> {
+    std::fs::create_dir_all(out).map_err(|reason| ReproduceError::Write {
+        path: out.display().to_string(),
+        reason,
+    })?;
     let mut summary = Summary::default();
     let is_paper = *scenario == Scenario::paper_experiment();
 
@@ -264,8 +348,20 @@ pub fn reproduce(scenario: &Scenario, out: &Path, progress: &mut dyn FnMut(&str)
             _ => summary.illegible += 1,
         }
     }
-    write(out, "errata.md", &report::markdown(&findings, &rows), &mut summary, progress)?;
-    write(out, "verdicts.tex", &verdicts_tex(&findings), &mut summary, progress)?;
+    write(
+        out,
+        "errata.md",
+        &report::markdown(&findings, &rows),
+        &mut summary,
+        progress,
+    )?;
+    write(
+        out,
+        "verdicts.tex",
+        &verdicts_tex(&findings),
+        &mut summary,
+        progress,
+    )?;
 
     let numeric = crate::numeric::compare(&crate::numeric::cases(), 1e3);
     summary.worst_discrepancy = crate::numeric::worst(&numeric).map_or(0.0, |w| w.discrepancy);
@@ -277,19 +373,45 @@ pub fn reproduce(scenario: &Scenario, out: &Path, progress: &mut dyn FnMut(&str)
 
     let fig = figures::fig3(scenario, 6000);
     let draw = |name: &str, r: Result<String, Box<dyn std::error::Error>>| {
-        r.map_err(|e| ReproduceError::Draw { path: out.join(name).display().to_string(), reason: e.to_string() })
+        r.map_err(|e| ReproduceError::Draw {
+            path: out.join(name).display().to_string(),
+            reason: e.to_string(),
+        })
     };
-    write(out, "fig3.svg", &draw("fig3.svg", figures::fig3_svg(&fig))?, &mut summary, progress)?;
+    write(
+        out,
+        "fig3.svg",
+        &draw("fig3.svg", figures::fig3_svg(&fig))?,
+        &mut summary,
+        progress,
+    )?;
     let eff: Efficiency = figures::efficiency(scenario);
-    write(out, "efficiency.svg", &draw("efficiency.svg", figures::efficiency_svg(&eff))?, &mut summary, progress)?;
+    write(
+        out,
+        "efficiency.svg",
+        &draw("efficiency.svg", figures::efficiency_svg(&eff))?,
+        &mut summary,
+        progress,
+    )?;
     for (name, text) in fig3_data(&fig) {
         write(out, &name, &text, &mut summary, progress)?;
     }
     let line = format!(
         "Scenario: {}. Claims: {} agree, {} differ, {} solved, {} illegible. Worst closed-form vs quadrature discrepancy: {:.1e}.",
-        scenario.name, summary.agree, summary.differ, summary.solved, summary.illegible, summary.worst_discrepancy
+        scenario.name,
+        summary.agree,
+        summary.differ,
+        summary.solved,
+        summary.illegible,
+        summary.worst_discrepancy
     );
-    write(out, "report.tex", &report_tex(&fig, &line), &mut summary, progress)?;
+    write(
+        out,
+        "report.tex",
+        &report_tex(&fig, &line),
+        &mut summary,
+        progress,
+    )?;
     summary.pdf = compile_pdf(out, progress);
     Ok(summary)
 }
@@ -311,7 +433,10 @@ fn compile_pdf(out: &Path, progress: &mut dyn FnMut(&str)) -> Option<String> {
             Some(path)
         }
         Ok(_) => {
-            progress(&format!("pdflatex failed: see {}", out.join("report.log").display()));
+            progress(&format!(
+                "pdflatex failed: see {}",
+                out.join("report.log").display()
+            ));
             None
         }
     }

@@ -19,6 +19,7 @@ mod derivation;
 mod expr;
 mod numeric;
 mod paper;
+mod reproduce;
 mod scenario;
 mod signal;
 mod simulate;

@@ -57,7 +57,7 @@ enum Printed {
 pub struct PaperClaim {
     /// The paper's equation number, e.g. "21".
     pub equation: String,
-    /// The entry, e.g. "K1^P'[xx] (A)".
+    /// The entry, e.g. `K1^P'[xx] (A)`.
     pub entry: String,
     /// A short name.
     pub name: String,

@@ -24,7 +24,7 @@ use crate::symbol::Var;
 pub struct ModeFigures {
     /// The paper's printed analytic value, as printed.
     pub printed: &'static str,
-    /// The paper's formula it comes from, e.g. "(25) K0^P (ideal)[x]".
+    /// The paper's formula it comes from, e.g. `(25) row x`.
     pub formula: String,
     /// That formula evaluated with the experiment's values (magnitude, in
     /// the table's unit).

@@ -122,51 +122,23 @@ pub fn table2_files(rows: &[Row], is_paper: bool) -> (String, String) {
     for r in rows {
         for (i, m) in r.modes.iter().enumerate() {
             let q = format!("{}, {}", r.quantity, r.unit);
+            let mut cells = vec![q.clone(), (i + 1).to_string()];
             if is_paper {
-                let _ = writeln!(
-                    tex,
-                    "{} & {} & {} & {} & {:.4} & {:.4} & {} & {:.2} & {:.2} \\\\",
-                    escape(&q),
-                    i + 1,
-                    m.printed,
-                    m.recomputed_rounded(),
-                    m.at_end,
-                    m.maximum,
-                    m.experiment,
-                    m.ratio_to_analysis(),
-                    m.ratio_to_maximum()
-                );
-                let _ = writeln!(
-                    md,
-                    "| {q} | {} | {} | {} | {:.4} | {:.4} | {} | {:.2} | {:.2} |",
-                    i + 1,
-                    m.printed,
-                    m.recomputed_rounded(),
-                    m.at_end,
-                    m.maximum,
-                    m.experiment,
-                    m.ratio_to_analysis(),
-                    m.ratio_to_maximum()
-                );
+                cells.extend([m.printed.to_string(), m.recomputed_rounded()]);
             } else {
-                let _ = writeln!(
-                    tex,
-                    "{} & {} & {:.4} & {:.4} & {:.4} \\\\",
-                    escape(&q),
-                    i + 1,
-                    m.recomputed,
-                    m.at_end,
-                    m.maximum
-                );
-                let _ = writeln!(
-                    md,
-                    "| {q} | {} | {:.4} | {:.4} | {:.4} |",
-                    i + 1,
-                    m.recomputed,
-                    m.at_end,
-                    m.maximum
-                );
+                cells.push(format!("{:.4}", m.recomputed));
             }
+            cells.extend([format!("{:.4}", m.at_end), format!("{:.4}", m.maximum)]);
+            if is_paper {
+                cells.extend([
+                    m.experiment.to_string(),
+                    format!("{:.2}", m.ratio_to_analysis()),
+                    format!("{:.2}", m.ratio_to_maximum()),
+                ]);
+            }
+            let _ = writeln!(md, "| {} |", cells.join(" | "));
+            cells[0] = escape(&q);
+            let _ = writeln!(tex, "{} \\\\", cells.join(" & "));
         }
     }
     tex.push_str("\\bottomrule\n\\end{tabular}\n");

@@ -26,7 +26,7 @@ use num_traits::{One, Zero};
 
 use crate::evaluate::Real;
 use crate::model::{AngleTreatment, Model};
-use crate::symbol::{Axis, Var};
+use crate::symbol::Var;
 
 /// A number type the quadrature can run in.
 pub trait Number:
@@ -244,9 +244,4 @@ pub fn integrate<R: Number>(
     }
     let arr = |v: Vector3<R>| [v[0], v[1], v[2]];
     (arr(velocity), arr(position))
-}
-
-/// An axis's index, for reports.
-pub fn axis_letter(i: usize) -> char {
-    Axis::ALL[i].letter()
 }

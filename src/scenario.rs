@@ -334,14 +334,6 @@ impl Scenario {
         })
     }
 
-    /// The same scenario with another run length.
-    pub fn with_duration(&self, duration: f64) -> Scenario {
-        Scenario {
-            duration,
-            ..self.clone()
-        }
-    }
-
     /// The same scenario with another platform rate (0: static).
     pub fn with_rate(&self, rate: f64) -> Scenario {
         Scenario {

@@ -179,12 +179,13 @@ pub fn table2(mode1: &Scenario, mode2: &Scenario) -> Vec<Row> {
                     .expect("the experiment gives every value")
                     .abs()
                     * scale;
+                let form = forms.form(!velocity, axis);
                 let at = |t: f64| {
-                    let s = scenario.with_duration(t.max(0.0));
-                    let (v, p) = forms
-                        .eval(&|x: &Var| s.value(x))
-                        .expect("every value is given");
-                    (if velocity { v[axis] } else { p[axis] }) * scale
+                    let value = |x: &Var| match x {
+                        Var::Time => Some(t.max(0.0)),
+                        other => scenario.value(other),
+                    };
+                    form.eval(&value).expect("every value is given") * scale
                 };
                 ModeFigures {
                     printed,

@@ -22,7 +22,7 @@ pub mod check;
 mod claim;
 pub mod dd;
 mod derivation;
-mod display;
+pub(crate) mod display;
 pub mod evaluate;
 mod expr;
 pub mod figures;

@@ -16,7 +16,6 @@ use crate::figures::{self, Efficiency, Fig3};
 use crate::latex::Latex;
 use crate::model::{AngleTreatment, Model, Periods, Variant};
 use crate::paper::{Finding, verify_paper};
-use crate::render::{latex_matrix, latex_vector};
 use crate::report;
 use crate::scenario::Scenario;
 use crate::signal::Signal;
@@ -145,15 +144,47 @@ pub fn table2_files(rows: &[Row], is_paper: bool) -> (String, String) {
     (tex, md)
 }
 
+/// One entry as `align*` lines, a group of terms (one kinematic factor)
+/// per line, so that long general-T entries stay on the page.
+fn entry_lines(name: &str, e: &Expr) -> String {
+    let groups = e.collected().groups;
+    let mut lines = Vec::new();
+    for (i, g) in groups.into_iter().enumerate() {
+        let text = crate::display::Collected { groups: vec![g] }.latex();
+        lines.push(match (i, text.strip_prefix('-')) {
+            (0, _) => format!("{name} &= {text}"),
+            (_, Some(rest)) => format!("&\\quad - {rest}"),
+            (_, None) => format!("&\\quad + {text}"),
+        });
+    }
+    lines.join(" \\\\\n")
+}
+
 fn matrices_section(out: &mut String, title: &str, v: &ErrorMatrices, s: &ErrorMatrices) {
     let _ = writeln!(out, "\\subsection*{{{}}}", escape(title));
-    for (name, m) in [("\\Delta V_P(T)", v), ("\\Delta S_P(T)", s)] {
+    for (symbol, m) in [("\\Delta V", v), ("\\Delta S", s)] {
         let _ = writeln!(
             out,
-            "{{\\small\n\\[ {name} = {} A_P + {} \\]\n}}",
-            latex_matrix(&m.multiplicative),
-            latex_vector(&m.bias)
+            "${symbol}_P(T) = M A_P + b$, nonzero entries:\n{{\\small\n\\begin{{align*}}"
         );
+        let mut entries = Vec::new();
+        for (i, a) in crate::symbol::Axis::ALL.iter().enumerate() {
+            for (j, b) in crate::symbol::Axis::ALL.iter().enumerate() {
+                let e = &m.multiplicative[(i, j)];
+                if !e.is_empty() {
+                    entries.push(entry_lines(
+                        &format!("M_{{{}{}}}", a.letter(), b.letter()),
+                        e,
+                    ));
+                }
+            }
+        }
+        for (i, a) in crate::symbol::Axis::ALL.iter().enumerate() {
+            if !m.bias[i].is_empty() {
+                entries.push(entry_lines(&format!("b_{{{}}}", a.letter()), &m.bias[i]));
+            }
+        }
+        let _ = writeln!(out, "{}\n\\end{{align*}}\n}}", entries.join(" \\\\\n"));
     }
 }
 

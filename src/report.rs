@@ -18,20 +18,20 @@ fn values_text(values: &std::collections::BTreeMap<String, Expr>) -> String {
         .join(", ")
 }
 
+/// The conventions of an alternative, with the unknowns' values under it.
+fn conditions(a: &Alternative) -> String {
+    let values = if a.values.is_empty() {
+        String::new()
+    } else {
+        format!(" (with {})", values_text(&a.values))
+    };
+    format!("{}{values}", a.convention.changes().join(" and "))
+}
+
 fn alternative_text(alt: &Option<Alternative>) -> String {
     match alt {
         None => "no tested convention reproduces it".to_string(),
-        Some(a) => {
-            let values = if a.values.is_empty() {
-                String::new()
-            } else {
-                format!(" (with {})", values_text(&a.values))
-            };
-            format!(
-                "it holds under {}{values}",
-                a.convention.changes().join(" and ")
-            )
-        }
+        Some(a) => format!("it holds under {}", conditions(a)),
     }
 }
 
@@ -39,13 +39,7 @@ fn alternative_text(alt: &Option<Alternative>) -> String {
 fn alternative_sentence(alt: &Option<Alternative>) -> String {
     match alt {
         None => "No tested convention reproduces it.".to_string(),
-        Some(_) => {
-            let text = alternative_text(alt);
-            format!(
-                "It would hold under{}.",
-                text.trim_start_matches("it holds under")
-            )
-        }
+        Some(a) => format!("It would hold under {}.", conditions(a)),
     }
 }
 

@@ -46,7 +46,8 @@ pub use model::frames::{
     platform_acceleration_error, platform_to_instrument, scale_factor_matrix,
     static_acceleration_error,
 };
-pub use model::scenario::{MAX_FILE_SIZE, Noise, PAPER_EXPERIMENT, Scenario, ScenarioError};
+pub use model::noise::Noise;
+pub use model::scenario::{MAX_FILE_SIZE, PAPER_EXPERIMENT, Scenario, ScenarioError};
 pub use model::schedule::{Motion, Platform, Schedule, ScheduleError, Segment, Stage};
 pub use model::schedule_derivation::{
     ExactSegment, ScheduleDerivation, ScheduleDerivationError, derive_schedule, exact_decimal,

@@ -186,3 +186,66 @@ fn every_shipped_scheme_parses_as_a_schedule_or_a_rate() {
         }
     }
 }
+
+/// The paper's scenario with a `[noise]` table of the given body.
+fn with_noise(body: &str) -> Result<rotmod::Scenario, String> {
+    let text = format!("{}[noise]\n{body}", rotmod::PAPER_EXPERIMENT);
+    Scenario::parse(&text, "n.toml").map_err(|e| e.to_string())
+}
+
+#[test]
+fn noise_values_are_scalars_or_three_numbers_per_axis() {
+    let noise = with_noise(
+        "velocity_random_walk = [0.07, 0.06, 0.05]\nbias_instability = 4.9e-4\ncorrelation_time = [600, 600, 3600]\nbias_random_walk = 1e-6\nseed = 3\n",
+    )
+    .unwrap()
+    .noise
+    .unwrap();
+    assert_eq!(
+        noise.velocity_random_walk,
+        nalgebra::Vector3::new(0.07, 0.06, 0.05)
+    );
+    assert_eq!(noise.bias_instability, nalgebra::Vector3::repeat(4.9e-4));
+    assert_eq!(noise.correlation_time.z, 3600.0);
+    assert_eq!(noise.bias_random_walk, nalgebra::Vector3::repeat(1e-6));
+    assert_eq!(noise.seed, 3);
+    // N = VRW/60 m/s/√s, density N².
+    assert_eq!(noise.white_density().x, (0.07f64 / 60.0).powi(2));
+}
+
+#[test]
+fn bad_noise_values_name_the_key_and_axis() {
+    let all = |vrw: &str, bi: &str, tau: &str, rw: &str| {
+        format!(
+            "velocity_random_walk = {vrw}\nbias_instability = {bi}\ncorrelation_time = {tau}\nbias_random_walk = {rw}\nseed = 1\n"
+        )
+    };
+    let cases = [
+        (
+            all("[0.07, 0.07]", "0", "0", "0"),
+            "n.toml: key `noise.velocity_random_walk` = [0.07, 0.07]: expected a number or exactly 3 numbers [x, y, z]",
+        ),
+        (
+            all("0", "0", "0", "[0, -1e-6, 0]"),
+            "n.toml: key `noise.bias_random_walk[y]` = -0.000001: must be >= 0",
+        ),
+        (
+            all("0", "[0, 0, 1e-4]", "[600, 600, 0]", "0"),
+            "n.toml: key `noise.correlation_time[z]` = 0: must be > 0 when noise.bias_instability is set",
+        ),
+        (
+            all("0", "0", "0", "[\"a\", 0, 0]"),
+            "n.toml: key `noise.bias_random_walk` = [\"a\", 0, 0]: expected a number or exactly 3 numbers [x, y, z]",
+        ),
+    ];
+    for (body, want) in cases {
+        let err = with_noise(&body).unwrap_err();
+        assert!(err.starts_with(want), "{err}\nwanted {want}");
+    }
+    // The new key is required, like the others.
+    let err = with_noise(
+        "velocity_random_walk = 0\nbias_instability = 0\ncorrelation_time = 0\nseed = 1\n",
+    )
+    .unwrap_err();
+    assert!(err.contains("missing field `bias_random_walk`"), "{err}");
+}

@@ -142,7 +142,7 @@ fn the_simulated_run_matches_the_closed_forms() {
 fn velocity_random_walk_spreads_as_sqrt_t() {
     // Static platform, white noise only: σ(ΔV(T)) = N·√T with N in m/s/√s.
     // 400 runs estimate σ to ±1/√800 ≈ 3.5%; tolerance 15% (4 σ).
-    let noise = "[noise]\nvelocity_random_walk = 0.6\nbias_instability = 0.0\ncorrelation_time = 0.0\nseed = 7\n";
+    let noise = "[noise]\nvelocity_random_walk = 0.6\nbias_instability = 0.0\ncorrelation_time = 0.0\nbias_random_walk = 0.0\nseed = 7\n";
     let s = scenario(0.0, 100.0, noise);
     let spread = monte_carlo(&s, Model::Paper, 100.0, 400).unwrap();
     let expected = 0.6 / 60.0 * 100f64.sqrt();
@@ -162,7 +162,7 @@ fn velocity_random_walk_spreads_as_sqrt_t() {
 #[test]
 fn a_monte_carlo_of_no_run_is_an_error_and_of_one_has_no_spread() {
     // Before: 0 runs gave NaN means, 1 run a spread of 0.
-    let noise = "[noise]\nvelocity_random_walk = 0.6\nbias_instability = 1e-4\ncorrelation_time = 30.0\nseed = 7\n";
+    let noise = "[noise]\nvelocity_random_walk = 0.6\nbias_instability = 1e-4\ncorrelation_time = 30.0\nbias_random_walk = 0.0\nseed = 7\n";
     let s = scenario(0.63, 10.0, noise);
     assert_eq!(
         monte_carlo(&s, Model::Paper, 100.0, 0),
@@ -181,7 +181,7 @@ fn a_monte_carlo_of_no_run_is_an_error_and_of_one_has_no_spread() {
 
 #[test]
 fn noise_errors_name_the_key() {
-    let bad = "[noise]\nvelocity_random_walk = -1.0\nbias_instability = 0.0\ncorrelation_time = 0.0\nseed = 1\n";
+    let bad = "[noise]\nvelocity_random_walk = -1.0\nbias_instability = 0.0\ncorrelation_time = 0.0\nbias_random_walk = 0.0\nseed = 1\n";
     let text = format!(
         "name = 'x'\n[platform]\nrate = 0.0\nangle_error = 0.0\n[accelerometers]\nbias = [0.0, 0.0, 0.0]\nscale = [0.0, 0.0, 0.0]\nnonorthogonality = {{ xy = 0.0, xz = 0.0, yx = 0.0, yz = 0.0, zx = 0.0, zy = 0.0 }}\n[motion]\nacceleration = [0.0, 0.0, 0.0]\n[run]\nduration = 1.0\n{bad}"
     );

@@ -6,6 +6,7 @@
 
 pub(crate) mod derivation;
 pub(crate) mod frames;
+pub(crate) mod noise;
 pub(crate) mod scenario;
 mod scenario_file;
 pub(crate) mod schedule;

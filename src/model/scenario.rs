@@ -30,6 +30,7 @@
 use std::path::Path;
 
 use crate::algebra::symbol::Var;
+use crate::model::noise::Noise;
 use crate::model::scenario_file::{File, schedule};
 use crate::model::schedule::{Platform, Schedule, ScheduleError};
 use nalgebra::{Matrix3, Vector3};
@@ -127,20 +128,6 @@ fn table_at(text: &str, line: usize) -> Option<String> {
         .last()
 }
 
-/// Sensor noise for the time-domain simulation, off unless the scenario
-/// has a `[noise]` table (all four keys then required).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Noise {
-    /// White acceleration noise as velocity random walk, m/s/√h.
-    pub velocity_random_walk: f64,
-    /// σ of the bias instability, a first-order Gauss–Markov process, m/s².
-    pub bias_instability: f64,
-    /// Its correlation time, s.
-    pub correlation_time: f64,
-    /// Seed of the random generator.
-    pub seed: u64,
-}
-
 /// The largest scenario file read, in bytes: a scenario is a few hundred.
 pub const MAX_FILE_SIZE: u64 = 1 << 20;
 
@@ -170,7 +157,7 @@ pub struct Scenario {
     pub acceleration: Vector3<f64>,
     /// T, s, > 0.
     pub duration: f64,
-    /// Sensor noise for `simulate`; `None` when off.
+    /// Sensor noise ([`Noise`]); `None` when the file has no `[noise]`.
     pub noise: Option<Noise>,
 }
 
@@ -276,28 +263,15 @@ impl Scenario {
                 return Err(invalid(key, *value, "must be a finite number"));
             }
         }
-        if let Some(noise) = &raw.noise {
-            let keys = [
-                ("noise.velocity_random_walk", noise.velocity_random_walk),
-                ("noise.bias_instability", noise.bias_instability),
-                ("noise.correlation_time", noise.correlation_time),
-            ];
-            for (key, value) in keys {
-                if !value.is_finite() {
-                    return Err(invalid(key, value, "must be a finite number"));
-                }
-                if value < 0.0 {
-                    return Err(invalid(key, value, "must be >= 0"));
-                }
-            }
-            if noise.correlation_time == 0.0 && noise.bias_instability > 0.0 {
-                return Err(invalid(
-                    "noise.correlation_time",
-                    0.0,
-                    "must be > 0 when noise.bias_instability is set",
-                ));
-            }
-        }
+        let noise = match &raw.noise {
+            None => None,
+            Some(noise) => Some(noise.validate().map_err(|e| ScenarioError::Invalid {
+                file: file.to_string(),
+                key: e.key,
+                value: e.value,
+                reason: e.reason.to_string(),
+            })?),
+        };
         let rate = raw.platform.rate.unwrap_or(0.0);
         if rate < 0.0 {
             return Err(invalid(
@@ -349,12 +323,7 @@ impl Scenario {
             nonorthogonality: Matrix3::new(0.0, n.xy, n.xz, n.yx, 0.0, n.yz, n.zx, n.zy, 0.0),
             acceleration: raw.motion.acceleration.into(),
             duration: raw.run.duration,
-            noise: raw.noise.map(|n| Noise {
-                velocity_random_walk: n.velocity_random_walk,
-                bias_instability: n.bias_instability,
-                correlation_time: n.correlation_time,
-                seed: n.seed,
-            }),
+            noise,
         })
     }
 

@@ -6,6 +6,7 @@
 use serde::Deserialize;
 
 use crate::algebra::symbol::Axis;
+use crate::model::noise::NoiseFile;
 use crate::model::schedule::{Schedule, ScheduleError, Stage};
 
 #[derive(Deserialize)]
@@ -17,15 +18,6 @@ pub(super) struct File {
     pub(super) motion: Motion,
     pub(super) run: Run,
     pub(super) noise: Option<NoiseFile>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(super) struct NoiseFile {
-    pub(super) velocity_random_walk: f64,
-    pub(super) bias_instability: f64,
-    pub(super) correlation_time: f64,
-    pub(super) seed: u64,
 }
 
 #[derive(Deserialize)]

@@ -19,7 +19,7 @@ fn scenario_file(name: &str, rate: f64, duration: f64, noise: &str) -> PathBuf {
     path
 }
 
-const NOISE: &str = "[noise]\nvelocity_random_walk = 0.07\nbias_instability = 5e-4\ncorrelation_time = 30.0\nseed = 11\n";
+const NOISE: &str = "[noise]\nvelocity_random_walk = 0.07\nbias_instability = 5e-4\ncorrelation_time = 30.0\nbias_random_walk = 0.0\nseed = 11\n";
 
 /// `rotmod simulate --scenario PATH ARGS…` run in `dir`: (exit code, stdout, stderr).
 fn simulate_in(dir: &Path, path: &Path, args: &[&str]) -> (i32, String, String) {
@@ -266,7 +266,7 @@ fn the_csv_says_what_it_is() {
     # dphi: exact (the simulation resolves with the measured angle w·t + dphi, eq. (14))
     # sample rate: 2 Hz (step 0.5 s; 6 samples from t = 0 to T = 2.5 s; trapezoidal rule)
     # points: 3 (rows at the samples nearest to t = T·j/2, j = 0..2, not interpolated; t = 0 and T exact)
-    # noise: on (velocity random walk 0.07 m/s/sqrt(h), bias instability 0.0005 m/s^2, correlation time 30 s)
+    # noise: on (velocity random walk 0.07 m/s/sqrt(h), bias instability 0.0005 m/s^2, correlation time 30 s, bias random walk 0 m/s^2.5)
     # seed: 11 (run k has the seed + k, k from 0)
     # runs: 1
     # units: t in s, dV in m/s, dS in m (instrument frame P)

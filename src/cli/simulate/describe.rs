@@ -116,16 +116,20 @@ impl Description {
                 add("seed", Value::Null, "seed: none (no noise)".to_string());
             }
             Some(n) => {
+                let (vrw, vrw_text) = per_axis(n.velocity_random_walk);
+                let (bi, bi_text) = per_axis(n.bias_instability);
+                let (tau, tau_text) = per_axis(n.correlation_time);
+                let (rw, rw_text) = per_axis(n.bias_random_walk);
                 add(
                     "noise",
                     json!({
-                        "velocity_random_walk_m_s_per_sqrt_h": n.velocity_random_walk,
-                        "bias_instability_m_s2": n.bias_instability,
-                        "correlation_time_s": n.correlation_time,
+                        "velocity_random_walk_m_s_per_sqrt_h": vrw,
+                        "bias_instability_m_s2": bi,
+                        "correlation_time_s": tau,
+                        "bias_random_walk_m_s2_5": rw,
                     }),
                     format!(
-                        "noise: on (velocity random walk {} m/s/sqrt(h), bias instability {} m/s^2, correlation time {} s)",
-                        n.velocity_random_walk, n.bias_instability, n.correlation_time
+                        "noise: on (velocity random walk {vrw_text} m/s/sqrt(h), bias instability {bi_text} m/s^2, correlation time {tau_text} s, bias random walk {rw_text} m/s^2.5)"
                     ),
                 );
                 add(
@@ -176,5 +180,18 @@ impl Description {
                 )
             })
             .collect()
+    }
+}
+
+/// A per-axis noise value as the file may give it: one number when the
+/// three axes agree, else `[x, y, z]`.
+fn per_axis(v: nalgebra::Vector3<f64>) -> (Value, String) {
+    if v.x == v.y && v.y == v.z {
+        (json!(v.x), v.x.to_string())
+    } else {
+        (
+            json!([v.x, v.y, v.z]),
+            format!("[{}, {}, {}]", v.x, v.y, v.z),
+        )
     }
 }

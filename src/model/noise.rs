@@ -1,0 +1,168 @@
+//! Sensor noise of the accelerometers, the scenario's `[noise]` table.
+//!
+//! ```toml
+//! [noise]
+//! velocity_random_walk = 0.07      # white acceleration noise, m/s/√h
+//! bias_instability = 4.9e-4        # first-order Gauss–Markov bias, steady-state σ, m/s²
+//! correlation_time = 600.0         # its τ, s
+//! bias_random_walk = 1.0e-6        # random walk of the bias, K in m/s^2.5
+//! seed = 1
+//! ```
+//!
+//! Every key is required once the table is present; 0 turns a process off.
+//! Each value but `seed` is a scalar (the same on every axis) or
+//! `[x, y, z]`; the axes are independent. The noise n(t) is in the block's
+//! frame and enters the error as C(t)ᵀ·n(t), like K0. The three processes:
+//! - white noise of two-sided density N² (N = VRW/60 in m/s/√s): a static
+//!   platform gives σ(ΔV(T)) = N·√T;
+//! - a Gauss–Markov bias ḃ = −b/τ + w of steady-state σ, started from its
+//!   stationary law (b(0) ~ N(0, σ²)), so E b(t)b(s) = σ²·e^{−|t−s|/τ};
+//! - a random walk of the bias, ḃ = K·w, started at b(0) = 0, so
+//!   E b(t)b(s) = K²·min(t, s).
+//!
+//! ```
+//! use rotmod::Scenario;
+//! let text = rotmod::PAPER_EXPERIMENT.to_string()
+//!     + "[noise]\nvelocity_random_walk = [0.07, 0.07, 0.06]\nbias_instability = 4.9e-4\n\
+//!        correlation_time = 600.0\nbias_random_walk = 0.0\nseed = 1\n";
+//! let noise = Scenario::parse(&text, "n.toml").unwrap().noise.unwrap();
+//! assert_eq!(noise.velocity_random_walk.z, 0.06);
+//! assert_eq!(noise.bias_instability.y, 4.9e-4);
+//! ```
+
+use nalgebra::Vector3;
+use serde::Deserialize;
+
+/// The accelerometers' noise, per axis of the block.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Noise {
+    /// White acceleration noise as velocity random walk, m/s/√h.
+    pub velocity_random_walk: Vector3<f64>,
+    /// Steady-state σ of the Gauss–Markov bias (bias instability), m/s².
+    pub bias_instability: Vector3<f64>,
+    /// Its correlation time τ, s (> 0 where the bias instability is set).
+    pub correlation_time: Vector3<f64>,
+    /// K of the bias random walk, Var b(t) = K²·t, m/s^2.5.
+    pub bias_random_walk: Vector3<f64>,
+    /// Seed of the random generator (run r uses seed + r).
+    pub seed: u64,
+}
+
+impl Noise {
+    /// The white noise's density N² per axis, m²/s³ (N = VRW/60).
+    pub fn white_density(&self) -> Vector3<f64> {
+        self.velocity_random_walk.map(|v| (v / 60.0) * (v / 60.0))
+    }
+}
+
+/// The `[noise]` table as the file spells it.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct NoiseFile {
+    velocity_random_walk: PerAxis,
+    bias_instability: PerAxis,
+    correlation_time: PerAxis,
+    bias_random_walk: PerAxis,
+    seed: u64,
+}
+
+/// A scalar, or exactly three numbers `[x, y, z]`.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum PerAxis {
+    Scalar(f64),
+    Xyz(Vec<toml::Value>),
+}
+
+/// A bad `[noise]` value: the key (with its axis when given per axis), the
+/// value as written and why it is refused.
+pub(super) struct Invalid {
+    pub(super) key: String,
+    pub(super) value: String,
+    pub(super) reason: &'static str,
+}
+
+impl PerAxis {
+    fn values(&self, key: &str) -> Result<Vector3<f64>, Invalid> {
+        let numbers: Vec<f64> = match self {
+            PerAxis::Scalar(x) => vec![*x; 3],
+            PerAxis::Xyz(items) => {
+                let shown = items
+                    .iter()
+                    .map(|v| v.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ");
+                let mut numbers = Vec::new();
+                for item in items {
+                    match item {
+                        toml::Value::Float(x) => numbers.push(*x),
+                        toml::Value::Integer(i) => numbers.push(*i as f64),
+                        _ => {
+                            return Err(Invalid {
+                                key: format!("noise.{key}"),
+                                value: format!("[{shown}]"),
+                                reason: "expected a number or exactly 3 numbers [x, y, z]",
+                            });
+                        }
+                    }
+                }
+                if numbers.len() != 3 {
+                    return Err(Invalid {
+                        key: format!("noise.{key}"),
+                        value: format!("[{shown}]"),
+                        reason: "expected a number or exactly 3 numbers [x, y, z]",
+                    });
+                }
+                numbers
+            }
+        };
+        let name = |i: usize| match self {
+            PerAxis::Scalar(_) => format!("noise.{key}"),
+            PerAxis::Xyz(_) => format!("noise.{key}[{}]", ["x", "y", "z"][i]),
+        };
+        for (i, &x) in numbers.iter().enumerate() {
+            if !x.is_finite() {
+                return Err(Invalid {
+                    key: name(i),
+                    value: x.to_string(),
+                    reason: "must be a finite number",
+                });
+            }
+            if x < 0.0 {
+                return Err(Invalid {
+                    key: name(i),
+                    value: x.to_string(),
+                    reason: "must be >= 0",
+                });
+            }
+        }
+        Ok(Vector3::new(numbers[0], numbers[1], numbers[2]))
+    }
+}
+
+impl NoiseFile {
+    /// The validated noise.
+    pub(super) fn validate(&self) -> Result<Noise, Invalid> {
+        let noise = Noise {
+            velocity_random_walk: self.velocity_random_walk.values("velocity_random_walk")?,
+            bias_instability: self.bias_instability.values("bias_instability")?,
+            correlation_time: self.correlation_time.values("correlation_time")?,
+            bias_random_walk: self.bias_random_walk.values("bias_random_walk")?,
+            seed: self.seed,
+        };
+        for i in 0..3 {
+            if noise.bias_instability[i] > 0.0 && noise.correlation_time[i] == 0.0 {
+                let key = match self.correlation_time {
+                    PerAxis::Scalar(_) => "noise.correlation_time".to_string(),
+                    PerAxis::Xyz(_) => format!("noise.correlation_time[{}]", ["x", "y", "z"][i]),
+                };
+                return Err(Invalid {
+                    key,
+                    value: "0".to_string(),
+                    reason: "must be > 0 when noise.bias_instability is set",
+                });
+            }
+        }
+        Ok(noise)
+    }
+}

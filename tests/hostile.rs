@@ -152,3 +152,25 @@ fn a_text_without_claims_is_an_error() {
     let err = check_text("```rust\nfn main() {}\n```\n", "t.md").unwrap_err();
     assert_eq!(err.near_miss, None);
 }
+
+#[cfg(unix)]
+#[test]
+fn a_fifo_named_md_is_an_error_not_a_hang() {
+    // Before: `rotmod check DIR` opened the FIFO and waited for a writer.
+    let dir = std::env::temp_dir().join(format!("rotmod-fifo-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let fifo = dir.join("pipe.md");
+    let _ = std::fs::remove_file(&fifo);
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    if !made.is_ok_and(|s| s.success()) {
+        eprintln!("mkfifo unavailable: skipped");
+        return;
+    }
+    let err = rotmod::markdown_files(&dir).unwrap_err();
+    assert_eq!(err.kind(), std::io::ErrorKind::InvalidInput);
+    assert!(
+        err.to_string().ends_with("pipe.md is not a regular file"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

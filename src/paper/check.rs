@@ -196,7 +196,9 @@ pub fn check_text(text: &str, file: &str) -> Result<Vec<Checked>, NoClaims> {
     Ok(out)
 }
 
-/// The Markdown files under `path` (itself if a file), sorted.
+/// The Markdown files under `path` (itself if a file), sorted. A `.md`
+/// entry that is not a regular file (a FIFO, a device) is an error, not a
+/// read that would wait for ever.
 pub fn markdown_files(path: &Path) -> std::io::Result<Vec<PathBuf>> {
     if path.is_file() {
         return Ok(vec![path.to_path_buf()]);
@@ -205,6 +207,12 @@ pub fn markdown_files(path: &Path) -> std::io::Result<Vec<PathBuf>> {
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "md"))
         .collect();
+    if let Some(odd) = files.iter().find(|p| !p.is_file() && !p.is_dir()) {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            format!("{} is not a regular file", odd.display()),
+        ));
+    }
     files.sort();
     Ok(files)
 }

@@ -151,6 +151,37 @@ fn a_text_without_claims_is_an_error() {
     // A block of another language is no near miss.
     let err = check_text("```rust\nfn main() {}\n```\n", "t.md").unwrap_err();
     assert_eq!(err.near_miss, None);
+    // A claim inside a blockquote is not checked: a near miss too.
+    let err = check_text("> ```claim\n> int(D0x) = D0x*T\n> ```\n", "t.md").unwrap_err();
+    assert_eq!(err.near_miss, Some((1, "> ```claim".to_string())));
+}
+
+#[test]
+fn a_false_claim_behind_a_mistyped_fence_fails_even_beside_a_valid_block() {
+    // Before: with one valid block in the text, the other blocks' false
+    // claims were skipped in silence and the file passed.
+    let valid = "```claim\nint(D0x) = D0x*T\n```\n";
+    for (fence, close) in [
+        ("~~~claim", "~~~"),
+        ("```Claim", "```"),
+        ("> ```claim", "> ```"),
+    ] {
+        let text = format!("{valid}\n{fence}\nint(D0x) = 7*D0x*T\n{close}\n");
+        let results = check_text(&text, "t.md").unwrap();
+        assert_eq!(results.len(), 2, "{fence}");
+        assert!(results[0].failure.is_none());
+        assert_eq!(results[1].line, 5);
+        assert_eq!(
+            results[1].failure,
+            Some(rotmod::CheckFailure::Fence),
+            "{fence}"
+        );
+        assert!(
+            results[1].to_string().contains("not a ```claim block"),
+            "{}",
+            results[1]
+        );
+    }
 }
 
 #[cfg(unix)]

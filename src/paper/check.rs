@@ -54,6 +54,13 @@ pub enum CheckFailure {
     /// The formula has unknowns: a checked derivation states what it claims.
     #[error("a checked derivation states no unknowns, but this claim has {}", .0.join(", "))]
     Unknowns(Vec<String>),
+    /// A line that opens what looks like a claim block but is not one
+    /// (```` ```Claim ````, `~~~claim`, a fence inside a blockquote): its
+    /// lines would go unchecked, so the fence itself fails.
+    #[error(
+        "this opens a block that is not a ```claim block, so its lines are not checked: write ```claim at the start of the line"
+    )]
+    Fence,
     /// The claim is false.
     #[error("derived - claimed = {}", .difference.collected())]
     Differs {
@@ -147,8 +154,13 @@ fn claim_fence(trimmed: &str) -> bool {
 }
 
 /// True for a line that looks like a claim fence but is not one:
-/// ```` ```clam ````, ```` ```Claims ````, `~~~claim`, ```` ``claim ````.
+/// ```` ```clam ````, ```` ```Claims ````, `~~~claim`, ```` ``claim ````,
+/// or any of these (or a true fence) behind a blockquote's `>`.
 fn near_fence(trimmed: &str) -> bool {
+    let unquoted = trimmed.trim_start_matches(|c: char| c == '>' || c.is_whitespace());
+    if unquoted.len() < trimmed.len() {
+        return claim_fence(unquoted) || near_fence(unquoted);
+    }
     let info = trimmed.trim_start_matches(['`', '~']);
     let fence = trimmed.len() - info.len();
     let info = info.trim().to_lowercase();
@@ -156,15 +168,25 @@ fn near_fence(trimmed: &str) -> bool {
 }
 
 /// Checks every claim block of one Markdown text; [`NoClaims`] when it has
-/// none (no block, empty blocks, or a mistyped fence).
+/// none (no block, empty blocks, or a mistyped fence). A mistyped fence in
+/// a text that has claims is a failure ([`CheckFailure::Fence`]) at its line.
 pub fn check_text(text: &str, file: &str) -> Result<Vec<Checked>, NoClaims> {
     let mut out = Vec::new();
     let mut in_block = false;
     let mut near_miss = None;
+    // Near-miss fences: failures of their own once the text has a claim.
+    let mut fences = Vec::new();
     for (i, line) in text.lines().enumerate() {
         let trimmed = line.trim();
-        if near_miss.is_none() && !in_block && near_fence(trimmed) {
-            near_miss = Some((i + 1, trimmed.to_string()));
+        if !in_block && near_fence(trimmed) {
+            near_miss.get_or_insert((i + 1, trimmed.to_string()));
+            fences.push(Checked {
+                file: file.to_string(),
+                line: i + 1,
+                column: None,
+                claim: trimmed.to_string(),
+                failure: Some(CheckFailure::Fence),
+            });
         }
         if trimmed.starts_with("```") {
             in_block = !in_block && claim_fence(trimmed);
@@ -186,6 +208,10 @@ pub fn check_text(text: &str, file: &str) -> Result<Vec<Checked>, NoClaims> {
             claim: trimmed.to_string(),
             failure,
         });
+    }
+    if !out.is_empty() {
+        out.extend(fences);
+        out.sort_by_key(|c| c.line);
     }
     if out.is_empty() {
         return Err(NoClaims {

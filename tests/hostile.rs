@@ -118,6 +118,17 @@ fn a_no_break_space_is_a_parse_error_at_its_line_and_column() {
     assert_eq!((r.line, r.column), (3, Some(17)));
     assert!(r.to_string().starts_with("t.md:3:17: FAILED:"), "{r}");
     assert!(r.to_string().contains("U+00A0"), "{r}");
+    // Between the tokens of the claim line too (before: accepted, as
+    // `trim` takes it for a space).
+    for (line, column) in [
+        ("int(D0x)\u{a0}= D0x*T", 9),
+        ("int(D0x) =\u{a0}D0x*T", 11),
+        ("dV.b[y] @\u{a0}whole = D0y*T", 10),
+    ] {
+        let r = check_one(line);
+        assert_eq!(r.column, Some(column), "{r}");
+        assert!(r.to_string().contains("U+00A0"), "{r}");
+    }
     // The column counts characters: a non-ASCII target name before the error.
     let r = check_one("int(Δ) = 0");
     assert_eq!(r.column, Some(5), "{r}");

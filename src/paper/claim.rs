@@ -28,7 +28,7 @@
 use std::str::FromStr;
 
 use crate::algebra::expr::{DimensionError, Expr};
-use crate::algebra::parse::ParseError;
+use crate::algebra::parse::{ParseError, ParseErrorKind};
 use crate::algebra::symbol::{Axis, Dimension};
 pub use crate::paper::assumptions::Assumptions;
 
@@ -340,6 +340,19 @@ impl FromStr for ClaimLine {
     type Err = ClaimError;
 
     fn from_str(s: &str) -> Result<ClaimLine, ClaimError> {
+        // Only ASCII spaces separate tokens: `trim` would take a no-break
+        // space around `=` or `@` for one, so it is refused where it stands.
+        if let Some((column, c)) = s
+            .chars()
+            .enumerate()
+            .find(|(_, c)| c.is_whitespace() && !c.is_ascii())
+        {
+            return Err(ClaimError::Formula(ParseError {
+                input: s.to_string(),
+                column: column + 1,
+                reason: ParseErrorKind::NonAscii(c),
+            }));
+        }
         let (lhs, formula) = s
             .split_once('=')
             .ok_or_else(|| ClaimError::Shape(s.to_string()))?;

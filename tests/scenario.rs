@@ -249,3 +249,17 @@ fn bad_noise_values_name_the_key_and_axis() {
     .unwrap_err();
     assert!(err.contains("missing field `bias_random_walk`"), "{err}");
 }
+
+#[test]
+fn a_name_with_a_control_character_is_refused() {
+    // Before: printed raw into every header, escape sequences and all.
+    let text = rotmod::PAPER_EXPERIMENT.replacen("name = \"", "name = \"\\u001b[31mred ", 1);
+    assert_ne!(text, rotmod::PAPER_EXPERIMENT);
+    let err = Scenario::parse(&text, "c.toml").unwrap_err().to_string();
+    assert!(
+        err.starts_with("c.toml: key `name` = \"\\u{1b}[31mred ")
+            && err
+                .ends_with("holds the control character U+001B: a name is printed in every output"),
+        "{err}"
+    );
+}

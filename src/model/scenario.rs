@@ -310,6 +310,17 @@ impl Scenario {
                 Some(schedule)
             }
         };
+        if let Some(c) = raw.name.chars().find(|c| c.is_control()) {
+            return Err(ScenarioError::Invalid {
+                file: file.to_string(),
+                key: "name".to_string(),
+                value: format!("{:?}", raw.name),
+                reason: format!(
+                    "holds the control character U+{:04X}: a name is printed in every output",
+                    u32::from(c)
+                ),
+            });
+        }
         if raw.run.duration <= 0.0 {
             return Err(invalid("run.duration", raw.run.duration, "must be > 0 s"));
         }

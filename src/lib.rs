@@ -36,7 +36,7 @@ pub use algebra::limits::{
     LimitError, MAX_DEPTH, MAX_DIGITS, MAX_EXPANDED_EXPONENT, MAX_MULTIPLE, MAX_POWER, MAX_TERMS,
 };
 pub use algebra::parse::{ParseError, ParseErrorKind};
-pub use algebra::symbol::{Angle, Axis, Dimension, Source, Var};
+pub use algebra::symbol::{Angle, Axis, Dimension, NoiseParameter, Source, Var};
 
 // Layer 2: the model.
 pub use model::derivation::{CheckError, Derivation, ErrorMatrices, derive, static_errors};
@@ -47,6 +47,10 @@ pub use model::frames::{
     static_acceleration_error,
 };
 pub use model::noise::Noise;
+pub use model::noise_derivation::{
+    NOISE_LABELS, NoiseCovariance, NoiseDerivationError, NoisePlatform, NoiseProcess,
+    noise_covariance,
+};
 pub use model::scenario::{MAX_FILE_SIZE, PAPER_EXPERIMENT, Scenario, ScenarioError};
 pub use model::schedule::{Motion, Platform, Schedule, ScheduleError, Segment, Stage};
 pub use model::schedule_derivation::{

@@ -71,6 +71,9 @@ pub enum Var {
     AngleError,
     /// a_iP, measured acceleration in the instrument frame, m/s².
     Acceleration(Axis),
+    /// A noise parameter of accelerometer i (the scenario's `[noise]`):
+    /// `N_x`, `sigma_x`, `tau_x`, `K_x`, and `E_x` = e^{−T/τ_x}.
+    Noise(NoiseParameter, Axis),
     /// T, operating time, s.
     Time,
     /// ω, platform rate, rad/s.
@@ -79,6 +82,73 @@ pub enum Var {
     Pi,
     /// An explicit unknown of a claim (an illegible factor), dimensionless.
     Unknown(String),
+}
+
+/// Which noise parameter a [`Var::Noise`] is, per axis of the block.
+///
+/// The ASCII names, as claims write them: `N_x` (white noise, the root of
+/// its two-sided density N² = (VRW/60)², m/s/√s), `sigma_x` (steady-state σ
+/// of the Gauss–Markov bias, m/s²), `tau_x` (its correlation time, s), `K_x`
+/// (the bias random walk, Var b(t) = K²t, m/s^(5/2)) and `E_x`, which
+/// stands for e^{−T/τ_x} in the hand-derived Gauss–Markov forms (the
+/// algebra has no exponential atom: `E_x` is not differentiated or
+/// integrated, only evaluated).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum NoiseParameter {
+    /// N, white acceleration noise, m/s/√s.
+    White,
+    /// σ, Gauss–Markov bias instability, m/s².
+    Instability,
+    /// τ, Gauss–Markov correlation time, s.
+    CorrelationTime,
+    /// K, bias random walk, m/s^(5/2).
+    Walk,
+    /// E = e^{−T/τ}, dimensionless.
+    Decay,
+}
+
+impl NoiseParameter {
+    /// Every parameter.
+    pub const ALL: [NoiseParameter; 5] = [
+        NoiseParameter::White,
+        NoiseParameter::Instability,
+        NoiseParameter::CorrelationTime,
+        NoiseParameter::Walk,
+        NoiseParameter::Decay,
+    ];
+
+    /// The ASCII name before `_axis`: `N`, `sigma`, `tau`, `K`, `E`.
+    pub fn name(self) -> &'static str {
+        match self {
+            NoiseParameter::White => "N",
+            NoiseParameter::Instability => "sigma",
+            NoiseParameter::CorrelationTime => "tau",
+            NoiseParameter::Walk => "K",
+            NoiseParameter::Decay => "E",
+        }
+    }
+
+    /// Physical dimension.
+    pub fn dimension(self) -> Dimension {
+        match self {
+            NoiseParameter::White => Dimension::new(1, -2).with_half_second(),
+            NoiseParameter::Instability => Dimension::ACCELERATION,
+            NoiseParameter::CorrelationTime => Dimension::new(0, 1),
+            NoiseParameter::Walk => Dimension::new(1, -3).with_half_second(),
+            NoiseParameter::Decay => Dimension::NONE,
+        }
+    }
+
+    fn latex(self, a: Axis) -> String {
+        let x = a.letter();
+        match self {
+            NoiseParameter::White => format!("N_{{{x}}}"),
+            NoiseParameter::Instability => format!("\\sigma_{{{x}}}"),
+            NoiseParameter::CorrelationTime => format!("\\tau_{{{x}}}"),
+            NoiseParameter::Walk => format!("K_{{{x}}}"),
+            NoiseParameter::Decay => format!("{{e^{{-T/\\tau_{{{x}}}}}}}"),
+        }
+    }
 }
 
 impl Var {
@@ -93,6 +163,7 @@ impl Var {
             | Var::Unknown(_) => Dimension::NONE,
             Var::Rate => Dimension::new(0, -1),
             Var::Time => Dimension::new(0, 1),
+            Var::Noise(p, _) => p.dimension(),
         }
     }
 
@@ -122,6 +193,14 @@ impl Var {
             "T" => return Some(Var::Time),
             "pi" => return Some(Var::Pi),
             _ => {}
+        }
+        for p in NoiseParameter::ALL {
+            if let Some(rest) = name
+                .strip_prefix(p.name())
+                .and_then(|r| r.strip_prefix('_'))
+            {
+                return axis(rest).map(|a| Var::Noise(p, a));
+            }
         }
         if let Some(rest) = name.strip_prefix("D0") {
             return axis(rest).map(Var::Bias);
@@ -155,6 +234,7 @@ impl Var {
             Var::Rate => "\\omega".to_string(),
             Var::Time => "T".to_string(),
             Var::Pi => "\\pi".to_string(),
+            Var::Noise(p, a) => p.latex(*a),
             // `kappa_A` → κ_A; other names marked as unknown: `T2_y` → ?T2_y.
             Var::Unknown(name) => {
                 let (base, sub) = match name.split_once('_') {
@@ -183,6 +263,7 @@ impl fmt::Display for Var {
             Var::Rate => f.write_str("w"),
             Var::Time => f.write_str("T"),
             Var::Pi => f.write_str("pi"),
+            Var::Noise(p, a) => write!(f, "{}_{}", p.name(), a.letter()),
             Var::Unknown(name) => write!(f, "?{name}"),
         }
     }
@@ -213,54 +294,75 @@ impl Angle {
     }
 }
 
-/// A physical dimension m^length · s^time.
+/// A physical dimension m^length · s^(time + ½·half): noise densities
+/// have half powers of the second (white noise N in m/s/√s).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]
 pub struct Dimension {
     /// Power of the metre, m.
     pub length: i32,
-    /// Power of the second, s.
+    /// Power of the second, s (its integer part, rounded down).
     pub time: i32,
+    /// True when the power of the second is `time + 1/2`.
+    pub half: bool,
 }
 
 impl Dimension {
     /// Dimensionless (radians included), `1`.
-    pub const NONE: Dimension = Dimension { length: 0, time: 0 };
+    pub const NONE: Dimension = Dimension::new(0, 0);
     /// Acceleration, m/s² (`m s^-2`).
-    pub const ACCELERATION: Dimension = Dimension {
-        length: 1,
-        time: -2,
-    };
+    pub const ACCELERATION: Dimension = Dimension::new(1, -2);
     /// Velocity, m/s (`m s^-1`).
-    pub const VELOCITY: Dimension = Dimension {
-        length: 1,
-        time: -1,
-    };
+    pub const VELOCITY: Dimension = Dimension::new(1, -1);
     /// Length, m.
-    pub const LENGTH: Dimension = Dimension { length: 1, time: 0 };
+    pub const LENGTH: Dimension = Dimension::new(1, 0);
 
     /// The dimension m^`length` · s^`time`.
     pub const fn new(length: i32, time: i32) -> Dimension {
-        Dimension { length, time }
+        Dimension {
+            length,
+            time,
+            half: false,
+        }
     }
 
-    /// The dimension of a product of `self` raised to `power` and `other`.
+    /// The same times s^(1/2): `Dimension::new(1, -2).with_half_second()`
+    /// is m·s^(−3/2).
+    pub const fn with_half_second(self) -> Dimension {
+        self.in_half_seconds(2 * self.time + self.half as i32 + 1)
+    }
+
+    const fn in_half_seconds(self, halves: i32) -> Dimension {
+        Dimension {
+            length: self.length,
+            time: halves.div_euclid(2),
+            half: halves.rem_euclid(2) == 1,
+        }
+    }
+
+    /// The dimension of a product of `self` and `other` raised to `power`.
     pub fn times(self, other: Dimension, power: i32) -> Dimension {
-        Dimension::new(
-            self.length + other.length * power,
-            self.time + other.time * power,
-        )
+        let halves = |d: Dimension| 2 * d.time + i32::from(d.half);
+        Dimension {
+            length: self.length + other.length * power,
+            ..self
+        }
+        .in_half_seconds(halves(self) + halves(other) * power)
     }
 }
 
 impl fmt::Display for Dimension {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let mut parts = Vec::new();
-        for (unit, power) in [("m", self.length), ("s", self.time)] {
-            match power {
-                0 => {}
-                1 => parts.push(unit.to_string()),
-                p => parts.push(format!("{unit}^{p}")),
-            }
+        match self.length {
+            0 => {}
+            1 => parts.push("m".to_string()),
+            p => parts.push(format!("m^{p}")),
+        }
+        match (self.time, self.half) {
+            (0, false) => {}
+            (1, false) => parts.push("s".to_string()),
+            (p, false) => parts.push(format!("s^{p}")),
+            (p, true) => parts.push(format!("s^({}/2)", 2 * p + 1)),
         }
         if parts.is_empty() {
             f.write_str("1")
@@ -285,6 +387,11 @@ mod tests {
             Var::Rate,
             Var::Time,
             Var::Pi,
+            Var::Noise(NoiseParameter::White, Axis::X),
+            Var::Noise(NoiseParameter::Instability, Axis::Y),
+            Var::Noise(NoiseParameter::CorrelationTime, Axis::Z),
+            Var::Noise(NoiseParameter::Walk, Axis::X),
+            Var::Noise(NoiseParameter::Decay, Axis::Y),
         ];
         for v in vars {
             assert_eq!(Var::from_name(&v.to_string()), Some(v));
@@ -293,8 +400,30 @@ mod tests {
 
     #[test]
     fn rejects_bad_names() {
-        for bad in ["D0q", "alpha_xx", "alpha_x", "D2x", "a_", "omega", "t"] {
+        for bad in [
+            "D0q", "alpha_xx", "alpha_x", "D2x", "a_", "omega", "t", "N_q", "Nx", "sigma_",
+            "tau_xy", "K", "E_",
+        ] {
             assert_eq!(Var::from_name(bad), None, "{bad}");
         }
+    }
+
+    #[test]
+    fn noise_dimensions_have_half_seconds() {
+        let n = Var::Noise(NoiseParameter::White, Axis::X).dimension();
+        assert_eq!(n.to_string(), "m s^(-3/2)");
+        let k = Var::Noise(NoiseParameter::Walk, Axis::Z).dimension();
+        assert_eq!(k.to_string(), "m s^(-5/2)");
+        // N²·T is a variance of velocity, K²·T³ too.
+        let time = Dimension::new(0, 1);
+        assert_eq!(
+            Dimension::NONE.times(n, 2).times(time, 1).to_string(),
+            "m^2 s^-2"
+        );
+        assert_eq!(
+            Dimension::NONE.times(k, 2).times(time, 3).to_string(),
+            "m^2 s^-2"
+        );
+        assert_eq!(n.times(n, -1), Dimension::NONE);
     }
 }

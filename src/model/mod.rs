@@ -7,6 +7,7 @@
 pub(crate) mod derivation;
 pub(crate) mod frames;
 pub(crate) mod noise;
+pub(crate) mod noise_derivation;
 pub(crate) mod scenario;
 mod scenario_file;
 pub(crate) mod schedule;

@@ -31,6 +31,8 @@
 //! ```
 
 use nalgebra::Vector3;
+
+use crate::algebra::symbol::{Axis, NoiseParameter};
 use serde::Deserialize;
 
 /// The accelerometers' noise, per axis of the block.
@@ -52,6 +54,22 @@ impl Noise {
     /// The white noise's density N² per axis, m²/s³ (N = VRW/60).
     pub fn white_density(&self) -> Vector3<f64> {
         self.velocity_random_walk.map(|v| (v / 60.0) * (v / 60.0))
+    }
+
+    /// The value of the symbol `p` of `axis` (`N_x` = VRW/60, `sigma_x`,
+    /// `tau_x`, `K_x`, and `E_x` = e^{−T/τ} at `duration` T, 0 when τ = 0).
+    pub fn value(&self, p: NoiseParameter, axis: Axis, duration: f64) -> f64 {
+        let i = axis.index();
+        match p {
+            NoiseParameter::White => self.velocity_random_walk[i] / 60.0,
+            NoiseParameter::Instability => self.bias_instability[i],
+            NoiseParameter::CorrelationTime => self.correlation_time[i],
+            NoiseParameter::Walk => self.bias_random_walk[i],
+            NoiseParameter::Decay => match self.correlation_time[i] {
+                tau if tau > 0.0 => (-duration / tau).exp(),
+                _ => 0.0,
+            },
+        }
     }
 }
 

@@ -327,7 +327,8 @@ impl Scenario {
         })
     }
 
-    /// The value of a model variable in this scenario (`None` for unknowns).
+    /// The value of a model variable in this scenario (`None` for unknowns,
+    /// and for a noise parameter when the scenario has no `[noise]`).
     pub fn value(&self, var: &Var) -> Option<f64> {
         Some(match var {
             Var::Bias(a) => self.bias[a.index()],
@@ -338,6 +339,7 @@ impl Scenario {
             Var::Rate => self.rate,
             Var::Time => self.duration,
             Var::Pi => std::f64::consts::PI,
+            Var::Noise(p, a) => self.noise.as_ref()?.value(*p, *a, self.duration),
             Var::Unknown(_) => return None,
         })
     }

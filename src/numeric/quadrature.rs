@@ -107,7 +107,7 @@ impl<R: Number> Parameters<R> {
             Var::Acceleration(a) => self.acceleration[a.index()],
             Var::Rate => self.rate,
             Var::Pi => R::tau() * R::from_f64(0.5),
-            Var::Time | Var::Unknown(_) => return None,
+            Var::Time | Var::Noise(..) | Var::Unknown(_) => return None,
         })
     }
 }

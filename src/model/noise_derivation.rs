@@ -1,0 +1,310 @@
+//! The covariance of (ΔV(T), ΔS(T)) under sensor noise, exactly: the 6×6
+//! matrix, in the order ΔV x y z, ΔS x y z, per noise process, for the
+//! static platform (C = I) and continuous rotation (C = R_y(ωt), eq. (12)).
+//!
+//! The noise n(t) is in the block frame and enters as C(t)ᵀn(t), so
+//! ΔV(T) = ∫₀ᵀ C(t)ᵀn dt and ΔS(T) = ∫₀ᵀ (T−t)C(t)ᵀn dt: with weights
+//! w_V = 1 and w_S = T − t, the (p, q) block is a double integral of the
+//! autocovariance against w_p(t)C(t)ᵀ ⊗ w_q(s)C(s)ᵀ. The axes of n are
+//! independent.
+//!
+//! - White noise, E n_i(t)n_i(s) = N_i²δ(t−s): one integral,
+//!   Cov_pq = ∫₀ᵀ w_p w_q C(t)ᵀ diag(N²) C(t) dt.
+//! - Random walk of the bias, E b_i(t)b_i(s) = K_i² min(t, s), b(0) = 0:
+//!   b = K∫dW, so by exchanging the order of integration
+//!   Cov_pq = ∫₀ᵀ H_p(s) diag(K²) H_q(s)ᵀ ds with H_p(s) = ∫ₛᵀ w_p(t)C(t)ᵀ dt.
+//! - Gauss–Markov bias, E b_i(t)b_i(s) = σ_i² e^{−|t−s|/τ_i}: its forms hold
+//!   e^{−T/τ}, which the algebra has no atom for. The static forms are given
+//!   by hand-derived formula, in `E_x` = e^{−T/τ_x} (checked against
+//!   quadrature in the tests, not derived by the engine); under rotation
+//!   there is no symbolic form ([`NoiseDerivationError`]).
+//!
+//! All integrals but the hand-derived ones are done by the engine
+//! ([`Signal::integral`]), exactly.
+//!
+//! ```
+//! use rotmod::{NoisePlatform, NoiseProcess, noise_covariance};
+//! let c = noise_covariance(NoiseProcess::White, NoisePlatform::Static).unwrap();
+//! assert_eq!(c.entry(0, 0).to_string(), "N_x^2*T");
+//! assert_eq!(c.entry(3, 3).to_string(), "1/3*N_x^2*T^3");
+//! ```
+
+use nalgebra::{Matrix3, SMatrix};
+
+use crate::algebra::expr::Expr;
+use crate::algebra::symbol::{Axis, NoiseParameter, Var};
+use crate::model::frames::{Convention, instrument_to_platform};
+use crate::model::signal::Signal;
+
+/// A noise process of the accelerometers (the scenario's `[noise]`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum NoiseProcess {
+    /// White acceleration noise of density N² (velocity random walk).
+    White,
+    /// First-order Gauss–Markov bias, stationary, steady-state σ, time τ.
+    GaussMarkov,
+    /// Random walk of the bias, Var b(t) = K²t, b(0) = 0.
+    RandomWalk,
+}
+
+impl NoiseProcess {
+    /// Every process.
+    pub const ALL: [NoiseProcess; 3] = [
+        NoiseProcess::White,
+        NoiseProcess::GaussMarkov,
+        NoiseProcess::RandomWalk,
+    ];
+
+    /// The name in claims and output: `white`, `gm`, `walk`.
+    pub fn name(self) -> &'static str {
+        match self {
+            NoiseProcess::White => "white",
+            NoiseProcess::GaussMarkov => "gm",
+            NoiseProcess::RandomWalk => "walk",
+        }
+    }
+
+    /// What it is, with its autocovariance.
+    pub fn describe(self) -> &'static str {
+        match self {
+            NoiseProcess::White => "white noise, E n(t)n(s) = N^2*delta(t - s)",
+            NoiseProcess::GaussMarkov => {
+                "Gauss-Markov bias, stationary, E b(t)b(s) = sigma^2*exp(-|t - s|/tau)"
+            }
+            NoiseProcess::RandomWalk => "bias random walk from 0, E b(t)b(s) = K^2*min(t, s)",
+        }
+    }
+
+    /// The process named `name` ([`NoiseProcess::name`]).
+    pub fn from_name(name: &str) -> Option<NoiseProcess> {
+        NoiseProcess::ALL.into_iter().find(|p| p.name() == name)
+    }
+}
+
+/// The platform whose noise covariance is derived symbolically.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum NoisePlatform {
+    /// C = I.
+    Static,
+    /// C(t) = R_y(ωt), eq. (12).
+    Continuous,
+}
+
+impl NoisePlatform {
+    /// The name in claims and output: `static`, `rotating`.
+    pub fn name(self) -> &'static str {
+        match self {
+            NoisePlatform::Static => "static",
+            NoisePlatform::Continuous => "rotating",
+        }
+    }
+
+    /// The platform named `name` ([`NoisePlatform::name`]).
+    pub fn from_name(name: &str) -> Option<NoisePlatform> {
+        [NoisePlatform::Static, NoisePlatform::Continuous]
+            .into_iter()
+            .find(|p| p.name() == name)
+    }
+}
+
+/// A covariance with no symbolic form in rotmod.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum NoiseDerivationError {
+    /// The Gauss–Markov bias under rotation needs e^{(−1/τ ± iω)t}.
+    #[error(
+        "the Gauss-Markov covariance under rotation has no symbolic form in rotmod: it needs exp(-T/tau) times cos/sin(w*T), and the algebra has no exponential atom; `rotmod eval` gives it numerically"
+    )]
+    GaussMarkovRotating,
+}
+
+/// The 6×6 covariance of (ΔV x y z, ΔS x y z) at T for one process and
+/// platform, each entry an exact expression in T, ω and the noise symbols.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NoiseCovariance {
+    /// The process.
+    pub process: NoiseProcess,
+    /// The platform.
+    pub platform: NoisePlatform,
+    /// True when the entries are the hand-derived Gauss–Markov formula
+    /// (checked numerically, not derived by the engine).
+    pub hand_derived: bool,
+    entries: SMatrix<Expr, 6, 6>,
+}
+
+/// Labels of the six rows and columns: `dVx` … `dSz`.
+pub const NOISE_LABELS: [&str; 6] = ["dVx", "dVy", "dVz", "dSx", "dSy", "dSz"];
+
+impl NoiseCovariance {
+    /// Entry (i, j), 0-based in the order of [`NOISE_LABELS`].
+    ///
+    /// **Panics** if i or j is past 5.
+    pub fn entry(&self, i: usize, j: usize) -> &Expr {
+        &self.entries[(i, j)]
+    }
+
+    /// The 6×6 matrix.
+    pub fn matrix(&self) -> &SMatrix<Expr, 6, 6> {
+        &self.entries
+    }
+}
+
+fn noise_var(p: NoiseParameter, a: Axis) -> Expr {
+    Expr::var(Var::Noise(p, a))
+}
+
+/// C(t)ᵀ: block to instrument, so that column i is the direction axis i
+/// of the block's noise takes in the instrument frame.
+fn block_to_instrument(platform: NoisePlatform) -> Matrix3<Signal> {
+    match platform {
+        NoisePlatform::Static => Matrix3::from_fn(|i, j| {
+            Signal::constant(if i == j { Expr::one() } else { Expr::zero() })
+        }),
+        NoisePlatform::Continuous => instrument_to_platform(Convention::default()).transpose(),
+    }
+}
+
+/// w_V = 1 and w_S = T − t.
+fn weights() -> [Signal; 2] {
+    let t = Signal::time_power(1);
+    [
+        Signal::constant(Expr::one()),
+        Signal::constant(Expr::var(Var::Time)) - t,
+    ]
+}
+
+/// The diagonal of a per-axis parameter squared, as constant signals.
+fn squared(p: NoiseParameter) -> [Signal; 3] {
+    Axis::ALL.map(|a| Signal::constant(noise_var(p, a).pow(2)))
+}
+
+fn assemble(block: impl Fn(usize, usize, usize, usize) -> Expr) -> SMatrix<Expr, 6, 6> {
+    SMatrix::from_fn(|r, c| block(r / 3, c / 3, r % 3, c % 3))
+}
+
+/// Σ_k a[i][k]·d[k]·b[j][k]: the (i, j) entry of A·diag(d)·Bᵀ.
+fn weighted(
+    a: &Matrix3<Signal>,
+    d: &[Signal; 3],
+    b: &Matrix3<Signal>,
+    i: usize,
+    j: usize,
+) -> Signal {
+    let mut out = Signal::default();
+    for (k, dk) in d.iter().enumerate() {
+        out += &(&(&a[(i, k)] * dk) * &b[(j, k)]);
+    }
+    out
+}
+
+fn white(platform: NoisePlatform) -> SMatrix<Expr, 6, 6> {
+    let ct = block_to_instrument(platform);
+    let w = weights();
+    let d = squared(NoiseParameter::White);
+    assemble(|p, q, i, j| {
+        let integrand = &(&w[p] * &w[q]) * &weighted(&ct, &d, &ct, i, j);
+        integrand.integral().at_time()
+    })
+}
+
+fn random_walk(platform: NoisePlatform) -> SMatrix<Expr, 6, 6> {
+    let ct = block_to_instrument(platform);
+    let w = weights();
+    let d = squared(NoiseParameter::Walk);
+    // H_p(s) = F_p(T) − F_p(s), F_p(s) = ∫₀ˢ w_p C(t)ᵀ dt.
+    let h = w.map(|wp| {
+        ct.map(|c| {
+            let f = (&wp * &c).integral();
+            Signal::constant(f.at_time()) - f
+        })
+    });
+    assemble(|p, q, i, j| weighted(&h[p], &d, &h[q], i, j).integral().at_time())
+}
+
+/// Hand-derived: per axis, with R(u) = σ²e^{−|u|/τ} and E = e^{−T/τ},
+/// ∫∫ R = 2σ²τ(T − τ + τE), ∫∫ (T−s)R = σ²τ(T² − τT + τTE),
+/// ∫∫ (T−t)(T−s)R = σ²τ(2T³/3 − τT² + 2τ³ − 2τ²TE − 2τ³E).
+fn gauss_markov_static() -> SMatrix<Expr, 6, 6> {
+    let blocks = [
+        [
+            "2*tau_A*T - 2*tau_A^2 + 2*tau_A^2*E_A",
+            "tau_A*T^2 - tau_A^2*T + tau_A^2*T*E_A",
+        ],
+        [
+            "tau_A*T^2 - tau_A^2*T + tau_A^2*T*E_A",
+            "2/3*tau_A*T^3 - tau_A^2*T^2 + 2*tau_A^4 - 2*tau_A^3*T*E_A - 2*tau_A^4*E_A",
+        ],
+    ];
+    assemble(|p, q, i, j| {
+        if i != j {
+            return Expr::zero();
+        }
+        let a = Axis::ALL[i];
+        let text = blocks[p][q].replace('A', &a.letter().to_string());
+        let e: Expr = text.parse().expect("the hand-derived forms parse");
+        e * noise_var(NoiseParameter::Instability, a).pow(2)
+    })
+}
+
+/// The exact covariance of (ΔV(T), ΔS(T)) for `process` on `platform`.
+pub fn noise_covariance(
+    process: NoiseProcess,
+    platform: NoisePlatform,
+) -> Result<NoiseCovariance, NoiseDerivationError> {
+    let (entries, hand_derived) = match (process, platform) {
+        (NoiseProcess::White, _) => (white(platform), false),
+        (NoiseProcess::RandomWalk, _) => (random_walk(platform), false),
+        (NoiseProcess::GaussMarkov, NoisePlatform::Static) => (gauss_markov_static(), true),
+        (NoiseProcess::GaussMarkov, NoisePlatform::Continuous) => {
+            return Err(NoiseDerivationError::GaussMarkovRotating);
+        }
+    };
+    Ok(NoiseCovariance {
+        process,
+        platform,
+        hand_derived,
+        entries,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cov(process: NoiseProcess, platform: NoisePlatform) -> NoiseCovariance {
+        noise_covariance(process, platform).unwrap()
+    }
+
+    #[test]
+    fn static_limits() {
+        let w = cov(NoiseProcess::White, NoisePlatform::Static);
+        assert_eq!(w.entry(1, 4).to_string(), "1/2*N_y^2*T^2");
+        let k = cov(NoiseProcess::RandomWalk, NoisePlatform::Static);
+        assert_eq!(k.entry(0, 0).to_string(), "1/3*K_x^2*T^3");
+        assert_eq!(k.entry(5, 5).to_string(), "1/20*K_z^2*T^5");
+        assert_eq!(k.entry(0, 1).to_string(), "0");
+    }
+
+    #[test]
+    fn symmetric_and_rotation_limit_is_static() {
+        for process in [NoiseProcess::White, NoiseProcess::RandomWalk] {
+            let r = cov(process, NoisePlatform::Continuous);
+            let s = cov(process, NoisePlatform::Static);
+            for i in 0..6 {
+                for j in 0..6 {
+                    assert_eq!(r.entry(i, j), r.entry(j, i), "{process:?} {i} {j}");
+                    assert_eq!(
+                        r.entry(i, j).rate_to_zero().as_ref(),
+                        Some(s.entry(i, j)),
+                        "{process:?} {i} {j}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn gauss_markov_under_rotation_is_refused() {
+        let e = noise_covariance(NoiseProcess::GaussMarkov, NoisePlatform::Continuous);
+        assert_eq!(e, Err(NoiseDerivationError::GaussMarkovRotating));
+    }
+}

@@ -63,11 +63,18 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
         }
         Command::Derive {
             scenario,
+            format,
+            noise: true,
+            ..
+        } => cli::derive_noise(scenario.as_deref(), format),
+        Command::Derive {
+            scenario,
             periods,
             dphi,
             model,
             group,
             format,
+            noise: false,
         } => cli::derive(
             scenario.as_deref(),
             Variant::new(model.into(), dphi.into(), periods.into()),

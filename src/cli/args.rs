@@ -56,6 +56,12 @@ pub enum Command {
         group: GroupArg,
         #[arg(long, value_enum, default_value_t = DeriveFormat::Text)]
         format: DeriveFormat,
+        /// The exact covariance of (dV, dS) at T under sensor noise, per
+        /// process (white, Gauss-Markov, random walk), for the static
+        /// platform and continuous rotation; with --scenario, its platform
+        /// only (a schedule has no symbolic form: an error).
+        #[arg(long, conflicts_with_all = ["periods", "dphi", "model", "group"])]
+        noise: bool,
     },
     /// Give a verdict on every printed formula of the paper; with
     /// --numeric, check every closed form against quadrature instead.

@@ -3,6 +3,7 @@
 pub mod args;
 mod check;
 mod derive;
+mod derive_noise;
 mod eval;
 mod export;
 mod number;
@@ -13,6 +14,7 @@ mod verify;
 
 pub use check::check;
 pub use derive::derive;
+pub use derive_noise::derive_noise;
 pub use eval::eval;
 pub use export::export;
 pub use schemes::schemes;

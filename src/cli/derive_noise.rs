@@ -1,0 +1,184 @@
+//! `rotmod derive --noise`: the exact covariance of (ΔV(T), ΔS(T)) under
+//! sensor noise, per process, for the static platform and continuous
+//! rotation (a scenario picks one; a schedule has no symbolic form).
+
+use std::path::Path;
+
+use serde_json::json;
+
+use rotmod::{
+    Latex, NOISE_LABELS, NoiseCovariance, NoisePlatform, NoiseProcess, Scenario, escape,
+    noise_covariance,
+};
+
+use super::Failure;
+use super::args::DeriveFormat;
+
+const SYMBOLS: &str = "N_i = VRW_i/60 (white noise, m/s/sqrt(s)); sigma_i, tau_i (Gauss-Markov bias, m/s^2, s); \
+K_i (bias random walk, m/s^(5/2)); E_i = exp(-T/tau_i)";
+
+const FRAME: &str = "noise n(t) in the block frame, entering as C(t)^T n(t); axes independent; \
+dV = int_0^T C^T n dt, dS = int_0^T (T - t) C^T n dt; order dVx dVy dVz dSx dSy dSz";
+
+const HAND_DERIVED: &str = "hand-derived formula, not derived by the engine (the algebra has no exponential atom); checked against quadrature in the tests";
+
+fn platform_of(path: &Path) -> Result<(NoisePlatform, String), Failure> {
+    let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+    if s.schedule.is_some() {
+        return Err(Failure::Input(anyhow::anyhow!(
+            "{}: derive --noise has no symbolic form for a schedule (`[[platform.stage]]`): \
+             only the static platform (`platform.rate = 0`) and continuous rotation are derived symbolically; \
+             the covariance of a schedule is numeric only (`rotmod eval --scenario`)",
+            path.display()
+        )));
+    }
+    let platform = if s.rate == 0.0 {
+        NoisePlatform::Static
+    } else {
+        NoisePlatform::Continuous
+    };
+    Ok((
+        platform,
+        format!("{} ({}), platform.rate = {}", s.name, path.display(), s.rate),
+    ))
+}
+
+fn platform_text(p: NoisePlatform) -> &'static str {
+    match p {
+        NoisePlatform::Static => "static platform, C = I",
+        NoisePlatform::Continuous => "continuous rotation, C(t) = R_y(w*t) (12)",
+    }
+}
+
+fn platform_latex(p: NoisePlatform) -> &'static str {
+    match p {
+        NoisePlatform::Static => "static platform, $C = I$",
+        NoisePlatform::Continuous => "continuous rotation, $C(t) = R_y(\\omega t)$ (12)",
+    }
+}
+
+/// The upper triangle's nonzero entries (the matrix is symmetric).
+fn entries(c: &NoiseCovariance) -> impl Iterator<Item = (usize, usize, &rotmod::Expr)> {
+    (0..6)
+        .flat_map(|i| (i..6).map(move |j| (i, j)))
+        .map(|(i, j)| (i, j, c.entry(i, j)))
+        .filter(|(_, _, e)| !e.is_empty())
+}
+
+fn text(platforms: &[NoisePlatform], source: &str) -> String {
+    let mut out = format!("# Noise covariance of (dV, dS) at T, exact{source}\n# {FRAME}\n# {SYMBOLS}\n");
+    out.push_str("# symmetric: the upper triangle is listed; entries not listed are 0\n");
+    for &platform in platforms {
+        out.push_str(&format!("\n## {}\n", platform_text(platform)));
+        for process in NoiseProcess::ALL {
+            out.push_str(&format!("\n{}: {}\n", process.name(), process.describe()));
+            match noise_covariance(process, platform) {
+                Err(e) => out.push_str(&format!("  not available symbolically: {e}\n")),
+                Ok(c) => {
+                    if c.hand_derived {
+                        out.push_str(&format!("  ({HAND_DERIVED})\n"));
+                    }
+                    for (i, j, e) in entries(&c) {
+                        let (a, b) = (NOISE_LABELS[i], NOISE_LABELS[j]);
+                        out.push_str(&format!("  Cov({a}, {b}) = {}\n", e.collected()));
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+fn label_latex(i: usize) -> String {
+    let (q, a) = NOISE_LABELS[i].split_at(2);
+    let q = if q == "dV" { "V" } else { "S" };
+    format!("\\Delta {q}_{{{a}}}")
+}
+
+fn latex(platforms: &[NoisePlatform], source: &str) -> String {
+    let mut out = format!(
+        "% Noise covariance of (dV, dS) at T, exact{}\n% {FRAME}\n% {SYMBOLS}\n\
+         % symmetric: the upper triangle is listed; entries not listed are 0\n",
+        source
+    );
+    for &platform in platforms {
+        out.push_str(&format!("\n\\paragraph{{{}}}\n", platform_latex(platform)));
+        for process in NoiseProcess::ALL {
+            out.push_str(&format!("\n\\subparagraph{{{}}}\n", escape(process.describe())));
+            match noise_covariance(process, platform) {
+                Err(e) => out.push_str(&format!(
+                    "Not available symbolically: {}.\n",
+                    escape(&e.to_string())
+                )),
+                Ok(c) => {
+                    if c.hand_derived {
+                        out.push_str(&format!("{}.\n", escape(HAND_DERIVED)));
+                    }
+                    out.push_str("\\begin{align*}\n");
+                    let lines: Vec<String> = entries(&c)
+                        .map(|(i, j, e)| {
+                            format!(
+                                "\\operatorname{{Cov}}({}, {}) &= {}",
+                                label_latex(i),
+                                label_latex(j),
+                                e.collected().latex()
+                            )
+                        })
+                        .collect();
+                    out.push_str(&lines.join(" \\\\\n"));
+                    out.push_str("\n\\end{align*}\n");
+                }
+            }
+        }
+    }
+    out
+}
+
+fn json(platforms: &[NoisePlatform], source: &str) -> String {
+    let mut forms = Vec::new();
+    for &platform in platforms {
+        for process in NoiseProcess::ALL {
+            let value = match noise_covariance(process, platform) {
+                Err(e) => json!({ "process": process.name(), "platform": platform.name(),
+                    "available": false, "why": e.to_string() }),
+                Ok(c) => json!({
+                    "process": process.name(),
+                    "platform": platform.name(),
+                    "available": true,
+                    "hand_derived": c.hand_derived,
+                    "covariance": (0..6).map(|i| (0..6).map(|j| c.entry(i, j).to_string())
+                        .collect::<Vec<_>>()).collect::<Vec<_>>(),
+                }),
+            };
+            forms.push(value);
+        }
+    }
+    let value = json!({
+        "source": source.trim_start_matches(": "),
+        "order": NOISE_LABELS,
+        "frame": FRAME,
+        "symbols": SYMBOLS,
+        "units": { "dV dV": "m^2/s^2", "dV dS": "m^2/s", "dS dS": "m^2" },
+        "forms": forms,
+    });
+    serde_json::to_string_pretty(&value).expect("JSON of strings serialises") + "\n"
+}
+
+/// The symbolic noise covariance: both platforms, or the scenario's.
+pub fn derive_noise(scenario: Option<&Path>, format: DeriveFormat) -> Result<String, Failure> {
+    let (platforms, source) = match scenario {
+        None => (
+            vec![NoisePlatform::Static, NoisePlatform::Continuous],
+            String::new(),
+        ),
+        Some(path) => {
+            let (p, what) = platform_of(path)?;
+            (vec![p], format!(": {what}"))
+        }
+    };
+    Ok(match format {
+        DeriveFormat::Text => text(&platforms, &source),
+        DeriveFormat::Latex => latex(&platforms, &source),
+        DeriveFormat::Json => json(&platforms, &source),
+    })
+}

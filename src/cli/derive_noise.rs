@@ -39,7 +39,12 @@ fn platform_of(path: &Path) -> Result<(NoisePlatform, String), Failure> {
     };
     Ok((
         platform,
-        format!("{} ({}), platform.rate = {}", s.name, path.display(), s.rate),
+        format!(
+            "{} ({}), platform.rate = {}",
+            s.name,
+            path.display(),
+            s.rate
+        ),
     ))
 }
 
@@ -66,7 +71,8 @@ fn entries(c: &NoiseCovariance) -> impl Iterator<Item = (usize, usize, &rotmod::
 }
 
 fn text(platforms: &[NoisePlatform], source: &str) -> String {
-    let mut out = format!("# Noise covariance of (dV, dS) at T, exact{source}\n# {FRAME}\n# {SYMBOLS}\n");
+    let mut out =
+        format!("# Noise covariance of (dV, dS) at T, exact{source}\n# {FRAME}\n# {SYMBOLS}\n");
     out.push_str("# symmetric: the upper triangle is listed; entries not listed are 0\n");
     for &platform in platforms {
         out.push_str(&format!("\n## {}\n", platform_text(platform)));
@@ -104,7 +110,10 @@ fn latex(platforms: &[NoisePlatform], source: &str) -> String {
     for &platform in platforms {
         out.push_str(&format!("\n\\paragraph{{{}}}\n", platform_latex(platform)));
         for process in NoiseProcess::ALL {
-            out.push_str(&format!("\n\\subparagraph{{{}}}\n", escape(process.describe())));
+            out.push_str(&format!(
+                "\n\\subparagraph{{{}}}\n",
+                escape(process.describe())
+            ));
             match noise_covariance(process, platform) {
                 Err(e) => out.push_str(&format!(
                     "Not available symbolically: {}.\n",

@@ -1,6 +1,6 @@
 //! The conditions a claim is stated under: `whole` or `any` periods,
 //! `exact` or `first-order` in Δφ, the `paper` or `complete` model, and
-//! `ideal` (α_ij = 0, Δφ = 0).
+//! `ideal` (α_ij = 0, Δφ = 0), `isotropic` (the same noise on every axis).
 //!
 //! ```
 //! use rotmod::Assumptions;
@@ -25,6 +25,10 @@ pub struct Assumptions {
     pub model: Model,
     /// α_ij = 0 and Δφ = 0 (the paper's (25)-(26)).
     pub ideal: bool,
+    /// `isotropic`: the noise is the same on every axis, so the derived
+    /// value has each y and z noise symbol replaced by its x one (`N_z` →
+    /// `N_x`); the claim writes the x symbols.
+    pub isotropic: bool,
 }
 
 impl Default for Assumptions {
@@ -35,6 +39,7 @@ impl Default for Assumptions {
             angle: AngleTreatment::Exact,
             model: Model::Paper,
             ideal: false,
+            isotropic: false,
         }
     }
 }
@@ -53,6 +58,7 @@ impl FromStr for Assumptions {
                 "paper" => a.model = Model::Paper,
                 "complete" => a.model = Model::Complete,
                 "ideal" => a.ideal = true,
+                "isotropic" => a.isotropic = true,
                 other => return Err(ClaimError::Assumption(other.to_string())),
             }
         }
@@ -78,6 +84,9 @@ impl fmt::Display for Assumptions {
         ];
         if self.ideal {
             words.push("alpha = 0, dphi = 0");
+        }
+        if self.isotropic {
+            words.push("the same noise on every axis");
         }
         f.write_str(&words.join(", "))
     }

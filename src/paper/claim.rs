@@ -13,11 +13,15 @@
 //! d/dT (`static.dV[x]'`); `dA_O[i]` (13); the transforms `C[ij]` (12),
 //! `Ct[ij]` (14), `D[ij]` (16, derived as Cᵀ − C̃ to first order); the model's
 //! `K1[ij]`, `K2[ij]`, `K0[i]`, `A[i]` (4), (11); and `int(f)`, `int2(f)`,
-//! the first and second integrals from 0 of a signal f written in T.
+//! the first and second integrals from 0 of a signal f written in T;
+//! `noise(walk, rotating)[dVx, dSz]`, an entry of the covariance of (ΔV, ΔS)
+//! at T under sensor noise ([`Target::Noise`]).
 //!
 //! Assumptions: `whole` or `any` periods (default `any`), `exact` or
 //! `first-order` in Δφ (default `exact`), `paper` or `complete` model
-//! (default `paper`), and `ideal` (α_ij = 0 and Δφ = 0 in the result).
+//! (default `paper`), `ideal` (α_ij = 0 and Δφ = 0 in the result), and
+//! `isotropic` (the same noise on every axis: the y and z noise symbols
+//! of the result written as the x ones).
 //!
 //! ```
 //! use rotmod::ClaimLine;
@@ -30,6 +34,7 @@ use std::str::FromStr;
 use crate::algebra::expr::{DimensionError, Expr};
 use crate::algebra::parse::ParseError;
 use crate::algebra::symbol::{Axis, Dimension};
+use crate::model::noise_derivation::{NOISE_LABELS, NoisePlatform, NoiseProcess};
 pub use crate::paper::assumptions::Assumptions;
 
 /// Which quantity of the model a claim is about.
@@ -68,6 +73,38 @@ pub enum Target {
         /// The whole entry, or its multiplicative or bias part.
         part: Part,
     },
+    /// `noise(PROCESS, PLATFORM)[ROW, COL]`: an entry of the covariance of
+    /// (ΔV, ΔS) at T under noise, e.g. `noise(walk, rotating)[dVx, dSz]`;
+    /// PROCESS `white`, `gm` or `walk`, PLATFORM `static` or `rotating`,
+    /// ROW and COL among `dVx` … `dSz`.
+    Noise {
+        /// The noise process.
+        process: NoiseProcess,
+        /// The platform.
+        platform: NoisePlatform,
+        /// Row, 0-based in the order of [`NOISE_LABELS`].
+        row: usize,
+        /// Column, likewise.
+        column: usize,
+    },
+}
+
+/// Parses `(PROCESS, PLATFORM)[ROW, COL]`, after `noise`.
+fn noise_target(rest: &str) -> Option<Target> {
+    let (args, ix) = rest.strip_prefix('(')?.split_once(')')?;
+    let (process, platform) = args.split_once(',')?;
+    let (row, column) = ix
+        .trim()
+        .strip_prefix('[')?
+        .strip_suffix(']')?
+        .split_once(',')?;
+    let label = |s: &str| NOISE_LABELS.iter().position(|l| *l == s.trim());
+    Some(Target::Noise {
+        process: NoiseProcess::from_name(process.trim())?,
+        platform: NoisePlatform::from_name(platform.trim())?,
+        row: label(row)?,
+        column: label(column)?,
+    })
 }
 
 /// Which error a [`Target::Error`] is about.
@@ -175,7 +212,7 @@ pub enum ClaimError {
     Target(String),
     /// An assumption word the syntax does not know.
     #[error(
-        "unknown assumption `{0}` (expected whole, any, exact, first-order, paper, complete, ideal)"
+        "unknown assumption `{0}` (expected whole, any, exact, first-order, paper, complete, ideal, isotropic)"
     )]
     Assumption(String),
     /// The formula, or the integrand of `int(…)`, does not parse; the
@@ -265,6 +302,9 @@ impl FromStr for Target {
                     Err(e) => Err(ClaimError::Formula(e).within(text, offset)),
                 };
             }
+        }
+        if let Some(rest) = s.strip_prefix("noise") {
+            return noise_target(rest).ok_or_else(bad);
         }
         if let Some(rest) = s.strip_prefix("cycle(") {
             let (scheme, rest) = rest.split_once(").").ok_or_else(bad)?;

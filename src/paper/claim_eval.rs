@@ -4,9 +4,10 @@
 use nalgebra::Vector3;
 
 use crate::algebra::expr::Expr;
-use crate::algebra::symbol::{Angle, Axis, Dimension, Var};
+use crate::algebra::symbol::{Angle, Axis, Dimension, NoiseParameter, Var};
 use crate::model::derivation::{Derivation, ErrorMatrices, derive, static_errors};
 use crate::model::frames::{self, AngleTreatment, Convention, Periods, Variant};
+use crate::model::noise_derivation::{NoiseDerivationError, noise_covariance};
 use crate::model::schedule::Platform;
 use crate::model::schedule_derivation::derive_schedule;
 use crate::model::schemes::{SHIPPED_SCHEMES, shipped_scheme};
@@ -42,6 +43,9 @@ pub enum DeriveError {
         /// Why not.
         reason: String,
     },
+    /// A noise covariance with no symbolic form.
+    #[error(transparent)]
+    Noise(#[from] NoiseDerivationError),
     /// An integrand term `T^k·cos/sin(m*w*T)` with k past [`MAX_INTEGRAND_DEGREE`].
     #[error(
         "the term `{term}` of the integrand has T^{power} with cos/sin(m*w*T): past the limit of {MAX_INTEGRAND_DEGREE}"
@@ -81,6 +85,20 @@ pub fn ideal_case(e: &Expr) -> Expr {
         m.powers()
             .all(|(v, _)| !matches!(v, Var::NonOrthogonality(..) | Var::AngleError))
     })
+}
+
+/// Every y and z noise symbol written as its x one (`K_z` → `K_x`).
+fn isotropic(e: &Expr) -> Expr {
+    let mut out = e.clone();
+    for p in NoiseParameter::ALL {
+        let x = Expr::var(Var::Noise(p, Axis::X));
+        for a in [Axis::Y, Axis::Z] {
+            out = out
+                .substitute(&Var::Noise(p, a), &x)
+                .expect("a monomial substitutes for any power");
+        }
+    }
+    out
 }
 
 fn entry(v: &Vector3<Expr>, a: Axis) -> Expr {
@@ -178,6 +196,14 @@ impl ClaimLine {
                 VectorKind::Bias => entry(&frames::bias_vector(), *a),
                 VectorKind::Acceleration => entry(&frames::acceleration_vector(), *a),
             },
+            Target::Noise {
+                process,
+                platform,
+                row,
+                column,
+            } => noise_covariance(*process, *platform)?
+                .entry(*row, *column)
+                .clone(),
             Target::Integral(f, times) => {
                 let mut s = integrand(f)?;
                 for _ in 0..*times {
@@ -185,6 +211,11 @@ impl ClaimLine {
                 }
                 s.at_time()
             }
+        };
+        let value = if self.assumptions.isotropic {
+            isotropic(&value)
+        } else {
+            value
         };
         Ok(if self.assumptions.ideal {
             ideal_case(&value)
@@ -218,6 +249,10 @@ impl ClaimLine {
                     _ => base,
                 }
             }
+            // (m/s)^2, m^2/s or m^2: ΔV is in m/s, ΔS in m.
+            Target::Noise { row, column, .. } => Dimension::NONE
+                .times(Dimension::VELOCITY, 2)
+                .times(second, i32::from(*row >= 3) + i32::from(*column >= 3)),
             Target::PlatformError(_) | Target::ErrorVector(..) => acc,
             Target::Transform(..) | Target::ErrorMatrix(..) => Dimension::NONE,
             Target::Integral(f, times) => {

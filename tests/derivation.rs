@@ -258,7 +258,7 @@ fn generic(v: &Var) -> Option<f64> {
         Var::Rate => 0.63,
         Var::Time => 100.0 * std::f64::consts::TAU / 0.63,
         Var::Pi => std::f64::consts::PI,
-        Var::Unknown(_) => return None,
+        Var::Noise(..) | Var::Unknown(_) => return None,
     })
 }
 

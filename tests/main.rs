@@ -21,6 +21,7 @@ mod extending;
 mod fuzz;
 mod hostile;
 mod layers;
+mod noise_derivation;
 mod numeric;
 mod paper;
 mod reproduce;

@@ -28,7 +28,7 @@ fn platform_of(path: &Path) -> Result<(NoisePlatform, String), Failure> {
         return Err(Failure::Input(anyhow::anyhow!(
             "{}: derive --noise has no symbolic form for a schedule (`[[platform.stage]]`): \
              only the static platform (`platform.rate = 0`) and continuous rotation are derived symbolically; \
-             the covariance of a schedule is numeric only (`rotmod eval --scenario`)",
+             the covariance of a schedule can only be computed numerically",
             path.display()
         )));
     }
@@ -52,6 +52,16 @@ fn platform_text(p: NoisePlatform) -> &'static str {
     match p {
         NoisePlatform::Static => "static platform, C = I",
         NoisePlatform::Continuous => "continuous rotation, C(t) = R_y(w*t) (12)",
+    }
+}
+
+fn process_latex(p: NoiseProcess) -> &'static str {
+    match p {
+        NoiseProcess::White => "white noise, $E\\,n(t)n(s) = N^2\\delta(t - s)$",
+        NoiseProcess::GaussMarkov => {
+            "Gauss--Markov bias, stationary, $E\\,b(t)b(s) = \\sigma^2 e^{-|t - s|/\\tau}$"
+        }
+        NoiseProcess::RandomWalk => "bias random walk from 0, $E\\,b(t)b(s) = K^2\\min(t, s)$",
     }
 }
 
@@ -110,10 +120,7 @@ fn latex(platforms: &[NoisePlatform], source: &str) -> String {
     for &platform in platforms {
         out.push_str(&format!("\n\\paragraph{{{}}}\n", platform_latex(platform)));
         for process in NoiseProcess::ALL {
-            out.push_str(&format!(
-                "\n\\subparagraph{{{}}}\n",
-                escape(process.describe())
-            ));
+            out.push_str(&format!("\n\\subparagraph{{{}}}\n", process_latex(process)));
             match noise_covariance(process, platform) {
                 Err(e) => out.push_str(&format!(
                     "Not available symbolically: {}.\n",

@@ -112,7 +112,7 @@ impl NoisePlatform {
 pub enum NoiseDerivationError {
     /// The Gauss–Markov bias under rotation needs e^{(−1/τ ± iω)t}.
     #[error(
-        "the Gauss-Markov covariance under rotation has no symbolic form in rotmod: it needs exp(-T/tau) times cos/sin(w*T), and the algebra has no exponential atom; `rotmod eval` gives it numerically"
+        "the Gauss-Markov covariance under rotation has no symbolic form in rotmod: it needs exp(-T/tau) times cos/sin(w*T), and the algebra has no exponential atom (it can only be computed numerically)"
     )]
     GaussMarkovRotating,
 }

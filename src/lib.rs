@@ -35,8 +35,9 @@ pub use algebra::latex::Latex;
 pub use algebra::limits::{
     LimitError, MAX_DEPTH, MAX_DIGITS, MAX_EXPANDED_EXPONENT, MAX_MULTIPLE, MAX_POWER, MAX_TERMS,
 };
+pub use algebra::noise_symbol::NoiseParameter;
 pub use algebra::parse::{ParseError, ParseErrorKind};
-pub use algebra::symbol::{Angle, Axis, Dimension, NoiseParameter, Source, Var};
+pub use algebra::symbol::{Angle, Axis, Dimension, Source, Var};
 
 // Layer 2: the model.
 pub use model::derivation::{CheckError, Derivation, ErrorMatrices, derive, static_errors};

@@ -10,6 +10,7 @@ pub(crate) mod display;
 pub(crate) mod expr;
 pub(crate) mod latex;
 pub(crate) mod limits;
+pub(crate) mod noise_symbol;
 pub(crate) mod ops;
 pub(crate) mod parse;
 pub(crate) mod series;

@@ -12,6 +12,8 @@
 
 use std::fmt;
 
+use crate::algebra::noise_symbol::NoiseParameter;
+
 /// An axis of the block, platform or instrument frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Axis {
@@ -82,73 +84,6 @@ pub enum Var {
     Pi,
     /// An explicit unknown of a claim (an illegible factor), dimensionless.
     Unknown(String),
-}
-
-/// Which noise parameter a [`Var::Noise`] is, per axis of the block.
-///
-/// The ASCII names, as claims write them: `N_x` (white noise, the root of
-/// its two-sided density N² = (VRW/60)², m/s/√s), `sigma_x` (steady-state σ
-/// of the Gauss–Markov bias, m/s²), `tau_x` (its correlation time, s), `K_x`
-/// (the bias random walk, Var b(t) = K²t, m/s^(5/2)) and `E_x`, which
-/// stands for e^{−T/τ_x} in the hand-derived Gauss–Markov forms (the
-/// algebra has no exponential atom: `E_x` is not differentiated or
-/// integrated, only evaluated).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum NoiseParameter {
-    /// N, white acceleration noise, m/s/√s.
-    White,
-    /// σ, Gauss–Markov bias instability, m/s².
-    Instability,
-    /// τ, Gauss–Markov correlation time, s.
-    CorrelationTime,
-    /// K, bias random walk, m/s^(5/2).
-    Walk,
-    /// E = e^{−T/τ}, dimensionless.
-    Decay,
-}
-
-impl NoiseParameter {
-    /// Every parameter.
-    pub const ALL: [NoiseParameter; 5] = [
-        NoiseParameter::White,
-        NoiseParameter::Instability,
-        NoiseParameter::CorrelationTime,
-        NoiseParameter::Walk,
-        NoiseParameter::Decay,
-    ];
-
-    /// The ASCII name before `_axis`: `N`, `sigma`, `tau`, `K`, `E`.
-    pub fn name(self) -> &'static str {
-        match self {
-            NoiseParameter::White => "N",
-            NoiseParameter::Instability => "sigma",
-            NoiseParameter::CorrelationTime => "tau",
-            NoiseParameter::Walk => "K",
-            NoiseParameter::Decay => "E",
-        }
-    }
-
-    /// Physical dimension.
-    pub fn dimension(self) -> Dimension {
-        match self {
-            NoiseParameter::White => Dimension::new(1, -2).with_half_second(),
-            NoiseParameter::Instability => Dimension::ACCELERATION,
-            NoiseParameter::CorrelationTime => Dimension::new(0, 1),
-            NoiseParameter::Walk => Dimension::new(1, -3).with_half_second(),
-            NoiseParameter::Decay => Dimension::NONE,
-        }
-    }
-
-    fn latex(self, a: Axis) -> String {
-        let x = a.letter();
-        match self {
-            NoiseParameter::White => format!("N_{{{x}}}"),
-            NoiseParameter::Instability => format!("\\sigma_{{{x}}}"),
-            NoiseParameter::CorrelationTime => format!("\\tau_{{{x}}}"),
-            NoiseParameter::Walk => format!("K_{{{x}}}"),
-            NoiseParameter::Decay => format!("{{e^{{-T/\\tau_{{{x}}}}}}}"),
-        }
-    }
 }
 
 impl Var {

@@ -32,7 +32,8 @@
 
 use nalgebra::Vector3;
 
-use crate::algebra::symbol::{Axis, NoiseParameter};
+use crate::algebra::noise_symbol::NoiseParameter;
+use crate::algebra::symbol::Axis;
 use serde::Deserialize;
 
 /// The accelerometers' noise, per axis of the block.

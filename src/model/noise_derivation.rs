@@ -32,7 +32,8 @@
 use nalgebra::{Matrix3, SMatrix};
 
 use crate::algebra::expr::Expr;
-use crate::algebra::symbol::{Axis, NoiseParameter, Var};
+use crate::algebra::noise_symbol::NoiseParameter;
+use crate::algebra::symbol::{Axis, Var};
 use crate::model::frames::{Convention, instrument_to_platform};
 use crate::model::signal::Signal;
 

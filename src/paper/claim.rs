@@ -34,8 +34,9 @@ use std::str::FromStr;
 use crate::algebra::expr::{DimensionError, Expr};
 use crate::algebra::parse::ParseError;
 use crate::algebra::symbol::{Axis, Dimension};
-use crate::model::noise_derivation::{NOISE_LABELS, NoisePlatform, NoiseProcess};
+use crate::model::noise_derivation::{NoisePlatform, NoiseProcess};
 pub use crate::paper::assumptions::Assumptions;
+use crate::paper::noise_claim;
 
 /// Which quantity of the model a claim is about.
 #[derive(Clone, Debug, PartialEq)]
@@ -82,29 +83,11 @@ pub enum Target {
         process: NoiseProcess,
         /// The platform.
         platform: NoisePlatform,
-        /// Row, 0-based in the order of [`NOISE_LABELS`].
+        /// Row, 0-based in the order of [`NOISE_LABELS`](crate::NOISE_LABELS).
         row: usize,
         /// Column, likewise.
         column: usize,
     },
-}
-
-/// Parses `(PROCESS, PLATFORM)[ROW, COL]`, after `noise`.
-fn noise_target(rest: &str) -> Option<Target> {
-    let (args, ix) = rest.strip_prefix('(')?.split_once(')')?;
-    let (process, platform) = args.split_once(',')?;
-    let (row, column) = ix
-        .trim()
-        .strip_prefix('[')?
-        .strip_suffix(']')?
-        .split_once(',')?;
-    let label = |s: &str| NOISE_LABELS.iter().position(|l| *l == s.trim());
-    Some(Target::Noise {
-        process: NoiseProcess::from_name(process.trim())?,
-        platform: NoisePlatform::from_name(platform.trim())?,
-        row: label(row)?,
-        column: label(column)?,
-    })
 }
 
 /// Which error a [`Target::Error`] is about.
@@ -304,7 +287,7 @@ impl FromStr for Target {
             }
         }
         if let Some(rest) = s.strip_prefix("noise") {
-            return noise_target(rest).ok_or_else(bad);
+            return noise_claim::target(rest).ok_or_else(bad);
         }
         if let Some(rest) = s.strip_prefix("cycle(") {
             let (scheme, rest) = rest.split_once(").").ok_or_else(bad)?;

@@ -4,7 +4,8 @@
 use nalgebra::Vector3;
 
 use crate::algebra::expr::Expr;
-use crate::algebra::symbol::{Angle, Axis, Dimension, NoiseParameter, Var};
+use crate::algebra::noise_symbol::NoiseParameter;
+use crate::algebra::symbol::{Angle, Axis, Dimension, Var};
 use crate::model::derivation::{Derivation, ErrorMatrices, derive, static_errors};
 use crate::model::frames::{self, AngleTreatment, Convention, Periods, Variant};
 use crate::model::noise_derivation::{NoiseDerivationError, noise_covariance};

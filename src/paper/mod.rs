@@ -10,6 +10,7 @@ pub(crate) mod claim;
 pub(crate) mod claim_eval;
 pub(crate) mod claims;
 pub(crate) mod counts;
+mod noise_claim;
 pub(crate) mod solve;
 pub(crate) mod table2;
 pub(crate) mod verdict;

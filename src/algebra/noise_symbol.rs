@@ -1,5 +1,5 @@
 //! The noise parameters of the accelerometers as symbols of the algebra
-//! ([`Var::Noise`](crate::Var::Noise)), with their dimensions (half powers of the second) and
+//! ([`Var::Noise`](crate::algebra::symbol::Var::Noise)), with their dimensions (half powers of the second) and
 //! LaTeX.
 //!
 //! ```
@@ -12,7 +12,7 @@
 
 use crate::algebra::symbol::{Axis, Dimension};
 
-/// Which noise parameter a [`Var::Noise`](crate::Var::Noise) is, per axis of the block.
+/// Which noise parameter a [`Var::Noise`](crate::algebra::symbol::Var::Noise) is, per axis of the block.
 ///
 /// The ASCII names, as claims write them: `N_x` (white noise, the root of
 /// its two-sided density N² = (VRW/60)², m/s/√s), `sigma_x` (steady-state σ

@@ -83,7 +83,7 @@ pub enum Target {
         process: NoiseProcess,
         /// The platform.
         platform: NoisePlatform,
-        /// Row, 0-based in the order of [`NOISE_LABELS`](crate::NOISE_LABELS).
+        /// Row, 0-based in the order of [`NOISE_LABELS`](crate::model::noise_derivation::NOISE_LABELS).
         row: usize,
         /// Column, likewise.
         column: usize,

@@ -35,6 +35,7 @@ pub use algebra::latex::Latex;
 pub use algebra::limits::{
     LimitError, MAX_DEPTH, MAX_DIGITS, MAX_EXPANDED_EXPONENT, MAX_MULTIPLE, MAX_POWER, MAX_TERMS,
 };
+pub use algebra::noise_symbol::NoiseParameter;
 pub use algebra::parse::{ParseError, ParseErrorKind};
 pub use algebra::symbol::{Angle, Axis, Dimension, Source, Var};
 
@@ -47,6 +48,10 @@ pub use model::frames::{
     static_acceleration_error,
 };
 pub use model::noise::Noise;
+pub use model::noise_derivation::{
+    NOISE_LABELS, NoiseCovariance, NoiseDerivationError, NoisePlatform, NoiseProcess,
+    noise_covariance,
+};
 pub use model::scenario::{MAX_FILE_SIZE, PAPER_EXPERIMENT, Scenario, ScenarioError};
 pub use model::schedule::{Motion, Platform, Schedule, ScheduleError, Segment, Stage};
 pub use model::schedule_derivation::{

@@ -73,10 +73,11 @@ pub use numeric::schedule_orientation::{
     ScheduleOrientation, ScheduleRunError, SegmentOrientation,
 };
 pub use numeric::schedule_quadrature::{error_matrices, integrate_schedule};
-pub use numeric::schedule_simulate::simulate_schedule;
+pub use numeric::schedule_simulate::{fastest_turn, simulate_schedule};
 pub use numeric::simulate::{
-    Ensemble, MonteCarlo, Rows, SAMPLE_RATE, Sample, Sampling, Series, SimulateError, Simulation,
-    Spread, monte_carlo, simulate,
+    Ensemble, MaximumSummary, MonteCarlo, NoiseMaxima, PROGRESS_TICK, Peaks, Progress, Quantiles,
+    Reach, Rows, SAMPLE_RATE, Sample, Sampling, Series, SimulateError, Simulation, Spread,
+    monte_carlo, monte_carlo_with, noise_maxima, simulate,
 };
 pub use numeric::sources::{NUMERIC_SOURCES, block_error_numeric, source_error};
 

@@ -9,12 +9,11 @@
 mod describe;
 mod work;
 
-use std::convert::Infallible;
 use std::io::{self, BufWriter, Write};
 
 use anyhow::anyhow;
 
-use rotmod::{Ensemble, Model, MonteCarlo, Sampling, Scenario, SimulateError, Simulation};
+use rotmod::{Model, MonteCarlo, Sampling, Scenario, SimulateError, Simulation};
 
 use super::Failure;
 use super::args::{SimulateArgs, SimulateFormat};
@@ -42,17 +41,25 @@ fn written(result: io::Result<()>) -> Result<String, Failure> {
     }
 }
 
-/// What a coarse sampling does to the result, in words (empty when fine).
+/// What a coarse sampling does to the result, in words (empty when fine):
+/// against ω for continuous rotation, the fastest turn's rate for a
+/// schedule (a turn is a rotation at that rate while it lasts).
 fn coarseness(scenario: &Scenario, sampling: &Sampling) -> Vec<String> {
-    let Some(per_period) = sampling.samples_per_period(scenario.rate) else {
+    let (rate, what) = match &scenario.schedule {
+        None => (scenario.rate, "the rotation"),
+        Some(schedule) => match rotmod::fastest_turn(schedule) {
+            Some(rate) => (rate, "the fastest turn of the schedule"),
+            None => return Vec::new(),
+        },
+    };
+    let Some(per_period) = sampling.samples_per_period(rate) else {
         return Vec::new();
     };
     if per_period >= SAMPLES_PER_PERIOD {
         return Vec::new();
     }
     let head = format!(
-        "{per_period:.3} samples per period of the rotation (w = {} rad/s, step h = {} s), fewer than {SAMPLES_PER_PERIOD}",
-        scenario.rate,
+        "{per_period:.3} samples per period of {what} (w = {rate} rad/s, step h = {} s), fewer than {SAMPLES_PER_PERIOD}",
         sampling.step()
     );
     let percent =
@@ -67,8 +74,8 @@ fn coarseness(scenario: &Scenario, sampling: &Sampling) -> Vec<String> {
         ),
         (true, None) => "; those at 2w (scale factor, non-orthogonality) are aliased".to_string(),
     };
-    let rotated = sampling.harmonic_error(2.0 * scenario.rate);
-    vec![match sampling.harmonic_error(scenario.rate) {
+    let rotated = sampling.harmonic_error(2.0 * rate);
+    vec![match sampling.harmonic_error(rate) {
         Some(e) => format!(
             "{head}: the trapezoidal rule shrinks the terms oscillating at w by {} (1 - x·cot x with x = wh/2, about (wh)^2/12 and (wh)^2/6){}",
             percent(e),
@@ -94,7 +101,9 @@ fn explain(e: SimulateError, args: &SimulateArgs) -> Failure {
             format!("--points {points} with {path}: {e}; lower --points or raise --rate")
         }
         SimulateError::NoRuns => format!("--runs 0: {e}"),
-        SimulateError::NotFinite { .. } => format!("{path}: {e}"),
+        SimulateError::NotFinite { .. } | SimulateError::NoNoise | SimulateError::Schedule(_) => {
+            format!("{path}: {e}")
+        }
     })
 }
 
@@ -103,14 +112,6 @@ fn explain(e: SimulateError, args: &SimulateArgs) -> Failure {
 pub fn simulate(args: &SimulateArgs) -> Result<String, Failure> {
     let path = args.scenario.as_path();
     let scenario = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
-    if scenario.schedule.is_some() {
-        return Err(Failure::Input(anyhow::anyhow!(
-            "{}: simulate takes continuous rotation (`platform.rate`) only; for a schedule, \
-             `rotmod eval` gives its closed forms and `cargo test` runs its simulation \
-             (rotmod::simulate_schedule) against them",
-            path.display()
-        )));
-    }
     let model: Model = args.model.into();
     let sampling = Sampling::new(scenario.duration, args.rate).map_err(|e| explain(e, args))?;
     let runs = match args.runs {
@@ -136,7 +137,8 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, Failure> {
     for w in &warnings {
         eprintln!("warning: {w}");
     }
-    let estimate = Estimate::measure(&scenario, model, &sampling, runs);
+    let estimate =
+        Estimate::measure(&scenario, model, &sampling, runs).map_err(|e| explain(e, args))?;
     if estimate.too_long() && !args.force {
         return Err(input(format!(
             "simulate: {estimate}: over the limit of an hour; pass --force to run it anyway, or lower --rate{}",
@@ -194,7 +196,9 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, Failure> {
     }
 }
 
-/// The spread at T over `runs` runs.
+/// The spread at T over `runs` runs, in parallel (rayon's pool: one
+/// thread per core, or `RAYON_NUM_THREADS`), the bar advanced from every
+/// thread.
 fn ensemble(
     scenario: &Scenario,
     model: Model,
@@ -202,16 +206,7 @@ fn ensemble(
     runs: u64,
     bar: &indicatif::ProgressBar,
 ) -> Result<MonteCarlo, SimulateError> {
-    let mut ensemble = Ensemble::default();
-    for run in 0..runs {
-        let simulation = Simulation::new(scenario, model, sampling, run);
-        let end = drive(simulation, bar, |_| Ok::<_, Infallible>(()))
-            .unwrap_or_else(|never| match never {})
-            .expect("a sampling has samples");
-        end.check_finite()?;
-        ensemble.add(&end);
-    }
-    ensemble.summary()
+    rotmod::monte_carlo_with(scenario, model, sampling, runs, &|n| bar.inc(n))
 }
 
 /// Why writing the series stopped: the output, or the simulation.
@@ -247,7 +242,8 @@ fn series(
     if let Err(e) = head {
         return Ok(Err(e));
     }
-    let ran = drive(Simulation::new(scenario, model, sampling, 0), bar, |s| {
+    let simulation = Simulation::new(scenario, model, sampling, 0)?;
+    let ran = drive(simulation, bar, |s| {
         if rows.next_if_eq(&s.index).is_none() {
             return Ok(());
         }

@@ -11,7 +11,10 @@
 //! ΔS are integrated by the trapezoidal rule (second order). The
 //! integrand's kinks at segment boundaries cost O(h²) each, so the order
 //! stays 2; it is exactly the smooth-case constant when the boundaries fall
-//! on samples. No noise: this is the deterministic check of the schedule.
+//! on samples. No noise: this is the deterministic check of the schedule
+//! against its closed forms. A schedule *scenario*, noise included, runs
+//! sample by sample through [`Simulation`](crate::numeric::simulate::Simulation)
+//! (`rotmod simulate`), on the same [`Cursor`].
 //!
 //! ```
 //! use rotmod::{Axis, Model, Parameters, Schedule, Stage, simulate_schedule};
@@ -33,18 +36,31 @@ use crate::numeric::sources::block_error_numeric;
 
 /// Walks the schedule forward in time: the current cycle, its start matrix
 /// R_cᵏ and the current segment, so each sample costs one segment
-/// evaluation and no search.
-struct Cursor<'a> {
-    orientation: &'a ScheduleOrientation<f64>,
+/// evaluation and no search. [`Simulation`](crate::numeric::simulate::Simulation)
+/// uses it for a schedule scenario, noise included.
+#[derive(Clone, Debug)]
+pub(crate) struct Cursor {
+    orientation: ScheduleOrientation<f64>,
     cycle: u64,
     start: Matrix3<f64>,
     segment: usize,
 }
 
-impl Cursor<'_> {
+impl Cursor {
+    /// The cursor at t = 0 of `schedule` with the angle error `angle_error`
+    /// (C̃ exact, (14)): an error for Δφ ≠ 0 with a turn off y.
+    pub(crate) fn new(schedule: &Schedule, angle_error: f64) -> Result<Cursor, ScheduleRunError> {
+        Ok(Cursor {
+            orientation: ScheduleOrientation::new(schedule, angle_error, AngleTreatment::Exact)?,
+            cycle: 0,
+            start: Matrix3::identity(),
+            segment: 0,
+        })
+    }
+
     /// (C, C̃) at t, no earlier than the previous call's t.
-    fn at(&mut self, t: f64) -> (Matrix3<f64>, Matrix3<f64>) {
-        let o = self.orientation;
+    pub(crate) fn at(&mut self, t: f64) -> (Matrix3<f64>, Matrix3<f64>) {
+        let o = &self.orientation;
         let length = o.cycle();
         let mut tau = t - self.cycle as f64 * length;
         while tau >= length {
@@ -62,6 +78,18 @@ impl Cursor<'_> {
         let (c, back) = s.at(local);
         (c * self.start, self.start.transpose() * back)
     }
+}
+
+/// The fastest turn of `schedule`, rad/s (`None` when it only dwells): what
+/// limits the samples per period of a simulation, as ω does for continuous
+/// rotation.
+pub fn fastest_turn(schedule: &Schedule) -> Option<f64> {
+    schedule
+        .stages()
+        .iter()
+        .map(|s| s.rate().abs())
+        .filter(|rate| *rate > 0.0)
+        .reduce(f64::max)
 }
 
 /// Simulates `schedule` for `duration` s at `sample_rate` Hz, keeping about
@@ -82,7 +110,7 @@ pub fn simulate_schedule(
     if !(sample_rate.is_finite() && sample_rate > 0.0) {
         return Err(ScheduleRunError::SampleRate { value: sample_rate });
     }
-    let orientation = ScheduleOrientation::new(schedule, p.angle_error, AngleTreatment::Exact)?;
+    let mut cursor = Cursor::new(schedule, p.angle_error)?;
     let steps = (duration * sample_rate).ceil() as usize;
     let step = if steps > 0 {
         duration / steps as f64
@@ -91,12 +119,6 @@ pub fn simulate_schedule(
     };
     let keep_every = (steps / points.max(1)).max(1);
     let truth = Vector3::from(p.acceleration);
-    let mut cursor = Cursor {
-        orientation: &orientation,
-        cycle: 0,
-        start: Matrix3::identity(),
-        segment: 0,
-    };
     let mut error_at = |t: f64| -> Vector3<f64> {
         let (to_block, back) = cursor.at(t);
         let ideal = to_block * truth;

@@ -27,18 +27,23 @@
 //! samples internally at 2000 Hz and outputs 125-2000 Hz).
 
 mod ensemble;
+mod maxima;
 mod noise;
+mod parallel;
 mod sampling;
 
-pub use ensemble::{Ensemble, MonteCarlo, Spread, monte_carlo};
+pub use ensemble::{Ensemble, MonteCarlo, Spread, monte_carlo, monte_carlo_with};
+pub use maxima::{MaximumSummary, NoiseMaxima, Peaks, Quantiles, Reach, noise_maxima};
+pub use parallel::{PROGRESS_TICK, Progress};
 pub use sampling::{Rows, Sampling, SimulateError};
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::scenario::Scenario;
 use crate::numeric::orientation::Turntable;
 use crate::numeric::quadrature::Parameters;
+use crate::numeric::schedule_simulate::Cursor;
 use crate::numeric::sources::block_error_numeric;
 use noise::NoiseSource;
 
@@ -97,14 +102,30 @@ fn parameters(scenario: &Scenario) -> Parameters<f64> {
     p
 }
 
+/// How the block moves: (C, C̃) at t.
+enum Orientation {
+    /// Continuous rotation at ω about y.
+    Turntable { table: Turntable<f64>, omega: f64 },
+    /// A rotation schedule, walked forward sample by sample.
+    Schedule(Cursor),
+}
+
+impl Orientation {
+    fn at(&mut self, t: f64) -> (Matrix3<f64>, Matrix3<f64>) {
+        match self {
+            Orientation::Turntable { table, omega } => table.at_phase(*omega * t),
+            Orientation::Schedule(cursor) => cursor.at(t),
+        }
+    }
+}
+
 /// One run, sample after sample: an iterator over every [`Sample`] of its
 /// [`Sampling`], t = 0 first and t = T last, in constant memory.
 pub struct Simulation {
     sampling: Sampling,
     model: Model,
     errors: Parameters<f64>,
-    table: Turntable<f64>,
-    omega: f64,
+    orientation: Orientation,
     truth: Vector3<f64>,
     noise: Option<NoiseSource>,
     next: u64,
@@ -114,18 +135,33 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Run `run` of `scenario` (the noise seed is offset by `run`).
-    pub fn new(scenario: &Scenario, model: Model, sampling: &Sampling, run: u64) -> Simulation {
-        Simulation {
+    /// Run `run` of `scenario` (the noise seed is offset by `run`), under
+    /// continuous rotation or its schedule. An error for a schedule with
+    /// Δφ ≠ 0 and a turn off y (which [`Scenario::parse`] already refuses).
+    pub fn new(
+        scenario: &Scenario,
+        model: Model,
+        sampling: &Sampling,
+        run: u64,
+    ) -> Result<Simulation, SimulateError> {
+        let orientation = match &scenario.schedule {
+            Some(schedule) => Orientation::Schedule(
+                Cursor::new(schedule, scenario.angle_error).map_err(SimulateError::Schedule)?,
+            ),
+            None => Orientation::Turntable {
+                table: Turntable {
+                    rate: scenario.rate,
+                    angle_error: scenario.angle_error,
+                    angle: AngleTreatment::Exact,
+                },
+                omega: scenario.rate,
+            },
+        };
+        Ok(Simulation {
             sampling: *sampling,
             model,
             errors: parameters(scenario),
-            table: Turntable {
-                rate: scenario.rate,
-                angle_error: scenario.angle_error,
-                angle: AngleTreatment::Exact,
-            },
-            omega: scenario.rate,
+            orientation,
             truth: scenario.acceleration,
             noise: scenario
                 .noise
@@ -135,13 +171,13 @@ impl Simulation {
             velocity: Vector3::zeros(),
             position: Vector3::zeros(),
             acceleration: Vector3::zeros(),
-        }
+        })
     }
 
     /// The error of the acceleration at `t`, the sample `dt` s after the
     /// previous one (`None`: a whole step).
     fn error_at(&mut self, t: f64, dt: Option<f64>) -> Vector3<f64> {
-        let (to_block, back) = self.table.at_phase(self.omega * t);
+        let (to_block, back) = self.orientation.at(t);
         let ideal = to_block * self.truth;
         let mut measured = ideal + block_error_numeric(&self.errors, &ideal);
         if let Some(n) = self.noise.as_mut() {
@@ -215,7 +251,7 @@ pub fn simulate(
     let sampling = Sampling::new(scenario.duration, sample_rate)?;
     let mut rows = sampling.rows(points)?.peekable();
     let mut series = Series::default();
-    for sample in Simulation::new(scenario, model, &sampling, run) {
+    for sample in Simulation::new(scenario, model, &sampling, run)? {
         if rows.next_if_eq(&sample.index).is_some() {
             sample.check_finite()?;
             series.time.push(sample.time);

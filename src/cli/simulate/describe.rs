@@ -62,8 +62,12 @@ impl Description {
         add(
             "dphi",
             json!("exact"),
-            "dphi: exact (the simulation resolves with the measured angle w·t + dphi, eq. (14))"
-                .to_string(),
+            if run.scenario.schedule.is_some() {
+                "dphi: exact (the simulation resolves with the measured orientation of the schedule, its turns about y measured + dphi, eq. (14))"
+            } else {
+                "dphi: exact (the simulation resolves with the measured angle w·t + dphi, eq. (14))"
+            }
+            .to_string(),
         );
         let last = if s.last_step() < s.step() {
             format!(", the last step {} s", s.last_step())

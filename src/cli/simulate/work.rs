@@ -5,7 +5,7 @@ use std::io::IsTerminal;
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use rotmod::{Model, Sample, Sampling, Scenario, Simulation};
+use rotmod::{Model, Sample, Sampling, Scenario, SimulateError, Simulation};
 
 /// Work estimated above this (an hour) is refused without `--force`.
 pub const LIMIT: Duration = Duration::from_secs(3600);
@@ -16,14 +16,16 @@ pub const LIMIT: Duration = Duration::from_secs(3600);
 const BATCHES: usize = 5;
 const BATCH: u64 = 20_000;
 
-/// The progress bar advances every this many samples: its cost stays
-/// negligible against the samples' own.
-const TICK: u64 = 1 << 16;
+/// The progress bar advances every this many samples, as the library's
+/// Monte-Carlo advances it.
+const TICK: u64 = rotmod::PROGRESS_TICK;
 
 /// The work of a simulation: samples × runs and the time it should take.
 pub struct Estimate {
     pub samples: u64,
     pub runs: u64,
+    /// The threads the runs share (1 for a single run, which is sequential).
+    pub threads: usize,
     pub per_sample: Duration,
     /// `None`: measured on the whole run.
     pub batches: Option<usize>,
@@ -31,9 +33,15 @@ pub struct Estimate {
 
 impl Estimate {
     /// Times the first samples of run 0 of this very scenario, model and
-    /// rate (noise included): the whole run when it is short.
-    pub fn measure(scenario: &Scenario, model: Model, sampling: &Sampling, runs: u64) -> Estimate {
-        let mut simulation = Simulation::new(scenario, model, sampling, 0);
+    /// rate (noise included): the whole run when it is short. The runs of
+    /// a Monte-Carlo share rayon's threads.
+    pub fn measure(
+        scenario: &Scenario,
+        model: Model,
+        sampling: &Sampling,
+        runs: u64,
+    ) -> Result<Estimate, SimulateError> {
+        let mut simulation = Simulation::new(scenario, model, sampling, 0)?;
         let mut time = |n: u64| {
             let start = Instant::now();
             std::hint::black_box(simulation.by_ref().take(n as usize).last());
@@ -48,12 +56,18 @@ impl Estimate {
             costs.sort();
             (costs[BATCHES / 2], Some(BATCHES))
         };
-        Estimate {
+        let threads = if runs > 1 {
+            rayon::current_num_threads().clamp(1, usize::try_from(runs).unwrap_or(usize::MAX))
+        } else {
+            1
+        };
+        Ok(Estimate {
             samples,
             runs,
+            threads,
             per_sample,
             batches,
-        }
+        })
     }
 
     /// Samples × runs.
@@ -61,9 +75,11 @@ impl Estimate {
         self.samples as f64 * self.runs as f64
     }
 
-    /// The estimated time, s.
+    /// The estimated wall time, s: the runs spread over the threads (whole
+    /// runs per thread, the last round maybe not full).
     pub fn seconds(&self) -> f64 {
-        self.per_sample.as_secs_f64() * self.total()
+        let rounds = self.runs.div_ceil(self.threads as u64);
+        self.per_sample.as_secs_f64() * self.samples as f64 * rounds as f64
     }
 
     pub fn too_long(&self) -> bool {
@@ -75,7 +91,14 @@ impl std::fmt::Display for Estimate {
     fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
         write!(f, "{} samples", self.samples)?;
         if self.runs > 1 {
-            write!(f, " × {} runs = {:.3e} samples", self.runs, self.total())?;
+            write!(
+                f,
+                " × {} runs = {:.3e} samples on {} thread{}",
+                self.runs,
+                self.total(),
+                self.threads,
+                if self.threads == 1 { "" } else { "s" }
+            )?;
         }
         write!(
             f,

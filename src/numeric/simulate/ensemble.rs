@@ -1,11 +1,12 @@
 //! Monte-Carlo over sensor noise: the spread of ΔV(T), ΔS(T) over runs
-//! that differ only in their noise seed, accumulated run by run (Welford)
-//! so that no run's result is kept.
+//! that differ only in their noise seed, run in parallel and accumulated
+//! in run order (Welford): only each run's end is kept.
 
 use crate::model::frames::Model;
 use crate::model::scenario::Scenario;
+use crate::numeric::simulate::Sample;
+use crate::numeric::simulate::parallel::{Progress, each_run, run_to_end};
 use crate::numeric::simulate::sampling::{Sampling, SimulateError};
-use crate::numeric::simulate::{Sample, Simulation};
 
 /// The mean and standard deviation of a vector over runs.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -74,25 +75,42 @@ impl Ensemble {
 }
 
 /// Spread of ΔV(T), ΔS(T) over `runs` noisy runs of `scenario` at
-/// `sample_rate` Hz (run k has the noise seed + k). An error for 0 runs,
-/// for a rate that fits no step, or for a non-finite result.
+/// `sample_rate` Hz (run k has the noise seed + k), in parallel over the
+/// cores: see [`monte_carlo_with`].
 pub fn monte_carlo(
     scenario: &Scenario,
     model: Model,
     sample_rate: f64,
     runs: u64,
 ) -> Result<MonteCarlo, SimulateError> {
-    if runs == 0 {
-        return Err(SimulateError::NoRuns);
-    }
     let sampling = Sampling::new(scenario.duration, sample_rate)?;
-    let mut ensemble = Ensemble::default();
-    for run in 0..runs {
-        let end = Simulation::new(scenario, model, &sampling, run)
-            .last()
-            .expect("a sampling has at least two samples");
+    monte_carlo_with(scenario, model, &sampling, runs, &|_| ())
+}
+
+/// Spread of ΔV(T), ΔS(T) over `runs` noisy runs of `scenario` sampled as
+/// `sampling` (run k has the noise seed + k), calling `progress` as the
+/// samples are computed.
+///
+/// The runs go in parallel on rayon's pool (`RAYON_NUM_THREADS`, or one
+/// thread per core); their ends are accumulated in run order, so the result
+/// is the same to the bit whatever the number of threads. An error for 0
+/// runs, for a schedule that cannot be run, or for a non-finite result (the
+/// first failing run's, in run order).
+pub fn monte_carlo_with(
+    scenario: &Scenario,
+    model: Model,
+    sampling: &Sampling,
+    runs: u64,
+    progress: Progress,
+) -> Result<MonteCarlo, SimulateError> {
+    let ends = each_run(scenario, model, sampling, runs, |simulation| {
+        let end = run_to_end(simulation, progress, |_| ());
         end.check_finite()?;
-        ensemble.add(&end);
+        Ok(end)
+    })?;
+    let mut ensemble = Ensemble::default();
+    for end in &ends {
+        ensemble.add(end);
     }
     ensemble.summary()
 }

@@ -21,6 +21,8 @@
 
 use thiserror::Error;
 
+use crate::numeric::schedule_orientation::ScheduleRunError;
+
 /// Why a run cannot be simulated as asked.
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum SimulateError {
@@ -76,6 +78,12 @@ pub enum SimulateError {
     /// A Monte-Carlo of no run.
     #[error("a Monte-Carlo needs at least 1 run")]
     NoRuns,
+    /// A Monte-Carlo of noise alone on a scenario without noise.
+    #[error("the scenario has no [noise] table: there is no noise to simulate")]
+    NoNoise,
+    /// A schedule that cannot be run (Δφ ≠ 0 with a turn off y).
+    #[error(transparent)]
+    Schedule(ScheduleRunError),
     /// The simulated error overflowed.
     #[error("the simulated error is not finite at t = {time} s (an overflow of the inputs)")]
     NotFinite {

@@ -1,0 +1,63 @@
+//! Runs of a Monte-Carlo in parallel over the cores (rayon), deterministic
+//! whatever the thread count: run r draws its own noise from the seed + r,
+//! and the runs' results come back in run order, so a reduction over them
+//! in that order gives the same bits on 1 thread or 64.
+
+use rayon::prelude::*;
+
+use crate::model::frames::Model;
+use crate::model::scenario::Scenario;
+use crate::numeric::simulate::sampling::{Sampling, SimulateError};
+use crate::numeric::simulate::{Sample, Simulation};
+
+/// Samples between two calls of a progress callback: its cost stays
+/// negligible against the samples' own.
+pub const PROGRESS_TICK: u64 = 1 << 16;
+
+/// A progress callback: called with the number of samples simulated since
+/// its previous call, from any thread (every [`PROGRESS_TICK`] samples of a
+/// run, and with the rest at the run's end).
+pub type Progress<'a> = &'a (dyn Fn(u64) + Sync);
+
+/// Runs `simulation` to its end, calling `each` on every sample and
+/// `progress` every [`PROGRESS_TICK`] samples; returns the sample at T.
+pub(super) fn run_to_end(
+    simulation: Simulation,
+    progress: Progress,
+    mut each: impl FnMut(&Sample),
+) -> Sample {
+    let mut last = None;
+    let mut since_tick = 0;
+    for sample in simulation {
+        each(&sample);
+        since_tick += 1;
+        if since_tick == PROGRESS_TICK {
+            progress(PROGRESS_TICK);
+            since_tick = 0;
+        }
+        last = Some(sample);
+    }
+    progress(since_tick);
+    last.expect("a sampling has at least two samples")
+}
+
+/// `f` of every run 0 … `runs` − 1 of `scenario`, in parallel, returned in
+/// run order; the error of the first failing run in run order, if any.
+pub(super) fn each_run<T: Send>(
+    scenario: &Scenario,
+    model: Model,
+    sampling: &Sampling,
+    runs: u64,
+    f: impl Fn(Simulation) -> Result<T, SimulateError> + Sync,
+) -> Result<Vec<T>, SimulateError> {
+    if runs == 0 {
+        return Err(SimulateError::NoRuns);
+    }
+    // Validated once, before the threads start.
+    Simulation::new(scenario, model, sampling, 0)?;
+    let results: Vec<Result<T, SimulateError>> = (0..runs)
+        .into_par_iter()
+        .map(|run| f(Simulation::new(scenario, model, sampling, run)?))
+        .collect();
+    results.into_iter().collect()
+}

@@ -1,6 +1,11 @@
 //! The time-domain simulation against the closed forms, and its noise.
 
+mod chi_square;
 mod cli;
+mod maxima;
+mod parallel;
+mod schedule;
+mod stats;
 
 use rotmod::ClosedForms;
 use rotmod::Scenario;

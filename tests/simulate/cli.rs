@@ -165,8 +165,9 @@ fn the_work_is_estimated_and_refused_over_an_hour() {
     );
     let (code, _, err) = simulate(&path, &["--rate", "100", "--runs", "3"]);
     assert_eq!(code, 0);
+    // The runs share rayon's threads: as many as the cores, at most 3.
     assert!(
-        err.contains("1001 samples × 3 runs = 3.003e3 samples, estimated"),
+        err.contains("1001 samples × 3 runs = 3.003e3 samples on ") && err.contains(", estimated"),
         "{err}"
     );
     // 1e13 samples: days, refused, and the message says how to force it.

@@ -1,0 +1,85 @@
+//! The Monte-Carlo in parallel gives the same bits on any number of
+//! threads, and is the sequential runs reduced in run order.
+
+use rotmod::{Ensemble, Model, Sampling, Scenario, Simulation, monte_carlo, noise_maxima};
+
+fn noisy(platform: &str) -> Scenario {
+    let text = format!(
+        "name = 'parallel'\n[platform]\n{platform}\n\
+         [accelerometers]\nbias = [0.023, -0.004, 0.013]\nscale = [3e-4, -2e-4, 5e-4]\n\
+         nonorthogonality = {{ xy = 1e-4, xz = -2e-4, yx = 3e-4, yz = 1e-4, zx = 2e-4, zy = -1e-4 }}\n\
+         [motion]\nacceleration = [0.3, 9.81, -0.2]\n[run]\nduration = 60.0\n[noise]\n\
+         velocity_random_walk = [0.07, 0.06, 0.05]\nbias_instability = 5e-4\ncorrelation_time = 30.0\n\
+         bias_random_walk = 1e-5\nseed = 99\n"
+    );
+    Scenario::parse(&text, "parallel.toml").unwrap()
+}
+
+fn pool(threads: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+}
+
+/// Every number of a result as its bits.
+fn bits(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|x| x.to_bits()).collect()
+}
+
+#[test]
+fn one_thread_and_three_give_the_same_bits() {
+    let schedule = "angle_error = 0.0\n[[platform.stage]]\naxis = 'z'\nangle = 90.0\nduration = 5.0\ndwell_before = 2.0\ndwell_after = 3.0";
+    for platform in ["rate = 0.63\nangle_error = 0.002", schedule] {
+        let s = noisy(platform);
+        let runs = 24;
+        let results: Vec<_> = [1, 2, 3]
+            .map(|n| pool(n).install(|| monte_carlo(&s, Model::Complete, 50.0, runs).unwrap()))
+            .into_iter()
+            .map(|mc| {
+                let (v, p) = (mc.velocity, mc.position);
+                let sd = [v.sd.unwrap(), p.sd.unwrap()].concat();
+                bits(
+                    &[
+                        v.mean,
+                        p.mean,
+                        sd[..3].try_into().unwrap(),
+                        sd[3..].try_into().unwrap(),
+                    ]
+                    .concat(),
+                )
+            })
+            .collect();
+        assert_eq!(results[0], results[1], "{platform}");
+        assert_eq!(results[0], results[2], "{platform}");
+        // The sequential runs, run k with the seed + k, reduced in order.
+        let sampling = Sampling::new(s.duration, 50.0).unwrap();
+        let mut ensemble = Ensemble::default();
+        for run in 0..runs {
+            let end = Simulation::new(&s, Model::Complete, &sampling, run)
+                .unwrap()
+                .last()
+                .unwrap();
+            ensemble.add(&end);
+        }
+        let sequential = ensemble.summary().unwrap();
+        let parallel = pool(2).install(|| monte_carlo(&s, Model::Complete, 50.0, runs).unwrap());
+        assert_eq!(sequential, parallel);
+        // The maxima too, run by run.
+        let maxima =
+            [1, 2].map(|n| pool(n).install(|| noise_maxima(&s, &sampling, runs, &|_| ()).unwrap()));
+        assert_eq!(maxima[0], maxima[1]);
+    }
+}
+
+#[test]
+fn progress_counts_every_sample_of_every_run() {
+    let s = noisy("rate = 0.63\nangle_error = 0.0");
+    let sampling = Sampling::new(s.duration, 2000.0).unwrap();
+    let counted = std::sync::atomic::AtomicU64::new(0);
+    let add = |n| {
+        counted.fetch_add(n, std::sync::atomic::Ordering::Relaxed);
+    };
+    pool(2).install(|| rotmod::monte_carlo_with(&s, Model::Paper, &sampling, 5, &add).unwrap());
+    assert_eq!(counted.into_inner(), 5 * sampling.samples());
+}

@@ -1,0 +1,104 @@
+//! `rotmod simulate` on a rotation schedule: noise included, the same
+//! output as for continuous rotation, the warning of an undersampled turn,
+//! and the same bytes on one thread or two.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const SCHEDULE: &str = "name = 'schedule'\n[platform]\nangle_error = 0.0\n\
+    [[platform.stage]]\naxis = 'y'\nangle = 180.0\nduration = 2.0\ndwell_before = 1.0\ndwell_after = 1.0\n\
+    [[platform.stage]]\naxis = 'x'\nangle = -90.0\nduration = 1.0\ndwell_before = 0.5\ndwell_after = 0.5\n\
+    [accelerometers]\nbias = [0.023, -0.004, 0.013]\nscale = [3e-4, -2e-4, 5e-4]\n\
+    nonorthogonality = { xy = 1e-4, xz = -2e-4, yx = 3e-4, yz = 1e-4, zx = 2e-4, zy = -1e-4 }\n\
+    [motion]\nacceleration = [0.3, 9.81, -0.2]\n[run]\nduration = 20.0\n";
+
+const NOISE: &str = "[noise]\nvelocity_random_walk = 0.07\nbias_instability = 5e-4\ncorrelation_time = 30.0\nbias_random_walk = 1e-5\nseed = 5\n";
+
+fn file(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("rotmod-schedule-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+/// (exit code, stdout, stderr) of `rotmod simulate --scenario PATH ARGS…`
+/// on `threads` rayon threads.
+fn simulate(path: &Path, args: &[&str], threads: &str) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_rotmod"))
+        .arg("simulate")
+        .arg("--scenario")
+        .arg(path)
+        .args(args)
+        .env("RAYON_NUM_THREADS", threads)
+        .output()
+        .expect("the rotmod binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn a_schedule_is_simulated_with_noise() {
+    // Before: exit 2, "simulate takes continuous rotation only".
+    let path = file("noisy.toml", &(SCHEDULE.to_string() + NOISE));
+    let (code, out, err) = simulate(&path, &["--rate", "100", "--points", "3"], "1");
+    assert_eq!(code, 0, "{err}");
+    assert!(!err.contains("warning"), "{err}");
+    assert!(
+        out.contains(
+            "\n# dphi: exact (the simulation resolves with the measured orientation of the schedule"
+        ),
+        "{out}"
+    );
+    assert!(out.contains("\n# noise: on ("), "{out}");
+    assert!(out.contains("\nt,dV_x,dV_y,dV_z,dS_x,dS_y,dS_z\n"), "{out}");
+    let last = out.lines().last().unwrap();
+    assert!(last.starts_with("20,"), "{out}");
+    // Noise changes the run: the same schedule without it ends elsewhere,
+    // and a Monte-Carlo of it has a spread.
+    let quiet = file("quiet.toml", SCHEDULE);
+    let (_, quiet_out, _) = simulate(&quiet, &["--rate", "100", "--points", "3"], "1");
+    assert_ne!(quiet_out.lines().last().unwrap(), last);
+    let (code, json, err) = simulate(
+        &path,
+        &["--rate", "100", "--runs", "6", "--format", "json"],
+        "1",
+    );
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert!(v["dV_sd"][0].as_f64().unwrap() > 0.0, "{v}");
+    assert_eq!(v["runs"], 6);
+    // One thread or two: the same bytes.
+    let (_, twice, _) = simulate(
+        &path,
+        &["--rate", "100", "--runs", "6", "--format", "json"],
+        "2",
+    );
+    assert_eq!(json, twice);
+}
+
+#[test]
+fn an_undersampled_turn_is_warned_of() {
+    // The fastest turn, 180° in 2 s (π/2 rad/s), at 2 Hz: 8 samples per
+    // period of that rate, fewer than 20.
+    let path = file("coarse.toml", SCHEDULE);
+    let (code, out, err) = simulate(&path, &["--rate", "2", "--points", "3"], "1");
+    assert_eq!(code, 0, "{err}");
+    let warning = "warning: 8.000 samples per period of the fastest turn of the schedule (w = 1.5707963267948966 rad/s, step h = 0.5 s), fewer than 20";
+    assert!(err.contains(warning), "{err}");
+    assert!(out.contains(&format!("# {warning}")), "{out}");
+    // A schedule that only dwells turns at no rate: no warning.
+    let still = SCHEDULE
+        .replace("angle = 180.0", "angle = 0.0")
+        .replace("angle = -90.0", "angle = 0.0");
+    let (code, _, err) = simulate(
+        &file("still.toml", &still),
+        &["--rate", "2", "--points", "3"],
+        "1",
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(!err.contains("warning"), "{err}");
+}

@@ -156,11 +156,8 @@ fn the_special_functions_meet_their_identities() {
     }
     assert!((ln_gamma(0.5) - std::f64::consts::PI.sqrt().ln()).abs() < 1e-14);
     // P(1, x) = 1 − e^{−x}, both branches: 1e-14.
-    for x in [0.1, 1.0, 1.9, 2.1, 5.0, 30.0] {
-        assert!(
-            (gamma_p(1.0, x) - (1.0 - (-x as f64).exp())).abs() < 1e-14,
-            "{x}"
-        );
+    for x in [0.1f64, 1.0, 1.9, 2.1, 5.0, 30.0] {
+        assert!((gamma_p(1.0, x) - (1.0 - (-x).exp())).abs() < 1e-14, "{x}");
     }
     // Φ(0) = 1/2, Φ(−z) = 1 − Φ(z), and the 97.5% point ~1.95996.
     assert_eq!(normal_cdf(0.0), 0.5);
@@ -168,8 +165,8 @@ fn the_special_functions_meet_their_identities() {
     assert!((normal_quantile(0.975) - 1.959_964).abs() < 1e-6);
     // The chi-square law with 2 degrees of freedom is exponential: its
     // quantile p is −2 ln(1 − p), exactly; 1e-12 relative.
-    for p in [0.0005, 0.5, 0.9995] {
-        let exact = -2.0 * (1.0 - p as f64).ln();
+    for p in [0.0005f64, 0.5, 0.9995] {
+        let exact = -2.0 * (1.0 - p).ln();
         assert!(
             (chi_square_quantile(p, 2.0) / exact - 1.0).abs() < 1e-12,
             "{p}"

@@ -2,11 +2,18 @@
 //! Targets: numerical verification of every entry at 1e4 periods in
 //! double-double under 2 s; a 90-minute simulated run at the default
 //! sample rate under 1 s; the schedule quadrature of a 90-minute run of the
-//! 16-position dual-axis scheme (issue 11's `eval` target: under 20 ms).
+//! 16-position dual-axis scheme (issue 11's `eval` target: under 20 ms);
+//! the Monte-Carlo's speed-up on 2 threads against 1 (issue 12: ≥ 1.8× on
+//! a 2-core machine). `cargo bench --bench numeric -- monte-carlo` runs the
+//! last alone.
 
 use std::time::Instant;
 
 fn main() {
+    if std::env::args().any(|a| a == "monte-carlo") {
+        monte_carlo_speedup();
+        return;
+    }
     let start = Instant::now();
     let all = rotmod::compare(&rotmod::cases(), 1e4);
     let worst = rotmod::worst(&all).expect("entries");
@@ -35,6 +42,7 @@ fn main() {
     assert_eq!(series.time.last(), Some(&scenario.duration));
     schedule_quadrature();
     closed_forms_of_schedules();
+    monte_carlo_speedup();
 }
 
 /// Issue 11's speed targets for the exact closed forms: `derive` of one
@@ -169,4 +177,82 @@ fn schedule_quadrature() {
     let schedule = dual_axis_16();
     time::<f64>("f64", &schedule);
     time::<DoubleDouble>("double-double", &schedule);
+}
+
+/// The Monte-Carlo on rayon pools of 1 and 2 threads: the paper's run (90
+/// min at 1000 Hz, 5.4e6 samples) with STIM300-class noise, 4 runs per
+/// timing, 1 and 2 threads alternated, the best of `ROUNDS` each (the
+/// machine is shared: the best is the least disturbed); the results are
+/// checked equal to the bit.
+fn monte_carlo_speedup() {
+    const ROUNDS: usize = 5;
+    let text = rotmod::PAPER_EXPERIMENT.to_string()
+        + "[noise]\nvelocity_random_walk = 0.07\nbias_instability = 4.9e-4\n\
+           correlation_time = 600.0\nbias_random_walk = 0.0\nseed = 1\n";
+    let scenario = rotmod::Scenario::parse(&text, "paper + noise").expect("a valid scenario");
+    let runs = 4;
+    let pools: Vec<rayon::ThreadPool> = [1, 2]
+        .map(|n| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .expect("a thread pool")
+        })
+        .into();
+    let mut best = [f64::INFINITY; 2];
+    let mut cpu = [f64::INFINITY; 2];
+    let mut results = [None, None];
+    for _ in 0..ROUNDS {
+        for (k, pool) in pools.iter().enumerate() {
+            let (start, cpu_start) = (Instant::now(), cpu_seconds());
+            let mc = pool.install(|| {
+                rotmod::monte_carlo(
+                    &scenario,
+                    rotmod::Model::Complete,
+                    rotmod::SAMPLE_RATE,
+                    runs,
+                )
+            });
+            best[k] = best[k].min(start.elapsed().as_secs_f64());
+            cpu[k] = cpu[k].min(cpu_seconds() - cpu_start);
+            results[k] = Some(mc.expect("the run simulates"));
+        }
+    }
+    assert_eq!(results[0], results[1], "1 and 2 threads differ");
+    let [one, two] = best;
+    println!(
+        "monte-carlo, 90 min at {} Hz with noise: {:.3} s per run on 1 thread; {runs} runs in {:.3} s on 1 thread, {:.3} s on 2: speed-up {:.2}x (best of {ROUNDS}, alternated, {} cores)",
+        rotmod::SAMPLE_RATE,
+        one / runs as f64,
+        one,
+        two,
+        one / two,
+        std::thread::available_parallelism().map_or(0, |n| n.get())
+    );
+    // On a machine whose cores others also use, the wall time says little;
+    // the CPU time says whether the threads get in each other's way.
+    println!(
+        "monte-carlo, CPU time of the {runs} runs: {:.3} s on 1 thread, {:.3} s on 2 (ratio {:.2}; 1.00 is no contention between the threads)",
+        cpu[0],
+        cpu[1],
+        cpu[1] / cpu[0]
+    );
+}
+
+/// The process's user + system CPU time, s, from /proc/self/stat (Linux;
+/// NaN elsewhere), in clock ticks of 1/100 s.
+fn cpu_seconds() -> f64 {
+    let Ok(stat) = std::fs::read_to_string("/proc/self/stat") else {
+        return f64::NAN;
+    };
+    // The fields after the command name, which ends with the last ')':
+    // state is field 3, utime 14 and stime 15.
+    let rest = stat.rsplit_once(')').map_or("", |(_, r)| r);
+    let fields: Vec<f64> = rest
+        .split_whitespace()
+        .skip(11)
+        .take(2)
+        .filter_map(|x| x.parse().ok())
+        .collect();
+    fields.iter().sum::<f64>() / 100.0
 }

@@ -71,14 +71,17 @@ pub enum Command {
     },
     /// Simulate the run sample by sample and print the error time series.
     ///
-    /// The CSV starts with `#` lines, the JSON with keys, that name the
+    /// The platform turns continuously (`platform.rate`) or follows its
+    /// schedule (`[[platform.stage]]`); a `[noise]` table adds sensor noise
+    /// in the block's frame, resolved by the measured orientation. The CSV starts with `#` lines, the JSON with keys, that name the
     /// scenario, the model, the Δφ treatment, the sample rate, the points,
     /// the noise, the seed, the runs and the units. Rows are written as
     /// they are computed. Before it starts, the work (samples × runs) and
     /// its estimated time are stated on stderr, and work over an hour is
     /// refused without --force; a progress bar shows on stderr when it is
     /// a terminal. Sampling coarser than 20 samples per period of the
-    /// rotation draws a warning that says how far off it makes the result.
+    /// rotation (of the fastest turn, for a schedule) draws a warning that
+    /// says how far off it makes the result.
     Simulate(SimulateArgs),
     /// Reproduce the paper: tables, matrices, errata, figures, report.
     Reproduce {
@@ -188,7 +191,9 @@ pub struct SimulateArgs {
     #[arg(long, conflicts_with = "runs")]
     pub points: Option<u64>,
     /// Monte-Carlo: the spread of dV(T), dS(T) over this many noisy runs
-    /// (at least 1; a single run has no spread).
+    /// (at least 1; a single run has no spread). Run k has the seed + k;
+    /// the runs go in parallel, one thread per core (RAYON_NUM_THREADS to
+    /// change it), and give the same bytes on any number of threads.
     #[arg(long)]
     pub runs: Option<u64>,
     #[arg(long, value_enum, default_value_t = SimulateFormat::Csv)]

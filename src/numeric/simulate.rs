@@ -2,10 +2,11 @@
 //! process it: independent of the closed forms and of the quadrature.
 //!
 //! At each sample t_k the block sees the true acceleration in its own
-//! frame, f_B = C(ωt_k)·A_P; the accelerometers report
+//! frame, f_B = C(t_k)·A_P, C = C(ωt_k) under continuous rotation or the
+//! schedule's orientation (walked forward by its cursor); the accelerometers report
 //! f̃_B = (I + K1 + K2) f_B + K0 (+ noise); the navigation resolves it into
 //! the instrument frame with the measured angle ωt_k + Δφ, f̃_P = C̃ f̃_B
-//! (Δφ exact, (14)). The error is f̃_P − A_P for the complete model, or
+//! (Δφ exact, (14)), so the noise, in the block's frame, enters as C̃·n. The error is f̃_P − A_P for the complete model, or
 //! C̃(f̃_B − f_B) for the paper's (17). Velocity and position errors are
 //! integrated by the trapezoidal rule (second order), whose error on a
 //! harmonic at ω is ≈ (ωh)²/12 relative ([`Sampling::harmonic_error`]).
@@ -14,7 +15,8 @@
 //! step ending at exactly T. [`Simulation`] yields every sample in turn,
 //! in constant memory, so a caller can stream rows (the [`Rows`] it
 //! selects) as they are computed; [`simulate`] collects them into a
-//! [`Series`].
+//! [`Series`]. A Monte-Carlo ([`monte_carlo`], [`noise_maxima`]) runs its
+//! runs in parallel, the same to the bit on any number of threads.
 //!
 //! ```
 //! use rotmod::{Model, Scenario, simulate};

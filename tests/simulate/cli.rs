@@ -211,6 +211,20 @@ fn progress_shows_on_a_terminal_only() {
     };
     let terminal = String::from_utf8_lossy(&out.stdout);
     assert!(terminal.contains("% of 10,001 samples"), "{terminal}");
+    // A Monte-Carlo's runs advance one bar from their threads.
+    let noisy = scenario_file("progress-mc.toml", 0.63, 10.0, NOISE);
+    let command = format!(
+        "'{}' simulate --scenario '{}' --rate 1000 --runs 4 > /dev/null",
+        env!("CARGO_BIN_EXE_rotmod"),
+        noisy.display()
+    );
+    let out = Command::new("script")
+        .args(["-qec", &command, "/dev/null"])
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    let terminal = String::from_utf8_lossy(&out.stdout);
+    assert!(terminal.contains("% of 40,004 samples"), "{terminal}");
 }
 
 #[test]

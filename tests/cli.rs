@@ -485,8 +485,21 @@ fn schedules_are_never_silently_ignored() {
         err.contains("for a schedule use `rotmod schemes --scenario`"),
         "{err}"
     );
-    let (code, _, err) = rotmod(&["simulate", "--scenario", scheme]);
-    assert_eq!(code, 2, "{err}");
+    // simulate runs the schedule itself, and says so.
+    let (code, out, err) = rotmod(&[
+        "simulate",
+        "--scenario",
+        scheme,
+        "--rate",
+        "10",
+        "--points",
+        "3",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("measured orientation of the schedule"),
+        "{out}"
+    );
     let (code, _, err) = rotmod(&["derive", "--scenario", "scenarios/tactical-grade.toml"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--scenario takes a schedule"), "{err}");

@@ -83,3 +83,29 @@ fn progress_counts_every_sample_of_every_run() {
     pool(2).install(|| rotmod::monte_carlo_with(&s, Model::Paper, &sampling, 5, &add).unwrap());
     assert_eq!(counted.into_inner(), 5 * sampling.samples());
 }
+
+#[test]
+fn runs_past_one_batch_are_reduced_in_order() {
+    // 2500 short runs: three batches of the threads' work (1024 runs
+    // each), reduced in run order across them, as the sequential loop.
+    let mut s = noisy("rate = 0.63\nangle_error = 0.0");
+    s.duration = 0.1;
+    let sampling = Sampling::new(s.duration, 100.0).unwrap();
+    let runs = 2500;
+    let mut ensemble = Ensemble::default();
+    for run in 0..runs {
+        let end = Simulation::new(&s, Model::Paper, &sampling, run)
+            .unwrap()
+            .last()
+            .unwrap();
+        ensemble.add(&end);
+    }
+    let sequential = ensemble.summary().unwrap();
+    for threads in [1, 2] {
+        let parallel =
+            pool(threads).install(|| monte_carlo(&s, Model::Paper, 100.0, runs).unwrap());
+        assert_eq!(sequential, parallel, "{threads} threads");
+    }
+    let maxima = pool(2).install(|| noise_maxima(&s, &sampling, runs, &|_| ()).unwrap());
+    assert_eq!(maxima.runs().len(), 2500);
+}

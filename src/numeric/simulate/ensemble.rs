@@ -1,11 +1,11 @@
 //! Monte-Carlo over sensor noise: the spread of ΔV(T), ΔS(T) over runs
 //! that differ only in their noise seed, run in parallel and accumulated
-//! in run order (Welford): only each run's end is kept.
+//! in run order (Welford): only a batch of runs' ends is kept at a time.
 
 use crate::model::frames::Model;
 use crate::model::scenario::Scenario;
 use crate::numeric::simulate::Sample;
-use crate::numeric::simulate::parallel::{Progress, each_run, run_to_end};
+use crate::numeric::simulate::parallel::{Progress, each_run_in_order, run_to_end};
 use crate::numeric::simulate::sampling::{Sampling, SimulateError};
 
 /// The mean and standard deviation of a vector over runs.
@@ -92,8 +92,9 @@ pub fn monte_carlo(
 /// samples are computed.
 ///
 /// The runs go in parallel on rayon's pool (`RAYON_NUM_THREADS`, or one
-/// thread per core); their ends are accumulated in run order, so the result
-/// is the same to the bit whatever the number of threads. An error for 0
+/// thread per core), in batches of a thousand; their ends are accumulated
+/// in run order, so the result is the same to the bit whatever the number
+/// of threads, in memory bounded whatever the number of runs. An error for 0
 /// runs, for a schedule that cannot be run, or for a non-finite result (the
 /// first failing run's, in run order).
 pub fn monte_carlo_with(
@@ -103,14 +104,18 @@ pub fn monte_carlo_with(
     runs: u64,
     progress: Progress,
 ) -> Result<MonteCarlo, SimulateError> {
-    let ends = each_run(scenario, model, sampling, runs, |simulation| {
-        let end = run_to_end(simulation, progress, |_| ());
-        end.check_finite()?;
-        Ok(end)
-    })?;
     let mut ensemble = Ensemble::default();
-    for end in &ends {
-        ensemble.add(end);
-    }
+    each_run_in_order(
+        scenario,
+        model,
+        sampling,
+        runs,
+        |simulation| {
+            let end = run_to_end(simulation, progress, |_| ());
+            end.check_finite()?;
+            Ok(end)
+        },
+        |end| ensemble.add(&end),
+    )?;
     ensemble.summary()
 }

@@ -41,8 +41,42 @@ pub(super) fn run_to_end(
     last.expect("a sampling has at least two samples")
 }
 
-/// `f` of every run 0 … `runs` − 1 of `scenario`, in parallel, returned in
-/// run order; the error of the first failing run in run order, if any.
+/// Runs handed to the threads at a time: the results of one batch are
+/// kept until they are consumed in order, so memory stays bounded however
+/// many runs, and a batch this large keeps both cores busy to its end.
+const BATCH: u64 = 1024;
+
+/// `f` of every run 0 … `runs` − 1 of `scenario`, in parallel, handed to
+/// `consume` in run order; stops at the first failing run in run order.
+pub(super) fn each_run_in_order<T: Send>(
+    scenario: &Scenario,
+    model: Model,
+    sampling: &Sampling,
+    runs: u64,
+    f: impl Fn(Simulation) -> Result<T, SimulateError> + Sync,
+    mut consume: impl FnMut(T),
+) -> Result<(), SimulateError> {
+    if runs == 0 {
+        return Err(SimulateError::NoRuns);
+    }
+    // Validated once, before the threads start.
+    Simulation::new(scenario, model, sampling, 0)?;
+    let mut first = 0;
+    while first < runs {
+        let last = runs.min(first.saturating_add(BATCH));
+        let results: Vec<Result<T, SimulateError>> = (first..last)
+            .into_par_iter()
+            .map(|run| f(Simulation::new(scenario, model, sampling, run)?))
+            .collect();
+        for result in results {
+            consume(result?);
+        }
+        first = last;
+    }
+    Ok(())
+}
+
+/// `f` of every run, in parallel, collected in run order.
 pub(super) fn each_run<T: Send>(
     scenario: &Scenario,
     model: Model,
@@ -50,14 +84,7 @@ pub(super) fn each_run<T: Send>(
     runs: u64,
     f: impl Fn(Simulation) -> Result<T, SimulateError> + Sync,
 ) -> Result<Vec<T>, SimulateError> {
-    if runs == 0 {
-        return Err(SimulateError::NoRuns);
-    }
-    // Validated once, before the threads start.
-    Simulation::new(scenario, model, sampling, 0)?;
-    let results: Vec<Result<T, SimulateError>> = (0..runs)
-        .into_par_iter()
-        .map(|run| f(Simulation::new(scenario, model, sampling, run)?))
-        .collect();
-    results.into_iter().collect()
+    let mut all = Vec::new();
+    each_run_in_order(scenario, model, sampling, runs, f, |x| all.push(x))?;
+    Ok(all)
 }

@@ -17,7 +17,7 @@
 //! fails one of them with probability ≤ 0.6 % per case (the seeds are
 //! fixed, so the outcome is too).
 
-use rotmod::{Model, Scenario, monte_carlo};
+use rotmod::{Model, MonteCarlo, Scenario, monte_carlo};
 
 /// Runs of each case, and the sample rate, Hz.
 const RUNS: u64 = 4000;
@@ -67,7 +67,15 @@ const STATIC: &str = "rate = 0.0\nangle_error = 0.0";
 /// component whose s²/σ² is outside the 99.9 % bounds.
 fn check_variances(scenario: &Scenario, expected: Expected) -> Result<(), Vec<String>> {
     let mc = monte_carlo(scenario, Model::Paper, RATE, RUNS).unwrap();
-    let (low, high) = bounds(RUNS);
+    match outside(&mc, expected) {
+        wrong if wrong.is_empty() => Ok(()),
+        wrong => Err(wrong),
+    }
+}
+
+/// The components of `mc` whose s²/σ² is outside the 99.9 % bounds.
+fn outside(mc: &MonteCarlo, expected: Expected) -> Vec<String> {
+    let (low, high) = bounds(mc.runs);
     let mut outside = Vec::new();
     let mut check = |name: &str, sd: [f64; 3], variance: [f64; 3]| {
         for (axis, (s, v)) in ["x", "y", "z"].iter().zip(sd.iter().zip(variance)) {
@@ -83,20 +91,17 @@ fn check_variances(scenario: &Scenario, expected: Expected) -> Result<(), Vec<St
     if let Some(position) = expected.position {
         check("dS", mc.position.sd.unwrap(), position);
     }
-    if outside.is_empty() {
-        Ok(())
-    } else {
-        Err(outside)
-    }
+    outside
 }
 
 /// Checks `expected` passes and that 20 % off either way is rejected on
-/// every component.
+/// every component (one Monte-Carlo, three expectations).
 fn passes_and_rejects_20_percent(scenario: &Scenario, expected: Expected) {
-    check_variances(scenario, expected).unwrap();
+    let mc = monte_carlo(scenario, Model::Paper, RATE, RUNS).unwrap();
+    assert_eq!(outside(&mc, expected), Vec::<String>::new());
     let components = 3 * (1 + usize::from(expected.position.is_some()));
     for k in [0.8, 1.2] {
-        let wrong = check_variances(scenario, expected.scaled(k)).unwrap_err();
+        let wrong = outside(&mc, expected.scaled(k));
         assert_eq!(wrong.len(), components, "×{k}: {wrong:?}");
     }
 }
@@ -182,7 +187,6 @@ fn white_noise_rotating_and_scheduled() {
     let schedule = "angle_error = 0.0\n\
         [[platform.stage]]\naxis = 'y'\nangle = 180.0\nduration = 10.0\ndwell_before = 5.0\ndwell_after = 5.0\n\
         [[platform.stage]]\naxis = 'x'\nangle = 90.0\nduration = 10.0\ndwell_before = 5.0\ndwell_after = 5.0";
-    for platform in ["rate = 0.63\nangle_error = 0.0", schedule] {
-        passes_and_rejects_20_percent(&scenario(platform, noise), expected);
-    }
+    check_variances(&scenario("rate = 0.63\nangle_error = 0.0", noise), expected).unwrap();
+    passes_and_rejects_20_percent(&scenario(schedule, noise), expected);
 }

@@ -2,10 +2,11 @@
 //! process it: independent of the closed forms and of the quadrature.
 //!
 //! At each sample t_k the block sees the true acceleration in its own
-//! frame, f_B = C(ωt_k)·A_P; the accelerometers report
+//! frame, f_B = C(t_k)·A_P, C = C(ωt_k) under continuous rotation or the
+//! schedule's orientation (walked forward by its cursor); the accelerometers report
 //! f̃_B = (I + K1 + K2) f_B + K0 (+ noise); the navigation resolves it into
 //! the instrument frame with the measured angle ωt_k + Δφ, f̃_P = C̃ f̃_B
-//! (Δφ exact, (14)). The error is f̃_P − A_P for the complete model, or
+//! (Δφ exact, (14)), so the noise, in the block's frame, enters as C̃·n. The error is f̃_P − A_P for the complete model, or
 //! C̃(f̃_B − f_B) for the paper's (17). Velocity and position errors are
 //! integrated by the trapezoidal rule (second order), whose error on a
 //! harmonic at ω is ≈ (ωh)²/12 relative ([`Sampling::harmonic_error`]).
@@ -14,7 +15,8 @@
 //! step ending at exactly T. [`Simulation`] yields every sample in turn,
 //! in constant memory, so a caller can stream rows (the [`Rows`] it
 //! selects) as they are computed; [`simulate`] collects them into a
-//! [`Series`].
+//! [`Series`]. A Monte-Carlo ([`monte_carlo`], [`noise_maxima`]) runs its
+//! runs in parallel, the same to the bit on any number of threads.
 //!
 //! ```
 //! use rotmod::{Model, Scenario, simulate};
@@ -27,18 +29,23 @@
 //! samples internally at 2000 Hz and outputs 125-2000 Hz).
 
 mod ensemble;
+mod maxima;
 mod noise;
+mod parallel;
 mod sampling;
 
-pub use ensemble::{Ensemble, MonteCarlo, Spread, monte_carlo};
+pub use ensemble::{Ensemble, MonteCarlo, Spread, monte_carlo, monte_carlo_with};
+pub use maxima::{MaximumSummary, NoiseMaxima, Peaks, Quantiles, Reach, noise_maxima};
+pub use parallel::{PROGRESS_TICK, Progress};
 pub use sampling::{Rows, Sampling, SimulateError};
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::scenario::Scenario;
 use crate::numeric::orientation::Turntable;
 use crate::numeric::quadrature::Parameters;
+use crate::numeric::schedule_simulate::Cursor;
 use crate::numeric::sources::block_error_numeric;
 use noise::NoiseSource;
 
@@ -97,14 +104,30 @@ fn parameters(scenario: &Scenario) -> Parameters<f64> {
     p
 }
 
+/// How the block moves: (C, C̃) at t.
+enum Orientation {
+    /// Continuous rotation at ω about y.
+    Turntable { table: Turntable<f64>, omega: f64 },
+    /// A rotation schedule, walked forward sample by sample.
+    Schedule(Cursor),
+}
+
+impl Orientation {
+    fn at(&mut self, t: f64) -> (Matrix3<f64>, Matrix3<f64>) {
+        match self {
+            Orientation::Turntable { table, omega } => table.at_phase(*omega * t),
+            Orientation::Schedule(cursor) => cursor.at(t),
+        }
+    }
+}
+
 /// One run, sample after sample: an iterator over every [`Sample`] of its
 /// [`Sampling`], t = 0 first and t = T last, in constant memory.
 pub struct Simulation {
     sampling: Sampling,
     model: Model,
     errors: Parameters<f64>,
-    table: Turntable<f64>,
-    omega: f64,
+    orientation: Orientation,
     truth: Vector3<f64>,
     noise: Option<NoiseSource>,
     next: u64,
@@ -114,18 +137,33 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Run `run` of `scenario` (the noise seed is offset by `run`).
-    pub fn new(scenario: &Scenario, model: Model, sampling: &Sampling, run: u64) -> Simulation {
-        Simulation {
+    /// Run `run` of `scenario` (the noise seed is offset by `run`), under
+    /// continuous rotation or its schedule. An error for a schedule with
+    /// Δφ ≠ 0 and a turn off y (which [`Scenario::parse`] already refuses).
+    pub fn new(
+        scenario: &Scenario,
+        model: Model,
+        sampling: &Sampling,
+        run: u64,
+    ) -> Result<Simulation, SimulateError> {
+        let orientation = match &scenario.schedule {
+            Some(schedule) => Orientation::Schedule(
+                Cursor::new(schedule, scenario.angle_error).map_err(SimulateError::Schedule)?,
+            ),
+            None => Orientation::Turntable {
+                table: Turntable {
+                    rate: scenario.rate,
+                    angle_error: scenario.angle_error,
+                    angle: AngleTreatment::Exact,
+                },
+                omega: scenario.rate,
+            },
+        };
+        Ok(Simulation {
             sampling: *sampling,
             model,
             errors: parameters(scenario),
-            table: Turntable {
-                rate: scenario.rate,
-                angle_error: scenario.angle_error,
-                angle: AngleTreatment::Exact,
-            },
-            omega: scenario.rate,
+            orientation,
             truth: scenario.acceleration,
             noise: scenario
                 .noise
@@ -135,13 +173,13 @@ impl Simulation {
             velocity: Vector3::zeros(),
             position: Vector3::zeros(),
             acceleration: Vector3::zeros(),
-        }
+        })
     }
 
     /// The error of the acceleration at `t`, the sample `dt` s after the
     /// previous one (`None`: a whole step).
     fn error_at(&mut self, t: f64, dt: Option<f64>) -> Vector3<f64> {
-        let (to_block, back) = self.table.at_phase(self.omega * t);
+        let (to_block, back) = self.orientation.at(t);
         let ideal = to_block * self.truth;
         let mut measured = ideal + block_error_numeric(&self.errors, &ideal);
         if let Some(n) = self.noise.as_mut() {
@@ -215,7 +253,7 @@ pub fn simulate(
     let sampling = Sampling::new(scenario.duration, sample_rate)?;
     let mut rows = sampling.rows(points)?.peekable();
     let mut series = Series::default();
-    for sample in Simulation::new(scenario, model, &sampling, run) {
+    for sample in Simulation::new(scenario, model, &sampling, run)? {
         if rows.next_if_eq(&sample.index).is_some() {
             sample.check_finite()?;
             series.time.push(sample.time);

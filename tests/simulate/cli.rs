@@ -165,8 +165,9 @@ fn the_work_is_estimated_and_refused_over_an_hour() {
     );
     let (code, _, err) = simulate(&path, &["--rate", "100", "--runs", "3"]);
     assert_eq!(code, 0);
+    // The runs share rayon's threads: as many as the cores, at most 3.
     assert!(
-        err.contains("1001 samples × 3 runs = 3.003e3 samples, estimated"),
+        err.contains("1001 samples × 3 runs = 3.003e3 samples on ") && err.contains(", estimated"),
         "{err}"
     );
     // 1e13 samples: days, refused, and the message says how to force it.
@@ -210,6 +211,20 @@ fn progress_shows_on_a_terminal_only() {
     };
     let terminal = String::from_utf8_lossy(&out.stdout);
     assert!(terminal.contains("% of 10,001 samples"), "{terminal}");
+    // A Monte-Carlo's runs advance one bar from their threads.
+    let noisy = scenario_file("progress-mc.toml", 0.63, 10.0, NOISE);
+    let command = format!(
+        "'{}' simulate --scenario '{}' --rate 1000 --runs 4 > /dev/null",
+        env!("CARGO_BIN_EXE_rotmod"),
+        noisy.display()
+    );
+    let out = Command::new("script")
+        .args(["-qec", &command, "/dev/null"])
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    let terminal = String::from_utf8_lossy(&out.stdout);
+    assert!(terminal.contains("% of 40,004 samples"), "{terminal}");
 }
 
 #[test]

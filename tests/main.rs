@@ -21,6 +21,8 @@ mod extending;
 mod fuzz;
 mod hostile;
 mod layers;
+mod noise;
+mod noise_quadrature;
 mod numeric;
 mod paper;
 mod reproduce;

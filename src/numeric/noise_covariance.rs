@@ -1,0 +1,254 @@
+//! The covariance of (ΔV(T), ΔS(T)) under sensor noise, in closed form,
+//! for a static platform, continuous rotation and any rotation schedule.
+//!
+//! The noise n(t) is in the block's frame and enters as C(t)ᵀ·n(t), C the
+//! *true* orientation (the navigation's C̃ differs from Cᵀ by Δφ, a
+//! second-order effect on noise that is left out): ΔV̇ = C(t)ᵀn, ΔṠ = ΔV.
+//! Three independent processes, per axis i, independent across axes
+//! ([`Noise`]): white noise of density N_i²; a Gauss–Markov bias
+//! ṅ = −n/τ + w, E wwᵀ = diag(2σ²/τ), started stationary, n(0) ~ N(0, σ²);
+//! a random walk of the bias ṅ = w, E wwᵀ = diag(K²), n(0) = 0.
+//!
+//! On a segment of length L starting from C_k, turning about axis a at
+//! rate ω (0 on a dwell), C = R_a(ωu)·C_k in local time u. With
+//! q(u) = R_a(ωu)∫₀ᵘR_a(ωu')ᵀn du' and p(u) = R_a(ωu)∫₀ᵘR_a(ωu')ᵀq du',
+//! q̇ = ωS_a q + n and ṗ = ωS_a p + q have constant coefficients, and
+//! ΔV(t_k + u) = ΔV_k + C(t)ᵀq(u), ΔS(t_k + u) = ΔS_k + u·ΔV_k + C(t)ᵀp(u).
+//! So (n, q, p) is a linear system with constant A on the segment, whose
+//! exact transition Φ and added covariance Q are computed stably in
+//! [`noise_segment`](crate::numeric::noise_segment) (Van Loan's integrals,
+//! by Taylor steps and doubling). These *are* the closed forms of the
+//! kernel integrals ∫∫ C(t)ᵀ k(t, s) C(s) dt ds: their entries are sums of
+//! uᵐ·e^{(−1/τ ± iω)u}, evaluated without the cancellation of the written
+//! forms as ω → 0.
+//!
+//! Globally the state Y = (n, ΔV, ΔS) maps over a segment as
+//! Y' = Γ·Y + Λ·η, η ~ N(0, Q), an affine map of its covariance
+//! P ↦ ΓPΓᵀ + ΛQΛᵀ. Maps compose, so the cost is that of the segments of
+//! one super-cycle (the cycles until C returns to I, after which the map
+//! repeats) plus log₂ of the number of super-cycles (a power by squaring),
+//! with (Φ, Q) computed once per distinct (axis, ω, L).
+//!
+//! ```
+//! use rotmod::{Noise, Platform, noise_covariance};
+//! use nalgebra::Vector3;
+//! let noise = Noise {
+//!     velocity_random_walk: Vector3::repeat(0.06),
+//!     bias_instability: Vector3::zeros(),
+//!     correlation_time: Vector3::zeros(),
+//!     bias_random_walk: Vector3::zeros(),
+//!     seed: 1,
+//! };
+//! // White noise, static, one hour: σ(ΔV) = VRW·√(T/1 h) = 0.06 m/s.
+//! let (dv, _) = noise_covariance(&Platform::Continuous(0.0), &noise, 3600.0).unwrap().sigma();
+//! assert!((dv.x - 0.06).abs() < 1e-15);
+//! ```
+
+use nalgebra::{Matrix6, Vector3};
+
+use crate::model::noise::Noise;
+use crate::model::schedule::Platform;
+use crate::numeric::noise_propagation::run_map;
+use crate::numeric::noise_segment::M9;
+
+/// The most cycles taken one by one, for a schedule whose cycle does not
+/// return to C = I after a known number of cycles (a turn not a multiple
+/// of 90°): about 1 s of work for a 50-segment cycle.
+pub const MAX_NOISE_CYCLES: u64 = 1_000_000;
+
+/// The 6×6 covariance of (ΔV(T), ΔS(T)), order ΔV x y z, ΔS x y z, in the
+/// instrument frame; units m²/s², m²/s, m².
+#[derive(Clone, Debug, PartialEq)]
+pub struct NoiseCovariance {
+    /// From the white noise (velocity random walk).
+    pub white: Matrix6<f64>,
+    /// From the Gauss–Markov bias (bias instability).
+    pub gauss_markov: Matrix6<f64>,
+    /// From the random walk of the bias.
+    pub random_walk: Matrix6<f64>,
+}
+
+impl NoiseCovariance {
+    /// The sum of the three, the processes being independent.
+    pub fn total(&self) -> Matrix6<f64> {
+        self.white + self.gauss_markov + self.random_walk
+    }
+
+    /// 1σ of ΔV (m/s) and of ΔS (m) per axis, from [`total`](Self::total).
+    pub fn sigma(&self) -> (Vector3<f64>, Vector3<f64>) {
+        let p = self.total();
+        let root = |i: usize| p[(i, i)].max(0.0).sqrt();
+        (
+            Vector3::new(root(0), root(1), root(2)),
+            Vector3::new(root(3), root(4), root(5)),
+        )
+    }
+}
+
+/// Why a noise covariance cannot be computed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum NoiseError {
+    /// A run length that is negative or not finite.
+    #[error("run.duration = {value}: must be a finite number of seconds >= 0")]
+    Duration {
+        /// The duration given, s.
+        value: f64,
+    },
+    /// A noise value that is negative or not finite.
+    #[error("noise.{key}[{axis}] = {value}: must be a finite number >= 0")]
+    Value {
+        /// The key of `[noise]`.
+        key: &'static str,
+        /// Its axis letter.
+        axis: char,
+        /// The value given.
+        value: f64,
+    },
+    /// A Gauss–Markov bias with no correlation time.
+    #[error(
+        "noise.correlation_time[{axis}] = {value}: must be > 0 when noise.bias_instability is set"
+    )]
+    CorrelationTime {
+        /// Its axis letter.
+        axis: char,
+        /// The value given, s.
+        value: f64,
+    },
+    /// A result too large for f64.
+    #[error(
+        "the {process} noise covariance at T = {duration} s is not a finite number: it overflows the largest f64 (1.8e308); shorten the run or reduce noise.{key}"
+    )]
+    Overflow {
+        /// "white", "Gauss-Markov" or "random-walk".
+        process: &'static str,
+        /// The key of `[noise]` that sets it.
+        key: &'static str,
+        /// The run length, s.
+        duration: f64,
+    },
+    /// A schedule whose cycles must be taken one by one, too many of them.
+    #[error(
+        "run.duration = {duration} s holds {cycles} cycles of a schedule that does not return to its start orientation (a turn not a multiple of 90 degrees), more than the {limit} the noise covariance takes one by one"
+    )]
+    Cycles {
+        /// The run length, s.
+        duration: f64,
+        /// Whole cycles in it.
+        cycles: u64,
+        /// [`MAX_NOISE_CYCLES`].
+        limit: u64,
+    },
+}
+
+const AXES: [char; 3] = ['x', 'y', 'z'];
+
+/// One noise process: its decay 1/τ, drive W of the local state (n, q, p)
+/// and initial covariance of (n, ΔV, ΔS).
+pub(crate) struct Process {
+    pub(crate) name: &'static str,
+    pub(crate) key: &'static str,
+    pub(crate) decay: Vector3<f64>,
+    pub(crate) drive: M9,
+    pub(crate) initial: M9,
+}
+
+fn check(key: &'static str, v: &Vector3<f64>) -> Result<(), NoiseError> {
+    for (i, &value) in v.iter().enumerate() {
+        if !(value.is_finite() && value >= 0.0) {
+            return Err(NoiseError::Value {
+                key,
+                axis: AXES[i],
+                value,
+            });
+        }
+    }
+    Ok(())
+}
+
+fn processes(noise: &Noise) -> Result<[Process; 3], NoiseError> {
+    check("velocity_random_walk", &noise.velocity_random_walk)?;
+    check("bias_instability", &noise.bias_instability)?;
+    check("correlation_time", &noise.correlation_time)?;
+    check("bias_random_walk", &noise.bias_random_walk)?;
+    let density = noise.white_density();
+    let mut white = M9::zeros();
+    let mut markov = M9::zeros();
+    let mut markov_start = M9::zeros();
+    let mut decay = Vector3::zeros();
+    let mut walk = M9::zeros();
+    for i in 0..3 {
+        white[(3 + i, 3 + i)] = density[i];
+        let (sigma, tau) = (noise.bias_instability[i], noise.correlation_time[i]);
+        if sigma > 0.0 {
+            if tau <= 0.0 {
+                return Err(NoiseError::CorrelationTime {
+                    axis: AXES[i],
+                    value: tau,
+                });
+            }
+            decay[i] = 1.0 / tau;
+            markov[(i, i)] = 2.0 * sigma * sigma / tau;
+            markov_start[(i, i)] = sigma * sigma;
+        }
+        walk[(i, i)] = noise.bias_random_walk[i] * noise.bias_random_walk[i];
+    }
+    Ok([
+        Process {
+            name: "white",
+            key: "velocity_random_walk",
+            decay: Vector3::zeros(),
+            drive: white,
+            initial: M9::zeros(),
+        },
+        Process {
+            name: "Gauss-Markov",
+            key: "bias_instability",
+            decay,
+            drive: markov,
+            initial: markov_start,
+        },
+        Process {
+            name: "random-walk",
+            key: "bias_random_walk",
+            decay: Vector3::zeros(),
+            drive: walk,
+            initial: M9::zeros(),
+        },
+    ])
+}
+
+/// The covariance of (ΔV(t), ΔS(t)) on `platform` under `noise`, t ≥ 0 s.
+/// See the [module](self) for the method.
+pub fn noise_covariance(
+    platform: &Platform,
+    noise: &Noise,
+    t: f64,
+) -> Result<NoiseCovariance, NoiseError> {
+    if !(t.is_finite() && t >= 0.0) {
+        return Err(NoiseError::Duration { value: t });
+    }
+    let [white, markov, walk] = processes(noise)?;
+    let mut out = [Matrix6::zeros(); 3];
+    for (slot, process) in out.iter_mut().zip([&white, &markov, &walk]) {
+        if process.drive.amax() == 0.0 {
+            continue;
+        }
+        let overflow = || NoiseError::Overflow {
+            process: process.name,
+            key: process.key,
+            duration: t,
+        };
+        let map = run_map(platform, process, t)?.ok_or_else(overflow)?;
+        let p = map.apply(&process.initial);
+        let block = p.fixed_view::<6, 6>(3, 3).into_owned();
+        if block.iter().any(|x| !x.is_finite()) {
+            return Err(overflow());
+        }
+        *slot = (block + block.transpose()) * 0.5;
+    }
+    Ok(NoiseCovariance {
+        white: out[0],
+        gauss_markov: out[1],
+        random_walk: out[2],
+    })
+}

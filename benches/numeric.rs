@@ -2,7 +2,9 @@
 //! Targets: numerical verification of every entry at 1e4 periods in
 //! double-double under 2 s; a 90-minute simulated run at the default
 //! sample rate under 1 s; the schedule quadrature of a 90-minute run of the
-//! 16-position dual-axis scheme (issue 11's `eval` target: under 20 ms).
+//! 16-position dual-axis scheme (issue 11's `eval` target: under 20 ms);
+//! the closed-form noise covariance of the paper's run and of a 90-minute
+//! run of the 16-position scheme (issue 12: under 1 ms each).
 
 use std::time::Instant;
 
@@ -35,6 +37,7 @@ fn main() {
     assert_eq!(series.time.last(), Some(&scenario.duration));
     schedule_quadrature();
     closed_forms_of_schedules();
+    noise_covariances();
 }
 
 /// Issue 11's speed targets for the exact closed forms: `derive` of one
@@ -169,4 +172,37 @@ fn schedule_quadrature() {
     let schedule = dual_axis_16();
     time::<f64>("f64", &schedule);
     time::<DoubleDouble>("double-double", &schedule);
+}
+
+/// Issue 12's target: the closed-form noise covariance under 1 ms, for the
+/// paper's continuous rotation over T = 5400 s and for a 90-minute run of
+/// the 16-position dual-axis scheme, with every process on.
+fn noise_covariances() {
+    use nalgebra::Vector3;
+    let noise = rotmod::Noise {
+        velocity_random_walk: Vector3::repeat(0.07),
+        bias_instability: Vector3::repeat(4.9e-4),
+        correlation_time: Vector3::repeat(600.0),
+        bias_random_walk: Vector3::repeat(1.0e-6),
+        seed: 1,
+    };
+    let paper = rotmod::Scenario::paper_experiment();
+    for (label, platform) in [
+        ("paper, continuous", paper.platform()),
+        ("dual-axis-16", rotmod::Platform::Schedule(dual_axis_16())),
+    ] {
+        let runs = 200;
+        let start = Instant::now();
+        let mut last = None;
+        for _ in 0..runs {
+            last = Some(rotmod::noise_covariance(&platform, &noise, 5400.0).expect("a covariance"));
+        }
+        let (dv, ds) = last.expect("runs").sigma();
+        println!(
+            "noise_covariance, {label}, 90 min: {:.3} ms per call, sigma dV_x = {:.4e} m/s, dS_x = {:.4e} m",
+            start.elapsed().as_secs_f64() * 1e3 / runs as f64,
+            dv.x,
+            ds.x
+        );
+    }
 }

@@ -22,6 +22,7 @@ mod fuzz;
 mod hostile;
 mod layers;
 mod noise;
+mod noise_cli;
 mod noise_quadrature;
 mod numeric;
 mod paper;

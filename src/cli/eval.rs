@@ -12,6 +12,7 @@ use rotmod::{
 
 use super::Failure;
 use super::args::EvalFormat;
+use super::eval_noise::{NoiseReport, noise_report};
 use super::number::{plain, significant};
 
 /// The longest run, in platform periods, whose maximum over [0, T] is
@@ -133,9 +134,11 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
             significant(MAX_SCAN_PERIODS, 1)
         )
     });
+    let noise = noise_report(path, &scenario)?;
+    let noise = noise.as_ref();
     Ok(match format {
-        EvalFormat::Json => json_output(path, &scenario, variant, &quantities, note),
-        EvalFormat::Text => text_output(path, &scenario, variant, &quantities, note),
+        EvalFormat::Json => json_output(path, &scenario, variant, &quantities, note, noise),
+        EvalFormat::Text => text_output(path, &scenario, variant, &quantities, note, noise),
     })
 }
 
@@ -145,6 +148,7 @@ fn json_output(
     variant: Variant,
     quantities: &[Quantity],
     note: Option<String>,
+    noise: Option<&NoiseReport>,
 ) -> String {
     let maxima = |q: &Quantity| {
         q.maxima.map(|m| {
@@ -153,7 +157,7 @@ fn json_output(
         })
     };
     let (dv, ds) = (&quantities[0], &quantities[1]);
-    let value = json!({
+    let mut value = json!({
         "scenario": scenario.name,
         "scenario_file": path.display().to_string(),
         "model": variant.model.name(),
@@ -181,6 +185,9 @@ fn json_output(
         },
         "max_abs_note": note,
     });
+    if let Some(noise) = noise {
+        noise.add_to_json(&mut value);
+    }
     serde_json::to_string_pretty(&value).expect("JSON of numbers and strings serialises") + "\n"
 }
 
@@ -190,6 +197,7 @@ fn text_output(
     variant: Variant,
     quantities: &[Quantity],
     note: Option<String>,
+    noise: Option<&NoiseReport>,
 ) -> String {
     let duration = scenario.duration;
     let mut out = format!(
@@ -205,7 +213,10 @@ fn text_output(
     let mut rows = vec![[
         "error".to_string(),
         "unit".to_string(),
-        format!("at T = {} s", plain(duration, 6)),
+        match noise {
+            None => format!("at T = {} s", plain(duration, 6)),
+            Some(_) => format!("at T = {} s, ± 1σ noise", plain(duration, 6)),
+        },
         "max |error| over [0, T]".to_string(),
         "reached at t, s".to_string(),
     ]];
@@ -219,7 +230,14 @@ fn text_output(
             rows.push([
                 format!("{}_{}", q.name, AXES[axis]),
                 q.unit.to_string(),
-                significant(q.at_end[axis], DIGITS),
+                match noise {
+                    None => significant(q.at_end[axis], DIGITS),
+                    Some(n) => format!(
+                        "{} ± {}",
+                        significant(q.at_end[axis], DIGITS),
+                        significant(n.sigma(q.name == "dS", axis), DIGITS)
+                    ),
+                },
                 max,
                 time,
             ]);
@@ -244,6 +262,9 @@ fn text_output(
         );
         out.push_str(line.trim_end());
         out.push('\n');
+    }
+    if let Some(noise) = noise {
+        out.push_str(&noise.text_lines(duration));
     }
     if let Some(note) = note {
         out.push_str(&format!("note: {note}\n"));

@@ -4,6 +4,7 @@ pub mod args;
 mod check;
 mod derive;
 mod eval;
+mod eval_noise;
 mod export;
 mod number;
 pub mod output;

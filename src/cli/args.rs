@@ -21,6 +21,12 @@ pub struct Cli {
 pub enum Command {
     /// Evaluate the derived closed forms for a scenario: ΔV and ΔS at its
     /// duration T, and the maximum of each |error| over [0, T] with its time.
+    ///
+    /// With a `[noise]` table, also the 1σ of each error at T from the noise
+    /// alone (± in the text), from the closed-form covariance of (ΔV(T),
+    /// ΔS(T)), which the JSON gives in full ("sigma", "covariance",
+    /// "covariance_by_process"): white noise, Gauss–Markov bias and bias
+    /// random walk, on any platform or schedule.
     Eval {
         /// Scenario file (TOML).
         #[arg(long)]

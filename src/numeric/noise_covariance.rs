@@ -2,8 +2,9 @@
 //! for a static platform, continuous rotation and any rotation schedule.
 //!
 //! The noise n(t) is in the block's frame and enters as C(t)ᵀ·n(t), C the
-//! *true* orientation (the navigation's C̃ differs from Cᵀ by Δφ, a
-//! second-order effect on noise that is left out): ΔV̇ = C(t)ᵀn, ΔṠ = ΔV.
+//! *true* orientation (the navigation resolves with C̃, which differs
+//! from Cᵀ by O(Δφ): a relative O(Δφ) change of the covariance, left out):
+//! ΔV̇ = C(t)ᵀn, ΔṠ = ΔV.
 //! Three independent processes, per axis i, independent across axes
 //! ([`Noise`]): white noise of density N_i²; a Gauss–Markov bias
 //! ṅ = −n/τ + w, E wwᵀ = diag(2σ²/τ), started stationary, n(0) ~ N(0, σ²);
@@ -218,7 +219,22 @@ fn processes(noise: &Noise) -> Result<[Process; 3], NoiseError> {
 }
 
 /// The covariance of (ΔV(t), ΔS(t)) on `platform` under `noise`, t ≥ 0 s.
-/// See the [module](self) for the method.
+///
+/// Noise n(t) is in the block frame and enters as C(t)ᵀn(t), C the true
+/// orientation. On each segment of constant motion the state (n, q, p),
+/// q and p the once- and twice-integrated noise in the turning frame, is
+/// linear with constant coefficients: its exact transition e^{AL} and added
+/// covariance ∫e^{Av}We^{Aᵀv}dv (Van Loan 1978) are evaluated by Taylor
+/// steps of ‖A‖h ≤ 1/2 and doubling, which is stable from ω = 0 and for the
+/// random walk, where the written closed forms cancel. The segments' maps
+/// of the covariance compose over one super-cycle, raised to the number of
+/// super-cycles by squaring: O(segments + log cycles).
+///
+/// Errors: t negative or not finite; a noise value negative or not finite,
+/// or a bias instability with no correlation time; a result too large for
+/// f64 ([`NoiseError::Overflow`], naming the process); more than
+/// [`MAX_NOISE_CYCLES`] cycles of a schedule whose cycle does not return to
+/// its start after a known number of cycles.
 pub fn noise_covariance(
     platform: &Platform,
     noise: &Noise,

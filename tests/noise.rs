@@ -244,31 +244,44 @@ fn bad_inputs_are_named_errors() {
     let e = noise_covariance(&p, &n, 1e300).unwrap_err();
     assert!(matches!(e, NoiseError::Overflow { .. }), "{e}");
     assert!(msg(e).contains("it overflows the largest f64"));
-    let odd = Platform::Schedule(
-        Schedule::new(vec![Stage {
-            axis: Axis::Z,
-            angle: 45.0,
-            duration: 1.0,
-            dwell_before: 0.0,
-            dwell_after: 0.0,
-        }])
-        .unwrap(),
-    );
-    let e = noise_covariance(&odd, &n, 1e7).unwrap_err();
-    assert!(
-        matches!(
-            e,
-            NoiseError::Cycles {
-                cycles: 10_000_000,
-                ..
-            }
-        ),
-        "{e}"
-    );
     assert_eq!(
         noise_covariance(&p, &n, 0.0).unwrap().total(),
         Matrix6::zeros()
     );
+}
+
+/// A cycle that never returns to C = I exactly (45° about z; its order,
+/// 8, is not known exactly) is powered by squaring too: 1e7 cycles take
+/// no time. Against the quadrature over 40.5 cycles (the 1e-10 of
+/// `rotation_matches_the_kernel_quadrature`), and over 1e7 cycles isotropic
+/// white noise still gives the static covariance (1e-12, rounding).
+#[test]
+fn a_cycle_of_any_angle_is_powered_too() {
+    let odd = Platform::Schedule(
+        Schedule::new(vec![Stage {
+            axis: Axis::Z,
+            angle: 45.0,
+            duration: 20.0,
+            dwell_before: 5.0,
+            dwell_after: 0.0,
+        }])
+        .unwrap(),
+    );
+    let n = mixed();
+    let t = 40.5 * 25.0;
+    let closed = noise_covariance(&odd, &n, t).unwrap().total();
+    assert_close(&closed, &covariance(&odd, &n, t, 60.0), 1e-10, "45 degrees");
+    let white = noise([0.07; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+    let start = std::time::Instant::now();
+    let long = noise_covariance(&odd, &white, 2.5e8 + 3.0).unwrap().white;
+    assert!(
+        start.elapsed().as_secs_f64() < 1.0,
+        "log(cycles), not cycles"
+    );
+    let fixed = noise_covariance(&Platform::Continuous(0.0), &white, 2.5e8 + 3.0)
+        .unwrap()
+        .white;
+    assert_close(&long, &fixed, 1e-12, "isotropic over 1e7 cycles");
 }
 
 fn stage() -> impl Strategy<Value = Stage> {

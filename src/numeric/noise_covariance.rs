@@ -28,7 +28,10 @@
 //! P ↦ ΓPΓᵀ + ΛQΛᵀ. Maps compose, so the cost is that of the segments of
 //! one super-cycle (the cycles until C returns to I, after which the map
 //! repeats) plus log₂ of the number of super-cycles (a power by squaring),
-//! with (Φ, Q) computed once per distinct (axis, ω, L).
+//! with (Φ, Q) computed once per distinct (axis, ω, L). A cycle whose
+//! return to I is not known exactly (a turn not a multiple of 90°) is
+//! powered too: cycle k is cycle 0 in the frame R_cᵏ, so the first n
+//! cycles map as Fⁿ∘(F⁻¹∘M)ⁿ, F the change of frame by R_c.
 //!
 //! ```
 //! use rotmod::{Noise, Platform, noise_covariance};
@@ -51,11 +54,6 @@ use crate::model::noise::Noise;
 use crate::model::schedule::Platform;
 use crate::numeric::noise_propagation::run_map;
 use crate::numeric::noise_segment::M9;
-
-/// The most cycles taken one by one, for a schedule whose cycle does not
-/// return to C = I after a known number of cycles (a turn not a multiple
-/// of 90°): about 1 s of work for a 50-segment cycle.
-pub const MAX_NOISE_CYCLES: u64 = 1_000_000;
 
 /// The 6×6 covariance of (ΔV(T), ΔS(T)), order ΔV x y z, ΔS x y z, in the
 /// instrument frame; units m²/s², m²/s, m².
@@ -126,18 +124,6 @@ pub enum NoiseError {
         key: &'static str,
         /// The run length, s.
         duration: f64,
-    },
-    /// A schedule whose cycles must be taken one by one, too many of them.
-    #[error(
-        "run.duration = {duration} s holds {cycles} cycles of a schedule that does not return to its start orientation (a turn not a multiple of 90 degrees), more than the {limit} the noise covariance takes one by one"
-    )]
-    Cycles {
-        /// The run length, s.
-        duration: f64,
-        /// Whole cycles in it.
-        cycles: u64,
-        /// [`MAX_NOISE_CYCLES`].
-        limit: u64,
     },
 }
 
@@ -232,9 +218,7 @@ fn processes(noise: &Noise) -> Result<[Process; 3], NoiseError> {
 ///
 /// Errors: t negative or not finite; a noise value negative or not finite,
 /// or a bias instability with no correlation time; a result too large for
-/// f64 ([`NoiseError::Overflow`], naming the process); more than
-/// [`MAX_NOISE_CYCLES`] cycles of a schedule whose cycle does not return to
-/// its start after a known number of cycles.
+/// f64 ([`NoiseError::Overflow`], naming the process).
 pub fn noise_covariance(
     platform: &Platform,
     noise: &Noise,

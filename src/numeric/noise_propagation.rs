@@ -8,7 +8,7 @@ use nalgebra::Matrix3;
 use crate::algebra::symbol::Axis;
 use crate::model::frames::AngleTreatment;
 use crate::model::schedule::{Motion, Platform};
-use crate::numeric::noise_covariance::{MAX_NOISE_CYCLES, NoiseError, Process};
+use crate::numeric::noise_covariance::{NoiseError, Process};
 use crate::numeric::noise_segment::{M9, drift, transition};
 use crate::numeric::orientation::rotation_y;
 use crate::numeric::schedule_orientation::{ScheduleOrientation, matrix_power};
@@ -40,12 +40,22 @@ impl Step {
         }
     }
 
+    /// The change of frame of a cycle that starts from B instead of I: ΔV
+    /// and ΔS turned by Bᵀ, n kept.
+    fn frame(b: &Matrix3<f64>) -> Step {
+        let mut gain = M9::identity();
+        gain.fixed_view_mut::<3, 3>(3, 3).copy_from(&b.transpose());
+        gain.fixed_view_mut::<3, 3>(6, 6).copy_from(&b.transpose());
+        Step {
+            gain,
+            added: M9::zeros(),
+        }
+    }
+
     /// The same map in a cycle that starts from B instead of I: the
-    /// segments' C is C·B, so ΔV and ΔS rotate by Bᵀ.
+    /// segments' C is C·B, so ΔV and ΔS rotate by Bᵀ: F∘self∘F⁻¹.
     fn rotated(&self, b: &Matrix3<f64>) -> Step {
-        let mut g = M9::identity();
-        g.fixed_view_mut::<3, 3>(3, 3).copy_from(&b.transpose());
-        g.fixed_view_mut::<3, 3>(6, 6).copy_from(&b.transpose());
+        let g = Step::frame(b).gain;
         Step {
             gain: g * self.gain * g.transpose(),
             added: g * self.added * g.transpose(),
@@ -167,22 +177,10 @@ pub(crate) fn run_map(
             }
             rest.after(&sup.power(cycles / order))
         }
-        None => {
-            if cycles > MAX_NOISE_CYCLES {
-                return Err(NoiseError::Cycles {
-                    duration: t,
-                    cycles,
-                    limit: MAX_NOISE_CYCLES,
-                });
-            }
-            let mut acc = Step::identity();
-            let mut start = Matrix3::identity();
-            for _ in 0..cycles {
-                acc = cycle.rotated(&start).after(&acc);
-                start *= net;
-            }
-            acc
-        }
+        // Cycle k is cycle 0 in the frame R_cᵏ: with F the frame map of R_c,
+        // M_{n−1}∘…∘M_0 = Fⁿ∘(F⁻¹∘M)ⁿ, a power by squaring again.
+        None => Step::frame(&orientation.cycle_start(cycles))
+            .after(&Step::frame(&net.transpose()).after(&cycle).power(cycles)),
     };
     let start = orientation.cycle_start(cycles);
     Ok(Some(partial.rotated(&start).after(&whole)))

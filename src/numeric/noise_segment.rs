@@ -103,11 +103,13 @@ fn taylor_step(a: &M9, w: &M9, h: f64) -> (M9, M9) {
             break;
         }
     }
-    // term_k = h^{k+1}/(k+1)!·ad^k(W), term_k = ad(term_{k-1})·h/(k+1).
+    // term_k = h^{k+1}/(k+1)!·ad^k(W), term_k = ad(term_{k-1})·h/(k+1);
+    // W is symmetric and ad keeps it so: ad(X) = AX + (AX)ᵀ, one product.
     let mut term = w * h;
     let mut q = term;
     for k in 1..=MAX_TERMS {
-        term = (a * term + term * a.transpose()) * (h / (k + 1) as f64);
+        let left = a * term;
+        term = (left + left.transpose()) * (h / (k + 1) as f64);
         q += term;
         if term.amax() <= f64::EPSILON * 1e-3 * q.amax() {
             break;

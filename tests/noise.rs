@@ -244,6 +244,12 @@ fn bad_inputs_are_named_errors() {
     let e = noise_covariance(&p, &n, 1e300).unwrap_err();
     assert!(matches!(e, NoiseError::Overflow { .. }), "{e}");
     assert!(msg(e).contains("it overflows the largest f64"));
+    // 1e25 s of the 360 s four-stage cycle: 2.8e22 cycles, past a u64
+    // count (which would saturate and give a wrong, finite answer).
+    assert_eq!(
+        msg(noise_covariance(&scheme("four-stage-180"), &n, 1e25).unwrap_err()),
+        "run.duration = 10000000000000000000000000 s: 2.777777777777778e22 cycles of the schedule, more than the 2^63 the noise covariance counts"
+    );
     assert_eq!(
         noise_covariance(&p, &n, 0.0).unwrap().total(),
         Matrix6::zeros()

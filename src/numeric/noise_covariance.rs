@@ -93,6 +93,16 @@ pub enum NoiseError {
         /// The duration given, s.
         value: f64,
     },
+    /// A run of more cycles of a schedule than a cycle count holds (2⁶³).
+    #[error(
+        "run.duration = {value} s: {cycles:e} cycles of the schedule, more than the 2^63 the noise covariance counts"
+    )]
+    TooManyCycles {
+        /// The duration given, s.
+        value: f64,
+        /// Cycles in it.
+        cycles: f64,
+    },
     /// A noise value that is negative or not finite.
     #[error("noise.{key}[{axis}] = {value}: must be a finite number >= 0")]
     Value {

@@ -136,6 +136,14 @@ pub(crate) fn run_map(
     };
     let orientation = ScheduleOrientation::<f64>::new(schedule, 0.0, AngleTreatment::Exact)
         .expect("Δφ = 0 is valid for every schedule");
+    // locate() counts cycles in a u64: beyond 2⁶³ it would saturate.
+    let count = t / orientation.cycle();
+    if count >= 2f64.powi(63) {
+        return Err(NoiseError::TooManyCycles {
+            value: t,
+            cycles: count,
+        });
+    }
     let Some((cycles, last, local)) = orientation.locate(t) else {
         return Err(NoiseError::Duration { value: t });
     };

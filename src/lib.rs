@@ -49,8 +49,7 @@ pub use model::frames::{
 };
 pub use model::noise::Noise;
 pub use model::noise_derivation::{
-    NOISE_LABELS, NoiseCovariance, NoiseDerivationError, NoisePlatform, NoiseProcess,
-    noise_covariance,
+    NOISE_LABELS, NoiseDerivationError, NoiseForms, NoisePlatform, NoiseProcess, derive_noise,
 };
 pub use model::scenario::{MAX_FILE_SIZE, PAPER_EXPERIMENT, Scenario, ScenarioError};
 pub use model::schedule::{Motion, Platform, Schedule, ScheduleError, Segment, Stage};
@@ -67,6 +66,7 @@ pub use numeric::crosscheck::{
 pub use numeric::dd::DoubleDouble;
 pub use numeric::evaluate::{ClosedForms, Compiled, Real, SERIES_ORDER, Stable, eval_direct};
 pub use numeric::maximum::{MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs};
+pub use numeric::noise_covariance::{NoiseCovariance, NoiseError, noise_covariance};
 pub use numeric::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
 };

@@ -9,7 +9,7 @@
 
 use rotmod::{
     CheckFailure, NOISE_LABELS, NoiseParameter, NoisePlatform, NoiseProcess, Stable, Var,
-    check_text, eval_direct, noise_covariance,
+    check_text, derive_noise, eval_direct,
 };
 
 use crate::cli::rotmod;
@@ -167,7 +167,7 @@ fn closed_form(
     rate: f64,
     duration: f64,
 ) -> Matrix6 {
-    let c = noise_covariance(process, platform).unwrap();
+    let c = derive_noise(process, platform).unwrap();
     let at = value(rate, duration);
     let mut out = [[0.0; 6]; 6];
     for (r, row) in out.iter_mut().enumerate() {
@@ -259,7 +259,7 @@ fn rotating_forms_are_stable_as_the_rate_vanishes() {
     let (rate, duration) = (1e-9, 100.0);
     let at = value(rate, duration);
     for process in [NoiseProcess::White, NoiseProcess::RandomWalk] {
-        let rotating = noise_covariance(process, NoisePlatform::Continuous).unwrap();
+        let rotating = derive_noise(process, NoisePlatform::Continuous).unwrap();
         let stable = closed_form(process, NoisePlatform::Continuous, rate, duration);
         let limit = closed_form(process, NoisePlatform::Static, 0.0, duration);
         let mut direct_failed = false;

@@ -6,10 +6,7 @@ use std::path::Path;
 
 use serde_json::json;
 
-use rotmod::{
-    Latex, NOISE_LABELS, NoiseCovariance, NoisePlatform, NoiseProcess, Scenario, escape,
-    noise_covariance,
-};
+use rotmod::{Latex, NOISE_LABELS, NoiseForms, NoisePlatform, NoiseProcess, Scenario, escape};
 
 use super::Failure;
 use super::args::DeriveFormat;
@@ -73,7 +70,7 @@ fn platform_latex(p: NoisePlatform) -> &'static str {
 }
 
 /// The upper triangle's nonzero entries (the matrix is symmetric).
-fn entries(c: &NoiseCovariance) -> impl Iterator<Item = (usize, usize, &rotmod::Expr)> {
+fn entries(c: &NoiseForms) -> impl Iterator<Item = (usize, usize, &rotmod::Expr)> {
     (0..6)
         .flat_map(|i| (i..6).map(move |j| (i, j)))
         .map(|(i, j)| (i, j, c.entry(i, j)))
@@ -88,7 +85,7 @@ fn text(platforms: &[NoisePlatform], source: &str) -> String {
         out.push_str(&format!("\n## {}\n", platform_text(platform)));
         for process in NoiseProcess::ALL {
             out.push_str(&format!("\n{}: {}\n", process.name(), process.describe()));
-            match noise_covariance(process, platform) {
+            match rotmod::derive_noise(process, platform) {
                 Err(e) => out.push_str(&format!("  not available symbolically: {e}\n")),
                 Ok(c) => {
                     if c.hand_derived {
@@ -121,7 +118,7 @@ fn latex(platforms: &[NoisePlatform], source: &str) -> String {
         out.push_str(&format!("\n\\paragraph{{{}}}\n", platform_latex(platform)));
         for process in NoiseProcess::ALL {
             out.push_str(&format!("\n\\subparagraph{{{}}}\n", process_latex(process)));
-            match noise_covariance(process, platform) {
+            match rotmod::derive_noise(process, platform) {
                 Err(e) => out.push_str(&format!(
                     "Not available symbolically: {}.\n",
                     escape(&e.to_string())
@@ -154,7 +151,7 @@ fn json(platforms: &[NoisePlatform], source: &str) -> String {
     let mut forms = Vec::new();
     for &platform in platforms {
         for process in NoiseProcess::ALL {
-            let value = match noise_covariance(process, platform) {
+            let value = match rotmod::derive_noise(process, platform) {
                 Err(e) => json!({ "process": process.name(), "platform": platform.name(),
                     "available": false, "why": e.to_string() }),
                 Ok(c) => json!({

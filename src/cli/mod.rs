@@ -5,6 +5,7 @@ mod check;
 mod derive;
 mod derive_noise;
 mod eval;
+mod eval_noise;
 mod export;
 mod number;
 pub mod output;

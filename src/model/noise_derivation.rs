@@ -23,8 +23,8 @@
 //! ([`Signal::integral`]), exactly.
 //!
 //! ```
-//! use rotmod::{NoisePlatform, NoiseProcess, noise_covariance};
-//! let c = noise_covariance(NoiseProcess::White, NoisePlatform::Static).unwrap();
+//! use rotmod::{NoisePlatform, NoiseProcess, derive_noise};
+//! let c = derive_noise(NoiseProcess::White, NoisePlatform::Static).unwrap();
 //! assert_eq!(c.entry(0, 0).to_string(), "N_x^2*T");
 //! assert_eq!(c.entry(3, 3).to_string(), "1/3*N_x^2*T^3");
 //! ```
@@ -121,7 +121,7 @@ pub enum NoiseDerivationError {
 /// The 6×6 covariance of (ΔV x y z, ΔS x y z) at T for one process and
 /// platform, each entry an exact expression in T, ω and the noise symbols.
 #[derive(Clone, Debug, PartialEq)]
-pub struct NoiseCovariance {
+pub struct NoiseForms {
     /// The process.
     pub process: NoiseProcess,
     /// The platform.
@@ -135,7 +135,7 @@ pub struct NoiseCovariance {
 /// Labels of the six rows and columns: `dVx` … `dSz`.
 pub const NOISE_LABELS: [&str; 6] = ["dVx", "dVy", "dVz", "dSx", "dSy", "dSz"];
 
-impl NoiseCovariance {
+impl NoiseForms {
     /// Entry (i, j), 0-based in the order of [`NOISE_LABELS`].
     ///
     /// **Panics** if i or j is past 5.
@@ -247,10 +247,10 @@ fn gauss_markov_static() -> SMatrix<Expr, 6, 6> {
 }
 
 /// The exact covariance of (ΔV(T), ΔS(T)) for `process` on `platform`.
-pub fn noise_covariance(
+pub fn derive_noise(
     process: NoiseProcess,
     platform: NoisePlatform,
-) -> Result<NoiseCovariance, NoiseDerivationError> {
+) -> Result<NoiseForms, NoiseDerivationError> {
     let (entries, hand_derived) = match (process, platform) {
         (NoiseProcess::White, _) => (white(platform), false),
         (NoiseProcess::RandomWalk, _) => (random_walk(platform), false),
@@ -259,7 +259,7 @@ pub fn noise_covariance(
             return Err(NoiseDerivationError::GaussMarkovRotating);
         }
     };
-    Ok(NoiseCovariance {
+    Ok(NoiseForms {
         process,
         platform,
         hand_derived,
@@ -271,8 +271,8 @@ pub fn noise_covariance(
 mod tests {
     use super::*;
 
-    fn cov(process: NoiseProcess, platform: NoisePlatform) -> NoiseCovariance {
-        noise_covariance(process, platform).unwrap()
+    fn cov(process: NoiseProcess, platform: NoisePlatform) -> NoiseForms {
+        derive_noise(process, platform).unwrap()
     }
 
     #[test]
@@ -305,7 +305,7 @@ mod tests {
 
     #[test]
     fn gauss_markov_under_rotation_is_refused() {
-        let e = noise_covariance(NoiseProcess::GaussMarkov, NoisePlatform::Continuous);
+        let e = derive_noise(NoiseProcess::GaussMarkov, NoisePlatform::Continuous);
         assert_eq!(e, Err(NoiseDerivationError::GaussMarkovRotating));
     }
 }

@@ -8,7 +8,7 @@ use crate::algebra::noise_symbol::NoiseParameter;
 use crate::algebra::symbol::{Angle, Axis, Dimension, Var};
 use crate::model::derivation::{Derivation, ErrorMatrices, derive, static_errors};
 use crate::model::frames::{self, AngleTreatment, Convention, Periods, Variant};
-use crate::model::noise_derivation::{NoiseDerivationError, noise_covariance};
+use crate::model::noise_derivation::{NoiseDerivationError, derive_noise};
 use crate::model::schedule::Platform;
 use crate::model::schedule_derivation::derive_schedule;
 use crate::model::schemes::{SHIPPED_SCHEMES, shipped_scheme};
@@ -202,7 +202,7 @@ impl ClaimLine {
                 platform,
                 row,
                 column,
-            } => noise_covariance(*process, *platform)?
+            } => derive_noise(*process, *platform)?
                 .entry(*row, *column)
                 .clone(),
             Target::Integral(f, times) => {

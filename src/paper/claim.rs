@@ -363,18 +363,17 @@ impl FromStr for ClaimLine {
     type Err = ClaimError;
 
     fn from_str(s: &str) -> Result<ClaimLine, ClaimError> {
-        // Only ASCII spaces separate tokens: `trim` would take a no-break
-        // space around `=` or `@` for one, so it is refused where it stands.
-        if let Some((column, c)) = s
-            .chars()
-            .enumerate()
-            .find(|(_, c)| c.is_whitespace() && !c.is_ascii())
-        {
-            return Err(ClaimError::Formula(ParseError {
-                input: s.to_string(),
-                column: column + 1,
-                reason: ParseErrorKind::NonAscii(c),
-            }));
+        // Only ASCII spaces separate tokens (`trim` takes a no-break space for one).
+        let odd = |(_, c): &(usize, char)| c.is_whitespace() && !c.is_ascii();
+        if let Some((i, c)) = s.chars().enumerate().find(odd) {
+            let (input, reason) = (s.to_string(), ParseErrorKind::NonAscii(c));
+            let column = i + 1;
+            return Err(ParseError {
+                input,
+                column,
+                reason,
+            }
+            .into());
         }
         let (lhs, formula) = s
             .split_once('=')

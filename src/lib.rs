@@ -106,12 +106,15 @@ pub use output::render::{
     latex_vector, matrices_json, quantities_latex, quantities_text, text as derivation_text,
 };
 pub use output::reproduce::{
-    CROSSCHECK_PERIODS, FIG3_POINTS, ReproduceError, Summary, check_numeric, reproduce,
+    CROSSCHECK_PERIODS, FIG3_POINTS, ReproduceError, SCHEMES_MODEL, Summary, check_numeric,
+    reproduce, schemes_comparison,
 };
 pub use output::schedule_report::{growth_law, schedule_json, schedule_latex, schedule_text};
+pub use output::scheme_growth::{GROWTH_POINTS, GROWTH_SAMPLES, GrowthCurve, SchemeGrowth};
 pub use output::schemes::{
     CycleErrors, SHIPPED_SCHEMES, Scheme, SchemeFigures, comparison_table, cycle_errors,
-    figures as scheme_figures, parameters, residual_table, shipped_schemes,
+    figures as scheme_figures, figures_and_samples as scheme_figures_and_samples, parameters,
+    residual_table, shipped_schemes,
 };
 pub use output::sympy::{
     DATA_PREFIX, DATA_SUFFIX, data as sympy_data, data_text, script_with_data, sympy_script,

@@ -15,6 +15,7 @@ pub(crate) mod pgfplots;
 pub(crate) mod render;
 pub(crate) mod reproduce;
 pub(crate) mod schedule_report;
+pub(crate) mod scheme_growth;
 pub(crate) mod schemes;
 pub(crate) mod sympy;
 pub(crate) mod table;

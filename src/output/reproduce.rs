@@ -14,6 +14,7 @@
 use std::cmp::Ordering::{Equal, Less};
 use std::path::{Path, PathBuf};
 
+use crate::model::frames::Model;
 use crate::model::scenario::Scenario;
 use crate::numeric::crosscheck::{self, Comparison};
 use crate::numeric::evaluate::Real as _;
@@ -22,9 +23,15 @@ use crate::output::figure_data::{self, Efficiency};
 use crate::output::figures;
 use crate::output::pdf::compile_pdf;
 use crate::output::pgfplots::fig3_data;
+use crate::output::scheme_growth::{
+    GROWTH_DATA_FILE, GrowthCurve, SchemeGrowth, growth_data, growth_point_times, growth_svg,
+    growth_times,
+};
+use crate::output::schemes::{SchemeFigures, comparison_table, figures_and_samples};
 use crate::output::sympy::sympy_script;
+use crate::output::table::Table;
 use crate::output::tables::{table1, table2_table};
-use crate::output::tex::{matrices_tex, report_tex, verdicts_tex};
+use crate::output::tex::{SchemesSection, matrices_tex, report_tex, verdicts_tex};
 use crate::paper::claims::verify_paper;
 use crate::paper::counts::Counts;
 use crate::paper::table2;
@@ -62,6 +69,15 @@ pub enum ReproduceError {
         detail: String,
         /// The tolerance it was held to.
         tolerance: f64,
+    },
+    /// A shipped scheme's errors could not be derived, or are not finite
+    /// numbers for the scenario.
+    #[error("schemes comparison: scheme {scheme}: {reason}")]
+    Schemes {
+        /// The scheme.
+        scheme: String,
+        /// What went wrong.
+        reason: String,
     },
     /// pdflatex ran and did not make the PDF.
     #[error("{tex}: pdflatex failed: {reason} (log: {log})")]
@@ -138,6 +154,112 @@ fn write(
     progress(&format!("wrote {}", path.display()));
     summary.written.push(path);
     Ok(())
+}
+
+/// The model the schemes are compared in: the default of every command.
+pub const SCHEMES_MODEL: Model = Model::Complete;
+
+/// The schemes comparison for `scenario`'s errors: the table of
+/// [`comparison_table`] (as `rotmod schemes`), the figure of error growth,
+/// and a sentence on what they show, its figures from the computation.
+pub fn schemes_comparison(
+    scenario: &Scenario,
+) -> Result<(Table, SchemeGrowth, String), ReproduceError> {
+    let times = growth_times(scenario.duration);
+    let mut rows: Vec<(String, SchemeFigures)> = Vec::new();
+    let mut curves = Vec::new();
+    for scheme in crate::model::schemes::shipped_schemes() {
+        let failed = |reason: String| ReproduceError::Schemes {
+            scheme: scheme.name.clone(),
+            reason,
+        };
+        let (f, samples) = figures_and_samples(scenario, &scheme, SCHEMES_MODEL, &times)
+            .map_err(|e| failed(e.to_string()))?;
+        let values: Vec<f64> = samples
+            .iter()
+            .map(|(_, s)| s[0].hypot(s[2]) / 1e3)
+            .collect();
+        let finite = [
+            f.velocity_at_end,
+            f.position_at_end,
+            f.vertical_velocity,
+            f.vertical_position,
+        ];
+        if !(finite.iter().chain(&values)).all(|x| x.is_finite()) {
+            return Err(failed(format!(
+                "the errors of {} are not finite numbers over [0, {} s]",
+                scenario.name, scenario.duration
+            )));
+        }
+        curves.push(GrowthCurve::from_samples(&scheme.name, &values));
+        rows.push((scheme.name.clone(), f));
+    }
+    let table = comparison_table(scenario, &rows, SCHEMES_MODEL);
+    let growth = SchemeGrowth {
+        title: "Error growth per rotation scheme: horizontal position error".into(),
+        errors: format!(
+            "errors of {}, {} model",
+            scenario.name,
+            SCHEMES_MODEL.name()
+        ),
+        times: growth_point_times(scenario.duration),
+        curves,
+    };
+    let text = format!(
+        "{} Table: {}.",
+        schemes_sentence(scenario, &rows),
+        table.caption
+    );
+    Ok((table, growth, text))
+}
+
+/// A length in m, to 3 significant digits, in km from 1 km up.
+fn length(metres: f64) -> String {
+    let (x, unit) = if metres.abs() >= 1e3 {
+        (metres / 1e3, "km")
+    } else {
+        (metres, "m")
+    };
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x} {unit}");
+    }
+    let decimals = (2 - x.abs().log10().floor() as i32).max(0) as usize;
+    format!("{x:.decimals$} {unit}")
+}
+
+/// What the comparison shows, in one or two sentences.
+fn schemes_sentence(scenario: &Scenario, rows: &[(String, SchemeFigures)]) -> String {
+    let peak = |f: &SchemeFigures| {
+        if f.position_max.is_nan() {
+            f.position_at_end
+        } else {
+            f.position_max
+        }
+    };
+    let by_peak = |a: &&(String, SchemeFigures), b: &&(String, SchemeFigures)| {
+        peak(&a.1).total_cmp(&peak(&b.1))
+    };
+    let Some(best) = rows.iter().min_by(by_peak) else {
+        return "No scheme was compared.".into();
+    };
+    let worst = rows.iter().max_by(by_peak).unwrap_or(best);
+    let km = |x: f64| length(x);
+    let mut text = format!(
+        "With the errors of {} over T = {} s, the horizontal position error peaks at {} under {} (the worst scheme) and at {} under {} (the best)",
+        scenario.name,
+        scenario.duration,
+        km(peak(&worst.1)),
+        worst.0,
+        km(peak(&best.1)),
+        best.0
+    );
+    let ratio = peak(&worst.1) / peak(&best.1);
+    if ratio.is_finite() {
+        let digits = if ratio < 100.0 { 1 } else { 0 };
+        text += &format!(", {ratio:.digits$} times less");
+    }
+    text.push_str(". The table gives, per scheme, the errors at T and their maxima over [0, T]; the figure, the horizontal position error against time.");
+    text
 }
 
 /// Reproduces the paper for `scenario` into `out`.
@@ -222,6 +344,24 @@ pub fn reproduce(
         &mut summary,
         progress,
     )?;
+    let (schemes, growth, schemes_text) = schemes_comparison(scenario)?;
+    write(out, "schemes.tex", &schemes.latex(), &mut summary, progress)?;
+    write(
+        out,
+        "schemes.md",
+        &format!("{}\n\n{}", schemes.caption, schemes.markdown()),
+        &mut summary,
+        progress,
+    )?;
+    let svg = draw("schemes-growth.svg", growth_svg(&growth))?;
+    write(out, "schemes-growth.svg", &svg, &mut summary, progress)?;
+    write(
+        out,
+        GROWTH_DATA_FILE,
+        &growth_data(&growth),
+        &mut summary,
+        progress,
+    )?;
     let line = format!(
         "Paper: Mathematical model of the method of auto-compensation of instrumental errors of accelerometers in inertial navigation systems of a cruising moving object (in Ukrainian, with an English abstract; the scan shows no authors or journal). Scenario: {}. {}. Worst closed-form vs quadrature discrepancy: {:.1e}. Every derived entry and every verdict can be re-checked in SymPy, independently of rotmod: run python3 check_sympy.py in this folder (it needs only sympy; it ends with N passed, M failed).",
         scenario.name, summary.counts, summary.worst_discrepancy
@@ -229,7 +369,14 @@ pub fn reproduce(
     write(
         out,
         "report.tex",
-        &report_tex(&fig, &line),
+        &report_tex(
+            &fig,
+            &line,
+            &SchemesSection {
+                text: &schemes_text,
+                growth: &growth,
+            },
+        ),
         &mut summary,
         progress,
     )?;

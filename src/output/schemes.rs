@@ -174,6 +174,17 @@ pub fn figures(
     scheme: &Scheme,
     model: Model,
 ) -> Result<SchemeFigures, ScheduleDerivationError> {
+    Ok(figures_and_samples(scenario, scheme, model, &[])?.0)
+}
+
+/// [`figures`], and ΔV, ΔS (x y z) at each of `times`, from the same
+/// closed forms (derived once): the data of a figure of error growth.
+pub fn figures_and_samples(
+    scenario: &Scenario,
+    scheme: &Scheme,
+    model: Model,
+    times: &[f64],
+) -> Result<(SchemeFigures, Vec<ErrorVectors>), ScheduleDerivationError> {
     let about_y = match &scheme.platform {
         Platform::Continuous(_) => true,
         Platform::Schedule(s) => s.about_y_only(),
@@ -197,7 +208,7 @@ pub fn figures(
             f64::NAN
         }
     };
-    Ok(SchemeFigures {
+    let figures = SchemeFigures {
         angle_error: dphi,
         velocity_at_end: horizontal(v),
         velocity_max: max(|(v, _)| v),
@@ -205,7 +216,8 @@ pub fn figures(
         position_max: max(|(_, s)| s),
         vertical_velocity: v[1],
         vertical_position: s[1],
-    })
+    };
+    Ok((figures, times.iter().map(|&t| at(t)).collect()))
 }
 
 /// The comparison table of `schemes` for one scenario.

@@ -14,6 +14,7 @@ pub(crate) use crate::output::escape::escape; // table.rs escapes its cells with
 use crate::output::figure_data::Fig3;
 use crate::output::inline_math::{self, Breaks};
 use crate::output::pgfplots::{self, fig3_tex};
+use crate::output::scheme_growth::{SchemeGrowth, growth_preamble, growth_tex};
 use crate::output::verdicts;
 use crate::paper::claim_eval::ideal_case;
 use crate::paper::claims::Finding;
@@ -211,13 +212,22 @@ pub(crate) fn verdicts_tex(findings: &[Finding]) -> String {
     out
 }
 
+/// The schemes comparison of the report: what it shows, and the figure
+/// (the table is `schemes.tex`).
+pub(crate) struct SchemesSection<'a> {
+    /// A sentence on what the table and figure show.
+    pub text: &'a str,
+    /// The figure of error growth per scheme.
+    pub growth: &'a SchemeGrowth,
+}
+
 /// The report that inputs every artifact, with `summary` as its abstract.
 ///
 /// Long displays may break across pages (`\allowdisplaybreaks`), but not
 /// inside an entry (`\\*` between its lines); tables wider than the text
 /// are scaled to it. The PDF carries no date and no ID, so that two runs
 /// give the same bytes.
-pub(crate) fn report_tex(fig: &Fig3, summary: &str) -> String {
+pub(crate) fn report_tex(fig: &Fig3, summary: &str, schemes: &SchemesSection) -> String {
     let fit = |file: &str| {
         format!(
             "\\resizebox{{\\ifdim\\width>\\linewidth\\linewidth\\else\\width\\fi}}{{!}}{{\\input{{{file}}}}}"
@@ -228,15 +238,19 @@ pub(crate) fn report_tex(fig: &Fig3, summary: &str) -> String {
          % No creation date and no random ID in the PDF: two runs, same bytes.\n\
          \\ifdefined\\pdfinfoomitdate\\pdfinfoomitdate=1\\fi\n\\ifdefined\\pdftrailerid\\pdftrailerid{{}}\\fi\n\
          \\usepackage[margin=2cm]{{geometry}}\n\\usepackage{{amsmath,booktabs,graphicx,longtable}}\n\\allowdisplaybreaks\n\
-         \\usepackage{{pgfplots}}\n\\pgfplotsset{{compat=1.16}}\n{}\
+         \\usepackage{{pgfplots}}\n\\pgfplotsset{{compat=1.16}}\n{}{}\
          \\title{{Auto-compensation of accelerometer errors: the paper re-derived by rotmod}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n\
          \\noindent {}\n\n\\section*{{Table 1}}\n{}\n\n\\section*{{Table 2}}\n{{\\small {}}}\n\n\
-         \\clearpage\n\\section*{{Fig. 3}}\n{}\n\\clearpage\n\\section*{{Derived matrices}}\n\\input{{matrices.tex}}\n\n\\section*{{Verdicts that differ or needed solving}}\n\\input{{verdicts.tex}}\n\\end{{document}}\n",
+         \\clearpage\n\\section*{{Fig. 3}}\n{}\n\\clearpage\n\\section*{{Rotation schemes compared}}\n\\noindent {}\n\n\\noindent{{\\small {}}}\n\n\\medskip\n{}\n\\clearpage\n\\section*{{Derived matrices}}\n\\input{{matrices.tex}}\n\n\\section*{{Verdicts that differ or needed solving}}\n\\input{{verdicts.tex}}\n\\end{{document}}\n",
         pgfplots::PREAMBLE,
+        growth_preamble(),
         escape(summary),
         fit("table1.tex"),
         fit("table2.tex"),
-        fig3_tex(fig)
+        fig3_tex(fig),
+        escape(schemes.text),
+        fit("schemes.tex"),
+        growth_tex(schemes.growth)
     )
 }
 

@@ -393,3 +393,43 @@ fn the_numeric_gate_catches_a_planted_error() {
     assert_eq!(tolerance(CROSSCHECK_PERIODS), TOLERANCE);
     assert!(paper_run().summary.worst_discrepancy <= TOLERANCE);
 }
+
+#[test]
+fn the_report_compares_the_shipped_schemes() {
+    let Run { dir, .. } = paper_run();
+    let s = Scenario::paper_experiment();
+    // The table is `rotmod schemes`'s, for the report's scenario.
+    let rows: Vec<_> = (rotmod::shipped_schemes().iter())
+        .map(|k| {
+            let f = rotmod::scheme_figures(&s, k, rotmod::Model::Complete).unwrap();
+            (k.name.clone(), f)
+        })
+        .collect();
+    let table = rotmod::comparison_table(&s, &rows, rotmod::Model::Complete);
+    let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
+    assert_eq!(read("schemes.tex"), table.latex());
+    assert!(read("schemes.md").ends_with(&table.markdown()));
+    let report = read("report.tex");
+    assert!(report.contains("\\input{schemes.tex}"));
+    assert!(report.contains("table[x=t, y=fourstage180] {schemes-growth.dat};"));
+    // The sentence's figures are the table's: the static platform is the
+    // worst, at its max |dS_xz| (3.8520e5 m in the table, 385 km).
+    let static_max = rows[0].1.position_max;
+    assert!((static_max / 1e3 - 385.0).abs() < 0.5, "{static_max}");
+    assert!(
+        report.contains("peaks at 385 km under static (the worst scheme)"),
+        "{report}"
+    );
+    // One legend entry per scheme, each drawn (none is 0 throughout).
+    let svg = texts(&read("schemes-growth.svg"));
+    for (name, _) in rotmod::SHIPPED_SCHEMES {
+        assert!(svg.iter().any(|t| t == name), "{name} not in the legend");
+    }
+    assert!(
+        svg.iter()
+            .any(|t| t == "horizontal position error |dS_xz|, km")
+    );
+    let data = read("schemes-growth.dat");
+    let rows_of_data = data.lines().filter(|l| !l.starts_with('#')).count();
+    assert_eq!(rows_of_data, 1 + rotmod::GROWTH_POINTS, "header and points");
+}

@@ -1,7 +1,8 @@
 //! `rotmod export --format sympy`: the exported script re-checks the
-//! derivation and the verdicts in SymPy, and catches a wrong derived entry
-//! and a wrong difference planted in its data, all else passing (one run of
-//! the script, about 15 s). Skipped, with a notice, when `python3` cannot
+//! derivation, the verdicts and the per-cycle forms of the shipped schemes
+//! in SymPy, and catches a wrong derived entry, a wrong difference and a
+//! wrong per-cycle entry planted in its data, all else passing (one run of
+//! the script, about 20 s of CPU). Skipped, with a notice, when `python3` cannot
 //! import sympy.
 
 use std::path::{Path, PathBuf};
@@ -103,14 +104,27 @@ fn exported_script_catches_planted_errors() {
         .unwrap();
     let difference = claim["difference"].as_str().expect("(24) K0^P[x] differs");
     claim["difference"] = format!("{difference} + 2*D0z*w^-1").into();
+    // A wrong per-cycle entry of a scheme: four-stage-180's dS(T_c).b[x].
+    let scheme = data["schedules"]
+        .as_array_mut()
+        .unwrap()
+        .iter_mut()
+        .find(|s| s["scheme"] == "four-stage-180")
+        .expect("four-stage-180 is exported");
+    let entry = &mut scheme["dS"]["bias"][0];
+    *entry = format!("{} + 3*D0y*pi^-1", entry.as_str().unwrap()).into();
     std::fs::write(&path, script_with_data(&data)).unwrap();
 
     let (code, failures, (passed, failed)) = run(&path);
     assert_eq!(code, 1);
-    assert!(failed >= 2, "{failures:#?}");
+    assert!(failed >= 3, "{failures:#?}");
     assert!(passed > 1000, "only {passed} checks passed");
     // Everything else agrees: rotmod and SymPy differ only where planted.
-    let planted = |l: &String| l.contains("M[yy]") || l.contains("claim (24) K0^P[x]:");
+    let planted = |l: &String| {
+        l.contains("M[yy]")
+            || l.contains("claim (24) K0^P[x]:")
+            || l.starts_with("FAIL schedule four-stage-180: one cycle, dS(T_c).b[x]: ")
+    };
     assert!(failures.iter().all(planted), "{failures:#?}");
     let named = |parts: &[&str]| failures.iter().any(|l| parts.iter().all(|p| l.contains(p)));
     assert!(
@@ -118,4 +132,11 @@ fn exported_script_catches_planted_errors() {
         "{failures:#?}"
     );
     assert!(named(&["claim (24) K0^P[x]: difference"]), "{failures:#?}");
+    assert!(
+        named(&[
+            "schedule four-stage-180: one cycle, dS(T_c).b[x]",
+            "3*D0y*pi^-1"
+        ]),
+        "{failures:#?}"
+    );
 }

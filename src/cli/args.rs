@@ -105,7 +105,8 @@ pub enum Command {
     /// Export the derivation and the verdicts for an independent re-check.
     Export {
         /// What to export: `sympy`, a self-contained Python 3 script that
-        /// rebuilds the model in SymPy and re-checks every entry and claim.
+        /// rebuilds the model in SymPy and re-checks every entry and claim,
+        /// and the per-cycle forms of the shipped schemes.
         #[arg(long, value_enum)]
         format: ExportFormat,
         /// Output file (default: standard output).

@@ -22,7 +22,11 @@ and what rotmod states is checked against it by differentiation:
   * each claim: rotmod's derived value is the model's, rotmod's `difference`
     is derived - printed (the unknowns replaced by the `solved` values), each
     solved value is borne out by the terms it multiplies, and the claim
-    holds under the convention rotmod names (`holds_under`).
+    holds under the convention rotmod names (`holds_under`);
+  * each shipped scheme with a schedule (DATA["schedules"]): C(t) rebuilt
+    per segment from its stages, the error of (17) integrated exactly over
+    one cycle, T_c and every entry of M and b of dV(T_c), dS(T_c) compared
+    with rotmod's (see "schedules" below).
 
 Expressions are compared exactly: cos and sin become exponentials, so that
 e^(i*w*T) and e^(i*dphi) are two new symbols and an expression is a Laurent
@@ -664,6 +668,142 @@ def check_claim(record, tables):
         CHECKS.run(f"{subject}: no tested convention reproduces it", nowhere)
 
 
+# ---------------------------------------------------------------- schedules
+#
+# A schedule (issue 11): stages repeated cyclically from C = I; a stage that
+# starts from C_s holds C_s for dwell_before, turns C = R_axis(theta)*C_s with
+# theta going linearly from 0 to the angle over duration (about the block's
+# own axis), then holds R_axis(angle)*C_s for dwell_after. The error is that
+# of (17) with dphi = 0: dA_P = C^T (K1 + K2) C A_P + C^T K0. Each segment is
+# integrated exactly in its local time tau in [0, L]:
+#     V_end = V_start + int_0^L dA_P dtau,
+#     S_end = S_start + L*V_start + int_0^L (L - tau) dA_P dtau,
+# by linearity: dA_P is a polynomial in cos(theta), sin(theta), and SymPy
+# integrates each of its monomials over the segment.
+
+tau = sp.Symbol("tau", nonnegative=True)
+_c, _s = sp.symbols("c s")  # cos(theta), sin(theta) of a turn
+
+
+def axis_rotation(axis, c, s):
+    """R_x, R_y, R_z (right-handed), of cos c and sin s."""
+    if axis == "x":
+        return sp.Matrix([[1, 0, 0], [0, c, -s], [0, s, c]])
+    if axis == "y":
+        return sp.Matrix([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    if axis == "z":
+        return sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    raise ValueError(f"unknown axis {axis!r}")
+
+
+def exact_angle_rotation(axis, degrees):
+    """R_axis(angle) exactly (cos and sin of the rational angle in degrees)."""
+    a = degrees * sp.pi / 180
+    return axis_rotation(axis, sp.cos(a), sp.sin(a))
+
+
+def schedule_error(orientation):
+    """dA_P (17), dphi = 0, for the orientation C."""
+    return orientation.T * (K1 + K2) * orientation * A_P + orientation.T * K0
+
+
+def integrate_segment(vector, theta, length):
+    """(int_0^L v dtau, int_0^L (L - tau) v dtau), v a polynomial in c, s
+    standing for cos(theta(tau)), sin(theta(tau))."""
+    cache = {}
+
+    def monomial(i, j):
+        if (i, j) not in cache:
+            f = sp.cos(theta) ** i * sp.sin(theta) ** j
+            cache[(i, j)] = (
+                sp.integrate(f, (tau, 0, length)),
+                sp.integrate((length - tau) * f, (tau, 0, length)),
+            )
+        return cache[(i, j)]
+
+    once, twice = [], []
+    for x in vector:
+        poly = sp.Poly(sp.expand(x), _c, _s)
+        v = s = sp.Integer(0)
+        for (i, j), k in poly.terms():
+            a, b = monomial(i, j)
+            v += k * a
+            s += k * b
+        once.append(sp.expand(v))
+        twice.append(sp.expand(s))
+    return sp.Matrix(once), sp.Matrix(twice)
+
+
+def schedule_cycle(stages):
+    """dV(T_c), dS(T_c) after one cycle, and T_c, integrated segment by segment."""
+    orientation = sp.eye(3)
+    v, s = sp.zeros(3, 1), sp.zeros(3, 1)
+    cycle = sp.Integer(0)
+
+    def hold(length):
+        nonlocal v, s, cycle
+        if length == 0:
+            return
+        e = schedule_error(orientation).applyfunc(sp.expand)
+        s = s + length * v + length**2 / 2 * e
+        v = v + length * e
+        cycle += length
+
+    for stage in stages:
+        axis = stage["axis"]
+        angle = sp.Rational(stage["angle"])
+        duration = sp.Rational(stage["duration"])
+        hold(sp.Rational(stage["dwell_before"]))
+        if duration > 0:
+            turning = axis_rotation(axis, _c, _s) * orientation
+            theta = angle * sp.pi / 180 * tau / duration
+            once, twice = integrate_segment(schedule_error(turning), theta, duration)
+            s = s + duration * v + twice
+            v = v + once
+            cycle += duration
+        elif angle != 0:
+            raise ValueError(f"a stage of no duration turns {angle} degrees")
+        orientation = (exact_angle_rotation(axis, angle) * orientation).applyfunc(sp.expand)
+        hold(sp.Rational(stage["dwell_after"]))
+    return v.applyfunc(sp.expand), s.applyfunc(sp.expand), cycle
+
+
+def structurally_equal(a, b):
+    d = sp.expand(a - b)
+    return d == 0 or sp.simplify(d) == 0
+
+
+def check_schedule(record):
+    name = record["scheme"]
+    subject = f"schedule {name}: one cycle"
+    state = {}
+
+    def build():
+        state["v"], state["s"], state["cycle"] = schedule_cycle(record["stages"])
+        return equal(state["cycle"], parse(record["cycle"]), "T_c in SymPy and rotmod's")
+
+    CHECKS.run(f"{subject}, T_c", build)
+    if "v" not in state:
+        return
+    for q, mine in (("dV", state["v"]), ("dS", state["s"])):
+        m, b = split(list(mine))
+        stated = record[q]
+        for i, j in for_matrix:
+            CHECKS.run(
+                f"{subject}, {q}(T_c).M[{AXES[i]}{AXES[j]}]",
+                lambda x=m[i][j], text=stated["multiplicative"][i][j]: None
+                if structurally_equal(x, parse(text))
+                else f"SymPy gives {show(x)}, rotmod {text}",
+            )
+        for i in range(3):
+            CHECKS.run(
+                f"{subject}, {q}(T_c).b[{AXES[i]}]",
+                lambda x=b[i], text=stated["bias"][i]: None
+                if structurally_equal(x, parse(text))
+                else f"SymPy gives {show(x)}, rotmod {text}",
+            )
+
+
 # ---------------------------------------------------------------- run
 
 
@@ -681,10 +821,13 @@ def main():
     for record in DATA["claims"]:
         subject = f"claim ({record.get('equation')}) {record.get('entry')}"
         CHECKS.guard(subject, lambda record=record: check_claim(record, tables))
+    for record in DATA.get("schedules", []):
+        CHECKS.guard(f"schedule {record.get('scheme')}", lambda record=record: check_schedule(record))
     for text in CHECKS.notes:
         print(f"note: {text}")
     print(
-        f"note: {len(tables)} derivations and {len(DATA['claims'])} claims "
+        f"note: {len(tables)} derivations, {len(DATA['claims'])} claims and "
+        f"{len(DATA.get('schedules', []))} schedules "
         f"checked in {time.time() - STARTED:.1f} s with SymPy {sp.__version__}"
     )
     print(f"{CHECKS.passed} passed, {CHECKS.failed} failed")

@@ -28,7 +28,7 @@ use crate::output::scheme_growth::{
     growth_times,
 };
 use crate::output::schemes::{SchemeFigures, comparison_table, figures_and_samples};
-use crate::output::sympy::sympy_script;
+use crate::output::sympy::{EXPORTED_SCHEDULE_CHECKS, exported_schedules, sympy_script};
 use crate::output::table::Table;
 use crate::output::tables::{table1, table2_table};
 use crate::output::tex::{SchemesSection, matrices_tex, report_tex, verdicts_tex};
@@ -363,8 +363,12 @@ pub fn reproduce(
         progress,
     )?;
     let line = format!(
-        "Paper: Mathematical model of the method of auto-compensation of instrumental errors of accelerometers in inertial navigation systems of a cruising moving object (in Ukrainian, with an English abstract; the scan shows no authors or journal). Scenario: {}. {}. Worst closed-form vs quadrature discrepancy: {:.1e}. Every derived entry and every verdict can be re-checked in SymPy, independently of rotmod: run python3 check_sympy.py in this folder (it needs only sympy; it ends with N passed, M failed).",
-        scenario.name, summary.counts, summary.worst_discrepancy
+        "Paper: Mathematical model of the method of auto-compensation of instrumental errors of accelerometers in inertial navigation systems of a cruising moving object (in Ukrainian, with an English abstract; the scan shows no authors or journal). Scenario: {}. {}. Worst closed-form vs quadrature discrepancy: {:.1e}. Every derived entry and every verdict, and the per-cycle errors of the {} shipped schemes with a schedule ({} checks, from C(t) rebuilt segment by segment), can be re-checked in SymPy, independently of rotmod: run python3 check_sympy.py in this folder (it needs only sympy; it ends with N passed, M failed).",
+        scenario.name,
+        summary.counts,
+        summary.worst_discrepancy,
+        exported_schedules(),
+        exported_schedules() * EXPORTED_SCHEDULE_CHECKS
     );
     write(
         out,

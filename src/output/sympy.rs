@@ -12,7 +12,13 @@
 //! order in Δφ against the truncated exact entry; and for each claim that
 //! `difference` is derived − printed, that each `solved` value is borne out
 //! by the terms it multiplies, and that the claim holds under the
-//! convention rotmod names and under no other when it names none. It
+//! convention rotmod names and under no other when it names none. For
+//! every shipped scheme with a schedule (`DATA["schedules"]`: its stages
+//! and rotmod's ΔV(T_c), ΔS(T_c) after one cycle, the paper's model with
+//! Δφ = 0), it rebuilds C(t) per segment from the stages (R_x, R_y, R_z,
+//! composed about the block's own axis), integrates the error of (17)
+//! exactly over each segment in its local time, and compares T_c and every
+//! entry of M and b ([`EXPORTED_SCHEDULE_CHECKS`] checks a scheme). It
 //! prints one line per failure and ends with `N passed, M failed`.
 //!
 //! ```no_run
@@ -27,6 +33,9 @@ use serde_json::{Value, json};
 use crate::algebra::expr::Expr;
 use crate::model::derivation::{ErrorMatrices, derive};
 use crate::model::frames::{AngleTreatment, Convention, Model, Periods, Variant};
+use crate::model::schedule::Platform;
+use crate::model::schedule_derivation::derive_schedule;
+use crate::model::schemes::shipped_schemes;
 use crate::output::verdicts;
 use crate::paper::claims::{Finding, verify_paper};
 use crate::paper::verdict::Verdict;
@@ -115,7 +124,59 @@ pub fn data() -> Value {
         "rotmod": env!("CARGO_PKG_VERSION"),
         "derivations": derivations,
         "claims": claims(&findings, records),
+        "schedules": schedules(),
     })
+}
+
+/// The script's checks of one scheme: T_c, then the 9 + 3 entries of ΔV(T_c)
+/// and of ΔS(T_c).
+pub const EXPORTED_SCHEDULE_CHECKS: usize = 1 + 2 * 12;
+
+/// How many shipped schemes the script re-checks per cycle: those with a
+/// schedule.
+pub fn exported_schedules() -> usize {
+    shipped_schemes()
+        .iter()
+        .filter(|s| matches!(s.platform, Platform::Schedule(_)))
+        .count()
+}
+
+/// Every shipped scheme with a schedule: its stages as the scenario gives
+/// them, and ΔV(T_c), ΔS(T_c) after one cycle (the paper's model (17),
+/// exact, Δφ = 0), for the script to integrate again segment by segment.
+///
+/// **Panics** if a shipped scheme does not derive: `cargo test` derives
+/// them all.
+fn schedules() -> Vec<Value> {
+    shipped_schemes()
+        .into_iter()
+        .filter_map(|scheme| match scheme.platform {
+            Platform::Schedule(s) => Some((scheme.name, s)),
+            Platform::Continuous(_) => None,
+        })
+        .map(|(name, s)| {
+            let d = derive_schedule(&s, Model::Paper, AngleTreatment::Exact, 0.0)
+                .unwrap_or_else(|e| panic!("shipped scheme {name}: {e}"));
+            let stages: Vec<Value> = (s.stages().iter())
+                .map(|k| {
+                    json!({
+                        "axis": k.axis.letter().to_string(),
+                        "angle": k.angle.to_string(),
+                        "duration": k.duration.to_string(),
+                        "dwell_before": k.dwell_before.to_string(),
+                        "dwell_after": k.dwell_after.to_string(),
+                    })
+                })
+                .collect();
+            json!({
+                "scheme": name,
+                "stages": stages,
+                "cycle": Expr::constant(d.cycle.clone()).to_string(),
+                "dV": matrices(&ErrorMatrices::split(&d.cycle_end.0)),
+                "dS": matrices(&ErrorMatrices::split(&d.cycle_end.1)),
+            })
+        })
+        .collect()
 }
 
 fn strings(v: impl Iterator<Item = Expr>) -> Vec<String> {

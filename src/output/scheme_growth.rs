@@ -41,7 +41,7 @@ pub struct GrowthCurve {
 }
 
 impl GrowthCurve {
-    /// The curve of `scheme` from its samples at [`growth_times`], km:
+    /// The curve of `scheme` from its samples at `growth_times`, km:
     /// the maximum of each [`GROWTH_POINTS`]-th of them.
     pub fn from_samples(scheme: &str, samples: &[f64]) -> GrowthCurve {
         let per_bin = samples.len().div_ceil(GROWTH_POINTS).max(1);
@@ -82,7 +82,7 @@ pub fn growth_point_times(duration: f64) -> Vec<f64> {
 }
 
 impl SchemeGrowth {
-    /// The axis's floor, km: a power of ten [`GROWTH_DECADES`] below the
+    /// The axis's floor, km: a power of ten `GROWTH_DECADES` below the
     /// largest value; `None` when no value is positive and finite.
     pub fn floor(&self) -> Option<f64> {
         let top = self

@@ -52,6 +52,7 @@ pub use model::schedule::{Motion, Platform, Schedule, ScheduleError, Segment, St
 pub use model::schedule_derivation::{
     ExactSegment, ScheduleDerivation, ScheduleDerivationError, derive_schedule, exact_decimal,
 };
+pub use model::schedule_shapes::{Reorientation, SegmentShape};
 pub use model::signal::Signal;
 pub use model::sources::block_error;
 

@@ -27,6 +27,7 @@ mod reproduce;
 mod scenario;
 mod schedule;
 mod schedule_crosscheck;
+mod schedule_forms;
 mod schedule_numeric;
 mod schedule_schemes;
 mod signal;

@@ -23,14 +23,14 @@
 //! ΔS(N·T) = N·ΔS(T) + T·N(N−1)/2·ΔV(T) for the super-cycle's T.
 
 use nalgebra::{Matrix3, Vector3};
-use num_traits::{One, Zero};
+use num_traits::Zero;
 
 use crate::algebra::expr::{Expr, Func, Rational, Trig};
-use crate::algebra::symbol::{Angle, Axis, Var};
+use crate::algebra::symbol::{Axis, Var};
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::schedule::{Motion, Schedule};
+use crate::model::schedule_shapes::{Reorientation, SegmentShape, rotation};
 use crate::model::signal::Signal;
-use crate::model::sources::block_error;
 
 /// A schedule the exact derivation cannot take.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -80,6 +80,10 @@ pub struct ExactSegment {
     pub rate: Option<Expr>,
     /// C at the segment's start: 0 and ±1.
     pub orientation: Matrix3<Expr>,
+    /// Its shape, an index into [`ScheduleDerivation::shapes`]: `velocity`
+    /// and `position` are the shape's, reoriented by `orientation`
+    /// ([`Reorientation`]).
+    pub shape: usize,
     /// ΔV_seg(τ) from the segment's start (the signal's T is τ, w its rate).
     pub velocity: Vector3<Signal>,
     /// ΔS_seg(τ) from the segment's start.
@@ -101,6 +105,9 @@ pub struct ScheduleDerivation {
     pub cycles_to_identity: usize,
     /// Every segment of the n cycles, in order.
     pub segments: Vec<ExactSegment>,
+    /// The distinct segment shapes (a dwell, a turn about x, y or z), each
+    /// derived once from C = I.
+    pub shapes: Vec<SegmentShape>,
     /// ΔV and ΔS after one cycle.
     pub cycle_end: (Vector3<Expr>, Vector3<Expr>),
     /// ΔV and ΔS after the super-cycle of n cycles.
@@ -133,50 +140,6 @@ fn quarter(q: i64) -> (i64, i64) {
     }
 }
 
-/// R_axis(θ) from cos θ and sin θ, right-handed.
-fn rotation<T: Clone + Zero + One + std::ops::Neg<Output = T>>(
-    axis: Axis,
-    c: T,
-    s: T,
-) -> Matrix3<T> {
-    let (o, l) = (T::zero(), T::one());
-    match axis {
-        Axis::X => Matrix3::new(
-            l,
-            o.clone(),
-            o.clone(),
-            o.clone(),
-            c.clone(),
-            -s.clone(),
-            o,
-            s,
-            c,
-        ),
-        Axis::Y => Matrix3::new(
-            c.clone(),
-            o.clone(),
-            s.clone(),
-            o.clone(),
-            l,
-            o.clone(),
-            -s,
-            o,
-            c,
-        ),
-        Axis::Z => Matrix3::new(
-            c.clone(),
-            -s.clone(),
-            o.clone(),
-            s,
-            c,
-            o.clone(),
-            o.clone(),
-            o,
-            l,
-        ),
-    }
-}
-
 /// The value at τ = d of a segment's signal: T^k → d^k, w → the rate,
 /// cos(m·w·T) → cos(m·q·90°) exactly.
 fn at_end(s: &Signal, length: &Rational, rate: Option<&Expr>, quarter_turns: i64) -> Expr {
@@ -206,42 +169,9 @@ fn at_end(s: &Signal, length: &Rational, rate: Option<&Expr>, quarter_turns: i64
     out
 }
 
-fn constant_vector(v: &Vector3<Expr>) -> Vector3<Signal> {
-    v.map(Signal::constant)
-}
-
-/// ΔA_P(τ) on one segment whose C(τ) = `turn`(τ)·`start`.
-fn segment_error(
-    model: Model,
-    angle: AngleTreatment,
-    with_angle_error: bool,
-    turn: &Matrix3<Signal>,
-    start: &Matrix3<Expr>,
-) -> Vector3<Signal> {
-    let c = turn * start.map(Signal::constant);
-    let measured = if with_angle_error {
-        let (cd, sd) = (
-            Expr::trig(Func::Cos, 1, Angle::AngleError),
-            Expr::trig(Func::Sin, 1, Angle::AngleError),
-        );
-        rotation(Axis::Y, cd, sd).map(Signal::constant) * &c
-    } else {
-        c.clone()
-    };
-    let mut back = measured.transpose();
-    if angle == AngleTreatment::FirstOrder {
-        back = back.map(|s| s.map_coefficients(Expr::first_order_in_angle_error));
-    }
-    let a = constant_vector(&Vector3::from_fn(|i, _| {
-        Expr::var(Var::Acceleration(Axis::ALL[i]))
-    }));
-    let force = &c * &a;
-    let error = &back * block_error(&force);
-    match model {
-        Model::Paper => error,
-        Model::Complete => error + &back * force - a,
-    }
-}
+/// A shape's ΔV and ΔS at the end of a segment of the given length and
+/// quarter turns: (shape, length, quarter turns, ΔV, ΔS).
+type ShapeEnd = (usize, Rational, i64, Vector3<Expr>, Vector3<Expr>);
 
 /// The exact errors of `schedule`, for the model and Δφ treatment given;
 /// `angle_error` only says whether Δφ is present (it must be 0 unless every
@@ -299,6 +229,10 @@ pub fn derive_schedule(
     let identity = Matrix3::from_fn(|i, j| int(i64::from(i == j)));
     let with_angle_error = angle_error != 0.0;
 
+    let mut shapes: Vec<SegmentShape> = Vec::new();
+    // The shape's ΔV, ΔS at the end of a segment of a given length and
+    // quarter turns, before reorientation: the same turn recurs.
+    let mut ends: Vec<ShapeEnd> = Vec::new();
     let mut segments = Vec::new();
     let mut orientation = identity.clone();
     let (mut v, mut s) = (
@@ -310,20 +244,41 @@ pub fn derive_schedule(
     let mut cycle_end = None;
     for cycle_index in 0..4 {
         for (stage, length, turn) in &pieces {
-            let (turn_matrix, rate, q) = match turn {
-                None => (Matrix3::identity(), None, 0),
-                Some((axis, q, rate)) => (
-                    rotation(*axis, Signal::cos(1), Signal::sin(1)),
-                    Some(rate.clone()),
-                    *q,
-                ),
+            let (axis, rate, q) = match turn {
+                None => (None, None, 0),
+                Some((axis, q, rate)) => (Some(*axis), Some(rate.clone()), *q),
             };
-            let acceleration =
-                segment_error(model, angle, with_angle_error, &turn_matrix, &orientation);
-            let velocity = acceleration.map(|x| x.integral());
-            let position = velocity.map(|x| x.integral());
-            let end_v = velocity.map(|x| at_end(&x, length, rate.as_ref(), q));
-            let end_s = position.map(|x| at_end(&x, length, rate.as_ref(), q));
+            let shape = match shapes.iter().position(|x| x.axis == axis) {
+                Some(i) => i,
+                None => {
+                    shapes.push(SegmentShape::new(model, angle, with_angle_error, axis));
+                    shapes.len() - 1
+                }
+            };
+            let end = match ends
+                .iter()
+                .position(|(k, l, n, _, _)| *k == shape && l == length && *n == q)
+            {
+                Some(i) => i,
+                None => {
+                    let x = &shapes[shape];
+                    let at = |s: &Signal| at_end(s, length, rate.as_ref(), q);
+                    ends.push((
+                        shape,
+                        length.clone(),
+                        q,
+                        x.velocity.map(|s| at(&s)),
+                        x.position.map(|s| at(&s)),
+                    ));
+                    ends.len() - 1
+                }
+            };
+            let r = Reorientation::new(&orientation)
+                .expect("quarter turns from I keep C a signed permutation");
+            let velocity = r.signals(&shapes[shape].velocity);
+            let position = r.signals(&shapes[shape].position);
+            let end_v = r.exprs(&ends[end].3);
+            let end_s = r.exprs(&ends[end].4);
             let d = Expr::constant(length.clone());
             let next_v = &v + &end_v;
             let next_s = &s + v.map(|x| x * &d) + &end_s;
@@ -333,6 +288,7 @@ pub fn derive_schedule(
                 length: length.clone(),
                 rate,
                 orientation: orientation.clone(),
+                shape,
                 velocity,
                 position,
                 velocity_start: v.clone(),
@@ -356,6 +312,7 @@ pub fn derive_schedule(
                 net_rotation: net_rotation.expect("one cycle done"),
                 cycles_to_identity: cycle_index + 1,
                 segments,
+                shapes,
                 cycle_end: cycle_end.expect("one cycle done"),
                 super_cycle_end: (v, s),
             });

@@ -7,8 +7,11 @@
 //!
 //! with V_c, S_c the errors within a super-cycle from zero: the start values
 //! of the segment holding r and its own signals at local time τ, evaluated
-//! stably ([`Stable`]: the series in the segment's rate when |wτ| < 1).
-//! Thousands of cycles cost one evaluation, not thousands of symbolic steps.
+//! stably (the series in the segment's rate when |wτ| < 1, as by
+//! [`Stable`](crate::numeric::evaluate::Stable)). Thousands of cycles cost
+//! one evaluation, not thousands of symbolic steps; and the segments of one
+//! shape share its prepared forms ([`ShapeForms`]), bound once per segment
+//! to a few numbers.
 
 use num_traits::ToPrimitive;
 
@@ -19,7 +22,9 @@ use crate::model::schedule::Platform;
 use crate::model::schedule_derivation::{
     ScheduleDerivation, ScheduleDerivationError, derive_schedule,
 };
-use crate::numeric::evaluate::{ClosedForms, Compiled, Stable};
+use crate::model::schedule_shapes::Reorientation;
+use crate::numeric::evaluate::{ClosedForms, Compiled};
+use crate::numeric::shape_forms::{BoundShape, ShapeForms};
 
 /// One segment, prepared.
 #[derive(Clone, Debug)]
@@ -27,8 +32,8 @@ struct SegmentForms {
     start: f64,
     length: f64,
     rate: f64,
-    velocity: [Stable; 3],
-    position: [Stable; 3],
+    shape: usize,
+    orientation: Reorientation,
     velocity_start: [Compiled<f64>; 3],
     position_start: [Compiled<f64>; 3],
 }
@@ -36,6 +41,7 @@ struct SegmentForms {
 /// The closed forms of a schedule, prepared for evaluation at any T.
 #[derive(Clone, Debug)]
 pub struct ScheduleForms {
+    shapes: Vec<ShapeForms>,
     segments: Vec<SegmentForms>,
     period: f64,
     velocity_end: [Compiled<f64>; 3],
@@ -67,8 +73,9 @@ impl ScheduleForms {
                     start: s.start.to_f64().unwrap_or(f64::NAN),
                     length: s.length.to_f64().unwrap_or(f64::NAN),
                     rate,
-                    velocity: [0, 1, 2].map(|i| Stable::new(&s.velocity[i].at_time())),
-                    position: [0, 1, 2].map(|i| Stable::new(&s.position[i].at_time())),
+                    shape: s.shape,
+                    orientation: Reorientation::new(&s.orientation)
+                        .expect("a schedule's start orientations are signed permutations"),
                     velocity_start: compile(&s.velocity_start),
                     position_start: compile(&s.position_start),
                 }
@@ -76,6 +83,7 @@ impl ScheduleForms {
             .collect();
         let cycles = d.cycles_to_identity as f64;
         ScheduleForms {
+            shapes: d.shapes.iter().map(ShapeForms::new).collect(),
             segments,
             period: d.cycle.to_f64().unwrap_or(f64::NAN) * cycles,
             velocity_end: compile(&d.super_cycle_end.0),
@@ -101,12 +109,35 @@ impl ScheduleForms {
             .iter()
             .map(|s| Some((numbers(&s.velocity_start)?, numbers(&s.position_start)?)))
             .collect::<Option<Vec<_>>>()?;
+        let bound = (0..self.segments.len())
+            .map(|j| self.bind_segment(j, value))
+            .collect::<Option<Vec<_>>>()?;
         Some(BoundSchedule {
             forms: self,
-            value,
             starts,
+            bound,
             end: (numbers(&self.velocity_end)?, numbers(&self.position_end)?),
         })
+    }
+
+    /// Segment `j`'s shape bound to its rate, orientation and the values.
+    fn bind_segment(&self, j: usize, value: &dyn Fn(&Var) -> Option<f64>) -> Option<BoundShape> {
+        let s = &self.segments[j];
+        let fixed = |v: &Var| pi_or(value, v);
+        self.shapes[s.shape].bind(&s.orientation, s.rate, &fixed)
+    }
+
+    /// The segment holding t: N whole super-cycles, the remainder r, the
+    /// segment's index and its local time τ.
+    fn locate(&self, t: f64) -> (f64, f64, usize, f64) {
+        let n = (t / self.period).floor();
+        let r = (t - n * self.period).clamp(0.0, self.period);
+        let j = self
+            .segments
+            .partition_point(|s| s.start <= r)
+            .saturating_sub(1);
+        let seg = &self.segments[j];
+        (n, r, j, (r - seg.start).clamp(0.0, seg.length))
     }
 
     /// The super-cycle P, seconds: C = I again after it.
@@ -125,36 +156,19 @@ impl ScheduleForms {
             return None;
         }
         let fixed = |v: &Var| pi_or(value, v);
-        let n = (t / self.period).floor();
-        let r = (t - n * self.period).clamp(0.0, self.period);
-        let j = self
-            .segments
-            .partition_point(|s| s.start <= r)
-            .saturating_sub(1);
-        let seg = &self.segments[j];
-        let tau = (r - seg.start).clamp(0.0, seg.length);
-        let local = |v: &Var| match v {
-            Var::Time => Some(tau),
-            Var::Rate => Some(seg.rate),
-            other => fixed(other),
+        let numbers = |forms: &[Compiled<f64>; 3]| -> Option<[f64; 3]> {
+            Some([
+                forms[0].eval(&fixed)?,
+                forms[1].eval(&fixed)?,
+                forms[2].eval(&fixed)?,
+            ])
         };
-        let mut velocity = [0.0; 3];
-        let mut position = [0.0; 3];
-        for i in 0..3 {
-            let (vp, sp) = (
-                self.velocity_end[i].eval(&fixed)?,
-                self.position_end[i].eval(&fixed)?,
-            );
-            let (v0, s0) = (
-                seg.velocity_start[i].eval(&fixed)?,
-                seg.position_start[i].eval(&fixed)?,
-            );
-            let (vs, ss) = (seg.velocity[i].eval(&local)?, seg.position[i].eval(&local)?);
-            velocity[i] = n * vp + v0 + vs;
-            position[i] =
-                n * sp + self.period * n * (n - 1.0) / 2.0 * vp + n * vp * r + s0 + v0 * tau + ss;
-        }
-        Some((velocity, position))
+        let (n, r, j, tau) = self.locate(t);
+        let seg = &self.segments[j];
+        let start = (numbers(&seg.velocity_start)?, numbers(&seg.position_start)?);
+        let end = (numbers(&self.velocity_end)?, numbers(&self.position_end)?);
+        let local = self.bind_segment(j, value)?.eval(tau);
+        Some(combine(self.period, n, r, tau, start, end, local))
     }
 
     /// The fastest turn's rate, rad/s (0 for a schedule of dwells): what a
@@ -253,48 +267,56 @@ impl PlatformForms {
     }
 }
 
+/// V and S at NP + r from the super-cycle's end values, the segment's
+/// start values and its own errors at τ (see the module docs).
+fn combine(
+    period: f64,
+    n: f64,
+    r: f64,
+    tau: f64,
+    (v0, s0): ErrorVectors,
+    (vp, sp): ErrorVectors,
+    local: [f64; 6],
+) -> ErrorVectors {
+    let mut velocity = [0.0; 3];
+    let mut position = [0.0; 3];
+    for i in 0..3 {
+        let (vs, ss) = (local[i], local[3 + i]);
+        velocity[i] = n * vp[i] + v0[i] + vs;
+        position[i] = n * sp[i]
+            + period * n * (n - 1.0) / 2.0 * vp[i]
+            + n * vp[i] * r
+            + s0[i]
+            + v0[i] * tau
+            + ss;
+    }
+    (velocity, position)
+}
+
 /// A schedule's forms with the error values bound ([`ScheduleForms::bind`]).
 pub struct BoundSchedule<'a> {
     forms: &'a ScheduleForms,
-    value: &'a dyn Fn(&Var) -> Option<f64>,
-    starts: Vec<([f64; 3], [f64; 3])>,
-    end: ([f64; 3], [f64; 3]),
+    starts: Vec<ErrorVectors>,
+    bound: Vec<BoundShape>,
+    end: ErrorVectors,
 }
 
 impl BoundSchedule<'_> {
     /// ΔV(t), ΔS(t), x y z: the same numbers as [`ScheduleForms::eval`].
-    pub fn eval(&self, t: f64) -> Option<([f64; 3], [f64; 3])> {
+    pub fn eval(&self, t: f64) -> Option<ErrorVectors> {
         if !(t >= 0.0 && t.is_finite()) {
             return None;
         }
-        let period = self.forms.period;
-        let n = (t / period).floor();
-        let r = (t - n * period).clamp(0.0, period);
-        let j = self
-            .forms
-            .segments
-            .partition_point(|s| s.start <= r)
-            .saturating_sub(1);
-        let seg = &self.forms.segments[j];
-        let tau = (r - seg.start).clamp(0.0, seg.length);
-        let local = |v: &Var| match v {
-            Var::Time => Some(tau),
-            Var::Rate => Some(seg.rate),
-            other => pi_or(self.value, other),
-        };
-        let ((v0, s0), (vp, sp)) = (self.starts[j], self.end);
-        let mut velocity = [0.0; 3];
-        let mut position = [0.0; 3];
-        for i in 0..3 {
-            let (vs, ss) = (seg.velocity[i].eval(&local)?, seg.position[i].eval(&local)?);
-            velocity[i] = n * vp[i] + v0[i] + vs;
-            position[i] = n * sp[i]
-                + period * n * (n - 1.0) / 2.0 * vp[i]
-                + n * vp[i] * r
-                + s0[i]
-                + v0[i] * tau
-                + ss;
-        }
-        Some((velocity, position))
+        let (n, r, j, tau) = self.forms.locate(t);
+        let local = self.bound[j].eval(tau);
+        Some(combine(
+            self.forms.period,
+            n,
+            r,
+            tau,
+            self.starts[j],
+            self.end,
+            local,
+        ))
     }
 }

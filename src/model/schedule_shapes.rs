@@ -1,0 +1,308 @@
+//! The errors of a schedule's segments by shape: a segment is a dwell or a
+//! turn about x, y or z, starting from an orientation C_s that is a signed
+//! permutation (every stage angle a multiple of 90°). Its error is that of
+//! the same shape started from C = I, reoriented:
+//!
+//! ΔA_P(τ; C_s) = C_sᵀ · E(τ; A′),  A′ = C_s·A_P,
+//!
+//! with E(τ; A′) = X·ΔA_B(R(τ)·A′) (+ X·R(τ)·A′ − A′ in the complete model)
+//! and X = (R_y(Δφ)·R(τ))ᵀ (first order in Δφ when asked). This holds for
+//! any C_s, since C̃ = C_sᵀ·X and A_P = C_sᵀ·A′; and since each entry of
+//! C_sᵀ·X is ± one entry of X, taking X to first order commutes with it.
+//! So a cycle of many segments needs the symbolic products of at most four
+//! shapes; each segment is then a renaming of A and a signed permutation of
+//! the components, exact and with no arithmetic on coefficients but signs.
+
+use nalgebra::{Matrix3, Vector3};
+use num_traits::{One, Zero};
+
+use crate::algebra::expr::{Expr, Func};
+use crate::algebra::symbol::{Angle, Axis, Var};
+use crate::model::frames::{AngleTreatment, Model};
+use crate::model::signal::Signal;
+use crate::model::sources::block_error;
+
+/// R_axis(θ) from cos θ and sin θ, right-handed.
+pub(crate) fn rotation<T: Clone + Zero + One + std::ops::Neg<Output = T>>(
+    axis: Axis,
+    c: T,
+    s: T,
+) -> Matrix3<T> {
+    let (o, l) = (T::zero(), T::one());
+    match axis {
+        Axis::X => Matrix3::new(
+            l,
+            o.clone(),
+            o.clone(),
+            o.clone(),
+            c.clone(),
+            -s.clone(),
+            o,
+            s,
+            c,
+        ),
+        Axis::Y => Matrix3::new(
+            c.clone(),
+            o.clone(),
+            s.clone(),
+            o.clone(),
+            l,
+            o.clone(),
+            -s,
+            o,
+            c,
+        ),
+        Axis::Z => Matrix3::new(
+            c.clone(),
+            -s.clone(),
+            o.clone(),
+            s,
+            c,
+            o.clone(),
+            o.clone(),
+            o,
+            l,
+        ),
+    }
+}
+
+/// The errors of one segment shape started from C = I, in its local time τ
+/// (the signal's T is τ, its w the segment's rate).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SegmentShape {
+    /// The turn's axis; `None` for a dwell (or a turn by 0°).
+    pub axis: Option<Axis>,
+    /// ΔA_P(τ), the integrand.
+    pub acceleration: Vector3<Signal>,
+    /// ΔV_seg(τ) = ∫₀^τ ΔA_P.
+    pub velocity: Vector3<Signal>,
+    /// ΔS_seg(τ) = ∫₀^τ ΔV_seg.
+    pub position: Vector3<Signal>,
+}
+
+impl SegmentShape {
+    /// Derives the shape: the products of (17) for C(τ) = R_axis(wτ).
+    pub fn new(
+        model: Model,
+        angle: AngleTreatment,
+        with_angle_error: bool,
+        axis: Option<Axis>,
+    ) -> SegmentShape {
+        let turn = match axis {
+            None => Matrix3::identity(),
+            Some(a) => rotation(a, Signal::cos(1), Signal::sin(1)),
+        };
+        let measured = if with_angle_error {
+            let (cd, sd) = (
+                Expr::trig(Func::Cos, 1, Angle::AngleError),
+                Expr::trig(Func::Sin, 1, Angle::AngleError),
+            );
+            rotation(Axis::Y, cd, sd).map(Signal::constant) * &turn
+        } else {
+            turn.clone()
+        };
+        let mut back = measured.transpose();
+        if angle == AngleTreatment::FirstOrder {
+            back = back.map(|s| s.map_coefficients(Expr::first_order_in_angle_error));
+        }
+        let a =
+            Vector3::from_fn(|i, _| Signal::constant(Expr::var(Var::Acceleration(Axis::ALL[i]))));
+        let force = &turn * &a;
+        let error = &back * block_error(&force);
+        let acceleration = match model {
+            Model::Paper => error,
+            Model::Complete => error + &back * force - a,
+        };
+        let velocity = acceleration.map(|x| x.integral());
+        let position = velocity.map(|x| x.integral());
+        SegmentShape {
+            axis,
+            acceleration,
+            velocity,
+            position,
+        }
+    }
+}
+
+/// A start orientation C_s that is a signed permutation, as the map it
+/// induces: row j of C_s has its one non-zero entry `sign[j]` in column
+/// `index[j]`, so A′_j = sign[j]·A_index[j] and (C_sᵀ·u)_index[j] = sign[j]·u_j.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Reorientation {
+    /// ±1 per row of C_s.
+    pub sign: [i64; 3],
+    /// The column of each row's non-zero entry.
+    pub index: [usize; 3],
+}
+
+impl Reorientation {
+    /// The map of `c`, `None` unless `c` is a signed permutation (entries 0
+    /// and ±1, one non-zero per row and column).
+    pub fn new(c: &Matrix3<Expr>) -> Option<Reorientation> {
+        let (mut sign, mut index) = ([0i64; 3], [0usize; 3]);
+        let mut used = [false; 3];
+        for j in 0..3 {
+            let mut found = None;
+            for l in 0..3 {
+                let e = &c[(j, l)];
+                if e.is_empty() {
+                    continue;
+                }
+                let s = if *e == Expr::int(1) {
+                    1
+                } else if *e == Expr::int(-1) {
+                    -1
+                } else {
+                    return None;
+                };
+                if found.is_some() {
+                    return None;
+                }
+                found = Some((s, l));
+            }
+            let (s, l) = found?;
+            if used[l] {
+                return None;
+            }
+            used[l] = true;
+            (sign[j], index[j]) = (s, l);
+        }
+        Some(Reorientation { sign, index })
+    }
+
+    /// `e` with A_j replaced by A′_j = sign[j]·A_index[j], all at once.
+    pub fn rename(&self, e: &Expr) -> Expr {
+        let accel = |i: usize| Var::Acceleration(Axis::ALL[i]);
+        e.map_terms(|m, c| {
+            let powers = [0, 1, 2].map(|j| m.power(&accel(j)));
+            let mut renamed = m.clone();
+            for j in 0..3 {
+                renamed = renamed.with_power(accel(j), 0);
+            }
+            let mut negative = false;
+            for (j, &p) in powers.iter().enumerate() {
+                if p != 0 {
+                    renamed = renamed.with_power(accel(self.index[j]), p);
+                    negative ^= self.sign[j] < 0 && p % 2 != 0;
+                }
+            }
+            let c = if negative { -c.clone() } else { c.clone() };
+            Expr::term(c, renamed)
+        })
+    }
+
+    /// C_sᵀ·v of a vector of signals whose A stands for A′.
+    pub fn signals(&self, v: &Vector3<Signal>) -> Vector3<Signal> {
+        let mut out = Vector3::from_element(Signal::default());
+        for j in 0..3 {
+            let renamed = v[j].map_coefficients(|c| self.rename(c));
+            out[self.index[j]] = if self.sign[j] < 0 { -renamed } else { renamed };
+        }
+        out
+    }
+
+    /// C_sᵀ·v of a vector of expressions whose A stands for A′.
+    pub fn exprs(&self, v: &Vector3<Expr>) -> Vector3<Expr> {
+        let mut out = Vector3::from_element(Expr::zero());
+        for j in 0..3 {
+            let renamed = self.rename(&v[j]);
+            out[self.index[j]] = if self.sign[j] < 0 { -renamed } else { renamed };
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The products of (17) for C(τ) = turn(τ)·C_s, taken directly: what
+    /// the derivation did per segment before shapes.
+    fn direct(
+        model: Model,
+        angle: AngleTreatment,
+        with_angle_error: bool,
+        axis: Option<Axis>,
+        start: &Matrix3<Expr>,
+    ) -> Vector3<Signal> {
+        let turn = match axis {
+            None => Matrix3::identity(),
+            Some(a) => rotation(a, Signal::cos(1), Signal::sin(1)),
+        };
+        let c = turn * start.map(Signal::constant);
+        let measured = if with_angle_error {
+            let (cd, sd) = (
+                Expr::trig(Func::Cos, 1, Angle::AngleError),
+                Expr::trig(Func::Sin, 1, Angle::AngleError),
+            );
+            rotation(Axis::Y, cd, sd).map(Signal::constant) * &c
+        } else {
+            c.clone()
+        };
+        let mut back = measured.transpose();
+        if angle == AngleTreatment::FirstOrder {
+            back = back.map(|s| s.map_coefficients(Expr::first_order_in_angle_error));
+        }
+        let a =
+            Vector3::from_fn(|i, _| Signal::constant(Expr::var(Var::Acceleration(Axis::ALL[i]))));
+        let force = &c * &a;
+        let error = &back * block_error(&force);
+        match model {
+            Model::Paper => error,
+            Model::Complete => error + &back * force - a,
+        }
+    }
+
+    /// The 24 rotations of the cube, as products of quarter turns from I.
+    fn cube_rotations() -> Vec<Matrix3<Expr>> {
+        let int = Expr::int;
+        let mut all = vec![Matrix3::from_fn(|i, j| int(i64::from(i == j)))];
+        let mut k = 0;
+        while k < all.len() {
+            for axis in Axis::ALL {
+                let next = rotation(axis, int(0), int(1)) * &all[k];
+                if !all.contains(&next) {
+                    all.push(next);
+                }
+            }
+            k += 1;
+        }
+        all
+    }
+
+    #[test]
+    fn a_reoriented_shape_is_the_direct_product_for_every_start() {
+        // Structural equality of canonical exact forms: no tolerance.
+        let starts = cube_rotations();
+        assert_eq!(starts.len(), 24);
+        for model in [Model::Paper, Model::Complete] {
+            for angle in [AngleTreatment::Exact, AngleTreatment::FirstOrder] {
+                for dphi in [false, true] {
+                    for axis in [None, Some(Axis::X), Some(Axis::Y), Some(Axis::Z)] {
+                        let shape = SegmentShape::new(model, angle, dphi, axis);
+                        for start in &starts {
+                            let r = Reorientation::new(start).expect("a signed permutation");
+                            assert_eq!(
+                                r.signals(&shape.acceleration),
+                                direct(model, angle, dphi, axis, start),
+                                "{model:?} {angle:?} dphi {dphi} {axis:?} from {start:?}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn only_a_signed_permutation_is_a_reorientation() {
+        let int = Expr::int;
+        let m = |e: [i64; 9]| Matrix3::from_row_slice(&e.map(int));
+        assert!(Reorientation::new(&m([0, 0, 1, 1, 0, 0, 0, -1, 0])).is_some());
+        // Two entries in a row, a repeated column, a 2, a zero row.
+        assert!(Reorientation::new(&m([1, 1, 0, 0, 1, 0, 0, 0, 1])).is_none());
+        assert!(Reorientation::new(&m([1, 0, 0, 1, 0, 0, 0, 0, 1])).is_none());
+        assert!(Reorientation::new(&m([2, 0, 0, 0, 1, 0, 0, 0, 1])).is_none());
+        assert!(Reorientation::new(&m([0, 0, 0, 0, 1, 0, 0, 0, 1])).is_none());
+    }
+}

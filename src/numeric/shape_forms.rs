@@ -1,0 +1,268 @@
+//! A segment shape's closed forms prepared for fast, stable evaluation.
+//!
+//! A shape's ΔV or ΔS component is Σ c(w)·τ^k·h(mwτ), h one of 1, cos, sin,
+//! with c a Laurent polynomial in w over the error parameters and A′. Bound
+//! to a segment (the parameters' values, A′ = C_s·A and the segment's rate
+//! w), it becomes a few numbers a_{k,h}, and each evaluation is a handful of
+//! multiplications and one cos or sin per harmonic, shared by the six
+//! components.
+//!
+//! Where |wτ| < 1 the closed form cancels (its terms carry w⁻¹, w⁻²); there
+//! the exact Taylor series in w is used instead, as by
+//! [`Stable`](crate::numeric::evaluate::Stable), to the same order
+//! [`SERIES_ORDER`]. It is computed exactly, in rationals, once per shape:
+//! each coefficient is grouped by its monomial P in the parameters and A′
+//! and its dimension D = k − (power of w), so that P·w^e·τ^k·h(mwτ) =
+//! P·τ^D·x^e·h(mx) with x = wτ, and the series of x^e·h(mx) is that of a
+//! function of x alone. The negative powers of x cancel exactly (a form
+//! without a limit at w = 0 keeps its closed form, as in `Stable`). Bound,
+//! the series is a polynomial in τ with coefficients b_n = Σ P·s·w^(n−D).
+
+use std::collections::BTreeMap;
+
+use num_bigint::BigInt;
+use num_traits::{One, ToPrimitive, Zero};
+
+use crate::algebra::expr::{Expr, Func, Monomial, Rational};
+use crate::algebra::symbol::Var;
+use crate::model::schedule_shapes::{Reorientation, SegmentShape};
+use crate::model::signal::Signal;
+use crate::numeric::evaluate::{Compiled, SERIES_ORDER};
+
+/// The series of one component: per group (P, D), the exact coefficients
+/// s_n of x^n (n ≥ 0), as f64.
+#[derive(Clone, Debug)]
+struct SeriesGroup {
+    monomial: Compiled<f64>,
+    dimension: i32,
+    coefficients: Vec<(i32, f64)>,
+}
+
+/// One component of a shape, unbound.
+#[derive(Clone, Debug)]
+struct ComponentForm {
+    /// Per basis: the power of τ, the harmonic (an index into the shape's
+    /// harmonics), the coefficient.
+    closed: Vec<(i32, Option<usize>, Compiled<f64>)>,
+    /// `None` when a negative power of w does not cancel.
+    series: Option<Vec<SeriesGroup>>,
+}
+
+/// A shape's six components (ΔV x y z, ΔS x y z), unbound.
+#[derive(Clone, Debug)]
+pub struct ShapeForms {
+    harmonics: Vec<(Func, f64)>,
+    components: Vec<ComponentForm>,
+}
+
+/// m^n/n!, exactly.
+fn taylor(m: u64, n: u32) -> Rational {
+    let mut factorial = BigInt::one();
+    for i in 2..=n {
+        factorial *= BigInt::from(i);
+    }
+    Rational::new(BigInt::from(m).pow(n), factorial)
+}
+
+/// One series group, exactly: P, D and the non-zero s_n by n.
+type ExactGroup = (Expr, i32, Vec<(i32, Rational)>);
+
+/// The series groups of `s`, or `None` for a pole at w = 0.
+fn series_groups(s: &Signal) -> Option<Vec<ExactGroup>> {
+    let mut groups: BTreeMap<(Monomial, i32), BTreeMap<i32, Rational>> = BTreeMap::new();
+    let mut cache: BTreeMap<(u64, u32), Rational> = BTreeMap::new();
+    for (k, h, c) in s.terms() {
+        let k = i32::try_from(k).ok()?;
+        for (m, coefficient) in c.terms() {
+            let e = m.power(&Var::Rate);
+            let p = m.clone().with_power(Var::Rate, 0);
+            let slot = groups.entry((p, k.checked_sub(e)?)).or_default();
+            let mut add = |n: i32, r: Rational| {
+                let x = slot.entry(n).or_insert_with(Rational::zero);
+                *x += r;
+            };
+            let Some(t) = h else {
+                if e <= SERIES_ORDER {
+                    add(e, coefficient.clone());
+                }
+                continue;
+            };
+            // cos(mx) = Σ (−1)^j (mx)^(2j)/(2j)!, sin(mx) = Σ (−1)^j (mx)^(2j+1)/(2j+1)!.
+            let first: u32 = match t.func {
+                Func::Cos => 0,
+                Func::Sin => 1,
+            };
+            let mut i = first;
+            while e + i as i32 <= SERIES_ORDER {
+                let r = cache
+                    .entry((t.multiple, i))
+                    .or_insert_with(|| taylor(t.multiple, i))
+                    .clone();
+                let r = if (i - first).is_multiple_of(4) { r } else { -r };
+                add(e + i as i32, coefficient * r);
+                i += 2;
+            }
+        }
+    }
+    let mut out = Vec::new();
+    for ((p, dimension), coefficients) in groups {
+        let coefficients: Vec<(i32, Rational)> = coefficients
+            .into_iter()
+            .filter(|(_, r)| !r.is_zero())
+            .collect();
+        if coefficients
+            .iter()
+            .any(|(n, _)| *n < 0 || dimension + n < 0)
+        {
+            return None;
+        }
+        if !coefficients.is_empty() {
+            out.push((Expr::term(Rational::one(), p), dimension, coefficients));
+        }
+    }
+    Some(out)
+}
+
+impl ShapeForms {
+    /// Prepares `shape`: its closed forms by basis, its series exactly.
+    pub fn new(shape: &SegmentShape) -> ShapeForms {
+        let mut harmonics: Vec<(Func, f64)> = Vec::new();
+        let signals = shape.velocity.iter().chain(shape.position.iter());
+        let components = signals
+            .map(|s| {
+                let closed = s
+                    .terms()
+                    .map(|(k, h, c)| {
+                        let h = h.map(|t| {
+                            // Exact: the parser keeps multiples at most 2^53.
+                            #[allow(clippy::cast_precision_loss)]
+                            let key = (t.func, t.multiple as f64);
+                            match harmonics.iter().position(|x| *x == key) {
+                                Some(i) => i,
+                                None => {
+                                    harmonics.push(key);
+                                    harmonics.len() - 1
+                                }
+                            }
+                        });
+                        let k = i32::try_from(k).expect("a power of t past i32");
+                        (k, h, Compiled::new(c))
+                    })
+                    .collect();
+                let series = series_groups(s).map(|groups| {
+                    groups
+                        .into_iter()
+                        .map(|(p, dimension, coefficients)| SeriesGroup {
+                            monomial: Compiled::new(&p),
+                            dimension,
+                            coefficients: coefficients
+                                .into_iter()
+                                .map(|(n, r)| (n, r.to_f64().unwrap_or(f64::NAN)))
+                                .collect(),
+                        })
+                        .collect()
+                });
+                ComponentForm { closed, series }
+            })
+            .collect();
+        ShapeForms {
+            harmonics,
+            components,
+        }
+    }
+
+    /// The shape bound to a segment: rate `w`, start orientation `r`, the
+    /// other values from `value` (π among them). `None` when one is missing.
+    pub fn bind(
+        &self,
+        r: &Reorientation,
+        w: f64,
+        value: &dyn Fn(&Var) -> Option<f64>,
+    ) -> Option<BoundShape> {
+        let local = |v: &Var| match v {
+            Var::Rate => Some(w),
+            // A′_j = sign_j·A_index_j.
+            Var::Acceleration(a) => {
+                let j = a.index();
+                let x = value(&Var::Acceleration(
+                    crate::algebra::symbol::Axis::ALL[r.index[j]],
+                ))?;
+                Some(if r.sign[j] < 0 { -x } else { x })
+            }
+            other => value(other),
+        };
+        let mut closed: [Vec<(i32, Option<usize>, f64)>; 6] = Default::default();
+        let mut series: [Option<Vec<f64>>; 6] = Default::default();
+        for (c, form) in self.components.iter().enumerate() {
+            // Component j of V (or S) lands in C_sᵀ's row index[j], signed.
+            let (block, j) = (c / 3, c % 3);
+            let out = 3 * block + r.index[j];
+            let sign = if r.sign[j] < 0 { -1.0 } else { 1.0 };
+            closed[out] = form
+                .closed
+                .iter()
+                .map(|(k, h, a)| Some((*k, *h, sign * a.eval(&local)?)))
+                .collect::<Option<_>>()?;
+            series[out] = match &form.series {
+                None => None,
+                Some(groups) => {
+                    let mut b: Vec<f64> = Vec::new();
+                    for g in groups {
+                        let p = sign * g.monomial.eval(&local)?;
+                        for &(n, s) in &g.coefficients {
+                            let power = usize::try_from(g.dimension + n).ok()?;
+                            if b.len() <= power {
+                                b.resize(power + 1, 0.0);
+                            }
+                            b[power] += p * s * w.powi(n);
+                        }
+                    }
+                    Some(b)
+                }
+            };
+        }
+        Some(BoundShape {
+            harmonics: self.harmonics.clone(),
+            rate: w,
+            closed,
+            series,
+        })
+    }
+}
+
+/// A shape bound to one segment: ΔV_seg, ΔS_seg at any τ, from numbers.
+#[derive(Clone, Debug)]
+pub struct BoundShape {
+    harmonics: Vec<(Func, f64)>,
+    rate: f64,
+    closed: [Vec<(i32, Option<usize>, f64)>; 6],
+    series: [Option<Vec<f64>>; 6],
+}
+
+impl BoundShape {
+    /// ΔV_seg(τ) then ΔS_seg(τ), x y z: the series where |wτ| < 1 (and
+    /// the form has a limit at w = 0), the closed form elsewhere.
+    pub fn eval(&self, tau: f64) -> [f64; 6] {
+        let x = self.rate * tau;
+        let small = x.abs() < 1.0;
+        let mut trig: Option<Vec<f64>> = None;
+        std::array::from_fn(|c| match (&self.series[c], small) {
+            (Some(b), true) => b.iter().rev().fold(0.0, |acc, &b| acc * tau + b),
+            _ => {
+                let trig = trig.get_or_insert_with(|| {
+                    self.harmonics
+                        .iter()
+                        .map(|&(f, m)| match f {
+                            Func::Cos => (x * m).cos(),
+                            Func::Sin => (x * m).sin(),
+                        })
+                        .collect()
+                });
+                self.closed[c]
+                    .iter()
+                    .map(|&(k, h, a)| a * tau.powi(k) * h.map_or(1.0, |i| trig[i]))
+                    .sum()
+            }
+        })
+    }
+}

@@ -112,3 +112,62 @@ fn the_prepared_forms_are_the_per_segment_forms() {
         }
     }
 }
+
+#[test]
+fn continuous_rotation_bound_is_its_stable_closed_forms() {
+    // As above: the same exact forms summed in another order, 1e-12 of the
+    // largest |value| of the component over the points; ω = 0 is the
+    // series' exact limit on both sides, 1e-9 rad/s the series branch at
+    // every t, 0.63 rad/s both branches.
+    let s = scheme("continuous", None);
+    for rate in [0.0, 1e-9, 0.63] {
+        for model in [Model::Complete, Model::Paper] {
+            for angle in [AngleTreatment::Exact, AngleTreatment::FirstOrder] {
+                let platform = rotmod::Platform::Continuous(rate);
+                let forms = rotmod::PlatformForms::new(&platform, model, angle, 1e-3)
+                    .expect("continuous rotation");
+                let value = |v: &Var| match v {
+                    Var::AngleError => Some(1e-3),
+                    other => s.value(other),
+                };
+                let bound = forms.with_values(&value).expect("every value");
+                let closed = rotmod::ClosedForms::<f64>::new(&rotmod::derive(
+                    rotmod::Variant::new(model, angle, rotmod::Periods::Any),
+                ));
+                let times = [0.0, 1e-6, 0.5, 1.0, 1.58, 1.6, 10.0, 333.3, 3600.0];
+                let reference: Vec<_> = times
+                    .iter()
+                    .map(|&t| {
+                        closed
+                            .eval(&|v: &Var| match v {
+                                Var::Time => Some(t),
+                                Var::Rate => Some(rate),
+                                other => value(other),
+                            })
+                            .expect("every value")
+                    })
+                    .collect();
+                let mut scale = [0.0f64; 6];
+                for (v, p) in &reference {
+                    for i in 0..3 {
+                        scale[i] = scale[i].max(v[i].abs());
+                        scale[3 + i] = scale[3 + i].max(p[i].abs());
+                    }
+                }
+                for (&t, (v, p)) in times.iter().zip(&reference) {
+                    let (bv, bp) = bound(t).expect("every value");
+                    for i in 0..3 {
+                        assert!(
+                            (bv[i] - v[i]).abs() <= 1e-12 * scale[i],
+                            "{rate} {t} dV {i}"
+                        );
+                        assert!(
+                            (bp[i] - p[i]).abs() <= 1e-12 * scale[3 + i],
+                            "{rate} {t} dS {i}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

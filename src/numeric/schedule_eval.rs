@@ -194,6 +194,8 @@ pub enum PlatformForms {
     Continuous {
         /// The forms of [`derive`](crate::model::derivation::derive) at any T.
         forms: Box<ClosedForms>,
+        /// The same forms by basis, for binding the values once.
+        shape: Box<ShapeForms>,
         /// ω, rad/s.
         rate: f64,
     },
@@ -211,14 +213,14 @@ impl PlatformForms {
         angle_error: f64,
     ) -> Result<PlatformForms, ScheduleDerivationError> {
         Ok(match platform {
-            Platform::Continuous(rate) => PlatformForms::Continuous {
-                forms: Box::new(ClosedForms::new(&derive(Variant::new(
-                    model,
-                    angle,
-                    Periods::Any,
-                )))),
-                rate: *rate,
-            },
+            Platform::Continuous(rate) => {
+                let d = derive(Variant::new(model, angle, Periods::Any));
+                PlatformForms::Continuous {
+                    forms: Box::new(ClosedForms::new(&d)),
+                    shape: Box::new(ShapeForms::from_signals(&d.velocity, &d.position)),
+                    rate: *rate,
+                }
+            }
             Platform::Schedule(s) => {
                 let d = derive_schedule(s, model, angle, angle_error)?;
                 PlatformForms::Schedule(Box::new(ScheduleForms::new(&d)))
@@ -233,7 +235,7 @@ impl PlatformForms {
         t: f64,
     ) -> Option<([f64; 3], [f64; 3])> {
         match self {
-            PlatformForms::Continuous { forms, rate } => forms.eval(&|v: &Var| match v {
+            PlatformForms::Continuous { forms, rate, .. } => forms.eval(&|v: &Var| match v {
                 Var::Time => Some(t),
                 Var::Rate => Some(*rate),
                 other => pi_or(value, other),
@@ -246,7 +248,17 @@ impl PlatformForms {
     /// schedule, see [`ScheduleForms::bind`]); `None` when a value is missing.
     pub fn with_values<'a>(&'a self, value: &'a dyn Fn(&Var) -> Option<f64>) -> Option<Errors<'a>> {
         Some(match self {
-            PlatformForms::Continuous { .. } => Box::new(move |t| self.eval(value, t)),
+            PlatformForms::Continuous { shape, rate, .. } => {
+                let identity = Reorientation {
+                    sign: [1; 3],
+                    index: [0, 1, 2],
+                };
+                let bound = shape.bind(&identity, *rate, &|v: &Var| pi_or(value, v))?;
+                Box::new(move |t| {
+                    let e = bound.eval(t);
+                    Some(([e[0], e[1], e[2]], [e[3], e[4], e[5]]))
+                })
+            }
             PlatformForms::Schedule(s) => {
                 let bound = s.bind(value)?;
                 Box::new(move |t| bound.eval(t))

@@ -20,6 +20,7 @@
 
 use std::collections::BTreeMap;
 
+use nalgebra::Vector3;
 use num_bigint::BigInt;
 use num_traits::{One, ToPrimitive, Zero};
 
@@ -126,8 +127,14 @@ fn series_groups(s: &Signal) -> Option<Vec<ExactGroup>> {
 impl ShapeForms {
     /// Prepares `shape`: its closed forms by basis, its series exactly.
     pub fn new(shape: &SegmentShape) -> ShapeForms {
+        ShapeForms::from_signals(&shape.velocity, &shape.position)
+    }
+
+    /// Prepares ΔV and ΔS given as signals in t (w the rate): a shape's, or
+    /// continuous rotation's general-T forms.
+    pub fn from_signals(velocity: &Vector3<Signal>, position: &Vector3<Signal>) -> ShapeForms {
         let mut harmonics: Vec<(Func, f64)> = Vec::new();
-        let signals = shape.velocity.iter().chain(shape.position.iter());
+        let signals = velocity.iter().chain(position.iter());
         let components = signals
             .map(|s| {
                 let closed = s

@@ -182,10 +182,18 @@ impl Expr {
         if c.is_zero() {
             return;
         }
-        let slot = self.terms.entry(m).or_insert_with(Rational::zero);
-        *slot += c;
-        if slot.is_zero() {
-            self.terms.retain(|_, c| !c.is_zero());
+        // A new monomial takes c as it is (already in lowest terms): adding
+        // it to 0 would cost a gcd for nothing, and most additions are new.
+        match self.terms.entry(m) {
+            std::collections::btree_map::Entry::Vacant(slot) => {
+                slot.insert(c);
+            }
+            std::collections::btree_map::Entry::Occupied(mut slot) => {
+                *slot.get_mut() += c;
+                if slot.get().is_zero() {
+                    slot.remove();
+                }
+            }
         }
     }
 

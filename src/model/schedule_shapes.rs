@@ -172,6 +172,11 @@ impl Reorientation {
 
     /// `e` with A_j replaced by A′_j = sign[j]·A_index[j], all at once.
     pub fn rename(&self, e: &Expr) -> Expr {
+        self.rename_signed(e, false)
+    }
+
+    /// `rename`, negated when `negate`.
+    fn rename_signed(&self, e: &Expr, negate: bool) -> Expr {
         let accel = |i: usize| Var::Acceleration(Axis::ALL[i]);
         e.map_terms(|m, c| {
             let powers = [0, 1, 2].map(|j| m.power(&accel(j)));
@@ -179,7 +184,7 @@ impl Reorientation {
             for j in 0..3 {
                 renamed = renamed.with_power(accel(j), 0);
             }
-            let mut negative = false;
+            let mut negative = negate;
             for (j, &p) in powers.iter().enumerate() {
                 if p != 0 {
                     renamed = renamed.with_power(accel(self.index[j]), p);
@@ -195,8 +200,7 @@ impl Reorientation {
     pub fn signals(&self, v: &Vector3<Signal>) -> Vector3<Signal> {
         let mut out = Vector3::from_element(Signal::default());
         for j in 0..3 {
-            let renamed = v[j].map_coefficients(|c| self.rename(c));
-            out[self.index[j]] = if self.sign[j] < 0 { -renamed } else { renamed };
+            out[self.index[j]] = v[j].map_coefficients(|c| self.rename_signed(c, self.sign[j] < 0));
         }
         out
     }
@@ -205,8 +209,7 @@ impl Reorientation {
     pub fn exprs(&self, v: &Vector3<Expr>) -> Vector3<Expr> {
         let mut out = Vector3::from_element(Expr::zero());
         for j in 0..3 {
-            let renamed = self.rename(&v[j]);
-            out[self.index[j]] = if self.sign[j] < 0 { -renamed } else { renamed };
+            out[self.index[j]] = self.rename_signed(&v[j], self.sign[j] < 0);
         }
         out
     }

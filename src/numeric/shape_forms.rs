@@ -224,6 +224,11 @@ impl ShapeForms {
                             b[power] += p * s * w.powi(n);
                         }
                     }
+                    // A dwell (w = 0) keeps only its w⁰ terms: Horner need
+                    // not run through the zeros above them.
+                    while b.last() == Some(&0.0) {
+                        b.pop();
+                    }
                     Some(b)
                 }
             };
@@ -236,6 +241,11 @@ impl ShapeForms {
         })
     }
 }
+
+/// The harmonics whose cos or sin an evaluation keeps on the stack
+/// (products of (17) reach 2wτ: four); any further ones are computed per
+/// term.
+const MAX_HARMONICS: usize = 16;
 
 /// A shape bound to one segment: ΔV_seg, ΔS_seg at any τ, from numbers.
 #[derive(Clone, Debug)]
@@ -252,23 +262,37 @@ impl BoundShape {
     pub fn eval(&self, tau: f64) -> [f64; 6] {
         let x = self.rate * tau;
         let small = x.abs() < 1.0;
-        let mut trig: Option<Vec<f64>> = None;
+        // cos and sin of each harmonic once, shared by the six components,
+        // on the stack (a shape has a handful of harmonics).
+        let mut trig = [0.0; MAX_HARMONICS];
+        let mut trig_done = false;
         std::array::from_fn(|c| match (&self.series[c], small) {
             (Some(b), true) => b.iter().rev().fold(0.0, |acc, &b| acc * tau + b),
             _ => {
-                let trig = trig.get_or_insert_with(|| {
-                    self.harmonics
-                        .iter()
-                        .map(|&(f, m)| match f {
+                if !trig_done {
+                    for (v, &(f, m)) in trig.iter_mut().zip(&self.harmonics) {
+                        *v = match f {
                             Func::Cos => (x * m).cos(),
                             Func::Sin => (x * m).sin(),
-                        })
-                        .collect()
-                });
-                self.closed[c]
-                    .iter()
-                    .map(|&(k, h, a)| a * tau.powi(k) * h.map_or(1.0, |i| trig[i]))
-                    .sum()
+                        };
+                    }
+                    trig_done = true;
+                }
+                let harmonic = |i: usize| match trig.get(i) {
+                    Some(v) => *v,
+                    None => {
+                        let (f, m) = self.harmonics[i];
+                        match f {
+                            Func::Cos => (x * m).cos(),
+                            Func::Sin => (x * m).sin(),
+                        }
+                    }
+                };
+                let mut sum = 0.0;
+                for &(k, h, a) in &self.closed[c] {
+                    sum += a * tau.powi(k) * h.map_or(1.0, harmonic);
+                }
+                sum
             }
         })
     }

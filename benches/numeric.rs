@@ -79,18 +79,16 @@ fn closed_forms_of_schedules() {
     // What `rotmod eval` computes: the same, then the maximum of each of the
     // six |components| over [0, T], each scan evaluating the bound forms.
     let start = Instant::now();
-    let d = rotmod::derive_schedule(schedule, Model::Complete, AngleTreatment::Exact, 0.0)
+    let platform = rotmod::Platform::Schedule(schedule.clone());
+    let forms = rotmod::PlatformForms::new(&platform, Model::Complete, AngleTreatment::Exact, 0.0)
         .expect("an exact schedule");
-    let forms = ScheduleForms::new(&d);
-    let bound = forms.bind(&value).expect("every value");
-    let _ = bound.eval(5400.0).expect("every value");
-    let rate = forms
-        .fastest_rate()
-        .max(16.0 * std::f64::consts::TAU / forms.period());
+    let errors = forms.with_values(&value).expect("every value");
+    let _ = errors(5400.0).expect("every value");
+    let rate = forms.scan_rate();
     let mut largest = 0.0f64;
     for c in 0..6 {
         let f = |t: f64| {
-            let (v, s) = bound.eval(t).expect("t >= 0");
+            let (v, s) = errors(t).expect("t >= 0");
             if c < 3 { v[c] } else { s[c - 3] }
         };
         largest = largest.max(rotmod::maximum_abs(&f, 0.0, 5400.0, rate).value);

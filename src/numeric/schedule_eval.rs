@@ -181,6 +181,10 @@ impl ScheduleForms {
     }
 }
 
+/// The most times whose errors [`PlatformForms::with_values`] keeps for a
+/// schedule: about 4 MB, the coarse scans of a run of 1000 periods.
+const MEMO_LIMIT: usize = 1 << 16;
+
 /// ΔV and ΔS, x y z.
 pub type ErrorVectors = ([f64; 3], [f64; 3]);
 
@@ -260,8 +264,23 @@ impl PlatformForms {
                 })
             }
             PlatformForms::Schedule(s) => {
+                // A search for the maximum of each of the six components
+                // samples the same times six times: each time's errors are
+                // kept (up to MEMO_LIMIT of them), so the later scans reuse
+                // the numbers the first computed, bit for bit.
                 let bound = s.bind(value)?;
-                Box::new(move |t| bound.eval(t))
+                let memo = std::cell::RefCell::new(std::collections::HashMap::new());
+                Box::new(move |t| {
+                    if let Some(e) = memo.borrow().get(&t.to_bits()) {
+                        return Some(*e);
+                    }
+                    let e = bound.eval(t)?;
+                    let mut memo = memo.borrow_mut();
+                    if memo.len() < MEMO_LIMIT {
+                        memo.insert(t.to_bits(), e);
+                    }
+                    Some(e)
+                })
             }
         })
     }

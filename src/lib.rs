@@ -75,7 +75,7 @@ pub use numeric::schedule_eval::{
     BoundSchedule, ErrorVectors, Errors, PlatformForms, ScheduleForms,
 };
 pub use numeric::schedule_orientation::{
-    ScheduleOrientation, ScheduleRunError, SegmentOrientation,
+    MAX_CYCLES, ScheduleOrientation, ScheduleRunError, SegmentOrientation,
 };
 pub use numeric::schedule_quadrature::{error_matrices, integrate_schedule};
 pub use numeric::schedule_simulate::{fastest_turn, simulate_schedule};

@@ -31,6 +31,7 @@ mod reproduce;
 mod scenario;
 mod schedule;
 mod schedule_crosscheck;
+mod schedule_locate;
 mod schedule_numeric;
 mod schedule_schemes;
 mod signal;

@@ -39,6 +39,9 @@ use crate::model::schedule::{Motion, Schedule};
 use crate::numeric::orientation::{cos_sin_degrees, rotation_about, rotation_y};
 use crate::numeric::quadrature::Number;
 
+/// The cycles [`ScheduleOrientation::locate`] counts: fewer than 2⁶³.
+pub const MAX_CYCLES: f64 = 9_223_372_036_854_775_808.0;
+
 /// A schedule that cannot be run numerically, or a bad run length.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ScheduleRunError {
@@ -258,22 +261,40 @@ impl<R: Number> ScheduleOrientation<R> {
         }
     }
 
-    /// Where t (s) falls: (cycle, segment index, local time in the segment).
-    /// `None` for t < 0 or not finite.
+    /// Where t (s) falls: (cycle, segment index, local time in the segment),
+    /// with 0 ≤ local ≤ the segment's length and the cycle counted exactly.
+    /// `None` for t < 0, not finite, or [`MAX_CYCLES`] cycles or more (a
+    /// `u64` holds the count; a float's quotient t/T_c cannot place t
+    /// within a cycle there anyway). The local time is t − k·T_c rounded in
+    /// `R`: off by at most about the rounding of t itself.
     pub fn locate(&self, t: R) -> Option<(u64, usize, R)> {
         let zero = R::zero();
         if !t.to_f64().is_finite() || t < zero {
             return None;
         }
-        let mut k = (t / self.cycle).to_f64().floor().max(0.0) as u64;
-        let mut tau = t - R::from_f64(k as f64) * self.cycle;
-        // The division rounds: keep 0 ≤ τ < T_c.
+        let quotient = (t / self.cycle).to_f64().floor().max(0.0);
+        if quotient.is_nan() || quotient >= MAX_CYCLES {
+            return None;
+        }
+        let mut k = quotient as u64;
+        let mut tau = t - R::from_f64(quotient) * self.cycle;
+        // The division rounds (by up to ~2^10 cycles near 2^63 in f64):
+        // correct k by the whole cycles of the remainder, then by one
+        // cycle for the rounding of that step, so 0 ≤ τ < T_c.
+        let off = (tau / self.cycle).to_f64().floor();
+        if off != 0.0 {
+            k = k.checked_add_signed(off as i64)?;
+            tau -= R::from_f64(off) * self.cycle;
+        }
         if tau < zero && k > 0 {
             k -= 1;
             tau += self.cycle;
         } else if tau >= self.cycle {
-            k += 1;
+            k = k.checked_add(1)?;
             tau -= self.cycle;
+        }
+        if k as f64 >= MAX_CYCLES {
+            return None;
         }
         let i = self
             .segments
@@ -289,7 +310,8 @@ impl<R: Number> ScheduleOrientation<R> {
         Some((k, i, local))
     }
 
-    /// (C, C̃) at time t ≥ 0 (s); `None` for t < 0 or not finite.
+    /// (C, C̃) at time t ≥ 0 (s); `None` for t < 0, not finite, or past
+    /// [`MAX_CYCLES`] cycles (see [`locate`](Self::locate)).
     pub fn at(&self, t: R) -> Option<(Matrix3<R>, Matrix3<R>)> {
         let (k, i, local) = self.locate(t)?;
         let (c, back) = self.segments[i].at(local);

@@ -2,6 +2,7 @@
 
 mod chi_square;
 mod cli;
+mod closed_form;
 mod maxima;
 mod parallel;
 mod schedule;

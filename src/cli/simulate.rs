@@ -6,6 +6,7 @@
 //! estimated at over an hour is refused without `--force`; a progress bar
 //! shows on stderr when it is a terminal.
 
+mod closed_form;
 mod describe;
 mod work;
 
@@ -17,6 +18,7 @@ use rotmod::{Model, MonteCarlo, Sampling, Scenario, SimulateError, Simulation};
 
 use super::Failure;
 use super::args::{SimulateArgs, SimulateFormat};
+use closed_form::ClosedForm;
 use describe::{Description, Run};
 use work::{Estimate, drive, progress};
 
@@ -133,6 +135,15 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, Failure> {
         None => Some(sampling.rows(points).map_err(|e| explain(e, args))?),
         Some(_) => None,
     };
+    // The closed form beside the spread, computed first (well under 1 ms):
+    // a scenario it cannot take is an error before any run.
+    let closed = match (&args.runs, &scenario.noise) {
+        (Some(_), Some(noise)) => Some(
+            ClosedForm::new(&scenario, noise)
+                .map_err(|e| input(format!("{}: {e}", path.display())))?,
+        ),
+        _ => None,
+    };
     let warnings = coarseness(&scenario, &sampling);
     for w in &warnings {
         eprintln!("warning: {w}");
@@ -182,7 +193,11 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, Failure> {
                     }
                 );
             }
-            monte_carlo(&spread, &description, args.format, &mut out)
+            let closed = closed.as_ref().expect("a Monte-Carlo has noise");
+            for w in closed.disagreements(&spread) {
+                eprintln!("warning: {w}");
+            }
+            monte_carlo(&spread, closed, &description, args.format, &mut out)
         }),
     };
     bar.finish_and_clear();
@@ -275,6 +290,7 @@ fn series(
 /// The spread at T of a Monte-Carlo.
 fn monte_carlo(
     spread: &MonteCarlo,
+    closed: &ClosedForm,
     description: &Description,
     format: SimulateFormat,
     out: &mut impl Write,
@@ -283,28 +299,36 @@ fn monte_carlo(
     match format {
         SimulateFormat::Json => write!(
             out,
-            "{{\n{}  \"dV_mean\": {},\n  \"dV_sd\": {},\n  \"dS_mean\": {},\n  \"dS_sd\": {}\n}}\n",
+            "{{\n{}  \"dV_mean\": {},\n  \"dV_sd\": {},\n  \"dS_mean\": {},\n  \"dS_sd\": {},\n{}\n}}\n",
             description.json(),
             serde_json::to_string(&v.mean).expect("JSON serialises"),
             serde_json::to_string(&v.sd).expect("JSON serialises"),
             serde_json::to_string(&s.mean).expect("JSON serialises"),
             serde_json::to_string(&s.sd).expect("JSON serialises"),
+            closed.json(spread).trim_end().trim_end_matches(','),
         ),
         SimulateFormat::Csv => {
-            let line = |name: &str, x: &rotmod::Spread| {
+            let line = |name: &str, q: usize, x: &rotmod::Spread| {
                 let sd =
                     x.sd.map_or([String::new(), String::new(), String::new()], |sd| {
                         sd.map(|v| v.to_string())
                     });
                 let [mx, my, mz] = x.mean;
-                format!("{name},{mx},{my},{mz},{},{},{}\n", sd[0], sd[1], sd[2])
+                format!(
+                    "{name},{mx},{my},{mz},{},{},{}{}\n",
+                    sd[0],
+                    sd[1],
+                    sd[2],
+                    closed.csv_columns(spread, q)
+                )
             };
             write!(
                 out,
-                "{}quantity,mean_x,mean_y,mean_z,sd_x,sd_y,sd_z\n{}{}",
+                "{}{}quantity,mean_x,mean_y,mean_z,sd_x,sd_y,sd_z,sigma_x,sigma_y,sigma_z,ratio_x,ratio_y,ratio_z\n{}{}",
                 description.csv(),
-                line("dV", v),
-                line("dS", s)
+                closed.csv_comments(spread.runs),
+                line("dV", 0, v),
+                line("dS", 1, s)
             )
         }
     }

@@ -28,15 +28,19 @@
 //! Default sample rate: 1000 Hz, one of the STIM300's output rates (it
 //! samples internally at 2000 Hz and outputs 125-2000 Hz).
 
+mod chi_square;
 mod ensemble;
 mod maxima;
 mod noise;
 mod parallel;
+mod resolution;
 mod sampling;
 
+pub use chi_square::{chi_square_quantile, sd_ratio_interval};
 pub use ensemble::{Ensemble, MonteCarlo, Spread, monte_carlo, monte_carlo_with};
 pub use maxima::{MaximumSummary, NoiseMaxima, Peaks, Quantiles, Reach, noise_maxima};
 pub use parallel::{PROGRESS_TICK, Progress};
+pub use resolution::resolved_with_measured_angle;
 pub use sampling::{Rows, Sampling, SimulateError};
 
 use nalgebra::{Matrix3, Vector3};

@@ -1,0 +1,177 @@
+//! How far a Monte-Carlo's sample σ may be from the true σ by chance: for
+//! N runs of a Gaussian value, (N − 1)s²/σ² is χ² with N − 1 degrees of
+//! freedom, so s/σ lies in [√(χ²_{(1−c)/2}/(N−1)), √(χ²_{(1+c)/2}/(N−1))]
+//! with probability c ([`sd_ratio_interval`]). ΔV(T) and ΔS(T) are
+//! Gaussian: linear in Gaussian noise.
+//!
+//! The χ² quantile inverts the regularized incomplete gamma P(k/2, x/2)
+//! (series below a + 1, continued fraction above, as in Numerical Recipes
+//! §6.2; ln Γ by Lanczos, g = 7, about 1e-15 relative) by bisection; above
+//! 10⁵ degrees of freedom Wilson–Hilferty, whose relative error
+//! is O(1/k), below 1e-6 there.
+//!
+//! ```
+//! // 400 runs: s/σ within [0.885, 1.118] with probability 99.9 %.
+//! let (low, high) = rotmod::sd_ratio_interval(400, 0.999).unwrap();
+//! assert!((low - 0.885).abs() < 1e-3 && (high - 1.118).abs() < 1e-3, "{low} {high}");
+//! ```
+
+/// Degrees of freedom up to which the quantile is P's inverse; above,
+/// Wilson–Hilferty (the series would need more terms than it sums).
+const EXACT_DOF: f64 = 1e5;
+
+/// ln Γ(x), x > 0.
+fn ln_gamma(x: f64) -> f64 {
+    const G: f64 = 7.0;
+    const C: [f64; 9] = [
+        0.999_999_999_999_809_9,
+        676.520_368_121_885_1,
+        -1_259.139_216_722_402_8,
+        771.323_428_777_653_1,
+        -176.615_029_162_140_6,
+        12.507_343_278_686_905,
+        -0.138_571_095_265_720_12,
+        9.984_369_578_019_572e-6,
+        1.505_632_735_149_311_6e-7,
+    ];
+    let x = x - 1.0;
+    let t = x + G + 0.5;
+    let sum = C[0] + (1..9).map(|i| C[i] / (x + i as f64)).sum::<f64>();
+    0.5 * std::f64::consts::TAU.ln() + (x + 0.5) * t.ln() - t + sum.ln()
+}
+
+/// The regularized lower incomplete gamma P(a, x), a > 0, x ≥ 0.
+fn gamma_p(a: f64, x: f64) -> f64 {
+    if x <= 0.0 {
+        return 0.0;
+    }
+    let prefactor = (-x + a * x.ln() - ln_gamma(a)).exp();
+    if x < a + 1.0 {
+        let (mut term, mut sum, mut ap) = (1.0 / a, 1.0 / a, a);
+        for _ in 0..1_000_000 {
+            ap += 1.0;
+            term *= x / ap;
+            sum += term;
+            if term < sum * 1e-16 {
+                break;
+            }
+        }
+        (sum * prefactor).min(1.0)
+    } else {
+        // Q(a, x) by its continued fraction (modified Lentz).
+        let tiny = 1e-300;
+        let mut b = x + 1.0 - a;
+        let (mut c, mut d) = (1.0 / tiny, 1.0 / b);
+        let mut h = d;
+        for i in 1..1_000_000 {
+            let an = -(i as f64) * (i as f64 - a);
+            b += 2.0;
+            d = an * d + b;
+            if d.abs() < tiny {
+                d = tiny;
+            }
+            c = b + an / c;
+            if c.abs() < tiny {
+                c = tiny;
+            }
+            d = 1.0 / d;
+            let delta = d * c;
+            h *= delta;
+            if (delta - 1.0).abs() < 1e-16 {
+                break;
+            }
+        }
+        (1.0 - prefactor * h).max(0.0)
+    }
+}
+
+/// The root of an increasing `f` − `p` on [low, high], by bisection to the
+/// rounding of the root.
+fn invert(f: impl Fn(f64) -> f64, p: f64, mut low: f64, mut high: f64) -> f64 {
+    for _ in 0..200 {
+        let mid = 0.5 * (low + high);
+        if f(mid) < p {
+            low = mid;
+        } else {
+            high = mid;
+        }
+    }
+    0.5 * (low + high)
+}
+
+/// The quantile p of the standard normal law.
+fn normal_quantile(p: f64) -> f64 {
+    let cdf = |z: f64| {
+        let half = gamma_p(0.5, z * z / 2.0) / 2.0;
+        if z >= 0.0 { 0.5 + half } else { 0.5 - half }
+    };
+    invert(cdf, p, -40.0, 40.0)
+}
+
+/// The quantile p ∈ (0, 1) of the χ² law with `dof` > 0 degrees of freedom.
+pub fn chi_square_quantile(p: f64, dof: f64) -> f64 {
+    if dof > EXACT_DOF {
+        let v = 2.0 / (9.0 * dof);
+        return dof * (1.0 - v + normal_quantile(p) * v.sqrt()).powi(3);
+    }
+    invert(
+        |x| gamma_p(dof / 2.0, x / 2.0),
+        p,
+        0.0,
+        dof + 50.0 * (2.0 * dof).sqrt() + 100.0,
+    )
+}
+
+/// The central interval of s/σ, s the sample standard deviation (divisor
+/// N − 1) of `runs` independent Gaussian values of standard deviation σ,
+/// at probability `confidence`. `None` for fewer than 2 runs or a
+/// confidence outside (0, 1).
+pub fn sd_ratio_interval(runs: u64, confidence: f64) -> Option<(f64, f64)> {
+    if runs < 2 || !(confidence > 0.0 && confidence < 1.0) {
+        return None;
+    }
+    let k = (runs - 1) as f64;
+    let tail = (1.0 - confidence) / 2.0;
+    Some((
+        (chi_square_quantile(tail, k) / k).sqrt(),
+        (chi_square_quantile(1.0 - tail, k) / k).sqrt(),
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quantiles_meet_exact_laws() {
+        // χ² with 2 degrees of freedom is exponential: the quantile p is
+        // −2 ln(1 − p) exactly; 1e-12 relative (P to ~1e-15, bisection to
+        // the rounding).
+        for p in [0.0005f64, 0.5, 0.9995] {
+            let exact = -2.0 * (1.0 - p).ln();
+            assert!((chi_square_quantile(p, 2.0) / exact - 1.0).abs() < 1e-12);
+        }
+        // χ² with 1 degree of freedom is Z²: its 99.9 % point is
+        // 3.290527² = 10.8276 (table value, 6 digits).
+        assert!((chi_square_quantile(0.999, 1.0) - 10.8276).abs() < 1e-4);
+        // Exact and Wilson–Hilferty on either side of the switch agree to
+        // 1e-6 relative (its O(1/k) error, k = 1e5).
+        for p in [0.0005, 0.9995] {
+            let exact = chi_square_quantile(p, EXACT_DOF);
+            let v = 2.0 / (9.0 * EXACT_DOF);
+            let wh = EXACT_DOF * (1.0 - v + normal_quantile(p) * v.sqrt()).powi(3);
+            assert!((wh / exact - 1.0).abs() < 1e-6, "{p}: {exact} vs {wh}");
+        }
+    }
+
+    #[test]
+    fn the_interval_narrows_as_one_over_root_2n() {
+        // Half-width ≈ z·/√(2N), z = 3.2905 at 99.9 %: 1 % at N = 1e6.
+        let (low, high) = sd_ratio_interval(1_000_001, 0.999).unwrap();
+        let half = 3.290_527 / (2.0f64 * 1e6).sqrt();
+        assert!((1.0 - low - half).abs() < 1e-5 && (high - 1.0 - half).abs() < 1e-5);
+        assert_eq!(sd_ratio_interval(1, 0.999), None);
+        assert_eq!(sd_ratio_interval(10, 1.0), None);
+        assert_eq!(sd_ratio_interval(10, f64::NAN), None);
+    }
+}

@@ -1,6 +1,7 @@
 //! The time-domain simulation against the closed forms, and its noise.
 
 mod chi_square;
+mod chi_square_closed_form;
 mod cli;
 mod closed_form;
 mod maxima;

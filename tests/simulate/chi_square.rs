@@ -20,15 +20,15 @@
 use rotmod::{Model, MonteCarlo, Scenario, monte_carlo};
 
 /// Runs of each case, and the sample rate, Hz.
-const RUNS: u64 = 4000;
-const RATE: f64 = 2.5;
-const DURATION: f64 = 100.0;
+pub(super) const RUNS: u64 = 4000;
+pub(super) const RATE: f64 = 2.5;
+pub(super) const DURATION: f64 = 100.0;
 
 /// The exact variances at T, per axis: ΔV (m²/s²) and, when known, ΔS (m²).
 #[derive(Clone, Copy, Debug)]
-struct Expected {
-    velocity: [f64; 3],
-    position: Option<[f64; 3]>,
+pub(super) struct Expected {
+    pub(super) velocity: [f64; 3],
+    pub(super) position: Option<[f64; 3]>,
 }
 
 impl Expected {
@@ -41,7 +41,7 @@ impl Expected {
 }
 
 /// The 99.9 % bounds of s²/σ² for `runs` runs.
-fn bounds(runs: u64) -> (f64, f64) {
+pub(super) fn bounds(runs: u64) -> (f64, f64) {
     let k = (runs - 1) as f64;
     (
         super::stats::chi_square_quantile(0.0005, k) / k,
@@ -50,7 +50,7 @@ fn bounds(runs: u64) -> (f64, f64) {
 }
 
 /// A scenario of `platform` with every instrument error off and `noise`.
-fn scenario(platform: &str, noise: &str) -> Scenario {
+pub(super) fn scenario(platform: &str, noise: &str) -> Scenario {
     let text = format!(
         "name = 'chi-square'\n[platform]\n{platform}\n\
          [accelerometers]\nbias = [0.0, 0.0, 0.0]\nscale = [0.0, 0.0, 0.0]\n\
@@ -60,12 +60,12 @@ fn scenario(platform: &str, noise: &str) -> Scenario {
     Scenario::parse(&text, "chi-square.toml").unwrap()
 }
 
-const STATIC: &str = "rate = 0.0\nangle_error = 0.0";
+pub(super) const STATIC: &str = "rate = 0.0\nangle_error = 0.0";
 
 /// The place for every case with a closed form: the sample variance of
 /// `RUNS` runs of `scenario` against `expected`. `Err` names each
 /// component whose s²/σ² is outside the 99.9 % bounds.
-fn check_variances(scenario: &Scenario, expected: Expected) -> Result<(), Vec<String>> {
+pub(super) fn check_variances(scenario: &Scenario, expected: Expected) -> Result<(), Vec<String>> {
     let mc = monte_carlo(scenario, Model::Paper, RATE, RUNS).unwrap();
     match outside(&mc, expected) {
         wrong if wrong.is_empty() => Ok(()),
@@ -96,7 +96,7 @@ fn outside(mc: &MonteCarlo, expected: Expected) -> Vec<String> {
 
 /// Checks `expected` passes and that 20 % off either way is rejected on
 /// every component (one Monte-Carlo, three expectations).
-fn passes_and_rejects_20_percent(scenario: &Scenario, expected: Expected) {
+pub(super) fn passes_and_rejects_20_percent(scenario: &Scenario, expected: Expected) {
     let mc = monte_carlo(scenario, Model::Paper, RATE, RUNS).unwrap();
     assert_eq!(outside(&mc, expected), Vec::<String>::new());
     let components = 3 * (1 + usize::from(expected.position.is_some()));
@@ -173,8 +173,8 @@ fn bias_random_walk_static() {
 /// (C(t)ᵀn(t) is white with the same density), so the static variances
 /// hold for continuous rotation and for a schedule; even sample by sample,
 /// since C_kᵀ of an isotropic Gaussian sample is one. The other processes
-/// under rotation wait for the closed-form covariance: add them here, as
-/// `check_variances(&scenario, expected)`.
+/// under rotation are checked against the closed-form covariance in
+/// `chi_square_closed_form.rs`.
 #[test]
 fn white_noise_rotating_and_scheduled() {
     let noise = "velocity_random_walk = 0.07\nbias_instability = 0.0\ncorrelation_time = 0.0\nbias_random_walk = 0.0\nseed = 14\n";

@@ -6,14 +6,20 @@
 //! the closed-form noise covariance of the paper's run and of a 90-minute
 //! run of the 16-position scheme (issue 12: under 1 ms each); the
 //! Monte-Carlo's speed-up on 2 threads against 1 (issue 12: ≥ 1.8× on a
-//! 2-core machine). `cargo bench --bench numeric -- monte-carlo` runs the
-//! last alone.
+//! 2-core machine); the closed-form σ and covariance against a Monte-Carlo
+//! that reaches 1 % on σ (issue 12: the ratio printed).
+//! `cargo bench --bench numeric -- monte-carlo` runs the speed-up alone,
+//! `-- closed-form` the ratio alone.
 
 use std::time::Instant;
 
 fn main() {
     if std::env::args().any(|a| a == "monte-carlo") {
         monte_carlo_speedup();
+        return;
+    }
+    if std::env::args().any(|a| a == "closed-form") {
+        closed_form_against_monte_carlo();
         return;
     }
     let start = Instant::now();
@@ -46,6 +52,7 @@ fn main() {
     closed_forms_of_schedules();
     monte_carlo_speedup();
     noise_covariances();
+    closed_form_against_monte_carlo();
 }
 
 /// Issue 11's speed targets for the exact closed forms: `derive` of one
@@ -291,4 +298,53 @@ fn noise_covariances() {
             ds.x
         );
     }
+}
+
+/// The closed-form σ and covariance (`noise_covariance`, the paper's
+/// continuous rotation with STIM300-class noise, T = 90 min) against the
+/// Monte-Carlo that would give σ to 1 %: the relative standard error of a
+/// sample σ over N runs is 1/√(2(N − 1)), so N = 5001. That many runs of
+/// 5.4e6 samples are not run: a few are timed on rayon's pool (all cores)
+/// and the time scaled by runs, which the runs' independence makes linear
+/// (whole batches of runs share the threads).
+fn closed_form_against_monte_carlo() {
+    let text = rotmod::PAPER_EXPERIMENT.to_string()
+        + "[noise]\nvelocity_random_walk = 0.07\nbias_instability = 4.9e-4\n\
+           correlation_time = 600.0\nbias_random_walk = 0.0\nseed = 1\n";
+    let scenario = rotmod::Scenario::parse(&text, "paper + noise").expect("a valid scenario");
+    let noise = scenario.noise.clone().expect("noise");
+    let calls = 200;
+    let start = Instant::now();
+    let mut covariance = None;
+    for _ in 0..calls {
+        covariance = Some(
+            rotmod::noise_covariance(&scenario.platform(), &noise, scenario.duration)
+                .expect("a covariance"),
+        );
+    }
+    let closed = start.elapsed().as_secs_f64() / calls as f64;
+    let (dv, _) = covariance.expect("calls").sigma();
+    let runs_for_one_percent = 5001u64;
+    let timed = 4;
+    let start = Instant::now();
+    let mc = rotmod::monte_carlo(
+        &scenario,
+        rotmod::Model::Complete,
+        rotmod::SAMPLE_RATE,
+        timed,
+    )
+    .expect("the runs simulate");
+    let per_run = start.elapsed().as_secs_f64() / timed as f64;
+    let monte_carlo = per_run * runs_for_one_percent as f64;
+    println!(
+        "closed form vs Monte-Carlo, paper + noise, 90 min: noise_covariance {:.3} ms (sigma dV_x = {:.4e} m/s; {timed} runs' sd {:.4e}); a Monte-Carlo to 1 % on sigma ({runs_for_one_percent} runs at {} Hz) {:.0} s, SCALED from {timed} runs timed on {} threads ({:.3} s of wall time per run): ratio {:.2e}",
+        closed * 1e3,
+        dv.x,
+        mc.velocity.sd.map_or(f64::NAN, |sd| sd[0]),
+        rotmod::SAMPLE_RATE,
+        monte_carlo,
+        rayon::current_num_threads(),
+        per_run,
+        monte_carlo / closed
+    );
 }

@@ -207,6 +207,9 @@ pub struct SimulateArgs {
     /// (at least 1; a single run has no spread). Run k has the seed + k;
     /// the runs go in parallel, one thread per core (RAYON_NUM_THREADS to
     /// change it), and give the same bytes on any number of threads.
+    /// Beside the spread: the closed-form 1 sigma at T from the noise (as
+    /// eval gives it), the ratio sd/sigma, and the 99.9 % chi-square
+    /// interval of that ratio for this many runs.
     #[arg(long)]
     pub runs: Option<u64>,
     #[arg(long, value_enum, default_value_t = SimulateFormat::Csv)]

@@ -32,6 +32,7 @@ mod scenario;
 mod schedule;
 mod schedule_crosscheck;
 mod schedule_forms;
+mod schedule_locate;
 mod schedule_numeric;
 mod schedule_schemes;
 mod signal;

@@ -151,6 +151,21 @@ fn bad_schedules_name_the_key() {
     insta::assert_snapshot!(schedule_error(&STAGE.replace("duration = 30.0", "duration = -1.0")), @"s.toml: platform.stage[0].duration = -1: must be a finite number of seconds >= 0");
     insta::assert_snapshot!(schedule_error(&STAGE.replace("dwell_after = 30.0", "dwell_after = nan")), @"s.toml: platform.stage[0].dwell_after = NaN: must be a finite number of seconds >= 0");
     insta::assert_snapshot!(schedule_error(&STAGE.replace("duration = 30.0", "duration = 0.0")), @"s.toml: platform.stage[0]: angle = 180 with duration = 0: a turn needs time (give a duration > 0, or angle = 0 for a pure dwell)");
+    // Too many stages (before: 1000 stages took 2.3 GB and 1500 MB of
+    // address space aborted on a failed allocation).
+    let many = STAGE.repeat(rotmod::MAX_STAGES + 1);
+    insta::assert_snapshot!(schedule_error(&many), @"s.toml: platform.stage: 129 stages, more than the 128 a schedule may have (the exact derivation keeps every segment's forms, about 2 MB a stage)");
+    assert!(
+        Scenario::parse(
+            &GOOD.replacen("rate = 0.63", "", 1).replacen(
+                "[accelerometers]",
+                &format!("{}[accelerometers]", STAGE.repeat(rotmod::MAX_STAGES)),
+                1
+            ),
+            "s.toml"
+        )
+        .is_ok()
+    );
     let missing = schedule_error(&STAGE.replace("dwell_before = 30.0\n", ""));
     assert!(
         missing.contains("missing field `dwell_before`"),

@@ -530,3 +530,23 @@ fn schedules_are_never_silently_ignored() {
     // Generous: the answer is a few seconds of closed forms, the hang was hours.
     assert!(started.elapsed().as_secs() < 120, "{:?}", started.elapsed());
 }
+
+#[test]
+fn grouping_by_source_keeps_the_misresolution_terms() {
+    // Before: `--group source` showed scale, non-orthogonality and bias
+    // only, and the complete model's -(1 - cos dphi)·T... terms of M, which
+    // hold no error parameter, were in no group (found by a hostile try).
+    let (code, out, _) = rotmod(&["derive", "--group", "source", "--model", "complete"]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("misresolution terms (no error parameter: A_P resolved through dphi)"),
+        "{out}"
+    );
+    assert!(
+        out.contains("    M[xx] = -1/2*(1 - cos(dphi))*T^2\n"),
+        "{out}"
+    );
+    // The paper's model has no such term, and no such group.
+    let (_, paper, _) = rotmod(&["derive", "--group", "source", "--model", "paper"]);
+    assert!(!paper.contains("misresolution"), "{paper}");
+}

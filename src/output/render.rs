@@ -54,21 +54,37 @@ fn parts(m: &ErrorMatrices, grouping: Grouping, velocity: bool, paper: bool) -> 
                 bias: Some(m.bias.clone()),
             },
         ],
-        Grouping::Source => [
-            ("scale-factor terms", Source::ScaleFactor),
-            ("non-orthogonality terms", Source::NonOrthogonality),
-            ("bias terms", Source::Bias),
-        ]
-        .into_iter()
-        .map(|(title, s)| {
-            let g = m.by_source(s);
-            Part {
-                title: title.to_string(),
-                matrix: Some(g.multiplicative),
-                bias: Some(g.bias),
+        Grouping::Source => {
+            let mut parts: Vec<Part> = [
+                ("scale-factor terms", Source::ScaleFactor),
+                ("non-orthogonality terms", Source::NonOrthogonality),
+                ("bias terms", Source::Bias),
+            ]
+            .into_iter()
+            .map(|(title, s)| {
+                let g = m.by_source(s);
+                Part {
+                    title: title.to_string(),
+                    matrix: Some(g.multiplicative),
+                    bias: Some(g.bias),
+                }
+            })
+            .collect();
+            // The complete model's misresolution of A_P by Δφ has no error
+            // parameter: without this part the groups would not add up.
+            let free = |e: &Expr| e.filter(|t| t.powers().all(|(v, _)| v.source().is_none()));
+            let matrix = m.multiplicative.map(|e| free(&e));
+            let bias = m.bias.map(|e| free(&e));
+            if matrix.iter().chain(bias.iter()).any(|e| *e != Expr::zero()) {
+                parts.push(Part {
+                    title: "misresolution terms (no error parameter: A_P resolved through dphi)"
+                        .to_string(),
+                    matrix: Some(matrix),
+                    bias: Some(bias),
+                });
             }
-        })
-        .collect(),
+            parts
+        }
         Grouping::Order => (0..=1)
             .map(|order| {
                 let g = m.by_order(order);

@@ -550,3 +550,17 @@ fn grouping_by_source_keeps_the_misresolution_terms() {
     let (_, paper, _) = rotmod(&["derive", "--group", "source", "--model", "paper"]);
     assert!(!paper.contains("misresolution"), "{paper}");
 }
+
+#[test]
+fn derive_refuses_periods_with_a_schedule() {
+    // Before: `--periods any` was accepted and ignored (exit 0).
+    let (code, _, err) = rotmod(&[
+        "derive",
+        "--scenario",
+        "scenarios/schemes/four-stage-180.toml",
+        "--periods",
+        "any",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--periods"), "{err}");
+}

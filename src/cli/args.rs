@@ -45,8 +45,9 @@ pub enum Command {
     /// schedule, the errors after one cycle and the growth law over N cycles.
     Derive {
         /// A scenario whose `[platform]` has `[[platform.stage]]` tables: its
-        /// schedule is derived exactly (--periods does not apply).
-        #[arg(long)]
+        /// schedule is derived exactly (--periods does not apply, and is
+        /// refused with it).
+        #[arg(long, conflicts_with = "periods")]
         scenario: Option<PathBuf>,
         /// Whole number of periods (the paper's (18)-(26)) or any T.
         #[arg(long, value_enum, default_value_t = PeriodsArg::Whole)]

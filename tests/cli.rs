@@ -564,3 +564,11 @@ fn derive_refuses_periods_with_a_schedule() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--periods"), "{err}");
 }
+
+#[test]
+fn schemes_latex_opens_with_a_comment() {
+    // Before: the first line was plain text, typeset when \input.
+    let (code, out, _) = rotmod(&["schemes", "--format", "latex"]);
+    assert_eq!(code, 0);
+    assert!(out.starts_with("% rotmod schemes: "), "{}", &out[..80]);
+}

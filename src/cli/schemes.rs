@@ -37,8 +37,14 @@ pub fn schemes(
             (s, file)
         }
     };
+    // A comment line in LaTeX, so that the file can be \input as it is.
+    let comment = if matches!(format, TableFormat::Latex) {
+        "% "
+    } else {
+        ""
+    };
     let mut out = format!(
-        "rotmod schemes: the {} shipped schemes of scenarios/schemes/, their exact residuals per cycle, then the errors of {} ({file}) under each, {} model\n\n",
+        "{comment}rotmod schemes: the {} shipped schemes of scenarios/schemes/, their exact residuals per cycle, then the errors of {} ({file}) under each, {} model\n\n",
         rotmod::SHIPPED_SCHEMES.len(),
         scenario.name,
         model.name()

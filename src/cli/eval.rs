@@ -6,9 +6,7 @@ use std::path::Path;
 
 use serde_json::json;
 
-use rotmod::{
-    ClosedForms, Maximum, Model, PlatformForms, Scenario, Var, Variant, derive, maximum_abs,
-};
+use rotmod::{ClosedForms, Maximum, Model, PlatformForms, Scenario, Var, Variant, derive};
 
 use super::Failure;
 use super::args::EvalFormat;
@@ -73,44 +71,68 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
         }
     };
     let value_of = |v: &Var| values.value(v);
+    // A schedule's forms bound to the values once; no memo of times: the
+    // one-pass scan below evaluates each sampled time once.
     let bound = match &scheduled {
-        Some(forms) => Some(forms.with_values(&value_of).ok_or_else(|| {
+        Some(PlatformForms::Schedule(forms)) => Some(forms.bind(&value_of).ok_or_else(|| {
             Failure::Input(anyhow::anyhow!(
                 "{}: a value of the model is missing",
                 path.display()
             ))
         })?),
-        None => None,
+        _ => None,
     };
-    let component = |position: bool, axis: usize, t: f64| -> f64 {
+    let missing = ([f64::NAN; 3], [f64::NAN; 3]);
+    // Component c of (ΔV x y z, ΔS x y z) at t: for continuous rotation one
+    // form alone; for a schedule all six are computed at a time anyway.
+    let component = |c: usize, t: f64| -> f64 {
         match (&continuous, &bound) {
-            (Some(forms), _) => forms.form(position, axis).eval(&at(t)).unwrap_or(f64::NAN),
-            (_, Some(at)) => {
-                at(t).map_or(f64::NAN, |(v, s)| if position { s[axis] } else { v[axis] })
+            (Some(forms), _) => forms.form(c >= 3, c % 3).eval(&at(t)).unwrap_or(f64::NAN),
+            (_, Some(b)) => {
+                let (v, s) = b.eval(t).unwrap_or(missing);
+                if c >= 3 { s[c - 3] } else { v[c] }
             }
             _ => unreachable!("one of the two is built"),
+        }
+    };
+    let all = |t: f64| -> [f64; 6] {
+        match &bound {
+            Some(b) => {
+                let (v, s) = b.eval(t).unwrap_or(missing);
+                [v[0], v[1], v[2], s[0], s[1], s[2]]
+            }
+            None => std::array::from_fn(|c| component(c, t)),
         }
     };
     let scan_rate = scheduled
         .as_ref()
         .map_or(scenario.rate, PlatformForms::scan_rate);
     let scan_periods = scan_rate * scenario.duration / std::f64::consts::TAU;
-    let end = |position| [0, 1, 2].map(|axis| component(position, axis, scenario.duration));
-    let (dv, ds) = (end(false), end(true));
+    let at_end = all(scenario.duration);
+    let dv = [at_end[0], at_end[1], at_end[2]];
+    let ds = [at_end[3], at_end[4], at_end[5]];
     let scan = scan_periods <= MAX_SCAN_PERIODS;
-    let mut quantities = Vec::new();
-    for (position, name, unit, at_end) in [(false, "dV", "m/s", dv), (true, "dS", "m", ds)] {
+    let check_end = |name: &str, position: bool, at_end: [f64; 3]| -> Result<(), Failure> {
         for (axis, x) in AXES.into_iter().zip(at_end) {
             if !x.is_finite() {
                 let why = not_finite(&scenario, name, axis, x, scenario.duration, position);
                 return Err(Failure::Input(anyhow::anyhow!("{}: {why}", path.display())));
             }
         }
-        let maxima = scan.then(|| {
-            [0, 1, 2].map(|axis| {
-                let f = |t: f64| component(position, axis, t);
-                maximum_abs(&f, 0.0, scenario.duration, scan_rate)
-            })
+        Ok(())
+    };
+    // ΔV at T is checked before any scan (as when each was scanned alone).
+    check_end("dV", false, dv)?;
+    // The six maxima in one pass: one grid, each time's six errors once,
+    // then one golden-section refinement per component.
+    let maxima =
+        scan.then(|| rotmod::maximum_abs_each(&all, &component, 0.0, scenario.duration, scan_rate));
+    let mut quantities = Vec::new();
+    for (position, name, unit, at_end) in [(false, "dV", "m/s", dv), (true, "dS", "m", ds)] {
+        check_end(name, position, at_end)?;
+        let maxima = maxima.map(|m| {
+            let k = if position { 3 } else { 0 };
+            [m[k], m[k + 1], m[k + 2]]
         });
         if let Some(m) = maxima {
             for (axis, m) in AXES.into_iter().zip(m) {

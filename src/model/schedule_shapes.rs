@@ -177,6 +177,9 @@ impl Reorientation {
 
     /// `rename`, negated when `negate`.
     fn rename_signed(&self, e: &Expr, negate: bool) -> Expr {
+        if !negate && self.is_identity() {
+            return e.clone();
+        }
         let accel = |i: usize| Var::Acceleration(Axis::ALL[i]);
         e.map_terms(|m, c| {
             let powers = [0, 1, 2].map(|j| m.power(&accel(j)));
@@ -196,8 +199,16 @@ impl Reorientation {
         })
     }
 
+    /// Whether C_s = I: A′ = A and C_sᵀ·v = v.
+    fn is_identity(&self) -> bool {
+        self.sign == [1; 3] && self.index == [0, 1, 2]
+    }
+
     /// C_sᵀ·v of a vector of signals whose A stands for A′.
     pub fn signals(&self, v: &Vector3<Signal>) -> Vector3<Signal> {
+        if self.is_identity() {
+            return v.clone();
+        }
         let mut out = Vector3::from_element(Signal::default());
         for j in 0..3 {
             out[self.index[j]] = v[j].map_coefficients(|c| self.rename_signed(c, self.sign[j] < 0));

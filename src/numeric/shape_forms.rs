@@ -21,14 +21,14 @@
 use std::collections::BTreeMap;
 
 use nalgebra::Vector3;
-use num_bigint::BigInt;
-use num_traits::{One, ToPrimitive, Zero};
+use num_traits::{One, ToPrimitive};
 
 use crate::algebra::expr::{Expr, Func, Monomial, Rational};
 use crate::algebra::symbol::Var;
 use crate::model::schedule_shapes::{Reorientation, SegmentShape};
 use crate::model::signal::Signal;
 use crate::numeric::evaluate::{Compiled, SERIES_ORDER};
+use crate::numeric::small_rational::{Exact, Small};
 
 /// The series of one component: per group (P, D), the exact coefficients
 /// s_n of x^n (n ≥ 0), as f64.
@@ -56,35 +56,46 @@ pub struct ShapeForms {
     components: Vec<ComponentForm>,
 }
 
-/// m^n/n!, exactly.
-fn taylor(m: u64, n: u32) -> Rational {
-    let mut factorial = BigInt::one();
-    for i in 2..=n {
-        factorial *= BigInt::from(i);
-    }
-    Rational::new(BigInt::from(m).pow(n), factorial)
-}
-
 /// One series group, exactly: P, D and the non-zero s_n by n.
 type ExactGroup = (Expr, i32, Vec<(i32, Rational)>);
 
-/// The series groups of `s`, or `None` for a pole at w = 0.
+/// The series groups of `s`, or `None` for a pole at w = 0: summed in
+/// i128 rationals, or in big ones where a number does not fit (the same
+/// exact numbers either way).
 fn series_groups(s: &Signal) -> Option<Vec<ExactGroup>> {
-    let mut groups: BTreeMap<(Monomial, i32), BTreeMap<i32, Rational>> = BTreeMap::new();
-    let mut cache: BTreeMap<(u64, u32), Rational> = BTreeMap::new();
+    match series_groups_in::<Small>(s) {
+        Ok(groups) => groups,
+        Err(Overflow) => series_groups_in::<Rational>(s).unwrap_or(None),
+    }
+}
+
+/// A number did not fit the exact type.
+struct Overflow;
+
+/// [`series_groups`] in the exact type `R`.
+fn series_groups_in<R: Exact>(s: &Signal) -> Result<Option<Vec<ExactGroup>>, Overflow> {
+    let mut groups: BTreeMap<(Monomial, i32), BTreeMap<i32, R>> = BTreeMap::new();
+    let mut cache: BTreeMap<(u64, u32), R> = BTreeMap::new();
     for (k, h, c) in s.terms() {
-        let k = i32::try_from(k).ok()?;
+        let Ok(k) = i32::try_from(k) else {
+            return Ok(None);
+        };
         for (m, coefficient) in c.terms() {
             let e = m.power(&Var::Rate);
             let p = m.clone().with_power(Var::Rate, 0);
-            let slot = groups.entry((p, k.checked_sub(e)?)).or_default();
-            let mut add = |n: i32, r: Rational| {
-                let x = slot.entry(n).or_insert_with(Rational::zero);
-                *x += r;
+            let Some(dimension) = k.checked_sub(e) else {
+                return Ok(None);
+            };
+            let coefficient = R::from_rational(coefficient).ok_or(Overflow)?;
+            let slot = groups.entry((p, dimension)).or_default();
+            let mut add = |n: i32, r: R| -> Result<(), Overflow> {
+                let x = slot.entry(n).or_insert_with(R::zero);
+                *x = x.plus(&r).ok_or(Overflow)?;
+                Ok(())
             };
             let Some(t) = h else {
                 if e <= SERIES_ORDER {
-                    add(e, coefficient.clone());
+                    add(e, coefficient)?;
                 }
                 continue;
             };
@@ -95,12 +106,20 @@ fn series_groups(s: &Signal) -> Option<Vec<ExactGroup>> {
             };
             let mut i = first;
             while e + i as i32 <= SERIES_ORDER {
-                let r = cache
-                    .entry((t.multiple, i))
-                    .or_insert_with(|| taylor(t.multiple, i))
-                    .clone();
-                let r = if (i - first).is_multiple_of(4) { r } else { -r };
-                add(e + i as i32, coefficient * r);
+                let r = match cache.get(&(t.multiple, i)) {
+                    Some(r) => r.clone(),
+                    None => {
+                        let r = R::taylor(t.multiple, i).ok_or(Overflow)?;
+                        cache.insert((t.multiple, i), r.clone());
+                        r
+                    }
+                };
+                let r = if (i - first).is_multiple_of(4) {
+                    r
+                } else {
+                    r.negated().ok_or(Overflow)?
+                };
+                add(e + i as i32, coefficient.times(&r).ok_or(Overflow)?)?;
                 i += 2;
             }
         }
@@ -110,18 +129,19 @@ fn series_groups(s: &Signal) -> Option<Vec<ExactGroup>> {
         let coefficients: Vec<(i32, Rational)> = coefficients
             .into_iter()
             .filter(|(_, r)| !r.is_zero())
+            .map(|(n, r)| (n, r.into_rational()))
             .collect();
         if coefficients
             .iter()
             .any(|(n, _)| *n < 0 || dimension + n < 0)
         {
-            return None;
+            return Ok(None);
         }
         if !coefficients.is_empty() {
             out.push((Expr::term(Rational::one(), p), dimension, coefficients));
         }
     }
-    Some(out)
+    Ok(Some(out))
 }
 
 impl ShapeForms {

@@ -7,13 +7,17 @@
 //! run of the 16-position scheme (issue 12: under 1 ms each); the
 //! Monte-Carlo's speed-up on 2 threads against 1 (issue 12: ≥ 1.8× on a
 //! 2-core machine). `cargo bench --bench numeric -- monte-carlo` runs the
-//! last alone.
+//! last alone, `-- eval` the `rotmod eval` line alone.
 
 use std::time::Instant;
 
 fn main() {
     if std::env::args().any(|a| a == "monte-carlo") {
         monte_carlo_speedup();
+        return;
+    }
+    if std::env::args().any(|a| a == "eval") {
+        eval_as_the_cli();
         return;
     }
     let start = Instant::now();
@@ -87,27 +91,7 @@ fn closed_forms_of_schedules() {
         start.elapsed().as_secs_f64() * 1e3,
         dv[0]
     );
-    // What `rotmod eval` computes: the same, then the maximum of each of the
-    // six |components| over [0, T], each scan evaluating the bound forms.
-    let start = Instant::now();
-    let platform = rotmod::Platform::Schedule(schedule.clone());
-    let forms = rotmod::PlatformForms::new(&platform, Model::Complete, AngleTreatment::Exact, 0.0)
-        .expect("an exact schedule");
-    let errors = forms.with_values(&value).expect("every value");
-    let _ = errors(5400.0).expect("every value");
-    let rate = forms.scan_rate();
-    let mut largest = 0.0f64;
-    for c in 0..6 {
-        let f = |t: f64| {
-            let (v, s) = errors(t).expect("t >= 0");
-            if c < 3 { v[c] } else { s[c - 3] }
-        };
-        largest = largest.max(rotmod::maximum_abs(&f, 0.0, 5400.0, rate).value);
-    }
-    println!(
-        "eval, dual-axis-16, 90 min, with the six maxima over [0, T] (as `rotmod eval`): {:.1} ms, max |dS| = {largest:.4e} m",
-        start.elapsed().as_secs_f64() * 1e3
-    );
+    eval_as_the_cli();
     let start = Instant::now();
     let n = 1000;
     for k in 0..n {
@@ -126,6 +110,58 @@ fn closed_forms_of_schedules() {
     println!(
         "schemes, all six (residuals and the comparison at T, maxima included): {:.3} s",
         start.elapsed().as_secs_f64()
+    );
+}
+
+/// Exactly what `rotmod eval --scenario` runs (src/cli/eval.rs) for
+/// `scenarios/schemes/dual-axis-16.toml` with `run.duration = 5400.0` (issue
+/// 11's target: under 20 ms), in-process, the file read included: load,
+/// derive and prepare, bind the values, the errors at T, the six maxima
+/// over [0, T] in one pass. The best of `RUNS` (the machine is shared).
+fn eval_as_the_cli() {
+    use rotmod::{AngleTreatment, Model, PlatformForms, Var};
+    const RUNS: usize = 20;
+    let text = include_str!("../scenarios/schemes/dual-axis-16.toml")
+        .replace("duration = 3600.0 ", "duration = 5400.0 ");
+    let path = std::env::temp_dir().join(format!("rotmod-bench-da90-{}.toml", std::process::id()));
+    std::fs::write(&path, text).expect("a temporary file");
+    let mut best = f64::INFINITY;
+    let mut largest = 0.0f64;
+    for _ in 0..RUNS {
+        let start = Instant::now();
+        let scenario = rotmod::Scenario::load(&path).expect("a valid scenario");
+        assert_eq!(scenario.duration, 5400.0, "the 90-minute run");
+        let forms = PlatformForms::new(
+            &scenario.platform(),
+            Model::Complete,
+            AngleTreatment::Exact,
+            scenario.angle_error,
+        )
+        .expect("an exact schedule");
+        let PlatformForms::Schedule(schedule) = &forms else {
+            panic!("a schedule")
+        };
+        let value = |v: &Var| scenario.value(v);
+        let bound = schedule.bind(&value).expect("every value");
+        let all = |t: f64| {
+            let (v, s) = bound.eval(t).expect("t >= 0");
+            [v[0], v[1], v[2], s[0], s[1], s[2]]
+        };
+        let _at_end = all(scenario.duration);
+        let maxima = rotmod::maximum_abs_each(
+            &all,
+            &|c, t| all(t)[c],
+            0.0,
+            scenario.duration,
+            forms.scan_rate(),
+        );
+        best = best.min(start.elapsed().as_secs_f64());
+        largest = maxima[3..].iter().map(|m| m.value).fold(0.0, f64::max);
+    }
+    let _ = std::fs::remove_file(&path);
+    println!(
+        "eval, dual-axis-16, 90 min, exactly as `rotmod eval` (load, derive, prepare, bind, at T, the six maxima in one pass): {:.1} ms (best of {RUNS}), max |dS| = {largest:.4e} m",
+        best * 1e3
     );
 }
 

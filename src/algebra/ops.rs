@@ -46,15 +46,43 @@ impl SubAssign<&Expr> for Expr {
     }
 }
 
+/// a·b exactly, as `a * b` but without big-integer gcds where it can: a
+/// factor 1 is a copy, and numerators and denominators of i64 multiply in
+/// i128 (no overflow) and reduce there. The same canonical rational.
+fn times(a: &Rational, b: &Rational) -> Rational {
+    use num_bigint::BigInt;
+    use num_traits::ToPrimitive;
+    if a.is_one() {
+        return b.clone();
+    }
+    if b.is_one() {
+        return a.clone();
+    }
+    let small = |r: &Rational| Some((r.numer().to_i64()?, r.denom().to_i64()?));
+    if let (Some((an, ad)), Some((bn, bd))) = (small(a), small(b)) {
+        let n = i128::from(an) * i128::from(bn);
+        let d = i128::from(ad) * i128::from(bd);
+        // Euclid on |n|, |d| (< 2^126); d ≠ 0, so g ≥ 1.
+        let (mut x, mut y) = (n.unsigned_abs(), d.unsigned_abs());
+        while y != 0 {
+            (x, y) = (y, x % y);
+        }
+        if let (Ok(g), true) = (i128::try_from(x), d > 0) {
+            return Rational::new_raw(BigInt::from(n / g), BigInt::from(d / g));
+        }
+    }
+    a * b
+}
+
 impl Mul<&Expr> for &Expr {
     type Output = Expr;
     fn mul(self, rhs: &Expr) -> Expr {
         let mut out = Expr::zero();
         for (ma, ca) in self.terms() {
             for (mb, cb) in rhs.terms() {
-                let c = ca * cb;
+                let c = times(ca, cb);
                 for (k, m) in ma.product(mb) {
-                    out.add_term(&c * k, m);
+                    out.add_term(times(&c, &k), m);
                 }
             }
         }
@@ -133,5 +161,33 @@ impl From<i64> for Expr {
 impl From<Rational> for Expr {
     fn from(c: Rational) -> Expr {
         Expr::constant(c)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::expr::rational;
+    use num_bigint::BigInt;
+
+    #[test]
+    fn times_is_the_canonical_product() {
+        let values = [
+            rational(3, 4),
+            rational(-5, 6),
+            rational(7, 9),
+            rational(0, 1),
+            rational(1, 1),
+            rational(i64::MAX, 3),
+            rational(-1, i64::MAX),
+        ];
+        let huge = Rational::from_integer(BigInt::from(i64::MAX) * 4);
+        for a in values.iter().chain([&huge]) {
+            for b in values.iter().chain([&huge]) {
+                let (got, want) = (times(a, b), a * b);
+                // Bit for bit: the same numerator and denominator.
+                assert_eq!((got.numer(), got.denom()), (want.numer(), want.denom()));
+            }
+        }
     }
 }

@@ -21,6 +21,6 @@ pub(crate) mod schedule_orientation;
 pub(crate) mod schedule_quadrature;
 pub(crate) mod schedule_simulate;
 pub(crate) mod shape_forms;
-pub(crate) mod small_rational;
 pub(crate) mod simulate;
+pub(crate) mod small_rational;
 pub(crate) mod sources;

@@ -85,7 +85,11 @@ impl Small {
         }
         let g = gcd(n, d);
         let (n, d) = (n / g, d / g);
-        Some(if d < 0 { Small { n: -n, d: -d } } else { Small { n, d } })
+        Some(if d < 0 {
+            Small { n: -n, d: -d }
+        } else {
+            Small { n, d }
+        })
     }
 }
 
@@ -166,7 +170,10 @@ mod tests {
                 // equality above holds for unreduced fractions too).
                 let sum = sx.plus(&sy).expect("fits").into_rational();
                 let reduced = Rational::new(sum.numer().clone(), sum.denom().clone());
-                assert_eq!((sum.numer(), sum.denom()), (reduced.numer(), reduced.denom()));
+                assert_eq!(
+                    (sum.numer(), sum.denom()),
+                    (reduced.numer(), reduced.denom())
+                );
             }
         }
         for (m, n) in [(1, 0), (2, 5), (4, 24), (3, 17)] {

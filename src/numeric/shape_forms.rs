@@ -57,7 +57,7 @@ pub struct ShapeForms {
 }
 
 /// One series group, exactly: P, D and the non-zero s_n by n.
-type ExactGroup = (Expr, i32, Vec<(i32, Rational)>);
+pub(crate) type ExactGroup = (Expr, i32, Vec<(i32, Rational)>);
 
 /// The series groups of `s`, or `None` for a pole at w = 0: summed in
 /// i128 rationals, or in big ones where a number does not fit (the same
@@ -70,10 +70,10 @@ fn series_groups(s: &Signal) -> Option<Vec<ExactGroup>> {
 }
 
 /// A number did not fit the exact type.
-struct Overflow;
+pub(crate) struct Overflow;
 
 /// [`series_groups`] in the exact type `R`.
-fn series_groups_in<R: Exact>(s: &Signal) -> Result<Option<Vec<ExactGroup>>, Overflow> {
+pub(crate) fn series_groups_in<R: Exact>(s: &Signal) -> Result<Option<Vec<ExactGroup>>, Overflow> {
     let mut groups: BTreeMap<(Monomial, i32), BTreeMap<i32, R>> = BTreeMap::new();
     let mut cache: BTreeMap<(u64, u32), R> = BTreeMap::new();
     for (k, h, c) in s.terms() {

@@ -95,7 +95,15 @@ pub use paper::claim::{
 pub use paper::claim_eval::{DeriveError, MAX_INTEGRAND_DEGREE, ideal_case};
 pub use paper::claims::{Finding, PaperClaim, paper_claims, verify_paper};
 pub use paper::counts::{Counts, Tally};
+pub use paper::stim300_noise::{
+    BIAS_INSTABILITY as STIM300_BIAS_INSTABILITY, CORRELATION_TIMES as STIM300_CORRELATION_TIMES,
+    SEED as STIM300_SEED, VELOCITY_RANDOM_WALK as STIM300_VELOCITY_RANDOM_WALK, stim300_noise,
+};
 pub use paper::table2::{ModeFigures, Row, table2};
+pub use paper::table2_noise::{
+    MaximumLaw, NOISE_RATE, NOISE_RUNS, NoiseRow, Table2Noise, Table2NoiseError, table2_noise,
+    table2_noise_with,
+};
 pub use paper::verdict::{Alternative, Solved, Unsolvable, Verdict, verdict};
 
 // Layer 5: outputs.
@@ -126,6 +134,10 @@ pub use output::sympy::{
     DATA_PREFIX, DATA_SUFFIX, data as sympy_data, data_text, script_with_data, sympy_script,
 };
 pub use output::table::{Align, Cell, Table};
+pub use output::table2_noise::{
+    RARE, finding as noise_finding, maximum_table as table2_maximum_table,
+    sigma_table as table2_sigma_table,
+};
 pub use output::tables::{table1, table2_table};
 pub use output::tex::matrices_tex;
 pub use output::verdicts::{

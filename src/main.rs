@@ -49,7 +49,7 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
             numeric: true,
             periods,
         } => cli::verify_numeric(periods, format),
-        Command::Verify { format, .. } => Ok(cli::verify(format)),
+        Command::Verify { format, .. } => cli::verify(format),
         Command::Simulate(args) => cli::simulate(&args),
         Command::Check { paths, verbose } => cli::check(paths, verbose),
         Command::Eval {

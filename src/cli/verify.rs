@@ -8,9 +8,9 @@ use rotmod::{Comparison, Real, Scenario};
 use super::Failure;
 use super::args::VerifyFormat;
 
-pub fn verify(format: VerifyFormat) -> String {
+pub fn verify(format: VerifyFormat) -> Result<String, Failure> {
     let findings = rotmod::verify_paper();
-    match format {
+    Ok(match format {
         VerifyFormat::Text => rotmod::verdicts_text(&findings),
         VerifyFormat::Json => {
             serde_json::to_string_pretty(&rotmod::verdicts_json(&findings))
@@ -19,10 +19,13 @@ pub fn verify(format: VerifyFormat) -> String {
         }
         VerifyFormat::Markdown => {
             let mode2 = Scenario::paper_experiment();
-            let table2 = rotmod::table2(&mode2.with_rate(0.0), &mode2);
-            rotmod::errata_markdown(&findings, &table2)
+            let mode1 = mode2.with_rate(0.0);
+            let table2 = rotmod::table2(&mode1, &mode2);
+            let noise = rotmod::table2_noise(&table2, &mode1, &mode2)
+                .map_err(|e| Failure::Check(format!("{e}\n")))?;
+            rotmod::errata_markdown(&findings, &table2, Some(&noise))
         }
-    }
+    })
 }
 
 pub fn verify_numeric(periods: f64, format: VerifyFormat) -> Result<String, Failure> {

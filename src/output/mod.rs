@@ -19,6 +19,7 @@ pub(crate) mod scheme_growth;
 pub(crate) mod schemes;
 pub(crate) mod sympy;
 pub(crate) mod table;
+pub(crate) mod table2_noise;
 pub(crate) mod tables;
 pub(crate) mod tex;
 pub(crate) mod verdicts;

@@ -30,6 +30,7 @@ use crate::output::scheme_growth::{
 use crate::output::schemes::{SchemeFigures, comparison_table, figures_and_samples};
 use crate::output::sympy::{EXPORTED_SCHEDULE_CHECKS, exported_schedules, sympy_script};
 use crate::output::table::Table;
+use crate::output::table2_noise::noise_artifacts;
 use crate::output::tables::{table1, table2_table};
 use crate::output::tex::{SchemesSection, matrices_tex, report_tex, verdicts_tex};
 use crate::paper::claims::verify_paper;
@@ -79,6 +80,9 @@ pub enum ReproduceError {
         /// What went wrong.
         reason: String,
     },
+    /// Table 2's figures against the sensor noise could not be computed.
+    #[error(transparent)]
+    Noise(#[from] crate::paper::table2_noise::Table2NoiseError),
     /// pdflatex ran and did not make the PDF.
     #[error("{tex}: pdflatex failed: {reason} (log: {log})")]
     Pdf {
@@ -283,6 +287,10 @@ pub fn reproduce(
     let t2 = table2_table(&rows, is_paper);
     write(out, "table2.tex", &t2.latex(), &mut summary, progress)?;
     write(out, "table2.md", &t2.markdown(), &mut summary, progress)?;
+    let noise = noise_artifacts(scenario, &rows, is_paper)?;
+    for (name, text) in noise.iter().flat_map(|n| &n.files) {
+        write(out, name, text, &mut summary, progress)?;
+    }
 
     write(out, "matrices.tex", &matrices_tex(), &mut summary, progress)?;
 
@@ -291,7 +299,7 @@ pub fn reproduce(
     write(
         out,
         "errata.md",
-        &errata::markdown(&findings, &rows),
+        &errata::markdown(&findings, &rows, noise.as_ref().map(|n| &n.figures)),
         &mut summary,
         progress,
     )?;
@@ -380,6 +388,7 @@ pub fn reproduce(
                 text: &schemes_text,
                 growth: &growth,
             },
+            noise.as_ref().map_or("", |n| &n.section),
         ),
         &mut summary,
         progress,

@@ -221,13 +221,19 @@ pub(crate) struct SchemesSection<'a> {
     pub growth: &'a SchemeGrowth,
 }
 
-/// The report that inputs every artifact, with `summary` as its abstract.
+/// The report that inputs every artifact, with `summary` as its abstract
+/// and `noise` (LaTeX, empty for none) after Table 2.
 ///
 /// Long displays may break across pages (`\allowdisplaybreaks`), but not
 /// inside an entry (`\\*` between its lines); tables wider than the text
 /// are scaled to it. The PDF carries no date and no ID, so that two runs
 /// give the same bytes.
-pub(crate) fn report_tex(fig: &Fig3, summary: &str, schemes: &SchemesSection) -> String {
+pub(crate) fn report_tex(
+    fig: &Fig3,
+    summary: &str,
+    schemes: &SchemesSection,
+    noise: &str,
+) -> String {
     let fit = |file: &str| {
         format!(
             "\\resizebox{{\\ifdim\\width>\\linewidth\\linewidth\\else\\width\\fi}}{{!}}{{\\input{{{file}}}}}"
@@ -240,13 +246,14 @@ pub(crate) fn report_tex(fig: &Fig3, summary: &str, schemes: &SchemesSection) ->
          \\usepackage[margin=2cm]{{geometry}}\n\\usepackage{{amsmath,booktabs,graphicx,longtable}}\n\\allowdisplaybreaks\n\
          \\usepackage{{pgfplots}}\n\\pgfplotsset{{compat=1.16}}\n{}{}\
          \\title{{Auto-compensation of accelerometer errors: the paper re-derived by rotmod}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n\
-         \\noindent {}\n\n\\section*{{Table 1}}\n{}\n\n\\section*{{Table 2}}\n{{\\small {}}}\n\n\
+         \\noindent {}\n\n\\section*{{Table 1}}\n{}\n\n\\section*{{Table 2}}\n{{\\small {}}}\n\n{}\
          \\clearpage\n\\section*{{Fig. 3}}\n{}\n\\clearpage\n\\section*{{Rotation schemes compared}}\n\\noindent {}\n\n\\noindent{{\\small {}}}\n\n\\medskip\n{}\n\\clearpage\n\\section*{{Derived matrices}}\n\\input{{matrices.tex}}\n\n\\section*{{Verdicts that differ or needed solving}}\n\\input{{verdicts.tex}}\n\\end{{document}}\n",
         pgfplots::PREAMBLE,
         growth_preamble(),
         escape(summary),
         fit("table1.tex"),
         fit("table2.tex"),
+        noise,
         fig3_tex(fig),
         escape(schemes.text),
         fit("schemes.tex"),

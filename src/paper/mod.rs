@@ -12,5 +12,7 @@ pub(crate) mod claims;
 pub(crate) mod counts;
 mod noise_claim;
 pub(crate) mod solve;
+pub(crate) mod stim300_noise;
 pub(crate) mod table2;
+pub(crate) mod table2_noise;
 pub(crate) mod verdict;

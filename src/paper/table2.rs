@@ -74,6 +74,12 @@ impl ModeFigures {
         self.experiment_value() / self.recomputed
     }
 
+    /// The experiment's excess over rotmod's maximum: experiment − maximum
+    /// (table's unit; negative when the experiment is below it).
+    pub fn excess(&self) -> f64 {
+        self.experiment_value() - self.maximum
+    }
+
     /// Experiment / rotmod's maximum.
     pub fn ratio_to_maximum(&self) -> f64 {
         self.experiment_value() / self.maximum

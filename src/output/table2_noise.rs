@@ -230,7 +230,7 @@ pub fn noise_section_tex(noise: &Table2Noise) -> String {
         )
     };
     format!(
-        "\\section*{{Table 2 against the sensor noise}}\n\\noindent {}\n\n\\medskip\n\\noindent {}\n\n{{\\small {}}}\n\n\\medskip\n\\noindent {}\n\n{{\\small {}}}\n",
+        "\\section*{{Table 2 against the sensor noise}}\n\\noindent {}\n\n\\medskip\n\\noindent {}\n\n\\noindent{{\\small {}}}\n\n\\medskip\n\\noindent {}\n\n\\noindent{{\\small {}}}\n",
         escape(&finding(noise)),
         escape(&sigma_table(noise).caption),
         fit(SIGMA_TEX),

@@ -31,6 +31,11 @@ pub struct Panel {
     pub closed: Vec<Curve>,
     /// Simulated samples (markers).
     pub simulated: Vec<Curve>,
+    /// The mode, 1 (static) or 2 (rotating).
+    pub mode: usize,
+    /// Bands of the noise around the closed forms (empty for none; see
+    /// [`add_noise_bands`](crate::output::noise_bands::add_noise_bands)).
+    pub noise: Vec<crate::output::noise_bands::Band>,
 }
 
 /// Fig. 3: velocity (A, B) and position (C, D) errors, mode 1 then mode 2;
@@ -41,6 +46,8 @@ pub struct Panel {
 pub struct Fig3 {
     /// Panels A-D, then the details.
     pub panels: Vec<Panel>,
+    /// What the noise bands show, for the legend; empty for none.
+    pub noise: String,
 }
 
 /// Mode 2 over more periods than this draws as envelope and mean (when
@@ -290,6 +297,8 @@ pub fn fig3(scenario: &Scenario, points: usize) -> Fig3 {
                     sampling,
                     closed,
                     simulated,
+                    mode: mode + 1,
+                    noise: Vec::new(),
                 };
             let title = format!(
                 "{letter}: {quantity} error, mode {} (ω = {} rad/s)",
@@ -323,7 +332,10 @@ pub fn fig3(scenario: &Scenario, points: usize) -> Fig3 {
     }
     // Paper order: A, B velocity (modes 1, 2); C, D position; then details.
     panels.extend(details);
-    Fig3 { panels }
+    Fig3 {
+        panels,
+        noise: String::new(),
+    }
 }
 
 /// The efficiency of auto-compensation: static over rotating error.

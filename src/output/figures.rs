@@ -29,6 +29,27 @@ fn bounds(curves: &[&Curve]) -> (f64, f64) {
     (y0 - pad, y1 + pad)
 }
 
+/// The opacity of the noise's ±1σ and ±3σ bands: light enough that the
+/// closed forms' own bands (0.3) and lines show through them.
+const NOISE_MIX: [f64; 2] = [0.16, 0.08];
+
+/// `range` widened to hold the panel's noise bands at ±3σ, with 5 % to
+/// spare.
+fn widen((y0, y1): (f64, f64), panel: &Panel) -> (f64, f64) {
+    let points = panel.noise.iter().flat_map(|b| &b.points);
+    let (lo, hi) = points.fold((y0, y1), |(a, b), p| {
+        (
+            a.min(p.lower - 3.0 * p.sigma),
+            b.max(p.upper + 3.0 * p.sigma),
+        )
+    });
+    if (lo, hi) == (y0, y1) {
+        return (y0, y1);
+    }
+    let pad = (hi - lo) * 0.05;
+    (lo - pad, hi + pad)
+}
+
 /// Tick labels with as many decimals as the axis's range needs, and no
 /// "-0.0".
 fn tick_format(range: f64) -> impl Fn(&f64) -> String {
@@ -65,12 +86,21 @@ enum Glyph {
     Line(RGBColor),
     Band(RGBColor),
     Marker(RGBColor),
+    /// The noise's ±1σ and ±3σ bands.
+    Noise(RGBColor),
 }
 
 /// The legend of a panel: one entry per axis and source, then the
 /// panel's note on sampling.
-fn legend(panel: &Panel) -> (Vec<(Glyph, String)>, String) {
+fn legend(panel: &Panel, noise: &str) -> (Vec<(Glyph, String)>, String) {
     let mut entries = Vec::new();
+    for band in &panel.noise {
+        let c = colour(band.axis);
+        entries.push((
+            Glyph::Noise(c),
+            format!("{}, noise alone ±1σ, ±3σ", band.axis),
+        ));
+    }
     let enveloped = panel.closed.iter().any(|c| c.role == Role::Upper);
     for axis in axes(panel) {
         let c = colour(axis);
@@ -87,17 +117,28 @@ fn legend(panel: &Panel) -> (Vec<(Glyph, String)>, String) {
             entries.push((Glyph::Marker(colour(axis)), text));
         }
     }
-    (entries, panel.sampling.clone())
+    let mut note = panel.sampling.clone();
+    if !panel.noise.is_empty() && !noise.is_empty() {
+        if !note.is_empty() {
+            note.push_str("; ");
+        }
+        note.push_str(noise);
+    }
+    (entries, note)
 }
 
-const LEGEND_HEIGHT: u32 = 80;
-const PANEL_HEIGHT: u32 = 440;
+const LEGEND_HEIGHT: u32 = 140;
+const PANEL_HEIGHT: u32 = 500;
 
-fn draw_legend<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) -> DrawResult<()>
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    panel: &Panel,
+    noise: &str,
+) -> DrawResult<()>
 where
     DB::ErrorType: 'static,
 {
-    let (entries, note) = legend(panel);
+    let (entries, note) = legend(panel, noise);
     let font = ("sans-serif", 12).into_font();
     let (width, _) = area.dim_in_pixel();
     let column = (width as i32 - 80) / 2;
@@ -119,6 +160,16 @@ where
                 ))?;
             }
             Glyph::Marker(c) => area.draw(&Circle::new((x + 11, y + 6), 3, c.filled()))?,
+            Glyph::Noise(c) => {
+                area.draw(&Rectangle::new(
+                    [(x, y), (x + 22, y + 12)],
+                    c.mix(NOISE_MIX[1]).filled(),
+                ))?;
+                area.draw(&Rectangle::new(
+                    [(x, y + 3), (x + 22, y + 9)],
+                    c.mix(NOISE_MIX[0]).filled(),
+                ))?;
+            }
         }
         area.draw(&Text::new(text.clone(), (x + 28, y), font.clone()))?;
     }
@@ -153,7 +204,7 @@ pub fn fig3_svg(fig: &Fig3) -> DrawResult<String> {
             let (_, height) = area.dim_in_pixel();
             let (plot, strip) = area.split_vertically(height - LEGEND_HEIGHT);
             let all: Vec<&Curve> = panel.closed.iter().chain(&panel.simulated).collect();
-            let (y0, y1) = bounds(&all);
+            let (y0, y1) = widen(bounds(&all), panel);
             let (x0, x1) = panel.window;
             let mut chart = ChartBuilder::on(&plot)
                 .caption(&panel.title, ("sans-serif", 16))
@@ -169,6 +220,18 @@ pub fn fig3_svg(fig: &Fig3) -> DrawResult<String> {
                 .y_label_formatter(&tick_format(y1 - y0))
                 .label_style(("sans-serif", 13))
                 .draw()?;
+            for band in &panel.noise {
+                let c = colour(band.axis);
+                // ±3σ first, lighter, then ±1σ over it.
+                for (k, mix) in [(3.0, NOISE_MIX[1]), (1.0, NOISE_MIX[0])] {
+                    let outline: Vec<(f64, f64)> = (band.points.iter())
+                        .map(|p| (p.time, p.upper + k * p.sigma))
+                        .chain((band.points.iter().rev()).map(|p| (p.time, p.lower - k * p.sigma)))
+                        .collect();
+                    chart
+                        .draw_series(std::iter::once(Polygon::new(outline, c.mix(mix).filled())))?;
+                }
+            }
             for axis in axes(panel) {
                 let c = colour(axis);
                 let (upper, lower) = (
@@ -210,7 +273,7 @@ pub fn fig3_svg(fig: &Fig3) -> DrawResult<String> {
                         .map(|&p| Circle::new(p, 3, fill.filled())),
                 )?;
             }
-            draw_legend(&strip, panel)?;
+            draw_legend(&strip, panel, &fig.noise)?;
         }
         root.present()?;
     }

@@ -10,6 +10,7 @@ pub(crate) mod escape;
 pub(crate) mod figure_data;
 pub(crate) mod figures;
 pub(crate) mod inline_math;
+pub(crate) mod noise_bands;
 pub(crate) mod pdf;
 pub(crate) mod pgfplots;
 pub(crate) mod render;

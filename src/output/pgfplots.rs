@@ -93,8 +93,58 @@ pub(crate) fn fig3_data(fig: &Fig3) -> Vec<(String, String)> {
                 data_file(p, &p.simulated, simulated),
             ));
         }
+        if !p.noise.is_empty() {
+            out.push((fig3_noise_file(i), noise_file(p, &fig.noise)));
+        }
     }
     out
+}
+
+/// The noise bands' file of panel `i`.
+pub fn fig3_noise_file(i: usize) -> String {
+    format!("fig3-{}-noise.dat", panel_letter(i))
+}
+
+/// The noise bands of a panel as data: per axis, lower and upper edge of
+/// ±3σ and ±1σ.
+fn noise_file(panel: &Panel, noise: &str) -> String {
+    let mut text = String::from("# t: time (minutes)");
+    for b in &panel.noise {
+        let a = b.axis;
+        let _ = write!(
+            text,
+            "; {a}lo3, {a}lo1, {a}hi1, {a}hi3: the closed form of {a} (its envelope) -3, -1, +1, +3 sigma ({})",
+            panel.unit
+        );
+    }
+    let _ = write!(text, "\n# Fig. 3 {}; {noise}\nt", panel.title);
+    for b in &panel.noise {
+        let a = b.axis;
+        let _ = write!(text, " {a}lo3 {a}lo1 {a}hi1 {a}hi3");
+    }
+    text.push('\n');
+    let len = panel
+        .noise
+        .iter()
+        .map(|b| b.points.len())
+        .min()
+        .unwrap_or(0);
+    for k in 0..len {
+        let _ = write!(text, "{:.6e}", panel.noise[0].points[k].time);
+        for b in &panel.noise {
+            let p = b.points[k];
+            let _ = write!(
+                text,
+                " {:.6e} {:.6e} {:.6e} {:.6e}",
+                p.lower - 3.0 * p.sigma,
+                p.lower - p.sigma,
+                p.upper + p.sigma,
+                p.upper + 3.0 * p.sigma
+            );
+        }
+        text.push('\n');
+    }
+    text
 }
 
 /// The pgfplots colour of an axis (the SVG's).
@@ -115,6 +165,18 @@ fn plots(i: usize, panel: &Panel) -> String {
     axes.dedup();
     let banded =
         |axis: char| (panel.closed.iter()).any(|k| k.axis == axis && k.role == Role::Upper);
+    let noise = fig3_noise_file(i);
+    for b in &panel.noise {
+        let (c, a) = (colour(b.axis), b.axis);
+        for (k, opacity) in [(3, "0.08"), (1, "0.16")] {
+            let _ = write!(
+                out,
+                "\\addplot[draw=none, name path=n{a}lo{k}, forget plot] table[x=t, y={a}lo{k}] {{{noise}}};\n\
+                 \\addplot[draw=none, name path=n{a}hi{k}, forget plot] table[x=t, y={a}hi{k}] {{{noise}}};\n\
+                 \\addplot[{c}, fill opacity={opacity}, draw=none, forget plot] fill between[of=n{a}hi{k} and n{a}lo{k}];\n"
+            );
+        }
+    }
     for &axis in axes.iter().filter(|a| banded(**a)) {
         let c = colour(axis);
         let (upper, lower) = (Role::Upper.column(axis), Role::Lower.column(axis));
@@ -193,6 +255,13 @@ pub(crate) fn fig3_tex(fig: &Fig3) -> String {
             } else {
                 "\n\n\\medskip"
             }
+        );
+    }
+    if !fig.noise.is_empty() {
+        let _ = writeln!(
+            out,
+            "\\noindent{{\\footnotesize Shaded: {}.\\par}}",
+            escape(&fig.noise)
         );
     }
     out

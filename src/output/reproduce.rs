@@ -320,7 +320,8 @@ pub fn reproduce(
         summary.worst_discrepancy
     ));
 
-    let fig = figure_data::fig3(scenario, FIG3_POINTS);
+    let mut fig = figure_data::fig3(scenario, FIG3_POINTS);
+    crate::output::table2_noise::fig3_noise(&mut fig, scenario, is_paper)?;
     let draw = |name: &str, r: Result<String, Box<dyn std::error::Error>>| {
         r.map_err(|e| ReproduceError::Draw {
             path: out.join(name).display().to_string(),

@@ -6,8 +6,11 @@
 
 use crate::model::scenario::Scenario;
 use crate::output::escape::escape;
+use crate::output::figure_data::Fig3;
+use crate::output::noise_bands::add_noise_bands;
 use crate::output::table::{Align, Table};
 use crate::paper::stim300_noise::{BIAS_INSTABILITY, VELOCITY_RANDOM_WALK};
+use crate::paper::stim300_noise::{CORRELATION_TIMES, stim300_noise};
 use crate::paper::table2::Row;
 use crate::paper::table2_noise::{NoiseRow, Table2Noise, Table2NoiseError, table2_noise};
 
@@ -272,6 +275,39 @@ pub(crate) fn noise_artifacts(
         files,
         section,
     }))
+}
+
+/// The correlation time of the bands of Fig. 3, s: the longer one, whose
+/// σ is the larger in mode 1 (in mode 2 the two differ by under 0.2 %).
+pub const FIG3_CORRELATION_TIME: f64 = CORRELATION_TIMES[1];
+
+/// Fig. 3's noise bands: the datasheet noise (τ = [`FIG3_CORRELATION_TIME`])
+/// on the paper's experiment, the scenario's own `[noise]` on another, none
+/// when it has none.
+pub(crate) fn fig3_noise(
+    fig: &mut Fig3,
+    scenario: &Scenario,
+    is_paper: bool,
+) -> Result<(), Table2NoiseError> {
+    let (noise, words) = if is_paper {
+        (
+            stim300_noise(FIG3_CORRELATION_TIME),
+            format!(
+                "noise bands: ±1σ, ±3σ of the error from noise alone; STIM300 datasheet: VRW {VELOCITY_RANDOM_WALK} m/s/√h, Gauss–Markov bias σ = 0.05 mg, τ = {FIG3_CORRELATION_TIME} s"
+            ),
+        )
+    } else if let Some(n) = &scenario.noise {
+        (
+            n.clone(),
+            "noise bands: ±1σ, ±3σ of the error from the scenario's [noise] alone".to_string(),
+        )
+    } else {
+        return Ok(());
+    };
+    add_noise_bands(fig, scenario, &noise, &words).map_err(|source| Table2NoiseError::Covariance {
+        tau: FIG3_CORRELATION_TIME,
+        source,
+    })
 }
 
 /// The Markdown of both tables with their captions, and the finding.

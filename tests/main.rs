@@ -37,3 +37,4 @@ mod signal;
 mod simulate;
 mod strategies;
 mod sympy;
+mod table2_noise;

@@ -291,7 +291,6 @@ pub fn reproduce(
     for (name, text) in noise.iter().flat_map(|n| &n.files) {
         write(out, name, text, &mut summary, progress)?;
     }
-
     write(out, "matrices.tex", &matrices_tex(), &mut summary, progress)?;
 
     let findings = verify_paper();
@@ -319,7 +318,6 @@ pub fn reproduce(
         numeric.len(),
         summary.worst_discrepancy
     ));
-
     let mut fig = figure_data::fig3(scenario, FIG3_POINTS);
     crate::output::table2_noise::fig3_noise(&mut fig, scenario, is_paper)?;
     let draw = |name: &str, r: Result<String, Box<dyn std::error::Error>>| {

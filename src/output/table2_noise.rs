@@ -304,10 +304,8 @@ pub(crate) fn fig3_noise(
     } else {
         return Ok(());
     };
-    add_noise_bands(fig, scenario, &noise, &words).map_err(|source| Table2NoiseError::Covariance {
-        tau: FIG3_CORRELATION_TIME,
-        source,
-    })
+    add_noise_bands(fig, scenario, &noise, &words)
+        .map_err(|source| Table2NoiseError::Bands { source })
 }
 
 /// The Markdown of both tables with their captions, and the finding.

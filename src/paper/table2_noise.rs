@@ -110,6 +110,12 @@ pub enum Table2NoiseError {
         /// What failed.
         source: NoiseError,
     },
+    /// The covariance of Fig. 3's noise bands failed.
+    #[error("Fig. 3 noise bands: covariance: {source}")]
+    Bands {
+        /// What failed.
+        source: NoiseError,
+    },
     /// The Monte-Carlo failed.
     #[error("Table 2 noise, tau = {tau} s: Monte-Carlo: {source}")]
     MonteCarlo {

@@ -30,6 +30,7 @@ use crate::output::scheme_growth::{
 use crate::output::schemes::{SchemeFigures, comparison_table, figures_and_samples};
 use crate::output::sympy::{EXPORTED_SCHEDULE_CHECKS, exported_schedules, sympy_script};
 use crate::output::table::Table;
+use crate::output::table2_noise::noise_artifacts;
 use crate::output::tables::{table1, table2_table};
 use crate::output::tex::{SchemesSection, matrices_tex, report_tex, verdicts_tex};
 use crate::paper::claims::verify_paper;
@@ -79,6 +80,9 @@ pub enum ReproduceError {
         /// What went wrong.
         reason: String,
     },
+    /// Table 2's figures against the sensor noise could not be computed.
+    #[error(transparent)]
+    Noise(#[from] crate::paper::table2_noise::Table2NoiseError),
     /// pdflatex ran and did not make the PDF.
     #[error("{tex}: pdflatex failed: {reason} (log: {log})")]
     Pdf {
@@ -283,7 +287,10 @@ pub fn reproduce(
     let t2 = table2_table(&rows, is_paper);
     write(out, "table2.tex", &t2.latex(), &mut summary, progress)?;
     write(out, "table2.md", &t2.markdown(), &mut summary, progress)?;
-
+    let noise = noise_artifacts(scenario, &rows, is_paper)?;
+    for (name, text) in noise.iter().flat_map(|n| &n.files) {
+        write(out, name, text, &mut summary, progress)?;
+    }
     write(out, "matrices.tex", &matrices_tex(), &mut summary, progress)?;
 
     let findings = verify_paper();
@@ -291,7 +298,7 @@ pub fn reproduce(
     write(
         out,
         "errata.md",
-        &errata::markdown(&findings, &rows),
+        &errata::markdown(&findings, &rows, noise.as_ref().map(|n| &n.figures)),
         &mut summary,
         progress,
     )?;
@@ -311,8 +318,8 @@ pub fn reproduce(
         numeric.len(),
         summary.worst_discrepancy
     ));
-
-    let fig = figure_data::fig3(scenario, FIG3_POINTS);
+    let mut fig = figure_data::fig3(scenario, FIG3_POINTS);
+    crate::output::table2_noise::fig3_noise(&mut fig, scenario, is_paper)?;
     let draw = |name: &str, r: Result<String, Box<dyn std::error::Error>>| {
         r.map_err(|e| ReproduceError::Draw {
             path: out.join(name).display().to_string(),
@@ -380,6 +387,7 @@ pub fn reproduce(
                 text: &schemes_text,
                 growth: &growth,
             },
+            noise.as_ref().map_or("", |n| &n.section),
         ),
         &mut summary,
         progress,

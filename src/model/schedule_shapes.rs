@@ -126,7 +126,7 @@ impl SegmentShape {
 
 /// A start orientation C_s that is a signed permutation, as the map it
 /// induces: row j of C_s has its one non-zero entry `sign[j]` in column
-/// `index[j]`, so A′_j = sign[j]·A_index[j] and (C_sᵀ·u)_index[j] = sign[j]·u_j.
+/// `index[j]`, so `A′_j = sign[j]·A_index[j]` and `(C_sᵀ·u)_index[j] = sign[j]·u_j`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Reorientation {
     /// ±1 per row of C_s.
@@ -170,7 +170,7 @@ impl Reorientation {
         Some(Reorientation { sign, index })
     }
 
-    /// `e` with A_j replaced by A′_j = sign[j]·A_index[j], all at once.
+    /// `e` with A_j replaced by `A′_j = sign[j]·A_index[j]`, all at once.
     pub fn rename(&self, e: &Expr) -> Expr {
         self.rename_signed(e, false)
     }

@@ -34,7 +34,7 @@ pub struct Panel {
     /// The mode, 1 (static) or 2 (rotating).
     pub mode: usize,
     /// Bands of the noise around the closed forms (empty for none; see
-    /// [`add_noise_bands`](crate::output::noise_bands::add_noise_bands)).
+    /// `output::noise_bands::add_noise_bands`).
     pub noise: Vec<crate::output::noise_bands::Band>,
 }
 

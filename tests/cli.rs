@@ -572,3 +572,24 @@ fn schemes_latex_opens_with_a_comment() {
     assert_eq!(code, 0);
     assert!(out.starts_with("% rotmod schemes: "), "{}", &out[..80]);
 }
+
+#[test]
+fn a_schedule_too_long_to_scan_says_what_its_grid_counts() {
+    // Before: "the run has 11520 periods" for 720 turns: the count is of the
+    // search grid's periods (16 a cycle here), not of turns.
+    let dir = std::env::temp_dir().join(format!("rotmod-scan-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string("scenarios/schemes/four-stage-180.toml")
+        .unwrap()
+        .replace("duration = 3600.0", "duration = 360000.0");
+    assert!(text.contains("duration = 360000.0"));
+    let path = dir.join("long.toml");
+    std::fs::write(&path, text).unwrap();
+    let (code, out, _) = rotmod(&["eval", "--scenario", path.to_str().unwrap()]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("the search grid would span 16000 periods of the schedule's scan rate"),
+        "{out}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -149,12 +149,20 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
             maxima,
         });
     }
-    let note = (!scan).then(|| {
-        format!(
+    let note = (!scan).then(|| match &scheduled {
+        // A schedule's search grid follows its fastest turn, and at least
+        // 16 steps a cycle (dwells and turns have kinks): not turns.
+        Some(_) => format!(
+            "max |error| over [0, T] not computed: the search grid would span {} periods of the schedule's scan rate ({} rad/s: its fastest turn, or 16 per cycle when that is faster), more than the {} it scans",
+            significant(scan_periods, DIGITS),
+            significant(scan_rate, DIGITS),
+            significant(MAX_SCAN_PERIODS, 1)
+        ),
+        None => format!(
             "max |error| over [0, T] not computed: the run has {} periods, more than the {} the search scans",
             significant(scan_periods, DIGITS),
             significant(MAX_SCAN_PERIODS, 1)
-        )
+        ),
     });
     let noise = noise_report(path, &scenario)?;
     let noise = noise.as_ref();

@@ -163,3 +163,34 @@ fn the_finding_carries_the_computed_numbers() {
         "{changed}"
     );
 }
+
+#[test]
+fn a_row_without_excess_shows_no_probability() {
+    // Before: mode 1's V_z and S_z (the experiment under rotmod's maximum)
+    // showed "100.0 ± 0.0 %" reached, which reads as a finding.
+    let (rows, noise) = figures();
+    let table = rotmod::table2_maximum_table(noise).markdown();
+    let mut without = 0;
+    for (r, line) in noise
+        .rows
+        .iter()
+        .flat_map(|r| std::iter::repeat_n(r, 2 * STIM300_CORRELATION_TIMES.len()))
+        .zip(
+            table
+                .lines()
+                .filter(|l| l.starts_with("| V_") || l.starts_with("| S_")),
+        )
+    {
+        let mode: usize = line.split('|').nth(2).unwrap().trim().parse().unwrap();
+        if r.excess[mode - 1] <= 0.0 {
+            without += 1;
+            assert!(line.trim_end().ends_with("| no excess |"), "{line}");
+        } else {
+            assert!(line.trim_end().ends_with("% |"), "{line}");
+        }
+    }
+    assert!(
+        without > 0 && !rows.is_empty(),
+        "the paper's table has rows without excess"
+    );
+}

@@ -119,7 +119,13 @@ pub fn maximum_table(noise: &Table2Noise) -> Table {
                     value(r.excess[mode]).into(),
                     value(law.median).into(),
                     value(law.p95).into(),
-                    percent(law.reach, law.standard_error).into(),
+                    // No excess (the experiment under rotmod's maximum):
+                    // "reached in 100 %" would read as a finding.
+                    if r.excess[mode] <= 0.0 {
+                        "no excess".into()
+                    } else {
+                        percent(law.reach, law.standard_error).into()
+                    },
                 ]);
             }
         }

@@ -278,3 +278,27 @@ fn a_name_with_a_control_character_is_refused() {
         "{err}"
     );
 }
+
+#[test]
+fn a_noise_value_of_the_wrong_type_or_a_subnormal_tau_is_named() {
+    // Before: "data did not match any variant of untagged enum PerAxis",
+    // and a τ of 5e-324 was blamed on noise.bias_instability by an overflow.
+    let err = with_noise(
+        "velocity_random_walk = \"0.06\"\nbias_instability = 0\ncorrelation_time = 0\nbias_random_walk = 0\nseed = 1\n",
+    )
+    .unwrap_err();
+    assert!(
+        err.contains("expected a number or exactly 3 numbers [x, y, z]"),
+        "{err}"
+    );
+    assert!(!err.contains("PerAxis"), "{err}");
+    let err = with_noise(
+        "velocity_random_walk = 0\nbias_instability = 4.9e-4\ncorrelation_time = 5e-324\nbias_random_walk = 0\nseed = 1\n",
+    )
+    .unwrap_err();
+    assert!(
+        err.starts_with("n.toml: key `noise.correlation_time` = 0.000")
+            && err.ends_with("too small: 1/τ is not a finite number"),
+        "{err}"
+    );
+}

@@ -87,7 +87,10 @@ pub(super) struct NoiseFile {
 
 /// A scalar, or exactly three numbers `[x, y, z]`.
 #[derive(Deserialize)]
-#[serde(untagged)]
+#[serde(
+    untagged,
+    expecting = "expected a number or exactly 3 numbers [x, y, z]"
+)]
 enum PerAxis {
     Scalar(f64),
     Xyz(Vec<toml::Value>),
@@ -170,6 +173,21 @@ impl NoiseFile {
             seed: self.seed,
         };
         for i in 0..3 {
+            // A subnormal τ makes 1/τ infinite: the covariance would then
+            // overflow and blame the bias instability.
+            let tau = noise.correlation_time[i];
+            if noise.bias_instability[i] > 0.0 && tau > 0.0 && !(1.0 / tau).is_finite() {
+                return Err(Invalid {
+                    key: match self.correlation_time {
+                        PerAxis::Scalar(_) => "noise.correlation_time".to_string(),
+                        PerAxis::Xyz(_) => {
+                            format!("noise.correlation_time[{}]", ["x", "y", "z"][i])
+                        }
+                    },
+                    value: tau.to_string(),
+                    reason: "too small: 1/τ is not a finite number",
+                });
+            }
             if noise.bias_instability[i] > 0.0 && noise.correlation_time[i] == 0.0 {
                 let key = match self.correlation_time {
                     PerAxis::Scalar(_) => "noise.correlation_time".to_string(),

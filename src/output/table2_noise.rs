@@ -21,7 +21,7 @@ pub const RARE: f64 = 0.05;
 /// The noise, in words, for captions.
 fn noise_words() -> String {
     format!(
-        "STIM300 datasheet noise: VRW {VELOCITY_RANDOM_WALK} m/s/√h, Gauss–Markov bias σ = 0.05 mg = {BIAS_INSTABILITY:.4e} m/s²"
+        "STIM300 datasheet noise (TS1524 rev. 9, 10 g accelerometers; 0.07 m/s/√h would give 7/6 of the white part): VRW {VELOCITY_RANDOM_WALK} m/s/√h, Gauss–Markov bias σ = 0.05 mg = {BIAS_INSTABILITY:.4e} m/s²"
     )
 }
 

@@ -85,8 +85,8 @@ pub use numeric::schedule_simulate::{fastest_turn, simulate_schedule};
 pub use numeric::simulate::{
     Ensemble, MaximumSummary, MonteCarlo, NoiseMaxima, PROGRESS_TICK, Peaks, Progress, Quantiles,
     Reach, Rows, SAMPLE_RATE, Sample, Sampling, Series, SimulateError, Simulation, Spread,
-    chi_square_quantile, monte_carlo, monte_carlo_with, noise_maxima, resolved_with_measured_angle,
-    sd_ratio_interval, simulate,
+    chi_square_quantile, monte_carlo, monte_carlo_with, noise_maxima, normal_cdf,
+    resolved_with_measured_angle, sd_ratio_interval, simulate,
 };
 pub use numeric::sources::{NUMERIC_SOURCES, block_error_numeric, source_error};
 

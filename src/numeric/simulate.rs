@@ -36,7 +36,7 @@ mod parallel;
 mod resolution;
 mod sampling;
 
-pub use chi_square::{chi_square_quantile, sd_ratio_interval};
+pub use chi_square::{chi_square_quantile, normal_cdf, sd_ratio_interval};
 pub use ensemble::{Ensemble, MonteCarlo, Spread, monte_carlo, monte_carlo_with};
 pub use maxima::{MaximumSummary, NoiseMaxima, Peaks, Quantiles, Reach, noise_maxima};
 pub use parallel::{PROGRESS_TICK, Progress};

@@ -44,8 +44,8 @@ impl Expected {
 pub(super) fn bounds(runs: u64) -> (f64, f64) {
     let k = (runs - 1) as f64;
     (
-        super::stats::chi_square_quantile(0.0005, k) / k,
-        super::stats::chi_square_quantile(0.9995, k) / k,
+        rotmod::chi_square_quantile(0.0005, k) / k,
+        rotmod::chi_square_quantile(0.9995, k) / k,
     )
 }
 

@@ -11,7 +11,8 @@
 
 use rotmod::{Peaks, Sampling, Scenario, noise_maxima};
 
-use super::stats::{brownian_abs_max_tail, normal_cdf};
+use super::stats::brownian_abs_max_tail;
+use rotmod::normal_cdf;
 
 const RUNS: u64 = 1000;
 const T: f64 = 20.0;

@@ -99,13 +99,15 @@ fn invert(f: impl Fn(f64) -> f64, p: f64, mut low: f64, mut high: f64) -> f64 {
     0.5 * (low + high)
 }
 
+/// Φ(z), the standard normal distribution function (from P(1/2, z²/2)).
+pub fn normal_cdf(z: f64) -> f64 {
+    let half = gamma_p(0.5, z * z / 2.0) / 2.0;
+    if z >= 0.0 { 0.5 + half } else { 0.5 - half }
+}
+
 /// The quantile p of the standard normal law.
 fn normal_quantile(p: f64) -> f64 {
-    let cdf = |z: f64| {
-        let half = gamma_p(0.5, z * z / 2.0) / 2.0;
-        if z >= 0.0 { 0.5 + half } else { 0.5 - half }
-    };
-    invert(cdf, p, -40.0, 40.0)
+    invert(normal_cdf, p, -40.0, 40.0)
 }
 
 /// The quantile p ∈ (0, 1) of the χ² law with `dof` > 0 degrees of freedom.
@@ -141,6 +143,35 @@ pub fn sd_ratio_interval(runs: u64, confidence: f64) -> Option<(f64, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_special_functions_meet_their_identities() {
+        // ln Γ(n) = ln (n − 1)!: 1e-13 absolute (Lanczos' ~1e-15 relative on
+        // values up to ln 29! ≈ 70).
+        let mut factorial = 1.0f64;
+        for n in 1..30 {
+            assert!((ln_gamma(n as f64) - factorial.ln()).abs() < 1e-13, "{n}");
+            factorial *= n as f64;
+        }
+        assert!((ln_gamma(0.5) - std::f64::consts::PI.sqrt().ln()).abs() < 1e-14);
+        // P(1, x) = 1 − e^{−x}, both branches: 1e-14.
+        for x in [0.1f64, 1.0, 1.9, 2.1, 5.0, 30.0] {
+            assert!((gamma_p(1.0, x) - (1.0 - (-x).exp())).abs() < 1e-14, "{x}");
+        }
+        // Φ(0) = 1/2, Φ(−z) = 1 − Φ(z), and the 97.5% point ~1.95996.
+        assert_eq!(normal_cdf(0.0), 0.5);
+        assert!((normal_cdf(-1.3) + normal_cdf(1.3) - 1.0).abs() < 1e-15);
+        assert!((normal_quantile(0.975) - 1.959_964).abs() < 1e-6);
+        // Wilson–Hilferty against the quantiles from P: at k = 1999 and the
+        // 99.9% bounds they agree to 1e-4 relative (its error is O(1/k)).
+        for p in [0.0005, 0.9995] {
+            let k: f64 = 1999.0;
+            let v = 2.0 / (9.0 * k);
+            let wh = k * (1.0 - v + normal_quantile(p) * v.sqrt()).powi(3);
+            let exact = chi_square_quantile(p, k);
+            assert!((wh / exact - 1.0).abs() < 1e-4, "{p}: {exact} vs {wh}");
+        }
+    }
 
     #[test]
     fn quantiles_meet_exact_laws() {

@@ -11,7 +11,7 @@ use crate::model::schedule::{Motion, Platform};
 use crate::numeric::noise_covariance::{NoiseError, Process};
 use crate::numeric::noise_segment::{M9, drift, transition};
 use crate::numeric::orientation::rotation_y;
-use crate::numeric::schedule_orientation::{ScheduleOrientation, matrix_power};
+use crate::numeric::schedule_orientation::{MAX_CYCLES, ScheduleOrientation, matrix_power};
 
 /// The affine map P ↦ Γ·P·Γᵀ + Q of the covariance of (n, ΔV, ΔS).
 #[derive(Clone, Copy)]
@@ -136,9 +136,9 @@ pub(crate) fn run_map(
     };
     let orientation = ScheduleOrientation::<f64>::new(schedule, 0.0, AngleTreatment::Exact)
         .expect("Δφ = 0 is valid for every schedule");
-    // locate() counts cycles in a u64: beyond 2⁶³ it would saturate.
+    // locate() counts at most MAX_CYCLES (2⁶³) cycles.
     let count = t / orientation.cycle();
-    if count >= 2f64.powi(63) {
+    if count >= MAX_CYCLES {
         return Err(NoiseError::TooManyCycles {
             value: t,
             cycles: count,

@@ -29,6 +29,7 @@ mod output;
 mod paper;
 
 // Layer 1: the exact algebra.
+pub use algebra::cyclotomic::{MAX_PI_DENOMINATOR, pi_field_basis};
 pub use algebra::display::{Collected, Group};
 pub use algebra::expr::{DimensionError, Expr, Func, Monomial, Rational, Trig, rational};
 pub use algebra::latex::Latex;
@@ -53,10 +54,13 @@ pub use model::noise_derivation::{
 };
 pub use model::scenario::{MAX_FILE_SIZE, PAPER_EXPERIMENT, Scenario, ScenarioError};
 pub use model::schedule::{MAX_STAGES, Motion, Platform, Schedule, ScheduleError, Segment, Stage};
-pub use model::schedule_derivation::{
-    ExactSegment, ScheduleDerivation, ScheduleDerivationError, derive_schedule, exact_decimal,
+pub use model::schedule_derivation::{ExactSegment, ScheduleDerivation, derive_schedule};
+pub use model::schedule_exact::{
+    MAX_SUPER_CYCLE, MAX_SUPER_CYCLE_SEGMENTS, ScheduleDerivationError, exact_decimal,
 };
-pub use model::schedule_shapes::{Reorientation, SegmentShape};
+pub use model::schedule_shapes::{
+    Reorientation, SegmentShape, reoriented_exprs, reoriented_signals,
+};
 pub use model::signal::Signal;
 pub use model::sources::block_error;
 

@@ -47,8 +47,8 @@ fn canonical_strings() {
 fn parse_errors() {
     insta::assert_snapshot!(show("D1q*T"), @"cannot parse `D1q*T` at column 1: unknown symbol `D1q` (write an unknown as `?D1q`)");
     insta::assert_snapshot!(show("T/(T + w)"), @"cannot parse `T/(T + w)` at column 3: can only divide by a single term without cos/sin, not `T + w`");
-    insta::assert_snapshot!(show("cos(T)"), @"cannot parse `cos(T)` at column 5: cos/sin take an integer combination of `w*T` and `dphi`, not `T`");
-    insta::assert_snapshot!(show("cos(w*T/2)"), @"cannot parse `cos(w*T/2)` at column 5: cos/sin take an integer combination of `w*T` and `dphi`, not `1/2*T*w`");
+    insta::assert_snapshot!(show("cos(T)"), @"cannot parse `cos(T)` at column 5: cos/sin take an integer combination of `w*T` and `dphi`, or a rational multiple k*pi/M of pi with an even M at most 360, not `T`");
+    insta::assert_snapshot!(show("cos(w*T/2)"), @"cannot parse `cos(w*T/2)` at column 5: cos/sin take an integer combination of `w*T` and `dphi`, or a rational multiple k*pi/M of pi with an even M at most 360, not `1/2*T*w`");
     insta::assert_snapshot!(show("(T + 1"), @"cannot parse `(T + 1` at column 7: expected `)`");
     insta::assert_snapshot!(show("T T"), @"cannot parse `T T` at column 3: unexpected trailing input");
     insta::assert_snapshot!(show("(T+w)^-1"), @"cannot parse `(T+w)^-1` at column 9: cannot raise `T + w` to a negative power");
@@ -147,4 +147,46 @@ proptest! {
         let d = |e: &Expr| e.derivative_time();
         prop_assert_eq!(d(&(&a * &b)), d(&a) * &b + &a * d(&b));
     }
+}
+
+#[test]
+fn atoms_of_rational_multiples_of_pi_are_exact_and_canonical() {
+    // Exact values the field's basis must give: no sqrt, no float.
+    assert_eq!(p("cos(pi/4)*cos(pi/4)"), p("1/2"));
+    assert_eq!(p("sin(pi/4)"), p("cos(pi/4)"));
+    assert_eq!(p("cos(pi/3)"), p("1/2"));
+    assert_eq!(p("cos(2*pi/3)"), p("-1/2"));
+    assert_eq!(p("sin(pi/6)^2 + cos(pi/6)^2"), Expr::one());
+    assert_eq!(p("4*cos(pi/6)^2"), p("3"));
+    // cos 36° − cos 72° = 1/2: a relation between two atoms of M = 10.
+    assert_eq!(p("cos(pi/5) - cos(2*pi/5)"), p("1/2"));
+    // Multiples of 90° are numbers; multiples past 2π wrap.
+    assert_eq!(p("cos(pi/2) + sin(3*pi/2)"), p("-1"));
+    assert_eq!(p("cos(17*pi/4)"), p("cos(pi/4)"));
+    // Two fields meet in their common one: cos(π/4) in M = 8 is cos(2π/8).
+    assert_eq!(p("cos(pi/4) - cos(2*pi/8)"), Expr::zero());
+    assert_eq!(p("cos(pi/4)*cos(pi/6)*2"), p("cos(pi/12)+cos(5*pi/12)"));
+    // It prints and reads back as itself, and evaluates to the float.
+    for text in [
+        "cos(pi/4)",
+        "3/2*cos(pi/12) - cos(5*pi/12)",
+        "cos(pi/8)*D0x",
+    ] {
+        let e = p(text);
+        assert_eq!(p(&e.to_string()), e, "{text}");
+    }
+    let v = eval_direct(&p("cos(pi/12)"), &|v: &Var| {
+        (*v == Var::Pi).then_some(std::f64::consts::PI)
+    });
+    // One rounding of cos(π/12): 1 ulp.
+    assert!((v.unwrap() - (std::f64::consts::PI / 12.0).cos()).abs() < 2e-16);
+    assert_eq!(p("cos(pi/4)").latex(), "\\cos\\tfrac{\\pi}{4}");
+}
+
+#[test]
+fn a_pi_field_past_the_limit_is_refused() {
+    // M = 1000 > MAX_PI_DENOMINATOR = 360: an error, not a float.
+    assert!(show("cos(pi/1000)").contains("k*pi/M of pi with an even M at most 360"));
+    // Two fields whose common M is past the limit.
+    assert!(show("cos(pi/200)*cos(pi/300)").contains("no common M at most 360"));
 }

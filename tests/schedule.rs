@@ -195,16 +195,68 @@ fn the_four_stage_scheme_cancels_a_horizontal_bias_in_velocity() {
 
 #[test]
 fn schedules_the_exact_forms_cannot_take_are_refused() {
-    let odd = Schedule::new(vec![stage(Axis::Y, 45.0, 10.0, 0.0, 0.0)]).unwrap();
-    let err = derive_schedule(&odd, Model::Paper, AngleTreatment::Exact, 0.0).unwrap_err();
+    // 0.1° steps need the field of cos(kπ/1800), past the limit of 360.
+    let fine = Schedule::new(vec![
+        stage(Axis::Y, 45.0, 10.0, 0.0, 0.0),
+        stage(Axis::Y, 0.1, 10.0, 0.0, 0.0),
+    ])
+    .unwrap();
+    let err = derive_schedule(&fine, Model::Paper, AngleTreatment::Exact, 0.0).unwrap_err();
     assert!(
         err.to_string()
-            .starts_with("platform.stage[0].angle = 45: the exact forms need"),
+            .starts_with("platform.stage[1].angle = 0.1: the exact forms need"),
+        "{err}"
+    );
+    assert!(err.to_string().contains("M = 1800"), "{err}");
+    // A quarter turn about x then 45° about y: a net rotation by an angle
+    // whose cosine, (cos 45° − 1)/2, is not that of a rational multiple of
+    // π, so C never returns to I.
+    let endless = Schedule::new(vec![
+        stage(Axis::X, 90.0, 10.0, 0.0, 0.0),
+        stage(Axis::Y, 45.0, 10.0, 0.0, 0.0),
+    ])
+    .unwrap();
+    let err = derive_schedule(&endless, Model::Paper, AngleTreatment::Exact, 0.0).unwrap_err();
+    assert!(
+        err.to_string()
+            .starts_with("platform.stage: the cycle's net rotation does not return to C = I"),
         "{err}"
     );
     let tilted = Schedule::new(vec![stage(Axis::X, 90.0, 10.0, 0.0, 0.0)]).unwrap();
     let err = derive_schedule(&tilted, Model::Paper, AngleTreatment::Exact, 1e-3).unwrap_err();
     assert!(err.to_string().contains("stage 0 turns about x"), "{err}");
+}
+
+#[test]
+fn eight_position_indexing_returns_after_eight_cycles_exactly() {
+    // 45° per cycle about y: C returns to I after 8 cycles, and the cycle's
+    // net rotation holds cos(π/4) exactly (the atom of the field M = 4).
+    let schedule = Schedule::new(vec![stage(Axis::Y, 45.0, 7.5, 20.0, 10.0)]).unwrap();
+    let d = derive_schedule(&schedule, Model::Paper, AngleTreatment::Exact, 0.0).unwrap();
+    assert_eq!(d.cycles_to_identity, 8);
+    let c: Expr = "cos(pi/4)".parse().unwrap();
+    assert_eq!(d.net_rotation[(0, 0)], c);
+    assert_eq!(d.net_rotation[(0, 2)], c);
+    assert_eq!(d.net_rotation[(2, 0)], -c);
+    // Written out as eight stages, it is the same super-cycle, exactly.
+    let eight = Schedule::new(vec![stage(Axis::Y, 45.0, 7.5, 20.0, 10.0); 8]).unwrap();
+    let e = derive_schedule(&eight, Model::Paper, AngleTreatment::Exact, 0.0).unwrap();
+    assert_eq!(e.cycles_to_identity, 1);
+    assert_eq!(d.super_cycle_end, e.cycle_end);
+    // Eight 45° steps about y cancel a horizontal bias's ΔV over the
+    // super-cycle exactly (the eight positions and turns sum to zero by
+    // symmetry); the vertical one stays, 8 × 37.5 s = 300 s of it.
+    let (v, _) = &e.cycle_end;
+    for i in [0, 2] {
+        for b in [Axis::X, Axis::Z] {
+            assert!(
+                v[i].coefficient(&Var::Bias(b), 1).is_empty(),
+                "{i} {b:?}: {}",
+                v[i]
+            );
+        }
+    }
+    assert_eq!(v[1].coefficient(&Var::Bias(Axis::Y), 1), Expr::int(300));
 }
 
 #[test]

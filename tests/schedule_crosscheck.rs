@@ -111,8 +111,88 @@ fn stage() -> impl Strategy<Value = Stage> {
         })
 }
 
+/// A stage by any multiple of 7.5° (the field of cos(kπ/24)) about y, or
+/// by a multiple of 180° about x or z: the turns generate a dihedral group,
+/// so every cycle returns to I after finitely many cycles (at most 48).
+fn any_angle_stage() -> impl Strategy<Value = Stage> {
+    (
+        prop_oneof![Just(Axis::X), Just(Axis::Y), Just(Axis::Y), Just(Axis::Z)],
+        -48i32..=48,
+        1u32..40,
+        0u32..20,
+        0u32..20,
+    )
+        .prop_map(|(axis, k, d, before, after)| Stage {
+            axis,
+            angle: if axis == Axis::Y {
+                7.5 * f64::from(k)
+            } else {
+                180.0 * f64::from(k / 24)
+            },
+            duration: f64::from(d) * 0.5,
+            dwell_before: f64::from(before) * 0.5,
+            dwell_after: f64::from(after) * 0.5,
+        })
+}
+
+#[test]
+fn angles_that_are_not_quarter_turns_agree_with_the_quadrature() {
+    // 45° indexing (eight positions), a three-position 120° scheme, ±30°
+    // reversing, a 22.5° step with a half turn about z, a 1° step
+    // about y after a half turn about x: the exact atoms cos(k*pi/M) against the double-double
+    // quadrature, mid-turn and after many cycles.
+    let cases: Vec<Vec<Stage>> = vec![
+        vec![stage_of(Axis::Y, 45.0, 7.5, 20.0, 10.0)],
+        vec![stage_of(Axis::Y, 120.0, 20.0, 30.0, 0.0)],
+        vec![
+            stage_of(Axis::Y, 30.0, 5.0, 10.0, 10.0),
+            stage_of(Axis::Y, -30.0, 5.0, 10.0, 10.0),
+        ],
+        vec![
+            stage_of(Axis::Y, 22.5, 3.0, 4.0, 0.0),
+            stage_of(Axis::Z, 180.0, 10.0, 0.0, 5.0),
+        ],
+        vec![
+            stage_of(Axis::X, 180.0, 10.0, 0.0, 0.0),
+            stage_of(Axis::Y, 1.0, 0.5, 0.5, 0.0),
+        ],
+    ];
+    for stages in cases {
+        let s = Schedule::new(stages.clone()).unwrap();
+        for model in [Model::Paper, Model::Complete] {
+            for t in [0.37 * s.cycle(), s.cycle(), 7.61 * s.cycle(), 3600.0] {
+                let d = discrepancy(&s, model, t);
+                assert!(d < TOLERANCE, "{stages:?} {model:?} at {t}: {d:e}");
+            }
+        }
+    }
+}
+
+fn stage_of(axis: Axis, angle: f64, duration: f64, before: f64, after: f64) -> Stage {
+    Stage {
+        axis,
+        angle,
+        duration,
+        dwell_before: before,
+        dwell_after: after,
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_any_angle_schedules_agree_with_the_quadrature(
+        stages in proptest::collection::vec(any_angle_stage(), 1..4),
+        cycles in 0u32..30,
+        fraction in 0.0f64..1.0,
+    ) {
+        let s = Schedule::new(stages).unwrap();
+        let t = (f64::from(cycles) + fraction) * s.cycle();
+        prop_assume!(t > 0.0);
+        let d = discrepancy(&s, Model::Complete, t);
+        prop_assert!(d < TOLERANCE, "at {}: {:e}", t, d);
+    }
 
     #[test]
     fn random_schedules_agree_with_the_quadrature(

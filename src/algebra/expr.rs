@@ -114,7 +114,10 @@ impl Monomial {
         let angles: std::collections::BTreeSet<Angle> =
             self.trig.keys().chain(other.trig.keys()).copied().collect();
         for angle in angles {
-            let parts = Trig::product(self.trig_of(angle), other.trig_of(angle));
+            let parts = crate::algebra::cyclotomic::in_basis(
+                angle,
+                Trig::product(self.trig_of(angle), other.trig_of(angle)),
+            );
             out = out
                 .into_iter()
                 .flat_map(|(c, m)| {
@@ -161,14 +164,14 @@ impl Expr {
     }
 
     /// `func(multiple * angle)`, normalised (cos 0 = 1, sin(−x) = −sin x).
+    /// For [`Angle::PiOver`], the atom in its field's basis: `cos(2*pi/6)`
+    /// is 1/2.
     pub fn trig(func: Func, multiple: i64, angle: Angle) -> Expr {
-        match Trig::normalise(func, i128::from(multiple)) {
-            None => Expr::zero(),
-            Some((sign, atom)) => Expr::term(
-                Rational::from_integer(BigInt::from(sign)),
-                Monomial::default().with_trig(angle, atom),
-            ),
+        let mut e = Expr::zero();
+        for (c, atom) in crate::algebra::cyclotomic::atom_parts(angle, func, i128::from(multiple)) {
+            e.add_term(c, Monomial::default().with_trig(angle, atom));
         }
+        e
     }
 
     /// `c · m`.

@@ -58,6 +58,7 @@ fn atoms(m: &Monomial) -> String {
                 Angle::RateTime => format!("{f}({k}{})", angle.latex()),
                 Angle::AngleError if k.is_empty() => format!("{f}{}", angle.latex()),
                 Angle::AngleError => format!("{f}({k}{})", angle.latex()),
+                Angle::PiOver(m) => format!("{f}\\tfrac{{{k}\\pi}}{{{m}}}"),
             }
         })
         .collect()

@@ -5,6 +5,7 @@
 //! Knows nothing of the model: no rotation, no error source, no time
 //! variable beyond what a symbol names. Imports nothing from the layers above.
 
+pub(crate) mod cyclotomic;
 pub(crate) mod dimension;
 pub(crate) mod display;
 pub(crate) mod expr;

@@ -23,6 +23,7 @@ use std::str::FromStr;
 use num_bigint::BigInt;
 use num_traits::{One, ToPrimitive};
 
+use crate::algebra::cyclotomic::MAX_PI_DENOMINATOR;
 use crate::algebra::expr::{Expr, Func, Rational};
 use crate::algebra::limits::{self, LimitError, MAX_DEPTH, MAX_DIGITS, MAX_MULTIPLE};
 use crate::algebra::symbol::{Angle, Var};
@@ -81,9 +82,16 @@ pub enum ParseErrorKind {
     /// A negative power of a sum or an atom.
     #[error("cannot raise `{0}` to a negative power")]
     NegativePower(Expr),
-    /// cos/sin of something else than `m*w*T + n*dphi`.
-    #[error("cos/sin take an integer combination of `w*T` and `dphi`, not `{0}`")]
+    /// cos/sin of something else than `m*w*T + n*dphi` or `k*pi/M`.
+    #[error(
+        "cos/sin take an integer combination of `w*T` and `dphi`, or a rational multiple k*pi/M of pi with an even M at most {MAX_PI_DENOMINATOR}, not `{0}`"
+    )]
     TrigArgument(Expr),
+    /// Atoms `cos(k*pi/M)` whose common field is past the limit.
+    #[error(
+        "the atoms cos(k*pi/M) of this expression have no common M at most {MAX_PI_DENOMINATOR}"
+    )]
+    PiField,
     /// Past one of the parser's limits.
     #[error(transparent)]
     Limit(#[from] LimitError),
@@ -328,7 +336,10 @@ impl<'a> Parser<'a> {
         match angle_sum(&arg) {
             Some(Ok((rate_time, angle_error))) => Ok(trig_of_sum(func, rate_time, angle_error)),
             Some(Err(e)) => self.error_at(at, e),
-            None => self.error_at(at, ParseErrorKind::TrigArgument(arg)),
+            None => match pi_multiple(&arg) {
+                Some((k, m)) => Ok(Expr::trig(func, k, Angle::PiOver(m))),
+                None => self.error_at(at, ParseErrorKind::TrigArgument(arg)),
+            },
         }
     }
 }
@@ -363,6 +374,22 @@ fn angle_sum(arg: &Expr) -> Option<Result<(i64, i64), LimitError>> {
     Some(small(a).and_then(|a| Ok((a, small(b)?))))
 }
 
+/// `r·pi` as (k, M) with r = k/M, M the least even denominator, when M is
+/// at most [`MAX_PI_DENOMINATOR`]: the atom `cos(k*pi/M)`.
+fn pi_multiple(arg: &Expr) -> Option<(i64, u32)> {
+    let r = arg.checked_div(&Expr::var(Var::Pi))?.as_constant()?;
+    let d = r.denom().to_u32()?;
+    let m = if d % 2 == 0 { d } else { d.checked_mul(2)? };
+    if m > MAX_PI_DENOMINATOR {
+        return None;
+    }
+    let k = (r * Rational::from_integer(m.into())).to_integer();
+    // Reduced mod 2M first, so any integer multiple of π/M is taken.
+    let two_m = BigInt::from(2 * m);
+    let k = ((k % &two_m) + &two_m) % &two_m;
+    Some((k.to_i64()?, m))
+}
+
 /// cos or sin of `a·ωT + b·Δφ`, by the angle-sum formulas.
 fn trig_of_sum(func: Func, a: i64, b: i64) -> Expr {
     let c = |m, angle| Expr::trig(Func::Cos, m, angle);
@@ -385,7 +412,11 @@ impl FromStr for Expr {
         };
         let e = p.sum()?;
         match p.peek() {
-            None => Ok(e),
+            // Atoms of several fields meet in their common one.
+            None => match e.in_common_pi_field() {
+                Some(e) => Ok(e),
+                None => p.error(ParseErrorKind::PiField),
+            },
             Some(c) if !c.is_ascii() => p.error(ParseErrorKind::NonAscii(c)),
             Some(_) => p.error(ParseErrorKind::Trailing),
         }

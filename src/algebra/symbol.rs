@@ -204,27 +204,34 @@ impl fmt::Display for Var {
     }
 }
 
-/// The argument of a trigonometric atom: `m*w*T` or `m*dphi`.
+/// The argument of a trigonometric atom: `m*w*T`, `m*dphi` or `k*pi/M`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Angle {
     /// ωT, the platform angle at the end of the run.
     RateTime,
     /// Δφ, the angle-sensor error (exact model, eq. (14)).
     AngleError,
+    /// π/M for an even M ≤ [`MAX_PI_DENOMINATOR`](crate::algebra::cyclotomic::MAX_PI_DENOMINATOR):
+    /// the atoms `cos(k*pi/M)` of a stage angle that is not a multiple of
+    /// 90°, kept in the canonical basis of their field
+    /// ([`cyclotomic`](crate::algebra::cyclotomic)), never as floats.
+    PiOver(u32),
 }
 
 impl Angle {
-    pub(crate) fn text(self) -> &'static str {
+    pub(crate) fn text(self) -> String {
         match self {
-            Angle::RateTime => "w*T",
-            Angle::AngleError => "dphi",
+            Angle::RateTime => "w*T".to_string(),
+            Angle::AngleError => "dphi".to_string(),
+            Angle::PiOver(m) => format!("pi/{m}"),
         }
     }
 
-    pub(crate) fn latex(self) -> &'static str {
+    pub(crate) fn latex(self) -> String {
         match self {
-            Angle::RateTime => "\\omega T",
-            Angle::AngleError => "\\Delta\\varphi",
+            Angle::RateTime => "\\omega T".to_string(),
+            Angle::AngleError => "\\Delta\\varphi".to_string(),
+            Angle::PiOver(m) => format!("\\pi/{m}"),
         }
     }
 }

@@ -12,6 +12,7 @@ pub(crate) mod scenario;
 mod scenario_file;
 pub(crate) mod schedule;
 pub(crate) mod schedule_derivation;
+pub(crate) mod schedule_exact;
 pub(crate) mod schedule_shapes;
 pub(crate) mod schemes;
 pub(crate) mod signal;

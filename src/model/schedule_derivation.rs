@@ -12,60 +12,40 @@
 //!
 //! V(t_j + τ) = V_j + V_seg(τ),  S(t_j + τ) = S_j + V_j·τ + S_seg(τ).
 //!
-//! The orientation at a segment's start is exact when every stage angle is
-//! a multiple of 90° (the entries of C_s are then 0 and ±1, and cos and sin
-//! of a turn's end are exact); other angles are refused with an error, not
-//! approximated.
+//! The orientation at a segment's start is exact for any stage angle of
+//! rational degrees: with every angle a multiple of 180°/M, the entries of
+//! C_s and cos and sin of a turn's end are numbers of the field of the atoms
+//! `cos(k*pi/M)` ([`cyclotomic`](crate::algebra::cyclotomic)), in its
+//! canonical basis; for multiples of 90° (M = 2) they are 0 and ±1, and a
+//! segment's forms are a signed permutation of its shape's
+//! ([`Reorientation`]); otherwise C_sᵀ·E(τ; C_s·A_P) is taken in full.
 //!
 //! A cycle whose net rotation R_c is not I is repeated into a super-cycle
-//! of n ≤ 4 cycles (R_c is a rotation of the cube, of order 1, 2, 3 or 4),
-//! after which C = I again and the growth law holds:
-//! ΔS(N·T) = N·ΔS(T) + T·N(N−1)/2·ΔV(T) for the super-cycle's T.
+//! of n cycles, after which C = I again and the growth law holds:
+//! ΔS(N·T) = N·ΔS(T) + T·N(N−1)/2·ΔV(T) for the super-cycle's T. For
+//! quarter turns n ≤ 4 (R_c is a rotation of the cube); in general n is
+//! the order of R_c, searched up to [`MAX_SUPER_CYCLE`] cycles: a net
+//! rotation of infinite order (two turns by 45° about x and y) never
+//! returns, and is an error, not a truncated answer.
 
 use nalgebra::{Matrix3, Vector3};
 use num_traits::Zero;
 
+use num_traits::ToPrimitive;
+
+use crate::algebra::cyclotomic::MAX_PI_DENOMINATOR;
 use crate::algebra::expr::{Expr, Func, Rational, Trig};
-use crate::algebra::symbol::{Axis, Var};
+use crate::algebra::symbol::{Angle, Axis, Var};
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::schedule::{Motion, Schedule};
-use crate::model::schedule_shapes::{Reorientation, SegmentShape, rotation};
+use crate::model::schedule_exact::{
+    MAX_SUPER_CYCLE, MAX_SUPER_CYCLE_SEGMENTS, Piece, ScheduleDerivationError, candidate_order,
+    exact_decimal,
+};
+use crate::model::schedule_shapes::{
+    Reorientation, SegmentShape, reoriented_exprs, reoriented_signals, rotation,
+};
 use crate::model::signal::Signal;
-
-/// A schedule the exact derivation cannot take.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub enum ScheduleDerivationError {
-    /// A stage angle that is not a multiple of 90°.
-    #[error(
-        "platform.stage[{stage}].angle = {angle}: the exact forms need stage angles that are multiples of 90 degrees (cos and sin of other angles are not exact numbers in rotmod's algebra)"
-    )]
-    NotQuarterTurns {
-        /// 0-based stage index.
-        stage: usize,
-        /// The angle, degrees.
-        angle: f64,
-    },
-    /// An angle error with a stage that does not turn about y.
-    #[error(
-        "platform.angle_error = {angle_error}: the angle error is defined only when every stage turns about y (measured angle = true angle + dphi); stage {stage} turns about {axis}"
-    )]
-    AngleErrorOffAxis {
-        /// The angle error given, rad.
-        angle_error: f64,
-        /// 0-based stage index.
-        stage: usize,
-        /// Its axis.
-        axis: char,
-    },
-    /// A number that has no exact decimal form (not finite).
-    #[error("{key} = {value}: not a finite number")]
-    NotFinite {
-        /// Which number.
-        key: &'static str,
-        /// Its value.
-        value: f64,
-    },
-}
 
 /// One segment of the (super-)cycle, exactly.
 #[derive(Clone, Debug, PartialEq)]
@@ -78,7 +58,8 @@ pub struct ExactSegment {
     pub length: Rational,
     /// The turn's rate w = angle·π/(180·d), exact in `pi`; `None` on a dwell.
     pub rate: Option<Expr>,
-    /// C at the segment's start: 0 and ±1.
+    /// C at the segment's start: exact numbers of the schedule's field (0
+    /// and ±1 for quarter turns).
     pub orientation: Matrix3<Expr>,
     /// Its shape, an index into [`ScheduleDerivation::shapes`]: `velocity`
     /// and `position` are the shape's, reoriented by `orientation`
@@ -114,35 +95,13 @@ pub struct ScheduleDerivation {
     pub super_cycle_end: (Vector3<Expr>, Vector3<Expr>),
 }
 
-/// The exact rational a decimal number stands for: `30.0` is 30, `0.63`
-/// is 63/100 (the shortest decimal that reads back as the same f64).
-pub fn exact_decimal(key: &'static str, value: f64) -> Result<Rational, ScheduleDerivationError> {
-    let not_finite = ScheduleDerivationError::NotFinite { key, value };
-    if !value.is_finite() {
-        return Err(not_finite);
-    }
-    let text = format!("{value}");
-    let e: Expr = text.parse().map_err(|_| not_finite.clone())?;
-    e.as_constant().ok_or(not_finite)
-}
-
 fn int(n: i64) -> Expr {
     Expr::int(n)
 }
 
-/// cos and sin of q quarter turns.
-fn quarter(q: i64) -> (i64, i64) {
-    match q.rem_euclid(4) {
-        0 => (1, 0),
-        1 => (0, 1),
-        2 => (-1, 0),
-        _ => (0, -1),
-    }
-}
-
 /// The value at τ = d of a segment's signal: T^k → d^k, w → the rate,
-/// cos(m·w·T) → cos(m·q·90°) exactly.
-fn at_end(s: &Signal, length: &Rational, rate: Option<&Expr>, quarter_turns: i64) -> Expr {
+/// cos(m·w·T) → cos(m·k·π/M) exactly, for a turn of k·π/M.
+fn at_end(s: &Signal, length: &Rational, rate: Option<&Expr>, turn: (i64, u32)) -> Expr {
     let mut out = Expr::zero();
     for (k, h, c) in s.terms() {
         let c = match rate {
@@ -153,24 +112,22 @@ fn at_end(s: &Signal, length: &Rational, rate: Option<&Expr>, quarter_turns: i64
         };
         let power = Expr::constant(num_traits::pow(length.clone(), k as usize));
         let value = match h {
-            None => 1,
+            None => Expr::one(),
             Some(Trig { func, multiple }) => {
-                // Only the quarter turns mod 4 matter, so no product overflows.
-                let m = i64::try_from(multiple % 4).expect("a residue mod 4");
-                let (cos, sin) = quarter(m * quarter_turns.rem_euclid(4));
-                match func {
-                    Func::Cos => cos,
-                    Func::Sin => sin,
-                }
+                // Only the turn mod 2π matters, so no product overflows.
+                let (k, m) = turn;
+                let period = 2 * i64::from(m);
+                let residue = i64::try_from(multiple % period as u64).expect("below 2M");
+                Expr::trig(func, residue * k.rem_euclid(period), Angle::PiOver(m))
             }
         };
-        out += c * power * int(value);
+        out += c * power * value;
     }
     out
 }
 
 /// A shape's ΔV and ΔS at the end of a segment of the given length and
-/// quarter turns: (shape, length, quarter turns, ΔV, ΔS).
+/// turn k (in π/M): (shape, length, k, ΔV, ΔS).
 type ShapeEnd = (usize, Rational, i64, Vector3<Expr>, Vector3<Expr>);
 
 /// The exact errors of `schedule`, for the model and Δφ treatment given;
@@ -195,8 +152,10 @@ pub fn derive_schedule(
             axis: s.axis.letter(),
         });
     }
-    // Each segment's exact length, turn and quarter turns, once.
+    // Each segment's exact length, turn (its k in π/M) and rate, once; M
+    // is the least even denominator of every angle/180°.
     let mut pieces = Vec::new();
+    let mut field: u64 = 2;
     for segment in schedule.segments() {
         let length = exact_decimal("platform.stage duration", segment.length)?;
         let turn = match segment.motion {
@@ -204,27 +163,50 @@ pub fn derive_schedule(
             Motion::Dwell | Motion::Turn { angle: 0.0, .. } => None,
             Motion::Turn { axis, angle } => {
                 let degrees = exact_decimal("platform.stage angle", angle)?;
-                let quarters = &degrees / Rational::from_integer(90.into());
-                if !quarters.is_integer() {
-                    return Err(ScheduleDerivationError::NotQuarterTurns {
-                        stage: segment.stage,
-                        angle,
-                    });
+                let half_turns = &degrees / Rational::from_integer(180.into());
+                let too_fine = |field| ScheduleDerivationError::AngleField {
+                    stage: segment.stage,
+                    angle,
+                    field,
+                    max: MAX_PI_DENOMINATOR,
+                };
+                let d = half_turns
+                    .denom()
+                    .to_u64()
+                    .ok_or_else(|| too_fine(u64::MAX))?;
+                field = num_integer::Integer::lcm(&field, &d);
+                if field > u64::from(MAX_PI_DENOMINATOR) {
+                    return Err(too_fine(field));
                 }
-                let q = i64::try_from(quarters.to_integer()).map_err(|_| {
-                    ScheduleDerivationError::NotQuarterTurns {
-                        stage: segment.stage,
-                        angle,
-                    }
-                })?;
                 let rate =
                     Expr::constant(&degrees / (&length * Rational::from_integer(180.into())))
                         * Expr::var(Var::Pi);
-                Some((axis, q, rate))
+                Some((axis, half_turns, rate))
             }
         };
         pieces.push((segment.stage, length, turn));
     }
+    let m = u32::try_from(field).expect("at most MAX_PI_DENOMINATOR");
+    let mut pieces_k: Vec<Piece> = Vec::with_capacity(pieces.len());
+    for (stage, length, turn) in pieces {
+        let turn = match turn {
+            None => None,
+            Some((axis, half_turns, rate)) => {
+                // A turn by k·π/M; k whole, as the rate's key in the cache of
+                // segment ends (not reduced mod 2M: the rate differs).
+                let k = (half_turns * Rational::from_integer(m.into())).to_integer();
+                let k = k.to_i64().ok_or(ScheduleDerivationError::AngleField {
+                    stage,
+                    angle: f64::INFINITY,
+                    field: u64::from(m),
+                    max: MAX_PI_DENOMINATOR,
+                })?;
+                Some((axis, k, rate))
+            }
+        };
+        pieces_k.push((stage, length, turn));
+    }
+    let pieces = pieces_k;
     let cycle: Rational = pieces.iter().map(|(_, l, _)| l.clone()).sum();
     let identity = Matrix3::from_fn(|i, j| int(i64::from(i == j)));
     let with_angle_error = angle_error != 0.0;
@@ -242,7 +224,16 @@ pub fn derive_schedule(
     let mut start = Rational::zero();
     let mut net_rotation = None;
     let mut cycle_end = None;
-    for cycle_index in 0..4 {
+    let cycles = candidate_order(&pieces, m).ok_or(ScheduleDerivationError::NoReturn {
+        cycles: MAX_SUPER_CYCLE,
+    })?;
+    if cycles * pieces.len() > MAX_SUPER_CYCLE_SEGMENTS {
+        return Err(ScheduleDerivationError::SuperCycleTooLong {
+            cycles,
+            segments: cycles * pieces.len(),
+        });
+    }
+    for cycle_index in 0..cycles {
         for (stage, length, turn) in &pieces {
             let (axis, rate, q) = match turn {
                 None => (None, None, 0),
@@ -262,7 +253,7 @@ pub fn derive_schedule(
                 Some(i) => i,
                 None => {
                     let x = &shapes[shape];
-                    let at = |s: &Signal| at_end(s, length, rate.as_ref(), q);
+                    let at = |s: &Signal| at_end(s, length, rate.as_ref(), (q, m));
                     ends.push((
                         shape,
                         length.clone(),
@@ -273,12 +264,20 @@ pub fn derive_schedule(
                     ends.len() - 1
                 }
             };
-            let r = Reorientation::new(&orientation)
-                .expect("quarter turns from I keep C a signed permutation");
-            let velocity = r.signals(&shapes[shape].velocity);
-            let position = r.signals(&shapes[shape].position);
-            let end_v = r.exprs(&ends[end].3);
-            let end_s = r.exprs(&ends[end].4);
+            let (velocity, position, end_v, end_s) = match Reorientation::new(&orientation) {
+                Some(r) => (
+                    r.signals(&shapes[shape].velocity),
+                    r.signals(&shapes[shape].position),
+                    r.exprs(&ends[end].3),
+                    r.exprs(&ends[end].4),
+                ),
+                None => (
+                    reoriented_signals(&orientation, &shapes[shape].velocity),
+                    reoriented_signals(&orientation, &shapes[shape].position),
+                    reoriented_exprs(&orientation, &ends[end].3),
+                    reoriented_exprs(&orientation, &ends[end].4),
+                ),
+            };
             let d = Expr::constant(length.clone());
             let next_v = &v + &end_v;
             let next_s = &s + v.map(|x| x * &d) + &end_s;
@@ -294,9 +293,12 @@ pub fn derive_schedule(
                 velocity_start: v.clone(),
                 position_start: s.clone(),
             });
-            if let Some((axis, q, _)) = turn {
-                let (c, sn) = quarter(*q);
-                orientation = rotation(*axis, int(c), int(sn)) * &orientation;
+            if let Some((axis, k, _)) = turn {
+                let (c, sn) = (
+                    Expr::trig(Func::Cos, *k, Angle::PiOver(m)),
+                    Expr::trig(Func::Sin, *k, Angle::PiOver(m)),
+                );
+                orientation = rotation(*axis, c, sn) * &orientation;
             }
             start += length;
             v = next_v;
@@ -318,5 +320,7 @@ pub fn derive_schedule(
             });
         }
     }
-    unreachable!("a rotation of the cube has order at most 4")
+    // The rounded powers of R_c came back to I, the exact ones did not: a
+    // rotation by an angle within 1e-9 of a return, not a return.
+    Err(ScheduleDerivationError::NoReturn { cycles })
 }

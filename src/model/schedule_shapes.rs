@@ -226,6 +226,51 @@ impl Reorientation {
     }
 }
 
+/// `e` with A_j replaced by `A′_j = Σ_l c_jl·A_l`, all at once: the start
+/// orientation of a segment that is not a signed permutation.
+fn rename_general(c: &Matrix3<Expr>, e: &Expr) -> Expr {
+    let accel = |i: usize| Var::Acceleration(Axis::ALL[i]);
+    let primed: [Expr; 3] = std::array::from_fn(|j| {
+        (0..3).fold(Expr::zero(), |sum, l| {
+            sum + &c[(j, l)] * Expr::var(accel(l))
+        })
+    });
+    e.map_terms(|m, k| {
+        let mut rest = m.clone();
+        let mut out = Expr::one();
+        for (j, a) in primed.iter().enumerate() {
+            let p = m.power(&accel(j));
+            if p != 0 {
+                rest = rest.with_power(accel(j), 0);
+                let p = u32::try_from(p).expect("A enters (17) with a positive power");
+                out = out * a.pow(p);
+            }
+        }
+        out * Expr::term(k.clone(), rest)
+    })
+}
+
+/// C_sᵀ·v of a vector of signals whose A stands for A′ = C_s·A_P, for any
+/// start orientation C_s (exact entries).
+pub fn reoriented_signals(c: &Matrix3<Expr>, v: &Vector3<Signal>) -> Vector3<Signal> {
+    let renamed = v.map(|s| s.map_coefficients(|e| rename_general(c, e)));
+    Vector3::from_fn(|i, _| {
+        (0..3).fold(Signal::default(), |sum, j| {
+            if c[(j, i)].is_empty() {
+                sum
+            } else {
+                &sum + &renamed[j].map_coefficients(|e| e * &c[(j, i)])
+            }
+        })
+    })
+}
+
+/// C_sᵀ·v of a vector of expressions whose A stands for A′ = C_s·A_P.
+pub fn reoriented_exprs(c: &Matrix3<Expr>, v: &Vector3<Expr>) -> Vector3<Expr> {
+    let renamed = v.map(|e| rename_general(c, &e));
+    Vector3::from_fn(|i, _| (0..3).fold(Expr::zero(), |sum, j| sum + &c[(j, i)] * &renamed[j]))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -214,6 +214,10 @@ impl num_traits::One for DoubleDouble {
 }
 
 impl Real for DoubleDouble {
+    fn pi() -> DoubleDouble {
+        DoubleDouble::pi()
+    }
+
     fn from_f64(x: f64) -> DoubleDouble {
         DoubleDouble::from(x)
     }

@@ -23,7 +23,7 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use num_traits::ToPrimitive;
 
-use crate::algebra::expr::{Expr, Func, Rational};
+use crate::algebra::expr::{Expr, Func, Rational, Trig};
 use crate::algebra::symbol::{Angle, Var};
 
 /// Order of the Taylor series in ω used when |ωT| < 1.
@@ -49,6 +49,8 @@ pub trait Real:
     fn sin(self) -> Self;
     /// Rounded to an `f64`.
     fn to_f64(self) -> f64;
+    /// π in this type.
+    fn pi() -> Self;
 
     /// Absolute value.
     fn abs(self) -> Self {
@@ -86,6 +88,9 @@ impl Real for f64 {
     fn sin(self) -> f64 {
         f64::sin(self)
     }
+    fn pi() -> f64 {
+        std::f64::consts::PI
+    }
     fn to_f64(self) -> f64 {
         self
     }
@@ -101,6 +106,22 @@ fn multiple_f64(m: u64) -> f64 {
     m as f64
 }
 
+/// The value of the atom `func(k·π/M)`: its argument is at most π/2 in the
+/// basis, so cos and sin are accurate to their last digit.
+fn pi_atom<R: Real>(angle: Angle, atom: Trig) -> R {
+    let Angle::PiOver(m) = angle else {
+        unreachable!("called for pi atoms only")
+    };
+    let x = R::from_rational(&Rational::new(
+        num_bigint::BigInt::from(atom.multiple),
+        num_bigint::BigInt::from(m),
+    )) * R::pi();
+    match atom.func {
+        Func::Cos => x.cos(),
+        Func::Sin => x.sin(),
+    }
+}
+
 /// Evaluates `e` term by term; `None` when a variable has no value.
 pub fn eval_direct<R: Real>(e: &Expr, value: &dyn Fn(&Var) -> Option<R>) -> Option<R> {
     let mut sum = R::from_f64(0.0);
@@ -113,6 +134,10 @@ pub fn eval_direct<R: Real>(e: &Expr, value: &dyn Fn(&Var) -> Option<R>) -> Opti
             let x = match angle {
                 Angle::RateTime => value(&Var::Rate)? * value(&Var::Time)?,
                 Angle::AngleError => value(&Var::AngleError)?,
+                Angle::PiOver(_) => {
+                    t = t * pi_atom(angle, atom);
+                    continue;
+                }
             } * R::from_f64(multiple_f64(atom.multiple));
             t = t * match atom.func {
                 Func::Cos => x.cos(),
@@ -154,10 +179,15 @@ impl<R: Real> Compiled<R> {
         let terms = e
             .terms()
             .map(|(m, c)| CompiledTerm {
-                coefficient: R::from_rational(c),
+                // A cos(k*pi/M) atom is a number: folded in once.
+                coefficient: m
+                    .trig()
+                    .filter(|(a, _)| matches!(a, Angle::PiOver(_)))
+                    .fold(R::from_rational(c), |x, (a, t)| x * pi_atom(a, t)),
                 powers: m.powers().map(|(v, p)| (index(v), p)).collect(),
                 trig: m
                     .trig()
+                    .filter(|(a, _)| !matches!(a, Angle::PiOver(_)))
                     .map(|(a, t)| (a, t.func, R::from_f64(multiple_f64(t.multiple))))
                     .collect(),
             })
@@ -182,6 +212,7 @@ impl<R: Real> Compiled<R> {
                 let x = match angle {
                     Angle::RateTime => rate_time?,
                     Angle::AngleError => values[2]?,
+                    Angle::PiOver(_) => unreachable!("folded into the coefficient"),
                 } * k;
                 t = t * match func {
                     Func::Cos => x.cos(),

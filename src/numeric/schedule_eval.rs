@@ -19,10 +19,8 @@ use crate::algebra::symbol::Var;
 use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::schedule::Platform;
-use crate::model::schedule_derivation::{
-    ScheduleDerivation, ScheduleDerivationError, derive_schedule,
-};
-use crate::model::schedule_shapes::Reorientation;
+use crate::model::schedule_derivation::{ScheduleDerivation, derive_schedule};
+use crate::model::schedule_exact::ScheduleDerivationError;
 use crate::numeric::evaluate::{ClosedForms, Compiled};
 use crate::numeric::shape_forms::{BoundShape, ShapeForms};
 
@@ -33,7 +31,7 @@ struct SegmentForms {
     length: f64,
     rate: f64,
     shape: usize,
-    orientation: Reorientation,
+    orientation: nalgebra::Matrix3<f64>,
     velocity_start: [Compiled<f64>; 3],
     position_start: [Compiled<f64>; 3],
 }
@@ -74,8 +72,12 @@ impl ScheduleForms {
                     length: s.length.to_f64().unwrap_or(f64::NAN),
                     rate,
                     shape: s.shape,
-                    orientation: Reorientation::new(&s.orientation)
-                        .expect("a schedule's start orientations are signed permutations"),
+                    // Exact numbers (cos(k*pi/M) atoms at most), each
+                    // rounded once.
+                    orientation: s.orientation.map(|e| {
+                        crate::numeric::evaluate::eval_direct(&e, &|v: &Var| pi_or(&|_| None, v))
+                            .expect("an orientation entry is a number")
+                    }),
                     velocity_start: compile(&s.velocity_start),
                     position_start: compile(&s.position_start),
                 }
@@ -253,10 +255,7 @@ impl PlatformForms {
     pub fn with_values<'a>(&'a self, value: &'a dyn Fn(&Var) -> Option<f64>) -> Option<Errors<'a>> {
         Some(match self {
             PlatformForms::Continuous { shape, rate, .. } => {
-                let identity = Reorientation {
-                    sign: [1; 3],
-                    index: [0, 1, 2],
-                };
+                let identity = nalgebra::Matrix3::identity();
                 let bound = shape.bind(&identity, *rate, &|v: &Var| pi_or(value, v))?;
                 Box::new(move |t| {
                     let e = bound.eval(t);

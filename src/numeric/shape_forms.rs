@@ -20,12 +20,12 @@
 
 use std::collections::BTreeMap;
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use num_traits::{One, ToPrimitive};
 
 use crate::algebra::expr::{Expr, Func, Monomial, Rational};
 use crate::algebra::symbol::Var;
-use crate::model::schedule_shapes::{Reorientation, SegmentShape};
+use crate::model::schedule_shapes::SegmentShape;
 use crate::model::signal::Signal;
 use crate::numeric::evaluate::{Compiled, SERIES_ORDER};
 use crate::numeric::small_rational::{Exact, Small};
@@ -198,44 +198,53 @@ impl ShapeForms {
         }
     }
 
-    /// The shape bound to a segment: rate `w`, start orientation `r`, the
-    /// other values from `value` (π among them). `None` when one is missing.
+    /// The shape bound to a segment: rate `w`, start orientation `c` (any
+    /// rotation: entries 0 and ±1 for quarter turns), the other values from
+    /// `value` (π among them). `None` when one is missing.
+    ///
+    /// The segment's ΔV_seg = C_sᵀ·E(τ; A′ = C_s·A_P): the shape's forms
+    /// are bound at A′, and component i of the result sums C_s[j][i] times
+    /// the shape's component j, zero entries skipped (so a signed
+    /// permutation only moves and negates, exactly).
     pub fn bind(
         &self,
-        r: &Reorientation,
+        c: &Matrix3<f64>,
         w: f64,
         value: &dyn Fn(&Var) -> Option<f64>,
     ) -> Option<BoundShape> {
+        let mut primed = [0.0; 3];
+        for (j, p) in primed.iter_mut().enumerate() {
+            let mut sum: Option<f64> = None;
+            for l in 0..3 {
+                if c[(j, l)] != 0.0 {
+                    let x = c[(j, l)]
+                        * value(&Var::Acceleration(crate::algebra::symbol::Axis::ALL[l]))?;
+                    sum = Some(sum.map_or(x, |s| s + x));
+                }
+            }
+            *p = sum.unwrap_or(0.0);
+        }
         let local = |v: &Var| match v {
             Var::Rate => Some(w),
-            // A′_j = sign_j·A_index_j.
-            Var::Acceleration(a) => {
-                let j = a.index();
-                let x = value(&Var::Acceleration(
-                    crate::algebra::symbol::Axis::ALL[r.index[j]],
-                ))?;
-                Some(if r.sign[j] < 0 { -x } else { x })
-            }
+            Var::Acceleration(a) => Some(primed[a.index()]),
             other => value(other),
         };
-        let mut closed: [Vec<(i32, Option<usize>, f64)>; 6] = Default::default();
-        let mut series: [Option<Vec<f64>>; 6] = Default::default();
-        for (c, form) in self.components.iter().enumerate() {
-            // Component j of V (or S) lands in C_sᵀ's row index[j], signed.
-            let (block, j) = (c / 3, c % 3);
-            let out = 3 * block + r.index[j];
-            let sign = if r.sign[j] < 0 { -1.0 } else { 1.0 };
-            closed[out] = form
-                .closed
-                .iter()
-                .map(|(k, h, a)| Some((*k, *h, sign * a.eval(&local)?)))
-                .collect::<Option<_>>()?;
-            series[out] = match &form.series {
+        // The shape's own components at A′.
+        let mut own_closed: Vec<Vec<(i32, Option<usize>, f64)>> = Vec::with_capacity(6);
+        let mut own_series: Vec<Option<Vec<f64>>> = Vec::with_capacity(6);
+        for form in &self.components {
+            own_closed.push(
+                form.closed
+                    .iter()
+                    .map(|(k, h, a)| Some((*k, *h, a.eval(&local)?)))
+                    .collect::<Option<_>>()?,
+            );
+            own_series.push(match &form.series {
                 None => None,
                 Some(groups) => {
                     let mut b: Vec<f64> = Vec::new();
                     for g in groups {
-                        let p = sign * g.monomial.eval(&local)?;
+                        let p = g.monomial.eval(&local)?;
                         for &(n, s) in &g.coefficients {
                             let power = usize::try_from(g.dimension + n).ok()?;
                             if b.len() <= power {
@@ -244,14 +253,42 @@ impl ShapeForms {
                             b[power] += p * s * w.powi(n);
                         }
                     }
-                    // A dwell (w = 0) keeps only its w⁰ terms: Horner need
-                    // not run through the zeros above them.
+                    Some(b)
+                }
+            });
+        }
+        let mut closed: [Vec<(i32, Option<usize>, f64)>; 6] = Default::default();
+        let mut series: [Option<Vec<f64>>; 6] = Default::default();
+        for block in 0..2 {
+            for i in 0..3 {
+                let out = 3 * block + i;
+                let mut b: Option<Vec<f64>> = Some(Vec::new());
+                for j in (0..3).filter(|&j| c[(j, i)] != 0.0) {
+                    let f = c[(j, i)];
+                    let own = 3 * block + j;
+                    closed[out].extend(own_closed[own].iter().map(|&(k, h, a)| (k, h, f * a)));
+                    b = match (b, &own_series[own]) {
+                        (Some(mut b), Some(s)) => {
+                            if b.len() < s.len() {
+                                b.resize(s.len(), 0.0);
+                            }
+                            for (x, y) in b.iter_mut().zip(s) {
+                                *x += f * y;
+                            }
+                            Some(b)
+                        }
+                        _ => None,
+                    };
+                }
+                // A dwell (w = 0) keeps only its w⁰ terms: Horner need not
+                // run through the zeros above them.
+                if let Some(b) = b.as_mut() {
                     while b.last() == Some(&0.0) {
                         b.pop();
                     }
-                    Some(b)
                 }
-            };
+                series[out] = b;
+            }
         }
         Some(BoundShape {
             harmonics: self.harmonics.clone(),

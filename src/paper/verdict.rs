@@ -130,7 +130,9 @@ impl Verdict {
 }
 /// Compares one claim under one convention.
 fn compare(printed: &Expr, derived: Expr) -> Verdict {
-    let difference = &derived - printed;
+    // Atoms cos(k*pi/M) of two fields compare in their common one.
+    let unify = |e: Expr| e.in_common_pi_field().unwrap_or(e);
+    let difference = unify(&derived - printed);
     if difference.is_empty() {
         return Verdict::Agrees {
             solved: Solved::default(),
@@ -144,7 +146,7 @@ fn compare(printed: &Expr, derived: Expr) -> Verdict {
             Ok(values) => values,
         }
     };
-    let rest = &derived - substitute(printed, &values);
+    let rest = unify(&derived - substitute(printed, &values));
     let solved = Solved {
         values: values.into_iter().map(|(v, x)| (name(&v), x)).collect(),
     };

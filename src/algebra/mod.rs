@@ -14,6 +14,8 @@ pub(crate) mod limits;
 pub(crate) mod noise_symbol;
 pub(crate) mod ops;
 pub(crate) mod parse;
+pub(crate) mod parse_trig;
+pub(crate) mod pi_field;
 pub(crate) mod series;
 pub(crate) mod symbol;
 pub(crate) mod trig;

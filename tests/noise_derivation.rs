@@ -45,13 +45,13 @@ fn legendre_rule(n: usize) -> Vec<(f64, f64)> {
         .collect()
 }
 
-type Matrix6 = [[f64; 6]; 6];
+pub(crate) type Matrix6 = [[f64; 6]; 6];
 
 /// ∫ₐᵇ f (a 6×6 matrix of integrands), by the 20-point rule on pieces no
 /// longer than `piece`: the integrands are entire, and 20 points on a piece
 /// of at most 2 rad of ωt or τ of the exponential leave a truncation error
 /// below 1e-40 by the rule's error bound, h^41 (20!)^4 / (41 (40!)^3) · max|f^(40)|.
-fn integrate(a: f64, b: f64, piece: f64, f: &mut dyn FnMut(f64) -> Matrix6) -> Matrix6 {
+pub(crate) fn integrate(a: f64, b: f64, piece: f64, f: &mut dyn FnMut(f64) -> Matrix6) -> Matrix6 {
     thread_local!(static RULE: Vec<(f64, f64)> = legendre_rule(20));
     let mut sum = [[0.0; 6]; 6];
     if b <= a {
@@ -84,7 +84,7 @@ fn ct(rate: f64, t: f64) -> [[f64; 3]; 3] {
 
 /// The rows of (w_V(t)Cᵀ(t), w_S(t)Cᵀ(t)), w_V = 1, w_S = T − t: row r, column k
 /// is how noise axis k enters error r.
-fn rows(rate: f64, duration: f64, t: f64) -> [[f64; 3]; 6] {
+pub(crate) fn rows(rate: f64, duration: f64, t: f64) -> [[f64; 3]; 6] {
     let m = ct(rate, t);
     let mut out = [[0.0; 3]; 6];
     for (r, row) in out.iter_mut().enumerate() {
@@ -97,7 +97,7 @@ fn rows(rate: f64, duration: f64, t: f64) -> [[f64; 3]; 6] {
 }
 
 /// Σ_k kernel_k · a[r][k] · b[c][k] + the same with a and b swapped.
-fn symmetric(a: &[[f64; 3]; 6], b: &[[f64; 3]; 6], kernel: [f64; 3]) -> Matrix6 {
+pub(crate) fn symmetric(a: &[[f64; 3]; 6], b: &[[f64; 3]; 6], kernel: [f64; 3]) -> Matrix6 {
     let mut out = [[0.0; 6]; 6];
     for r in 0..6 {
         for c in 0..6 {
@@ -154,6 +154,7 @@ fn value(rate: f64, duration: f64) -> impl Fn(&Var) -> Option<f64> {
                 NoiseParameter::Instability => SIGMA[i],
                 NoiseParameter::CorrelationTime => TAU[i],
                 NoiseParameter::Decay => (-duration / TAU[i]).exp(),
+                NoiseParameter::Lorentz => 1.0 / (1.0 + (rate * TAU[i]).powi(2)),
             })
         }
         _ => None,
@@ -181,7 +182,7 @@ fn closed_form(
 /// |a − b| within `tolerance` of √(C_rr·C_cc), the largest a covariance
 /// entry can be (Cauchy–Schwarz): relative on the diagonal, and a fair
 /// scale for the cross terms, some of which are exactly 0.
-fn assert_close(a: &Matrix6, b: &Matrix6, tolerance: f64, what: &str) {
+pub(crate) fn assert_close(a: &Matrix6, b: &Matrix6, tolerance: f64, what: &str) {
     for r in 0..6 {
         for c in 0..6 {
             let scale = (b[r][r] * b[c][c]).sqrt();

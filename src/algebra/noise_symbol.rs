@@ -8,6 +8,7 @@
 //! assert_eq!(n.to_string(), "N_x");
 //! assert_eq!(n.dimension().to_string(), "m s^(-3/2)");
 //! assert_eq!(Var::from_name("tau_z"), Some(Var::Noise(NoiseParameter::CorrelationTime, Axis::Z)));
+//! assert_eq!(Var::from_name("L_x"), Some(Var::Noise(NoiseParameter::Lorentz, Axis::X)));
 //! ```
 
 use crate::algebra::symbol::{Axis, Dimension};
@@ -20,7 +21,11 @@ use crate::algebra::symbol::{Axis, Dimension};
 /// (the bias random walk, Var b(t) = K²t, m/s^(5/2)) and `E_x`, which
 /// stands for e^{−T/τ_x} in the hand-derived Gauss–Markov forms (the
 /// algebra has no exponential atom: `E_x` is not differentiated or
-/// integrated, only evaluated).
+/// integrated, only evaluated), and `L_x`, which stands for
+/// 1/(1 + ω²τ_x²) in the Gauss–Markov forms under rotation (the algebra
+/// has no polynomial denominator; likewise only evaluated, and the relation
+/// L_x·(1 + ω²τ_x²) = 1 is applied by the forms' canonical reduction,
+/// not by the algebra).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum NoiseParameter {
     /// N, white acceleration noise, m/s/√s.
@@ -33,19 +38,22 @@ pub enum NoiseParameter {
     Walk,
     /// E = e^{−T/τ}, dimensionless.
     Decay,
+    /// L = 1/(1 + ω²τ²), dimensionless.
+    Lorentz,
 }
 
 impl NoiseParameter {
     /// Every parameter.
-    pub const ALL: [NoiseParameter; 5] = [
+    pub const ALL: [NoiseParameter; 6] = [
         NoiseParameter::White,
         NoiseParameter::Instability,
         NoiseParameter::CorrelationTime,
         NoiseParameter::Walk,
         NoiseParameter::Decay,
+        NoiseParameter::Lorentz,
     ];
 
-    /// The ASCII name before `_axis`: `N`, `sigma`, `tau`, `K`, `E`.
+    /// The ASCII name before `_axis`: `N`, `sigma`, `tau`, `K`, `E`, `L`.
     pub fn name(self) -> &'static str {
         match self {
             NoiseParameter::White => "N",
@@ -53,6 +61,7 @@ impl NoiseParameter {
             NoiseParameter::CorrelationTime => "tau",
             NoiseParameter::Walk => "K",
             NoiseParameter::Decay => "E",
+            NoiseParameter::Lorentz => "L",
         }
     }
 
@@ -63,7 +72,7 @@ impl NoiseParameter {
             NoiseParameter::Instability => Dimension::ACCELERATION,
             NoiseParameter::CorrelationTime => Dimension::new(0, 1),
             NoiseParameter::Walk => Dimension::new(1, -3).with_half_second(),
-            NoiseParameter::Decay => Dimension::NONE,
+            NoiseParameter::Decay | NoiseParameter::Lorentz => Dimension::NONE,
         }
     }
 
@@ -75,6 +84,9 @@ impl NoiseParameter {
             NoiseParameter::CorrelationTime => format!("\\tau_{{{x}}}"),
             NoiseParameter::Walk => format!("K_{{{x}}}"),
             NoiseParameter::Decay => format!("{{e^{{-T/\\tau_{{{x}}}}}}}"),
+            NoiseParameter::Lorentz => {
+                format!("\\left(\\frac{{1}}{{1+\\omega^{{2}}\\tau_{{{x}}}^{{2}}}}\\right)")
+            }
         }
     }
 }

@@ -58,8 +58,9 @@ impl Noise {
     }
 
     /// The value of the symbol `p` of `axis` (`N_x` = VRW/60, `sigma_x`,
-    /// `tau_x`, `K_x`, and `E_x` = e^{−T/τ} at `duration` T, 0 when τ = 0).
-    pub fn value(&self, p: NoiseParameter, axis: Axis, duration: f64) -> f64 {
+    /// `tau_x`, `K_x`, `E_x` = e^{−T/τ} at `duration` T, 0 when τ = 0, and
+    /// `L_x` = 1/(1 + ω²τ²) at `rate` ω).
+    pub fn value(&self, p: NoiseParameter, axis: Axis, duration: f64, rate: f64) -> f64 {
         let i = axis.index();
         match p {
             NoiseParameter::White => self.velocity_random_walk[i] / 60.0,
@@ -70,6 +71,10 @@ impl Noise {
                 tau if tau > 0.0 => (-duration / tau).exp(),
                 _ => 0.0,
             },
+            NoiseParameter::Lorentz => {
+                let x = rate * self.correlation_time[i];
+                1.0 / (1.0 + x * x)
+            }
         }
     }
 }

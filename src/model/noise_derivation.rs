@@ -14,12 +14,14 @@
 //!   b = K∫dW, so by exchanging the order of integration
 //!   Cov_pq = ∫₀ᵀ H_p(s) diag(K²) H_q(s)ᵀ ds with H_p(s) = ∫ₛᵀ w_p(t)C(t)ᵀ dt.
 //! - Gauss–Markov bias, E b_i(t)b_i(s) = σ_i² e^{−|t−s|/τ_i}: its forms hold
-//!   e^{−T/τ}, which the algebra has no atom for. The static forms are given
-//!   by hand-derived formula, in `E_x` = e^{−T/τ_x} (checked against
-//!   quadrature in the tests, not derived by the engine); under rotation
-//!   there is no symbolic form ([`NoiseDerivationError`]).
+//!   e^{−T/τ} and, under rotation, 1/(1 + ω²τ²), which the algebra has no
+//!   atom for. They are written in `E_x` = e^{−T/τ_x} and
+//!   `L_x` = 1/(1 + ω²τ_x²), derived outside the engine (static by hand,
+//!   rotating by SymPy) and checked against the numeric closed form and
+//!   quadrature in the tests (see `noise_gauss_markov.rs` and its canonical
+//!   form).
 //!
-//! All integrals but the hand-derived ones are done by the engine
+//! All integrals but the Gauss–Markov ones are done by the engine
 //! ([`Signal::integral`]), exactly.
 //!
 //! ```
@@ -35,6 +37,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::noise_symbol::NoiseParameter;
 use crate::algebra::symbol::{Axis, Var};
 use crate::model::frames::{Convention, instrument_to_platform};
+use crate::model::noise_gauss_markov::{gauss_markov_rotating, gauss_markov_static};
 use crate::model::signal::Signal;
 
 /// A noise process of the accelerometers (the scenario's `[noise]`).
@@ -108,15 +111,11 @@ impl NoisePlatform {
     }
 }
 
-/// A covariance with no symbolic form in rotmod.
+/// A covariance with no symbolic form in rotmod. Every process and
+/// platform of [`derive_noise`] has one now, so it has no value; it stays
+/// so that a process or platform without one can be added.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
-pub enum NoiseDerivationError {
-    /// The Gauss–Markov bias under rotation needs e^{(−1/τ ± iω)t}.
-    #[error(
-        "the Gauss-Markov covariance under rotation has no symbolic form in rotmod: it needs exp(-T/tau) times cos/sin(w*T), and the algebra has no exponential atom (it can only be computed numerically)"
-    )]
-    GaussMarkovRotating,
-}
+pub enum NoiseDerivationError {}
 
 /// The 6×6 covariance of (ΔV x y z, ΔS x y z) at T for one process and
 /// platform, each entry an exact expression in T, ω and the noise symbols.
@@ -126,8 +125,9 @@ pub struct NoiseForms {
     pub process: NoiseProcess,
     /// The platform.
     pub platform: NoisePlatform,
-    /// True when the entries are the hand-derived Gauss–Markov formula
-    /// (checked numerically, not derived by the engine).
+    /// True when the entries are not derived by the engine: the
+    /// Gauss–Markov forms (static by hand, rotating by SymPy), checked
+    /// numerically in the tests.
     pub hand_derived: bool,
     entries: SMatrix<Expr, 6, 6>,
 }
@@ -221,31 +221,6 @@ fn random_walk(platform: NoisePlatform) -> SMatrix<Expr, 6, 6> {
     assemble(|p, q, i, j| weighted(&h[p], &d, &h[q], i, j).integral().at_time())
 }
 
-/// Hand-derived: per axis, with R(u) = σ²e^{−|u|/τ} and E = e^{−T/τ},
-/// ∫∫ R = 2σ²τ(T − τ + τE), ∫∫ (T−s)R = σ²τ(T² − τT + τTE),
-/// ∫∫ (T−t)(T−s)R = σ²τ(2T³/3 − τT² + 2τ³ − 2τ²TE − 2τ³E).
-fn gauss_markov_static() -> SMatrix<Expr, 6, 6> {
-    let blocks = [
-        [
-            "2*tau_A*T - 2*tau_A^2 + 2*tau_A^2*E_A",
-            "tau_A*T^2 - tau_A^2*T + tau_A^2*T*E_A",
-        ],
-        [
-            "tau_A*T^2 - tau_A^2*T + tau_A^2*T*E_A",
-            "2/3*tau_A*T^3 - tau_A^2*T^2 + 2*tau_A^4 - 2*tau_A^3*T*E_A - 2*tau_A^4*E_A",
-        ],
-    ];
-    assemble(|p, q, i, j| {
-        if i != j {
-            return Expr::zero();
-        }
-        let a = Axis::ALL[i];
-        let text = blocks[p][q].replace('A', &a.letter().to_string());
-        let e: Expr = text.parse().expect("the hand-derived forms parse");
-        e * noise_var(NoiseParameter::Instability, a).pow(2)
-    })
-}
-
 /// The exact covariance of (ΔV(T), ΔS(T)) for `process` on `platform`.
 pub fn derive_noise(
     process: NoiseProcess,
@@ -255,9 +230,7 @@ pub fn derive_noise(
         (NoiseProcess::White, _) => (white(platform), false),
         (NoiseProcess::RandomWalk, _) => (random_walk(platform), false),
         (NoiseProcess::GaussMarkov, NoisePlatform::Static) => (gauss_markov_static(), true),
-        (NoiseProcess::GaussMarkov, NoisePlatform::Continuous) => {
-            return Err(NoiseDerivationError::GaussMarkovRotating);
-        }
+        (NoiseProcess::GaussMarkov, NoisePlatform::Continuous) => (gauss_markov_rotating(), true),
     };
     Ok(NoiseForms {
         process,
@@ -304,8 +277,17 @@ mod tests {
     }
 
     #[test]
-    fn gauss_markov_under_rotation_is_refused() {
-        let e = derive_noise(NoiseProcess::GaussMarkov, NoisePlatform::Continuous);
-        assert_eq!(e, Err(NoiseDerivationError::GaussMarkovRotating));
+    fn gauss_markov_rotation_limit_is_static() {
+        // ω → 0 in the Gauss–Markov forms: L = 1 at ω = 0, but the forms
+        // hold negative powers of ω that cancel only through L's own ω, so
+        // the limit is not a substitution; it is checked numerically in
+        // tests/noise_derivation.rs. Here: the y axis, untouched by the
+        // rotation, is the static form exactly.
+        let r = cov(NoiseProcess::GaussMarkov, NoisePlatform::Continuous);
+        let s = cov(NoiseProcess::GaussMarkov, NoisePlatform::Static);
+        for (i, j) in [(1, 1), (1, 4), (4, 4)] {
+            assert_eq!(r.entry(i, j), s.entry(i, j));
+        }
+        assert!(r.hand_derived);
     }
 }

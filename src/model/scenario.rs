@@ -350,7 +350,7 @@ impl Scenario {
             Var::Rate => self.rate,
             Var::Time => self.duration,
             Var::Pi => std::f64::consts::PI,
-            Var::Noise(p, a) => self.noise.as_ref()?.value(*p, *a, self.duration),
+            Var::Noise(p, a) => self.noise.as_ref()?.value(*p, *a, self.duration, self.rate),
             Var::Unknown(_) => return None,
         })
     }

@@ -285,8 +285,8 @@ fn rotating_forms_are_stable_as_the_rate_vanishes() {
 }
 
 /// `rotmod check` rejects a false noise claim (the static walk variance
-/// claimed under rotation), one of the wrong dimension, and the
-/// Gauss–Markov form under rotation, which has no symbolic form.
+/// claimed under rotation), one of the wrong dimension, and a wrong
+/// Gauss–Markov form under rotation.
 #[test]
 fn check_rejects_false_noise_claims() {
     let doc = "```claim\n\
@@ -305,7 +305,12 @@ fn check_rejects_false_noise_claims() {
     );
     insta::assert_snapshot!(results[1].to_string(), @"noise.md:3: FAILED: noise(walk, rotating)[dVx, dVx] @ isotropic = K_x^2*T^3/3: derived - claimed = -1/3*K_x^2*T^3 + 2*K_x^2*T*w^-2 - 2*K_x^2*w^-3*sin(w*T)");
     insta::assert_snapshot!(results[2].to_string(), @"noise.md:4: FAILED: noise(white, static)[dSx, dSx] = N_x^2*T^2/3: wrong dimension: the formula's terms are in m^2 s^-1 but noise(white, static)[dSx, dSx] is in m^2");
-    insta::assert_snapshot!(results[3].to_string(), @"noise.md:5: FAILED: noise(gm, rotating)[dVx, dVx] = 2*sigma_x^2*tau_x*T: the Gauss-Markov covariance under rotation has no symbolic form in rotmod: it needs exp(-T/tau) times cos/sin(w*T), and the algebra has no exponential atom (it can only be computed numerically)");
+    // Derived now (SymPy forms in L_x): a claim that drops them differs.
+    assert!(
+        matches!(results[3].failure, Some(CheckFailure::Differs { .. })),
+        "{}",
+        results[3]
+    );
     insta::assert_snapshot!(results[4].to_string(), @"noise.md:6: FAILED: noise(white, rotating)[dVx, dQx] = 0: unknown target `noise(white, rotating)[dVx, dQx]`");
 }
 

@@ -9,8 +9,8 @@
 
 use nalgebra::Vector3;
 use rotmod::{
-    Compiled, DoubleDouble, NOISE_LABELS, Noise, NoiseParameter, NoisePlatform, NoiseProcess,
-    Platform, Real, Var, derive_noise, noise_covariance,
+    CheckFailure, Compiled, DoubleDouble, NOISE_LABELS, Noise, NoiseParameter, NoisePlatform,
+    NoiseProcess, Platform, Real, Var, check_text, derive_noise, noise_covariance,
 };
 
 use crate::noise_derivation::{Matrix6, assert_close, integrate, rows, symmetric};
@@ -30,7 +30,7 @@ fn dd_exp(y: DoubleDouble) -> DoubleDouble {
     let (mut sum, mut term) = (DoubleDouble::from_f64(1.0), DoubleDouble::from_f64(1.0));
     for n in 1..12 {
         term = term * r / DoubleDouble::from_f64(n as f64);
-        sum = sum + term;
+        sum += term;
     }
     for _ in 0..k {
         sum = sum * sum;
@@ -229,4 +229,48 @@ fn rotating_gauss_markov_tends_to_the_static_form() {
             assert!(error < tolerance, "{a} {b}: {error:e}");
         }
     }
+}
+
+/// In f64 the forms lose digits as ωT → 0 (derivations/09-noise.md,
+/// "Evaluating them"): the Laurent terms down to ω⁻³ cancel against the L
+/// terms. Measured against double-double: at ω = 1e-5 rad/s, T = 100 s the
+/// worst entry is off by 1.0e-7 of its scale, measured (at the paper's rate,
+/// ωτ = 2268, by 3.4e-14 only: large ωτ costs little).
+#[test]
+fn f64_loses_digits_as_the_rate_vanishes() {
+    let case = Case {
+        rate: 1e-5,
+        tau: [600.0, 300.0, 100.0],
+        duration: 100.0,
+    };
+    let exact = case.exact();
+    let rough = case.forms::<f64>(&|y: f64| y.exp());
+    let worst = (0..36)
+        .map(|k| {
+            let (r, c) = (k / 6, k % 6);
+            (rough[r][c] - exact[r][c]).abs() / (exact[r][r] * exact[c][c]).sqrt()
+        })
+        .fold(0.0, f64::max);
+    assert!(worst > 1e-8, "{}: {worst:e}", case.name());
+    eprintln!("{}: f64 off by {worst:e} of the scale", case.name());
+}
+
+/// `rotmod check` takes the rotating Gauss–Markov claims in any spelling
+/// of L (ω²τ²L = 1 − L), and rejects a false one: the static form claimed
+/// under rotation.
+#[test]
+fn check_takes_any_spelling_and_rejects_a_false_claim() {
+    let doc = "```claim\n\
+        noise(gm, rotating)[dVx, dVz] @ isotropic = 0\n\
+        noise(gm, rotating)[dVx, dVx] @ isotropic = 2*sigma_x^2*tau_x*L_x*T - 2*sigma_x^2*tau_x^2*L_x^2 + 2*sigma_x^2*tau_x^4*w^2*L_x^2 + 2*sigma_x^2*tau_x^2*E_x*L_x*(2*L_x - 1)*cos(w*T) - 4*sigma_x^2*tau_x^3*E_x*L_x^2*w*sin(w*T)\n\
+        noise(gm, rotating)[dVx, dVx] @ isotropic = 2*sigma_x^2*tau_x*(T - tau_x + tau_x*E_x)\n\
+        ```\n";
+    let results = check_text(doc, "gm.md").unwrap();
+    assert!(results[0].failure.is_none(), "{}", results[0]);
+    assert!(results[1].failure.is_none(), "{}", results[1]);
+    assert!(
+        matches!(results[2].failure, Some(CheckFailure::Differs { .. })),
+        "{}",
+        results[2]
+    );
 }

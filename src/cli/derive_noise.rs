@@ -12,12 +12,12 @@ use super::Failure;
 use super::args::DeriveFormat;
 
 const SYMBOLS: &str = "N_i = VRW_i/60 (white noise, m/s/sqrt(s)); sigma_i, tau_i (Gauss-Markov bias, m/s^2, s); \
-K_i (bias random walk, m/s^(5/2)); E_i = exp(-T/tau_i)";
+K_i (bias random walk, m/s^(5/2)); E_i = exp(-T/tau_i); L_i = 1/(1 + w^2*tau_i^2)";
 
 const FRAME: &str = "noise n(t) in the block frame, entering as C(t)^T n(t); axes independent; \
 dV = int_0^T C^T n dt, dS = int_0^T (T - t) C^T n dt; order dVx dVy dVz dSx dSy dSz";
 
-const HAND_DERIVED: &str = "hand-derived formula, not derived by the engine (the algebra has no exponential atom); checked against quadrature in the tests";
+const HAND_DERIVED: &str = "not derived by the engine (the algebra has no exponential atom): the static form by hand, the rotating one by SymPy, in one canonical form (no term with L_i holds w to a power other than 0 or 1); checked against the numeric closed form and quadrature in the tests";
 
 fn platform_of(path: &Path) -> Result<(NoisePlatform, String), Failure> {
     let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;

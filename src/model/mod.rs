@@ -8,7 +8,7 @@ pub(crate) mod derivation;
 pub(crate) mod frames;
 pub(crate) mod noise;
 pub(crate) mod noise_derivation;
-mod noise_gauss_markov;
+pub(crate) mod noise_gauss_markov;
 pub(crate) mod scenario;
 mod scenario_file;
 pub(crate) mod schedule;

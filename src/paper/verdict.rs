@@ -23,6 +23,7 @@ use std::collections::BTreeMap;
 
 use crate::algebra::expr::Expr;
 use crate::model::frames::Convention;
+use crate::model::noise_gauss_markov::lorentz_reduced;
 use crate::paper::claim::ClaimLine;
 use crate::paper::claim_eval::DeriveError;
 pub use crate::paper::solve::Unsolvable;
@@ -171,13 +172,16 @@ fn holds(v: &Verdict) -> Option<BTreeMap<String, Expr>> {
 /// The verdict on a claim line; an error when its target cannot be derived
 /// (an integrand that is not integrable in closed form).
 pub fn verdict(claim: &ClaimLine) -> Result<Verdict, DeriveError> {
-    let mut found = compare(&claim.formula, claim.derived(Convention::default())?);
+    // A Gauss–Markov form spelled with L_x = 1/(1 + ω²τ_x²) in another way
+    // is the same function: compare in the canonical form.
+    let printed = lorentz_reduced(&claim.formula);
+    let mut found = compare(&printed, claim.derived(Convention::default())?);
     if holds(&found).is_some() {
         return Ok(found);
     }
     if let Verdict::Differs { holds_under, .. } = &mut found {
         for convention in Convention::all().into_iter().skip(1) {
-            if let Some(values) = holds(&compare(&claim.formula, claim.derived(convention)?)) {
+            if let Some(values) = holds(&compare(&printed, claim.derived(convention)?)) {
                 *holds_under = Some(Alternative { convention, values });
                 break;
             }

@@ -273,7 +273,7 @@ mod tests {
     use super::*;
 
     fn euler_phi(n: u32) -> u32 {
-        (1..=n).filter(|k| gcd(*k, n) == 1).count() as u32
+        (1..=n).filter(|k| num_integer::gcd(*k, n) == 1).count() as u32
     }
 
     #[test]

@@ -115,7 +115,7 @@ pub use paper::table2_noise::{
 pub use paper::verdict::{Alternative, Solved, Unsolvable, Verdict, verdict};
 
 // Layer 5: outputs.
-pub use model::schemes::shipped_scheme;
+pub use model::schemes::{EXAMPLE_SCHEMES, example_schemes, shipped_scheme};
 pub use output::errata::markdown as errata_markdown;
 pub use output::escape::escape;
 pub use output::figure_data::{

@@ -593,3 +593,43 @@ fn a_schedule_too_long_to_scan_says_what_its_grid_counts() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn angles_that_are_not_quarter_turns_run_or_are_refused_by_name() {
+    // 45° steps: exact, with the atom cos(pi/4) in derive's output.
+    let example = "scenarios/examples/indexing-8.toml";
+    let (code, out, err) = rotmod(&["derive", "--scenario", example]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("cos(pi/4)"), "{out}");
+    assert!(out.contains("8 cycles"), "{out}");
+    let (code, out, err) = rotmod(&["eval", "--scenario", example, "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["dV"][0].as_f64().unwrap().is_finite(), "{out}");
+    // A quarter turn about x, then 45° about y: no return to I, exit 2.
+    let dir = scratch("endless");
+    let endless = std::fs::read_to_string(example).unwrap().replacen(
+        "[[platform.stage]]",
+        "[[platform.stage]]\naxis = \"x\"\nangle = 90.0\nduration = 10.0\ndwell_before = 0.0\ndwell_after = 0.0\n[[platform.stage]]",
+        1,
+    );
+    let path = dir.join("endless.toml");
+    std::fs::write(&path, endless).unwrap();
+    for cmd in ["eval", "derive"] {
+        let (code, _, err) = rotmod(&[cmd, "--scenario", path.to_str().unwrap()]);
+        assert_eq!(code, 2, "{cmd}: {err}");
+        assert!(
+            err.contains("platform.stage: the cycle's net rotation does not return"),
+            "{err}"
+        );
+    }
+    // 0.1°: a field past M = 360, named by its key.
+    let fine = std::fs::read_to_string(example)
+        .unwrap()
+        .replace("angle = 45.0", "angle = 0.1");
+    let path = dir.join("fine.toml");
+    std::fs::write(&path, fine).unwrap();
+    let (code, _, err) = rotmod(&["eval", "--scenario", path.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("platform.stage[0].angle = 0.1"), "{err}");
+}

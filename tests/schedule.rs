@@ -275,7 +275,10 @@ fn a_cycle_that_does_not_return_to_identity_repeats_into_a_super_cycle() {
 
 #[test]
 fn the_per_cycle_matrices_of_every_shipped_scheme() {
-    for scheme in rotmod::shipped_schemes() {
+    for scheme in rotmod::shipped_schemes()
+        .into_iter()
+        .chain(rotmod::example_schemes())
+    {
         let rotmod::Platform::Schedule(s) = &scheme.platform else {
             continue;
         };
@@ -321,5 +324,39 @@ fn bound_values_give_the_same_numbers() {
     assert!(
         forms.bind(&|_: &Var| None).is_none(),
         "a missing value is None"
+    );
+}
+
+#[test]
+fn claims_with_exact_angle_atoms_are_checked_and_a_close_false_one_fails() {
+    // The right b[x] of one 45° cycle, in two spellings; then the same with
+    // cos(π/8) for cos(π/4) (0.924 for 0.707: a different number of
+    // another field), and with sin(π/4)/pi dropped to cos(π/4)^2 = 1/2.
+    let right =
+        "30*(D0x + D0x*cos(pi/4) + D0x*cos(pi/4)/pi - D0z*cos(pi/4) - D0z/pi + D0z*cos(pi/4)/pi)";
+    let lines = [
+        format!("cycle(indexing-8).dV.b[x] = {right}"),
+        format!(
+            "cycle(indexing-8).dV.b[x] = {}",
+            right.replace("cos(pi/4)", "sin(pi/4)")
+        ),
+        format!(
+            "cycle(indexing-8).dV.b[x] = {}",
+            right.replacen("cos(pi/4)", "cos(pi/8)", 1)
+        ),
+        format!(
+            "cycle(indexing-8).dV.b[x] = {}",
+            right.replacen("D0x*cos(pi/4)/pi", "D0x*cos(pi/4)^2/pi", 1)
+        ),
+    ];
+    let text = format!("```claim\n{}\n```\n", lines.join("\n"));
+    let results = rotmod::check_text(&text, "t.md").unwrap();
+    let failed: Vec<bool> = results.iter().map(|r| r.failure.is_some()).collect();
+    assert_eq!(failed, [false, false, true, true], "{results:#?}");
+    // The difference is reported exactly, in the common field of M = 8.
+    let third = results[2].to_string();
+    assert!(
+        third.contains("cos(pi/8)") || third.contains("cos(3*pi/8)"),
+        "{third}"
     );
 }

@@ -35,14 +35,32 @@ pub const SHIPPED_SCHEMES: [(&str, &str); 6] = [
     ),
 ];
 
-/// The shipped schemes, parsed.
+/// Example schedules with stage angles that are not multiples of 90°
+/// (`scenarios/examples/*.toml`, embedded): not in the comparison of the
+/// six schemes, but claims (`cycle(indexing-8)`) and the SymPy re-check
+/// take them like the shipped schemes.
+pub const EXAMPLE_SCHEMES: [(&str, &str); 2] = [
+    (
+        "indexing-8",
+        include_str!("../../scenarios/examples/indexing-8.toml"),
+    ),
+    (
+        "three-position-120",
+        include_str!("../../scenarios/examples/three-position-120.toml"),
+    ),
+];
+
+/// The example schedules, parsed, as [`shipped_schemes`] parses its own.
 ///
-/// **Panics** if a shipped file does not parse: `cargo test` parses them.
-pub fn shipped_schemes() -> Vec<Scheme> {
-    SHIPPED_SCHEMES
-        .iter()
+/// **Panics** if an example file does not parse: `cargo test` parses them.
+pub fn example_schemes() -> Vec<Scheme> {
+    parsed(&EXAMPLE_SCHEMES, "examples")
+}
+
+fn parsed(list: &[(&str, &str)], folder: &str) -> Vec<Scheme> {
+    list.iter()
         .map(|(name, text)| {
-            let file = format!("scenarios/schemes/{name}.toml (embedded)");
+            let file = format!("scenarios/{folder}/{name}.toml (embedded)");
             let s = Scenario::parse(text, &file).unwrap_or_else(|e| panic!("{e}"));
             Scheme {
                 name: (*name).to_string(),
@@ -50,6 +68,13 @@ pub fn shipped_schemes() -> Vec<Scheme> {
             }
         })
         .collect()
+}
+
+/// The shipped schemes, parsed.
+///
+/// **Panics** if a shipped file does not parse: `cargo test` parses them.
+pub fn shipped_schemes() -> Vec<Scheme> {
+    parsed(&SHIPPED_SCHEMES, "schemes")
 }
 
 /// A named rotation scheme.
@@ -61,7 +86,11 @@ pub struct Scheme {
     pub platform: Platform,
 }
 
-/// The shipped scheme called `name` (`four-stage-180`, …), if any.
+/// The shipped scheme or example called `name` (`four-stage-180`,
+/// `indexing-8`, …), if any.
 pub fn shipped_scheme(name: &str) -> Option<Scheme> {
-    shipped_schemes().into_iter().find(|s| s.name == name)
+    shipped_schemes()
+        .into_iter()
+        .chain(example_schemes())
+        .find(|s| s.name == name)
 }

@@ -35,7 +35,7 @@ use crate::model::derivation::{ErrorMatrices, derive};
 use crate::model::frames::{AngleTreatment, Convention, Model, Periods, Variant};
 use crate::model::schedule::Platform;
 use crate::model::schedule_derivation::derive_schedule;
-use crate::model::schemes::shipped_schemes;
+use crate::model::schemes::{example_schemes, shipped_schemes};
 use crate::output::verdicts;
 use crate::paper::claims::{Finding, verify_paper};
 use crate::paper::verdict::Verdict;
@@ -137,11 +137,13 @@ pub const EXPORTED_SCHEDULE_CHECKS: usize = 1 + 2 * 12;
 pub fn exported_schedules() -> usize {
     shipped_schemes()
         .iter()
+        .chain(&example_schemes())
         .filter(|s| matches!(s.platform, Platform::Schedule(_)))
         .count()
 }
 
-/// Every shipped scheme with a schedule: its stages as the scenario gives
+/// Every shipped scheme with a schedule, and the examples with angles that
+/// are not multiples of 90° (`scenarios/examples/`): its stages as the scenario gives
 /// them, and ΔV(T_c), ΔS(T_c) after one cycle (the paper's model (17),
 /// exact, Δφ = 0), for the script to integrate again segment by segment.
 ///
@@ -150,6 +152,7 @@ pub fn exported_schedules() -> usize {
 fn schedules() -> Vec<Value> {
     shipped_schemes()
         .into_iter()
+        .chain(example_schemes())
         .filter_map(|scheme| match scheme.platform {
             Platform::Schedule(s) => Some((scheme.name, s)),
             Platform::Continuous(_) => None,

@@ -11,7 +11,7 @@ use crate::model::frames::{self, AngleTreatment, Convention, Periods, Variant};
 use crate::model::noise_derivation::{NoiseDerivationError, derive_noise};
 use crate::model::schedule::Platform;
 use crate::model::schedule_derivation::derive_schedule;
-use crate::model::schemes::{SHIPPED_SCHEMES, shipped_scheme};
+use crate::model::schemes::{EXAMPLE_SCHEMES, SHIPPED_SCHEMES, shipped_scheme};
 use crate::model::signal::Signal;
 use crate::paper::claim::{
     ClaimError, ClaimLine, Part, Quantity, Source, Target, Transform, VectorKind,
@@ -301,7 +301,12 @@ fn cycle_entry(
     let scheme = shipped_scheme(name).ok_or_else(|| {
         fail(format!(
             "no shipped scheme of this name (the shipped ones: {})",
-            SHIPPED_SCHEMES.map(|(n, _)| n).join(", ")
+            SHIPPED_SCHEMES
+                .iter()
+                .chain(&EXAMPLE_SCHEMES)
+                .map(|(n, _)| *n)
+                .collect::<Vec<_>>()
+                .join(", ")
         ))
     })?;
     let (velocity, position) = match &scheme.platform {

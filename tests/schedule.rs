@@ -130,14 +130,24 @@ fn position_is_the_integral_of_velocity_on_every_segment() {
     ])
     .unwrap();
     let d = derive_schedule(&schedule, Model::Complete, AngleTreatment::Exact, 0.0).unwrap();
-    for s in &d.segments {
-        for i in 0..3 {
-            assert_eq!(
-                s.position[i].derivative(),
-                s.velocity[i],
-                "segment at {}",
-                s.start
-            );
+    // And segments that start from orientations with cos(pi/4) entries.
+    let odd = Schedule::new(vec![
+        stage(Axis::Y, 45.0, 7.0, 2.0, 1.5),
+        stage(Axis::Z, 180.0, 11.0, 0.0, 3.0),
+    ])
+    .unwrap();
+    let e = derive_schedule(&odd, Model::Complete, AngleTreatment::Exact, 0.0).unwrap();
+    for d in [&d, &e] {
+        for (j, s) in d.segments.iter().enumerate() {
+            let (velocity, position) = d.segment_errors(j);
+            for i in 0..3 {
+                assert_eq!(
+                    position[i].derivative(),
+                    velocity[i],
+                    "segment at {}",
+                    s.start
+                );
+            }
         }
     }
     // Continuity at every boundary, numerically (the forms are exact; 1e-12
@@ -208,6 +218,23 @@ fn schedules_the_exact_forms_cannot_take_are_refused() {
         "{err}"
     );
     assert!(err.to_string().contains("M = 1800"), "{err}");
+    // 3° steps about y return after 120 cycles, 360 segments of a field of
+    // dimension 16: past the budget of 4096, refused before the work.
+    let long = Schedule::new(vec![stage(Axis::Y, 3.0, 0.5, 1.0, 1.0)]).unwrap();
+    let err = derive_schedule(&long, Model::Paper, AngleTreatment::Exact, 0.0).unwrap_err();
+    assert!(
+        err.to_string()
+            .contains("returns to C = I after 120 cycles, 360 segments, whose exact numbers have 16 basis atoms"),
+        "{err}"
+    );
+    // While ±3° reversing returns every cycle: exact, in the same field.
+    let back = Schedule::new(vec![
+        stage(Axis::Y, 3.0, 0.5, 1.0, 1.0),
+        stage(Axis::Y, -3.0, 0.5, 1.0, 1.0),
+    ])
+    .unwrap();
+    let d = derive_schedule(&back, Model::Paper, AngleTreatment::Exact, 0.0).unwrap();
+    assert_eq!(d.cycles_to_identity, 1);
     // A quarter turn about x then 45° about y: a net rotation by an angle
     // whose cosine, (cos 45° − 1)/2, is not that of a rational multiple of
     // π, so C never returns to I.

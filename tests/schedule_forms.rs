@@ -23,6 +23,7 @@ fn scheme(name: &str, angle_error: Option<f64>) -> Scenario {
 /// segment's own exact forms: start values plus `Stable` of its signals.
 fn per_segment(d: &ScheduleDerivation, s: &Scenario, j: usize, tau: f64) -> ([f64; 3], [f64; 3]) {
     let seg = &d.segments[j];
+    let (velocity, position) = d.segment_errors(j);
     let pi = |v: &Var| match v {
         Var::Pi => Some(std::f64::consts::PI),
         other => s.value(other),
@@ -39,14 +40,14 @@ fn per_segment(d: &ScheduleDerivation, s: &Scenario, j: usize, tau: f64) -> ([f6
     let start = |e: &Expr| eval_direct(e, &pi).expect("every value");
     let v = std::array::from_fn(|i| {
         start(&seg.velocity_start[i])
-            + Stable::new(&seg.velocity[i].at_time())
+            + Stable::new(&velocity[i].at_time())
                 .eval(&local)
                 .expect("every value")
     });
     let p = std::array::from_fn(|i| {
         start(&seg.position_start[i])
             + start(&seg.velocity_start[i]) * tau
-            + Stable::new(&seg.position[i].at_time())
+            + Stable::new(&position[i].at_time())
                 .eval(&local)
                 .expect("every value")
     });

@@ -61,14 +61,10 @@ pub struct ExactSegment {
     /// C at the segment's start: exact numbers of the schedule's field (0
     /// and ±1 for quarter turns).
     pub orientation: Matrix3<Expr>,
-    /// Its shape, an index into [`ScheduleDerivation::shapes`]: `velocity`
-    /// and `position` are the shape's, reoriented by `orientation`
-    /// ([`Reorientation`]).
+    /// Its shape, an index into [`ScheduleDerivation::shapes`]: its errors
+    /// are the shape's, reoriented by `orientation`
+    /// ([`ScheduleDerivation::segment_errors`]).
     pub shape: usize,
-    /// ΔV_seg(τ) from the segment's start (the signal's T is τ, w its rate).
-    pub velocity: Vector3<Signal>,
-    /// ΔS_seg(τ) from the segment's start.
-    pub position: Vector3<Signal>,
     /// ΔV at the segment's start.
     pub velocity_start: Vector3<Expr>,
     /// ΔS at the segment's start.
@@ -129,6 +125,24 @@ fn at_end(s: &Signal, length: &Rational, rate: Option<&Expr>, turn: (i64, u32)) 
 /// A shape's ΔV and ΔS at the end of a segment of the given length and
 /// turn k (in π/M): (shape, length, k, ΔV, ΔS).
 type ShapeEnd = (usize, Rational, i64, Vector3<Expr>, Vector3<Expr>);
+
+impl ScheduleDerivation {
+    /// ΔV_seg(τ) and ΔS_seg(τ) of segment `j` from its start (the signals'
+    /// T is τ, w its rate): its shape's, reoriented by its start orientation.
+    ///
+    /// **Panics** if `j` is not a segment index.
+    pub fn segment_errors(&self, j: usize) -> (Vector3<Signal>, Vector3<Signal>) {
+        let s = &self.segments[j];
+        let shape = &self.shapes[s.shape];
+        match Reorientation::new(&s.orientation) {
+            Some(r) => (r.signals(&shape.velocity), r.signals(&shape.position)),
+            None => (
+                reoriented_signals(&s.orientation, &shape.velocity),
+                reoriented_signals(&s.orientation, &shape.position),
+            ),
+        }
+    }
+}
 
 /// The exact errors of `schedule`, for the model and Δφ treatment given;
 /// `angle_error` only says whether Δφ is present (it must be 0 unless every
@@ -227,10 +241,13 @@ pub fn derive_schedule(
     let cycles = candidate_order(&pieces, m).ok_or(ScheduleDerivationError::NoReturn {
         cycles: MAX_SUPER_CYCLE,
     })?;
-    if cycles * pieces.len() > MAX_SUPER_CYCLE_SEGMENTS {
+    let dimension = 1 + crate::algebra::cyclotomic::pi_field_basis(m).len();
+    if cycles * pieces.len() * dimension > MAX_SUPER_CYCLE_SEGMENTS {
         return Err(ScheduleDerivationError::SuperCycleTooLong {
             cycles,
             segments: cycles * pieces.len(),
+            field: m,
+            dimension,
         });
     }
     for cycle_index in 0..cycles {
@@ -264,16 +281,12 @@ pub fn derive_schedule(
                     ends.len() - 1
                 }
             };
-            let (velocity, position, end_v, end_s) = match Reorientation::new(&orientation) {
-                Some(r) => (
-                    r.signals(&shapes[shape].velocity),
-                    r.signals(&shapes[shape].position),
-                    r.exprs(&ends[end].3),
-                    r.exprs(&ends[end].4),
-                ),
+            // Only the segment's end values are reoriented here: its
+            // signals are derived on demand (ScheduleDerivation::segment_errors),
+            // as a fine field's would cost megabytes a segment.
+            let (end_v, end_s) = match Reorientation::new(&orientation) {
+                Some(r) => (r.exprs(&ends[end].3), r.exprs(&ends[end].4)),
                 None => (
-                    reoriented_signals(&orientation, &shapes[shape].velocity),
-                    reoriented_signals(&orientation, &shapes[shape].position),
                     reoriented_exprs(&orientation, &ends[end].3),
                     reoriented_exprs(&orientation, &ends[end].4),
                 ),
@@ -288,8 +301,6 @@ pub fn derive_schedule(
                 rate,
                 orientation: orientation.clone(),
                 shape,
-                velocity,
-                position,
                 velocity_start: v.clone(),
                 position_start: s.clone(),
             });

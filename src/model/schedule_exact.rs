@@ -36,7 +36,7 @@ pub enum ScheduleDerivationError {
     },
     /// A super-cycle too long to derive.
     #[error(
-        "platform.stage: the cycle returns to C = I after {cycles} cycles, {segments} segments, more than the exact derivation's {max}; simulate and the noise covariance take it",
+        "platform.stage: the cycle returns to C = I after {cycles} cycles, {segments} segments, whose exact numbers have {dimension} basis atoms each (the field of cos(k*pi/{field})): {segments} x {dimension} is more than the exact derivation's {max}; coarser stage angles shorten the super-cycle; simulate and the noise covariance take it",
         max = MAX_SUPER_CYCLE_SEGMENTS
     )]
     SuperCycleTooLong {
@@ -44,6 +44,10 @@ pub enum ScheduleDerivationError {
         cycles: usize,
         /// Its segments.
         segments: usize,
+        /// M of the field of the schedule's angles.
+        field: u32,
+        /// The field's dimension, 1 + its atoms.
+        dimension: usize,
     },
     /// An angle error with a stage that does not turn about y.
     #[error(
@@ -84,8 +88,11 @@ pub fn exact_decimal(key: &'static str, value: f64) -> Result<Rational, Schedule
 /// M ≤ [`MAX_PI_DENOMINATOR`]; [`MAX_SUPER_CYCLE_SEGMENTS`] bounds the work.
 pub const MAX_SUPER_CYCLE: usize = 4 * MAX_PI_DENOMINATOR as usize;
 
-/// The most segments a super-cycle may have (its derivation is linear in
-/// them).
+/// The most segments a super-cycle may have, times the dimension of its
+/// field (1 for quarter turns, 2 for 45°, 32 for 1.5°): the derivation's
+/// time and memory grow as their product. Measured in release: 45° steps
+/// (24 segments × 2) take 0.03 s; 1.5° steps (720 × 32, refused) took
+/// 6.9 s and 0.9 GB.
 pub const MAX_SUPER_CYCLE_SEGMENTS: usize = 4096;
 
 /// One segment's (stage, length, turn as (axis, k in π/M, rate)).

@@ -46,6 +46,10 @@ struct Field {
     expansion: Vec<Vec<(Rational, u64)>>,
 }
 
+/// An echelon row: its pivot column, its vector, and the combination of
+/// basis cosines (k, coefficient) it stands for.
+type EchelonRow = (usize, Vec<Rational>, Vec<(u64, Rational)>);
+
 /// Φ_n, coefficients from x⁰ up (monic, integer).
 fn cyclotomic_polynomial(n: usize, memo: &mut HashMap<usize, Vec<i64>>) -> Vec<i64> {
     if let Some(p) = memo.get(&n) {
@@ -55,7 +59,7 @@ fn cyclotomic_polynomial(n: usize, memo: &mut HashMap<usize, Vec<i64>>) -> Vec<i
     let mut p = vec![0i64; n + 1];
     p[0] = -1;
     p[n] = 1;
-    for d in (1..n).filter(|d| n % d == 0) {
+    for d in (1..n).filter(|d| n.is_multiple_of(*d)) {
         let q = cyclotomic_polynomial(d, memo);
         p = divide_monic(&p, &q);
     }
@@ -87,7 +91,7 @@ fn divide_monic(p: &[i64], q: &[i64]) -> Vec<i64> {
 impl Field {
     fn new(m: u32) -> Field {
         assert!(
-            m >= 2 && m % 2 == 0,
+            m >= 2 && m.is_multiple_of(2),
             "a field of cos(k*pi/M) needs an even M"
         );
         let n = 2 * m as usize;
@@ -117,7 +121,7 @@ impl Field {
                 .collect()
         };
         // Echelon rows: (pivot column, vector, its combination of basis k's).
-        let mut rows: Vec<(usize, Vec<Rational>, Vec<(u64, Rational)>)> = Vec::new();
+        let mut rows: Vec<EchelonRow> = Vec::new();
         let mut expansion = Vec::with_capacity(m as usize / 2 + 1);
         for j in 0..=m as usize / 2 {
             let mut v = vector(j);

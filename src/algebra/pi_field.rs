@@ -37,7 +37,7 @@ impl Expr {
     /// structurally once both are in a common one. `None` when an M does not
     /// divide `m`, or `m` is odd or past [`MAX_PI_DENOMINATOR`].
     pub fn in_pi_field(&self, m: u32) -> Option<Expr> {
-        if m % 2 != 0 || m > MAX_PI_DENOMINATOR {
+        if !m.is_multiple_of(2) || m > MAX_PI_DENOMINATOR {
             return None;
         }
         let mut out = Expr::zero();
@@ -46,7 +46,7 @@ impl Expr {
             let mut factor = Expr::one();
             for (angle, t) in mono.trig() {
                 if let Angle::PiOver(k) = angle {
-                    if m % k != 0 {
+                    if !m.is_multiple_of(k) {
                         return None;
                     }
                     if k == m {
@@ -58,7 +58,7 @@ impl Expr {
                     for (c, atom) in reduce(m, t.func, multiple) {
                         e += Expr::term(c, Monomial::default().with_trig(Angle::PiOver(m), atom));
                     }
-                    factor = factor * e;
+                    factor *= e;
                 }
             }
             out += factor * Expr::term(c.clone(), rest);

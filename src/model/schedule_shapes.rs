@@ -243,7 +243,7 @@ fn rename_general(c: &Matrix3<Expr>, e: &Expr) -> Expr {
             if p != 0 {
                 rest = rest.with_power(accel(j), 0);
                 let p = u32::try_from(p).expect("A enters (17) with a positive power");
-                out = out * a.pow(p);
+                out *= a.pow(p);
             }
         }
         out * Expr::term(k.clone(), rest)

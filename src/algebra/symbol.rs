@@ -214,7 +214,7 @@ pub enum Angle {
     /// π/M for an even M ≤ [`MAX_PI_DENOMINATOR`](crate::algebra::cyclotomic::MAX_PI_DENOMINATOR):
     /// the atoms `cos(k*pi/M)` of a stage angle that is not a multiple of
     /// 90°, kept in the canonical basis of their field
-    /// ([`cyclotomic`](crate::algebra::cyclotomic)), never as floats.
+    /// (`src/algebra/cyclotomic.rs`), never as floats.
     PiOver(u32),
 }
 

@@ -126,11 +126,31 @@ fn closed_forms_of_schedules() {
 /// derive and prepare, bind the values, the errors at T, the six maxima
 /// over [0, T] in one pass. The best of `RUNS` (the machine is shared).
 fn eval_as_the_cli() {
+    let ninety = |text: &str| text.replace("duration = 3600.0 ", "duration = 5400.0 ");
+    eval_case(
+        "dual-axis-16",
+        &ninety(include_str!("../scenarios/schemes/dual-axis-16.toml")),
+    );
+    // Stage angles that are not quarter turns: exact atoms cos(k*pi/M).
+    let eight = include_str!("../scenarios/examples/indexing-8.toml");
+    eval_case("indexing-8 (45 deg, M = 4)", &ninety(eight));
+    eval_case(
+        "three-position-120 (M = 6)",
+        &ninety(include_str!(
+            "../scenarios/examples/three-position-120.toml"
+        )),
+    );
+    eval_case(
+        "5 deg steps (M = 36, 72 cycles to I)",
+        &ninety(&eight.replace("angle = 45.0", "angle = 5.0")),
+    );
+}
+
+/// One `rotmod eval` of a 90-minute run, timed as the CLI runs it.
+fn eval_case(label: &str, text: &str) {
     use rotmod::{AngleTreatment, Model, PlatformForms, Var};
     const RUNS: usize = 20;
-    let text = include_str!("../scenarios/schemes/dual-axis-16.toml")
-        .replace("duration = 3600.0 ", "duration = 5400.0 ");
-    let path = std::env::temp_dir().join(format!("rotmod-bench-da90-{}.toml", std::process::id()));
+    let path = std::env::temp_dir().join(format!("rotmod-bench-eval-{}.toml", std::process::id()));
     std::fs::write(&path, text).expect("a temporary file");
     let mut best = f64::INFINITY;
     let mut largest = 0.0f64;
@@ -167,7 +187,7 @@ fn eval_as_the_cli() {
     }
     let _ = std::fs::remove_file(&path);
     println!(
-        "eval, dual-axis-16, 90 min, exactly as `rotmod eval` (load, derive, prepare, bind, at T, the six maxima in one pass): {:.1} ms (best of {RUNS}), max |dS| = {largest:.4e} m",
+        "eval, {label}, 90 min, exactly as `rotmod eval` (load, derive, prepare, bind, at T, the six maxima in one pass): {:.1} ms (best of {RUNS}), max |dS| = {largest:.4e} m",
         best * 1e3
     );
 }

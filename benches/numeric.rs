@@ -9,7 +9,8 @@
 //! 2-core machine); the closed-form σ and covariance against a Monte-Carlo
 //! that reaches 1 % on σ (issue 12: the ratio printed).
 //! `cargo bench --bench numeric -- monte-carlo` runs the speed-up alone,
-//! `-- closed-form` the ratio alone, `-- eval` the `rotmod eval` line alone.
+//! `-- closed-form` the noise covariances' timing and the ratio alone,
+//! `-- noise` the noise covariances' timing alone, `-- eval` the `rotmod eval` line alone.
 
 use std::time::Instant;
 
@@ -19,7 +20,12 @@ fn main() {
         return;
     }
     if std::env::args().any(|a| a == "closed-form") {
+        noise_covariances();
         closed_form_against_monte_carlo();
+        return;
+    }
+    if std::env::args().any(|a| a == "noise") {
+        noise_covariances();
         return;
     }
     if std::env::args().any(|a| a == "eval") {

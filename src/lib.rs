@@ -69,7 +69,9 @@ pub use numeric::evaluate::{ClosedForms, Compiled, Real, SERIES_ORDER, Stable, e
 pub use numeric::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
 };
-pub use numeric::noise_covariance::{NoiseCovariance, NoiseError, noise_covariance};
+pub use numeric::noise_covariance::{
+    NoiseCovariance, NoiseError, noise_covariance, noise_covariance_reference,
+};
 pub use numeric::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
 };

@@ -24,6 +24,7 @@ mod layers;
 mod noise;
 mod noise_cli;
 mod noise_derivation;
+mod noise_precision;
 mod noise_quadrature;
 mod numeric;
 mod paper;

@@ -12,6 +12,7 @@ pub(crate) mod dd;
 pub(crate) mod evaluate;
 pub(crate) mod maximum;
 pub(crate) mod noise_covariance;
+pub(crate) mod noise_gain;
 pub(crate) mod noise_propagation;
 pub(crate) mod noise_segment;
 pub(crate) mod orientation;

@@ -52,8 +52,10 @@ use nalgebra::{Matrix6, Vector3};
 
 use crate::model::noise::Noise;
 use crate::model::schedule::Platform;
-use crate::numeric::noise_propagation::run_map;
+use crate::numeric::dd::DoubleDouble;
+use crate::numeric::noise_propagation::{Precision, run_map};
 use crate::numeric::noise_segment::M9;
+use crate::numeric::quadrature::Number;
 
 /// The 6×6 covariance of (ΔV(T), ΔS(T)), order ΔV x y z, ΔS x y z, in the
 /// instrument frame; units m²/s², m²/s, m².
@@ -234,6 +236,29 @@ pub fn noise_covariance(
     noise: &Noise,
     t: f64,
 ) -> Result<NoiseCovariance, NoiseError> {
+    covariance_in::<f64>(platform, noise, t, Precision::Fast)
+}
+
+/// [`noise_covariance`] with every step in double-double (the segments'
+/// full 9×9 transitions, the compositions and the squarings): the
+/// reference its accuracy is measured against, rounding about 1e-30
+/// relative, some 30 times slower. The same closed form, so an error of
+/// the formulation is not found by it: the Gauss–Legendre kernel
+/// quadrature of the tests checks that at moderate T.
+pub fn noise_covariance_reference(
+    platform: &Platform,
+    noise: &Noise,
+    t: f64,
+) -> Result<NoiseCovariance, NoiseError> {
+    covariance_in::<DoubleDouble>(platform, noise, t, Precision::Reference)
+}
+
+fn covariance_in<R: Number>(
+    platform: &Platform,
+    noise: &Noise,
+    t: f64,
+    precision: Precision,
+) -> Result<NoiseCovariance, NoiseError> {
     if !(t.is_finite() && t >= 0.0) {
         return Err(NoiseError::Duration { value: t });
     }
@@ -248,9 +273,9 @@ pub fn noise_covariance(
             key: process.key,
             duration: t,
         };
-        let map = run_map(platform, process, t)?.ok_or_else(overflow)?;
-        let p = map.apply(&process.initial);
-        let block = p.fixed_view::<6, 6>(3, 3).into_owned();
+        let map = run_map::<R>(platform, process, t, precision)?.ok_or_else(overflow)?;
+        let p = map.apply(&process.initial.map(R::from_f64));
+        let block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64());
         if block.iter().any(|x| !x.is_finite()) {
             return Err(overflow());
         }

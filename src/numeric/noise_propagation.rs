@@ -3,66 +3,79 @@
 //! over one (super-)cycle and raised to the number of cycles by squaring.
 //! The method is explained in [`noise_covariance`](crate::numeric::noise_covariance).
 
-use nalgebra::Matrix3;
+use nalgebra::{Matrix3, Vector3};
 
 use crate::algebra::symbol::Axis;
 use crate::model::frames::AngleTreatment;
 use crate::model::schedule::{Motion, Platform};
+use crate::numeric::dd::DoubleDouble;
+use crate::numeric::evaluate::Real;
 use crate::numeric::noise_covariance::{NoiseError, Process};
-use crate::numeric::noise_segment::{M9, drift, transition};
-use crate::numeric::orientation::rotation_y;
+use crate::numeric::noise_gain::Gain;
+use crate::numeric::noise_segment::{M9, drift, noise_columns, transition};
+use crate::numeric::orientation::rotation_about;
+use crate::numeric::quadrature::Number;
 use crate::numeric::schedule_orientation::{MAX_CYCLES, ScheduleOrientation, matrix_power};
+use num_traits::Zero;
 
-/// The affine map P ↦ Γ·P·Γᵀ + Q of the covariance of (n, ΔV, ΔS).
-#[derive(Clone, Copy)]
-pub(crate) struct Step {
-    gain: M9,
-    added: M9,
+type D = DoubleDouble;
+
+/// How the segments' maps are computed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Precision {
+    /// The gain's noise columns in double-double, the added covariance in
+    /// f64 (`noise_covariance`).
+    Fast,
+    /// Everything from the full 9×9 transition in double-double (the
+    /// reference, `R` = double-double).
+    Reference,
 }
 
-impl Step {
-    fn identity() -> Step {
+/// The affine map P ↦ Γ·P·Γᵀ + Q of the covariance of (n, ΔV, ΔS): Γ kept
+/// in double-double blocks ([`Gain`]) and as a matrix in `R`.
+#[derive(Clone, Copy)]
+pub(crate) struct Step<R: Number> {
+    gain: Gain,
+    matrix: M9<R>,
+    added: M9<R>,
+}
+
+impl<R: Number> Step<R> {
+    fn new(gain: Gain, added: M9<R>) -> Step<R> {
         Step {
-            gain: M9::identity(),
-            added: M9::zeros(),
+            gain,
+            matrix: gain.matrix(),
+            added,
         }
     }
 
-    pub(crate) fn apply(&self, p: &M9) -> M9 {
-        self.gain * p * self.gain.transpose() + self.added
+    fn identity() -> Step<R> {
+        Step::new(Gain::identity(), M9::zeros())
+    }
+
+    pub(crate) fn apply(&self, p: &M9<R>) -> M9<R> {
+        self.matrix * p * self.matrix.transpose() + self.added
     }
 
     /// `self` after `first`.
-    fn after(&self, first: &Step) -> Step {
-        Step {
-            gain: self.gain * first.gain,
-            added: self.apply(&first.added),
-        }
+    fn after(&self, first: &Step<R>) -> Step<R> {
+        Step::new(self.gain.after(&first.gain), self.apply(&first.added))
     }
 
     /// The change of frame of a cycle that starts from B instead of I: ΔV
     /// and ΔS turned by Bᵀ, n kept.
-    fn frame(b: &Matrix3<f64>) -> Step {
-        let mut gain = M9::identity();
-        gain.fixed_view_mut::<3, 3>(3, 3).copy_from(&b.transpose());
-        gain.fixed_view_mut::<3, 3>(6, 6).copy_from(&b.transpose());
-        Step {
-            gain,
-            added: M9::zeros(),
-        }
+    fn frame(b: &Matrix3<D>) -> Step<R> {
+        Step::new(Gain::frame(b), M9::zeros())
     }
 
     /// The same map in a cycle that starts from B instead of I: the
     /// segments' C is C·B, so ΔV and ΔS rotate by Bᵀ: F∘self∘F⁻¹.
-    fn rotated(&self, b: &Matrix3<f64>) -> Step {
-        let g = Step::frame(b).gain;
-        Step {
-            gain: g * self.gain * g.transpose(),
-            added: g * self.added * g.transpose(),
-        }
+    fn rotated(&self, b: &Matrix3<D>) -> Step<R> {
+        let g = Gain::frame(b).matrix::<R>();
+        Step::new(self.gain.rotated(b), g * self.added * g.transpose())
     }
 
-    fn power(&self, mut k: u64) -> Step {
+    fn power(&self, mut k: u64) -> Step<R> {
         let mut acc = Step::identity();
         let mut base = *self;
         while k > 0 {
@@ -77,74 +90,113 @@ impl Step {
 }
 
 /// A segment's axis and the bits of its rate and length.
-type SegmentKey = (Axis, u64, u64);
+type SegmentKey = (Axis, [u64; 4]);
 
-/// (Φ, Q) per distinct (axis, rate, length) of one process.
-struct Cache<'a> {
+/// The local blocks (E, Φ_qn, Φ_pn) of the noise columns.
+type Columns = (Vector3<D>, Matrix3<D>, Matrix3<D>);
+
+/// The local maps per distinct (axis, rate, length) of one process.
+struct Cache<'a, R: Number> {
     process: &'a Process,
-    entries: Vec<(SegmentKey, (M9, M9))>,
+    precision: Precision,
+    entries: Vec<(SegmentKey, (Columns, M9<R>))>,
 }
 
-impl Cache<'_> {
+/// `x` rounded to `R`.
+fn to<R: Number>(x: D) -> R {
+    R::from_f64(x.hi) + R::from_f64(x.lo)
+}
+
+impl<R: Number> Cache<'_, R> {
     /// The step over a segment of `length` turning at `rate` about `axis`
     /// and ending at C = `end`; `None` on overflow.
-    fn step(&mut self, axis: Axis, rate: f64, length: f64, end: &Matrix3<f64>) -> Option<Step> {
-        let key = (axis, rate.to_bits(), length.to_bits());
-        let (phi, q) = match self.entries.iter().find(|(k, _)| *k == key) {
+    fn step(&mut self, axis: Axis, rate: D, length: D, end: &Matrix3<D>) -> Option<Step<R>> {
+        let key = (
+            axis,
+            [rate.hi, rate.lo, length.hi, length.lo].map(f64::to_bits),
+        );
+        let (columns, q) = match self.entries.iter().find(|(k, _)| *k == key) {
             Some((_, found)) => *found,
             None => {
-                let a = drift(&self.process.decay, axis, rate);
-                let found = transition(&a, &self.process.drive, length)?;
+                let found = self.local(axis, rate, length)?;
                 self.entries.push((key, found));
                 found
             }
         };
-        let back = end.transpose();
-        let mut gain = M9::identity();
-        gain.fixed_view_mut::<3, 3>(0, 0)
-            .copy_from(&phi.fixed_view::<3, 3>(0, 0));
-        gain.fixed_view_mut::<3, 3>(3, 0)
-            .copy_from(&(back * phi.fixed_view::<3, 3>(3, 0)));
-        gain.fixed_view_mut::<3, 3>(6, 0)
-            .copy_from(&(back * phi.fixed_view::<3, 3>(6, 0)));
-        for i in 0..3 {
-            gain[(6 + i, 3 + i)] = length;
-        }
-        let mut spread = M9::identity();
+        let back = end.transpose().map(to::<R>);
+        let mut spread = M9::<R>::identity();
         spread.fixed_view_mut::<3, 3>(3, 3).copy_from(&back);
         spread.fixed_view_mut::<3, 3>(6, 6).copy_from(&back);
-        Some(Step {
-            gain,
-            added: spread * q * spread.transpose(),
-        })
+        Some(Step::new(
+            Gain::segment(columns, length, end),
+            spread * q * spread.transpose(),
+        ))
+    }
+
+    fn local(&self, axis: Axis, rate: D, length: D) -> Option<(Columns, M9<R>)> {
+        let drive = self.process.drive.map(R::from_f64);
+        match self.precision {
+            Precision::Fast => {
+                let a = drift(&self.process.decay.map(R::from_f64), axis, to::<R>(rate));
+                let (_, q) = transition(&a, &drive, to::<R>(length))?;
+                // White noise never reaches n (no drive, no start): its n
+                // columns multiply exact zeros, whatever they are.
+                let p = self.process;
+                let quiet = p.drive.fixed_view::<3, 3>(0, 0).amax() == 0.0
+                    && p.initial.fixed_view::<3, 3>(0, 0).amax() == 0.0;
+                let columns = if quiet {
+                    (
+                        Vector3::repeat(D::from(1.0)),
+                        Matrix3::zeros(),
+                        Matrix3::zeros(),
+                    )
+                } else {
+                    noise_columns(&p.decay, axis, rate, length)
+                };
+                Some((columns, q))
+            }
+            Precision::Reference => {
+                let a = drift(&self.process.decay.map(D::from), axis, rate);
+                let (phi, q) = transition(&a, &self.process.drive.map(D::from), length)?;
+                let e = Vector3::from_fn(|i, _| phi[(i, i)]);
+                let columns = (
+                    e,
+                    phi.fixed_view::<3, 3>(3, 0).into_owned(),
+                    phi.fixed_view::<3, 3>(6, 0).into_owned(),
+                );
+                Some((columns, q.map(to::<R>)))
+            }
+        }
     }
 }
 
 /// The map of the whole run [0, t]; `None` on overflow.
-pub(crate) fn run_map(
+pub(crate) fn run_map<R: Number>(
     platform: &Platform,
     process: &Process,
     t: f64,
-) -> Result<Option<Step>, NoiseError> {
+    precision: Precision,
+) -> Result<Option<Step<R>>, NoiseError> {
     let mut cache = Cache {
         process,
+        precision,
         entries: Vec::new(),
     };
     let schedule = match platform {
         Platform::Continuous(rate) => return Ok(continuous(&mut cache, *rate, t)),
         Platform::Schedule(s) => s,
     };
-    let orientation = ScheduleOrientation::<f64>::new(schedule, 0.0, AngleTreatment::Exact)
+    let orientation = ScheduleOrientation::<D>::new(schedule, D::zero(), AngleTreatment::Exact)
         .expect("Δφ = 0 is valid for every schedule");
     // locate() counts at most MAX_CYCLES (2⁶³) cycles.
-    let count = t / orientation.cycle();
+    let count = t / orientation.cycle().to_f64();
     if count >= MAX_CYCLES {
         return Err(NoiseError::TooManyCycles {
             value: t,
             cycles: count,
         });
     }
-    let Some((cycles, last, local)) = orientation.locate(t) else {
+    let Some((cycles, last, local)) = orientation.locate(D::from(t)) else {
         return Err(NoiseError::Duration { value: t });
     };
     let segments = orientation.segments();
@@ -155,7 +207,7 @@ pub(crate) fn run_map(
         let (axis, rate) = motion(&s.motion, s.length);
         if i == last {
             partial = cycle;
-            if local > 0.0 {
+            if local > D::zero() {
                 let (end, _) = s.at(local);
                 let Some(step) = cache.step(axis, rate, local, &end) else {
                     return Ok(None);
@@ -198,25 +250,33 @@ pub(crate) fn run_map(
 /// at C = I, as one map raised to their number, then the rest. One segment
 /// of length t would be as exact but not as accurate: its doublings double
 /// the rounding of the phase, a relative error of about ‖A‖·t·eps
-/// (1e-12 at ωt = 3400 rad), where a revolution takes about 2π·eps.
-fn continuous(cache: &mut Cache, rate: f64, t: f64) -> Option<Step> {
-    let period = std::f64::consts::TAU / rate.abs();
-    let revolutions = (t / period).floor();
-    if !(period.is_finite() && revolutions >= 1.0 && revolutions < u64::MAX as f64) {
-        let theta = rate * t;
-        return cache.step(Axis::Y, rate, t, &rotation_y(theta.cos(), theta.sin()));
+/// (1e-12 at ωt = 3400 rad), where a revolution takes about 2π·eps. The
+/// period 2π/ω and the rest are in double-double: a period rounded in f64
+/// would not return to I by ~eps, and that residue too is taken k times.
+fn continuous<R: Number>(cache: &mut Cache<R>, rate: f64, t: f64) -> Option<Step<R>> {
+    let omega = D::from(rate);
+    let period = D::tau() / omega.abs();
+    let revolutions = (D::from(t) / period).to_f64().floor();
+    let turn = |theta: D| {
+        let (c, s) = theta.cos_sin();
+        rotation_about(Axis::Y, c, s)
+    };
+    if !(period.to_f64().is_finite() && revolutions >= 1.0 && revolutions < u64::MAX as f64) {
+        return cache.step(Axis::Y, omega, D::from(t), &turn(omega * D::from(t)));
     }
-    let revolution = cache.step(Axis::Y, rate, period, &Matrix3::identity())?;
-    let rest = (t - revolutions * period).max(0.0);
-    let theta = rate * rest;
-    let last = cache.step(Axis::Y, rate, rest, &rotation_y(theta.cos(), theta.sin()))?;
+    let revolution = cache.step(Axis::Y, omega, period, &Matrix3::identity())?;
+    let mut rest = D::from(t) - D::from(revolutions) * period;
+    if rest < D::zero() {
+        rest = D::zero();
+    }
+    let last = cache.step(Axis::Y, omega, rest, &turn(omega * rest))?;
     Some(last.after(&revolution.power(revolutions as u64)))
 }
 
 /// The axis and rate (rad/s) of a segment; a dwell is a rate 0 about y.
-fn motion(motion: &Motion, length: f64) -> (Axis, f64) {
+fn motion(motion: &Motion, length: D) -> (Axis, D) {
     match *motion {
-        Motion::Dwell => (Axis::Y, 0.0),
-        Motion::Turn { axis, angle } => (axis, angle.to_radians() / length),
+        Motion::Dwell => (Axis::Y, D::zero()),
+        Motion::Turn { axis, angle } => (axis, D::from(angle) * D::tau() / D::from(360.0) / length),
     }
 }

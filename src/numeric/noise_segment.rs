@@ -26,80 +26,110 @@
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
 use crate::algebra::symbol::Axis;
+use crate::numeric::dd::DoubleDouble;
+use crate::numeric::evaluate::Real;
+use crate::numeric::quadrature::Number;
+use num_traits::One;
 
 /// A 9×9 matrix of the state (n, q, p), or of (n, ΔV, ΔS).
-pub(crate) type M9 = SMatrix<f64, 9, 9>;
+pub(crate) type M9<R = f64> = SMatrix<R, 9, 9>;
 
 /// The bound on ‖A‖∞·h of the Taylor step.
 const STEP_NORM: f64 = 0.5;
 
-/// Taylor terms at most; at ‖A‖h ≤ 1/2 the k-th term of Q is below
-/// ‖W‖h/(k+1)!, and 1/25! ≈ 6e-26 is far below rounding.
-const MAX_TERMS: usize = 25;
+/// Taylor terms at most; at ‖A‖h ≤ 1/2 the k-th term is below
+/// ‖W‖h/(k+1)!, and 1/30! ≈ 4e-33 is below double-double rounding.
+const MAX_TERMS: usize = 30;
 
 /// S_a = skew(e_a), so that R_a(θ) = exp(θ·S_a) is
 /// [`rotation_about`](crate::numeric::orientation::rotation_about)`(a, cos θ, sin θ)`.
-pub(crate) fn skew(axis: Axis) -> Matrix3<f64> {
+pub(crate) fn skew<R: Number>(axis: Axis) -> Matrix3<R> {
+    let (o, l) = (R::zero(), R::one());
     match axis {
-        Axis::X => Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0),
-        Axis::Y => Matrix3::new(0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0),
-        Axis::Z => Matrix3::new(0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        Axis::X => Matrix3::new(o, o, o, o, o, -l, o, l, o),
+        Axis::Y => Matrix3::new(o, o, l, o, o, o, -l, o, o),
+        Axis::Z => Matrix3::new(o, -l, o, l, o, o, o, o, o),
     }
 }
 
 /// A of the local state on a segment turning at `rate` rad/s about `axis`
 /// (rate 0 for a dwell), the bias decaying at `decay` (1/τ per axis, 0 for
 /// white noise and the random walk).
-pub(crate) fn drift(decay: &Vector3<f64>, axis: Axis, rate: f64) -> M9 {
-    let mut a = M9::zeros();
+pub(crate) fn drift<R: Number>(decay: &Vector3<R>, axis: Axis, rate: R) -> M9<R> {
+    let mut a = M9::<R>::zeros();
     for i in 0..3 {
         a[(i, i)] = -decay[i];
-        a[(3 + i, i)] = 1.0;
-        a[(6 + i, 3 + i)] = 1.0;
+        a[(3 + i, i)] = R::one();
+        a[(6 + i, 3 + i)] = R::one();
     }
-    let turn = skew(axis) * rate;
+    let turn = skew::<R>(axis) * rate;
     a.fixed_view_mut::<3, 3>(3, 3).copy_from(&turn);
     a.fixed_view_mut::<3, 3>(6, 6).copy_from(&turn);
     a
 }
 
+/// The largest |entry|.
+pub(crate) fn largest<R: Number, const N: usize, const M: usize>(m: &SMatrix<R, N, M>) -> f64 {
+    m.iter().map(|x| x.to_f64().abs()).fold(0.0, f64::max)
+}
+
+/// The unit rounding of `R`: f64's, or about 1e-32 for double-double.
+pub(crate) fn rounding<R: Number>() -> f64 {
+    let one = R::one();
+    if ((one + R::from_f64(1e-20)) - one).to_f64() == 0.0 {
+        f64::EPSILON
+    } else {
+        1e-32
+    }
+}
+
 /// ‖A‖∞, the largest absolute row sum.
-fn norm_inf(a: &M9) -> f64 {
+fn norm_inf<R: Number>(a: &M9<R>) -> f64 {
     (0..9)
-        .map(|i| (0..9).map(|j| a[(i, j)].abs()).sum::<f64>())
+        .map(|i| (0..9).map(|j| a[(i, j)].to_f64().abs()).sum::<f64>())
         .fold(0.0, f64::max)
+}
+
+/// The halvings j of `length` to a step h = length/2ʲ with norm·h ≤ 1/2.
+fn halvings(norm: f64, length: f64) -> u32 {
+    let mut doublings = 0;
+    let mut h = length;
+    while norm * h > STEP_NORM {
+        h *= 0.5;
+        doublings += 1;
+    }
+    doublings
 }
 
 /// (Φ, Q) of dX = AX du + dW, E dW dWᵀ = W du, over `length` ≥ 0 s.
 /// `None` when ‖A‖·length is not finite.
-pub(crate) fn transition(a: &M9, w: &M9, length: f64) -> Option<(M9, M9)> {
-    let scale = norm_inf(a) * length;
+pub(crate) fn transition<R: Number>(a: &M9<R>, w: &M9<R>, length: R) -> Option<(M9<R>, M9<R>)> {
+    let scale = norm_inf(a) * length.to_f64();
     if !scale.is_finite() {
         return None;
     }
-    let mut doublings = 0;
-    let mut h = length;
-    while norm_inf(a) * h > STEP_NORM {
-        h *= 0.5;
-        doublings += 1;
-    }
+    let doublings = halvings(norm_inf(a), length.to_f64());
+    let h = length * R::from_f64(0.5f64.powi(doublings as i32));
     let (mut phi, mut q) = taylor_step(a, w, h);
     for _ in 0..doublings {
         q += phi * q * phi.transpose();
-        phi *= phi;
+        phi = phi * phi;
     }
-    Some((phi, (q + q.transpose()) * 0.5))
+    let half = R::from_f64(0.5);
+    Some((phi, (q + q.transpose()) * half))
 }
 
 /// Φ(h), Q(h) by their Taylor series, for ‖A‖∞·h ≤ 1/2.
-fn taylor_step(a: &M9, w: &M9, h: f64) -> (M9, M9) {
+fn taylor_step<R: Number>(a: &M9<R>, w: &M9<R>, h: R) -> (M9<R>, M9<R>) {
+    // 1e-3 of the type's rounding: f64 or double-double.
+    let tiny = rounding::<R>() * 1e-3;
     let ah = a * h;
-    let mut phi = M9::identity();
-    let mut term = M9::identity();
+    let mut phi = M9::<R>::identity();
+    let mut term = M9::<R>::identity();
     for k in 1..=MAX_TERMS {
-        term = term * ah / k as f64;
+        term = term * ah * (R::one() / R::from_f64(k as f64));
         phi += term;
-        if term.amax() <= f64::EPSILON * 1e-3 * phi.amax() {
+        if largest(&term) <= tiny * largest(&phi) {
             break;
         }
     }
@@ -109,13 +139,88 @@ fn taylor_step(a: &M9, w: &M9, h: f64) -> (M9, M9) {
     let mut q = term;
     for k in 1..=MAX_TERMS {
         let left = a * term;
-        term = (left + left.transpose()) * (h / (k + 1) as f64);
+        term = (left + left.transpose()) * (h / R::from_f64((k + 1) as f64));
         q += term;
-        if term.amax() <= f64::EPSILON * 1e-3 * q.amax() {
+        if largest(&term) <= tiny * largest(&q) {
             break;
         }
     }
     (phi, q)
+}
+
+/// The blocks of Φ = e^{AL} that act on the noise n, in double-double:
+/// (E, Φ_qn, Φ_pn), E = e^{−DL} (diagonal, as a vector). They are what the
+/// cycles multiply: a rounding of eps·L in Φ_qn, where the cycle's exact
+/// sum cancels, grows with the number of cycles (eps·ωT relative, 2e-5 at
+/// T = 1e9 s, ω = 100 rad/s); in double-double it is 1e-32·L. Only the 9×3
+/// columns of n are summed (Taylor), then doubled with the blocks
+/// R = e^{ωS_a h} and Φ_pq = h·R (S_a commutes with itself):
+/// Φ_qn(2h) = R·Φ_qn + Φ_qn·E, Φ_pn(2h) = R·Φ_pn + h·R·Φ_qn + Φ_pn·E.
+pub(crate) fn noise_columns(
+    decay: &Vector3<f64>,
+    axis: Axis,
+    rate: DoubleDouble,
+    length: DoubleDouble,
+) -> (
+    Vector3<DoubleDouble>,
+    Matrix3<DoubleDouble>,
+    Matrix3<DoubleDouble>,
+) {
+    type D = DoubleDouble;
+    if length.to_f64() <= 0.0 {
+        return (
+            Vector3::repeat(D::one()),
+            Matrix3::zeros(),
+            Matrix3::zeros(),
+        );
+    }
+    let decay = decay.map(D::from);
+    // The coupling blocks (the I of q̇ = … + n) are nilpotent: the series'
+    // convergence is set by ωh and h/τ alone (each block scaled by its h-power).
+    let norm = decay
+        .iter()
+        .map(|d| d.to_f64())
+        .fold(rate.to_f64().abs(), f64::max);
+    let doublings = halvings(norm, length.to_f64());
+    let mut h = length * D::from(0.5f64.powi(doublings as i32));
+    let turn = skew::<D>(axis) * rate;
+    let tiny = rounding::<D>() * 1e-3;
+    // Taylor: X_k = (h/k)·A·X_{k−1}, X = (E, Φ_qn, Φ_pn), X_0 = (I, 0, 0);
+    // and R = Σ (ωS_a h)ᵏ/k!.
+    let mut e = Vector3::repeat(D::one());
+    let mut q = Matrix3::<D>::zeros();
+    let mut p = Matrix3::<D>::zeros();
+    let mut rotation = Matrix3::<D>::identity();
+    let (mut te, mut tq, mut tp) = (e, q, p);
+    let mut tr = rotation;
+    for k in 1..=MAX_TERMS {
+        let f = h / D::from(k as f64);
+        let ne = te.component_mul(&decay).map(|x| -x * f);
+        let nq = (Matrix3::from_diagonal(&te) + turn * tq) * f;
+        let np = (tq + turn * tp) * f;
+        (te, tq, tp) = (ne, nq, np);
+        tr = turn * tr * f;
+        e += te;
+        q += tq;
+        p += tp;
+        rotation += tr;
+        // Each block relative to its scale: 1, h, h², 1.
+        let hf = h.to_f64();
+        let size = largest(&te) + largest(&tr) + largest(&tq) / hf + largest(&tp) / (hf * hf);
+        if size <= tiny {
+            break;
+        }
+    }
+    for _ in 0..doublings {
+        let e_diag = Matrix3::from_diagonal(&e);
+        let p2 = rotation * p + rotation * q * h + p * e_diag;
+        q = rotation * q + q * e_diag;
+        p = p2;
+        e = e.component_mul(&e);
+        rotation = rotation * rotation;
+        h = h + h;
+    }
+    (e, q, p)
 }
 
 #[cfg(test)]

@@ -20,7 +20,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::numeric::dd::DoubleDouble;
-use crate::numeric::noise_segment::M9;
+use crate::numeric::noise_segment::{M9, scale_columns, sparse_product};
 use crate::numeric::quadrature::Number;
 use num_traits::{One, Zero};
 
@@ -64,8 +64,8 @@ impl Gain {
         Gain {
             decay,
             turn: None,
-            velocity: back * q,
-            position: back * p,
+            velocity: sparse_product(&back, &q),
+            position: sparse_product(&back, &p),
             lever: length,
         }
     }
@@ -81,14 +81,8 @@ impl Gain {
 
     /// `self` after `first`.
     pub(crate) fn after(&self, first: &Gain) -> Gain {
-        let turn = |m: &Matrix3<D>| self.turn.map_or(*m, |r| r * m);
-        let decayed = |m: &Matrix3<D>| {
-            let mut out = *m;
-            for (j, mut column) in out.column_iter_mut().enumerate() {
-                column *= first.decay[j];
-            }
-            out
-        };
+        let turn = |m: &Matrix3<D>| self.turn.map_or(*m, |r| sparse_product(&r, m));
+        let decayed = |m: &Matrix3<D>| scale_columns(m, &first.decay);
         let rm = turn(&first.velocity);
         Gain {
             decay: self.decay.component_mul(&first.decay),

@@ -148,6 +148,54 @@ fn taylor_step<R: Number>(a: &M9<R>, w: &M9<R>, h: R) -> (M9<R>, M9<R>) {
     (phi, q)
 }
 
+/// ω·S_a·X, by rows (S_a has two entries).
+fn turn_times(axis: Axis, rate: DoubleDouble, x: &Matrix3<DoubleDouble>) -> Matrix3<DoubleDouble> {
+    let row = |i: usize, sign: f64| x.row(i).map(|v| v * rate * DoubleDouble::from(sign));
+    let mut out = Matrix3::zeros();
+    // (row of the result, row of x, sign): S_x X = (0, −x₂, x₁),
+    // S_y X = (x₂, 0, −x₀), S_z X = (−x₁, x₀, 0).
+    let rows = match axis {
+        Axis::X => [(1, 2, -1.0), (2, 1, 1.0)],
+        Axis::Y => [(0, 2, 1.0), (2, 0, -1.0)],
+        Axis::Z => [(0, 1, -1.0), (1, 0, 1.0)],
+    };
+    for (target, source, sign) in rows {
+        out.set_row(target, &row(source, sign));
+    }
+    out
+}
+
+/// a·b skipping a's zero entries (rotations by quarter turns, skews).
+pub(crate) fn sparse_product(
+    a: &Matrix3<DoubleDouble>,
+    b: &Matrix3<DoubleDouble>,
+) -> Matrix3<DoubleDouble> {
+    let mut out = Matrix3::<DoubleDouble>::zeros();
+    for i in 0..3 {
+        for k in 0..3 {
+            let x = a[(i, k)];
+            if x.hi != 0.0 {
+                for j in 0..3 {
+                    out[(i, j)] += x * b[(k, j)];
+                }
+            }
+        }
+    }
+    out
+}
+
+/// m·diag(d).
+pub(crate) fn scale_columns(
+    m: &Matrix3<DoubleDouble>,
+    d: &Vector3<DoubleDouble>,
+) -> Matrix3<DoubleDouble> {
+    let mut out = *m;
+    for (j, mut column) in out.column_iter_mut().enumerate() {
+        column *= d[j];
+    }
+    out
+}
+
 /// The blocks of Φ = e^{AL} that act on the noise n, in double-double:
 /// (E, Φ_qn, Φ_pn), E = e^{−DL} (diagonal, as a vector). They are what the
 /// cycles multiply: a rounding of eps·L in Φ_qn, where the cycle's exact
@@ -183,7 +231,6 @@ pub(crate) fn noise_columns(
         .fold(rate.to_f64().abs(), f64::max);
     let doublings = halvings(norm, length.to_f64());
     let mut h = length * D::from(0.5f64.powi(doublings as i32));
-    let turn = skew::<D>(axis) * rate;
     let tiny = rounding::<D>() * 1e-3;
     // Taylor: X_k = (h/k)·A·X_{k−1}, X = (E, Φ_qn, Φ_pn), X_0 = (I, 0, 0);
     // and R = Σ (ωS_a h)ᵏ/k!.
@@ -193,31 +240,35 @@ pub(crate) fn noise_columns(
     let mut rotation = Matrix3::<D>::identity();
     let (mut te, mut tq, mut tp) = (e, q, p);
     let mut tr = rotation;
+    let hf = h.to_f64();
     for k in 1..=MAX_TERMS {
         let f = h / D::from(k as f64);
+        let wf = rate * f;
         let ne = te.component_mul(&decay).map(|x| -x * f);
-        let nq = (Matrix3::from_diagonal(&te) + turn * tq) * f;
-        let np = (tq + turn * tp) * f;
+        let mut nq = turn_times(axis, wf, &tq);
+        for i in 0..3 {
+            nq[(i, i)] += te[i] * f;
+        }
+        let np = tq * f + turn_times(axis, wf, &tp);
         (te, tq, tp) = (ne, nq, np);
-        tr = turn * tr * f;
+        tr = turn_times(axis, wf, &tr);
         e += te;
         q += tq;
         p += tp;
         rotation += tr;
         // Each block relative to its scale: 1, h, h², 1.
-        let hf = h.to_f64();
         let size = largest(&te) + largest(&tr) + largest(&tq) / hf + largest(&tp) / (hf * hf);
         if size <= tiny {
             break;
         }
     }
     for _ in 0..doublings {
-        let e_diag = Matrix3::from_diagonal(&e);
-        let p2 = rotation * p + rotation * q * h + p * e_diag;
-        q = rotation * q + q * e_diag;
+        let rq = sparse_product(&rotation, &q);
+        let p2 = sparse_product(&rotation, &p) + rq * h + scale_columns(&p, &e);
+        q = rq + scale_columns(&q, &e);
         p = p2;
         e = e.component_mul(&e);
-        rotation = rotation * rotation;
+        rotation = sparse_product(&rotation, &rotation);
         h = h + h;
     }
     (e, q, p)
@@ -258,6 +309,40 @@ mod tests {
         assert!((phi[(0, 0)] - (-1e4 / tau).exp()).abs() < 1e-300);
         let n = phi[(0, 0)] * sigma2 * phi[(0, 0)] + q[(0, 0)];
         assert!((n - sigma2).abs() < 1e-13 * sigma2, "{n}");
+    }
+
+    /// The double-double noise columns are the n columns of the f64
+    /// transition, every axis, with and without decay, a turn and a dwell,
+    /// to 1e-13 of their scale (the f64 side's ~2⁷ doublings of rounding).
+    #[test]
+    fn the_noise_columns_are_the_transitions() {
+        for axis in [Axis::X, Axis::Y, Axis::Z] {
+            for (decay, rate, length) in [
+                (0.0, 0.3, 100.0),
+                (1.0 / 7.0, -0.3, 100.0),
+                (0.01, 0.0, 30.0),
+            ] {
+                let d = Vector3::new(decay, 2.0 * decay, 0.5 * decay);
+                let a = drift(&d, axis, rate);
+                let (phi, _) = transition(&a, &M9::zeros(), length).unwrap();
+                let (e, q, p) = noise_columns(
+                    &d,
+                    axis,
+                    DoubleDouble::from(rate),
+                    DoubleDouble::from(length),
+                );
+                let f = |m: Matrix3<DoubleDouble>| m.map(|x| x.to_f64());
+                for i in 0..3 {
+                    assert!((e[i].to_f64() - phi[(i, i)]).abs() < 1e-13);
+                }
+                let dq = (f(q) - phi.fixed_view::<3, 3>(3, 0)).amax() / length;
+                let dp = (f(p) - phi.fixed_view::<3, 3>(6, 0)).amax() / (length * length);
+                assert!(
+                    dq < 1e-13 && dp < 1e-13,
+                    "{axis:?} {decay} {rate}: {dq:e} {dp:e}"
+                );
+            }
+        }
     }
 
     #[test]

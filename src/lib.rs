@@ -70,7 +70,8 @@ pub use numeric::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
 };
 pub use numeric::noise_covariance::{
-    NoiseCovariance, NoiseError, noise_covariance, noise_covariance_reference,
+    NOISE_ACCURACY, NOISE_ACCURACY_LIMIT, NoiseCovariance, NoiseError, noise_covariance,
+    noise_covariance_reference,
 };
 pub use numeric::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,

@@ -128,3 +128,41 @@ fn an_overflowing_noise_covariance_exits_2_naming_the_file_and_key() {
     );
     assert!(err.contains("noise.velocity_random_walk"), "{err}");
 }
+
+/// A run past the covariance's accuracy, 1e21 s at 100 rad/s, estimated at
+/// 1e-8 of the scale: a warning on stderr naming the estimate, exit 0;
+/// 1e25 s, past the limit of 1e-6: exit 2 naming run.duration and the file;
+/// the shipped slow rotation: no warning.
+#[test]
+fn an_inaccurate_noise_covariance_is_warned_of_or_refused() {
+    let paper = include_str!("../scenarios/paper-stim300.toml");
+    let fast = paper.replace("rate = 0.63", "rate = 100.0");
+    let noise = "velocity_random_walk = 0.0\nbias_instability = 0.0\ncorrelation_time = 0.0\nbias_random_walk = 1.0e-6\n";
+    let warned = with_noise(
+        "warned.toml",
+        &fast.replace("duration = 5400.0", "duration = 1e21"),
+        noise,
+    );
+    let (code, out, err) = rotmod(&["eval", "--scenario", warned.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains('±'), "{out}");
+    assert!(
+        err.contains("warned.toml: the noise covariance is accurate only to about 1.0e-8 of each entry's scale"),
+        "{err}"
+    );
+    let refused = with_noise(
+        "refused.toml",
+        &fast.replace("duration = 5400.0", "duration = 1e25"),
+        noise,
+    );
+    let (code, out, err) = rotmod(&["eval", "--scenario", refused.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(out.is_empty());
+    assert!(
+        err.contains("refused.toml: run.duration = 10000000000000000000000000 s: the noise covariance would be accurate only to about 1.0e-4"),
+        "{err}"
+    );
+    let (code, _, err) = rotmod(&["eval", "--scenario", "scenarios/slow-rotation.toml"]);
+    assert_eq!(code, 0);
+    assert!(!err.contains("accurate only"), "{err}");
+}

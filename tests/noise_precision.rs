@@ -192,17 +192,94 @@ fn measure_large_t() {
         .platform;
     platforms.push(("dual-axis-16", dual));
     for (label, platform) in &platforms {
-        for t in [1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e12] {
+        for t in [1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e12, 1e15, 1e18, 1e21] {
             let fast = noise_covariance(platform, &n, t);
             let reference = noise_covariance_reference(platform, &n, t);
             match (fast, reference) {
                 (Ok(f), Ok(r)) => println!(
-                    "{label:16} T = {t:7.0e}: Gauss-Markov {:.2e}, random walk {:.2e}",
+                    "{label:16} T = {t:7.0e}: Gauss-Markov {:.2e}, random walk {:.2e}, estimate {:.2e}",
                     worst(&f.gauss_markov, &r.gauss_markov),
-                    worst(&f.random_walk, &r.random_walk)
+                    worst(&f.random_walk, &r.random_walk),
+                    f.relative_error
                 ),
                 (f, r) => println!("{label:16} T = {t:7.0e}: {:?} / {:?}", f.err(), r.err()),
             }
         }
     }
+}
+
+/// The estimate (`relative_error`) bounds the error measured against the
+/// reference, and stays far below the warning's 1e-10 up to 1e12 s.
+#[test]
+fn the_estimate_bounds_the_measured_error() {
+    let n = noise(4.9e-4, 600.0, 1e-6);
+    let dual = shipped_scheme("dual-axis-16")
+        .expect("a shipped scheme")
+        .platform;
+    for platform in [
+        Platform::Continuous(0.63),
+        Platform::Continuous(100.0),
+        dual,
+    ] {
+        for t in [1e3, 1e6, 1e9, 1e12] {
+            let fast = noise_covariance(&platform, &n, t).unwrap();
+            let reference = noise_covariance_reference(&platform, &n, t).unwrap();
+            let off = worst(&fast.gauss_markov, &reference.gauss_markov)
+                .max(worst(&fast.random_walk, &reference.random_walk));
+            assert!(
+                off <= fast.relative_error,
+                "{platform:?} at {t}: {off:e} > {:e}",
+                fast.relative_error
+            );
+            assert!(
+                fast.relative_error < 1e-12 && fast.warning().is_none(),
+                "{:e}",
+                fast.relative_error
+            );
+        }
+    }
+}
+
+/// Where the estimate passes 1e-10 the covariance says so, and past 1e-6 it
+/// is an error: 1e21 s at 100 rad/s (1e23 rad, the double-double residue
+/// 1e-31 per rad: 1e-8), a single stage of 3.6e8° (6e6 rad in one step:
+/// eps per rad, 1.4e-9), and 1e25 s (1e-4).
+#[test]
+fn the_warning_and_the_refusal_fire_where_they_must() {
+    let n = noise(0.0, 0.0, 1e-6);
+    let long = noise_covariance(&Platform::Continuous(100.0), &n, 1e21).unwrap();
+    let warning = long.warning().expect("a warning at 1e21 s");
+    assert!(
+        warning.starts_with(
+            "the noise covariance is accurate only to about 1.0e-8 of each entry's scale"
+        ),
+        "{warning}"
+    );
+    let stage = rotmod::Stage {
+        axis: rotmod::Axis::Y,
+        angle: 3.6e8,
+        duration: 1e6,
+        dwell_before: 0.0,
+        dwell_after: 0.0,
+    };
+    let spin = Platform::Schedule(rotmod::Schedule::new(vec![stage]).unwrap());
+    let one = noise_covariance(&spin, &n, 1e6).unwrap();
+    assert!(
+        one.relative_error > 1e-9 && one.warning().is_some(),
+        "{:e}",
+        one.relative_error
+    );
+    let err = noise_covariance(&Platform::Continuous(100.0), &n, 1e25).unwrap_err();
+    assert!(
+        matches!(err, rotmod::NoiseError::Inaccurate { .. }),
+        "{err}"
+    );
+    assert!(err.to_string().starts_with("run.duration = 10000000000000000000000000 s: the noise covariance would be accurate only to about 1.0e-4"), "{err}");
+    // The paper's run: silent.
+    let paper = noise_covariance(&Platform::Continuous(0.63), &n, 5400.0).unwrap();
+    assert!(
+        paper.warning().is_none() && paper.relative_error < 1e-13,
+        "{:e}",
+        paper.relative_error
+    );
 }

@@ -28,6 +28,9 @@ pub fn noise_report(path: &Path, scenario: &Scenario) -> Result<Option<NoiseRepo
     };
     let covariance = noise_covariance(&scenario.platform(), noise, scenario.duration)
         .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
+    if let Some(w) = covariance.warning() {
+        super::output::note(&format!("warning: {}: {w}", path.display()));
+    }
     Ok(Some(NoiseReport {
         noise: noise.clone(),
         covariance,

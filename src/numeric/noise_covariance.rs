@@ -54,7 +54,7 @@ use crate::model::noise::Noise;
 use crate::model::schedule::Platform;
 use crate::numeric::dd::DoubleDouble;
 use crate::numeric::noise_propagation::{Precision, run_map};
-use crate::numeric::noise_segment::M9;
+use crate::numeric::noise_segment::{M9, rounding};
 use crate::numeric::quadrature::Number;
 
 /// The 6×6 covariance of (ΔV(T), ΔS(T)), order ΔV x y z, ΔS x y z, in the
@@ -67,12 +67,39 @@ pub struct NoiseCovariance {
     pub gauss_markov: Matrix6<f64>,
     /// From the random walk of the bias.
     pub random_walk: Matrix6<f64>,
+    /// The estimated bound on the relative error of every entry, of its
+    /// scale √(P_ii·P_jj) (rounding; the worst process): about 1e-14 for
+    /// runs of up to 1e12 revolutions, more only for rotations of more than
+    /// ~1e20 rad in all or ~1e5 rad in one stage. Above
+    /// [`NOISE_ACCURACY`] [`warning`](Self::warning) says so; above
+    /// [`NOISE_ACCURACY_LIMIT`] the covariance is an error instead.
+    pub relative_error: f64,
 }
+
+/// The relative error (of each entry's scale) up to which
+/// [`NoiseCovariance::warning`] is silent: 1e-10, issue 12's target.
+pub const NOISE_ACCURACY: f64 = 1e-10;
+
+/// The estimated relative error past which [`noise_covariance`] refuses
+/// ([`NoiseError::Inaccurate`]): 1e-6, where σ would no longer have its
+/// six printed digits.
+pub const NOISE_ACCURACY_LIMIT: f64 = 1e-6;
 
 impl NoiseCovariance {
     /// The sum of the three, the processes being independent.
     pub fn total(&self) -> Matrix6<f64> {
         self.white + self.gauss_markov + self.random_walk
+    }
+
+    /// A warning when the estimated relative error is above
+    /// [`NOISE_ACCURACY`], naming it; `None` otherwise.
+    pub fn warning(&self) -> Option<String> {
+        (self.relative_error > NOISE_ACCURACY).then(|| {
+            format!(
+                "the noise covariance is accurate only to about {:.1e} of each entry's scale (sqrt(P_ii P_jj)), estimated from the rounding of its rotation, above the {NOISE_ACCURACY:e} it holds for shorter runs",
+                self.relative_error
+            )
+        })
     }
 
     /// 1σ of ΔV (m/s) and of ΔS (m) per axis, from [`total`](Self::total).
@@ -124,6 +151,23 @@ pub enum NoiseError {
         axis: char,
         /// The value given, s.
         value: f64,
+    },
+    /// A run whose covariance cannot be computed to
+    /// [`NOISE_ACCURACY_LIMIT`]: too many radians of rotation for the
+    /// rounding of the cycle map, or too many in one stage.
+    #[error(
+        "run.duration = {duration} s: the noise covariance would be accurate only to about {estimate:.1e} of each entry's scale (the rounding of {turn:.1e} rad of rotation, {largest:.1e} rad in one step), past the limit of {limit:e}; shorten the run or the stages' angles",
+        limit = NOISE_ACCURACY_LIMIT
+    )]
+    Inaccurate {
+        /// The run length, s.
+        duration: f64,
+        /// The estimated relative error.
+        estimate: f64,
+        /// The angle turned over the run, rad.
+        turn: f64,
+        /// The largest angle of one step, rad.
+        largest: f64,
     },
     /// A result too large for f64.
     #[error(
@@ -264,6 +308,7 @@ fn covariance_in<R: Number>(
     }
     let [white, markov, walk] = processes(noise)?;
     let mut out = [Matrix6::zeros(); 3];
+    let mut relative_error: f64 = 0.0;
     for (slot, process) in out.iter_mut().zip([&white, &markov, &walk]) {
         if process.drive.amax() == 0.0 {
             continue;
@@ -273,7 +318,18 @@ fn covariance_in<R: Number>(
             key: process.key,
             duration: t,
         };
-        let map = run_map::<R>(platform, process, t, precision)?.ok_or_else(overflow)?;
+        let (map, accuracy) =
+            run_map::<R>(platform, process, t, precision)?.ok_or_else(overflow)?;
+        let estimate = accuracy.estimate(rounding::<R>());
+        if estimate > NOISE_ACCURACY_LIMIT {
+            return Err(NoiseError::Inaccurate {
+                duration: t,
+                estimate,
+                turn: accuracy.total_turn,
+                largest: accuracy.largest_turn,
+            });
+        }
+        relative_error = relative_error.max(estimate);
         let p = map.apply(&process.initial.map(R::from_f64));
         let block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64());
         if block.iter().any(|x| !x.is_finite()) {
@@ -285,5 +341,6 @@ fn covariance_in<R: Number>(
         white: out[0],
         gauss_markov: out[1],
         random_walk: out[2],
+        relative_error,
     })
 }

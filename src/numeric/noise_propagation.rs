@@ -75,7 +75,7 @@ impl<R: Number> Step<R> {
         Step::new(self.gain.rotated(b), g * self.added * g.transpose())
     }
 
-    fn power(&self, mut k: u64) -> Step<R> {
+    fn power(&self, mut k: u128) -> Step<R> {
         let mut acc = Step::identity();
         let mut base = *self;
         while k > 0 {
@@ -89,6 +89,34 @@ impl<R: Number> Step<R> {
     }
 }
 
+/// What the accuracy of a run's map depends on: the rounding of the added
+/// covariance in f64 grows with the squarings (log₂ of the cycles) and with
+/// the phase of the longest single step (its doublings double the rounding
+/// of the angle); the gain's double-double residue of a cycle, 1e-32 of
+/// its turn, is carried by the power over the whole rotation.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Accuracy {
+    /// Cycles (revolutions, or the schedule's cycles) raised by squaring.
+    pub(crate) cycles: f64,
+    /// The largest angle of one step, rad.
+    pub(crate) largest_turn: f64,
+    /// The angle turned over the run, rad.
+    pub(crate) total_turn: f64,
+}
+
+impl Accuracy {
+    /// The estimated relative error of each entry, of its scale
+    /// √(P_ii·P_jj), the added covariance rounded to `rounding` (f64's
+    /// eps, or double-double's for the reference): 8·eps per squaring (measured: below 7e-15 up to 1e12
+    /// cycles, where this gives 3e-13), eps per rad of the longest step,
+    /// 1e-31 per rad turned (the double-double residue, ~10 units of
+    /// 2⁻¹⁰⁶, as f64's was eps·ωT measured).
+    pub(crate) fn estimate(&self, rounding: f64) -> f64 {
+        rounding * (8.0 * (1.0 + (1.0 + self.cycles).log2()) + self.largest_turn)
+            + 1e-31 * self.total_turn
+    }
+}
+
 /// A segment's axis and the bits of its rate and length.
 type SegmentKey = (Axis, [u64; 4]);
 
@@ -98,6 +126,8 @@ type Columns = (Vector3<D>, Matrix3<D>, Matrix3<D>);
 /// The local maps per distinct (axis, rate, length) of one process.
 struct Cache<'a, R: Number> {
     process: &'a Process,
+    /// The largest |angle| of a step taken, rad.
+    largest_turn: f64,
     precision: Precision,
     entries: Vec<(SegmentKey, (Columns, M9<R>))>,
 }
@@ -115,6 +145,7 @@ impl<R: Number> Cache<'_, R> {
             axis,
             [rate.hi, rate.lo, length.hi, length.lo].map(f64::to_bits),
         );
+        self.largest_turn = self.largest_turn.max((rate * length).to_f64().abs());
         let (columns, q) = match self.entries.iter().find(|(k, _)| *k == key) {
             Some((_, found)) => *found,
             None => {
@@ -170,20 +201,30 @@ impl<R: Number> Cache<'_, R> {
     }
 }
 
-/// The map of the whole run [0, t]; `None` on overflow.
+/// The map of the whole run [0, t] and what its accuracy depends on;
+/// `None` on overflow.
 pub(crate) fn run_map<R: Number>(
     platform: &Platform,
     process: &Process,
     t: f64,
     precision: Precision,
-) -> Result<Option<Step<R>>, NoiseError> {
+) -> Result<Option<(Step<R>, Accuracy)>, NoiseError> {
     let mut cache = Cache {
         process,
+        largest_turn: 0.0,
         precision,
         entries: Vec::new(),
     };
     let schedule = match platform {
-        Platform::Continuous(rate) => return Ok(continuous(&mut cache, *rate, t)),
+        Platform::Continuous(rate) => {
+            let map = continuous(&mut cache, *rate, t);
+            let accuracy = |cycles| Accuracy {
+                cycles,
+                largest_turn: cache.largest_turn,
+                total_turn: (rate * t).abs(),
+            };
+            return Ok(map.map(|(step, cycles)| (step, accuracy(cycles))));
+        }
         Platform::Schedule(s) => s,
     };
     let orientation = ScheduleOrientation::<D>::new(schedule, D::zero(), AngleTreatment::Exact)
@@ -235,25 +276,41 @@ pub(crate) fn run_map<R: Number>(
                 }
                 sup = cycle.rotated(&matrix_power(&net, k)).after(&sup);
             }
-            rest.after(&sup.power(cycles / order))
+            rest.after(&sup.power((cycles / order).into()))
         }
         // Cycle k is cycle 0 in the frame R_cᵏ: with F the frame map of R_c,
         // M_{n−1}∘…∘M_0 = Fⁿ∘(F⁻¹∘M)ⁿ, a power by squaring again.
-        None => Step::frame(&orientation.cycle_start(cycles))
-            .after(&Step::frame(&net.transpose()).after(&cycle).power(cycles)),
+        None => Step::frame(&orientation.cycle_start(cycles)).after(
+            &Step::frame(&net.transpose())
+                .after(&cycle)
+                .power(cycles.into()),
+        ),
     };
     let start = orientation.cycle_start(cycles);
-    Ok(Some(partial.rotated(&start).after(&whole)))
+    let per_cycle: f64 = segments
+        .iter()
+        .map(|s| match s.motion {
+            Motion::Dwell => 0.0,
+            Motion::Turn { angle, .. } => angle.to_radians().abs(),
+        })
+        .sum();
+    let accuracy = Accuracy {
+        cycles: cycles as f64,
+        largest_turn: cache.largest_turn,
+        total_turn: per_cycle * (cycles as f64 + 1.0),
+    };
+    Ok(Some((partial.rotated(&start).after(&whole), accuracy)))
 }
 
 /// Continuous rotation at `rate` for `t` s: whole revolutions, each back
-/// at C = I, as one map raised to their number, then the rest. One segment
-/// of length t would be as exact but not as accurate: its doublings double
-/// the rounding of the phase, a relative error of about ‖A‖·t·eps
-/// (1e-12 at ωt = 3400 rad), where a revolution takes about 2π·eps. The
-/// period 2π/ω and the rest are in double-double: a period rounded in f64
-/// would not return to I by ~eps, and that residue too is taken k times.
-fn continuous<R: Number>(cache: &mut Cache<R>, rate: f64, t: f64) -> Option<Step<R>> {
+/// at C = I, as one map raised to their number, then the rest, and the
+/// number of revolutions. One segment of length t would be as exact but not
+/// as accurate: its doublings double the rounding of the phase, a relative
+/// error of about ‖A‖·t·eps (1e-12 at ωt = 3400 rad), where a revolution
+/// takes about 2π·eps. The period 2π/ω and the rest are in double-double:
+/// a period rounded in f64 would not return to I by ~eps, and that residue
+/// too is taken k times. Up to 2¹²⁸ revolutions are counted (ωt ≈ 2e39 rad).
+fn continuous<R: Number>(cache: &mut Cache<R>, rate: f64, t: f64) -> Option<(Step<R>, f64)> {
     let omega = D::from(rate);
     let period = D::tau() / omega.abs();
     let revolutions = (D::from(t) / period).to_f64().floor();
@@ -261,16 +318,22 @@ fn continuous<R: Number>(cache: &mut Cache<R>, rate: f64, t: f64) -> Option<Step
         let (c, s) = theta.cos_sin();
         rotation_about(Axis::Y, c, s)
     };
-    if !(period.to_f64().is_finite() && revolutions >= 1.0 && revolutions < u64::MAX as f64) {
-        return cache.step(Axis::Y, omega, D::from(t), &turn(omega * D::from(t)));
+    if !(period.to_f64().is_finite() && revolutions >= 1.0 && revolutions < u128::MAX as f64) {
+        let whole = cache.step(Axis::Y, omega, D::from(t), &turn(omega * D::from(t)))?;
+        return Some((whole, 0.0));
     }
     let revolution = cache.step(Axis::Y, omega, period, &Matrix3::identity())?;
+    // Past 2⁵³ revolutions the quotient's rounding leaves whole ones in the
+    // rest: count them too (the product and difference are double-double).
     let mut rest = D::from(t) - D::from(revolutions) * period;
+    let more = (rest / period).to_f64().floor().max(0.0);
+    rest = rest - D::from(more) * period;
     if rest < D::zero() {
         rest = D::zero();
     }
+    let count = revolutions as u128 + more as u128;
     let last = cache.step(Axis::Y, omega, rest, &turn(omega * rest))?;
-    Some(last.after(&revolution.power(revolutions as u64)))
+    Some((last.after(&revolution.power(count)), count as f64))
 }
 
 /// The axis and rate (rad/s) of a segment; a dwell is a rate 0 about y.

@@ -41,6 +41,9 @@ impl ClosedForm {
     pub fn new(scenario: &Scenario, noise: &Noise) -> Result<ClosedForm, String> {
         let covariance = noise_covariance(&scenario.platform(), noise, scenario.duration)
             .map_err(|e| e.to_string())?;
+        if let Some(w) = covariance.warning() {
+            crate::cli::output::note(&format!("warning: {w}"));
+        }
         let (dv, ds) = covariance.sigma();
         let sigma = [[dv.x, dv.y, dv.z], [ds.x, ds.y, ds.z]];
         let head = "the closed form resolves the noise with the true C(t), the simulation with the measured C~(t) = C(t)^T R_y(dphi)^T (14)";

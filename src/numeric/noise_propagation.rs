@@ -327,7 +327,7 @@ fn continuous<R: Number>(cache: &mut Cache<R>, rate: f64, t: f64) -> Option<(Ste
     // rest: count them too (the product and difference are double-double).
     let mut rest = D::from(t) - D::from(revolutions) * period;
     let more = (rest / period).to_f64().floor().max(0.0);
-    rest = rest - D::from(more) * period;
+    rest -= D::from(more) * period;
     if rest < D::zero() {
         rest = D::zero();
     }

@@ -106,6 +106,7 @@ fn explain(e: SimulateError, args: &SimulateArgs) -> Failure {
         SimulateError::NotFinite { .. } | SimulateError::NoNoise | SimulateError::Schedule(_) => {
             format!("{path}: {e}")
         }
+        SimulateError::SeedOverflow { .. } => format!("{path}: {e}; or lower --runs"),
     })
 }
 

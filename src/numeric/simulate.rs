@@ -143,13 +143,22 @@ pub struct Simulation {
 impl Simulation {
     /// Run `run` of `scenario` (the noise seed is offset by `run`), under
     /// continuous rotation or its schedule. An error for a schedule with
-    /// Δφ ≠ 0 and a turn off y (which [`Scenario::parse`] already refuses).
+    /// Δφ ≠ 0 and a turn off y (which [`Scenario::parse`] already refuses),
+    /// and for a seed + `run` past u64 ([`SimulateError::SeedOverflow`]).
     pub fn new(
         scenario: &Scenario,
         model: Model,
         sampling: &Sampling,
         run: u64,
     ) -> Result<Simulation, SimulateError> {
+        let seed = match &scenario.noise {
+            Some(n) => Some(
+                n.seed
+                    .checked_add(run)
+                    .ok_or(SimulateError::SeedOverflow { seed: n.seed, run })?,
+            ),
+            None => None,
+        };
         let orientation = match &scenario.schedule {
             Some(schedule) => Orientation::Schedule(
                 Cursor::new(schedule, scenario.angle_error).map_err(SimulateError::Schedule)?,
@@ -172,7 +181,8 @@ impl Simulation {
             noise: scenario
                 .noise
                 .as_ref()
-                .map(|n| NoiseSource::new(n, sampling.step(), run)),
+                .zip(seed)
+                .map(|(n, seed)| NoiseSource::new(n, sampling.step(), seed)),
             next: 0,
             velocity: Vector3::zeros(),
             position: Vector3::zeros(),

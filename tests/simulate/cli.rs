@@ -313,3 +313,19 @@ fn the_json_says_what_it_is() {
     assert_eq!(rows.len(), 5);
     assert_eq!(rows[4][0], 4.0);
 }
+
+/// Run k's seed is the seed + k: past u64 it is an error, exit 2 naming
+/// noise.seed and its value, not a silent wrap onto run k − 2⁶⁴'s noise.
+/// A TOML integer is at most 2⁶³ − 1, so the runs make up the rest.
+#[test]
+fn a_seed_past_u64_is_an_error() {
+    let noise = NOISE.replace("seed = 11", "seed = 9223372036854775807");
+    let path = scenario_file("seed.toml", 0.63, 10.0, &noise);
+    let runs = "9223372036854775810"; // 2⁶³ + 2: the last run's seed is 2⁶⁴
+    let (code, out, err) = simulate(&path, &["--rate", "100", "--runs", runs, "--force"]);
+    assert_eq!((code, out.as_str()), (2, ""), "{err}");
+    assert!(
+        err.contains("seed.toml: noise.seed = 9223372036854775807: run 9223372036854775809 has the seed 9223372036854775807 + 9223372036854775809, past the largest u64 (18446744073709551615); noise.seed must be at most 9223372036854775806 for 9223372036854775810 runs; or lower --runs"),
+        "{err}"
+    );
+}

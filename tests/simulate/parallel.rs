@@ -109,3 +109,25 @@ fn runs_past_one_batch_are_reduced_in_order() {
     let maxima = pool(2).install(|| noise_maxima(&s, &sampling, runs, &|_| ()).unwrap());
     assert_eq!(maxima.runs().len(), 2500);
 }
+
+/// The last run's seed must fit: seed u64::MAX − 1 takes 2 runs, not 3;
+/// a single `Simulation` of run k checks its own seed + k. Before, the
+/// seed wrapped: run 2 of seed u64::MAX − 1 drew run 0 of seed 0's noise.
+#[test]
+fn a_seed_past_u64_is_refused_before_any_run() {
+    let mut s = noisy("rate = 0.63\nangle_error = 0.0");
+    let noise = s.noise.as_mut().expect("noise");
+    noise.seed = u64::MAX - 1;
+    assert!(monte_carlo(&s, Model::Complete, 50.0, 2).is_ok());
+    let err = monte_carlo(&s, Model::Complete, 50.0, 3).unwrap_err();
+    assert_eq!(
+        err,
+        rotmod::SimulateError::SeedOverflow {
+            seed: u64::MAX - 1,
+            run: 2
+        }
+    );
+    let sampling = Sampling::new(s.duration, 50.0).unwrap();
+    assert!(Simulation::new(&s, Model::Complete, &sampling, 2).is_err());
+    assert!(Simulation::new(&s, Model::Complete, &sampling, 1).is_ok());
+}

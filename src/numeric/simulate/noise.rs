@@ -31,13 +31,13 @@ fn standard(rng: &mut rand::rngs::StdRng) -> f64 {
 }
 
 impl NoiseSource {
-    /// The noise of run `run` (its seed is the scenario's seed + `run`)
-    /// sampled every `step` s. The Gauss–Markov bias starts from its
+    /// The noise drawn from `seed` (run k's is the scenario's seed + k,
+    /// checked by the caller) sampled every `step` s. The Gauss–Markov bias starts from its
     /// stationary law, the random walk at 0.
-    pub(super) fn new(noise: &Noise, step: f64, run: u64) -> NoiseSource {
+    pub(super) fn new(noise: &Noise, step: f64, seed: u64) -> NoiseSource {
         // N [m/s/√h] → m/s/√s; white noise of σ = N/√h per sample gives σ_v = N√T.
         let density = noise.velocity_random_walk / 60.0;
-        let mut rng = rand::rngs::StdRng::seed_from_u64(noise.seed.wrapping_add(run));
+        let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
         let (markov, decay) = Self::markov(noise, step);
         let bias = Vector3::from_fn(|i, _| noise.bias_instability[i] * standard(&mut rng));
         NoiseSource {

@@ -59,8 +59,10 @@ pub(super) fn each_run_in_order<T: Send>(
     if runs == 0 {
         return Err(SimulateError::NoRuns);
     }
-    // Validated once, before the threads start.
+    // Validated once, before the threads start: the first run, and the
+    // last, whose seed is the largest.
     Simulation::new(scenario, model, sampling, 0)?;
+    Simulation::new(scenario, model, sampling, runs - 1)?;
     let mut first = 0;
     while first < runs {
         let last = runs.min(first.saturating_add(BATCH));

@@ -78,6 +78,19 @@ pub enum SimulateError {
     /// A Monte-Carlo of no run.
     #[error("a Monte-Carlo needs at least 1 run")]
     NoRuns,
+    /// A run whose seed, the scenario's seed + the run's index, does not
+    /// fit a u64 (it is not wrapped: run k would repeat run k − 2⁶⁴'s noise).
+    #[error(
+        "noise.seed = {seed}: run {run} has the seed {seed} + {run}, past the largest u64 (18446744073709551615); noise.seed must be at most {max} for {runs} runs",
+        runs = *run as u128 + 1,
+        max = u64::MAX - run
+    )]
+    SeedOverflow {
+        /// The scenario's seed.
+        seed: u64,
+        /// The index of the run (from 0).
+        run: u64,
+    },
     /// A Monte-Carlo of noise alone on a scenario without noise.
     #[error("the scenario has no [noise] table: there is no noise to simulate")]
     NoNoise,

@@ -70,7 +70,7 @@ pub struct NoiseCovariance {
     /// The estimated bound on the relative error of every entry, of its
     /// scale √(P_ii·P_jj) (rounding; the worst process): about 1e-14 for
     /// runs of up to 1e12 revolutions, more only for rotations of more than
-    /// ~1e20 rad in all or ~1e5 rad in one stage. Above
+    /// ~1e21 rad in all or ~5e5 rad in one step. Above
     /// [`NOISE_ACCURACY`] [`warning`](Self::warning) says so; above
     /// [`NOISE_ACCURACY_LIMIT`] the covariance is an error instead.
     pub relative_error: f64,
@@ -272,9 +272,16 @@ fn processes(noise: &Noise) -> Result<[Process; 3], NoiseError> {
 /// of the covariance compose over one super-cycle, raised to the number of
 /// super-cycles by squaring: O(segments + log cycles).
 ///
+/// The linear part of the maps is composed in double-double, so that a
+/// cycle's cancelling sums do not leave an f64 rounding for the cycles to
+/// multiply (`numeric/noise_gain.rs`): about 1e-14 of
+/// each entry's scale up to 1e12 s at 100 rad/s, and
+/// [`relative_error`](NoiseCovariance::relative_error) estimates the rest.
+///
 /// Errors: t negative or not finite; a noise value negative or not finite,
 /// or a bias instability with no correlation time; a result too large for
-/// f64 ([`NoiseError::Overflow`], naming the process).
+/// f64 ([`NoiseError::Overflow`], naming the process); an estimated error
+/// above [`NOISE_ACCURACY_LIMIT`] ([`NoiseError::Inaccurate`]).
 pub fn noise_covariance(
     platform: &Platform,
     noise: &Noise,

@@ -327,6 +327,12 @@ fn covariance_in<R: Number>(
         };
         let (map, accuracy) =
             run_map::<R>(platform, process, t, precision)?.ok_or_else(overflow)?;
+        let p = map.apply(&process.initial.map(R::from_f64));
+        let block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64());
+        if block.iter().any(|x| !x.is_finite()) {
+            return Err(overflow());
+        }
+        // After the overflow: a result that is not a number is that first.
         let estimate = accuracy.estimate(rounding::<R>());
         if estimate > NOISE_ACCURACY_LIMIT {
             return Err(NoiseError::Inaccurate {
@@ -337,11 +343,6 @@ fn covariance_in<R: Number>(
             });
         }
         relative_error = relative_error.max(estimate);
-        let p = map.apply(&process.initial.map(R::from_f64));
-        let block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64());
-        if block.iter().any(|x| !x.is_finite()) {
-            return Err(overflow());
-        }
         *slot = (block + block.transpose()) * 0.5;
     }
     Ok(NoiseCovariance {

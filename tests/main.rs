@@ -25,6 +25,7 @@ mod noise;
 mod noise_cli;
 mod noise_derivation;
 mod noise_gauss_markov;
+mod noise_precision;
 mod noise_quadrature;
 mod numeric;
 mod paper;

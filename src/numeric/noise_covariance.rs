@@ -52,8 +52,10 @@ use nalgebra::{Matrix6, Vector3};
 
 use crate::model::noise::Noise;
 use crate::model::schedule::Platform;
-use crate::numeric::noise_propagation::run_map;
-use crate::numeric::noise_segment::M9;
+use crate::numeric::dd::DoubleDouble;
+use crate::numeric::noise_propagation::{Precision, run_map};
+use crate::numeric::noise_segment::{M9, rounding};
+use crate::numeric::quadrature::Number;
 
 /// The 6×6 covariance of (ΔV(T), ΔS(T)), order ΔV x y z, ΔS x y z, in the
 /// instrument frame; units m²/s², m²/s, m².
@@ -65,12 +67,39 @@ pub struct NoiseCovariance {
     pub gauss_markov: Matrix6<f64>,
     /// From the random walk of the bias.
     pub random_walk: Matrix6<f64>,
+    /// The estimated bound on the relative error of every entry, of its
+    /// scale √(P_ii·P_jj) (rounding; the worst process): about 1e-14 for
+    /// runs of up to 1e12 revolutions, more only for rotations of more than
+    /// ~1e21 rad in all or ~5e5 rad in one step. Above
+    /// [`NOISE_ACCURACY`] [`warning`](Self::warning) says so; above
+    /// [`NOISE_ACCURACY_LIMIT`] the covariance is an error instead.
+    pub relative_error: f64,
 }
+
+/// The relative error (of each entry's scale) up to which
+/// [`NoiseCovariance::warning`] is silent: 1e-10, issue 12's target.
+pub const NOISE_ACCURACY: f64 = 1e-10;
+
+/// The estimated relative error past which [`noise_covariance`] refuses
+/// ([`NoiseError::Inaccurate`]): 1e-6, where σ would no longer have its
+/// six printed digits.
+pub const NOISE_ACCURACY_LIMIT: f64 = 1e-6;
 
 impl NoiseCovariance {
     /// The sum of the three, the processes being independent.
     pub fn total(&self) -> Matrix6<f64> {
         self.white + self.gauss_markov + self.random_walk
+    }
+
+    /// A warning when the estimated relative error is above
+    /// [`NOISE_ACCURACY`], naming it; `None` otherwise.
+    pub fn warning(&self) -> Option<String> {
+        (self.relative_error > NOISE_ACCURACY).then(|| {
+            format!(
+                "the noise covariance is accurate only to about {:.1e} of each entry's scale (sqrt(P_ii P_jj)), estimated from the rounding of its rotation, above the {NOISE_ACCURACY:e} it holds for shorter runs",
+                self.relative_error
+            )
+        })
     }
 
     /// 1σ of ΔV (m/s) and of ΔS (m) per axis, from [`total`](Self::total).
@@ -122,6 +151,23 @@ pub enum NoiseError {
         axis: char,
         /// The value given, s.
         value: f64,
+    },
+    /// A run whose covariance cannot be computed to
+    /// [`NOISE_ACCURACY_LIMIT`]: too many radians of rotation for the
+    /// rounding of the cycle map, or too many in one stage.
+    #[error(
+        "run.duration = {duration} s: the noise covariance would be accurate only to about {estimate:.1e} of each entry's scale (the rounding of {turn:.1e} rad of rotation, {largest:.1e} rad in one step), past the limit of {limit:e}; shorten the run or the stages' angles",
+        limit = NOISE_ACCURACY_LIMIT
+    )]
+    Inaccurate {
+        /// The run length, s.
+        duration: f64,
+        /// The estimated relative error.
+        estimate: f64,
+        /// The angle turned over the run, rad.
+        turn: f64,
+        /// The largest angle of one step, rad.
+        largest: f64,
     },
     /// A result too large for f64.
     #[error(
@@ -226,19 +272,50 @@ fn processes(noise: &Noise) -> Result<[Process; 3], NoiseError> {
 /// of the covariance compose over one super-cycle, raised to the number of
 /// super-cycles by squaring: O(segments + log cycles).
 ///
+/// The linear part of the maps is composed in double-double, so that a
+/// cycle's cancelling sums do not leave an f64 rounding for the cycles to
+/// multiply (`numeric/noise_gain.rs`): about 1e-14 of
+/// each entry's scale up to 1e12 s at 100 rad/s, and
+/// [`relative_error`](NoiseCovariance::relative_error) estimates the rest.
+///
 /// Errors: t negative or not finite; a noise value negative or not finite,
 /// or a bias instability with no correlation time; a result too large for
-/// f64 ([`NoiseError::Overflow`], naming the process).
+/// f64 ([`NoiseError::Overflow`], naming the process); an estimated error
+/// above [`NOISE_ACCURACY_LIMIT`] ([`NoiseError::Inaccurate`]).
 pub fn noise_covariance(
     platform: &Platform,
     noise: &Noise,
     t: f64,
+) -> Result<NoiseCovariance, NoiseError> {
+    covariance_in::<f64>(platform, noise, t, Precision::Fast)
+}
+
+/// [`noise_covariance`] with every step in double-double (the segments'
+/// full 9×9 transitions, the compositions and the squarings): the
+/// reference its accuracy is measured against, rounding about 1e-30
+/// relative, some 30 times slower. The same closed form, so an error of
+/// the formulation is not found by it: the Gauss–Legendre kernel
+/// quadrature of the tests checks that at moderate T.
+pub fn noise_covariance_reference(
+    platform: &Platform,
+    noise: &Noise,
+    t: f64,
+) -> Result<NoiseCovariance, NoiseError> {
+    covariance_in::<DoubleDouble>(platform, noise, t, Precision::Reference)
+}
+
+fn covariance_in<R: Number>(
+    platform: &Platform,
+    noise: &Noise,
+    t: f64,
+    precision: Precision,
 ) -> Result<NoiseCovariance, NoiseError> {
     if !(t.is_finite() && t >= 0.0) {
         return Err(NoiseError::Duration { value: t });
     }
     let [white, markov, walk] = processes(noise)?;
     let mut out = [Matrix6::zeros(); 3];
+    let mut relative_error: f64 = 0.0;
     for (slot, process) in out.iter_mut().zip([&white, &markov, &walk]) {
         if process.drive.amax() == 0.0 {
             continue;
@@ -248,17 +325,30 @@ pub fn noise_covariance(
             key: process.key,
             duration: t,
         };
-        let map = run_map(platform, process, t)?.ok_or_else(overflow)?;
-        let p = map.apply(&process.initial);
-        let block = p.fixed_view::<6, 6>(3, 3).into_owned();
+        let (map, accuracy) =
+            run_map::<R>(platform, process, t, precision)?.ok_or_else(overflow)?;
+        let p = map.apply(&process.initial.map(R::from_f64));
+        let block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64());
         if block.iter().any(|x| !x.is_finite()) {
             return Err(overflow());
         }
+        // After the overflow: a result that is not a number is that first.
+        let estimate = accuracy.estimate(rounding::<R>());
+        if estimate > NOISE_ACCURACY_LIMIT {
+            return Err(NoiseError::Inaccurate {
+                duration: t,
+                estimate,
+                turn: accuracy.total_turn,
+                largest: accuracy.largest_turn,
+            });
+        }
+        relative_error = relative_error.max(estimate);
         *slot = (block + block.transpose()) * 0.5;
     }
     Ok(NoiseCovariance {
         white: out[0],
         gauss_markov: out[1],
         random_walk: out[2],
+        relative_error,
     })
 }

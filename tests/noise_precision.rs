@@ -283,3 +283,46 @@ fn the_warning_and_the_refusal_fire_where_they_must() {
         paper.relative_error
     );
 }
+
+#[test]
+fn a_very_short_correlation_time_on_one_axis_leaves_the_others_exact() {
+    // Found by a hostile try: τ_y = 1e-15 s sized the Taylor step of all
+    // three axes, and σ(ΔV_x) read 1.383e-3 instead of 9.785e-4; y, the
+    // rotation axis, cannot reach the x and z entries at all. So they must
+    // equal those with σ_y = 0 (one map of two equal rates, no split), to
+    // 1e-12 of the scale (two f64 runs of the same x–z map).
+    let platform = Platform::Continuous(0.63);
+    let mut with = noise(0.0, 1.0, 0.0);
+    with.bias_instability = Vector3::new(1e-4, 5e-4, 1e-4);
+    with.correlation_time = Vector3::new(300.0, 1e-15, 300.0);
+    let mut without = with.clone();
+    without.bias_instability[1] = 0.0;
+    let a = noise_covariance(&platform, &with, 5400.0)
+        .unwrap()
+        .gauss_markov;
+    let b = noise_covariance(&platform, &without, 5400.0)
+        .unwrap()
+        .gauss_markov;
+    let xz = [0, 2, 3, 5];
+    for &i in &xz {
+        for &j in &xz {
+            let scale = (b[(i, i)] * b[(j, j)]).sqrt();
+            assert!(
+                (a[(i, j)] - b[(i, j)]).abs() <= 1e-12 * scale,
+                "({i}, {j}): {:e} vs {:e}",
+                a[(i, j)],
+                b[(i, j)]
+            );
+        }
+    }
+    // Rates 600 times apart, against the independent kernel quadrature:
+    // 1e-10 of the scale, as the quadrature tests hold the closed form.
+    let mut spread = noise(0.0, 1.0, 0.0);
+    spread.bias_instability = Vector3::new(2e-4, 5e-4, 1e-4);
+    spread.correlation_time = Vector3::new(0.5, 30.0, 300.0);
+    let closed = noise_covariance(&platform, &spread, 100.0)
+        .unwrap()
+        .gauss_markov;
+    let quadrature = crate::noise_quadrature::covariance(&platform, &spread, 100.0, 0.05);
+    assert_close(&closed, &quadrature, 1e-10, "τ = 0.5, 30, 300 s");
+}

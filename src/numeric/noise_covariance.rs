@@ -187,6 +187,7 @@ const AXES: [char; 3] = ['x', 'y', 'z'];
 
 /// One noise process: its decay 1/τ, drive W of the local state (n, q, p)
 /// and initial covariance of (n, ΔV, ΔS).
+#[derive(Clone)]
 pub(crate) struct Process {
     pub(crate) name: &'static str,
     pub(crate) key: &'static str,
@@ -260,6 +261,46 @@ fn processes(noise: &Noise) -> Result<[Process; 3], NoiseError> {
     ])
 }
 
+/// The largest ratio of two axes' decay rates 1/τ that one map may hold.
+/// The Taylor step is sized by the fastest (‖A‖h ≤ 1/2), so a much faster
+/// axis would make the slow ones take tens of extra doublings: a τ of
+/// 1e-15 s on y cost x 41 % of its σ (found by a hostile try).
+const DECAY_SPREAD: f64 = 2.0;
+
+/// `process` as one map, or, when its axes' decay rates differ by more than
+/// [`DECAY_SPREAD`], one map per axis: the axes are independent, so their
+/// covariances add, and each gets the step its own rate needs.
+fn by_decay(process: &Process) -> Vec<Process> {
+    let rates: Vec<f64> = (0..3)
+        .filter(|&i| process.drive[(i, i)] > 0.0)
+        .map(|i| process.decay[i])
+        .collect();
+    let (low, high) = rates
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(l, h), &r| (l.min(r), h.max(r)));
+    if rates.len() < 2 || high <= DECAY_SPREAD * low {
+        return vec![process.clone()];
+    }
+    (0..3)
+        .map(|i| {
+            let mut one = Process {
+                decay: Vector3::zeros(),
+                drive: M9::zeros(),
+                initial: M9::zeros(),
+                ..process.clone()
+            };
+            // The drive and start of axis i: the noise state n_i (the first
+            // three rows and columns), and for the random walk its bias.
+            for (j, k) in [(i, i), (3 + i, 3 + i), (6 + i, 6 + i)] {
+                one.drive[(j, k)] = process.drive[(j, k)];
+                one.initial[(j, k)] = process.initial[(j, k)];
+            }
+            one.decay[i] = process.decay[i];
+            one
+        })
+        .collect()
+}
+
 /// The covariance of (ΔV(t), ΔS(t)) on `platform` under `noise`, t ≥ 0 s.
 ///
 /// Noise n(t) is in the block frame and enters as C(t)ᵀn(t), C the true
@@ -316,34 +357,36 @@ fn covariance_in<R: Number>(
     let [white, markov, walk] = processes(noise)?;
     let mut out = [Matrix6::zeros(); 3];
     let mut relative_error: f64 = 0.0;
-    for (slot, process) in out.iter_mut().zip([&white, &markov, &walk]) {
-        if process.drive.amax() == 0.0 {
-            continue;
-        }
-        let overflow = || NoiseError::Overflow {
-            process: process.name,
-            key: process.key,
-            duration: t,
-        };
-        let (map, accuracy) =
-            run_map::<R>(platform, process, t, precision)?.ok_or_else(overflow)?;
-        let p = map.apply(&process.initial.map(R::from_f64));
-        let block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64());
-        if block.iter().any(|x| !x.is_finite()) {
-            return Err(overflow());
-        }
-        // After the overflow: a result that is not a number is that first.
-        let estimate = accuracy.estimate(rounding::<R>());
-        if estimate > NOISE_ACCURACY_LIMIT {
-            return Err(NoiseError::Inaccurate {
+    for (slot, whole) in out.iter_mut().zip([&white, &markov, &walk]) {
+        for process in &by_decay(whole) {
+            if process.drive.amax() == 0.0 {
+                continue;
+            }
+            let overflow = || NoiseError::Overflow {
+                process: process.name,
+                key: process.key,
                 duration: t,
-                estimate,
-                turn: accuracy.total_turn,
-                largest: accuracy.largest_turn,
-            });
+            };
+            let (map, accuracy) =
+                run_map::<R>(platform, process, t, precision)?.ok_or_else(overflow)?;
+            let p = map.apply(&process.initial.map(R::from_f64));
+            let block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64());
+            if block.iter().any(|x| !x.is_finite()) {
+                return Err(overflow());
+            }
+            // After the overflow: a result that is not a number is that first.
+            let estimate = accuracy.estimate(rounding::<R>());
+            if estimate > NOISE_ACCURACY_LIMIT {
+                return Err(NoiseError::Inaccurate {
+                    duration: t,
+                    estimate,
+                    turn: accuracy.total_turn,
+                    largest: accuracy.largest_turn,
+                });
+            }
+            relative_error = relative_error.max(estimate);
+            *slot += (block + block.transpose()) * 0.5;
         }
-        relative_error = relative_error.max(estimate);
-        *slot = (block + block.transpose()) * 0.5;
     }
     Ok(NoiseCovariance {
         white: out[0],

@@ -21,14 +21,19 @@ use rotmod::{Periods, Scenario, Variant};
 fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
     match cli.command {
         Command::Reproduce { scenario, out } => {
-            let scenario = match scenario {
-                Some(path) => Scenario::load(&path).map_err(|e| Failure::Input(e.into()))?,
-                None => Scenario::paper_experiment(),
+            let (scenario, file) = match &scenario {
+                Some(path) => (
+                    Scenario::load(path).map_err(|e| Failure::Input(e.into()))?,
+                    path.display().to_string(),
+                ),
+                None => (
+                    Scenario::paper_experiment(),
+                    "the paper's scenario".to_string(),
+                ),
             };
             if scenario.schedule.is_some() {
                 return Err(Failure::Input(anyhow::anyhow!(
-                    "{}: reproduce re-derives the paper, whose platform turns continuously (`platform.rate`); for a schedule use `rotmod schemes --scenario` and `rotmod eval`",
-                    scenario.name
+                    "{file}: [[platform.stage]]: reproduce re-derives the paper, whose platform turns continuously (`platform.rate`); for a schedule use `rotmod schemes --scenario` and `rotmod eval`"
                 )));
             }
             let started = std::time::Instant::now();

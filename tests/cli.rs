@@ -485,6 +485,11 @@ fn schedules_are_never_silently_ignored() {
         err.contains("for a schedule use `rotmod schemes --scenario`"),
         "{err}"
     );
+    // Named by its file, not its title (a hostile try).
+    assert!(
+        err.starts_with("error: scenarios/schemes/four-stage-180.toml: [[platform.stage]]"),
+        "{err}"
+    );
     // simulate runs the schedule itself, and says so.
     let (code, out, err) = rotmod(&[
         "simulate",

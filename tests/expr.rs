@@ -190,3 +190,18 @@ fn a_pi_field_past_the_limit_is_refused() {
     // Two fields whose common M is past the limit.
     assert!(show("cos(pi/200)*cos(pi/300)").contains("no common M at most 360"));
 }
+
+#[test]
+fn products_of_fine_fields_count_their_reductions() {
+    // (cos(π/180) + cos(π/90))^60: each product of two atoms of the field
+    // of M = 180 expands into up to 2·48 basis terms; counted, the power
+    // is refused at once instead of taking seconds (a hostile try).
+    let err = show("(cos(pi/180)+cos(pi/90))^60");
+    assert!(
+        err.contains("term-by-term products, past the limit"),
+        "{err}"
+    );
+    // A small field stays free: (cos(pi/4) + 1)^20 is exact.
+    assert_eq!(p("(cos(pi/4)+1)^2"), p("3/2 + 2*cos(pi/4)"));
+    assert!(show("(cos(pi/4)+1)^20").contains("cos(pi/4)"));
+}

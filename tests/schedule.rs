@@ -387,3 +387,27 @@ fn claims_with_exact_angle_atoms_are_checked_and_a_close_false_one_fails() {
         "{third}"
     );
 }
+
+#[test]
+fn a_huge_angle_is_taken_exactly_modulo_a_turn() {
+    // 1e20° (exact in f64 and in decimal) ends where 280° ends: only k mod
+    // 2M enters cos and sin; found refused as "angle = inf" by a hostile try.
+    let huge = Schedule::new(vec![stage(Axis::Y, 1e20, 10.0, 0.0, 0.0)]).unwrap();
+    let small = Schedule::new(vec![stage(Axis::Y, 280.0, 10.0, 0.0, 0.0)]).unwrap();
+    let d = derive_schedule(&huge, Model::Paper, AngleTreatment::Exact, 0.0).unwrap();
+    let e = derive_schedule(&small, Model::Paper, AngleTreatment::Exact, 0.0).unwrap();
+    assert_eq!(d.net_rotation, e.net_rotation);
+    assert_eq!(d.cycles_to_identity, e.cycles_to_identity);
+    // The rates differ (1e20° in 10 s), so the errors do.
+    assert_ne!(d.cycle_end, e.cycle_end);
+    // An angle whose decimal needs a field past 2^64 is named as written.
+    let tiny = Schedule::new(vec![stage(Axis::Y, 1e-300, 10.0, 0.0, 0.0)]).unwrap();
+    let err = derive_schedule(&tiny, Model::Paper, AngleTreatment::Exact, 0.0).unwrap_err();
+    let text = err.to_string();
+    assert!(
+        text.starts_with("platform.stage[0].angle = 1e-300: "),
+        "{text}"
+    );
+    assert!(text.contains("(here M past 2^64)"), "{text}");
+    assert!(text.contains("360/7"), "{text}");
+}

@@ -21,11 +21,27 @@ pub(crate) fn trig_text(angle: Angle, t: Trig) -> String {
         Func::Cos => "cos",
         Func::Sin => "sin",
     };
+    if let Angle::PiOver(m) = angle {
+        // In lowest terms: cos(2π/8) of the field of M = 8 reads cos(pi/4),
+        // and parses back into the field of 4, which meets 8's in claims
+        // ([`Expr::in_pi_field`]).
+        let (k, m) = lowest_terms(t.multiple, u64::from(m));
+        return match k {
+            1 => format!("{f}(pi/{m})"),
+            _ => format!("{f}({k}*pi/{m})"),
+        };
+    }
     if t.multiple == 1 {
         format!("{f}({})", angle.text())
     } else {
         format!("{f}({}*{})", t.multiple, angle.text())
     }
+}
+
+/// k/m in lowest terms.
+pub(crate) fn lowest_terms(k: u64, m: u64) -> (u64, u64) {
+    let g = num_integer::gcd(k, m).max(1);
+    (k / g, m / g)
 }
 
 /// The factors of a monomial joined by `*`; empty for 1.

@@ -140,7 +140,24 @@ pub(crate) fn within_limits(e: &Expr) -> Result<(), LimitError> {
 /// `a·b`, refused past [`MAX_TERMS`] term products or when the result
 /// leaves the limits. Both factors must be within the limits.
 pub(crate) fn checked_mul(a: &Expr, b: &Expr) -> Result<Expr, LimitError> {
-    let products = a.len().saturating_mul(b.len());
+    // A product of two cos(k*pi/M) atoms is two atoms by product-to-sum,
+    // each expanded back into the field's basis: up to 2·(its dimension)
+    // terms, so such a product counts that many (a claim of (cos(pi/180) +
+    // cos(pi/90))^60 terms took 1.8 s each, found by a hostile try).
+    let field = match (a.pi_field(), b.pi_field()) {
+        (Some(x), Some(y)) => Some(num_integer::lcm(x, y)),
+        (x, y) => x.or(y),
+    };
+    let per_product = field.map_or(1, |m| {
+        if m > crate::algebra::cyclotomic::MAX_PI_DENOMINATOR {
+            // Two fields with no common one stay apart (cheap); the parser
+            // refuses the expression at its end.
+            1
+        } else {
+            2 * (1 + crate::algebra::cyclotomic::pi_field_basis(m).len())
+        }
+    });
+    let products = a.len().saturating_mul(b.len()).saturating_mul(per_product);
     if products > MAX_TERMS {
         return Err(LimitError::Terms { products });
     }

@@ -123,8 +123,9 @@ fn at_end(s: &Signal, length: &Rational, rate: Option<&Expr>, turn: (i64, u32)) 
 }
 
 /// A shape's ΔV and ΔS at the end of a segment of the given length and
-/// turn k (in π/M): (shape, length, k, ΔV, ΔS).
-type ShapeEnd = (usize, Rational, i64, Vector3<Expr>, Vector3<Expr>);
+/// rate (which, with the length, fixes the turn): (shape, length, rate, ΔV,
+/// ΔS).
+type ShapeEnd = (usize, Rational, Option<Expr>, Vector3<Expr>, Vector3<Expr>);
 
 impl ScheduleDerivation {
     /// ΔV_seg(τ) and ΔS_seg(τ) of segment `j` from its start (the signals'
@@ -184,13 +185,10 @@ pub fn derive_schedule(
                     field,
                     max: MAX_PI_DENOMINATOR,
                 };
-                let d = half_turns
-                    .denom()
-                    .to_u64()
-                    .ok_or_else(|| too_fine(u64::MAX))?;
+                let d = half_turns.denom().to_u64().ok_or_else(|| too_fine(None))?;
                 field = num_integer::Integer::lcm(&field, &d);
                 if field > u64::from(MAX_PI_DENOMINATOR) {
-                    return Err(too_fine(field));
+                    return Err(too_fine(Some(field)));
                 }
                 let rate =
                     Expr::constant(&degrees / (&length * Rational::from_integer(180.into())))
@@ -206,15 +204,12 @@ pub fn derive_schedule(
         let turn = match turn {
             None => None,
             Some((axis, half_turns, rate)) => {
-                // A turn by k·π/M; k whole, as the rate's key in the cache of
-                // segment ends (not reduced mod 2M: the rate differs).
+                // A turn by k·π/M, only k mod 2M mattering for cos and sin
+                // (the rate keeps the whole angle): 1e20° is 280°.
                 let k = (half_turns * Rational::from_integer(m.into())).to_integer();
-                let k = k.to_i64().ok_or(ScheduleDerivationError::AngleField {
-                    stage,
-                    angle: f64::INFINITY,
-                    field: u64::from(m),
-                    max: MAX_PI_DENOMINATOR,
-                })?;
+                let period = num_bigint::BigInt::from(2 * m);
+                let k = ((k % &period) + &period) % &period;
+                let k = k.to_i64().expect("0 <= k < 2M");
                 Some((axis, k, rate))
             }
         };
@@ -265,7 +260,7 @@ pub fn derive_schedule(
             };
             let end = match ends
                 .iter()
-                .position(|(k, l, n, _, _)| *k == shape && l == length && *n == q)
+                .position(|(k, l, w, _, _)| *k == shape && l == length && *w == rate)
             {
                 Some(i) => i,
                 None => {
@@ -274,7 +269,7 @@ pub fn derive_schedule(
                     ends.push((
                         shape,
                         length.clone(),
-                        q,
+                        rate.clone(),
                         x.velocity.map(|s| at(&s)),
                         x.position.map(|s| at(&s)),
                     ));

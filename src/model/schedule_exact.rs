@@ -14,15 +14,17 @@ use crate::model::schedule_shapes::rotation;
 pub enum ScheduleDerivationError {
     /// A stage angle whose field of exact cos and sin is past the limit.
     #[error(
-        "platform.stage[{stage}].angle = {angle}: the exact forms need the stage angles to be multiples of 180/M degrees with an even M at most {max} (here M = {field}); simulate and the noise covariance take any angle"
+        "platform.stage[{stage}].angle = {}: the exact forms need the stage angles to be multiples of 180/M degrees with an even M at most {max} (here M {}); the angle is read as the exact decimal it is written as, so an angle like 360/7 = 51.4285714... (no finite decimal) cannot be exact; simulate and the noise covariance take any angle",
+        short(*angle),
+        field.map_or("past 2^64".to_string(), |m| format!("= {m}"))
     )]
     AngleField {
         /// 0-based stage index.
         stage: usize,
         /// The angle, degrees.
         angle: f64,
-        /// The least M of the schedule's angles so far.
-        field: u64,
+        /// The least M of the schedule's angles so far; `None` past u64.
+        field: Option<u64>,
         /// The limit, [`MAX_PI_DENOMINATOR`].
         max: u32,
     },
@@ -36,7 +38,8 @@ pub enum ScheduleDerivationError {
     },
     /// A super-cycle too long to derive.
     #[error(
-        "platform.stage: the cycle returns to C = I after {cycles} cycles, {segments} segments, whose exact numbers have {dimension} basis atoms each (the field of cos(k*pi/{field})): {segments} x {dimension} is more than the exact derivation's {max}; coarser stage angles shorten the super-cycle; simulate and the noise covariance take it",
+        "platform.stage: the cycle returns to C = I after {cycles} {}, {segments} segments, whose exact numbers have {dimension} basis atoms each (the field of cos(k*pi/{field})): {segments} x {dimension} is more than the exact derivation's {max}; fewer stages, or coarser angles (a shorter super-cycle, a smaller field), bring it within; simulate and the noise covariance take it",
+        if *cycles == 1 { "cycle" } else { "cycles" },
         max = MAX_SUPER_CYCLE_SEGMENTS
     )]
     SuperCycleTooLong {
@@ -69,6 +72,17 @@ pub enum ScheduleDerivationError {
         /// Its value.
         value: f64,
     },
+}
+
+/// `x` as written in a scenario, or in exponent form when that is far
+/// shorter (1e-300, not 300 digits).
+fn short(x: f64) -> String {
+    let plain = format!("{x}");
+    if plain.len() > 24 {
+        format!("{x:e}")
+    } else {
+        plain
+    }
 }
 
 /// The exact rational a decimal number stands for: `30.0` is 30, `0.63`

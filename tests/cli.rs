@@ -300,7 +300,17 @@ fn a_scenario_too_large_is_refused() {
 
 #[test]
 fn a_result_that_is_not_finite_is_an_error() {
+    // A y bias: ΔS_y = ½·Δ0y·T² overflows at T = 1e160. (Without one, as
+    // in the paper's scenario, no T² term survives and the answer is
+    // finite: a positive power of an exact 0 is 0, not 0·inf.)
     let path = scenario_file("long.toml", ("duration = 5400.0", "duration = 1e160"));
+    let text = std::fs::read_to_string(&path).unwrap().replacen(
+        "bias = [0.023, 0.0, 0.013]",
+        "bias = [0.023, 0.001, 0.013]",
+        1,
+    );
+    assert!(text.contains("0.001, 0.013]"), "{text}");
+    std::fs::write(&path, text).unwrap();
     let (code, out, err) = rotmod(&[
         "eval",
         "--scenario",
@@ -311,7 +321,7 @@ fn a_result_that_is_not_finite_is_an_error() {
     assert_eq!(code, 2, "{out}");
     assert!(out.is_empty());
     assert!(
-        err.contains("long.toml: dS_x at t = 1e160 s is NaN, not a finite number"),
+        err.contains("long.toml: dS_y at t = 1e160 s is inf, not a finite number"),
         "{err}"
     );
     assert!(
@@ -637,4 +647,39 @@ fn angles_that_are_not_quarter_turns_run_or_are_refused_by_name() {
     let (code, _, err) = rotmod(&["eval", "--scenario", path.to_str().unwrap()]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("platform.stage[0].angle = 0.1"), "{err}");
+}
+
+#[test]
+fn a_static_run_of_1e12_seconds_is_a_number() {
+    // ω = 0 and T^k past f64 in the series' higher terms made 0·inf = NaN
+    // and a false overflow refusal past 7e11 s (a hostile try): a positive
+    // power of an exact 0 is 0.
+    let dir = scratch("static12");
+    let text = std::fs::read_to_string("scenarios/tactical-grade.toml").unwrap();
+    let text = text
+        .replacen("rate = 0.6283185307179586 ", "rate = 0.0 ", 1)
+        .replacen("duration = 3600.0", "duration = 1e12", 1);
+    assert!(
+        text.contains("rate = 0.0 ") && text.contains("duration = 1e12"),
+        "{text}"
+    );
+    let path = dir.join("static.toml");
+    std::fs::write(&path, text).unwrap();
+    let (code, out, err) = rotmod(&[
+        "eval",
+        "--scenario",
+        path.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let dv = v["dV"][1].as_f64().unwrap();
+    let ds = v["dS"][1].as_f64().unwrap();
+    // Static: dS = dV·T/2 exactly in the model (a constant error), to the
+    // rounding of two evaluations, 1e-12.
+    assert!(
+        (ds - dv * 1e12 / 2.0).abs() <= 1e-12 * ds.abs(),
+        "{dv} {ds}"
+    );
 }

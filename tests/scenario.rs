@@ -297,7 +297,7 @@ fn a_noise_value_of_the_wrong_type_or_a_subnormal_tau_is_named() {
     )
     .unwrap_err();
     assert!(
-        err.starts_with("n.toml: key `noise.correlation_time` = 0.000")
+        err.starts_with("n.toml: key `noise.correlation_time` = 5e-324: ")
             && err.ends_with("too small: 1/τ is not a finite number"),
         "{err}"
     );

@@ -151,14 +151,14 @@ impl PerAxis {
             if !x.is_finite() {
                 return Err(Invalid {
                     key: name(i),
-                    value: x.to_string(),
+                    value: crate::model::schedule_exact::short(x),
                     reason: "must be a finite number",
                 });
             }
             if x < 0.0 {
                 return Err(Invalid {
                     key: name(i),
-                    value: x.to_string(),
+                    value: crate::model::schedule_exact::short(x),
                     reason: "must be >= 0",
                 });
             }
@@ -189,7 +189,7 @@ impl NoiseFile {
                             format!("noise.correlation_time[{}]", ["x", "y", "z"][i])
                         }
                     },
-                    value: tau.to_string(),
+                    value: crate::model::schedule_exact::short(tau),
                     reason: "too small: 1/τ is not a finite number",
                 });
             }

@@ -255,7 +255,7 @@ impl Scenario {
         let invalid = |key: &str, value: f64, reason: &str| ScenarioError::Invalid {
             file: file.to_string(),
             key: key.to_string(),
-            value: value.to_string(),
+            value: crate::model::schedule_exact::short(value),
             reason: reason.to_string(),
         };
         for (key, value) in &values {

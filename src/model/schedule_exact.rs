@@ -76,7 +76,7 @@ pub enum ScheduleDerivationError {
 
 /// `x` as written in a scenario, or in exponent form when that is far
 /// shorter (1e-300, not 300 digits).
-fn short(x: f64) -> String {
+pub(crate) fn short(x: f64) -> String {
     let plain = format!("{x}");
     if plain.len() > 24 {
         format!("{x:e}")

@@ -127,8 +127,15 @@ pub fn eval_direct<R: Real>(e: &Expr, value: &dyn Fn(&Var) -> Option<R>) -> Opti
     let mut sum = R::from_f64(0.0);
     for (m, c) in e.terms() {
         let mut t = R::from_rational(c);
+        let mut zero = false;
         for (v, p) in m.powers() {
-            t = t * value(v)?.powi(p);
+            let x = value(v)?;
+            // As in `Compiled::eval`: a positive power of 0 is 0.
+            zero |= p > 0 && x == R::from_f64(0.0);
+            t = t * x.powi(p);
+        }
+        if zero {
+            continue;
         }
         for (angle, atom) in m.trig() {
             let x = match angle {
@@ -203,10 +210,17 @@ impl<R: Real> Compiled<R> {
             _ => None,
         };
         let mut sum = R::from_f64(0.0);
-        for term in &self.terms {
+        'terms: for term in &self.terms {
             let mut t = term.coefficient;
             for &(i, p) in &term.powers {
-                t = t * values[i]?.powi(p);
+                let x = values[i]?;
+                // A positive power of an exact 0 makes the term 0, whatever
+                // the other factors: ω = 0 with T^30 past f64 is 0, not
+                // 0·inf = NaN (static runs past 7e11 s, a hostile try).
+                if p > 0 && x == R::from_f64(0.0) {
+                    continue 'terms;
+                }
+                t = t * x.powi(p);
             }
             for &(angle, func, k) in &term.trig {
                 let x = match angle {

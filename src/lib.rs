@@ -69,7 +69,9 @@ pub use numeric::crosscheck::{
     ANGLE_ERROR, Case, Comparison, RATE, TOLERANCE, cases, compare, tolerance, worst,
 };
 pub use numeric::dd::DoubleDouble;
-pub use numeric::evaluate::{ClosedForms, Compiled, Real, SERIES_ORDER, Stable, eval_direct};
+pub use numeric::evaluate::{
+    ClosedForms, Compiled, PHASE_EXACT_FROM, Real, SERIES_ORDER, Stable, eval_direct,
+};
 pub use numeric::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
 };

@@ -683,3 +683,22 @@ fn a_static_run_of_1e12_seconds_is_a_number() {
         "{dv} {ds}"
     );
 }
+
+#[test]
+fn a_phase_past_1e21_rad_is_warned_of() {
+    // Double-double resolves ωT to about |ωT|·1e-31 rad: past 1e21 rad the
+    // periodic parts carry more than 1e-10 rad, and eval says so.
+    for (duration, warned) in [("1e17", false), ("1e22", true)] {
+        let path = scenario_file(
+            &format!("phase{duration}.toml"),
+            ("duration = 5400.0", &format!("duration = {duration}")),
+        );
+        let (code, _, err) = rotmod(&["eval", "--scenario", path.to_str().unwrap()]);
+        assert_eq!(code, 0, "{err}");
+        assert_eq!(
+            err.contains("the phase at T, w*T = "),
+            warned,
+            "{duration}: {err}"
+        );
+    }
+}

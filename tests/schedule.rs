@@ -411,3 +411,38 @@ fn a_huge_angle_is_taken_exactly_modulo_a_turn() {
     assert!(text.contains("(here M past 2^64)"), "{text}");
     assert!(text.contains("360/7"), "{text}");
 }
+
+#[test]
+fn a_long_schedule_run_lands_in_the_right_place_of_its_cycle() {
+    // 1e17 − 80 s (a double) of 4-position indexing (P = 300 s): r = 20 s
+    // exactly, in the first dwell, where f64's t − n·P gave 16 s (an ulp
+    // of 1e17 is 16 s). With a bias on x alone ΔV_x cancels over each
+    // cycle, so ΔV_x(t) = ΔV_x(20) = 20·Δ0x exactly in the model; the two
+    // evaluations differ only by rounding (1e-12 relative).
+    let scheme = rotmod::shipped_scheme("indexing-4").unwrap();
+    let rotmod::Platform::Schedule(s) = &scheme.platform else {
+        panic!("a schedule")
+    };
+    let d = derive_schedule(s, Model::Paper, AngleTreatment::Exact, 0.0).unwrap();
+    let forms = ScheduleForms::new(&d);
+    assert_eq!(forms.period(), 300.0);
+    let only_x = |v: &Var| match v {
+        Var::Bias(Axis::X) => Some(0.01),
+        Var::Acceleration(a) => Some([0.0, 9.81, 0.0][a.index()]),
+        Var::Pi => Some(std::f64::consts::PI),
+        _ => Some(0.0),
+    };
+    let (v_long, _) = forms.eval(&only_x, 1e17 - 80.0).unwrap();
+    let (v_short, _) = forms.eval(&only_x, 20.0).unwrap();
+    let (v_96, _) = forms.eval(&only_x, 16.0).unwrap();
+    assert!(
+        (v_96[0] - v_short[0]).abs() > 1e-3 * v_short[0].abs(),
+        "the check can fail"
+    );
+    assert!(
+        (v_long[0] - v_short[0]).abs() <= 1e-12 * v_short[0].abs(),
+        "{} vs {}",
+        v_long[0],
+        v_short[0]
+    );
+}

@@ -108,6 +108,16 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
         .as_ref()
         .map_or(scenario.rate, PlatformForms::scan_rate);
     let scan_periods = scan_rate * scenario.duration / std::f64::consts::TAU;
+    // The phase of the fastest turn at T is resolved to about |ωT|·1e-31
+    // rad (double-double; `rotmod::PHASE_EXACT_FROM`): past 1e21 rad, said.
+    let phase = scan_rate * scenario.duration;
+    if phase > 1e21 {
+        super::output::note(&format!(
+            "warning: {}: the phase at T, w*T = {phase:.3e} rad, is resolved to about {:.1e} rad: the periodic parts of the values at T carry that error",
+            path.display(),
+            phase * 1e-31
+        ));
+    }
     let at_end = all(scenario.duration);
     let dv = [at_end[0], at_end[1], at_end[2]];
     let ds = [at_end[3], at_end[4], at_end[5]];

@@ -99,6 +99,19 @@ impl DoubleDouble {
         }
     }
 
+    /// `x` reduced modulo 2π into (−π, π], in double-double: the f64 phase
+    /// of a long run (ωT = 6e16 rad has an f64 ulp of 8 rad) read exactly
+    /// from the product of two doubles.
+    pub fn reduced_turn(self) -> DoubleDouble {
+        let k = (self / DoubleDouble::tau()).round();
+        self - k * DoubleDouble::tau()
+    }
+
+    /// The leading part, the f64 nearest the value.
+    pub fn leading(self) -> f64 {
+        self.hi
+    }
+
     /// Square root by one Newton step from the `f64` root; 0 when `hi` ≤ 0.
     pub fn sqrt(self) -> DoubleDouble {
         if self.hi <= 0.0 {
@@ -290,5 +303,39 @@ mod tests {
         assert!((third * d(3.0) - d(1.0)).abs().to_f64() < 1e-31);
         let root = d(2.0).sqrt();
         assert!((root * root - d(2.0)).abs().to_f64() < 1e-31);
+    }
+}
+
+#[cfg(test)]
+mod phase_tests {
+    use crate::numeric::evaluate::Real;
+
+    #[test]
+    fn the_phase_of_a_long_run_is_that_of_the_exact_product() {
+        // mpmath at 60 digits: (0.63 · 1e17) mod 2π and (3 · 0.63 · 1e21)
+        // mod 2π of the doubles as given. The f64 product has an ulp of
+        // 8 rad at 6.3e16; double-double's 2π leaves about |x|·2^-104
+        // (its 106 bits, the product's rounding): |x|·1e-31 bounds it.
+        let cases = [
+            (0.63, 1e17, 1.0, 1.408_179_134_495_840_3),
+            (0.63, 1e21, 3.0, -2.763_970_600_331_411_3),
+        ];
+        for (w, t, k, want) in cases {
+            let got = <f64 as Real>::phase(w, t, k);
+            let tolerance = (w * t * k).abs() * 1e-31;
+            assert!(
+                (got - want).abs() < tolerance,
+                "{w}·{t}·{k}: {got} vs {want}"
+            );
+            // The plain product is far off: the check can fail.
+            assert!(
+                ((w * t * k).rem_euclid(std::f64::consts::TAU)
+                    - want.rem_euclid(std::f64::consts::TAU))
+                .abs()
+                    > 1e-3
+            );
+        }
+        // Below 2^20 rad, the plain product, bit for bit.
+        assert_eq!(<f64 as Real>::phase(0.63, 5400.0, 2.0), 0.63 * 5400.0 * 2.0);
     }
 }

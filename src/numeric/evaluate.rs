@@ -51,6 +51,11 @@ pub trait Real:
     fn to_f64(self) -> f64;
     /// π in this type.
     fn pi() -> Self;
+    /// An argument equal to k·w·t modulo 2π, for cos and sin of a long run:
+    /// the plain product by default.
+    fn phase(w: Self, t: Self, k: Self) -> Self {
+        w * t * k
+    }
 
     /// Absolute value.
     fn abs(self) -> Self {
@@ -91,6 +96,18 @@ impl Real for f64 {
     fn pi() -> f64 {
         std::f64::consts::PI
     }
+    /// Past |kwt| = 2^20 rad, where the f64 product's rounding passes
+    /// 1e-10 rad, the product of the doubles is formed and reduced mod 2π
+    /// in double-double (error about |kwt|·1e-32 rad); below, the plain
+    /// product, so results there are unchanged bit for bit.
+    fn phase(w: f64, t: f64, k: f64) -> f64 {
+        let x = w * t * k;
+        if x.abs() <= PHASE_EXACT_FROM {
+            return x;
+        }
+        let dd = crate::numeric::dd::DoubleDouble::from;
+        (dd(w) * dd(t) * dd(k)).reduced_turn().leading()
+    }
     fn to_f64(self) -> f64 {
         self
     }
@@ -105,6 +122,10 @@ impl Real for f64 {
 fn multiple_f64(m: u64) -> f64 {
     m as f64
 }
+
+/// The |ωT| past which f64 evaluation reduces the phase in double-double
+/// ([`Real::phase`]): 2^20 rad.
+pub const PHASE_EXACT_FROM: f64 = 1_048_576.0;
 
 /// The value of the atom `func(k·π/M)`: its argument is at most π/2 in the
 /// basis, so cos and sin are accurate to their last digit.
@@ -138,14 +159,15 @@ pub fn eval_direct<R: Real>(e: &Expr, value: &dyn Fn(&Var) -> Option<R>) -> Opti
             continue;
         }
         for (angle, atom) in m.trig() {
+            let k = R::from_f64(multiple_f64(atom.multiple));
             let x = match angle {
-                Angle::RateTime => value(&Var::Rate)? * value(&Var::Time)?,
-                Angle::AngleError => value(&Var::AngleError)?,
+                Angle::RateTime => R::phase(value(&Var::Rate)?, value(&Var::Time)?, k),
+                Angle::AngleError => value(&Var::AngleError)? * k,
                 Angle::PiOver(_) => {
                     t = t * pi_atom(angle, atom);
                     continue;
                 }
-            } * R::from_f64(multiple_f64(atom.multiple));
+            };
             t = t * match atom.func {
                 Func::Cos => x.cos(),
                 Func::Sin => x.sin(),
@@ -224,10 +246,13 @@ impl<R: Real> Compiled<R> {
             }
             for &(angle, func, k) in &term.trig {
                 let x = match angle {
-                    Angle::RateTime => rate_time?,
-                    Angle::AngleError => values[2]?,
+                    Angle::RateTime => {
+                        rate_time?;
+                        R::phase(values[0]?, values[1]?, k)
+                    }
+                    Angle::AngleError => values[2]? * k,
                     Angle::PiOver(_) => unreachable!("folded into the coefficient"),
-                } * k;
+                };
                 t = t * match func {
                     Func::Cos => x.cos(),
                     Func::Sin => x.sin(),

@@ -132,8 +132,20 @@ impl ScheduleForms {
     /// The segment holding t: N whole super-cycles, the remainder r, the
     /// segment's index and its local time τ.
     fn locate(&self, t: f64) -> (f64, f64, usize, f64) {
-        let n = (t / self.period).floor();
-        let r = (t - n * self.period).clamp(0.0, self.period);
+        let mut n = (t / self.period).floor();
+        // t − n·P in double-double: in f64 the product's rounding is an
+        // ulp of t (16 s at 1e17 s), here an ulp of r.
+        let dd = crate::numeric::dd::DoubleDouble::from;
+        let mut r = (dd(t) - dd(n) * dd(self.period)).leading();
+        // The quotient's rounding can leave r one period off.
+        if r < 0.0 {
+            n -= 1.0;
+            r += self.period;
+        } else if r >= self.period {
+            n += 1.0;
+            r -= self.period;
+        }
+        let r = r.clamp(0.0, self.period);
         let j = self
             .segments
             .partition_point(|s| s.start <= r)

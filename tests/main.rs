@@ -24,6 +24,7 @@ mod layers;
 mod noise;
 mod noise_cli;
 mod noise_derivation;
+mod noise_exact;
 mod noise_gauss_markov;
 mod noise_precision;
 mod noise_quadrature;

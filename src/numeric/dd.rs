@@ -99,6 +99,35 @@ impl DoubleDouble {
         }
     }
 
+    /// e^x: the argument scaled by 2⁻ˢ to |r| ≤ 1/2, 28 Taylor terms
+    /// (2⁻²⁸/28! < 1e-37), squared s times (s ≤ 11 in range: each squaring
+    /// doubles the relative rounding, 2ˢ·1e-32 ≤ 3e-29);
+    /// 0 below −745 and ∞ above 709.8, where f64's own exp gives them.
+    pub fn exp(self) -> DoubleDouble {
+        if self.hi < -745.2 {
+            return DoubleDouble::default();
+        }
+        if self.hi > 709.8 {
+            return DoubleDouble::from(f64::INFINITY);
+        }
+        let magnitude = self.hi.abs();
+        let s = if magnitude > 0.0 {
+            (magnitude.log2().ceil() as i32 + 1).max(0)
+        } else {
+            0
+        };
+        let r = self * DoubleDouble::from(0.5f64.powi(s));
+        let (mut sum, mut term) = (DoubleDouble::from(1.0), DoubleDouble::from(1.0));
+        for k in 1..=28 {
+            term = term * r / DoubleDouble::from(k as f64);
+            sum += term;
+        }
+        for _ in 0..s {
+            sum = sum * sum;
+        }
+        sum
+    }
+
     /// Square root by one Newton step from the `f64` root; 0 when `hi` ≤ 0.
     pub fn sqrt(self) -> DoubleDouble {
         if self.hi <= 0.0 {
@@ -290,5 +319,26 @@ mod tests {
         assert!((third * d(3.0) - d(1.0)).abs().to_f64() < 1e-31);
         let root = d(2.0).sqrt();
         assert!((root * root - d(2.0)).abs().to_f64() < 1e-31);
+    }
+
+    /// e¹ to 1e-31 (mpmath: 2.718281828459045 + 1.4456468917292502e-16; two
+    /// squarings of 1e-32), e^a·e^{−a} = 1 to 1e-28 (9 squarings at
+    /// |a| = 300: 2⁹·1.2e-32 each side; past ~600 the low part of e^{−a} is
+    /// subnormal and this is no longer double-double), and the ends: 0 below −745.2,
+    /// ∞ above 709.8.
+    #[test]
+    fn exp_is_correct_to_double_double() {
+        let e = DoubleDouble::new(std::f64::consts::E, 1.445_646_891_729_250_2e-16);
+        let off = (d(1.0).exp() - e).abs().to_f64();
+        assert!(off < 1e-31, "{off:e}");
+        for a in [1e-20, 0.3, 3.7, -42.0, 300.0] {
+            let one = d(a).exp() * d(-a).exp();
+            let off = (one - d(1.0)).abs().to_f64();
+            assert!(off < 1e-28, "{a}: {off:e}");
+        }
+        assert_eq!(d(-1e-20).exp().lo, -1e-20);
+        assert_eq!(d(-800.0).exp().to_f64(), 0.0);
+        assert!(d(710.0).exp().to_f64().is_infinite());
+        assert_eq!(d(0.0).exp().to_f64(), 1.0);
     }
 }

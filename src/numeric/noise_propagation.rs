@@ -12,7 +12,7 @@ use crate::numeric::dd::DoubleDouble;
 use crate::numeric::evaluate::Real;
 use crate::numeric::noise_covariance::{NoiseError, Process};
 use crate::numeric::noise_gain::Gain;
-use crate::numeric::noise_segment::{M9, drift, noise_columns, transition};
+use crate::numeric::noise_segment::{M9, noise_columns, transition};
 use crate::numeric::orientation::rotation_about;
 use crate::numeric::quadrature::Number;
 use crate::numeric::schedule_orientation::{MAX_CYCLES, ScheduleOrientation, matrix_power};
@@ -168,8 +168,8 @@ impl<R: Number> Cache<'_, R> {
         let drive = self.process.drive.map(R::from_f64);
         match self.precision {
             Precision::Fast => {
-                let a = drift(&self.process.decay.map(R::from_f64), axis, to::<R>(rate));
-                let (_, q) = transition(&a, &drive, to::<R>(length))?;
+                let decay = self.process.decay.map(R::from_f64);
+                let (_, q) = transition(&decay, axis, to::<R>(rate), &drive, to::<R>(length))?;
                 // White noise never reaches n (no drive, no start): its n
                 // columns multiply exact zeros, whatever they are.
                 let p = self.process;
@@ -187,8 +187,9 @@ impl<R: Number> Cache<'_, R> {
                 Some((columns, q))
             }
             Precision::Reference => {
-                let a = drift(&self.process.decay.map(D::from), axis, rate);
-                let (phi, q) = transition(&a, &self.process.drive.map(D::from), length)?;
+                let decay = self.process.decay.map(D::from);
+                let drive = self.process.drive.map(D::from);
+                let (phi, q) = transition(&decay, axis, rate, &drive, length)?;
                 let e = Vector3::from_fn(|i, _| phi[(i, i)]);
                 let columns = (
                     e,

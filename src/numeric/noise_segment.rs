@@ -28,6 +28,7 @@ use nalgebra::{Matrix3, SMatrix, Vector3};
 use crate::algebra::symbol::Axis;
 use crate::numeric::dd::DoubleDouble;
 use crate::numeric::evaluate::Real;
+use crate::numeric::orientation::rotation_about;
 use crate::numeric::quadrature::Number;
 use num_traits::One;
 
@@ -101,22 +102,55 @@ fn halvings(norm: f64, length: f64) -> u32 {
     doublings
 }
 
-/// (Φ, Q) of dX = AX du + dW, E dW dWᵀ = W du, over `length` ≥ 0 s.
-/// `None` when ‖A‖·length is not finite.
-pub(crate) fn transition<R: Number>(a: &M9<R>, w: &M9<R>, length: R) -> Option<(M9<R>, M9<R>)> {
-    let scale = norm_inf(a) * length.to_f64();
+/// (Φ, Q) of dX = AX du + dW, E dW dWᵀ = W du, over `length` ≥ 0 s, A the
+/// [`drift`] of `decay`, `axis` and `rate`. `None` when ‖A‖·length is not
+/// finite.
+///
+/// The blocks of Φ that are near I at every level, E = e^{−Dh} and the
+/// rotation R = e^{ωS_a h} (with Φ_pq = h·R), are set from their closed
+/// forms after each doubling rather than squared: squaring carries a
+/// perturbation of a near-identity matrix twice into the next level, so
+/// over j levels the rounding of R's cosine (lost entirely while
+/// (ωh)² < eps) grew to about θ·√eps, θ the angle of the segment, and E's
+/// to 2ʲ·eps: 4e-8 of Q for a Gauss–Markov τ ≤ 1e-8 s on a turn, for
+/// ω = 1e-8 rad/s, and 1e-8 for a static τ = 1e9 s at 1e11 s (a hostile
+/// try). The n columns Φ_qn, Φ_pn double stably (R·Φ_qn + Φ_qn·E, E ≤ 1).
+pub(crate) fn transition<R: Number>(
+    decay: &Vector3<R>,
+    axis: Axis,
+    rate: R,
+    w: &M9<R>,
+    length: R,
+) -> Option<(M9<R>, M9<R>)> {
+    let a = drift(decay, axis, rate);
+    let scale = norm_inf(&a) * length.to_f64();
     if !scale.is_finite() {
         return None;
     }
-    let doublings = halvings(norm_inf(a), length.to_f64());
-    let h = length * R::from_f64(0.5f64.powi(doublings as i32));
-    let (mut phi, mut q) = taylor_step(a, w, h);
+    let doublings = halvings(norm_inf(&a), length.to_f64());
+    let mut h = length * R::from_f64(0.5f64.powi(doublings as i32));
+    let (mut phi, mut q) = taylor_step(&a, w, h);
+    exact_blocks(&mut phi, decay, axis, rate, h);
     for _ in 0..doublings {
         q += phi * q * phi.transpose();
         phi = phi * phi;
+        h = h + h;
+        exact_blocks(&mut phi, decay, axis, rate, h);
     }
     let half = R::from_f64(0.5);
     Some((phi, (q + q.transpose()) * half))
+}
+
+/// Sets E = e^{−Dh}, R = R_a(ωh) and Φ_pq = h·R in `phi`, see [`transition`].
+fn exact_blocks<R: Number>(phi: &mut M9<R>, decay: &Vector3<R>, axis: Axis, rate: R, h: R) {
+    for i in 0..3 {
+        phi[(i, i)] = (-decay[i] * h).exp();
+    }
+    let (c, s) = (rate * h).cos_sin();
+    let r = rotation_about(axis, c, s);
+    phi.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
+    phi.fixed_view_mut::<3, 3>(6, 6).copy_from(&r);
+    phi.fixed_view_mut::<3, 3>(6, 3).copy_from(&(r * h));
 }
 
 /// Φ(h), Q(h) by their Taylor series, for ‖A‖∞·h ≤ 1/2.
@@ -277,7 +311,6 @@ pub(crate) fn noise_columns(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::numeric::orientation::rotation_about;
 
     /// The q-block of Φ is R_a(ωL): the skew matrices turn the right way.
     /// Tolerance 1e-13: ωL = 30 rad takes 7 doublings, each doubling the
@@ -285,8 +318,7 @@ mod tests {
     #[test]
     fn the_rotation_block_is_the_rotation() {
         for axis in [Axis::X, Axis::Y, Axis::Z] {
-            let a = drift(&Vector3::zeros(), axis, 0.3);
-            let (phi, _) = transition(&a, &M9::zeros(), 100.0).unwrap();
+            let (phi, _) = transition(&Vector3::zeros(), axis, 0.3, &M9::zeros(), 100.0).unwrap();
             let r = rotation_about(axis, 30.0_f64.cos(), 30.0_f64.sin());
             let block = phi.fixed_view::<3, 3>(3, 3).into_owned();
             assert!((block - r).amax() < 1e-13, "{axis:?}: {block} vs {r}");
@@ -300,12 +332,11 @@ mod tests {
     fn the_gauss_markov_bias_stays_stationary() {
         let tau = 7.0;
         let sigma2 = 4.0;
-        let a = drift(&Vector3::repeat(1.0 / tau), Axis::Y, 0.0);
         let mut w = M9::zeros();
         for i in 0..3 {
             w[(i, i)] = 2.0 * sigma2 / tau;
         }
-        let (phi, q) = transition(&a, &w, 1e4).unwrap();
+        let (phi, q) = transition(&Vector3::repeat(1.0 / tau), Axis::Y, 0.0, &w, 1e4).unwrap();
         assert!((phi[(0, 0)] - (-1e4 / tau).exp()).abs() < 1e-300);
         let n = phi[(0, 0)] * sigma2 * phi[(0, 0)] + q[(0, 0)];
         assert!((n - sigma2).abs() < 1e-13 * sigma2, "{n}");
@@ -323,8 +354,7 @@ mod tests {
                 (0.01, 0.0, 30.0),
             ] {
                 let d = Vector3::new(decay, 2.0 * decay, 0.5 * decay);
-                let a = drift(&d, axis, rate);
-                let (phi, _) = transition(&a, &M9::zeros(), length).unwrap();
+                let (phi, _) = transition(&d, axis, rate, &M9::zeros(), length).unwrap();
                 let (e, q, p) = noise_columns(
                     &d,
                     axis,
@@ -347,7 +377,7 @@ mod tests {
 
     #[test]
     fn an_infinite_length_is_refused() {
-        let a = drift(&Vector3::zeros(), Axis::Y, 1.0);
-        assert!(transition(&a, &M9::zeros(), f64::INFINITY).is_none());
+        let infinite = transition(&Vector3::zeros(), Axis::Y, 1.0, &M9::zeros(), f64::INFINITY);
+        assert!(infinite.is_none());
     }
 }

@@ -48,11 +48,18 @@ pub trait Number:
     fn cos_sin(self) -> (Self, Self) {
         (self.cos(), self.sin())
     }
+
+    /// e^x, to the type's relative rounding.
+    fn exp(self) -> Self;
 }
 
 impl Number for f64 {
     fn tau() -> f64 {
         std::f64::consts::TAU
+    }
+
+    fn exp(self) -> f64 {
+        f64::exp(self)
     }
 }
 
@@ -63,6 +70,10 @@ impl Number for crate::numeric::dd::DoubleDouble {
 
     fn cos_sin(self) -> (Self, Self) {
         crate::numeric::dd::DoubleDouble::cos_sin(self)
+    }
+
+    fn exp(self) -> Self {
+        crate::numeric::dd::DoubleDouble::exp(self)
     }
 }
 

@@ -1,0 +1,216 @@
+//! The closed-form noise covariance against exact references where the
+//! f64 method lost digits without a warning (found by a hostile try):
+//! a Gauss–Markov bias of very short τ on a turning segment, slow rotation
+//! (ωh below √eps per Taylor step), static Gauss–Markov at large T and τ,
+//! and τ so short that 1/τ overflows the step. The references are
+//! closed forms free of cancellation at these arguments, evaluated in f64
+//! (a few ulps): white noise equal on x and z does not see a rotation
+//! about y, Var ΔV = N²T, Cov(ΔV, ΔS) = N²T²/2, Var ΔS = N²T³/3; the
+//! Gauss–Markov bias 2σ²τ²(T/τ − 1 + e^{−T/τ}), with 1/τ → 1/τ − iω (real
+//! part) under rotation; the random walk 2K²(ωT − sin ωT)/ω³.
+
+use nalgebra::{Matrix6, Vector3};
+use rotmod::{Noise, Platform, noise_covariance};
+
+fn noise(vrw: f64, sigma: f64, tau: f64, k: f64) -> Noise {
+    Noise {
+        velocity_random_walk: Vector3::repeat(vrw),
+        bias_instability: Vector3::repeat(sigma),
+        correlation_time: Vector3::repeat(tau),
+        bias_random_walk: Vector3::repeat(k),
+        seed: 1,
+    }
+}
+
+/// White noise of density n2 on x (and z), any rotation about y: entries
+/// (ΔV_x, ΔV_x), (ΔV_x, ΔS_x), (ΔS_x, ΔS_x).
+fn white(n2: f64, t: f64) -> [(usize, usize, f64); 3] {
+    [
+        (0, 0, n2 * t),
+        (0, 3, n2 * t * t / 2.0),
+        (3, 3, n2 * t * t * t / 3.0),
+    ]
+}
+
+/// Var ΔV_x of a Gauss–Markov bias rotating about y at ω (0: static):
+/// 2σ²·Re(T/z − (1 − e^{−zT})/z²), z = 1/τ − iω, written as
+/// 2σ²·(T·Re(1/z) − Re(1/z²) + Re(e^{−zT}/z²)) in τ, with 1/z = τ/(1 − iωτ),
+/// so that no 1/τ is formed (τ = 1e-300 stays finite).
+fn gauss_markov(sigma: f64, tau: f64, omega: f64, t: f64) -> f64 {
+    let w = omega * tau;
+    let m = 1.0 + w * w;
+    let re_inv = tau / m;
+    let (re_inv2, im_inv2) = (
+        tau * tau * (1.0 - w * w) / (m * m),
+        tau * tau * 2.0 * w / (m * m),
+    );
+    let (s, c) = (omega * t).sin_cos();
+    let decay = (-(t / tau)).exp();
+    // T/τ − 1 + e^{−T/τ} static: T·τ + τ²·expm1(−T/τ), no cancellation.
+    if omega == 0.0 {
+        return 2.0 * sigma * sigma * (t * tau + tau * tau * (-(t / tau)).exp_m1());
+    }
+    2.0 * sigma * sigma * (t * re_inv - re_inv2 + decay * (c * re_inv2 - s * im_inv2))
+}
+
+/// The relative error of each listed entry of `p`, of its scale from the
+/// exact diagonal, √(exact_ii·exact_jj).
+fn off(p: &Matrix6<f64>, listed: &[(usize, usize, f64)]) -> f64 {
+    let diag = |i: usize| {
+        listed
+            .iter()
+            .find(|&&(a, b, _)| a == i && b == i)
+            .map_or(p[(i, i)], |e| e.2)
+    };
+    listed
+        .iter()
+        .map(|&(i, j, exact)| (p[(i, j)] - exact).abs() / (diag(i).sqrt() * diag(j).sqrt()))
+        .fold(0.0, f64::max)
+}
+
+type Case = (
+    u32,
+    &'static str,
+    Platform,
+    Noise,
+    f64,
+    Vec<(usize, usize, f64)>,
+);
+
+fn cases() -> Vec<Case> {
+    let vrw = 0.06;
+    let n2 = (vrw / 60.0) * (vrw / 60.0);
+    let (sigma, k) = (5e-4, 1e-6);
+    let mut out: Vec<Case> = Vec::new();
+    // 1. Short τ on a turning segment.
+    for tau in [1e-15, 1e-100, 1e-8, 1e-6, 1e-4] {
+        out.push((
+            1,
+            "Gauss-Markov, short tau, 0.63 rad/s",
+            Platform::Continuous(0.63),
+            noise(0.0, sigma, tau, 0.0),
+            5400.0,
+            vec![(0, 0, gauss_markov(sigma, tau, 0.63, 5400.0))],
+        ));
+    }
+    out.push((
+        1,
+        "Gauss-Markov tau 1e-15, 100 rad/s, 1e9 s",
+        Platform::Continuous(100.0),
+        noise(0.0, sigma, 1e-15, 0.0),
+        1e9,
+        vec![(0, 0, gauss_markov(sigma, 1e-15, 100.0, 1e9))],
+    ));
+    // 2. Slow rotation.
+    for (omega, t) in [(1e-8, 1e9), (1e-10, 1e12), (1e-6, 1e9), (1e-3, 5400.0)] {
+        out.push((
+            2,
+            "white, slow rotation",
+            Platform::Continuous(omega),
+            noise(vrw, 0.0, 0.0, 0.0),
+            t,
+            white(n2, t).to_vec(),
+        ));
+    }
+    let (omega, t) = (1e-9, 1e11);
+    let x = omega * t;
+    out.push((
+        2,
+        "random walk, slow rotation",
+        Platform::Continuous(omega),
+        noise(0.0, 0.0, 0.0, k),
+        t,
+        vec![(0, 0, 2.0 * k * k * (x - x.sin()) / omega.powi(3))],
+    ));
+    out.push((
+        2,
+        "Gauss-Markov tau 300, slow rotation",
+        Platform::Continuous(1e-6),
+        noise(0.0, sigma, 300.0, 0.0),
+        1e9,
+        vec![(0, 0, gauss_markov(sigma, 300.0, 1e-6, 1e9))],
+    ));
+    // 3. Static Gauss–Markov, large T and τ.
+    for (t, tau) in [(1e11, 1e9), (1e9, 1e9), (1e9, 1e6), (5400.0, 300.0)] {
+        out.push((
+            3,
+            "Gauss-Markov, static",
+            Platform::Continuous(0.0),
+            noise(0.0, sigma, tau, 0.0),
+            t,
+            vec![(0, 0, gauss_markov(sigma, tau, 0.0, t))],
+        ));
+    }
+    // 4. τ whose 1/τ overflows a step.
+    for (tau, t) in [(1e-200, 5400.0), (1e-300, 1e9), (1e-300, 5400.0)] {
+        for omega in [0.0, 0.63] {
+            out.push((
+                4,
+                "Gauss-Markov, tiny tau",
+                Platform::Continuous(omega),
+                noise(0.0, sigma, tau, 0.0),
+                t,
+                vec![(0, 0, 2.0 * sigma * sigma * tau * t)],
+            ));
+        }
+    }
+    out
+}
+
+/// The figures of the report (not a check):
+/// `cargo test --release measure_exact -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn measure_exact() {
+    for (item, label, platform, noise, t, listed) in cases() {
+        match noise_covariance(&platform, &noise, t) {
+            Ok(c) => println!(
+                "{item} {label:40} {platform:?} tau {:e} T {t:e}: {:.2e} (estimate {:.1e})",
+                noise.correlation_time.x,
+                off(&c.total(), &listed),
+                c.relative_error
+            ),
+            Err(e) => println!("{item} {label:40} {platform:?} T {t:e}: {e}"),
+        }
+    }
+}
+
+/// Every case of `item` to `tolerance` of the exact entry's scale, and no
+/// warning (the estimate stays below 1e-10 where the answer is right).
+fn check(item: u32, tolerance: f64) {
+    for (_, label, platform, noise, t, listed) in cases().into_iter().filter(|c| c.0 == item) {
+        let tau = noise.correlation_time.x;
+        let c = noise_covariance(&platform, &noise, t)
+            .unwrap_or_else(|e| panic!("{label} {platform:?} tau {tau:e} T {t:e}: {e}"));
+        let error = off(&c.total(), &listed);
+        assert!(
+            error <= tolerance && c.warning().is_none(),
+            "{label} {platform:?} tau {tau:e} T {t:e}: {error:.2e} > {tolerance:e} ({:?})",
+            c.warning()
+        );
+    }
+}
+
+/// Item 1: a Gauss–Markov τ of 1e-4 to 1e-100 s on a turn was off by up to
+/// 4.1e-8 (the rotation block's cosine lost while (ωh)² < eps, squared up
+/// over the levels), now ≤ 6e-16. Tolerance 1e-14: a few ulps of the
+/// reference and ~log₂(L/h) ≤ 60 roundings of the doublings' sums.
+#[test]
+fn a_short_correlation_time_on_a_turn_is_exact() {
+    check(1, 1e-14);
+}
+
+/// Item 2: slow rotation (ω = 1e-10..1e-3 rad/s), white, random walk and
+/// Gauss–Markov, was off by up to 5.1e-8, now ≤ 3.2e-16. Tolerance 1e-14
+/// as above.
+#[test]
+fn a_slow_rotation_is_exact() {
+    check(2, 1e-14);
+}
+
+/// Item 3: a static Gauss–Markov bias at large T and τ (e^{−h/τ} squared 37
+/// times) was off by up to 1.2e-8, now ≤ 1e-15. Tolerance 1e-14 as above.
+#[test]
+fn a_static_gauss_markov_bias_at_large_t_and_tau_is_exact() {
+    check(3, 1e-14);
+}

@@ -10,7 +10,7 @@
 //! part) under rotation; the random walk 2K²(ωT − sin ωT)/ω³.
 
 use nalgebra::{Matrix6, Vector3};
-use rotmod::{Noise, Platform, noise_covariance};
+use rotmod::{Noise, NoiseError, Platform, noise_covariance, shipped_scheme};
 
 fn noise(vrw: f64, sigma: f64, tau: f64, k: f64) -> Noise {
     Noise {
@@ -101,6 +101,22 @@ fn cases() -> Vec<Case> {
         1e9,
         vec![(0, 0, gauss_markov(sigma, 1e-15, 100.0, 1e9))],
     ));
+    // A schedule: equal axes make the Gauss–Markov bias isotropic, and for
+    // ωτ ≪ 1 its covariance is the static one on every axis (to (ωτ)²).
+    let dual = shipped_scheme("dual-axis-16")
+        .expect("a shipped scheme")
+        .platform;
+    for (item, tau) in [(1, 1e-10), (4, 1e-15), (4, 1e-250)] {
+        let v = gauss_markov(sigma, tau, 0.0, 5400.0);
+        out.push((
+            item,
+            "Gauss-Markov, isotropic, dual-axis-16",
+            dual.clone(),
+            noise(0.0, sigma, tau, 0.0),
+            5400.0,
+            vec![(0, 0, v), (1, 1, v), (2, 2, v)],
+        ));
+    }
     // 2. Slow rotation.
     for (omega, t) in [(1e-8, 1e9), (1e-10, 1e12), (1e-6, 1e9), (1e-3, 5400.0)] {
         out.push((
@@ -142,7 +158,14 @@ fn cases() -> Vec<Case> {
         ));
     }
     // 4. τ whose 1/τ overflows a step.
-    for (tau, t) in [(1e-200, 5400.0), (1e-300, 1e9), (1e-300, 5400.0)] {
+    // Either side of the switch to white noise at τ = t/1e17 (5.4e-14 s).
+    for (tau, t) in [
+        (1e-200, 5400.0),
+        (1e-300, 1e9),
+        (1e-300, 5400.0),
+        (1e-13, 5400.0),
+        (1e-14, 5400.0),
+    ] {
         for omega in [0.0, 0.63] {
             out.push((
                 4,
@@ -150,7 +173,7 @@ fn cases() -> Vec<Case> {
                 Platform::Continuous(omega),
                 noise(0.0, sigma, tau, 0.0),
                 t,
-                vec![(0, 0, 2.0 * sigma * sigma * tau * t)],
+                vec![(0, 0, gauss_markov(sigma, tau, omega, t))],
             ));
         }
     }
@@ -163,14 +186,19 @@ fn cases() -> Vec<Case> {
 #[ignore]
 fn measure_exact() {
     for (item, label, platform, noise, t, listed) in cases() {
-        match noise_covariance(&platform, &noise, t) {
+        let result = noise_covariance(&platform, &noise, t);
+        let platform = match platform {
+            Platform::Continuous(rate) => format!("{rate} rad/s"),
+            Platform::Schedule(_) => "schedule".to_string(),
+        };
+        match result {
             Ok(c) => println!(
-                "{item} {label:40} {platform:?} tau {:e} T {t:e}: {:.2e} (estimate {:.1e})",
+                "{item} {label:40} {platform} tau {:e} T {t:e}: {:.2e} (estimate {:.1e})",
                 noise.correlation_time.x,
                 off(&c.total(), &listed),
                 c.relative_error
             ),
-            Err(e) => println!("{item} {label:40} {platform:?} T {t:e}: {e}"),
+            Err(e) => println!("{item} {label:40} {platform} T {t:e}: {e}"),
         }
     }
 }
@@ -213,4 +241,34 @@ fn a_slow_rotation_is_exact() {
 #[test]
 fn a_static_gauss_markov_bias_at_large_t_and_tau_is_exact() {
     check(3, 1e-14);
+}
+
+/// Item 4: τ = 1e-200 s gave a variance of exactly 0 (the step's ΔS block
+/// underflowed), τ = 1e-300 s at 1e9 s a false overflow; now white noise of
+/// density 2σ²τ past 1e17 τ, and either side of that switch (τ = 1e-13,
+/// 1e-14 s at 5400 s) and on a schedule within 1e-14 of the exact
+/// covariance (the white form's own error is below 3e-17).
+#[test]
+fn a_tiny_correlation_time_is_white_noise() {
+    check(4, 1e-14);
+}
+
+/// A τ whose step underflows on a run too short to be white noise is an
+/// error, not a 0.
+#[test]
+fn a_tiny_correlation_time_on_a_tiny_run_is_an_error() {
+    let err = noise_covariance(
+        &Platform::Continuous(0.63),
+        &noise(0.0, 5e-4, 1e-300, 0.0),
+        1e-290,
+    )
+    .unwrap_err();
+    assert!(
+        matches!(err, NoiseError::ShortCorrelationTime { axis: 'x', .. }),
+        "{err}"
+    );
+    assert_eq!(
+        err.to_string(),
+        "noise.correlation_time[x] = 1e-300 s with noise.bias_instability[x] = 5e-4: the Gauss-Markov covariance of one step (sigma^2 tau^4) underflows f64, and run.duration = 1e-290 s is shorter than the 1e17 correlation times from which it is white noise of density 2 sigma^2 tau; lengthen the run or the correlation time"
+    );
 }

@@ -13,6 +13,7 @@ pub(crate) mod evaluate;
 pub(crate) mod maximum;
 pub(crate) mod noise_covariance;
 pub(crate) mod noise_gain;
+pub(crate) mod noise_process;
 pub(crate) mod noise_propagation;
 pub(crate) mod noise_segment;
 pub(crate) mod orientation;

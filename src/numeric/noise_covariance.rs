@@ -53,8 +53,9 @@ use nalgebra::{Matrix6, Vector3};
 use crate::model::noise::Noise;
 use crate::model::schedule::Platform;
 use crate::numeric::dd::DoubleDouble;
+use crate::numeric::noise_process::{by_decay, processes};
 use crate::numeric::noise_propagation::{Precision, run_map};
-use crate::numeric::noise_segment::{M9, rounding};
+use crate::numeric::noise_segment::rounding;
 use crate::numeric::quadrature::Number;
 
 /// The 6×6 covariance of (ΔV(T), ΔS(T)), order ΔV x y z, ΔS x y z, in the
@@ -169,6 +170,21 @@ pub enum NoiseError {
         /// The largest angle of one step, rad.
         largest: f64,
     },
+    /// A Gauss–Markov bias whose step (σ²τ⁴) underflows f64, on a run too
+    /// short to take it as white noise.
+    #[error(
+        "noise.correlation_time[{axis}] = {tau:e} s with noise.bias_instability[{axis}] = {sigma:e}: the Gauss-Markov covariance of one step (sigma^2 tau^4) underflows f64, and run.duration = {duration:e} s is shorter than the 1e17 correlation times from which it is white noise of density 2 sigma^2 tau; lengthen the run or the correlation time"
+    )]
+    ShortCorrelationTime {
+        /// Its axis letter.
+        axis: char,
+        /// The bias instability.
+        sigma: f64,
+        /// The correlation time, s.
+        tau: f64,
+        /// The run length, s.
+        duration: f64,
+    },
     /// A result too large for f64.
     #[error(
         "the {process} noise covariance at T = {duration} s is not a finite number: it overflows the largest f64 (1.8e308); shorten the run or reduce noise.{key}"
@@ -181,124 +197,6 @@ pub enum NoiseError {
         /// The run length, s.
         duration: f64,
     },
-}
-
-const AXES: [char; 3] = ['x', 'y', 'z'];
-
-/// One noise process: its decay 1/τ, drive W of the local state (n, q, p)
-/// and initial covariance of (n, ΔV, ΔS).
-#[derive(Clone)]
-pub(crate) struct Process {
-    pub(crate) name: &'static str,
-    pub(crate) key: &'static str,
-    pub(crate) decay: Vector3<f64>,
-    pub(crate) drive: M9,
-    pub(crate) initial: M9,
-}
-
-fn check(key: &'static str, v: &Vector3<f64>) -> Result<(), NoiseError> {
-    for (i, &value) in v.iter().enumerate() {
-        if !(value.is_finite() && value >= 0.0) {
-            return Err(NoiseError::Value {
-                key,
-                axis: AXES[i],
-                value,
-            });
-        }
-    }
-    Ok(())
-}
-
-fn processes(noise: &Noise) -> Result<[Process; 3], NoiseError> {
-    check("velocity_random_walk", &noise.velocity_random_walk)?;
-    check("bias_instability", &noise.bias_instability)?;
-    check("correlation_time", &noise.correlation_time)?;
-    check("bias_random_walk", &noise.bias_random_walk)?;
-    let density = noise.white_density();
-    let mut white = M9::zeros();
-    let mut markov = M9::zeros();
-    let mut markov_start = M9::zeros();
-    let mut decay = Vector3::zeros();
-    let mut walk = M9::zeros();
-    for i in 0..3 {
-        white[(3 + i, 3 + i)] = density[i];
-        let (sigma, tau) = (noise.bias_instability[i], noise.correlation_time[i]);
-        if sigma > 0.0 {
-            if tau <= 0.0 {
-                return Err(NoiseError::CorrelationTime {
-                    axis: AXES[i],
-                    value: tau,
-                });
-            }
-            decay[i] = 1.0 / tau;
-            markov[(i, i)] = 2.0 * sigma * sigma / tau;
-            markov_start[(i, i)] = sigma * sigma;
-        }
-        walk[(i, i)] = noise.bias_random_walk[i] * noise.bias_random_walk[i];
-    }
-    Ok([
-        Process {
-            name: "white",
-            key: "velocity_random_walk",
-            decay: Vector3::zeros(),
-            drive: white,
-            initial: M9::zeros(),
-        },
-        Process {
-            name: "Gauss-Markov",
-            key: "bias_instability",
-            decay,
-            drive: markov,
-            initial: markov_start,
-        },
-        Process {
-            name: "random-walk",
-            key: "bias_random_walk",
-            decay: Vector3::zeros(),
-            drive: walk,
-            initial: M9::zeros(),
-        },
-    ])
-}
-
-/// The largest ratio of two axes' decay rates 1/τ that one map may hold.
-/// The Taylor step is sized by the fastest (‖A‖h ≤ 1/2), so a much faster
-/// axis would make the slow ones take tens of extra doublings: a τ of
-/// 1e-15 s on y cost x 41 % of its σ (found by a hostile try).
-const DECAY_SPREAD: f64 = 2.0;
-
-/// `process` as one map, or, when its axes' decay rates differ by more than
-/// [`DECAY_SPREAD`], one map per axis: the axes are independent, so their
-/// covariances add, and each gets the step its own rate needs.
-fn by_decay(process: &Process) -> Vec<Process> {
-    let rates: Vec<f64> = (0..3)
-        .filter(|&i| process.drive[(i, i)] > 0.0)
-        .map(|i| process.decay[i])
-        .collect();
-    let (low, high) = rates
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |(l, h), &r| (l.min(r), h.max(r)));
-    if rates.len() < 2 || high <= DECAY_SPREAD * low {
-        return vec![process.clone()];
-    }
-    (0..3)
-        .map(|i| {
-            let mut one = Process {
-                decay: Vector3::zeros(),
-                drive: M9::zeros(),
-                initial: M9::zeros(),
-                ..process.clone()
-            };
-            // The drive and start of axis i: the noise state n_i (the first
-            // three rows and columns), and for the random walk its bias.
-            for (j, k) in [(i, i), (3 + i, 3 + i), (6 + i, 6 + i)] {
-                one.drive[(j, k)] = process.drive[(j, k)];
-                one.initial[(j, k)] = process.initial[(j, k)];
-            }
-            one.decay[i] = process.decay[i];
-            one
-        })
-        .collect()
 }
 
 /// The covariance of (ΔV(t), ΔS(t)) on `platform` under `noise`, t ≥ 0 s.
@@ -354,7 +252,7 @@ fn covariance_in<R: Number>(
     if !(t.is_finite() && t >= 0.0) {
         return Err(NoiseError::Duration { value: t });
     }
-    let [white, markov, walk] = processes(noise)?;
+    let [white, markov, walk] = processes(noise, platform, t)?;
     let mut out = [Matrix6::zeros(); 3];
     let mut relative_error: f64 = 0.0;
     for (slot, whole) in out.iter_mut().zip([&white, &markov, &walk]) {

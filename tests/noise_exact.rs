@@ -166,7 +166,7 @@ fn cases() -> Vec<Case> {
         (1e-13, 5400.0),
         (1e-14, 5400.0),
     ] {
-        for omega in [0.0, 0.63] {
+        for omega in [0.0, 0.63, 1e8] {
             out.push((
                 4,
                 "Gauss-Markov, tiny tau",
@@ -247,10 +247,32 @@ fn a_static_gauss_markov_bias_at_large_t_and_tau_is_exact() {
 /// underflowed), τ = 1e-300 s at 1e9 s a false overflow; now white noise of
 /// density 2σ²τ past 1e17 τ, and either side of that switch (τ = 1e-13,
 /// 1e-14 s at 5400 s) and on a schedule within 1e-14 of the exact
-/// covariance (the white form's own error is below 3e-17).
+/// covariance (the white form's own error is below 3e-17). At 1e8 rad/s its
+/// density 5e-307 made the Taylor terms subnormal (7.2e-10): the drive is
+/// now scaled to 1.
 #[test]
 fn a_tiny_correlation_time_is_white_noise() {
     check(4, 1e-14);
+}
+
+/// Item 5: white noise under 1e22 and 1e24 rad of rotation was exact to
+/// 1e-15 but warned of 1e-9 and 1e-7 (the double-double residue of the
+/// gain, which white noise, with no n state, does not have). Now silent,
+/// and exact to 1e-14 (the estimate's own 8·eps per squaring, ~80 of them).
+#[test]
+fn white_noise_under_fast_rotation_is_exact_and_silent() {
+    let vrw = 0.06;
+    let n2 = (vrw / 60.0) * (vrw / 60.0);
+    for (omega, t) in [(1e8, 1e14), (1e12, 1e12)] {
+        let c =
+            noise_covariance(&Platform::Continuous(omega), &noise(vrw, 0.0, 0.0, 0.0), t).unwrap();
+        let error = off(&c.total(), &white(n2, t));
+        assert!(
+            error <= 1e-14 && c.warning().is_none(),
+            "{omega} rad/s, {t} s: {error:e}, {:?}",
+            c.warning()
+        );
+    }
 }
 
 /// A τ whose step underflows on a run too short to be white noise is an
@@ -269,6 +291,63 @@ fn a_tiny_correlation_time_on_a_tiny_run_is_an_error() {
     );
     assert_eq!(
         err.to_string(),
-        "noise.correlation_time[x] = 1e-300 s with noise.bias_instability[x] = 5e-4: the Gauss-Markov covariance of one step (sigma^2 tau^4) underflows f64, and run.duration = 1e-290 s is shorter than the 1e17 correlation times from which it is white noise of density 2 sigma^2 tau; lengthen the run or the correlation time"
+        "noise.correlation_time[x] = 1e-300 s with noise.bias_instability[x] = 5e-4: the Gauss-Markov covariance of one step (~tau^5) underflows f64, and run.duration = 1e-290 s is shorter than the 1e17 correlation times from which it is white noise of density 2 sigma^2 tau; lengthen the run or the correlation time"
     );
+}
+
+/// Var ΔV_x of the random walk K² under rotation at ω about y,
+/// 2K²(ωT − sin ωT)/ω³, by its series below ωT = 1e-2 (no cancellation).
+fn random_walk_velocity(k: f64, omega: f64, t: f64) -> f64 {
+    let x = omega * t;
+    if x.abs() < 1e-2 {
+        let x2 = x * x;
+        return 2.0 * k * k * t.powi(3) * (1.0 / 6.0 - x2 / 120.0 + x2 * x2 / 5040.0);
+    }
+    2.0 * k * k * (x - x.sin()) / omega.powi(3)
+}
+
+/// The sweep behind the estimate's coverage (not a check):
+/// `cargo test --release sweep_exact -- --ignored --nocapture`: every
+/// case whose error is above 1e-14 or above its estimate.
+#[test]
+#[ignore]
+fn sweep_exact() {
+    let (vrw, sigma, k) = (0.06, 5e-4, 1e-6);
+    let n2 = (vrw / 60.0) * (vrw / 60.0);
+    let mut worst: f64 = 0.0;
+    for omega in [0.0, 1e-12, 1e-9, 1e-6, 1e-3, 0.63, 100.0, 1e4, 1e8] {
+        for t in [1.0, 5400.0, 1e6, 1e9, 1e12, 1e15, 1e18] {
+            let mut runs = vec![
+                ("white", noise(vrw, 0.0, 0.0, 0.0), white(n2, t).to_vec()),
+                (
+                    "random walk",
+                    noise(0.0, 0.0, 0.0, k),
+                    vec![(0, 0, random_walk_velocity(k, omega, t))],
+                ),
+            ];
+            for tau in [1e-300, 1e-100, 1e-15, 1e-6, 1.0, 300.0, 1e6, 1e9, 1e12] {
+                if t >= 10.0 * tau {
+                    let v = gauss_markov(sigma, tau, omega, t);
+                    runs.push(("Gauss-Markov", noise(0.0, sigma, tau, 0.0), vec![(0, 0, v)]));
+                }
+            }
+            for (label, n, listed) in runs {
+                let platform = Platform::Continuous(omega);
+                match noise_covariance(&platform, &n, t) {
+                    Ok(c) => {
+                        let error = off(&c.total(), &listed);
+                        worst = worst.max(error / c.relative_error.max(1e-300));
+                        if error > 1e-14 || error > c.relative_error {
+                            println!(
+                                "{label:12} w {omega:e} T {t:e} tau {:e}: {error:.2e} (estimate {:.1e})",
+                                n.correlation_time.x, c.relative_error
+                            );
+                        }
+                    }
+                    Err(e) => println!("{label:12} w {omega:e} T {t:e}: {e}"),
+                }
+            }
+        }
+    }
+    println!("worst error / estimate: {worst:.2e}");
 }

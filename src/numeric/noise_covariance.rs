@@ -170,10 +170,10 @@ pub enum NoiseError {
         /// The largest angle of one step, rad.
         largest: f64,
     },
-    /// A Gauss–Markov bias whose step (σ²τ⁴) underflows f64, on a run too
+    /// A Gauss–Markov bias whose step (~τ⁵) underflows f64, on a run too
     /// short to take it as white noise.
     #[error(
-        "noise.correlation_time[{axis}] = {tau:e} s with noise.bias_instability[{axis}] = {sigma:e}: the Gauss-Markov covariance of one step (sigma^2 tau^4) underflows f64, and run.duration = {duration:e} s is shorter than the 1e17 correlation times from which it is white noise of density 2 sigma^2 tau; lengthen the run or the correlation time"
+        "noise.correlation_time[{axis}] = {tau:e} s with noise.bias_instability[{axis}] = {sigma:e}: the Gauss-Markov covariance of one step (~tau^5) underflows f64, and run.duration = {duration:e} s is shorter than the 1e17 correlation times from which it is white noise of density 2 sigma^2 tau; lengthen the run or the correlation time"
     )]
     ShortCorrelationTime {
         /// Its axis letter.
@@ -265,15 +265,24 @@ fn covariance_in<R: Number>(
                 key: process.key,
                 duration: t,
             };
+            // The covariance is linear in (W, P₀): computed for their largest
+            // entry scaled to 1, so that no Taylor term of a tiny drive is
+            // subnormal (2σ²τ = 5e-307 at τ = 1e-300 s lost 7e-10 at 1e8
+            // rad/s, the terms W·h⁵ below 1e-308), and scaled back.
+            let unit = process.drive.amax().max(process.initial.amax());
+            if !unit.is_finite() {
+                return Err(overflow());
+            }
+            let scaled = process.scaled(1.0 / unit);
             let (map, accuracy) =
-                run_map::<R>(platform, process, t, precision)?.ok_or_else(overflow)?;
-            let p = map.apply(&process.initial.map(R::from_f64));
-            let block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64());
+                run_map::<R>(platform, &scaled, t, precision)?.ok_or_else(overflow)?;
+            let p = map.apply(&scaled.initial.map(R::from_f64));
+            let block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64() * unit);
             if block.iter().any(|x| !x.is_finite()) {
                 return Err(overflow());
             }
             // After the overflow: a result that is not a number is that first.
-            let estimate = accuracy.estimate(rounding::<R>());
+            let estimate = accuracy.estimate(rounding::<R>(), !process.quiet());
             if estimate > NOISE_ACCURACY_LIMIT {
                 return Err(NoiseError::Inaccurate {
                     duration: t,

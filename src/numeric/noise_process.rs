@@ -25,6 +25,24 @@ pub(crate) struct Process {
     pub(crate) initial: M9,
 }
 
+impl Process {
+    /// Whether the noise state n is never driven nor started (white
+    /// noise): then its gain, and the gain's rounding, reach nothing.
+    pub(crate) fn quiet(&self) -> bool {
+        self.drive.fixed_view::<3, 3>(0, 0).amax() == 0.0
+            && self.initial.fixed_view::<3, 3>(0, 0).amax() == 0.0
+    }
+
+    /// The same process with its drive and start multiplied by `factor`.
+    pub(crate) fn scaled(&self, factor: f64) -> Process {
+        Process {
+            drive: self.drive * factor,
+            initial: self.initial * factor,
+            ..self.clone()
+        }
+    }
+}
+
 fn check(key: &'static str, v: &Vector3<f64>) -> Result<(), NoiseError> {
     for (i, &value) in v.iter().enumerate() {
         if !(value.is_finite() && value >= 0.0) {
@@ -45,9 +63,12 @@ const WHITE_RUN: f64 = 1e17;
 /// The largest ωτ at which it is, ω the platform's fastest rate.
 const WHITE_TURN: f64 = 1e-9;
 
-/// The smallest σ²τ⁴ whose Taylor step stays clear of f64's subnormals: its
-/// ΔS block is about W·h⁵/20 ≥ 1e-4·σ²τ⁴ (W = 2σ²/τ, h ≥ τ/4), and the
-/// terms are summed to 1e-19 of it.
+/// The smallest τ⁵ whose Taylor step stays clear of f64's subnormals: the
+/// drive is scaled to W = 1 ([`noise_covariance`]), the step's ΔS block is
+/// about W·h⁵/20 ≥ 5e-5·τ⁵ (h ≥ τ/4), and its terms are summed to 1e-19
+/// of it (τ ≥ 2.6e-57 s).
+///
+/// [`noise_covariance`]: crate::numeric::noise_covariance::noise_covariance
 const SMALLEST_STEP: f64 = 1e-284;
 
 /// The fastest |ω| of `platform`, rad/s.
@@ -70,8 +91,8 @@ fn fastest_rate(platform: &Platform) -> f64 {
 /// Var ΔV = 2σ²τt·(1 − (τ/t)(1 − e^{−t/τ})), ΔS 3τ/t), and by O((ωτ)²)
 /// under rotation, below 3e-17. Its own map would take a step of τ/2: 1/τ
 /// and T/τ overflow for τ = 1e-300 s (a false "overflows the largest f64"),
-/// and the ΔS block of the step, σ²τ⁴, underflows to 0 for τ = 1e-200 s
-/// (a variance of 5e-198 read as exactly 0). A τ that short on a run
+/// and the ΔS block of the step, ~τ⁵, underflows to 0 for τ = 1e-200 s
+/// (a variance of 5e-198 read as exactly 0). A τ below ~2.6e-57 s on a run
 /// shorter than 1e17 τ is an error ([`NoiseError::ShortCorrelationTime`]).
 pub(crate) fn processes(
     noise: &Noise,
@@ -101,7 +122,7 @@ pub(crate) fn processes(
             }
             if tau <= t / WHITE_RUN && fastest * tau <= WHITE_TURN {
                 markov[(3 + i, 3 + i)] = 2.0 * sigma * sigma * tau;
-            } else if sigma * sigma * tau.powi(4) < SMALLEST_STEP {
+            } else if tau.powi(5) < SMALLEST_STEP {
                 return Err(NoiseError::ShortCorrelationTime {
                     axis: AXES[i],
                     sigma,

@@ -111,10 +111,17 @@ impl Accuracy {
     /// eps, or double-double's for the reference): 8·eps per squaring (measured: below 7e-15 up to 1e12
     /// cycles, where this gives 3e-13), eps per rad of the longest step,
     /// 1e-31 per rad turned (the double-double residue, ~10 units of
-    /// 2⁻¹⁰⁶, as f64's was eps·ωT measured).
-    pub(crate) fn estimate(&self, rounding: f64) -> f64 {
-        rounding * (8.0 * (1.0 + (1.0 + self.cycles).log2()) + self.largest_turn)
-            + 1e-31 * self.total_turn
+    /// 2⁻¹⁰⁶, as f64's was eps·ωT measured: 8e-33 per rad for the random
+    /// walk against its analytic covariance up to 1e23 rad) when the noise
+    /// state is `persistent`; white noise has no n state for the residue to
+    /// act on (1e-15 at 1e22 rad, where this estimated 1e-9).
+    pub(crate) fn estimate(&self, rounding: f64, persistent: bool) -> f64 {
+        let residue = if persistent {
+            1e-31 * self.total_turn
+        } else {
+            0.0
+        };
+        rounding * (8.0 * (1.0 + (1.0 + self.cycles).log2()) + self.largest_turn) + residue
     }
 }
 
@@ -174,9 +181,7 @@ impl<R: Number> Cache<'_, R> {
                 // White noise never reaches n (no drive, no start): its n
                 // columns multiply exact zeros, whatever they are.
                 let p = self.process;
-                let quiet = p.drive.fixed_view::<3, 3>(0, 0).amax() == 0.0
-                    && p.initial.fixed_view::<3, 3>(0, 0).amax() == 0.0;
-                let columns = if quiet {
+                let columns = if p.quiet() {
                     (
                         Vector3::repeat(D::from(1.0)),
                         Matrix3::zeros(),

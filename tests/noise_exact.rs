@@ -351,3 +351,80 @@ fn sweep_exact() {
     }
     println!("worst error / estimate: {worst:.2e}");
 }
+
+/// The same over schedules (not a check): isotropic noise (equal axes) sees
+/// no rotation, so white noise is N²T on every axis and a Gauss–Markov bias
+/// with ωτ ≪ 1 its static covariance (to (ωτ)²): dual-axis-16 and one slow
+/// stage of 90° in 1e6 s (1.6e-6 rad/s) with dwells.
+#[test]
+#[ignore]
+fn sweep_exact_schedules() {
+    let (vrw, sigma) = (0.06, 5e-4);
+    let n2 = (vrw / 60.0) * (vrw / 60.0);
+    let slow = rotmod::Stage {
+        axis: rotmod::Axis::X,
+        angle: 90.0,
+        duration: 1e6,
+        dwell_before: 10.0,
+        dwell_after: 1e5,
+    };
+    let platforms = [
+        (
+            "dual-axis-16",
+            shipped_scheme("dual-axis-16").unwrap().platform,
+        ),
+        (
+            "slow stage",
+            Platform::Schedule(rotmod::Schedule::new(vec![slow]).unwrap()),
+        ),
+    ];
+    for (name, platform) in &platforms {
+        for t in [5400.0, 1e6, 1e9, 1e12] {
+            let mut runs = vec![("white", noise(vrw, 0.0, 0.0, 0.0), n2 * t)];
+            for tau in [1e-300, 1e-15, 1e-10] {
+                let v = gauss_markov(sigma, tau, 0.0, t);
+                runs.push(("Gauss-Markov", noise(0.0, sigma, tau, 0.0), v));
+            }
+            for (label, n, v) in runs {
+                let c = noise_covariance(platform, &n, t).unwrap();
+                let error = off(&c.total(), &[(0, 0, v), (1, 1, v), (2, 2, v)]);
+                println!(
+                    "{name:12} {label:12} T {t:e} tau {:e}: {error:.2e} (estimate {:.1e})",
+                    n.correlation_time.x, c.relative_error
+                );
+            }
+        }
+    }
+}
+
+/// One stage of many turns (not a check): the random walk and white noise
+/// against the continuous rotation's exact covariance, at 2π rad/s.
+#[test]
+#[ignore]
+fn measure_one_long_stage() {
+    let k = 1e-6;
+    let n2 = (0.06f64 / 60.0).powi(2);
+    for turns in [1e3, 1e5, 1e6, 1e7] {
+        let stage = rotmod::Stage {
+            axis: rotmod::Axis::Y,
+            angle: 360.0 * turns,
+            duration: turns,
+            dwell_before: 0.0,
+            dwell_after: 0.0,
+        };
+        let spin = Platform::Schedule(rotmod::Schedule::new(vec![stage]).unwrap());
+        let omega = std::f64::consts::TAU;
+        let rw = noise_covariance(&spin, &noise(0.0, 0.0, 0.0, k), turns).unwrap();
+        let w = noise_covariance(&spin, &noise(0.06, 0.0, 0.0, 0.0), turns).unwrap();
+        println!(
+            "{turns:e} turns in one step: random walk {:.2e}, white {:.2e} (estimate {:.1e} / {:.1e})",
+            off(
+                &rw.total(),
+                &[(0, 0, random_walk_velocity(k, omega, turns))]
+            ),
+            off(&w.total(), &white(n2, turns)),
+            rw.relative_error,
+            w.relative_error
+        );
+    }
+}

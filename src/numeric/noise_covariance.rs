@@ -71,7 +71,8 @@ pub struct NoiseCovariance {
     /// The estimated bound on the relative error of every entry, of its
     /// scale √(P_ii·P_jj) (rounding; the worst process): about 1e-14 for
     /// runs of up to 1e12 revolutions, more only for rotations of more than
-    /// ~1e21 rad in all or ~5e5 rad in one step. Above
+    /// ~1e21 rad in all (the Gauss–Markov bias and the random walk; not white
+    /// noise) or ~5e5 rad in one step. Above
     /// [`NOISE_ACCURACY`] [`warning`](Self::warning) says so; above
     /// [`NOISE_ACCURACY_LIMIT`] the covariance is an error instead.
     pub relative_error: f64,

@@ -428,3 +428,23 @@ fn measure_one_long_stage() {
         );
     }
 }
+
+/// The closed-form σ of `simulate`'s csv snapshot (not a check), fast and
+/// reference, to compare the snapshot's digits.
+#[test]
+#[ignore]
+fn measure_snapshot_sigma() {
+    let n = Noise {
+        velocity_random_walk: Vector3::repeat(0.07),
+        bias_instability: Vector3::repeat(5e-4),
+        correlation_time: Vector3::repeat(30.0),
+        bias_random_walk: Vector3::repeat(1e-5),
+        seed: 5,
+    };
+    let p = Platform::Continuous(0.63);
+    let fast = noise_covariance(&p, &n, 60.0).unwrap().sigma();
+    let reference = rotmod::noise_covariance_reference(&p, &n, 60.0)
+        .unwrap()
+        .sigma();
+    println!("fast {:?}\nref  {:?}", fast, reference);
+}

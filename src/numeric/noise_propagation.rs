@@ -10,9 +10,10 @@ use crate::model::frames::AngleTreatment;
 use crate::model::schedule::{Motion, Platform};
 use crate::numeric::dd::DoubleDouble;
 use crate::numeric::evaluate::Real;
-use crate::numeric::noise_covariance::{NoiseError, Process};
+use crate::numeric::noise_covariance::NoiseError;
 use crate::numeric::noise_gain::Gain;
-use crate::numeric::noise_segment::{M9, drift, noise_columns, transition};
+use crate::numeric::noise_process::Process;
+use crate::numeric::noise_segment::{M9, noise_columns, transition};
 use crate::numeric::orientation::rotation_about;
 use crate::numeric::quadrature::Number;
 use crate::numeric::schedule_orientation::{MAX_CYCLES, ScheduleOrientation, matrix_power};
@@ -110,10 +111,17 @@ impl Accuracy {
     /// eps, or double-double's for the reference): 8·eps per squaring (measured: below 7e-15 up to 1e12
     /// cycles, where this gives 3e-13), eps per rad of the longest step,
     /// 1e-31 per rad turned (the double-double residue, ~10 units of
-    /// 2⁻¹⁰⁶, as f64's was eps·ωT measured).
-    pub(crate) fn estimate(&self, rounding: f64) -> f64 {
-        rounding * (8.0 * (1.0 + (1.0 + self.cycles).log2()) + self.largest_turn)
-            + 1e-31 * self.total_turn
+    /// 2⁻¹⁰⁶, as f64's was eps·ωT measured: 8e-33 per rad for the random
+    /// walk against its analytic covariance up to 1e23 rad) when the noise
+    /// state is `persistent`; white noise has no n state for the residue to
+    /// act on (1e-15 at 1e22 rad, where this estimated 1e-9).
+    pub(crate) fn estimate(&self, rounding: f64, persistent: bool) -> f64 {
+        let residue = if persistent {
+            1e-31 * self.total_turn
+        } else {
+            0.0
+        };
+        rounding * (8.0 * (1.0 + (1.0 + self.cycles).log2()) + self.largest_turn) + residue
     }
 }
 
@@ -168,14 +176,12 @@ impl<R: Number> Cache<'_, R> {
         let drive = self.process.drive.map(R::from_f64);
         match self.precision {
             Precision::Fast => {
-                let a = drift(&self.process.decay.map(R::from_f64), axis, to::<R>(rate));
-                let (_, q) = transition(&a, &drive, to::<R>(length))?;
+                let decay = self.process.decay.map(R::from_f64);
+                let (_, q) = transition(&decay, axis, to::<R>(rate), &drive, to::<R>(length))?;
                 // White noise never reaches n (no drive, no start): its n
                 // columns multiply exact zeros, whatever they are.
                 let p = self.process;
-                let quiet = p.drive.fixed_view::<3, 3>(0, 0).amax() == 0.0
-                    && p.initial.fixed_view::<3, 3>(0, 0).amax() == 0.0;
-                let columns = if quiet {
+                let columns = if p.quiet() {
                     (
                         Vector3::repeat(D::from(1.0)),
                         Matrix3::zeros(),
@@ -187,8 +193,9 @@ impl<R: Number> Cache<'_, R> {
                 Some((columns, q))
             }
             Precision::Reference => {
-                let a = drift(&self.process.decay.map(D::from), axis, rate);
-                let (phi, q) = transition(&a, &self.process.drive.map(D::from), length)?;
+                let decay = self.process.decay.map(D::from);
+                let drive = self.process.drive.map(D::from);
+                let (phi, q) = transition(&decay, axis, rate, &drive, length)?;
                 let e = Vector3::from_fn(|i, _| phi[(i, i)]);
                 let columns = (
                     e,

@@ -7,7 +7,7 @@ use rotmod::{
     Variant, derive, derive_schedule,
 };
 
-fn stage(axis: Axis, angle: f64, duration: f64, before: f64, after: f64) -> Stage {
+pub(crate) fn stage(axis: Axis, angle: f64, duration: f64, before: f64, after: f64) -> Stage {
     Stage {
         axis,
         angle,

@@ -142,19 +142,19 @@ fn angles_that_are_not_quarter_turns_agree_with_the_quadrature() {
     // about y after a half turn about x: the exact atoms cos(k*pi/M) against the double-double
     // quadrature, mid-turn and after many cycles.
     let cases: Vec<Vec<Stage>> = vec![
-        vec![stage_of(Axis::Y, 45.0, 7.5, 20.0, 10.0)],
-        vec![stage_of(Axis::Y, 120.0, 20.0, 30.0, 0.0)],
+        vec![crate::schedule::stage(Axis::Y, 45.0, 7.5, 20.0, 10.0)],
+        vec![crate::schedule::stage(Axis::Y, 120.0, 20.0, 30.0, 0.0)],
         vec![
-            stage_of(Axis::Y, 30.0, 5.0, 10.0, 10.0),
-            stage_of(Axis::Y, -30.0, 5.0, 10.0, 10.0),
+            crate::schedule::stage(Axis::Y, 30.0, 5.0, 10.0, 10.0),
+            crate::schedule::stage(Axis::Y, -30.0, 5.0, 10.0, 10.0),
         ],
         vec![
-            stage_of(Axis::Y, 22.5, 3.0, 4.0, 0.0),
-            stage_of(Axis::Z, 180.0, 10.0, 0.0, 5.0),
+            crate::schedule::stage(Axis::Y, 22.5, 3.0, 4.0, 0.0),
+            crate::schedule::stage(Axis::Z, 180.0, 10.0, 0.0, 5.0),
         ],
         vec![
-            stage_of(Axis::X, 180.0, 10.0, 0.0, 0.0),
-            stage_of(Axis::Y, 1.0, 0.5, 0.5, 0.0),
+            crate::schedule::stage(Axis::X, 180.0, 10.0, 0.0, 0.0),
+            crate::schedule::stage(Axis::Y, 1.0, 0.5, 0.5, 0.0),
         ],
     ];
     for stages in cases {
@@ -168,14 +168,15 @@ fn angles_that_are_not_quarter_turns_agree_with_the_quadrature() {
     }
 }
 
-fn stage_of(axis: Axis, angle: f64, duration: f64, before: f64, after: f64) -> Stage {
-    Stage {
-        axis,
-        angle,
-        duration,
-        dwell_before: before,
-        dwell_after: after,
-    }
+/// The schedule of `stages` at `cycles` + `fraction` of its cycle agrees
+/// with the quadrature (a run of 0 s is skipped).
+fn agrees_mid_run(stages: Vec<Stage>, cycles: u32, fraction: f64) -> Result<(), TestCaseError> {
+    let s = Schedule::new(stages).unwrap();
+    let t = (f64::from(cycles) + fraction) * s.cycle();
+    prop_assume!(t > 0.0);
+    let d = discrepancy(&s, Model::Complete, t);
+    prop_assert!(d < TOLERANCE, "at {}: {:e}", t, d);
+    Ok(())
 }
 
 proptest! {
@@ -187,11 +188,7 @@ proptest! {
         cycles in 0u32..30,
         fraction in 0.0f64..1.0,
     ) {
-        let s = Schedule::new(stages).unwrap();
-        let t = (f64::from(cycles) + fraction) * s.cycle();
-        prop_assume!(t > 0.0);
-        let d = discrepancy(&s, Model::Complete, t);
-        prop_assert!(d < TOLERANCE, "at {}: {:e}", t, d);
+        agrees_mid_run(stages, cycles, fraction)?;
     }
 
     #[test]
@@ -200,11 +197,7 @@ proptest! {
         cycles in 0u32..30,
         fraction in 0.0f64..1.0,
     ) {
-        let s = Schedule::new(stages).unwrap();
-        let t = (f64::from(cycles) + fraction) * s.cycle();
-        prop_assume!(t > 0.0);
-        let d = discrepancy(&s, Model::Complete, t);
-        prop_assert!(d < TOLERANCE, "at {}: {:e}", t, d);
+        agrees_mid_run(stages, cycles, fraction)?;
     }
 }
 

@@ -180,29 +180,6 @@ fn cases() -> Vec<Case> {
     out
 }
 
-/// The figures of the report (not a check):
-/// `cargo test --release measure_exact -- --ignored --nocapture`.
-#[test]
-#[ignore]
-fn measure_exact() {
-    for (item, label, platform, noise, t, listed) in cases() {
-        let result = noise_covariance(&platform, &noise, t);
-        let platform = match platform {
-            Platform::Continuous(rate) => format!("{rate} rad/s"),
-            Platform::Schedule(_) => "schedule".to_string(),
-        };
-        match result {
-            Ok(c) => println!(
-                "{item} {label:40} {platform} tau {:e} T {t:e}: {:.2e} (estimate {:.1e})",
-                noise.correlation_time.x,
-                off(&c.total(), &listed),
-                c.relative_error
-            ),
-            Err(e) => println!("{item} {label:40} {platform} T {t:e}: {e}"),
-        }
-    }
-}
-
 /// Every case of `item` to `tolerance` of the exact entry's scale, and no
 /// warning (the estimate stays below 1e-10 where the answer is right).
 fn check(item: u32, tolerance: f64) {
@@ -306,12 +283,12 @@ fn random_walk_velocity(k: f64, omega: f64, t: f64) -> f64 {
     2.0 * k * k * (x - x.sin()) / omega.powi(3)
 }
 
-/// The sweep behind the estimate's coverage (not a check):
-/// `cargo test --release sweep_exact -- --ignored --nocapture`: every
-/// case whose error is above 1e-14 or above its estimate.
+/// The estimate covers the error everywhere: over ω from 0 to 1e8 rad/s,
+/// T from 1 to 1e18 s and τ from 1e-300 to 1e12 s, every answer is within
+/// its own `relative_error` of the exact closed form (measured: at most
+/// 0.74 of it), and every refusal is the accuracy limit's.
 #[test]
-#[ignore]
-fn sweep_exact() {
+fn the_estimate_covers_every_rate_duration_and_correlation_time() {
     let (vrw, sigma, k) = (0.06, 5e-4, 1e-6);
     let n2 = (vrw / 60.0) * (vrw / 60.0);
     let mut worst: f64 = 0.0;
@@ -337,28 +314,31 @@ fn sweep_exact() {
                     Ok(c) => {
                         let error = off(&c.total(), &listed);
                         worst = worst.max(error / c.relative_error.max(1e-300));
-                        if error > 1e-14 || error > c.relative_error {
-                            println!(
-                                "{label:12} w {omega:e} T {t:e} tau {:e}: {error:.2e} (estimate {:.1e})",
-                                n.correlation_time.x, c.relative_error
-                            );
-                        }
+                        assert!(
+                            error <= c.relative_error,
+                            "{label} w {omega:e} T {t:e} tau {:e}: {error:.2e} above its estimate {:.1e}",
+                            n.correlation_time.x,
+                            c.relative_error
+                        );
                     }
-                    Err(e) => println!("{label:12} w {omega:e} T {t:e}: {e}"),
+                    Err(e) => assert!(
+                        e.to_string().contains("past the limit of 1e-6"),
+                        "{label} w {omega:e} T {t:e}: {e}"
+                    ),
                 }
             }
         }
     }
-    println!("worst error / estimate: {worst:.2e}");
+    assert!(worst <= 1.0, "worst error / estimate {worst:.2e}");
 }
 
-/// The same over schedules (not a check): isotropic noise (equal axes) sees
-/// no rotation, so white noise is N²T on every axis and a Gauss–Markov bias
+/// The same over schedules: isotropic noise (equal axes) sees no
+/// rotation, so white noise is N²T on every axis and a Gauss–Markov bias
 /// with ωτ ≪ 1 its static covariance (to (ωτ)²): dual-axis-16 and one slow
-/// stage of 90° in 1e6 s (1.6e-6 rad/s) with dwells.
+/// stage of 90° in 1e6 s (1.6e-6 rad/s) with dwells, each within its
+/// estimate (measured: at most 5.6e-16 against estimates of 2e-15 and up).
 #[test]
-#[ignore]
-fn sweep_exact_schedules() {
+fn the_estimate_covers_isotropic_noise_on_schedules() {
     let (vrw, sigma) = (0.06, 5e-4);
     let n2 = (vrw / 60.0) * (vrw / 60.0);
     let slow = rotmod::Stage {
@@ -388,20 +368,23 @@ fn sweep_exact_schedules() {
             for (label, n, v) in runs {
                 let c = noise_covariance(platform, &n, t).unwrap();
                 let error = off(&c.total(), &[(0, 0, v), (1, 1, v), (2, 2, v)]);
-                println!(
-                    "{name:12} {label:12} T {t:e} tau {:e}: {error:.2e} (estimate {:.1e})",
-                    n.correlation_time.x, c.relative_error
+                assert!(
+                    error <= c.relative_error,
+                    "{name} {label} T {t:e} tau {:e}: {error:.2e} above its estimate {:.1e}",
+                    n.correlation_time.x,
+                    c.relative_error
                 );
             }
         }
     }
 }
 
-/// One stage of many turns (not a check): the random walk and white noise
-/// against the continuous rotation's exact covariance, at 2π rad/s.
+/// One stage of many turns, one step: the random walk and white noise
+/// against the continuous rotation's exact covariance, at 2π rad/s, within
+/// the estimate (measured: at most 3.3e-16, where the estimate, which
+/// charges eps per rad of the longest step, says 1.4e-12 to 1.4e-8).
 #[test]
-#[ignore]
-fn measure_one_long_stage() {
+fn one_long_stage_is_within_its_estimate() {
     let k = 1e-6;
     let n2 = (0.06f64 / 60.0).powi(2);
     for turns in [1e3, 1e5, 1e6, 1e7] {
@@ -416,24 +399,25 @@ fn measure_one_long_stage() {
         let omega = std::f64::consts::TAU;
         let rw = noise_covariance(&spin, &noise(0.0, 0.0, 0.0, k), turns).unwrap();
         let w = noise_covariance(&spin, &noise(0.06, 0.0, 0.0, 0.0), turns).unwrap();
-        println!(
-            "{turns:e} turns in one step: random walk {:.2e}, white {:.2e} (estimate {:.1e} / {:.1e})",
-            off(
-                &rw.total(),
-                &[(0, 0, random_walk_velocity(k, omega, turns))]
-            ),
-            off(&w.total(), &white(n2, turns)),
+        let rw_off = off(
+            &rw.total(),
+            &[(0, 0, random_walk_velocity(k, omega, turns))],
+        );
+        let w_off = off(&w.total(), &white(n2, turns));
+        assert!(
+            rw_off <= rw.relative_error && w_off <= w.relative_error,
+            "{turns:e} turns: random walk {rw_off:.2e} (estimate {:.1e}), white {w_off:.2e} (estimate {:.1e})",
             rw.relative_error,
             w.relative_error
         );
     }
 }
 
-/// The closed-form σ of `simulate`'s csv snapshot (not a check), fast and
-/// reference, to compare the snapshot's digits.
+/// The closed-form σ of `simulate`'s csv snapshot agrees with the
+/// double-double reference to 1e-15 relative (measured: dV_y 1.2e-16 off,
+/// the rest equal), so the snapshot's digits are the reference's.
 #[test]
-#[ignore]
-fn measure_snapshot_sigma() {
+fn the_snapshot_sigmas_are_the_reference_s() {
     let n = Noise {
         velocity_random_walk: Vector3::repeat(0.07),
         bias_instability: Vector3::repeat(5e-4),
@@ -446,5 +430,12 @@ fn measure_snapshot_sigma() {
     let reference = rotmod::noise_covariance_reference(&p, &n, 60.0)
         .unwrap()
         .sigma();
-    println!("fast {:?}\nref  {:?}", fast, reference);
+    for (f, r) in fast
+        .0
+        .iter()
+        .chain(fast.1.iter())
+        .zip(reference.0.iter().chain(reference.1.iter()))
+    {
+        assert!((f - r).abs() <= 1e-15 * r.abs(), "{f} vs {r}");
+    }
 }

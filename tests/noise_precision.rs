@@ -177,11 +177,12 @@ fn the_covariance_matches_the_double_double_reference_at_large_t() {
     }
 }
 
-/// The measurement behind the figures of the report (not a check):
-/// `cargo test --release measure_large_t -- --ignored --nocapture`.
+/// Past 1e12 s too, to 1e21 s: the estimate bounds the error against the
+/// reference wherever an answer is given (measured at 1e21 s: random walk
+/// 4.7e-12 under 6.3e-11 at 0.63 rad/s, 5.5e-10 under 1.0e-8 at 100), and
+/// a refusal is the accuracy limit's.
 #[test]
-#[ignore]
-fn measure_large_t() {
+fn the_estimate_bounds_the_error_up_to_1e21_s() {
     let n = noise(4.9e-4, 600.0, 1e-6);
     let mut platforms = vec![
         ("continuous 0.63", Platform::Continuous(0.63)),
@@ -196,13 +197,23 @@ fn measure_large_t() {
             let fast = noise_covariance(platform, &n, t);
             let reference = noise_covariance_reference(platform, &n, t);
             match (fast, reference) {
-                (Ok(f), Ok(r)) => println!(
-                    "{label:16} T = {t:7.0e}: Gauss-Markov {:.2e}, random walk {:.2e}, estimate {:.2e}",
-                    worst(&f.gauss_markov, &r.gauss_markov),
-                    worst(&f.random_walk, &r.random_walk),
-                    f.relative_error
+                (Ok(f), Ok(r)) => {
+                    let off = worst(&f.gauss_markov, &r.gauss_markov)
+                        .max(worst(&f.random_walk, &r.random_walk));
+                    assert!(
+                        off <= f.relative_error,
+                        "{label} T = {t:e}: {off:.2e} above its estimate {:.2e}",
+                        f.relative_error
+                    );
+                }
+                (f, r) => assert!(
+                    f.as_ref()
+                        .err()
+                        .is_some_and(|e| e.to_string().contains("past the limit of 1e-6")),
+                    "{label} T = {t:e}: {:?} / {:?}",
+                    f.err(),
+                    r.err()
                 ),
-                (f, r) => println!("{label:16} T = {t:7.0e}: {:?} / {:?}", f.err(), r.err()),
             }
         }
     }

@@ -6,10 +6,6 @@ use crate::algebra::cyclotomic::{MAX_PI_DENOMINATOR, reduce};
 use crate::algebra::expr::{Expr, Monomial};
 use crate::algebra::symbol::Angle;
 
-fn gcd(a: u32, b: u32) -> u32 {
-    if b == 0 { a } else { gcd(b, a % b) }
-}
-
 impl Expr {
     /// The least common M of the expression's `cos(k*pi/M)` atoms; `None`
     /// when it has none, or when that M is past [`MAX_PI_DENOMINATOR`].
@@ -21,7 +17,7 @@ impl Expr {
                     let k = u64::from(k);
                     l = Some(match l {
                         None => k,
-                        Some(x) => x / u64::from(gcd(x as u32, k as u32)) * k,
+                        Some(x) => num_integer::lcm(x, k),
                     });
                     if l > Some(u64::from(MAX_PI_DENOMINATOR)) {
                         return None;

@@ -53,7 +53,7 @@ use nalgebra::{Matrix6, Vector3};
 use crate::model::noise::Noise;
 use crate::model::schedule::Platform;
 use crate::numeric::dd::DoubleDouble;
-use crate::numeric::noise_process::{by_decay, processes};
+use crate::numeric::noise_process::processes;
 use crate::numeric::noise_propagation::{Precision, run_map};
 use crate::numeric::noise_segment::rounding;
 use crate::numeric::quadrature::Number;
@@ -256,45 +256,43 @@ fn covariance_in<R: Number>(
     let [white, markov, walk] = processes(noise, platform, t)?;
     let mut out = [Matrix6::zeros(); 3];
     let mut relative_error: f64 = 0.0;
-    for (slot, whole) in out.iter_mut().zip([&white, &markov, &walk]) {
-        for process in &by_decay(whole) {
-            if process.drive.amax() == 0.0 {
-                continue;
-            }
-            let overflow = || NoiseError::Overflow {
-                process: process.name,
-                key: process.key,
-                duration: t,
-            };
-            // The covariance is linear in (W, P₀): computed for their largest
-            // entry scaled to 1, so that no Taylor term of a tiny drive is
-            // subnormal (2σ²τ = 5e-307 at τ = 1e-300 s lost 7e-10 at 1e8
-            // rad/s, the terms W·h⁵ below 1e-308), and scaled back.
-            let unit = process.drive.amax().max(process.initial.amax());
-            if !unit.is_finite() {
-                return Err(overflow());
-            }
-            let scaled = process.scaled(1.0 / unit);
-            let (map, accuracy) =
-                run_map::<R>(platform, &scaled, t, precision)?.ok_or_else(overflow)?;
-            let p = map.apply(&scaled.initial.map(R::from_f64));
-            let block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64() * unit);
-            if block.iter().any(|x| !x.is_finite()) {
-                return Err(overflow());
-            }
-            // After the overflow: a result that is not a number is that first.
-            let estimate = accuracy.estimate(rounding::<R>(), !process.quiet());
-            if estimate > NOISE_ACCURACY_LIMIT {
-                return Err(NoiseError::Inaccurate {
-                    duration: t,
-                    estimate,
-                    turn: accuracy.total_turn,
-                    largest: accuracy.largest_turn,
-                });
-            }
-            relative_error = relative_error.max(estimate);
-            *slot += (block + block.transpose()) * 0.5;
+    for (slot, process) in out.iter_mut().zip([&white, &markov, &walk]) {
+        if process.drive.amax() == 0.0 {
+            continue;
         }
+        let overflow = || NoiseError::Overflow {
+            process: process.name,
+            key: process.key,
+            duration: t,
+        };
+        // The covariance is linear in (W, P₀): computed for their largest
+        // entry scaled to 1, so that no Taylor term of a tiny drive is
+        // subnormal (2σ²τ = 5e-307 at τ = 1e-300 s lost 7e-10 at 1e8
+        // rad/s, the terms W·h⁵ below 1e-308), and scaled back.
+        let unit = process.drive.amax().max(process.initial.amax());
+        if !unit.is_finite() {
+            return Err(overflow());
+        }
+        let scaled = process.scaled(1.0 / unit);
+        let (map, accuracy) =
+            run_map::<R>(platform, &scaled, t, precision)?.ok_or_else(overflow)?;
+        let p = map.apply(&scaled.initial.map(R::from_f64));
+        let block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64() * unit);
+        if block.iter().any(|x| !x.is_finite()) {
+            return Err(overflow());
+        }
+        // After the overflow: a result that is not a number is that first.
+        let estimate = accuracy.estimate(rounding::<R>(), !process.quiet());
+        if estimate > NOISE_ACCURACY_LIMIT {
+            return Err(NoiseError::Inaccurate {
+                duration: t,
+                estimate,
+                turn: accuracy.total_turn,
+                largest: accuracy.largest_turn,
+            });
+        }
+        relative_error = relative_error.max(estimate);
+        *slot = (block + block.transpose()) * 0.5;
     }
     Ok(NoiseCovariance {
         white: out[0],

@@ -29,6 +29,7 @@ mod noise_gauss_markov;
 mod noise_precision;
 mod noise_quadrature;
 mod numeric;
+mod outputs;
 mod paper;
 mod reproduce;
 mod scenario;

@@ -33,7 +33,7 @@ fn main() {
         return;
     }
     let start = Instant::now();
-    let all = rotmod::compare(&rotmod::cases(), 1e4);
+    let all = rotmod::compare(&rotmod::cases(), 1e4).unwrap();
     let worst = rotmod::worst(&all).expect("entries");
     println!(
         "verify --numeric, 1e4 periods: {} entries in {:.3} s (derivations included), worst relative discrepancy {:.2e}",

@@ -45,8 +45,8 @@ pub use model::derivation::{CheckError, Derivation, ErrorMatrices, derive, stati
 pub use model::frames::{
     AngleTreatment, Convention, Model, Periods, Variant, acceleration_error, acceleration_vector,
     angle_error_matrix, bias_vector, instrument_to_platform, nonorthogonality_matrix,
-    platform_acceleration_error, platform_to_instrument, scale_factor_matrix,
-    static_acceleration_error,
+    platform_acceleration_error, platform_to_instrument, resolved_acceleration_error,
+    scale_factor_matrix, static_acceleration_error,
 };
 pub use model::noise::Noise;
 pub use model::noise_derivation::{
@@ -72,6 +72,7 @@ pub use numeric::dd::DoubleDouble;
 pub use numeric::evaluate::{
     ClosedForms, Compiled, PHASE_EXACT_FROM, Real, SERIES_ORDER, Stable, eval_direct,
 };
+pub use numeric::integrand::{IntegrandParts, error_matrices};
 pub use numeric::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
 };
@@ -82,15 +83,16 @@ pub use numeric::noise_covariance::{
 pub use numeric::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
 };
-pub use numeric::quadrature::{NODES, Number, Parameters, gauss_legendre, integrate};
+pub use numeric::parameters::Parameters;
+pub use numeric::quadrature::{NODES, Number, gauss_legendre};
 pub use numeric::schedule_eval::{
     BoundSchedule, ErrorVectors, Errors, PlatformForms, ScheduleForms,
 };
 pub use numeric::schedule_orientation::{
     MAX_CYCLES, ScheduleOrientation, ScheduleRunError, SegmentOrientation,
 };
-pub use numeric::schedule_quadrature::{error_matrices, integrate_schedule};
-pub use numeric::schedule_simulate::{fastest_turn, simulate_schedule};
+pub use numeric::schedule_quadrature::{integrate, integrate_schedule};
+pub use numeric::schedule_simulate::fastest_turn;
 pub use numeric::simulate::{
     Ensemble, MaximumSummary, MonteCarlo, NoiseMaxima, PROGRESS_TICK, Peaks, Progress, Quantiles,
     Reach, Rows, SAMPLE_RATE, Sample, Sampling, Series, SimulateError, Simulation, Spread,

@@ -8,8 +8,9 @@ use std::path::{Path, PathBuf};
 /// The layers, lowest first.
 const LAYERS: [&str; 5] = ["algebra", "model", "numeric", "paper", "output"];
 
-/// Lines a source file may have: one concept per file (STYLE.md: 200-400).
-const MAX_LINES: usize = 400;
+/// Lines a source file may have: one concept per file. About 600 (issue
+/// 17): the 400 of before drove splits a reader does not need.
+const MAX_LINES: usize = 600;
 
 fn sources(dir: &Path) -> Vec<PathBuf> {
     let mut out = Vec::new();

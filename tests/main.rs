@@ -20,6 +20,7 @@ mod expr;
 mod extending;
 mod fuzz;
 mod hostile;
+mod independence;
 mod layers;
 mod noise;
 mod noise_cli;

@@ -17,7 +17,7 @@ fn closed_forms_match_quadrature_entry_by_entry() {
     let all_cases = cases();
     let mut overall = 0.0f64;
     for periods in [1.0, 10.0, 1e3, 1e3 + 0.37, 2.5] {
-        let all = compare(&all_cases, periods);
+        let all = compare(&all_cases, periods).unwrap();
         let w = worst(&all).unwrap();
         eprintln!(
             "{periods} periods: worst {:.2e} ({} {:?} {:?} {}{})",
@@ -32,7 +32,7 @@ fn closed_forms_match_quadrature_entry_by_entry() {
         .filter(|c| c.name == "all together" || c.name.starts_with("D0"))
         .cloned()
         .collect();
-    let all = compare(&few, 1e5);
+    let all = compare(&few, 1e5).unwrap();
     let w = worst(&all).unwrap();
     eprintln!(
         "1e5 periods: worst {:.2e} ({} {}{})",
@@ -68,7 +68,7 @@ fn the_cross_check_rejects_the_wrong_closed_form() {
         }
     };
     let (cv, _) = forms.eval(&value).unwrap();
-    let (qv, _) = integrate(p, Model::Complete, AngleTreatment::Exact, duration);
+    let (qv, _) = integrate(p, Model::Complete, AngleTreatment::Exact, duration).unwrap();
     let rel = ((cv[0] - qv[0]).abs() / cv[0].abs()).to_f64();
     assert!(rel > 1e-3, "{rel}");
 }
@@ -121,7 +121,7 @@ proptest! {
         let forms: ClosedForms<f64> = ClosedForms::new(&derive(Variant::new(Model::Paper, AngleTreatment::Exact, Periods::Any)));
         let value = |v: &Var| if *v == Var::Time { Some(t) } else { p.value(v).map(|x| x.to_f64()) };
         let (cv, cs) = forms.eval(&value).unwrap();
-        let (qv, qs) = integrate(&p, Model::Paper, AngleTreatment::Exact, D::from(t));
+        let (qv, qs) = integrate(&p, Model::Paper, AngleTreatment::Exact, D::from(t)).unwrap();
         let m = 0.05 * 9.81;
         let horizon = t.min(1.0 / rate);
         for i in 0..3 {
@@ -167,9 +167,9 @@ quickcheck! {
         p1.acceleration = cs[cs.len() - 1].parameters.acceleration;
         p2.acceleration = p1.acceleration;
         let t = D::from(1234.5);
-        let (v1, s1) = integrate(&p1, Model::Paper, AngleTreatment::FirstOrder, t);
-        let (v2, s2) = integrate(&p2, Model::Paper, AngleTreatment::FirstOrder, t);
-        let (v, s) = integrate(&sum(&p1, &p2), Model::Paper, AngleTreatment::FirstOrder, t);
+        let (v1, s1) = integrate(&p1, Model::Paper, AngleTreatment::FirstOrder, t).unwrap();
+        let (v2, s2) = integrate(&p2, Model::Paper, AngleTreatment::FirstOrder, t).unwrap();
+        let (v, s) = integrate(&sum(&p1, &p2), Model::Paper, AngleTreatment::FirstOrder, t).unwrap();
         (0..3).all(|i| {
             let close = |x: D, y: D| ((x - y).abs().to_f64()) <= 1e-25 * (x.abs().to_f64() + 1e-3);
             close(v[i], v1[i] + v2[i]) && close(s[i], s1[i] + s2[i])
@@ -197,8 +197,8 @@ fn swapping_x_and_z_with_the_sense_of_rotation_is_a_symmetry() {
     for model in [Model::Paper, Model::Complete] {
         for angle in [AngleTreatment::Exact, AngleTreatment::FirstOrder] {
             let t = D::from(777.7);
-            let (v, s) = integrate(&p, model, angle, t);
-            let (vq, sq) = integrate(&q, model, angle, t);
+            let (v, s) = integrate(&p, model, angle, t).unwrap();
+            let (vq, sq) = integrate(&q, model, angle, t).unwrap();
             for i in 0..3 {
                 // 1e-26: double-double roundings only.
                 assert!((v[i] - vq[swap(i)]).abs().to_f64() <= 1e-26 * (1.0 + v[i].abs().to_f64()));
@@ -207,7 +207,7 @@ fn swapping_x_and_z_with_the_sense_of_rotation_is_a_symmetry() {
             // Not vacuous: without reversing the rotation it is not a symmetry.
             let mut wrong = q.clone();
             wrong.rate = p.rate;
-            let (vw, _) = integrate(&wrong, model, angle, t);
+            let (vw, _) = integrate(&wrong, model, angle, t).unwrap();
             assert!((v[0] - vw[2]).abs().to_f64() > 1e-6);
         }
     }
@@ -240,8 +240,8 @@ fn bounded_bias_terms_do_not_change_over_whole_periods() {
             })
             .unwrap()
     };
-    let (q1, s1) = integrate(&p, Model::Paper, AngleTreatment::Exact, t);
-    let (q2, s2) = integrate(&p, Model::Paper, AngleTreatment::Exact, later);
+    let (q1, s1) = integrate(&p, Model::Paper, AngleTreatment::Exact, t).unwrap();
+    let (q2, s2) = integrate(&p, Model::Paper, AngleTreatment::Exact, later).unwrap();
     let ((c1, _), (c2, _)) = (at(t), at(later));
     for i in [0, 2] {
         assert!((q1[i] - q2[i]).abs().to_f64() < 1e-24);

@@ -6,9 +6,11 @@
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
 use rotmod::DoubleDouble as D;
+use rotmod::integrate_schedule;
 use rotmod::{AngleTreatment, Axis, Model, Number, Parameters, Real, Schedule, Stage};
 use rotmod::{ScheduleOrientation, Turntable, block_error_numeric, gauss_legendre, integrate};
-use rotmod::{integrate_schedule, simulate_schedule};
+
+use crate::simulate::simulated_schedule_end;
 
 fn stage(axis: Axis, angle: f64, duration: f64, before: f64, after: f64) -> Stage {
     Stage {
@@ -130,7 +132,7 @@ fn one_turn_about_y_per_period_is_continuous_rotation() {
                 for t in [0.3, 2.5, 10.0, 70.0, 1003.7, 1e5, 12345.678] {
                     let t = D::from(t);
                     let (sv, ss) = integrate_schedule(&p, &s, model, angle, t).unwrap();
-                    let (cv, cs) = integrate(&p, model, angle, t);
+                    let (cv, cs) = integrate(&p, model, angle, t).unwrap();
                     let e = relative(&sv, &cv).max(relative(&ss, &cs));
                     assert!(e < 1e-25, "{model:?} {angle:?} Δφ {dphi} T {t:?}: {e:.2e}");
                     worst = worst.max(e);
@@ -318,12 +320,7 @@ fn the_simulation_converges_at_second_order() {
     for model in MODELS {
         let (qv, qs) = integrate_schedule(&p, &s, model, AngleTreatment::Exact, t).unwrap();
         let error = |rate: f64| {
-            let series = simulate_schedule(&p, &s, model, t, rate, 1).unwrap();
-            assert_eq!(series.time.last(), Some(&t));
-            let (v, x) = (
-                series.velocity.last().unwrap(),
-                series.position.last().unwrap(),
-            );
+            let (v, x) = simulated_schedule_end(&p, &s, model, t, rate).unwrap();
             let ev = (0..3).map(|i| (v[i] - qv[i]).abs()).fold(0.0, f64::max);
             let es = (0..3).map(|i| (x[i] - qs[i]).abs()).fold(0.0, f64::max);
             (ev, es)

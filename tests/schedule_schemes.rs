@@ -6,7 +6,9 @@
 //! `Scenario::load` reads stages, it replaces [`read`].
 
 use rotmod::{AngleTreatment, Axis, Model, Parameters, Schedule, ScheduleOrientation, Stage};
-use rotmod::{integrate, integrate_schedule, simulate_schedule};
+use rotmod::{integrate, integrate_schedule};
+
+use crate::simulate::simulated_schedule_end;
 
 /// The six schemes, by file stem.
 const SCHEMES: [&str; 6] = [
@@ -156,7 +158,7 @@ fn errors(s: &Scheme) -> ([f64; 3], [f64; 3]) {
         (Some(schedule), _) => {
             integrate_schedule(&s.parameters, schedule, model, angle, s.duration).unwrap()
         }
-        (None, Some(_)) => integrate(&s.parameters, model, angle, s.duration),
+        (None, Some(_)) => integrate(&s.parameters, model, angle, s.duration).unwrap(),
         (None, None) => unreachable!("read() requires one"),
     }
 }
@@ -189,9 +191,8 @@ fn every_scheme_file_reads_and_runs_with_the_same_errors() {
         );
         if let Some(schedule) = &s.schedule {
             let model = Model::Complete;
-            let sim =
-                simulate_schedule(&s.parameters, schedule, model, s.duration, 20.0, 1).unwrap();
-            let (v, x) = (sim.velocity.last().unwrap(), sim.position.last().unwrap());
+            let (v, x) =
+                simulated_schedule_end(&s.parameters, schedule, model, s.duration, 20.0).unwrap();
             let ev = (0..3).map(|i| (v[i] - dv[i]).abs()).fold(0.0, f64::max) / scale;
             let es = (0..3).map(|i| (x[i] - ds[i]).abs()).fold(0.0, f64::max) / (scale * 3600.0);
             eprintln!(

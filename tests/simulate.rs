@@ -12,7 +12,55 @@ mod stats;
 use rotmod::ClosedForms;
 use rotmod::Scenario;
 use rotmod::{AngleTreatment, Model, Periods, Variant, derive};
+use rotmod::{Parameters, Schedule, Simulation};
 use rotmod::{Sampling, SimulateError, monte_carlo, simulate};
+
+/// The errors `p` on `schedule` for `duration` s, noise-free, as a scenario
+/// [`Simulation`] runs (the errors of `p` copied field by field; `p.rate`
+/// is not used, the stages set the rates).
+pub(crate) fn schedule_scenario(
+    p: &Parameters<f64>,
+    schedule: &Schedule,
+    duration: f64,
+) -> Scenario {
+    Scenario {
+        name: "schedule".to_string(),
+        rate: 0.0,
+        schedule: Some(schedule.clone()),
+        angle_error: p.angle_error,
+        bias: p.bias.into(),
+        scale: p.scale.into(),
+        nonorthogonality: nalgebra::Matrix3::from_fn(|i, j| {
+            if i == j {
+                0.0
+            } else {
+                p.nonorthogonality[i][j]
+            }
+        }),
+        acceleration: p.acceleration.into(),
+        duration,
+        noise: None,
+    }
+}
+
+/// (ΔV(T), ΔS(T)) of [`Simulation`] on `schedule` with the errors `p`, at
+/// `sample_rate` Hz: its last sample, at T exactly.
+pub(crate) fn simulated_schedule_end(
+    p: &Parameters<f64>,
+    schedule: &Schedule,
+    model: Model,
+    duration: f64,
+    sample_rate: f64,
+) -> Result<([f64; 3], [f64; 3]), SimulateError> {
+    let scenario = schedule_scenario(p, schedule, duration);
+    let sampling = Sampling::new(duration, sample_rate)?;
+    let last = Simulation::new(&scenario, model, &sampling, 0)?
+        .last()
+        .expect("a sampling has at least the sample at t = 0");
+    assert_eq!(last.time, duration, "the last sample falls on T");
+    last.check_finite()?;
+    Ok((last.velocity, last.position))
+}
 
 fn scenario(rate: f64, duration: f64, noise: &str) -> Scenario {
     let text = format!(

@@ -34,7 +34,8 @@ pub fn verify_numeric(periods: f64, format: VerifyFormat) -> Result<String, Fail
             "--periods {periods}: must be a positive number"
         )));
     }
-    let all = rotmod::compare(&rotmod::cases(), periods);
+    let all = rotmod::compare(&rotmod::cases(), periods)
+        .map_err(|e| Failure::Input(anyhow::anyhow!("--periods {periods}: {e}")))?;
     let worst = rotmod::worst(&all).expect("there are cases");
     let tolerance = rotmod::tolerance(periods);
     let out = match format {

@@ -14,7 +14,7 @@ use serde::Serialize;
 
 use crate::algebra::expr::Expr;
 use crate::algebra::expr::Func;
-use crate::algebra::symbol::{Angle, Axis, Var};
+use crate::algebra::symbol::{Angle, Axis, Source, Var};
 use crate::model::signal::Signal;
 use crate::model::sources::block_error;
 
@@ -271,27 +271,51 @@ fn constant<const R: usize, const C: usize>(
 /// the sum of every error source's term ([`block_error`](crate::model::sources::block_error)).
 pub fn platform_acceleration_error(convention: Convention) -> Vector3<Signal> {
     let c = instrument_to_platform(convention);
-    block_error(&(c * constant(&acceleration_vector())))
+    block_error(&Source::ALL, &(c * constant(&acceleration_vector())))
 }
 
-/// ΔA_P(t), the error of the acceleration in the instrument frame.
-pub fn acceleration_error(variant: Variant) -> Vector3<Signal> {
-    let (model, angle, convention) = (variant.model, variant.angle, variant.convention);
-    let c = instrument_to_platform(convention);
-    let c_tilde = platform_to_instrument(angle, convention);
+/// ΔA_P, the error of the acceleration in the instrument frame, written
+/// once for every orientation (continuous rotation, a schedule's segment,
+/// the static block): the block turned by `orientation` C, f_B = C·A_P;
+/// the terms of `sources` summed into ΔA_B (4); the block's output
+/// resolved back into the instrument frame by `resolution` (C̃ of (14)-(16),
+/// or Cᵀ). The paper's model (17) is C̃·ΔA_B; the complete one also
+/// misresolves the true force, C̃·(f_B + ΔA_B) − A_P.
+///
+/// ```
+/// use nalgebra::Matrix3;
+/// use rotmod::{Model, Signal, Source, resolved_acceleration_error};
+/// let still = Matrix3::<Signal>::identity();
+/// let error = resolved_acceleration_error(&still, &still, &[Source::Bias], Model::Paper);
+/// assert_eq!(error[0].to_string(), "D0x");
+/// ```
+pub fn resolved_acceleration_error(
+    orientation: &Matrix3<Signal>,
+    resolution: &Matrix3<Signal>,
+    sources: &[Source],
+    model: Model,
+) -> Vector3<Signal> {
     let a = constant(&acceleration_vector());
-    let force = &c * &a;
-    let error = &c_tilde * block_error(&force);
+    let force = orientation * &a;
+    let error = resolution * block_error(sources, &force);
     match model {
         Model::Paper => error,
         // The navigation also resolves the true force with C̃, not Cᵀ.
-        Model::Complete => error + &c_tilde * force - a,
+        Model::Complete => error + resolution * force - a,
     }
+}
+
+/// ΔA_P(t) under continuous rotation (12), C̃ by `variant` (14)-(16).
+pub fn acceleration_error(variant: Variant) -> Vector3<Signal> {
+    let c = instrument_to_platform(variant.convention);
+    let c_tilde = platform_to_instrument(variant.angle, variant.convention);
+    resolved_acceleration_error(&c, &c_tilde, &Source::ALL, variant.model)
 }
 
 /// ΔA_B of the static INS (4), the block not rotating: constant in time.
 pub fn static_acceleration_error() -> Vector3<Signal> {
-    block_error(&constant(&acceleration_vector()))
+    let still = Matrix3::identity();
+    resolved_acceleration_error(&still, &still, &Source::ALL, Model::Paper)
 }
 
 #[cfg(test)]

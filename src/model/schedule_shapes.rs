@@ -17,10 +17,9 @@ use nalgebra::{Matrix3, Vector3};
 use num_traits::{One, Zero};
 
 use crate::algebra::expr::{Expr, Func};
-use crate::algebra::symbol::{Angle, Axis, Var};
-use crate::model::frames::{AngleTreatment, Model};
+use crate::algebra::symbol::{Angle, Axis, Source, Var};
+use crate::model::frames::{AngleTreatment, Model, resolved_acceleration_error};
 use crate::model::signal::Signal;
-use crate::model::sources::block_error;
 
 /// R_axis(θ) from cos θ and sin θ, right-handed.
 pub(crate) fn rotation<T: Clone + Zero + One + std::ops::Neg<Output = T>>(
@@ -88,31 +87,9 @@ impl SegmentShape {
         with_angle_error: bool,
         axis: Option<Axis>,
     ) -> SegmentShape {
-        let turn = match axis {
-            None => Matrix3::identity(),
-            Some(a) => rotation(a, Signal::cos(1), Signal::sin(1)),
-        };
-        let measured = if with_angle_error {
-            let (cd, sd) = (
-                Expr::trig(Func::Cos, 1, Angle::AngleError),
-                Expr::trig(Func::Sin, 1, Angle::AngleError),
-            );
-            rotation(Axis::Y, cd, sd).map(Signal::constant) * &turn
-        } else {
-            turn.clone()
-        };
-        let mut back = measured.transpose();
-        if angle == AngleTreatment::FirstOrder {
-            back = back.map(|s| s.map_coefficients(Expr::first_order_in_angle_error));
-        }
-        let a =
-            Vector3::from_fn(|i, _| Signal::constant(Expr::var(Var::Acceleration(Axis::ALL[i]))));
-        let force = &turn * &a;
-        let error = &back * block_error(&force);
-        let acceleration = match model {
-            Model::Paper => error,
-            Model::Complete => error + &back * force - a,
-        };
+        let turn = turn(axis);
+        let back = resolution(&turn, angle, with_angle_error);
+        let acceleration = resolved_acceleration_error(&turn, &back, &Source::ALL, model);
         let velocity = acceleration.map(|x| x.integral());
         let position = velocity.map(|x| x.integral());
         SegmentShape {
@@ -121,6 +98,38 @@ impl SegmentShape {
             velocity,
             position,
         }
+    }
+}
+
+/// C(τ) = R_axis(wτ) of a turn, I of a dwell.
+fn turn(axis: Option<Axis>) -> Matrix3<Signal> {
+    match axis {
+        None => Matrix3::identity(),
+        Some(a) => rotation(a, Signal::cos(1), Signal::sin(1)),
+    }
+}
+
+/// C̃ for the orientation `c`: (R_y(Δφ)·C)ᵀ with the angle error about y
+/// (exact, or to first order in Δφ), Cᵀ without.
+fn resolution(
+    c: &Matrix3<Signal>,
+    angle: AngleTreatment,
+    with_angle_error: bool,
+) -> Matrix3<Signal> {
+    let measured = if with_angle_error {
+        let (cd, sd) = (
+            Expr::trig(Func::Cos, 1, Angle::AngleError),
+            Expr::trig(Func::Sin, 1, Angle::AngleError),
+        );
+        rotation(Axis::Y, cd, sd).map(Signal::constant) * c
+    } else {
+        c.clone()
+    };
+    let back = measured.transpose();
+    if angle == AngleTreatment::FirstOrder {
+        back.map(|s| s.map_coefficients(Expr::first_order_in_angle_error))
+    } else {
+        back
     }
 }
 
@@ -284,32 +293,9 @@ mod tests {
         axis: Option<Axis>,
         start: &Matrix3<Expr>,
     ) -> Vector3<Signal> {
-        let turn = match axis {
-            None => Matrix3::identity(),
-            Some(a) => rotation(a, Signal::cos(1), Signal::sin(1)),
-        };
-        let c = turn * start.map(Signal::constant);
-        let measured = if with_angle_error {
-            let (cd, sd) = (
-                Expr::trig(Func::Cos, 1, Angle::AngleError),
-                Expr::trig(Func::Sin, 1, Angle::AngleError),
-            );
-            rotation(Axis::Y, cd, sd).map(Signal::constant) * &c
-        } else {
-            c.clone()
-        };
-        let mut back = measured.transpose();
-        if angle == AngleTreatment::FirstOrder {
-            back = back.map(|s| s.map_coefficients(Expr::first_order_in_angle_error));
-        }
-        let a =
-            Vector3::from_fn(|i, _| Signal::constant(Expr::var(Var::Acceleration(Axis::ALL[i]))));
-        let force = &c * &a;
-        let error = &back * block_error(&force);
-        match model {
-            Model::Paper => error,
-            Model::Complete => error + &back * force - a,
-        }
+        let c = turn(axis) * start.map(Signal::constant);
+        let back = resolution(&c, angle, with_angle_error);
+        resolved_acceleration_error(&c, &back, &Source::ALL, model)
     }
 
     /// The 24 rotations of the cube, as products of quarter turns from I.

@@ -71,10 +71,10 @@ impl Source {
 }
 
 /// ΔA_B (4) for the specific force `force` in the block frame: the sum of
-/// every source's term.
-pub fn block_error(force: &Vector3<Signal>) -> Vector3<Signal> {
+/// the terms of `sources` ([`Source::ALL`] for the whole model).
+pub fn block_error(sources: &[Source], force: &Vector3<Signal>) -> Vector3<Signal> {
     let mut sum = Vector3::from_element(Signal::default());
-    for source in Source::ALL {
+    for &source in sources {
         let term = source.block_error(force);
         for i in 0..3 {
             sum[i] += &term[i];

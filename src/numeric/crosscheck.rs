@@ -15,7 +15,9 @@ use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::numeric::dd::DoubleDouble as D;
 use crate::numeric::evaluate::{ClosedForms, Real};
-use crate::numeric::quadrature::{Parameters, integrate};
+use crate::numeric::parameters::Parameters;
+use crate::numeric::schedule_orientation::ScheduleRunError;
+use crate::numeric::schedule_quadrature::integrate;
 
 /// The rate of the cross-check, the paper's 0.63 rad/s.
 pub const RATE: f64 = 0.63;
@@ -137,8 +139,9 @@ fn magnitude(p: &Parameters<D>) -> f64 {
     sum(&p.bias) + (k + p.angle_error.to_f64().abs()) * sum(&p.acceleration)
 }
 
-/// Compares every case, model and treatment at T = `periods`·2π/ω.
-pub fn compare(cases: &[Case], periods: f64) -> Vec<Comparison> {
+/// Compares every case, model and treatment at T = `periods`·2π/ω. An
+/// error when T is not a finite number of seconds ≥ 0 (`periods` too large).
+pub fn compare(cases: &[Case], periods: f64) -> Result<Vec<Comparison>, ScheduleRunError> {
     let mut out = Vec::new();
     for model in [Model::Paper, Model::Complete] {
         for angle in [AngleTreatment::Exact, AngleTreatment::FirstOrder] {
@@ -152,7 +155,7 @@ pub fn compare(cases: &[Case], periods: f64) -> Vec<Comparison> {
                     other => p.value(other),
                 };
                 let (cv, cs) = forms.eval(&value).expect("every value is given");
-                let (qv, qs) = integrate(p, model, angle, duration);
+                let (qv, qs) = integrate(p, model, angle, duration)?;
                 let m = magnitude(p);
                 let w = p.rate.to_f64();
                 for (quantity, closed, quad, scale) in
@@ -176,7 +179,7 @@ pub fn compare(cases: &[Case], periods: f64) -> Vec<Comparison> {
             }
         }
     }
-    out
+    Ok(out)
 }
 
 /// The worst comparison.

@@ -1,15 +1,17 @@
 //! Layer 3, numbers: stable evaluation of the closed forms, double-double
 //! arithmetic, and the numeric proof (quadrature, cross-check, simulation).
 //!
-//! The numeric proof (`quadrature`, `simulate`, and for rotation schedules
-//! `schedule_orientation`, `schedule_quadrature`, `schedule_simulate`) is
-//! independent of the symbolic engine: its own matrices of numbers, no
-//! `Expr` or `Signal`.
+//! The numeric proof (`orientation`, `schedule_orientation`, `parameters`,
+//! `sources`, `integrand`, `quadrature`, `schedule_quadrature`, and its own
+//! `simulate` with `schedule_simulate`) is independent of the symbolic
+//! engine: its own matrices of numbers, no `Expr` or `Signal` (a test,
+//! `tests/independence.rs`, reads its source to hold it so).
 //! Builds on [`algebra`](crate::algebra) and [`model`](crate::model).
 
 pub(crate) mod crosscheck;
 pub(crate) mod dd;
 pub(crate) mod evaluate;
+pub(crate) mod integrand;
 pub(crate) mod maximum;
 pub(crate) mod noise_covariance;
 pub(crate) mod noise_gain;
@@ -17,6 +19,7 @@ pub(crate) mod noise_process;
 pub(crate) mod noise_propagation;
 pub(crate) mod noise_segment;
 pub(crate) mod orientation;
+pub(crate) mod parameters;
 pub(crate) mod quadrature;
 pub(crate) mod schedule_eval;
 pub(crate) mod schedule_orientation;

@@ -1,34 +1,19 @@
-//! The numerical proof, independent of the symbolic engine: ΔA_P(t)
-//! computed from the model as nalgebra matrices of numbers, and integrated
-//! by Gauss–Legendre quadrature period by period.
-//!
-//! ΔV(T) = ∫₀ᵀ ΔA_P dt and ΔS(T) = ∫₀ᵀ (T − t)·ΔA_P(t) dt (the Cauchy form of
-//! the double integral from 0). Each whole period [pP, (p+1)P], P = 2π/ω,
-//! gets the same 24 nodes: since ΔA_P depends on t only through ωt, its
-//! values at the nodes are computed once, at the phases ωτ_k of one period,
-//! so ωt is reduced exactly and no large trigonometric argument ever
-//! appears; the remainder of a run that is not a whole number of periods
-//! gets 24 nodes of its own. Sums are carried in the working type (`f64`
-//! or [`DoubleDouble`](crate::numeric::dd::DoubleDouble)).
+//! The Gauss–Legendre rule of the numeric proof, and the number types it
+//! runs in ([`Number`]: `f64` or
+//! [`DoubleDouble`](crate::numeric::dd::DoubleDouble)). The quadrature
+//! itself, piecewise over the segments of continuous rotation or of a
+//! schedule, is [`integrate`](crate::numeric::schedule_quadrature::integrate).
 //!
 //! ```
-//! use rotmod::{Parameters, integrate};
-//! use rotmod::{AngleTreatment, Model};
-//! let mut p = Parameters::<f64>::zero(0.63);
-//! p.bias[0] = 0.023;
-//! let whole = 10.0 * std::f64::consts::TAU / 0.63;
-//! let (dv, _) = integrate(&p, Model::Paper, AngleTreatment::Exact, whole);
-//! assert!(dv[0].abs() < 1e-14); // a bias in the plane leaves no velocity error over whole periods
+//! use rotmod::{NODES, gauss_legendre};
+//! let rule = gauss_legendre::<f64>(NODES);
+//! let total: f64 = rule.iter().map(|&(_, w)| w).sum();
+//! assert!((total - 2.0).abs() < 1e-14); // the weights integrate 1 over [-1, 1]
 //! ```
 
-use nalgebra::Vector3;
 use num_traits::{One, Zero};
 
-use crate::algebra::symbol::Var;
-use crate::model::frames::{AngleTreatment, Model};
 use crate::numeric::evaluate::Real;
-use crate::numeric::orientation::Turntable;
-use crate::numeric::sources::block_error_numeric;
 
 /// A number type the quadrature can run in.
 pub trait Number:
@@ -77,76 +62,6 @@ impl Number for crate::numeric::dd::DoubleDouble {
     }
 }
 
-/// The model's numbers: errors (4), angle error, rate, acceleration.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Parameters<R> {
-    /// Δ0x, Δ0y, Δ0z, m/s².
-    pub bias: [R; 3],
-    /// Δ1x, Δ1y, Δ1z, dimensionless.
-    pub scale: [R; 3],
-    /// α_ij at (i, j), rad; the diagonal is ignored.
-    pub nonorthogonality: [[R; 3]; 3],
-    /// Δφ, rad.
-    pub angle_error: R,
-    /// ω, rad/s.
-    pub rate: R,
-    /// A_P, the measured acceleration in the instrument frame, m/s².
-    pub acceleration: [R; 3],
-}
-
-impl<R: Number> Parameters<R> {
-    /// All errors zero, at the given rate.
-    pub fn zero(rate: f64) -> Parameters<R> {
-        let z = R::zero();
-        Parameters {
-            bias: [z; 3],
-            scale: [z; 3],
-            nonorthogonality: [[z; 3]; 3],
-            angle_error: z,
-            rate: R::from_f64(rate),
-            acceleration: [z; 3],
-        }
-    }
-
-    /// The value of a model variable, for the closed forms (T excluded).
-    pub fn value(&self, v: &Var) -> Option<R> {
-        Some(match v {
-            Var::Bias(a) => self.bias[a.index()],
-            Var::Scale(a) => self.scale[a.index()],
-            Var::NonOrthogonality(i, j) => self.nonorthogonality[i.index()][j.index()],
-            Var::AngleError => self.angle_error,
-            Var::Acceleration(a) => self.acceleration[a.index()],
-            Var::Rate => self.rate,
-            Var::Pi => R::tau() * R::from_f64(0.5),
-            Var::Time | Var::Noise(..) | Var::Unknown(_) => return None,
-        })
-    }
-}
-
-/// ΔA_P at platform phase θ = ωt (mod 2π), from the matrices (12)-(17):
-/// the orientation of [`Turntable`] and the sources of
-/// [`block_error_numeric`].
-pub fn acceleration_error<R: Number>(
-    p: &Parameters<R>,
-    model: Model,
-    angle: AngleTreatment,
-    phase: R,
-) -> Vector3<R> {
-    let table = Turntable {
-        rate: p.rate,
-        angle_error: p.angle_error,
-        angle,
-    };
-    let (to_block, back) = table.at_phase(phase);
-    let a = Vector3::from(p.acceleration);
-    let force = to_block * a;
-    let error = back * block_error_numeric(p, &force);
-    match model {
-        Model::Paper => error,
-        Model::Complete => error + back * force - a,
-    }
-}
-
 /// Gauss–Legendre nodes and weights on [−1, 1], by Newton's method on the
 /// Legendre recurrence in `R` (to the type's full precision).
 pub fn gauss_legendre<R: Number>(n: usize) -> Vec<(R, R)> {
@@ -191,71 +106,6 @@ pub fn gauss_legendre<R: Number>(n: usize) -> Vec<(R, R)> {
 /// n = 16 and 5e-37 for n = 24: 24 keeps the rule below double-double's
 /// rounding.
 pub const NODES: usize = 24;
-
-/// ΔV(T), ΔS(T) by quadrature. `duration` in seconds; for ω = 0 the run is
-/// one segment.
-pub fn integrate<R: Number>(
-    p: &Parameters<R>,
-    model: Model,
-    angle: AngleTreatment,
-    duration: R,
-) -> ([R; 3], [R; 3]) {
-    let rule = gauss_legendre::<R>(NODES);
-    let half = R::from_f64(0.5);
-    let zero = Vector3::<R>::zeros();
-    let (mut velocity, mut position) = (zero, zero);
-    // One segment [start, start + length] whose phases are ω(t − start).
-    let mut segment = |start: R, length: R, repeat: Option<usize>| {
-        let nodes: Vec<(R, R, Vector3<R>)> = rule
-            .iter()
-            .map(|&(x, w)| {
-                let tau = (x + R::one()) * half * length;
-                (
-                    tau,
-                    w * half * length,
-                    acceleration_error(p, model, angle, p.rate * tau),
-                )
-            })
-            .collect();
-        match repeat {
-            None => {
-                for (tau, w, a) in &nodes {
-                    velocity += a * *w;
-                    position += a * (*w * (duration - start - *tau));
-                }
-            }
-            // `count` whole periods from t = 0, same phases in each: the
-            // node's value a_k is common, so sum its weights over the periods
-            // first (Σ_p w_k and Σ_p w_k·(T − pP − τ_k)), then scale a_k once.
-            Some(count) => {
-                for (tau, w, a) in &nodes {
-                    let mut lever = R::zero();
-                    for period in 0..count {
-                        let offset = R::from_f64(period as f64) * length;
-                        lever += duration - offset - *tau;
-                    }
-                    velocity += a * (*w * R::from_f64(count as f64));
-                    position += a * (*w * lever);
-                }
-            }
-        }
-    };
-    if p.rate.to_f64() == 0.0 {
-        segment(R::zero(), duration, None);
-    } else {
-        // The period of ΔA_P in t, for either sense of rotation.
-        let period = R::tau() / p.rate.abs();
-        let whole = (duration / period).to_f64().floor().max(0.0) as usize;
-        let done = R::from_f64(whole as f64) * period;
-        segment(R::zero(), period, Some(whole));
-        let rest = duration - done;
-        if rest.to_f64() > 0.0 {
-            segment(done, rest, None);
-        }
-    }
-    let arr = |v: Vector3<R>| [v[0], v[1], v[2]];
-    (arr(velocity), arr(position))
-}
 
 #[cfg(test)]
 mod tests {

@@ -63,12 +63,6 @@ pub enum ScheduleRunError {
         /// The duration given, s.
         value: f64,
     },
-    /// A sample rate that is not a finite positive number.
-    #[error("sample rate = {value}: must be a finite number of Hz > 0")]
-    SampleRate {
-        /// The rate given, Hz.
-        value: f64,
-    },
 }
 
 /// How C̃ is formed from C.
@@ -80,6 +74,17 @@ enum Back<R> {
     Exact(R),
     /// C̃ = Cᵀ − Δφ·Cᵀ·J, about y only.
     FirstOrder(R),
+}
+
+impl<R: Number> Back<R> {
+    /// C̃ from C for the angle error Δφ = `angle_error` about y.
+    fn new(angle_error: R, angle: AngleTreatment) -> Back<R> {
+        match (angle_error.to_f64() == 0.0, angle) {
+            (true, _) => Back::Transpose,
+            (false, AngleTreatment::Exact) => Back::Exact(angle_error),
+            (false, AngleTreatment::FirstOrder) => Back::FirstOrder(angle_error),
+        }
+    }
 }
 
 /// One segment of cycle 0: C at its start and C, C̃ in its local time.
@@ -185,11 +190,7 @@ impl<R: Number> ScheduleOrientation<R> {
                 });
             }
         }
-        let back = match (dphi == 0.0, angle) {
-            (true, _) => Back::Transpose,
-            (false, AngleTreatment::Exact) => Back::Exact(angle_error),
-            (false, AngleTreatment::FirstOrder) => Back::FirstOrder(angle_error),
-        };
+        let back = Back::new(angle_error, angle);
         let mut segments = Vec::new();
         let mut initial = Matrix3::identity();
         let mut start = R::zero();
@@ -230,6 +231,45 @@ impl<R: Number> ScheduleOrientation<R> {
             net,
             order,
         })
+    }
+
+    /// Continuous rotation about y at `rate` (rad/s, either sense) as a
+    /// schedule of one segment: a 360° turn per period 2π/|ω|, its rate and
+    /// period kept in `R` (not rounded to the f64 of a [`Schedule`]), so
+    /// cycle k starts at I (order 1). For ω = 0, the static block: one
+    /// dwell of `duration` s (> 0). C̃ as [`ScheduleOrientation::new`]
+    /// forms it, the turn being about y.
+    pub fn continuous(
+        rate: R,
+        angle_error: R,
+        angle: AngleTreatment,
+        duration: R,
+    ) -> ScheduleOrientation<R> {
+        let back = Back::new(angle_error, angle);
+        let (length, motion, radians) = if rate.to_f64() == 0.0 {
+            (duration, Motion::Dwell, R::zero())
+        } else {
+            let degrees = 360.0_f64.copysign(rate.to_f64());
+            let turn = Motion::Turn {
+                axis: Axis::Y,
+                angle: degrees,
+            };
+            let radians = if degrees > 0.0 { R::tau() } else { -R::tau() };
+            (R::tau() / rate.abs(), turn, radians)
+        };
+        ScheduleOrientation {
+            segments: vec![SegmentOrientation {
+                start: R::zero(),
+                length,
+                motion,
+                initial: Matrix3::identity(),
+                radians,
+                back,
+            }],
+            cycle: length,
+            net: Matrix3::identity(),
+            order: Some(1),
+        }
     }
 
     /// The segments of cycle 0.

@@ -1,18 +1,19 @@
-//! ΔV(T), ΔS(T) of a rotation schedule by Gauss–Legendre quadrature,
-//! piecewise and independent of the symbolic engine.
+//! ΔV(T), ΔS(T) by Gauss–Legendre quadrature, piecewise over the segments
+//! of a rotation schedule, continuous rotation being the one-segment case
+//! ([`integrate`]); independent of the symbolic engine.
 //!
 //! The error resolved into the instrument frame is ΔA_P = C̃·(K·C·A_P + K0)
 //! for the paper's model (17) and C̃·((I + K)·C·A_P + K0) − A_P for the
 //! complete one, K = K1 + K2 and K0 read from the numeric error sources
-//! ([`block_error_numeric`], an affine map of the force by (4)), C and C̃
-//! from [`ScheduleOrientation`]. ΔV(T) = ∫₀ᵀ ΔA_P dt and
+//! ([`IntegrandParts`], the proof's one integrand), C and C̃ from
+//! [`ScheduleOrientation`]. ΔV(T) = ∫₀ᵀ ΔA_P dt and
 //! ΔS(T) = ∫₀ᵀ (T − t)·ΔA_P dt.
 //!
 //! **Nodes per segment.** The integrand has kinks at segment boundaries,
 //! so each segment gets its own rule: a dwell is constant (its integral is
 //! exact from one value), a turn is a trigonometric polynomial of degree 2
 //! in θ and gets [`NODES`] = 24 nodes per piece of at most 360°, the bound
-//! quadrature.rs states for a period (below double-double's rounding). A
+//! [`NODES`] states for a period (below double-double's rounding). A
 //! run that ends mid-segment integrates the part of it that was run.
 //!
 //! **Any number of cycles.** Cycle k has C = C₀(τ)·Pₖ and C̃ = Pₖᵀ·C̃₀(τ),
@@ -21,8 +22,8 @@
 //! once over cycle 0 for the moments ∫M, ∫τM, ∫g, ∫τg (and once over the
 //! last, partial cycle), and the cycles are summed with 3×3 algebra:
 //! - R_c = I (exactly, every turn a multiple of 90°): all cycles alike,
-//!   their weights summed in closed form (Σ(T − kT_c) as quadrature.rs sums
-//!   whole periods): O(1);
+//!   their weights summed in closed form (Σ(T − kT_c), continuous rotation
+//!   among them, a period being its cycle): O(1);
 //! - R_c of exact order n ≤ 4 (quarter turns): the cycles grouped by
 //!   k mod n, the super-cycle: O(n);
 //! - otherwise (R_c of unknown or infinite order): cycle by cycle, at a
@@ -48,23 +49,12 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::schedule::{Motion, Schedule};
-use crate::numeric::quadrature::{NODES, Number, Parameters, gauss_legendre};
+use crate::numeric::integrand::{IntegrandParts, error_matrices};
+use crate::numeric::parameters::Parameters;
+use crate::numeric::quadrature::{NODES, Number, gauss_legendre};
 use crate::numeric::schedule_orientation::{
     ScheduleOrientation, ScheduleRunError, SegmentOrientation,
 };
-use crate::numeric::sources::block_error_numeric;
-
-/// K = K1 + K2 and K0 of (4), read from the numeric sources: K0 = f(0),
-/// column j of K = f(e_j) − f(0), f = [`block_error_numeric`].
-pub fn error_matrices<R: Number>(p: &Parameters<R>) -> (Matrix3<R>, Vector3<R>) {
-    let bias = block_error_numeric(p, &Vector3::zeros());
-    let k = Matrix3::from_fn(|i, j| {
-        let mut unit = Vector3::zeros();
-        unit[j] = R::one();
-        block_error_numeric(p, &unit)[i] - bias[i]
-    });
-    (k, bias)
-}
 
 /// ∫M, ∫τM, ∫g, ∫τg over part of cycle 0 (τ from the cycle's start).
 #[derive(Clone, Copy, Debug)]
@@ -75,22 +65,19 @@ struct Moments<R: Number> {
     g1: Vector3<R>,
 }
 
-/// The integrand's parts at one instant of cycle 0.
+/// The integrand over cycle 0: the sources as (K, K0), the model, the rule.
 struct Integrand<'a, R: Number> {
-    k: Matrix3<R>,
-    bias: Vector3<R>,
+    errors: (Matrix3<R>, Vector3<R>),
     model: Model,
     rule: &'a [(R, R)],
 }
 
 impl<R: Number> Integrand<'_, R> {
+    /// (M, g) of ΔA_P = M·A_P + g at local time `local` of `segment`.
     fn parts(&self, segment: &SegmentOrientation<R>, local: R) -> (Matrix3<R>, Vector3<R>) {
         let (c, back) = segment.at(local);
-        let m = match self.model {
-            Model::Paper => back * (self.k * c),
-            Model::Complete => back * (c + self.k * c) - Matrix3::identity(),
-        };
-        (m, back * self.bias)
+        let parts = IntegrandParts::new(&c, &back, &self.errors, self.model);
+        (parts.m, parts.g)
     }
 
     /// The moments over [0, upto] of cycle 0 (upto ≤ T_c).
@@ -177,11 +164,69 @@ fn integrate_cycles<R: Number>(
         return Err(ScheduleRunError::Duration { value: total });
     }
     let orientation = ScheduleOrientation::new(schedule, p.angle_error, angle)?;
-    let (k, bias) = error_matrices(p);
+    Ok(integrate_orientation(
+        p,
+        &orientation,
+        model,
+        duration,
+        grouped,
+    ))
+}
+
+/// ΔV(T), ΔS(T) under continuous rotation at `p.rate` (ω = 0: the static
+/// block), T = `duration` s: the one-segment case of the schedule's
+/// quadrature, a turn of 360° about y per period 2π/|ω| (or one dwell of T
+/// for ω = 0), C̃ of (14) exact or to first order (15)-(16). Each whole
+/// period gets the same [`NODES`] nodes in local time, so ωt is reduced
+/// exactly and no large trigonometric argument appears; the periods are
+/// summed in closed form. An error for a negative or non-finite duration.
+///
+/// ```
+/// use rotmod::{Parameters, integrate};
+/// use rotmod::{AngleTreatment, Model};
+/// let mut p = Parameters::<f64>::zero(0.63);
+/// p.bias[0] = 0.023;
+/// let whole = 10.0 * std::f64::consts::TAU / 0.63;
+/// let (dv, _) = integrate(&p, Model::Paper, AngleTreatment::Exact, whole).unwrap();
+/// assert!(dv[0].abs() < 1e-14); // a bias in the plane leaves no velocity error over whole periods
+/// ```
+pub fn integrate<R: Number>(
+    p: &Parameters<R>,
+    model: Model,
+    angle: AngleTreatment,
+    duration: R,
+) -> Result<([R; 3], [R; 3]), ScheduleRunError> {
+    let total = duration.to_f64();
+    if !(total.is_finite() && total >= 0.0) {
+        return Err(ScheduleRunError::Duration { value: total });
+    }
+    if total == 0.0 {
+        // A static block's one dwell would be empty.
+        let zero = [R::zero(); 3];
+        return Ok((zero, zero));
+    }
+    let orientation = ScheduleOrientation::continuous(p.rate, p.angle_error, angle, duration);
+    Ok(integrate_orientation(
+        p,
+        &orientation,
+        model,
+        duration,
+        true,
+    ))
+}
+
+/// The quadrature over the cycles of `orientation` up to T = `duration`
+/// (finite, ≥ 0), grouped by the order of R_c when `grouped`.
+fn integrate_orientation<R: Number>(
+    p: &Parameters<R>,
+    orientation: &ScheduleOrientation<R>,
+    model: Model,
+    duration: R,
+    grouped: bool,
+) -> ([R; 3], [R; 3]) {
     let rule = gauss_legendre::<R>(NODES);
     let integrand = Integrand {
-        k,
-        bias,
+        errors: error_matrices(p),
         model,
         rule: &rule,
     };
@@ -208,7 +253,7 @@ fn integrate_cycles<R: Number>(
         position += p.transpose() * (u * lever - v * count);
     };
     if whole > 0 {
-        let full = integrand.moments(&orientation, cycle);
+        let full = integrand.moments(orientation, cycle);
         let order = if grouped { orientation.order() } else { None };
         match order {
             // Residue classes k = j + n·i, i < c_j: Σ(T − kT_c) =
@@ -234,11 +279,11 @@ fn integrate_cycles<R: Number>(
         }
     }
     if rest > zero {
-        let partial = integrand.moments(&orientation, rest);
+        let partial = integrand.moments(orientation, rest);
         add(&partial, &orientation.cycle_start(whole), R::one(), rest);
     }
     let arr = |v: Vector3<R>| [v[0], v[1], v[2]];
-    Ok((arr(velocity), arr(position)))
+    (arr(velocity), arr(position))
 }
 
 #[cfg(test)]
@@ -246,23 +291,6 @@ mod tests {
     use super::*;
     use crate::algebra::symbol::Axis;
     use crate::model::schedule::Stage;
-
-    #[test]
-    fn the_sources_are_affine_in_the_force() {
-        // error_matrices reads K and K0 off block_error_numeric, which is
-        // right only while every source of (4) is affine in f_B: a source
-        // that is not (quadratic scale, say) fails here. 1e-15 relative: a
-        // few f64 roundings.
-        let mut p = Parameters::<f64>::zero(0.0);
-        p.bias = [0.1, -0.2, 0.3];
-        p.scale = [1e-3, 2e-3, -3e-3];
-        p.nonorthogonality = [[0.0, 1e-4, 2e-4], [3e-4, 0.0, -4e-4], [5e-4, -6e-4, 0.0]];
-        let (k, bias) = error_matrices(&p);
-        for f in [Vector3::new(0.7, -9.8, 1.3), Vector3::new(-30.0, 2.0, 55.0)] {
-            let direct = block_error_numeric(&p, &f);
-            assert!((direct - (k * f + bias)).norm() < 1e-15 * direct.norm().max(1.0));
-        }
-    }
 
     #[test]
     fn the_super_cycle_equals_cycle_by_cycle() {
@@ -312,12 +340,18 @@ mod tests {
         }])
         .unwrap();
         let p = Parameters::<f64>::zero(0.0);
+        let rotating = Parameters::<f64>::zero(0.63);
         for (bad, text) in [(-1.0, "-1"), (f64::NAN, "NaN"), (f64::INFINITY, "inf")] {
+            let expected =
+                format!("run.duration = {text}: must be a finite number of seconds >= 0");
             let err = integrate_schedule(&p, &s, Model::Paper, AngleTreatment::Exact, bad);
-            assert_eq!(
-                err.unwrap_err().to_string(),
-                format!("run.duration = {text}: must be a finite number of seconds >= 0")
-            );
+            assert_eq!(err.unwrap_err().to_string(), expected);
+            // Continuous rotation and the static block alike (before, a
+            // negative T gave zeros or a negative-length segment silently).
+            for q in [&p, &rotating] {
+                let err = integrate(q, Model::Paper, AngleTreatment::Exact, bad);
+                assert_eq!(err.unwrap_err().to_string(), expected);
+            }
         }
     }
 }

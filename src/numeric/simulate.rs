@@ -48,7 +48,7 @@ use nalgebra::{Matrix3, Vector3};
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::scenario::Scenario;
 use crate::numeric::orientation::Turntable;
-use crate::numeric::quadrature::Parameters;
+use crate::numeric::parameters::Parameters;
 use crate::numeric::schedule_simulate::Cursor;
 use crate::numeric::sources::block_error_numeric;
 use noise::NoiseSource;

@@ -5,7 +5,8 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::numeric::quadrature::{Number, Parameters};
+use crate::numeric::parameters::Parameters;
+use crate::numeric::quadrature::Number;
 
 /// The numeric sources, by the scenario key of each, in the order of (4).
 pub const NUMERIC_SOURCES: [&str; 3] = ["scale", "nonorthogonality", "bias"];

@@ -310,7 +310,8 @@ pub fn reproduce(
         progress,
     )?;
 
-    let numeric = crosscheck::compare(&crosscheck::cases(), CROSSCHECK_PERIODS);
+    let numeric = crosscheck::compare(&crosscheck::cases(), CROSSCHECK_PERIODS)
+        .expect("CROSSCHECK_PERIODS periods of the built-in cases are a finite run");
     let tolerance = crosscheck::tolerance(CROSSCHECK_PERIODS);
     summary.worst_discrepancy = check_numeric(&numeric, tolerance)?;
     progress(&format!(

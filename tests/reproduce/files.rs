@@ -368,7 +368,7 @@ fn in_f64(comparisons: &[Comparison]) -> Vec<Comparison> {
 #[test]
 fn the_numeric_gate_catches_a_planted_error() {
     let periods = 10.0;
-    let real = compare(&cases()[..6], periods);
+    let real = compare(&cases()[..6], periods).unwrap();
     let worst = check_numeric(&real, tolerance(periods)).unwrap();
     assert!(worst < 1e-24, "{worst:e}");
     // A closed form rounded to f64 is off by ~1e-17: caught by the

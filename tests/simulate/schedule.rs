@@ -102,3 +102,57 @@ fn an_undersampled_turn_is_warned_of() {
     assert_eq!(code, 0, "{err}");
     assert!(!err.contains("warning"), "{err}");
 }
+
+/// Rotation schedules run through `Simulation` without noise (the tests of
+/// the former `simulate_schedule`, which only tests used).
+mod deterministic {
+    use rotmod::{Axis, Model, Parameters, Sampling, Schedule, Simulation, Stage};
+
+    use crate::simulate::{schedule_scenario, simulated_schedule_end};
+
+    #[test]
+    fn a_dwell_only_schedule_is_the_static_error() {
+        // Held still at C = I: ΔV = K0·T and ΔS = K0·T²/2 exactly for a
+        // constant integrand, up to the trapezoid sums' f64 rounding (1e-12
+        // relative over 1000 steps).
+        let s = Schedule::new(vec![Stage {
+            axis: Axis::Y,
+            angle: 0.0,
+            duration: 0.0,
+            dwell_before: 7.0,
+            dwell_after: 0.0,
+        }])
+        .unwrap();
+        let mut p = Parameters::<f64>::zero(0.0);
+        p.bias = [0.01, -0.02, 0.03];
+        let (v, x) = simulated_schedule_end(&p, &s, Model::Paper, 10.0, 100.0).unwrap();
+        for i in 0..3 {
+            assert!((v[i] - p.bias[i] * 10.0).abs() < 1e-12 * 0.3, "{v:?}");
+            assert!((x[i] - p.bias[i] * 50.0).abs() < 1e-12 * 1.5, "{x:?}");
+        }
+    }
+
+    #[test]
+    fn an_angle_error_with_a_turn_off_y_is_an_error() {
+        let s = Schedule::new(vec![Stage {
+            axis: Axis::X,
+            angle: 90.0,
+            duration: 1.0,
+            dwell_before: 0.0,
+            dwell_after: 0.0,
+        }])
+        .unwrap();
+        let mut p = Parameters::<f64>::zero(0.0);
+        let sampling = Sampling::new(2.0, 100.0).unwrap();
+        let run = |p: &Parameters<f64>| {
+            Simulation::new(&schedule_scenario(p, &s, 2.0), Model::Paper, &sampling, 0).err()
+        };
+        assert!(run(&p).is_none(), "Δφ = 0 runs");
+        p.angle_error = 1e-3;
+        let message = run(&p).expect("Δφ ≠ 0 with a turn about x").to_string();
+        assert!(
+            message.starts_with("platform.angle_error = 0.001"),
+            "{message}"
+        );
+    }
+}

@@ -22,6 +22,7 @@ use nalgebra::{Matrix3, Vector3};
 use crate::algebra::expr::Expr;
 use crate::algebra::symbol::{Axis, Dimension, Source, Var};
 use crate::model::frames::{self, Periods, Variant};
+use crate::model::propagation::{ErrorState, ErrorStateSystem, integrate_signals};
 use crate::model::signal::Signal;
 
 /// Acceleration, velocity and position errors of one variant, as signals.
@@ -53,14 +54,7 @@ pub fn derive(variant: Variant) -> Derivation {
 fn derive_uncached(variant: Variant) -> Derivation {
     let acceleration = frames::acceleration_error(variant);
     if variant.convention.indefinite_integrals {
-        let velocity = acceleration.map(|a| a.antiderivative());
-        let position = velocity.map(|v| v.antiderivative());
-        return Derivation {
-            periods: variant.periods,
-            acceleration,
-            velocity,
-            position,
-        };
+        return solve(variant.periods, acceleration, Signal::antiderivative);
     }
     from_acceleration(variant.periods, acceleration)
 }
@@ -71,13 +65,24 @@ pub fn static_errors() -> Derivation {
 }
 
 fn from_acceleration(periods: Periods, acceleration: Vector3<Signal>) -> Derivation {
-    let velocity = acceleration.map(|a| a.integral());
-    let position = velocity.map(|v| v.integral());
+    solve(periods, acceleration, Signal::integral)
+}
+
+/// ΔV and ΔS from ΔA_P, by the error-state system's symbolic solver.
+fn solve(
+    periods: Periods,
+    acceleration: Vector3<Signal>,
+    integral: impl Fn(&Signal) -> Signal,
+) -> Derivation {
+    let system = ErrorStateSystem::ACCELEROMETERS;
+    let states = integrate_signals(&system, &acceleration, integral)
+        .expect("the accelerometer system is nilpotent");
+    let state = |s: ErrorState| states[system.index(s)].clone();
     Derivation {
         periods,
+        velocity: state(ErrorState::Velocity),
+        position: state(ErrorState::Position),
         acceleration,
-        velocity,
-        position,
     }
 }
 

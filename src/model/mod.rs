@@ -9,6 +9,7 @@ pub(crate) mod frames;
 pub(crate) mod noise;
 pub(crate) mod noise_derivation;
 pub(crate) mod noise_gauss_markov;
+pub(crate) mod propagation;
 pub(crate) mod scenario;
 mod scenario_file;
 pub(crate) mod schedule;

@@ -37,6 +37,7 @@ use crate::algebra::cyclotomic::MAX_PI_DENOMINATOR;
 use crate::algebra::expr::{Expr, Func, Rational, Trig};
 use crate::algebra::symbol::{Angle, Axis, Var};
 use crate::model::frames::{AngleTreatment, Model};
+use crate::model::propagation::{ErrorState, ErrorStateSystem, Gain};
 use crate::model::schedule::{Motion, Schedule};
 use crate::model::schedule_exact::{
     MAX_SUPER_CYCLE, MAX_SUPER_CYCLE_SEGMENTS, Piece, ScheduleDerivationError, candidate_order,
@@ -143,6 +144,33 @@ impl ScheduleDerivation {
             ),
         }
     }
+}
+
+/// (ΔV, ΔS) = (`v`, `s`) carried `length` s on with no input: Φ(length)
+/// of [`ErrorStateSystem::ACCELEROMETERS`], exactly.
+fn carry(
+    v: &Vector3<Expr>,
+    s: &Vector3<Expr>,
+    length: &Rational,
+) -> (Vector3<Expr>, Vector3<Expr>) {
+    let system = ErrorStateSystem::ACCELEROMETERS;
+    let (iv, is) = (
+        system.index(ErrorState::Velocity),
+        system.index(ErrorState::Position),
+    );
+    let mut start = vec![v.clone(); system.states.len()];
+    start[is] = s.clone();
+    let out = system.free_response(
+        &start,
+        |a, b| a + b,
+        |gain, y, k| {
+            let d = Expr::constant(length / Rational::from_integer(k.into()));
+            match gain {
+                Gain::Identity => y.map(|x| x * &d),
+            }
+        },
+    );
+    (out[iv].clone(), out[is].clone())
 }
 
 /// The exact errors of `schedule`, for the model and Δφ treatment given;
@@ -286,9 +314,11 @@ pub fn derive_schedule(
                     reoriented_exprs(&orientation, &ends[end].4),
                 ),
             };
-            let d = Expr::constant(length.clone());
-            let next_v = &v + &end_v;
-            let next_s = &s + v.map(|x| x * &d) + &end_s;
+            // The start carried over the segment by the error-state
+            // system's free response, plus the segment's own errors.
+            let carried = carry(&v, &s, &length);
+            let next_v = &carried.0 + &end_v;
+            let next_s = &carried.1 + &end_s;
             segments.push(ExactSegment {
                 stage: *stage,
                 start: start.clone(),

@@ -19,6 +19,7 @@ use num_traits::{One, Zero};
 use crate::algebra::expr::{Expr, Func};
 use crate::algebra::symbol::{Angle, Axis, Source, Var};
 use crate::model::frames::{AngleTreatment, Model, resolved_acceleration_error};
+use crate::model::propagation::{ErrorState, ErrorStateSystem, integrate_signals};
 use crate::model::signal::Signal;
 
 /// R_axis(θ) from cos θ and sin θ, right-handed.
@@ -90,13 +91,14 @@ impl SegmentShape {
         let turn = turn(axis);
         let back = resolution(&turn, angle, with_angle_error);
         let acceleration = resolved_acceleration_error(&turn, &back, &Source::ALL, model);
-        let velocity = acceleration.map(|x| x.integral());
-        let position = velocity.map(|x| x.integral());
+        let system = ErrorStateSystem::ACCELEROMETERS;
+        let states = integrate_signals(&system, &acceleration, Signal::integral)
+            .expect("the accelerometer system is nilpotent");
         SegmentShape {
             axis,
             acceleration,
-            velocity,
-            position,
+            velocity: states[system.index(ErrorState::Velocity)].clone(),
+            position: states[system.index(ErrorState::Position)].clone(),
         }
     }
 }

@@ -26,6 +26,7 @@
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
 use crate::algebra::symbol::Axis;
+use crate::model::propagation::{Drive, ErrorState, ErrorStateSystem, Gain};
 use crate::numeric::dd::DoubleDouble;
 use crate::numeric::evaluate::Real;
 use crate::numeric::orientation::rotation_about;
@@ -56,12 +57,33 @@ pub(crate) fn skew<R: Number>(axis: Axis) -> Matrix3<R> {
 /// A of the local state on a segment turning at `rate` rad/s about `axis`
 /// (rate 0 for a dwell), the bias decaying at `decay` (1/τ per axis, 0 for
 /// white noise and the random walk).
+///
+/// The error states' rows (ΔV at 3, ΔS at 6) and their coupling come from
+/// the error-state system ([`ErrorStateSystem::ACCELEROMETERS`]): the noise
+/// n is the drive ΔA_P of the states it enters. The exact blocks of
+/// [`transition`] are the double integrator's: a system whose free
+/// response is not Φ_pq = h·R fails the test that holds `drift`'s
+/// exponential to them.
 pub(crate) fn drift<R: Number>(decay: &Vector3<R>, axis: Axis, rate: R) -> M9<R> {
+    let system = ErrorStateSystem::ACCELEROMETERS;
+    let row = |state: ErrorState| 3 + 3 * system.index(state);
+    let block = |gain: Gain| match gain {
+        Gain::Identity => Matrix3::<R>::identity(),
+    };
     let mut a = M9::<R>::zeros();
     for i in 0..3 {
         a[(i, i)] = -decay[i];
-        a[(3 + i, i)] = R::one();
-        a[(6 + i, 3 + i)] = R::one();
+    }
+    for input in system.inputs {
+        match input.from {
+            Drive::Acceleration => a
+                .fixed_view_mut::<3, 3>(row(input.to), 0)
+                .copy_from(&block(input.gain)),
+        }
+    }
+    for c in system.couplings {
+        a.fixed_view_mut::<3, 3>(row(c.to), row(c.from))
+            .copy_from(&block(c.gain));
     }
     let turn = skew::<R>(axis) * rate;
     a.fixed_view_mut::<3, 3>(3, 3).copy_from(&turn);
@@ -322,6 +344,28 @@ mod tests {
             let r = rotation_about(axis, 30.0_f64.cos(), 30.0_f64.sin());
             let block = phi.fixed_view::<3, 3>(3, 3).into_owned();
             assert!((block - r).amax() < 1e-13, "{axis:?}: {block} vs {r}");
+        }
+    }
+
+    /// The exact blocks set after each doubling are the exponential of
+    /// `drift` itself, whose coupling comes from the error-state system: a
+    /// change of the system that is not the double integrator fails here.
+    /// On one short step (‖A‖∞·h ≤ 1/2) the Taylor series is exact to a
+    /// few roundings: 1e-15.
+    #[test]
+    fn the_exact_blocks_are_the_drift_exponential() {
+        for axis in [Axis::X, Axis::Y, Axis::Z] {
+            let d = Vector3::new(0.1, 0.2, 0.05);
+            let (rate, h) = (0.3, 0.25);
+            let a = drift(&d, axis, rate);
+            let (series, _) = taylor_step(&a, &M9::zeros(), h);
+            let mut exact = series;
+            exact_blocks(&mut exact, &d, axis, rate, h);
+            assert!(
+                (exact - series).amax() < 1e-15,
+                "{axis:?}: {}",
+                (exact - series).amax()
+            );
         }
     }
 

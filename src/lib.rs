@@ -63,7 +63,7 @@ pub use model::schedule_shapes::{
     Reorientation, SegmentShape, reoriented_exprs, reoriented_signals,
 };
 pub use model::signal::Signal;
-pub use model::sources::block_error;
+pub use model::sources::{FAMILIES, Layout, SensedQuantity, SourceFamily, block_error};
 
 // Layer 3: numbers and the numeric proof.
 pub use numeric::crosscheck::{
@@ -100,7 +100,7 @@ pub use numeric::simulate::{
     chi_square_quantile, monte_carlo, monte_carlo_with, noise_maxima, normal_cdf,
     resolved_with_measured_angle, sd_ratio_interval, simulate,
 };
-pub use numeric::sources::{NUMERIC_SOURCES, block_error_numeric, source_error};
+pub use numeric::sources::{block_error_numeric, source_error};
 
 // Layer 4: the paper.
 pub use paper::check::{CheckFailure, Checked, NoClaims, check_text, markdown_files};

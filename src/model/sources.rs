@@ -1,12 +1,15 @@
-//! The error sources of the accelerometer block, as data: each says which
-//! symbols it brings, their dimension, the scenario key that sets them, and
-//! how it enters the block's error ΔA_B (4) for a specific force f_B in the
-//! block frame. The model sums [`Source::ALL`]; the numeric proof has its own
-//! list in `numeric::sources`, held equal to this one by a test.
+//! The error sources as one registry: each family is declared once
+//! ([`SourceFamily`], in [`FAMILIES`]) with its symbols and their dimension,
+//! its scenario table and key, the quantity it corrupts and the layout of
+//! its term (added, diagonal, off-diagonal), which each side of the proof
+//! turns into its own term: [`Source::block_error`] here with signals,
+//! `numeric::sources` with numbers. A family for the gyros is one more
+//! declaration with `corrupts: SensedQuantity::AngularRate`.
 //!
 //! ```
-//! use rotmod::Source;
-//! assert_eq!(Source::ALL.map(|s| s.scenario_key()), ["scale", "nonorthogonality", "bias"]);
+//! use rotmod::{FAMILIES, Layout, Source};
+//! assert_eq!(FAMILIES.map(|f| f.key), ["scale", "nonorthogonality", "bias"]);
+//! assert_eq!(Source::Bias.family().layout, Layout::Added);
 //! assert_eq!(Source::Bias.symbols()[0].to_string(), "D0x");
 //! assert_eq!(Source::Bias.dimension().to_string(), "m s^-2");
 //! ```
@@ -17,55 +20,145 @@ use crate::algebra::expr::Expr;
 use crate::algebra::symbol::{Axis, Dimension, Source, Var};
 use crate::model::signal::Signal;
 
+/// The quantity a source family corrupts: what its sensor measures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SensedQuantity {
+    /// The specific force f_B (accelerometers), in the block frame.
+    SpecificForce,
+}
+
+/// How a family's symbols s act on the sensed quantity q (block frame),
+/// row i being the output axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Layout {
+    /// One symbol per axis, added: term_i = s_i (a bias).
+    Added,
+    /// One symbol per axis, times the same axis: term_i = s_i·q_i (a
+    /// scale factor).
+    Diagonal,
+    /// One symbol per ordered pair i ≠ j: term_i = Σ_{j≠i} s_ij·q_j (a
+    /// non-orthogonality).
+    OffDiagonal,
+}
+
+/// One family of error sources, declared once.
+#[derive(Clone, Copy, Debug)]
+pub struct SourceFamily {
+    /// Its tag, the grouping of the symbols ([`Var::source`]).
+    pub source: Source,
+    /// The scenario file's table that holds its key.
+    pub table: &'static str,
+    /// Its key in that table.
+    pub key: &'static str,
+    /// The quantity it corrupts.
+    pub corrupts: SensedQuantity,
+    /// How its symbols act on that quantity.
+    pub layout: Layout,
+    /// The dimension of its symbols.
+    pub dimension: Dimension,
+    /// Its symbol at (row, column): the pair for [`Layout::OffDiagonal`],
+    /// (i, i) for the others.
+    pub symbol: fn(Axis, Axis) -> Var,
+}
+
+/// Every source family, in the order of (4): K1, K2, K0.
+pub const FAMILIES: [SourceFamily; 3] = [
+    SourceFamily {
+        source: Source::ScaleFactor,
+        table: "accelerometers",
+        key: "scale",
+        corrupts: SensedQuantity::SpecificForce,
+        layout: Layout::Diagonal,
+        dimension: Dimension::NONE,
+        symbol: scale_symbol,
+    },
+    SourceFamily {
+        source: Source::NonOrthogonality,
+        table: "accelerometers",
+        key: "nonorthogonality",
+        corrupts: SensedQuantity::SpecificForce,
+        layout: Layout::OffDiagonal,
+        dimension: Dimension::NONE,
+        symbol: Var::NonOrthogonality,
+    },
+    SourceFamily {
+        source: Source::Bias,
+        table: "accelerometers",
+        key: "bias",
+        corrupts: SensedQuantity::SpecificForce,
+        layout: Layout::Added,
+        dimension: Dimension::ACCELERATION,
+        symbol: bias_symbol,
+    },
+];
+
+fn scale_symbol(i: Axis, _: Axis) -> Var {
+    Var::Scale(i)
+}
+
+fn bias_symbol(i: Axis, _: Axis) -> Var {
+    Var::Bias(i)
+}
+
+impl SourceFamily {
+    /// Its symbols, in matrix order (row by row).
+    pub fn symbols(&self) -> Vec<Var> {
+        let axes = Axis::ALL;
+        match self.layout {
+            Layout::Added | Layout::Diagonal => axes.iter().map(|&a| (self.symbol)(a, a)).collect(),
+            Layout::OffDiagonal => axes
+                .iter()
+                .flat_map(|&i| axes.iter().filter(move |&&j| j != i).map(move |&j| (i, j)))
+                .map(|(i, j)| (self.symbol)(i, j))
+                .collect(),
+        }
+    }
+}
+
 impl Source {
-    /// Every source, in the order of (4): K1, K2, K0.
-    pub const ALL: [Source; 3] = [Source::ScaleFactor, Source::NonOrthogonality, Source::Bias];
+    /// Every source, in the order of (4): K1, K2, K0 (the tags of [`FAMILIES`]).
+    pub const ALL: [Source; 3] = [FAMILIES[0].source, FAMILIES[1].source, FAMILIES[2].source];
+
+    /// Its declaration.
+    pub fn family(self) -> &'static SourceFamily {
+        FAMILIES
+            .iter()
+            .find(|f| f.source == self)
+            .expect("every source is declared in FAMILIES")
+    }
 
     /// Its symbols, in matrix order.
     pub fn symbols(self) -> Vec<Var> {
-        let axes = Axis::ALL;
-        match self {
-            Source::ScaleFactor => axes.iter().map(|&a| Var::Scale(a)).collect(),
-            Source::NonOrthogonality => axes
-                .iter()
-                .flat_map(|&i| axes.iter().filter(move |&&j| j != i).map(move |&j| (i, j)))
-                .map(|(i, j)| Var::NonOrthogonality(i, j))
-                .collect(),
-            Source::Bias => axes.iter().map(|&a| Var::Bias(a)).collect(),
-        }
+        self.family().symbols()
     }
 
     /// The dimension of its symbols.
     pub fn dimension(self) -> Dimension {
-        self.symbols()[0].dimension()
+        self.family().dimension
     }
 
-    /// The key of `[accelerometers]` in a scenario file that sets it.
+    /// The key of its table in a scenario file that sets it.
     pub fn scenario_key(self) -> &'static str {
-        match self {
-            Source::ScaleFactor => "scale",
-            Source::NonOrthogonality => "nonorthogonality",
-            Source::Bias => "bias",
-        }
+        self.family().key
     }
 
     /// Its term of ΔA_B (4) for the specific force `force` in the block
-    /// frame: K1·f_B, K2·f_B or K0.
+    /// frame, by its layout: K0, K1·f_B or K2·f_B.
     pub fn block_error(self, force: &Vector3<Signal>) -> Vector3<Signal> {
-        let symbol = |v: Var| Signal::constant(Expr::var(v));
-        match self {
-            Source::ScaleFactor => {
-                Vector3::from_fn(|i, _| &symbol(Var::Scale(Axis::ALL[i])) * &force[i])
-            }
-            Source::NonOrthogonality => Vector3::from_fn(|i, _| {
+        let family = self.family();
+        let symbol = |i: usize, j: usize| {
+            Signal::constant(Expr::var((family.symbol)(Axis::ALL[i], Axis::ALL[j])))
+        };
+        match family.layout {
+            Layout::Added => Vector3::from_fn(|i, _| symbol(i, i)),
+            Layout::Diagonal => Vector3::from_fn(|i, _| &symbol(i, i) * &force[i]),
+            Layout::OffDiagonal => Vector3::from_fn(|i, _| {
                 let mut sum = Signal::default();
                 for j in (0..3).filter(|&j| j != i) {
-                    let alpha = symbol(Var::NonOrthogonality(Axis::ALL[i], Axis::ALL[j]));
-                    sum += &(&alpha * &force[j]);
+                    sum += &(&symbol(i, j) * &force[j]);
                 }
                 sum
             }),
-            Source::Bias => Vector3::from_fn(|i, _| symbol(Var::Bias(Axis::ALL[i]))),
         }
     }
 }
@@ -81,4 +174,66 @@ pub fn block_error(sources: &[Source], force: &Vector3<Signal>) -> Vector3<Signa
         }
     }
     sum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// What a declaration must agree with: its symbols' own dimension and
+    /// grouping in the algebra, one symbol per axis or per pair, and a key
+    /// no other family of its table uses.
+    fn declaration_errors(family: &SourceFamily) -> Vec<String> {
+        let mut bad = Vec::new();
+        let symbols = family.symbols();
+        let expected = match family.layout {
+            Layout::Added | Layout::Diagonal => 3,
+            Layout::OffDiagonal => 6,
+        };
+        if symbols.len() != expected {
+            bad.push(format!("{}: {} symbols", family.key, symbols.len()));
+        }
+        for v in &symbols {
+            if v.dimension() != family.dimension {
+                bad.push(format!("{}: {v} is in {}", family.key, v.dimension()));
+            }
+            if v.source() != Some(family.source) {
+                bad.push(format!(
+                    "{}: {v} is grouped as {:?}",
+                    family.key,
+                    v.source()
+                ));
+            }
+        }
+        let same_key = FAMILIES
+            .iter()
+            .filter(|f| f.table == family.table && f.key == family.key)
+            .count();
+        if same_key > 1 {
+            bad.push(format!(
+                "{}.{}: declared {same_key} times",
+                family.table, family.key
+            ));
+        }
+        bad
+    }
+
+    #[test]
+    fn every_family_is_declared_consistently() {
+        for family in &FAMILIES {
+            assert_eq!(declaration_errors(family), Vec::<String>::new());
+        }
+        assert_eq!(Source::ALL.map(|s| s.family().key), FAMILIES.map(|f| f.key));
+    }
+
+    #[test]
+    fn the_declaration_check_rejects_a_wrong_dimension() {
+        let wrong = SourceFamily {
+            dimension: Dimension::VELOCITY,
+            ..FAMILIES[2]
+        };
+        let bad = declaration_errors(&wrong);
+        assert_eq!(bad.len(), 3, "{bad:?}");
+        assert_eq!(bad[0], "bias: D0x is in m s^-2");
+    }
 }

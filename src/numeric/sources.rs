@@ -1,42 +1,57 @@
-//! The error sources of (4) with numbers, for the numeric proof: the
-//! block's error for a specific force f_B, written independently of the
-//! symbolic model's [`Source`](crate::algebra::symbol::Source) list. A test holds the two
-//! lists equal, so a source added to one and not the other fails.
+//! The error sources of (4) with numbers, for the numeric proof: each
+//! family of the registry ([`FAMILIES`]) turned into its term of the
+//! block's error for a specific force f_B by its layout, with the values of
+//! its symbols from [`Parameters`], written independently of the symbolic
+//! model's terms (no `Expr`, no `Signal`).
+//!
+//! ```
+//! use nalgebra::Vector3;
+//! use rotmod::{Parameters, block_error_numeric};
+//! let mut p = Parameters::<f64>::zero(0.0);
+//! p.scale = [1e-3, 0.0, 0.0];
+//! p.bias = [0.0, 0.0, 0.01];
+//! assert_eq!(block_error_numeric(&p, &Vector3::new(2.0, 9.8, 0.0)), Vector3::new(2e-3, 0.0, 0.01));
+//! ```
 
 use nalgebra::{Matrix3, Vector3};
 
+use crate::algebra::symbol::Axis;
+use crate::model::sources::{FAMILIES, Layout, SensedQuantity, SourceFamily};
 use crate::numeric::parameters::Parameters;
 use crate::numeric::quadrature::Number;
 
-/// The numeric sources, by the scenario key of each, in the order of (4).
-pub const NUMERIC_SOURCES: [&str; 3] = ["scale", "nonorthogonality", "bias"];
-
-/// One source's term of ΔA_B (4) for the specific force `force`.
+/// One family's term of ΔA_B (4) for the specific force `force`, by its
+/// layout, its symbols' values read from `p`.
 ///
-/// **Panics** for a key not in [`NUMERIC_SOURCES`].
-pub fn source_error<R: Number>(key: &str, p: &Parameters<R>, force: &Vector3<R>) -> Vector3<R> {
-    match key {
-        "scale" => Matrix3::from_diagonal(&Vector3::from(p.scale)) * force,
-        "nonorthogonality" => {
-            let k2 = Matrix3::from_fn(|i, j| {
-                if i == j {
-                    R::zero()
-                } else {
-                    p.nonorthogonality[i][j]
-                }
-            });
-            k2 * force
+/// **Panics** if `p` has no value for one of the family's symbols (a
+/// family declared without its field in [`Parameters::value`]).
+pub fn source_error<R: Number>(
+    family: &SourceFamily,
+    p: &Parameters<R>,
+    force: &Vector3<R>,
+) -> Vector3<R> {
+    let value = |i: usize, j: usize| {
+        p.value(&(family.symbol)(Axis::ALL[i], Axis::ALL[j]))
+            .expect("Parameters::value gives every error symbol")
+    };
+    match family.layout {
+        Layout::Added => Vector3::from_fn(|i, _| value(i, i)),
+        Layout::Diagonal => Vector3::from_fn(|i, _| value(i, i) * force[i]),
+        Layout::OffDiagonal => {
+            Matrix3::from_fn(|i, j| if i == j { R::zero() } else { value(i, j) }) * force
         }
-        "bias" => Vector3::from(p.bias),
-        other => panic!("no numeric error source `{other}`"),
     }
 }
 
-/// ΔA_B (4): the sum of every numeric source's term.
+/// ΔA_B (4): the sum of the terms of every family that corrupts the
+/// specific force.
 pub fn block_error_numeric<R: Number>(p: &Parameters<R>, force: &Vector3<R>) -> Vector3<R> {
     let mut sum = Vector3::zeros();
-    for key in NUMERIC_SOURCES {
-        sum += source_error(key, p, force);
+    for family in FAMILIES
+        .iter()
+        .filter(|f| f.corrupts == SensedQuantity::SpecificForce)
+    {
+        sum += source_error(family, p, force);
     }
     sum
 }
@@ -49,11 +64,6 @@ mod tests {
     use crate::algebra::symbol::{Source, Var};
     use crate::model::signal::Signal;
     use crate::numeric::evaluate::eval_direct;
-
-    #[test]
-    fn the_numeric_list_is_the_models_list() {
-        assert_eq!(Source::ALL.map(Source::scenario_key), NUMERIC_SOURCES);
-    }
 
     #[test]
     fn each_numeric_source_is_its_symbolic_term() {
@@ -73,7 +83,7 @@ mod tests {
             _ => None,
         };
         for source in Source::ALL {
-            let numeric = source_error(source.scenario_key(), &p, &force);
+            let numeric = source_error(source.family(), &p, &force);
             let symbolic = source.block_error(&symbolic_force);
             for i in 0..3 {
                 let value = eval_direct(&symbolic[i].at_time(), &values).expect("all values");

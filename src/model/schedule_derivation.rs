@@ -316,7 +316,7 @@ pub fn derive_schedule(
             };
             // The start carried over the segment by the error-state
             // system's free response, plus the segment's own errors.
-            let carried = carry(&v, &s, &length);
+            let carried = carry(&v, &s, length);
             let next_v = &carried.0 + &end_v;
             let next_s = &carried.1 + &end_s;
             segments.push(ExactSegment {

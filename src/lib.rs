@@ -45,13 +45,14 @@ pub use model::derivation::{CheckError, Derivation, ErrorMatrices, derive, stati
 pub use model::frames::{
     AngleTreatment, Convention, Model, Periods, Variant, acceleration_error, acceleration_vector,
     angle_error_matrix, bias_vector, instrument_to_platform, nonorthogonality_matrix,
-    platform_acceleration_error, platform_to_instrument, scale_factor_matrix,
-    static_acceleration_error,
+    platform_acceleration_error, platform_to_instrument, resolved_acceleration_error,
+    scale_factor_matrix, static_acceleration_error,
 };
 pub use model::noise::Noise;
 pub use model::noise_derivation::{
     NOISE_LABELS, NoiseDerivationError, NoiseForms, NoisePlatform, NoiseProcess, derive_noise,
 };
+pub use model::propagation::{Drive, ErrorState, ErrorStateSystem, Gain, Term, integrate_signals};
 pub use model::scenario::{MAX_FILE_SIZE, PAPER_EXPERIMENT, Scenario, ScenarioError};
 pub use model::schedule::{MAX_STAGES, Motion, Platform, Schedule, ScheduleError, Segment, Stage};
 pub use model::schedule_derivation::{ExactSegment, ScheduleDerivation, derive_schedule};
@@ -62,7 +63,7 @@ pub use model::schedule_shapes::{
     Reorientation, SegmentShape, reoriented_exprs, reoriented_signals,
 };
 pub use model::signal::Signal;
-pub use model::sources::block_error;
+pub use model::sources::{FAMILIES, Layout, SensedQuantity, SourceFamily, block_error};
 
 // Layer 3: numbers and the numeric proof.
 pub use numeric::crosscheck::{
@@ -72,6 +73,7 @@ pub use numeric::dd::DoubleDouble;
 pub use numeric::evaluate::{
     ClosedForms, Compiled, PHASE_EXACT_FROM, Real, SERIES_ORDER, Stable, eval_direct,
 };
+pub use numeric::integrand::{IntegrandParts, error_matrices};
 pub use numeric::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
 };
@@ -82,22 +84,23 @@ pub use numeric::noise_covariance::{
 pub use numeric::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
 };
-pub use numeric::quadrature::{NODES, Number, Parameters, gauss_legendre, integrate};
+pub use numeric::parameters::Parameters;
+pub use numeric::quadrature::{NODES, Number, gauss_legendre};
 pub use numeric::schedule_eval::{
     BoundSchedule, ErrorVectors, Errors, PlatformForms, ScheduleForms,
 };
 pub use numeric::schedule_orientation::{
     MAX_CYCLES, ScheduleOrientation, ScheduleRunError, SegmentOrientation,
 };
-pub use numeric::schedule_quadrature::{error_matrices, integrate_schedule};
-pub use numeric::schedule_simulate::{fastest_turn, simulate_schedule};
+pub use numeric::schedule_quadrature::{integrate, integrate_schedule};
+pub use numeric::schedule_simulate::fastest_turn;
 pub use numeric::simulate::{
     Ensemble, MaximumSummary, MonteCarlo, NoiseMaxima, PROGRESS_TICK, Peaks, Progress, Quantiles,
     Reach, Rows, SAMPLE_RATE, Sample, Sampling, Series, SimulateError, Simulation, Spread,
     chi_square_quantile, monte_carlo, monte_carlo_with, noise_maxima, normal_cdf,
     resolved_with_measured_angle, sd_ratio_interval, simulate,
 };
-pub use numeric::sources::{NUMERIC_SOURCES, block_error_numeric, source_error};
+pub use numeric::sources::{block_error_numeric, source_error};
 
 // Layer 4: the paper.
 pub use paper::check::{CheckFailure, Checked, NoClaims, check_text, markdown_files};

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The Gauss-Markov covariance of (dV, dS) under C(t) = R_y(w t), per block
-axis, as printed by src/model/noise_gauss_markov.rs (COS_COS, SIN_SIN, COS_SIN).
+axis, as printed by src/model/noise/gauss_markov.rs (COS_COS, SIN_SIN, COS_SIN).
 
 Run: python3 -m venv /tmp/gmvenv && /tmp/gmvenv/bin/pip install sympy &&
 /tmp/gmvenv/bin/python derivations/09-noise-gm-sympy.py   (about 45 s; writes

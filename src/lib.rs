@@ -30,15 +30,18 @@ mod paper;
 
 // Layer 1: the exact algebra.
 pub use algebra::cyclotomic::{MAX_PI_DENOMINATOR, pi_field_basis};
+pub use algebra::dimension::DimensionError;
 pub use algebra::display::{Collected, Group};
-pub use algebra::expr::{DimensionError, Expr, Func, Monomial, Rational, Trig, rational};
+pub use algebra::expr::{Expr, Monomial};
 pub use algebra::latex::Latex;
 pub use algebra::limits::{
     LimitError, MAX_DEPTH, MAX_DIGITS, MAX_EXPANDED_EXPONENT, MAX_MULTIPLE, MAX_POWER, MAX_TERMS,
 };
-pub use algebra::noise_symbol::NoiseParameter;
 pub use algebra::parse::{ParseError, ParseErrorKind};
+pub use algebra::rational::{Rational, rational};
+pub use algebra::symbol::NoiseParameter;
 pub use algebra::symbol::{Angle, Axis, Dimension, Source, Var};
+pub use algebra::trig::{Func, Trig};
 
 // Layer 2: the model.
 pub use model::derivation::{CheckError, Derivation, ErrorMatrices, derive, static_errors};
@@ -49,63 +52,63 @@ pub use model::frames::{
     static_acceleration_error,
 };
 pub use model::noise::Noise;
-pub use model::noise_derivation::{
+pub use model::noise::derivation::{
     NOISE_LABELS, NoiseDerivationError, NoiseForms, NoisePlatform, NoiseProcess, derive_noise,
 };
 pub use model::scenario::{MAX_FILE_SIZE, PAPER_EXPERIMENT, Scenario, ScenarioError};
-pub use model::schedule::{MAX_STAGES, Motion, Platform, Schedule, ScheduleError, Segment, Stage};
-pub use model::schedule_derivation::{ExactSegment, ScheduleDerivation, derive_schedule};
-pub use model::schedule_exact::{
+pub use model::schedule::derivation::{ExactSegment, ScheduleDerivation, derive_schedule};
+pub use model::schedule::exact::{
     MAX_SUPER_CYCLE, MAX_SUPER_CYCLE_SEGMENTS, ScheduleDerivationError, exact_decimal,
 };
-pub use model::schedule_shapes::{
+pub use model::schedule::shapes::{
     Reorientation, SegmentShape, reoriented_exprs, reoriented_signals,
 };
+pub use model::schedule::{MAX_STAGES, Motion, Platform, Schedule, ScheduleError, Segment, Stage};
 pub use model::signal::Signal;
 pub use model::sources::block_error;
 
 // Layer 3: numbers and the numeric proof.
-pub use numeric::crosscheck::{
-    ANGLE_ERROR, Case, Comparison, RATE, TOLERANCE, cases, compare, tolerance, worst,
-};
-pub use numeric::dd::DoubleDouble;
-pub use numeric::evaluate::{
+pub use numeric::forms::evaluate::{
     ClosedForms, Compiled, PHASE_EXACT_FROM, Real, SERIES_ORDER, Stable, eval_direct,
 };
-pub use numeric::maximum::{
+pub use numeric::forms::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
 };
-pub use numeric::noise_covariance::{
+pub use numeric::forms::schedule::{
+    BoundSchedule, ErrorVectors, Errors, PlatformForms, ScheduleForms,
+};
+pub use numeric::noise::covariance::{
     NOISE_ACCURACY, NOISE_ACCURACY_LIMIT, NoiseCovariance, NoiseError, noise_covariance,
     noise_covariance_reference,
 };
-pub use numeric::orientation::{
+pub use numeric::proof::crosscheck::{
+    ANGLE_ERROR, Case, Comparison, RATE, TOLERANCE, cases, compare, tolerance, worst,
+};
+pub use numeric::proof::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
 };
-pub use numeric::quadrature::{NODES, Number, Parameters, gauss_legendre, integrate};
-pub use numeric::schedule_eval::{
-    BoundSchedule, ErrorVectors, Errors, PlatformForms, ScheduleForms,
-};
-pub use numeric::schedule_orientation::{
+pub use numeric::proof::quadrature::{NODES, Number, Parameters, gauss_legendre, integrate};
+pub use numeric::proof::schedule_orientation::{
     MAX_CYCLES, ScheduleOrientation, ScheduleRunError, SegmentOrientation,
 };
-pub use numeric::schedule_quadrature::{error_matrices, integrate_schedule};
-pub use numeric::schedule_simulate::{fastest_turn, simulate_schedule};
+pub use numeric::proof::schedule_quadrature::{error_matrices, integrate_schedule};
+pub use numeric::proof::sources::{NUMERIC_SOURCES, block_error_numeric, source_error};
+pub use numeric::real::dd::DoubleDouble;
+pub use numeric::simulate::schedule::{fastest_turn, simulate_schedule};
 pub use numeric::simulate::{
     Ensemble, MaximumSummary, MonteCarlo, NoiseMaxima, PROGRESS_TICK, Peaks, Progress, Quantiles,
     Reach, Rows, SAMPLE_RATE, Sample, Sampling, Series, SimulateError, Simulation, Spread,
-    chi_square_quantile, monte_carlo, monte_carlo_with, noise_maxima, normal_cdf,
-    resolved_with_measured_angle, sd_ratio_interval, simulate,
+    monte_carlo, monte_carlo_with, noise_maxima, resolved_with_measured_angle, simulate,
 };
-pub use numeric::sources::{NUMERIC_SOURCES, block_error_numeric, source_error};
+pub use numeric::stats::chi_square::{chi_square_quantile, normal_cdf, sd_ratio_interval};
 
 // Layer 4: the paper.
 pub use paper::check::{CheckFailure, Checked, NoClaims, check_text, markdown_files};
+pub use paper::claim::eval::{DeriveError, MAX_INTEGRAND_DEGREE, ideal_case};
 pub use paper::claim::{
     Assumptions, ClaimError, ClaimLine, Part, Quantity, Source as ClaimSource, Target, Transform,
     VectorKind,
 };
-pub use paper::claim_eval::{DeriveError, MAX_INTEGRAND_DEGREE, ideal_case};
 pub use paper::claims::{Finding, PaperClaim, paper_claims, verify_paper};
 pub use paper::counts::{Counts, Tally};
 pub use paper::stim300_noise::{
@@ -120,40 +123,42 @@ pub use paper::table2_noise::{
 pub use paper::verdict::{Alternative, Solved, Unsolvable, Verdict, verdict};
 
 // Layer 5: outputs.
-pub use model::schemes::{EXAMPLE_SCHEMES, example_schemes, shipped_scheme};
-pub use output::errata::markdown as errata_markdown;
-pub use output::escape::escape;
-pub use output::figure_data::{
+pub use model::schedule::schemes::{EXAMPLE_SCHEMES, example_schemes, shipped_scheme};
+pub use output::figures::data::{
     Curve, DETAIL_PERIODS, ENVELOPE_MIN_PERIODS, Efficiency, Fig3, Panel, Role, efficiency, fig3,
 };
-pub use output::figures::{efficiency_svg, fig3_svg};
-pub use output::pgfplots::PGF_POINTS;
-pub use output::render::{
+pub use output::figures::pgfplots::PGF_POINTS;
+pub use output::figures::scheme_growth::{
+    GROWTH_POINTS, GROWTH_SAMPLES, GrowthCurve, SchemeGrowth,
+};
+pub use output::figures::svg::{efficiency_svg, fig3_svg};
+pub use output::format::escape::escape;
+pub use output::format::render::{
     Grouping, Quantities, json as derivation_json, latex as derivation_latex, latex_matrix,
     latex_vector, matrices_json, quantities_latex, quantities_text, text as derivation_text,
 };
-pub use output::reproduce::{
+pub use output::format::table::{Align, Cell, Table};
+pub use output::reports::errata::markdown as errata_markdown;
+pub use output::reports::reproduce::{
     CROSSCHECK_PERIODS, FIG3_POINTS, ReproduceError, SCHEMES_MODEL, Summary, check_numeric,
     reproduce, schemes_comparison,
 };
-pub use output::schedule_report::{growth_law, schedule_json, schedule_latex, schedule_text};
-pub use output::scheme_growth::{GROWTH_POINTS, GROWTH_SAMPLES, GrowthCurve, SchemeGrowth};
-pub use output::schemes::{
+pub use output::reports::schedule::{growth_law, schedule_json, schedule_latex, schedule_text};
+pub use output::reports::schemes::{
     CycleErrors, SHIPPED_SCHEMES, Scheme, SchemeFigures, comparison_table, cycle_errors,
     figures as scheme_figures, figures_and_samples as scheme_figures_and_samples, parameters,
     residual_table, shipped_schemes,
 };
-pub use output::sympy::{
+pub use output::reports::sympy::{
     DATA_PREFIX, DATA_SUFFIX, data as sympy_data, data_text, script_with_data, sympy_script,
 };
-pub use output::table::{Align, Cell, Table};
-pub use output::table2_noise::{
+pub use output::reports::table2_noise::{
     RARE, finding as noise_finding, maximum_table as table2_maximum_table,
     sigma_table as table2_sigma_table,
 };
-pub use output::tables::{table1, table2_table};
-pub use output::tex::matrices_tex;
-pub use output::verdicts::{
+pub use output::reports::tables::{table1, table2_table};
+pub use output::reports::tex::matrices_tex;
+pub use output::reports::verdicts::{
     detail as finding_detail, json as verdicts_json, legend as symbols_legend,
     summary as verdicts_summary, text as verdicts_text,
 };

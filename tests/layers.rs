@@ -8,8 +8,10 @@ use std::path::{Path, PathBuf};
 /// The layers, lowest first.
 const LAYERS: [&str; 5] = ["algebra", "model", "numeric", "paper", "output"];
 
-/// Lines a source file may have: one concept per file (STYLE.md: 200-400).
-const MAX_LINES: usize = 400;
+/// Lines a source file may have. Files are split by concern, not by this
+/// cap (STYLE.md, habit 10); it only catches a file that has grown into
+/// several jobs without anyone deciding so.
+const MAX_LINES: usize = 600;
 
 fn sources(dir: &Path) -> Vec<PathBuf> {
     let mut out = Vec::new();
@@ -99,7 +101,10 @@ fn the_layer_check_rejects_a_back_edge() {
     let file = |layer: &str, text: &str| (src().join(layer).join("x.rs"), text.to_string());
     let files = [
         file("algebra", "use crate::model::signal::Signal;"),
-        file("numeric", "/// See [`x`](crate::output::tex::escape)."),
+        file(
+            "numeric",
+            "/// See [`x`](crate::output::reports::tex::escape).",
+        ),
         file("model", "use crate::Expr;"),
         file(
             "output",
@@ -114,7 +119,7 @@ fn the_layer_check_rejects_a_back_edge() {
 }
 
 #[test]
-fn every_source_file_has_one_concern() {
+fn no_source_file_exceeds_the_line_cap() {
     let long: Vec<String> = read_all()
         .iter()
         .map(|(p, t)| (p, t.lines().count()))

@@ -1,4 +1,4 @@
-//! The symbolic noise covariance (model/noise_derivation.rs) against an
+//! The symbolic noise covariance (model/noise/derivation.rs) against an
 //! independent quadrature of its kernel integral, its stable evaluation as
 //! ω → 0, the claims that must be rejected, and `derive --noise`.
 //!

@@ -1,5 +1,5 @@
 //! The Gauss–Markov covariance under continuous rotation (the SymPy-derived
-//! forms of `model/noise_gauss_markov.rs`, in `E_x` = e^{−T/τ_x} and
+//! forms of `model/noise/gauss_markov.rs`, in `E_x` = e^{−T/τ_x} and
 //! `L_x` = 1/(1 + ω²τ_x²)) against the engine-independent numeric closed
 //! form ([`noise_covariance`], Van Loan) and a quadrature of the kernel
 //! double integral, at ωτ ≪ 1, ~1 and ≫ 1, T ≪ τ and T ≫ τ, and small ω.

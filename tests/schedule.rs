@@ -1,5 +1,5 @@
-//! Rotation schedules in closed form (model/schedule_derivation.rs,
-//! numeric/schedule_eval.rs): the mathematical checks of issue 11.
+//! Rotation schedules in closed form (model/schedule/derivation.rs,
+//! numeric/forms/schedule.rs): the mathematical checks of issue 11.
 
 use nalgebra::Vector3;
 use rotmod::{

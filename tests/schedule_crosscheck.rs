@@ -1,6 +1,6 @@
-//! The exact closed forms of a schedule (model/schedule_derivation.rs,
-//! evaluated by numeric/schedule_eval.rs) against the independent numeric
-//! proof (numeric/schedule_quadrature.rs, double-double Gauss–Legendre,
+//! The exact closed forms of a schedule (model/schedule/derivation.rs,
+//! evaluated by numeric/forms/schedule.rs) against the independent numeric
+//! proof (numeric/proof/schedule_quadrature.rs, double-double Gauss–Legendre,
 //! its own orientation and error sources): every shipped scheme, and random
 //! schedules with T mid-stage.
 

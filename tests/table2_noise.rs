@@ -1,5 +1,5 @@
 //! Table 2 against the STIM300 datasheet noise (src/paper/table2_noise.rs,
-//! src/output/table2_noise.rs): σ from the closed-form covariance, the
+//! src/output/reports/table2_noise.rs): σ from the closed-form covariance, the
 //! excess in σ from the table's own figures, the Monte-Carlo summary as
 //! noise_maxima gives it, and the finding carrying the computed numbers.
 

@@ -30,7 +30,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 use num_bigint::BigInt;
 use num_traits::{One, Zero};
 
-use crate::algebra::expr::Rational;
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::Angle;
 use crate::algebra::trig::{Func, Trig};
 

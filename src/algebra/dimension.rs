@@ -7,7 +7,8 @@
 //! assert!(e.dimension().is_err());
 //! ```
 
-use crate::algebra::expr::{Expr, Monomial, Rational};
+use crate::algebra::expr::{Expr, Monomial};
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::Dimension;
 
 /// An expression whose terms do not share one physical dimension.

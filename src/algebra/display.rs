@@ -13,8 +13,10 @@ use std::fmt;
 
 use num_traits::{One, Signed};
 
-use crate::algebra::expr::{Expr, Func, Monomial, Rational, Trig};
+use crate::algebra::expr::{Expr, Monomial};
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Angle, Var};
+use crate::algebra::trig::{Func, Trig};
 
 pub(crate) fn trig_text(angle: Angle, t: Trig) -> String {
     let f = match t.func {

@@ -18,21 +18,11 @@
 use std::collections::BTreeMap;
 
 use num_bigint::BigInt;
-use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Angle, Dimension, Var};
-
-/// The exact coefficient type.
-pub type Rational = BigRational;
-
-/// Builds the rational `numer/denom`.
-pub fn rational(numer: i64, denom: i64) -> Rational {
-    Rational::new(BigInt::from(numer), BigInt::from(denom))
-}
-
-pub use crate::algebra::dimension::DimensionError;
-pub use crate::algebra::trig::{Func, Trig};
+use crate::algebra::trig::{Func, Trig};
 
 /// A product of variable powers and trigonometric atoms, without coefficient.
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]

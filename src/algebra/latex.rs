@@ -11,8 +11,10 @@
 use num_traits::{One, Signed};
 
 use crate::algebra::display::Collected;
-use crate::algebra::expr::{Expr, Func, Monomial, Rational};
+use crate::algebra::expr::{Expr, Monomial};
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::Angle;
+use crate::algebra::trig::Func;
 
 /// Anything with a LaTeX form.
 pub trait Latex {

@@ -7,7 +7,8 @@ use std::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 use num_traits::{One, Zero};
 
-use crate::algebra::expr::{Expr, Rational};
+use crate::algebra::expr::Expr;
+use crate::algebra::rational::Rational;
 
 impl Add<&Expr> for &Expr {
     type Output = Expr;
@@ -167,7 +168,7 @@ impl From<Rational> for Expr {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::algebra::expr::rational;
+    use crate::algebra::rational::rational;
     use num_bigint::BigInt;
 
     #[test]

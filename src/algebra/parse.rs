@@ -23,10 +23,12 @@ use std::str::FromStr;
 use num_bigint::BigInt;
 
 use crate::algebra::cyclotomic::MAX_PI_DENOMINATOR;
-use crate::algebra::expr::{Expr, Func, Rational};
+use crate::algebra::expr::Expr;
 use crate::algebra::limits::{self, LimitError, MAX_DEPTH, MAX_DIGITS};
 use crate::algebra::parse_trig::{angle_sum, pi_multiple, trig_of_sum};
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Angle, Var};
+use crate::algebra::trig::Func;
 
 /// Why a string is not an expression, and where.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]

@@ -5,9 +5,11 @@ use num_bigint::BigInt;
 use num_traits::{One, ToPrimitive};
 
 use crate::algebra::cyclotomic::MAX_PI_DENOMINATOR;
-use crate::algebra::expr::{Expr, Func, Rational};
+use crate::algebra::expr::Expr;
 use crate::algebra::limits::{LimitError, MAX_MULTIPLE};
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Angle, Var};
+use crate::algebra::trig::Func;
 
 /// Splits `m1*w*T + m2*dphi` into its integer multiples: `None` for another
 /// argument, an error for a multiple past [`MAX_MULTIPLE`].

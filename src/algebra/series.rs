@@ -13,8 +13,10 @@
 use num_bigint::BigInt;
 use num_traits::One;
 
-use crate::algebra::expr::{Expr, Func, Rational};
+use crate::algebra::expr::Expr;
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Angle, Var};
+use crate::algebra::trig::Func;
 
 impl Expr {
     /// The Taylor expansion in ω up to and including ω^`order`, or `None`

@@ -4,7 +4,7 @@
 use num_bigint::BigInt;
 use num_traits::One;
 
-use crate::algebra::expr::{Rational, rational};
+use crate::algebra::rational::{Rational, rational};
 
 /// cos or sin.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]

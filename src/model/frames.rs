@@ -13,8 +13,8 @@ use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
 
 use crate::algebra::expr::Expr;
-use crate::algebra::expr::Func;
 use crate::algebra::symbol::{Angle, Axis, Var};
+use crate::algebra::trig::Func;
 use crate::model::signal::Signal;
 use crate::model::sources::block_error;
 

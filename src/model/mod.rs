@@ -7,15 +7,8 @@
 pub(crate) mod derivation;
 pub(crate) mod frames;
 pub(crate) mod noise;
-pub(crate) mod noise_derivation;
-pub(crate) mod noise_gauss_markov;
 pub(crate) mod scenario;
-mod scenario_file;
 pub(crate) mod schedule;
-pub(crate) mod schedule_derivation;
-pub(crate) mod schedule_exact;
-pub(crate) mod schedule_shapes;
-pub(crate) mod schemes;
 pub(crate) mod signal;
 pub(crate) mod sources;
 mod transforms;

@@ -32,9 +32,12 @@
 
 use nalgebra::Vector3;
 
-use crate::algebra::noise_symbol::NoiseParameter;
 use crate::algebra::symbol::Axis;
+use crate::algebra::symbol::NoiseParameter;
 use serde::Deserialize;
+
+pub(crate) mod derivation;
+pub(crate) mod gauss_markov;
 
 /// The accelerometers' noise, per axis of the block.
 #[derive(Clone, Debug, PartialEq)]
@@ -151,14 +154,14 @@ impl PerAxis {
             if !x.is_finite() {
                 return Err(Invalid {
                     key: name(i),
-                    value: crate::model::schedule_exact::short(x),
+                    value: crate::model::schedule::exact::short(x),
                     reason: "must be a finite number",
                 });
             }
             if x < 0.0 {
                 return Err(Invalid {
                     key: name(i),
-                    value: crate::model::schedule_exact::short(x),
+                    value: crate::model::schedule::exact::short(x),
                     reason: "must be >= 0",
                 });
             }
@@ -189,7 +192,7 @@ impl NoiseFile {
                             format!("noise.correlation_time[{}]", ["x", "y", "z"][i])
                         }
                     },
-                    value: crate::model::schedule_exact::short(tau),
+                    value: crate::model::schedule::exact::short(tau),
                     reason: "too small: 1/τ is not a finite number",
                 });
             }

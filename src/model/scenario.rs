@@ -31,9 +31,11 @@ use std::path::Path;
 
 use crate::algebra::symbol::Var;
 use crate::model::noise::Noise;
-use crate::model::scenario_file::{File, schedule};
+use crate::model::scenario::file::{File, schedule};
 use crate::model::schedule::{Platform, Schedule, ScheduleError};
 use nalgebra::{Matrix3, Vector3};
+
+mod file;
 
 /// A scenario that could not be read, with where and why.
 #[derive(Debug, thiserror::Error)]
@@ -255,7 +257,7 @@ impl Scenario {
         let invalid = |key: &str, value: f64, reason: &str| ScenarioError::Invalid {
             file: file.to_string(),
             key: key.to_string(),
-            value: crate::model::schedule_exact::short(value),
+            value: crate::model::schedule::exact::short(value),
             reason: reason.to_string(),
         };
         for (key, value) in &values {

@@ -24,6 +24,11 @@
 
 use crate::algebra::symbol::Axis;
 
+pub(crate) mod derivation;
+pub(crate) mod exact;
+pub(crate) mod schemes;
+pub(crate) mod shapes;
+
 /// How the block moves: the paper's continuous rotation about y, or a
 /// schedule of stages.
 #[derive(Clone, Debug, PartialEq)]

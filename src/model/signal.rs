@@ -20,9 +20,11 @@ use std::ops::{AddAssign, MulAssign, SubAssign};
 
 use num_traits::{One, Zero};
 
-use crate::algebra::expr::{Expr, Func, Monomial, Rational, Trig, rational};
+use crate::algebra::expr::{Expr, Monomial};
 use crate::algebra::ops::forward_ring_ops;
+use crate::algebra::rational::{Rational, rational};
 use crate::algebra::symbol::{Angle, Var};
+use crate::algebra::trig::{Func, Trig};
 
 /// A t-power and a harmonic: `t^k · h(mωt)`, `None` for h = 1.
 type Basis = (u32, Option<Trig>);

@@ -12,8 +12,10 @@
 
 use num_bigint::BigInt;
 
-use crate::algebra::expr::{Expr, Func, Monomial, Rational, Trig};
+use crate::algebra::expr::{Expr, Monomial};
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Angle, Var};
+use crate::algebra::trig::{Func, Trig};
 
 impl Expr {
     /// d/dT, with the chain rule on the `w*T` atoms.

@@ -7,22 +7,9 @@
 //! `Expr` or `Signal`.
 //! Builds on [`algebra`](crate::algebra) and [`model`](crate::model).
 
-pub(crate) mod crosscheck;
-pub(crate) mod dd;
-pub(crate) mod evaluate;
-pub(crate) mod maximum;
-pub(crate) mod noise_covariance;
-pub(crate) mod noise_gain;
-pub(crate) mod noise_process;
-pub(crate) mod noise_propagation;
-pub(crate) mod noise_segment;
-pub(crate) mod orientation;
-pub(crate) mod quadrature;
-pub(crate) mod schedule_eval;
-pub(crate) mod schedule_orientation;
-pub(crate) mod schedule_quadrature;
-pub(crate) mod schedule_simulate;
-pub(crate) mod shape_forms;
+pub(crate) mod forms;
+pub(crate) mod noise;
+pub(crate) mod proof;
+pub(crate) mod real;
 pub(crate) mod simulate;
-pub(crate) mod small_rational;
-pub(crate) mod sources;
+pub(crate) mod stats;

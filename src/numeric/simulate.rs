@@ -28,15 +28,14 @@
 //! Default sample rate: 1000 Hz, one of the STIM300's output rates (it
 //! samples internally at 2000 Hz and outputs 125-2000 Hz).
 
-mod chi_square;
 mod ensemble;
 mod maxima;
 mod noise;
 mod parallel;
 mod resolution;
 mod sampling;
+pub(crate) mod schedule;
 
-pub use chi_square::{chi_square_quantile, normal_cdf, sd_ratio_interval};
 pub use ensemble::{Ensemble, MonteCarlo, Spread, monte_carlo, monte_carlo_with};
 pub use maxima::{MaximumSummary, NoiseMaxima, Peaks, Quantiles, Reach, noise_maxima};
 pub use parallel::{PROGRESS_TICK, Progress};
@@ -47,10 +46,10 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::scenario::Scenario;
-use crate::numeric::orientation::Turntable;
-use crate::numeric::quadrature::Parameters;
-use crate::numeric::schedule_simulate::Cursor;
-use crate::numeric::sources::block_error_numeric;
+use crate::numeric::proof::orientation::Turntable;
+use crate::numeric::proof::quadrature::Parameters;
+use crate::numeric::proof::sources::block_error_numeric;
+use crate::numeric::simulate::schedule::Cursor;
 use noise::NoiseSource;
 
 /// The default sample rate, Hz.

@@ -3,24 +3,6 @@
 //!
 //! Nothing below imports from here.
 
-pub(crate) mod curve;
-pub(crate) mod envelope;
-pub(crate) mod errata;
-pub(crate) mod escape;
-pub(crate) mod figure_data;
 pub(crate) mod figures;
-pub(crate) mod inline_math;
-pub(crate) mod noise_bands;
-pub(crate) mod pdf;
-pub(crate) mod pgfplots;
-pub(crate) mod render;
-pub(crate) mod reproduce;
-pub(crate) mod schedule_report;
-pub(crate) mod scheme_growth;
-pub(crate) mod schemes;
-pub(crate) mod sympy;
-pub(crate) mod table;
-pub(crate) mod table2_noise;
-pub(crate) mod tables;
-pub(crate) mod tex;
-pub(crate) mod verdicts;
+pub(crate) mod format;
+pub(crate) mod reports;

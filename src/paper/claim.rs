@@ -31,12 +31,16 @@
 
 use std::str::FromStr;
 
-use crate::algebra::expr::{DimensionError, Expr};
+use crate::algebra::dimension::DimensionError;
+use crate::algebra::expr::Expr;
 use crate::algebra::parse::{ParseError, ParseErrorKind};
 use crate::algebra::symbol::{Axis, Dimension};
-use crate::model::noise_derivation::{NoisePlatform, NoiseProcess};
-pub use crate::paper::assumptions::Assumptions;
-use crate::paper::noise_claim;
+use crate::model::noise::derivation::{NoisePlatform, NoiseProcess};
+pub use crate::paper::claim::assumptions::Assumptions;
+
+pub(crate) mod assumptions;
+pub(crate) mod eval;
+mod noise;
 
 /// Which quantity of the model a claim is about.
 #[derive(Clone, Debug, PartialEq)]
@@ -83,7 +87,7 @@ pub enum Target {
         process: NoiseProcess,
         /// The platform.
         platform: NoisePlatform,
-        /// Row, 0-based in the order of [`NOISE_LABELS`](crate::model::noise_derivation::NOISE_LABELS).
+        /// Row, 0-based in the order of [`NOISE_LABELS`](crate::model::noise::derivation::NOISE_LABELS).
         row: usize,
         /// Column, likewise.
         column: usize,
@@ -287,7 +291,7 @@ impl FromStr for Target {
             }
         }
         if let Some(rest) = s.strip_prefix("noise") {
-            return noise_claim::target(rest).ok_or_else(bad);
+            return noise::target(rest).ok_or_else(bad);
         }
         if let Some(rest) = s.strip_prefix("cycle(") {
             let (scheme, rest) = rest.split_once(").").ok_or_else(bad)?;

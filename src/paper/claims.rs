@@ -181,7 +181,7 @@ impl Printed3 {
             "7" => (k() * a() + k0()) * t,
             "8" => {
                 (k() * a() + k0())
-                    * (&t * &t * Expr::constant(crate::algebra::expr::rational(1, 2)))
+                    * (&t * &t * Expr::constant(crate::algebra::rational::rational(1, 2)))
             }
             "13" => k() * (c() * a()) + k0(),
             "17" => ct() * (k() * (c() * a())) + ct() * k0(),

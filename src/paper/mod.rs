@@ -4,13 +4,10 @@
 //! Builds on the layers below; Table 2 needs [`numeric`](crate::numeric) to
 //! evaluate its figures, which is why the paper sits above the numbers.
 
-pub(crate) mod assumptions;
 pub(crate) mod check;
 pub(crate) mod claim;
-pub(crate) mod claim_eval;
 pub(crate) mod claims;
 pub(crate) mod counts;
-mod noise_claim;
 pub(crate) mod solve;
 pub(crate) mod stim300_noise;
 pub(crate) mod table2;

@@ -10,7 +10,8 @@
 
 use std::collections::BTreeMap;
 
-use crate::algebra::expr::{Expr, Monomial, Rational};
+use crate::algebra::expr::{Expr, Monomial};
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Axis, Var};
 
 /// Why the unknowns of a printed formula could not be solved for.
@@ -180,7 +181,7 @@ mod tests {
         assert_eq!(exact_quotient(&-&derived, &c1), None);
         assert_eq!(
             best_rational(&derived, &c1),
-            Some(crate::algebra::expr::rational(1, 4))
+            Some(crate::algebra::rational::rational(1, 4))
         );
         assert_eq!(
             solved("?k*(D0x + D0y + D0z)*T", "(D0x + D0y + 2*D0z)*T/4"),

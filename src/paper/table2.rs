@@ -26,8 +26,8 @@ use crate::algebra::symbol::Var;
 use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::scenario::Scenario;
-use crate::numeric::evaluate::{ClosedForms, eval_direct};
-use crate::numeric::maximum::maximum_abs;
+use crate::numeric::forms::evaluate::{ClosedForms, eval_direct};
+use crate::numeric::forms::maximum::maximum_abs;
 use crate::paper::claims::paper_claims;
 
 /// One mode's figures for one quantity.

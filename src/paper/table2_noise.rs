@@ -18,7 +18,7 @@
 //! so its sampled maximum is short by at most max|ΔV|·h.
 
 use crate::model::scenario::Scenario;
-use crate::numeric::noise_covariance::{NoiseError, noise_covariance};
+use crate::numeric::noise::covariance::{NoiseError, noise_covariance};
 use crate::numeric::simulate::{MaximumSummary, Peaks, Sampling, SimulateError, noise_maxima};
 use crate::paper::stim300_noise::{CORRELATION_TIMES, SEED, VELOCITY_RANDOM_WALK, stim300_noise};
 use crate::paper::table2::Row;

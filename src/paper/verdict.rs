@@ -23,9 +23,9 @@ use std::collections::BTreeMap;
 
 use crate::algebra::expr::Expr;
 use crate::model::frames::Convention;
-use crate::model::noise_gauss_markov::lorentz_reduced;
+use crate::model::noise::gauss_markov::lorentz_reduced;
 use crate::paper::claim::ClaimLine;
-use crate::paper::claim_eval::DeriveError;
+use crate::paper::claim::eval::DeriveError;
 pub use crate::paper::solve::Unsolvable;
 use crate::paper::solve::{name, solve, substitute, unknowns};
 

@@ -34,10 +34,10 @@
 use nalgebra::{Matrix3, SMatrix};
 
 use crate::algebra::expr::Expr;
-use crate::algebra::noise_symbol::NoiseParameter;
+use crate::algebra::symbol::NoiseParameter;
 use crate::algebra::symbol::{Axis, Var};
 use crate::model::frames::{Convention, instrument_to_platform};
-use crate::model::noise_gauss_markov::{gauss_markov_rotating, gauss_markov_static};
+use crate::model::noise::gauss_markov::{gauss_markov_rotating, gauss_markov_static};
 use crate::model::signal::Signal;
 
 /// A noise process of the accelerometers (the scenario's `[noise]`).

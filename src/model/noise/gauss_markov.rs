@@ -26,7 +26,7 @@
 use nalgebra::SMatrix;
 
 use crate::algebra::expr::Expr;
-use crate::algebra::noise_symbol::NoiseParameter;
+use crate::algebra::symbol::NoiseParameter;
 use crate::algebra::symbol::{Axis, Var};
 
 fn noise_var(p: NoiseParameter, a: Axis) -> Expr {

@@ -34,17 +34,19 @@ use num_traits::Zero;
 use num_traits::ToPrimitive;
 
 use crate::algebra::cyclotomic::MAX_PI_DENOMINATOR;
-use crate::algebra::expr::{Expr, Func, Rational, Trig};
+use crate::algebra::expr::Expr;
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Angle, Axis, Var};
+use crate::algebra::trig::{Func, Trig};
 use crate::model::frames::{AngleTreatment, Model};
-use crate::model::schedule::{Motion, Schedule};
-use crate::model::schedule_exact::{
+use crate::model::schedule::exact::{
     MAX_SUPER_CYCLE, MAX_SUPER_CYCLE_SEGMENTS, Piece, ScheduleDerivationError, candidate_order,
     exact_decimal,
 };
-use crate::model::schedule_shapes::{
+use crate::model::schedule::shapes::{
     Reorientation, SegmentShape, reoriented_exprs, reoriented_signals, rotation,
 };
+use crate::model::schedule::{Motion, Schedule};
 use crate::model::signal::Signal;
 
 /// One segment of the (super-)cycle, exactly.

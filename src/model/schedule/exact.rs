@@ -5,9 +5,10 @@
 use nalgebra::Matrix3;
 
 use crate::algebra::cyclotomic::MAX_PI_DENOMINATOR;
-use crate::algebra::expr::{Expr, Rational};
+use crate::algebra::expr::Expr;
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::Axis;
-use crate::model::schedule_shapes::rotation;
+use crate::model::schedule::shapes::rotation;
 
 /// A schedule the exact derivation cannot take.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]

@@ -11,27 +11,27 @@ use crate::model::schedule::Platform;
 pub const SHIPPED_SCHEMES: [(&str, &str); 6] = [
     (
         "static",
-        include_str!("../../scenarios/schemes/static.toml"),
+        include_str!("../../../scenarios/schemes/static.toml"),
     ),
     (
         "continuous",
-        include_str!("../../scenarios/schemes/continuous.toml"),
+        include_str!("../../../scenarios/schemes/continuous.toml"),
     ),
     (
         "reversing",
-        include_str!("../../scenarios/schemes/reversing.toml"),
+        include_str!("../../../scenarios/schemes/reversing.toml"),
     ),
     (
         "indexing-4",
-        include_str!("../../scenarios/schemes/indexing-4.toml"),
+        include_str!("../../../scenarios/schemes/indexing-4.toml"),
     ),
     (
         "four-stage-180",
-        include_str!("../../scenarios/schemes/four-stage-180.toml"),
+        include_str!("../../../scenarios/schemes/four-stage-180.toml"),
     ),
     (
         "dual-axis-16",
-        include_str!("../../scenarios/schemes/dual-axis-16.toml"),
+        include_str!("../../../scenarios/schemes/dual-axis-16.toml"),
     ),
 ];
 
@@ -42,11 +42,11 @@ pub const SHIPPED_SCHEMES: [(&str, &str); 6] = [
 pub const EXAMPLE_SCHEMES: [(&str, &str); 2] = [
     (
         "indexing-8",
-        include_str!("../../scenarios/examples/indexing-8.toml"),
+        include_str!("../../../scenarios/examples/indexing-8.toml"),
     ),
     (
         "three-position-120",
-        include_str!("../../scenarios/examples/three-position-120.toml"),
+        include_str!("../../../scenarios/examples/three-position-120.toml"),
     ),
 ];
 

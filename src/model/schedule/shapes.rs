@@ -16,8 +16,9 @@
 use nalgebra::{Matrix3, Vector3};
 use num_traits::{One, Zero};
 
-use crate::algebra::expr::{Expr, Func};
+use crate::algebra::expr::Expr;
 use crate::algebra::symbol::{Angle, Axis, Var};
+use crate::algebra::trig::Func;
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::signal::Signal;
 use crate::model::sources::block_error;

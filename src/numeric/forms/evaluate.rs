@@ -23,8 +23,10 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use num_traits::ToPrimitive;
 
-use crate::algebra::expr::{Expr, Func, Rational, Trig};
+use crate::algebra::expr::Expr;
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Angle, Var};
+use crate::algebra::trig::{Func, Trig};
 
 /// Order of the Taylor series in ω used when |ωT| < 1.
 pub const SERIES_ORDER: i32 = 24;
@@ -105,7 +107,7 @@ impl Real for f64 {
         if x.abs() <= PHASE_EXACT_FROM {
             return x;
         }
-        let dd = crate::numeric::dd::DoubleDouble::from;
+        let dd = crate::numeric::real::dd::DoubleDouble::from;
         (dd(w) * dd(t) * dd(k)).reduced_turn().leading()
     }
     fn to_f64(self) -> f64 {

@@ -8,7 +8,7 @@
 //! with V_c, S_c the errors within a super-cycle from zero: the start values
 //! of the segment holding r and its own signals at local time τ, evaluated
 //! stably (the series in the segment's rate when |wτ| < 1, as by
-//! [`Stable`](crate::numeric::evaluate::Stable)). Thousands of cycles cost
+//! [`Stable`](crate::numeric::forms::evaluate::Stable)). Thousands of cycles cost
 //! one evaluation, not thousands of symbolic steps; and the segments of one
 //! shape share its prepared forms ([`ShapeForms`]), bound once per segment
 //! to a few numbers.
@@ -19,10 +19,10 @@ use crate::algebra::symbol::Var;
 use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::schedule::Platform;
-use crate::model::schedule_derivation::{ScheduleDerivation, derive_schedule};
-use crate::model::schedule_exact::ScheduleDerivationError;
-use crate::numeric::evaluate::{ClosedForms, Compiled};
-use crate::numeric::shape_forms::{BoundShape, ShapeForms};
+use crate::model::schedule::derivation::{ScheduleDerivation, derive_schedule};
+use crate::model::schedule::exact::ScheduleDerivationError;
+use crate::numeric::forms::evaluate::{ClosedForms, Compiled};
+use crate::numeric::forms::shapes::{BoundShape, ShapeForms};
 
 /// One segment, prepared.
 #[derive(Clone, Debug)]
@@ -64,7 +64,7 @@ impl ScheduleForms {
             .iter()
             .map(|s| {
                 let rate = s.rate.as_ref().map_or(0.0, |w| {
-                    crate::numeric::evaluate::eval_direct(w, &|v: &Var| pi_or(&|_| None, v))
+                    crate::numeric::forms::evaluate::eval_direct(w, &|v: &Var| pi_or(&|_| None, v))
                         .expect("a rate is a number times pi")
                 });
                 SegmentForms {
@@ -75,8 +75,10 @@ impl ScheduleForms {
                     // Exact numbers (cos(k*pi/M) atoms at most), each
                     // rounded once.
                     orientation: s.orientation.map(|e| {
-                        crate::numeric::evaluate::eval_direct(&e, &|v: &Var| pi_or(&|_| None, v))
-                            .expect("an orientation entry is a number")
+                        crate::numeric::forms::evaluate::eval_direct(&e, &|v: &Var| {
+                            pi_or(&|_| None, v)
+                        })
+                        .expect("an orientation entry is a number")
                     }),
                     velocity_start: compile(&s.velocity_start),
                     position_start: compile(&s.position_start),
@@ -135,7 +137,7 @@ impl ScheduleForms {
         let mut n = (t / self.period).floor();
         // t − n·P in double-double: in f64 the product's rounding is an
         // ulp of t (16 s at 1e17 s), here an ulp of r.
-        let dd = crate::numeric::dd::DoubleDouble::from;
+        let dd = crate::numeric::real::dd::DoubleDouble::from;
         let mut r = (dd(t) - dd(n) * dd(self.period)).leading();
         // The quotient's rounding can leave r one period off.
         if r < 0.0 {

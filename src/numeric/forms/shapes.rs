@@ -9,7 +9,7 @@
 //!
 //! Where |wτ| < 1 the closed form cancels (its terms carry w⁻¹, w⁻²); there
 //! the exact Taylor series in w is used instead, as by
-//! [`Stable`](crate::numeric::evaluate::Stable), to the same order
+//! [`Stable`](crate::numeric::forms::evaluate::Stable), to the same order
 //! [`SERIES_ORDER`]. It is computed exactly, in rationals, once per shape:
 //! each coefficient is grouped by its monomial P in the parameters and A′
 //! and its dimension D = k − (power of w), so that P·w^e·τ^k·h(mwτ) =
@@ -23,12 +23,14 @@ use std::collections::BTreeMap;
 use nalgebra::{Matrix3, Vector3};
 use num_traits::{One, ToPrimitive};
 
-use crate::algebra::expr::{Expr, Func, Monomial, Rational};
+use crate::algebra::expr::{Expr, Monomial};
+use crate::algebra::rational::Rational;
 use crate::algebra::symbol::Var;
-use crate::model::schedule_shapes::SegmentShape;
+use crate::algebra::trig::Func;
+use crate::model::schedule::shapes::SegmentShape;
 use crate::model::signal::Signal;
-use crate::numeric::evaluate::{Compiled, SERIES_ORDER};
-use crate::numeric::small_rational::{Exact, Small};
+use crate::numeric::forms::evaluate::{Compiled, SERIES_ORDER};
+use crate::numeric::real::small_rational::{Exact, Small};
 
 /// The series of one component: per group (P, D), the exact coefficients
 /// s_n of x^n (n ≥ 0), as f64.

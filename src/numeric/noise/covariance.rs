@@ -17,7 +17,7 @@
 //! ΔV(t_k + u) = ΔV_k + C(t)ᵀq(u), ΔS(t_k + u) = ΔS_k + u·ΔV_k + C(t)ᵀp(u).
 //! So (n, q, p) is a linear system with constant A on the segment, whose
 //! exact transition Φ and added covariance Q are computed stably in
-//! [`noise_segment`](crate::numeric::noise_segment) (Van Loan's integrals,
+//! [`noise_segment`](crate::numeric::noise::segment) (Van Loan's integrals,
 //! by Taylor steps and doubling). These *are* the closed forms of the
 //! kernel integrals ∫∫ C(t)ᵀ k(t, s) C(s) dt ds: their entries are sums of
 //! uᵐ·e^{(−1/τ ± iω)u}, evaluated without the cancellation of the written
@@ -52,11 +52,11 @@ use nalgebra::{Matrix6, Vector3};
 
 use crate::model::noise::Noise;
 use crate::model::schedule::Platform;
-use crate::numeric::dd::DoubleDouble;
-use crate::numeric::noise_process::processes;
-use crate::numeric::noise_propagation::{Precision, run_map};
-use crate::numeric::noise_segment::rounding;
-use crate::numeric::quadrature::Number;
+use crate::numeric::noise::process::processes;
+use crate::numeric::noise::propagation::{Precision, run_map};
+use crate::numeric::noise::segment::rounding;
+use crate::numeric::proof::quadrature::Number;
+use crate::numeric::real::dd::DoubleDouble;
 
 /// The 6×6 covariance of (ΔV(T), ΔS(T)), order ΔV x y z, ΔS x y z, in the
 /// instrument frame; units m²/s², m²/s, m².
@@ -214,7 +214,7 @@ pub enum NoiseError {
 ///
 /// The linear part of the maps is composed in double-double, so that a
 /// cycle's cancelling sums do not leave an f64 rounding for the cycles to
-/// multiply (`numeric/noise_gain.rs`): about 1e-14 of
+/// multiply (`numeric/noise/gain.rs`): about 1e-14 of
 /// each entry's scale up to 1e12 s at 100 rad/s, and
 /// [`relative_error`](NoiseCovariance::relative_error) estimates the rest.
 ///

@@ -19,9 +19,9 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::numeric::dd::DoubleDouble;
-use crate::numeric::noise_segment::{M9, scale_columns, sparse_product};
-use crate::numeric::quadrature::Number;
+use crate::numeric::noise::segment::{M9, scale_columns, sparse_product};
+use crate::numeric::proof::quadrature::Number;
+use crate::numeric::real::dd::DoubleDouble;
 use num_traits::{One, Zero};
 
 type D = DoubleDouble;

@@ -3,14 +3,14 @@
 //! the initial covariance of (n, ΔV, ΔS), checked from [`Noise`]; and the
 //! split of a process whose axes' rates are far apart into one per axis.
 //!
-//! [`noise_covariance`]: crate::numeric::noise_covariance::noise_covariance
+//! [`noise_covariance`]: crate::numeric::noise::covariance::noise_covariance
 
 use nalgebra::Vector3;
 
 use crate::model::noise::Noise;
 use crate::model::schedule::Platform;
-use crate::numeric::noise_covariance::NoiseError;
-use crate::numeric::noise_segment::M9;
+use crate::numeric::noise::covariance::NoiseError;
+use crate::numeric::noise::segment::M9;
 
 const AXES: [char; 3] = ['x', 'y', 'z'];
 
@@ -68,7 +68,7 @@ const WHITE_TURN: f64 = 1e-9;
 /// about W·h⁵/20 ≥ 5e-5·τ⁵ (h ≥ τ/4), and its terms are summed to 1e-19
 /// of it (τ ≥ 2.6e-57 s).
 ///
-/// [`noise_covariance`]: crate::numeric::noise_covariance::noise_covariance
+/// [`noise_covariance`]: crate::numeric::noise::covariance::noise_covariance
 const SMALLEST_STEP: f64 = 1e-284;
 
 /// The fastest |ω| of `platform`, rad/s.

@@ -1,22 +1,22 @@
 //! The propagation of the noise covariance over a run: one affine map
 //! P ↦ Γ·P·Γᵀ + Q of the covariance of Y = (n, ΔV, ΔS) per segment, composed
 //! over one (super-)cycle and raised to the number of cycles by squaring.
-//! The method is explained in [`noise_covariance`](crate::numeric::noise_covariance).
+//! The method is explained in [`noise_covariance`](crate::numeric::noise::covariance).
 
 use nalgebra::{Matrix3, Vector3};
 
 use crate::algebra::symbol::Axis;
 use crate::model::frames::AngleTreatment;
 use crate::model::schedule::{Motion, Platform};
-use crate::numeric::dd::DoubleDouble;
-use crate::numeric::evaluate::Real;
-use crate::numeric::noise_covariance::NoiseError;
-use crate::numeric::noise_gain::Gain;
-use crate::numeric::noise_process::Process;
-use crate::numeric::noise_segment::{M9, noise_columns, transition};
-use crate::numeric::orientation::rotation_about;
-use crate::numeric::quadrature::Number;
-use crate::numeric::schedule_orientation::{MAX_CYCLES, ScheduleOrientation, matrix_power};
+use crate::numeric::forms::evaluate::Real;
+use crate::numeric::noise::covariance::NoiseError;
+use crate::numeric::noise::gain::Gain;
+use crate::numeric::noise::process::Process;
+use crate::numeric::noise::segment::{M9, noise_columns, transition};
+use crate::numeric::proof::orientation::rotation_about;
+use crate::numeric::proof::quadrature::Number;
+use crate::numeric::proof::schedule_orientation::{MAX_CYCLES, ScheduleOrientation, matrix_power};
+use crate::numeric::real::dd::DoubleDouble;
 use num_traits::Zero;
 
 type D = DoubleDouble;

@@ -21,15 +21,15 @@
 //! - then doubling, Φ(2h) = Φ(h)², Q(2h) = Q(h) + Φ(h)·Q(h)·Φ(h)ᵀ: a sum
 //!   of positive semi-definite terms, j times.
 //!
-//! [`noise_covariance`]: crate::numeric::noise_covariance::noise_covariance
+//! [`noise_covariance`]: crate::numeric::noise::covariance::noise_covariance
 
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
 use crate::algebra::symbol::Axis;
-use crate::numeric::dd::DoubleDouble;
-use crate::numeric::evaluate::Real;
-use crate::numeric::orientation::rotation_about;
-use crate::numeric::quadrature::Number;
+use crate::numeric::forms::evaluate::Real;
+use crate::numeric::proof::orientation::rotation_about;
+use crate::numeric::proof::quadrature::Number;
+use crate::numeric::real::dd::DoubleDouble;
 use num_traits::One;
 
 /// A 9×9 matrix of the state (n, q, p), or of (n, ΔV, ΔS).
@@ -43,7 +43,7 @@ const STEP_NORM: f64 = 0.5;
 const MAX_TERMS: usize = 30;
 
 /// S_a = skew(e_a), so that R_a(θ) = exp(θ·S_a) is
-/// [`rotation_about`](crate::numeric::orientation::rotation_about)`(a, cos θ, sin θ)`.
+/// [`rotation_about`](crate::numeric::proof::orientation::rotation_about)`(a, cos θ, sin θ)`.
 pub(crate) fn skew<R: Number>(axis: Axis) -> Matrix3<R> {
     let (o, l) = (R::zero(), R::one());
     match axis {

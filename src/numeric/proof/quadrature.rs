@@ -9,7 +9,7 @@
 //! so ωt is reduced exactly and no large trigonometric argument ever
 //! appears; the remainder of a run that is not a whole number of periods
 //! gets 24 nodes of its own. Sums are carried in the working type (`f64`
-//! or [`DoubleDouble`](crate::numeric::dd::DoubleDouble)).
+//! or [`DoubleDouble`](crate::numeric::real::dd::DoubleDouble)).
 //!
 //! ```
 //! use rotmod::{Parameters, integrate};
@@ -26,9 +26,9 @@ use num_traits::{One, Zero};
 
 use crate::algebra::symbol::Var;
 use crate::model::frames::{AngleTreatment, Model};
-use crate::numeric::evaluate::Real;
-use crate::numeric::orientation::Turntable;
-use crate::numeric::sources::block_error_numeric;
+use crate::numeric::forms::evaluate::Real;
+use crate::numeric::proof::orientation::Turntable;
+use crate::numeric::proof::sources::block_error_numeric;
 
 /// A number type the quadrature can run in.
 pub trait Number:
@@ -63,17 +63,17 @@ impl Number for f64 {
     }
 }
 
-impl Number for crate::numeric::dd::DoubleDouble {
+impl Number for crate::numeric::real::dd::DoubleDouble {
     fn tau() -> Self {
-        crate::numeric::dd::DoubleDouble::tau()
+        crate::numeric::real::dd::DoubleDouble::tau()
     }
 
     fn cos_sin(self) -> (Self, Self) {
-        crate::numeric::dd::DoubleDouble::cos_sin(self)
+        crate::numeric::real::dd::DoubleDouble::cos_sin(self)
     }
 
     fn exp(self) -> Self {
-        crate::numeric::dd::DoubleDouble::exp(self)
+        crate::numeric::real::dd::DoubleDouble::exp(self)
     }
 }
 
@@ -260,7 +260,7 @@ pub fn integrate<R: Number>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::numeric::dd::DoubleDouble as D;
+    use crate::numeric::real::dd::DoubleDouble as D;
 
     #[test]
     fn the_double_double_rule_is_exact_to_its_degree() {

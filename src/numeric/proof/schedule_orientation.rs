@@ -17,7 +17,7 @@
 //! When every stage turns about y ([`Schedule::about_y_only`]) the measured
 //! angle is the true one + Δφ, so C̃ = R_y(θ(t) + Δφ)ᵀ exactly (14), or
 //! C̃ = Cᵀ − D to first order (15)-(16), D = Δφ·Cᵀ·J with J = dR_y/dθ at 0:
-//! for C = R_y(θ) that is [`Turntable`](crate::numeric::orientation::Turntable)'s
+//! for C = R_y(θ) that is [`Turntable`](crate::numeric::proof::orientation::Turntable)'s
 //! D = Δφ·`[[s,0,c],[0,0,0],[−c,0,s]]`, the same convention. In both,
 //! C̃ of cycle k is R_c⁻ᵏ·C̃₀(τ). With a turn about x or z, Δφ must be 0.
 //!
@@ -36,8 +36,8 @@ use nalgebra::Matrix3;
 use crate::algebra::symbol::Axis;
 use crate::model::frames::AngleTreatment;
 use crate::model::schedule::{Motion, Schedule};
-use crate::numeric::orientation::{cos_sin_degrees, rotation_about, rotation_y};
-use crate::numeric::quadrature::Number;
+use crate::numeric::proof::orientation::{cos_sin_degrees, rotation_about, rotation_y};
+use crate::numeric::proof::quadrature::Number;
 
 /// The cycles [`ScheduleOrientation::locate`] counts: fewer than 2⁶³.
 pub const MAX_CYCLES: f64 = 9_223_372_036_854_775_808.0;
@@ -324,7 +324,7 @@ impl<R: Number> ScheduleOrientation<R> {
 mod tests {
     use super::*;
     use crate::model::schedule::Stage;
-    use crate::numeric::dd::DoubleDouble as D;
+    use crate::numeric::real::dd::DoubleDouble as D;
 
     fn stage(axis: Axis, angle: f64, duration: f64, before: f64, after: f64) -> Stage {
         Stage {

@@ -48,11 +48,11 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::schedule::{Motion, Schedule};
-use crate::numeric::quadrature::{NODES, Number, Parameters, gauss_legendre};
-use crate::numeric::schedule_orientation::{
+use crate::numeric::proof::quadrature::{NODES, Number, Parameters, gauss_legendre};
+use crate::numeric::proof::schedule_orientation::{
     ScheduleOrientation, ScheduleRunError, SegmentOrientation,
 };
-use crate::numeric::sources::block_error_numeric;
+use crate::numeric::proof::sources::block_error_numeric;
 
 /// K = K1 + K2 and K0 of (4), read from the numeric sources: K0 = f(0),
 /// column j of K = f(e_j) − f(0), f = [`block_error_numeric`].
@@ -148,7 +148,7 @@ impl<R: Number> Integrand<'_, R> {
 
 /// ΔV(T), ΔS(T) for `schedule`, T = `duration` s, by piecewise
 /// Gauss–Legendre quadrature in `R` (`f64` or
-/// [`DoubleDouble`](crate::numeric::dd::DoubleDouble)). `p.rate` is not
+/// [`DoubleDouble`](crate::numeric::real::dd::DoubleDouble)). `p.rate` is not
 /// used (the stages set the rates); `p.angle_error` is Δφ, which must be 0
 /// unless every stage turns about y. An error for that, and for a negative
 /// or non-finite duration.

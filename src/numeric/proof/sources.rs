@@ -5,7 +5,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::numeric::quadrature::{Number, Parameters};
+use crate::numeric::proof::quadrature::{Number, Parameters};
 
 /// The numeric sources, by the scenario key of each, in the order of (4).
 pub const NUMERIC_SOURCES: [&str; 3] = ["scale", "nonorthogonality", "bias"];
@@ -47,7 +47,7 @@ mod tests {
     use super::*;
     use crate::algebra::symbol::{Source, Var};
     use crate::model::signal::Signal;
-    use crate::numeric::evaluate::eval_direct;
+    use crate::numeric::forms::evaluate::eval_direct;
 
     #[test]
     fn the_numeric_list_is_the_models_list() {

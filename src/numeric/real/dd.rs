@@ -18,8 +18,8 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use num_traits::ToPrimitive;
 
-use crate::algebra::expr::Rational;
-use crate::numeric::evaluate::Real;
+use crate::algebra::rational::Rational;
+use crate::numeric::forms::evaluate::Real;
 
 /// `hi + lo` with |lo| ≤ ulp(hi)/2.
 #[derive(Clone, Copy, Debug, PartialEq, PartialOrd, Default)]
@@ -328,7 +328,7 @@ mod tests {
 
     #[test]
     fn rationals_convert_to_32_digits() {
-        let third = DoubleDouble::from_rational(&crate::algebra::expr::rational(1, 3));
+        let third = DoubleDouble::from_rational(&crate::algebra::rational::rational(1, 3));
         assert!((third * d(3.0) - d(1.0)).abs().to_f64() < 1e-31);
         let root = d(2.0).sqrt();
         assert!((root * root - d(2.0)).abs().to_f64() < 1e-31);
@@ -358,7 +358,7 @@ mod tests {
 
 #[cfg(test)]
 mod phase_tests {
-    use crate::numeric::evaluate::Real;
+    use crate::numeric::forms::evaluate::Real;
 
     #[test]
     fn the_phase_of_a_long_run_is_that_of_the_exact_product() {

@@ -1,14 +1,14 @@
 //! Exact rationals of i128 numerator and denominator, every operation
 //! checked: `None` on overflow, so that a caller falls back to
 //! [`Rational`] (big integers) and the result is the same exact number.
-//! The series of a segment shape ([`shape_forms`](crate::numeric::shape_forms))
+//! The series of a segment shape ([`shape_forms`](crate::numeric::forms::shapes))
 //! sums hundreds of products of m^n/n! (n ≤ 24, 24! ≈ 6.2e23) and a
 //! coefficient: they fit in i128 and cost a fraction of a big-integer gcd.
 
 use num_bigint::BigInt;
 use num_traits::{One, ToPrimitive, Zero};
 
-use crate::algebra::expr::Rational;
+use crate::algebra::rational::Rational;
 
 /// An exact number the series sums: a big or a small rational.
 pub(crate) trait Exact: Clone + Sized {
@@ -202,8 +202,8 @@ mod tests {
     fn shape_series_are_the_same_in_small_and_big_rationals() {
         use crate::algebra::symbol::Axis;
         use crate::model::frames::{AngleTreatment, Model};
-        use crate::model::schedule_shapes::SegmentShape;
-        use crate::numeric::shape_forms::series_groups_in;
+        use crate::model::schedule::shapes::SegmentShape;
+        use crate::numeric::forms::shapes::series_groups_in;
         let mut groups = 0;
         for model in [Model::Paper, Model::Complete] {
             for angle in [AngleTreatment::Exact, AngleTreatment::FirstOrder] {

@@ -1,5 +1,5 @@
 //! The closed-form covariance as the simulation draws it. The closed form
-//! ([`noise_covariance`](crate::numeric::noise_covariance::noise_covariance))
+//! ([`noise_covariance`](crate::numeric::noise::covariance::noise_covariance))
 //! resolves the block-frame noise with the true C(t); the simulation, as a
 //! navigation would, with the measured C̃(t) = R_y(θ(t) + Δφ)ᵀ (14). Δφ ≠ 0
 //! is allowed only when every turn is about y, so C(t) = R_y(θ(t)) and
@@ -13,7 +13,7 @@
 
 use nalgebra::Matrix6;
 
-use crate::numeric::orientation::rotation_y;
+use crate::numeric::proof::orientation::rotation_y;
 
 /// `covariance` (order ΔV x y z, ΔS x y z, resolved with the true C) as
 /// resolved with the measured angle: G·P·Gᵀ, G = diag(R_y(Δφ)ᵀ, R_y(Δφ)ᵀ),

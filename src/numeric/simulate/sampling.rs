@@ -21,7 +21,7 @@
 
 use thiserror::Error;
 
-use crate::numeric::schedule_orientation::ScheduleRunError;
+use crate::numeric::proof::schedule_orientation::ScheduleRunError;
 
 /// Why a run cannot be simulated as asked.
 #[derive(Clone, Debug, PartialEq, Error)]

@@ -29,10 +29,10 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::schedule::Schedule;
-use crate::numeric::quadrature::Parameters;
-use crate::numeric::schedule_orientation::{ScheduleOrientation, ScheduleRunError};
+use crate::numeric::proof::quadrature::Parameters;
+use crate::numeric::proof::schedule_orientation::{ScheduleOrientation, ScheduleRunError};
+use crate::numeric::proof::sources::block_error_numeric;
 use crate::numeric::simulate::Series;
-use crate::numeric::sources::block_error_numeric;
 
 /// Walks the schedule forward in time: the current cycle, its start matrix
 /// R_cᵏ and the current segment, so each sample costs one segment

@@ -6,11 +6,11 @@ use crate::algebra::symbol::Var;
 use crate::model::derivation::{derive, static_errors};
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::scenario::Scenario;
-use crate::numeric::evaluate::ClosedForms;
-use crate::numeric::maximum::maximum_abs;
+use crate::numeric::forms::evaluate::ClosedForms;
+use crate::numeric::forms::maximum::maximum_abs;
 use crate::numeric::simulate::{SAMPLE_RATE, Series, simulate};
-pub use crate::output::curve::{Curve, Role};
-use crate::output::envelope::{Bin, bins, every_nth};
+pub use crate::output::figures::curve::{Curve, Role};
+use crate::output::figures::envelope::{Bin, bins, every_nth};
 
 /// One panel of Fig. 3.
 #[derive(Clone, Debug, PartialEq)]
@@ -35,7 +35,7 @@ pub struct Panel {
     pub mode: usize,
     /// Bands of the noise around the closed forms (empty for none; see
     /// `output::noise_bands::add_noise_bands`).
-    pub noise: Vec<crate::output::noise_bands::Band>,
+    pub noise: Vec<crate::output::figures::noise_bands::Band>,
 }
 
 /// Fig. 3: velocity (A, B) and position (C, D) errors, mode 1 then mode 2;

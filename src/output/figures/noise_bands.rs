@@ -7,9 +7,9 @@
 
 use crate::model::noise::Noise;
 use crate::model::scenario::Scenario;
-use crate::numeric::noise_covariance::{NoiseError, noise_covariance};
-use crate::output::curve::{Curve, Role};
-use crate::output::figure_data::Fig3;
+use crate::numeric::noise::covariance::{NoiseError, noise_covariance};
+use crate::output::figures::curve::{Curve, Role};
+use crate::output::figures::data::Fig3;
 
 /// At most this many times per band: σ(t) is smooth, and each costs a
 /// covariance (under a millisecond).

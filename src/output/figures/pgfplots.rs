@@ -5,8 +5,8 @@
 
 use std::fmt::Write as _;
 
-use crate::output::escape::escape;
-use crate::output::figure_data::{Curve, Fig3, Panel, Role};
+use crate::output::figures::data::{Curve, Fig3, Panel, Role};
+use crate::output::format::escape::escape;
 
 /// Points per closed-form curve drawn point by point in the PDF: a point
 /// every 0.3 mm of an 8 cm axis, a smooth line (the SVG keeps every point

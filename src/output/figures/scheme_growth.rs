@@ -13,7 +13,7 @@ use std::fmt::Write as _;
 
 use plotters::prelude::*;
 
-use crate::output::escape::escape;
+use crate::output::format::escape::escape;
 
 /// Samples per curve, evenly spaced in (0, T]: at T = 90 min one every
 /// 2.7 s, a tenth of the shortest turn of a shipped scheme (30 s).

@@ -13,7 +13,7 @@
 
 use std::fmt::Write as _;
 
-use crate::output::tex::escape;
+use crate::output::reports::tex::escape;
 
 /// How a column's cells line up.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -2,11 +2,12 @@
 //! printed form, the derived form, the difference and a one-line
 //! explanation, then Table 2 and every verdict.
 
-use crate::algebra::expr::{Expr, rational};
+use crate::algebra::expr::Expr;
+use crate::algebra::rational::rational;
 use crate::algebra::symbol::{Axis, Var};
-use crate::output::inline_math::{self, Breaks};
-use crate::output::table2_noise::noise_markdown;
-use crate::output::tables::table2_table;
+use crate::output::format::inline_math::{self, Breaks};
+use crate::output::reports::table2_noise::noise_markdown;
+use crate::output::reports::tables::table2_table;
 use crate::paper::claims::Finding;
 use crate::paper::counts::Counts;
 use crate::paper::table2::Row;

@@ -16,23 +16,23 @@ use std::path::{Path, PathBuf};
 
 use crate::model::frames::Model;
 use crate::model::scenario::Scenario;
-use crate::numeric::crosscheck::{self, Comparison};
-use crate::numeric::evaluate::Real as _;
-use crate::output::errata;
-use crate::output::figure_data::{self, Efficiency};
-use crate::output::figures;
-use crate::output::pdf::compile_pdf;
-use crate::output::pgfplots::fig3_data;
-use crate::output::scheme_growth::{
+use crate::numeric::forms::evaluate::Real as _;
+use crate::numeric::proof::crosscheck::{self, Comparison};
+use crate::output::figures::data::{self, Efficiency};
+use crate::output::figures::pgfplots::fig3_data;
+use crate::output::figures::scheme_growth::{
     GROWTH_DATA_FILE, GrowthCurve, SchemeGrowth, growth_data, growth_point_times, growth_svg,
     growth_times,
 };
-use crate::output::schemes::{SchemeFigures, comparison_table, figures_and_samples};
-use crate::output::sympy::{EXPORTED_SCHEDULE_CHECKS, exported_schedules, sympy_script};
-use crate::output::table::Table;
-use crate::output::table2_noise::noise_artifacts;
-use crate::output::tables::{table1, table2_table};
-use crate::output::tex::{SchemesSection, matrices_tex, report_tex, verdicts_tex};
+use crate::output::figures::svg;
+use crate::output::format::table::Table;
+use crate::output::reports::errata;
+use crate::output::reports::pdf::compile_pdf;
+use crate::output::reports::schemes::{SchemeFigures, comparison_table, figures_and_samples};
+use crate::output::reports::sympy::{EXPORTED_SCHEDULE_CHECKS, exported_schedules, sympy_script};
+use crate::output::reports::table2_noise::noise_artifacts;
+use crate::output::reports::tables::{table1, table2_table};
+use crate::output::reports::tex::{SchemesSection, matrices_tex, report_tex, verdicts_tex};
 use crate::paper::claims::verify_paper;
 use crate::paper::counts::Counts;
 use crate::paper::table2;
@@ -172,7 +172,7 @@ pub fn schemes_comparison(
     let times = growth_times(scenario.duration);
     let mut rows: Vec<(String, SchemeFigures)> = Vec::new();
     let mut curves = Vec::new();
-    for scheme in crate::model::schemes::shipped_schemes() {
+    for scheme in crate::model::schedule::schemes::shipped_schemes() {
         let failed = |reason: String| ReproduceError::Schemes {
             scheme: scheme.name.clone(),
             reason,
@@ -318,8 +318,8 @@ pub fn reproduce(
         numeric.len(),
         summary.worst_discrepancy
     ));
-    let mut fig = figure_data::fig3(scenario, FIG3_POINTS);
-    crate::output::table2_noise::fig3_noise(&mut fig, scenario, is_paper)?;
+    let mut fig = data::fig3(scenario, FIG3_POINTS);
+    crate::output::reports::table2_noise::fig3_noise(&mut fig, scenario, is_paper)?;
     let draw = |name: &str, r: Result<String, Box<dyn std::error::Error>>| {
         r.map_err(|e| ReproduceError::Draw {
             path: out.join(name).display().to_string(),
@@ -329,15 +329,15 @@ pub fn reproduce(
     write(
         out,
         "fig3.svg",
-        &draw("fig3.svg", figures::fig3_svg(&fig))?,
+        &draw("fig3.svg", svg::fig3_svg(&fig))?,
         &mut summary,
         progress,
     )?;
-    let eff: Efficiency = figure_data::efficiency(scenario);
+    let eff: Efficiency = data::efficiency(scenario);
     write(
         out,
         "efficiency.svg",
-        &draw("efficiency.svg", figures::efficiency_svg(&eff))?,
+        &draw("efficiency.svg", svg::efficiency_svg(&eff))?,
         &mut summary,
         progress,
     )?;

@@ -6,8 +6,8 @@ use serde_json::json;
 
 use crate::algebra::expr::Expr;
 use crate::algebra::latex::Latex;
-use crate::model::schedule_derivation::ScheduleDerivation;
-use crate::output::render::{
+use crate::model::schedule::derivation::ScheduleDerivation;
+use crate::output::format::render::{
     Grouping, Quantities, matrices_json, quantities_latex, quantities_text,
 };
 

@@ -4,19 +4,20 @@
 
 use nalgebra::Vector3;
 
-use crate::algebra::expr::{Expr, rational};
+use crate::algebra::expr::Expr;
 use crate::algebra::latex::Latex;
+use crate::algebra::rational::rational;
 use crate::algebra::symbol::{Source, Var};
 use crate::model::derivation::{derive, static_errors};
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::scenario::Scenario;
 use crate::model::schedule::Platform;
-use crate::model::schedule_derivation::derive_schedule;
-use crate::model::schedule_exact::ScheduleDerivationError;
-pub use crate::model::schemes::{SHIPPED_SCHEMES, Scheme, shipped_schemes};
-use crate::numeric::maximum::maximum_abs;
-use crate::numeric::schedule_eval::{ErrorVectors, PlatformForms};
-use crate::output::table::{Align, Cell, Table};
+use crate::model::schedule::derivation::derive_schedule;
+use crate::model::schedule::exact::ScheduleDerivationError;
+pub use crate::model::schedule::schemes::{SHIPPED_SCHEMES, Scheme, shipped_schemes};
+use crate::numeric::forms::maximum::maximum_abs;
+use crate::numeric::forms::schedule::{ErrorVectors, PlatformForms};
+use crate::output::format::table::{Align, Cell, Table};
 
 /// ΔV and ΔS after one cycle (or at T for a static platform), exactly.
 pub struct CycleErrors {

@@ -34,9 +34,9 @@ use crate::algebra::expr::Expr;
 use crate::model::derivation::{ErrorMatrices, derive};
 use crate::model::frames::{AngleTreatment, Convention, Model, Periods, Variant};
 use crate::model::schedule::Platform;
-use crate::model::schedule_derivation::derive_schedule;
-use crate::model::schemes::{example_schemes, shipped_schemes};
-use crate::output::verdicts;
+use crate::model::schedule::derivation::derive_schedule;
+use crate::model::schedule::schemes::{example_schemes, shipped_schemes};
+use crate::output::reports::verdicts;
 use crate::paper::claims::{Finding, verify_paper};
 use crate::paper::verdict::Verdict;
 

@@ -5,10 +5,10 @@
 //! [`Table2Noise`].
 
 use crate::model::scenario::Scenario;
-use crate::output::escape::escape;
-use crate::output::figure_data::Fig3;
-use crate::output::noise_bands::add_noise_bands;
-use crate::output::table::{Align, Table};
+use crate::output::figures::data::Fig3;
+use crate::output::figures::noise_bands::add_noise_bands;
+use crate::output::format::escape::escape;
+use crate::output::format::table::{Align, Table};
 use crate::paper::stim300_noise::{BIAS_INSTABILITY, VELOCITY_RANDOM_WALK};
 use crate::paper::stim300_noise::{CORRELATION_TIMES, stim300_noise};
 use crate::paper::table2::Row;

@@ -4,7 +4,7 @@
 use crate::algebra::expr::Expr;
 use crate::algebra::latex::Latex;
 use crate::model::signal::Signal;
-use crate::output::table::{Align, Cell, Table};
+use crate::output::format::table::{Align, Cell, Table};
 use crate::paper::table2::Row;
 
 /// Table 1: the first and second integrals from 0 of a constant and a

@@ -10,13 +10,13 @@ use crate::algebra::latex::Latex;
 use crate::algebra::symbol::Axis;
 use crate::model::derivation::{Derivation, ErrorMatrices, derive};
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
-pub(crate) use crate::output::escape::escape; // table.rs escapes its cells with it
-use crate::output::figure_data::Fig3;
-use crate::output::inline_math::{self, Breaks};
-use crate::output::pgfplots::{self, fig3_tex};
-use crate::output::scheme_growth::{SchemeGrowth, growth_preamble, growth_tex};
-use crate::output::verdicts;
-use crate::paper::claim_eval::ideal_case;
+use crate::output::figures::data::Fig3;
+use crate::output::figures::pgfplots::{self, fig3_tex};
+use crate::output::figures::scheme_growth::{SchemeGrowth, growth_preamble, growth_tex};
+pub(crate) use crate::output::format::escape::escape; // table.rs escapes its cells with it
+use crate::output::format::inline_math::{self, Breaks};
+use crate::output::reports::verdicts;
+use crate::paper::claim::eval::ideal_case;
 use crate::paper::claims::Finding;
 use crate::paper::verdict::{Alternative, Solved, Verdict};
 

@@ -4,14 +4,14 @@
 use nalgebra::Vector3;
 
 use crate::algebra::expr::Expr;
-use crate::algebra::noise_symbol::NoiseParameter;
+use crate::algebra::symbol::NoiseParameter;
 use crate::algebra::symbol::{Angle, Axis, Dimension, Var};
 use crate::model::derivation::{Derivation, ErrorMatrices, derive, static_errors};
 use crate::model::frames::{self, AngleTreatment, Convention, Periods, Variant};
-use crate::model::noise_derivation::{NoiseDerivationError, derive_noise};
+use crate::model::noise::derivation::{NoiseDerivationError, derive_noise};
 use crate::model::schedule::Platform;
-use crate::model::schedule_derivation::derive_schedule;
-use crate::model::schemes::{EXAMPLE_SCHEMES, SHIPPED_SCHEMES, shipped_scheme};
+use crate::model::schedule::derivation::derive_schedule;
+use crate::model::schedule::schemes::{EXAMPLE_SCHEMES, SHIPPED_SCHEMES, shipped_scheme};
 use crate::model::signal::Signal;
 use crate::paper::claim::{
     ClaimError, ClaimLine, Part, Quantity, Source, Target, Transform, VectorKind,

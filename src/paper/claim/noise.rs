@@ -1,7 +1,7 @@
 //! The syntax of a noise claim's target, `noise(PROCESS, PLATFORM)[ROW, COL]`
 //! ([`Target::Noise`]).
 
-use crate::model::noise_derivation::{NOISE_LABELS, NoisePlatform, NoiseProcess};
+use crate::model::noise::derivation::{NOISE_LABELS, NoisePlatform, NoiseProcess};
 use crate::paper::claim::Target;
 
 /// Parses `(PROCESS, PLATFORM)[ROW, COL]`, after `noise`.

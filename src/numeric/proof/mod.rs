@@ -1,0 +1,11 @@
+//! The numeric proof: its own orientation C(t) and error sources of (4) as
+//! matrices of numbers, Gauss–Legendre quadrature of ΔA_P, the same for
+//! rotation schedules, and the cross-check against the closed forms. No
+//! `Expr` or `Signal`.
+
+pub(crate) mod crosscheck;
+pub(crate) mod orientation;
+pub(crate) mod quadrature;
+pub(crate) mod schedule_orientation;
+pub(crate) mod schedule_quadrature;
+pub(crate) mod sources;

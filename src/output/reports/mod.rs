@@ -1,0 +1,14 @@
+//! The documents a reader gets: the verdicts, the errata, the paper's
+//! tables, the schemes compared, a schedule's report, the SymPy script, the
+//! LaTeX report and its PDF, and `reproduce`, which writes them all.
+
+pub(crate) mod errata;
+pub(crate) mod pdf;
+pub(crate) mod reproduce;
+pub(crate) mod schedule;
+pub(crate) mod schemes;
+pub(crate) mod sympy;
+pub(crate) mod table2_noise;
+pub(crate) mod tables;
+pub(crate) mod tex;
+pub(crate) mod verdicts;

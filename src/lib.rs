@@ -68,9 +68,7 @@ pub use model::signal::Signal;
 pub use model::sources::block_error;
 
 // Layer 3: numbers and the numeric proof.
-pub use numeric::forms::evaluate::{
-    ClosedForms, Compiled, PHASE_EXACT_FROM, Real, SERIES_ORDER, Stable, eval_direct,
-};
+pub use numeric::forms::evaluate::{ClosedForms, Compiled, SERIES_ORDER, Stable, eval_direct};
 pub use numeric::forms::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
 };
@@ -78,36 +76,46 @@ pub use numeric::forms::schedule::{
     BoundSchedule, ErrorVectors, Errors, PlatformForms, ScheduleForms,
 };
 pub use numeric::noise::covariance::{
-    NOISE_ACCURACY, NOISE_ACCURACY_LIMIT, NoiseCovariance, NoiseError, noise_covariance,
-    noise_covariance_reference,
+    NoiseCovariance, noise_covariance, noise_covariance_reference,
 };
+pub use numeric::noise::error::{NOISE_ACCURACY, NOISE_ACCURACY_LIMIT, NoiseError};
 pub use numeric::proof::crosscheck::{
     ANGLE_ERROR, Case, Comparison, RATE, TOLERANCE, cases, compare, tolerance, worst,
 };
 pub use numeric::proof::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
 };
-pub use numeric::proof::quadrature::{NODES, Number, Parameters, gauss_legendre, integrate};
+pub use numeric::proof::parameters::Parameters;
+pub use numeric::proof::quadrature::{NODES, gauss_legendre, integrate};
 pub use numeric::proof::schedule_orientation::{
     MAX_CYCLES, ScheduleOrientation, ScheduleRunError, SegmentOrientation,
 };
 pub use numeric::proof::schedule_quadrature::{error_matrices, integrate_schedule};
 pub use numeric::proof::sources::{NUMERIC_SOURCES, block_error_numeric, source_error};
 pub use numeric::real::dd::DoubleDouble;
-pub use numeric::simulate::schedule::{fastest_turn, simulate_schedule};
-pub use numeric::simulate::{
-    Ensemble, MaximumSummary, MonteCarlo, NoiseMaxima, PROGRESS_TICK, Peaks, Progress, Quantiles,
-    Reach, Rows, SAMPLE_RATE, Sample, Sampling, Series, SimulateError, Simulation, Spread,
-    monte_carlo, monte_carlo_with, noise_maxima, resolved_with_measured_angle, simulate,
+pub use numeric::real::float::PHASE_EXACT_FROM;
+pub use numeric::real::scalar::Number;
+pub use numeric::real::scalar::Real;
+pub use numeric::simulate::ensemble::{
+    Ensemble, MonteCarlo, Spread, monte_carlo, monte_carlo_with,
 };
+pub use numeric::simulate::maxima::{
+    MaximumSummary, NoiseMaxima, Peaks, Quantiles, Reach, noise_maxima,
+};
+pub use numeric::simulate::parallel::{PROGRESS_TICK, Progress};
+pub use numeric::simulate::resolution::resolved_with_measured_angle;
+pub use numeric::simulate::sampling::{Rows, Sampling, SimulateError};
+pub use numeric::simulate::schedule::{fastest_turn, simulate_schedule};
+pub use numeric::simulate::{SAMPLE_RATE, Sample, Series, Simulation, simulate};
 pub use numeric::stats::chi_square::{chi_square_quantile, normal_cdf, sd_ratio_interval};
 
 // Layer 4: the paper.
 pub use paper::check::{CheckFailure, Checked, NoClaims, check_text, markdown_files};
+pub use paper::claim::assumptions::Assumptions;
+pub use paper::claim::error::ClaimError;
 pub use paper::claim::eval::{DeriveError, MAX_INTEGRAND_DEGREE, ideal_case};
 pub use paper::claim::{
-    Assumptions, ClaimError, ClaimLine, Part, Quantity, Source as ClaimSource, Target, Transform,
-    VectorKind,
+    ClaimLine, Part, Quantity, Source as ClaimSource, Target, Transform, VectorKind,
 };
 pub use paper::claims::{Finding, PaperClaim, paper_claims, verify_paper};
 pub use paper::counts::{Counts, Tally};
@@ -140,9 +148,10 @@ pub use output::format::render::{
 pub use output::format::table::{Align, Cell, Table};
 pub use output::reports::errata::markdown as errata_markdown;
 pub use output::reports::reproduce::{
-    CROSSCHECK_PERIODS, FIG3_POINTS, ReproduceError, SCHEMES_MODEL, Summary, check_numeric,
-    reproduce, schemes_comparison,
+    CROSSCHECK_PERIODS, FIG3_POINTS, SCHEMES_MODEL, Summary, check_numeric, reproduce,
+    schemes_comparison,
 };
+pub use output::reports::reproduce_error::ReproduceError;
 pub use output::reports::schedule::{growth_law, schedule_json, schedule_latex, schedule_text};
 pub use output::reports::schemes::{
     CycleErrors, SHIPPED_SCHEMES, Scheme, SchemeFigures, comparison_table, cycle_errors,

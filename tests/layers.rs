@@ -1,7 +1,8 @@
 //! The module tree is the architecture: each layer of `src/` imports only
-//! from the layers below it, and no source file outgrows one concern.
-//! These tests read the source itself, so a back-edge or a sprawling file
-//! fails `cargo test`, not a review.
+//! from the layers below it, no two files use each other, no source file
+//! outgrows the line cap, and docs/design.md lists every file. These tests
+//! read the source itself, so a back-edge, a circle of files or a sprawling
+//! file fails `cargo test`, not a review.
 
 use std::path::{Path, PathBuf};
 
@@ -146,4 +147,354 @@ fn the_cli_uses_only_the_public_api() {
             );
         }
     }
+}
+
+/// The module path of a library file: `numeric/proof/quadrature.rs` is
+/// `numeric::proof::quadrature`, a `mod.rs` is its folder's module.
+fn module_of(path: &Path) -> Vec<String> {
+    let relative = path.strip_prefix(src()).unwrap().with_extension("");
+    let mut module: Vec<String> = relative
+        .components()
+        .map(|c| c.as_os_str().to_string_lossy().into_owned())
+        .collect();
+    if module.last().is_some_and(|last| last == "mod") {
+        module.pop();
+    }
+    module
+}
+
+/// The code of `text` as tokens: identifiers, `::` and single characters,
+/// with `//` comments dropped (a doc link is not a use; the layer check
+/// above holds doc links to the layering, this one holds the code).
+fn tokens(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    for line in text.lines() {
+        let code = line.split("//").next().unwrap_or("");
+        let mut chars = code.chars().peekable();
+        while let Some(c) = chars.next() {
+            if c.is_alphanumeric() || c == '_' {
+                let mut word = c.to_string();
+                while let Some(&next) = chars.peek() {
+                    if !(next.is_alphanumeric() || next == '_') {
+                        break;
+                    }
+                    word.push(next);
+                    chars.next();
+                }
+                out.push(word);
+            } else if c == ':' && chars.peek() == Some(&':') {
+                chars.next();
+                out.push("::".to_string());
+            } else if !c.is_whitespace() {
+                out.push(c.to_string());
+            }
+        }
+    }
+    out
+}
+
+/// The paths of the use tree that starts at `tokens[at]`, each prefixed by
+/// `prefix`: `a::{b::C, d}` gives `a::b::C` and `a::d`. Returns the index
+/// after the tree.
+fn use_tree(
+    tokens: &[String],
+    mut at: usize,
+    prefix: &[String],
+    out: &mut Vec<Vec<String>>,
+) -> usize {
+    let mut path = prefix.to_vec();
+    while let Some(token) = tokens.get(at) {
+        if token == "{" {
+            at += 1;
+            while at < tokens.len() && tokens[at] != "}" {
+                if tokens[at] == "," {
+                    at += 1;
+                } else {
+                    at = use_tree(tokens, at, &path, out);
+                }
+            }
+            return at + 1;
+        }
+        if !token.starts_with(|c: char| c.is_alphabetic() || c == '_') {
+            break;
+        }
+        path.push(token.clone());
+        at += 1;
+        if tokens.get(at).is_some_and(|t| t == "::") {
+            at += 1;
+        } else {
+            break;
+        }
+    }
+    out.push(path);
+    at
+}
+
+/// The library files each library file uses: every `crate::`, `super::`
+/// and `self::` path, and every path through a child module the file
+/// declares (`mod sampling;` … `sampling::Rows`), resolved to the file that
+/// defines its longest module prefix. Paths inside an inline module
+/// (`mod tests { use super::*; }`) are taken from that module.
+fn file_edges(files: &[(PathBuf, String)]) -> Vec<(PathBuf, PathBuf)> {
+    let library: Vec<(&PathBuf, Vec<String>, &String)> = files
+        .iter()
+        .filter(|(p, _)| layer_of(p).is_some())
+        .map(|(p, t)| (p, module_of(p), t))
+        .collect();
+    let file_of = |path: &[String]| {
+        (1..=path.len()).rev().find_map(|n| {
+            library
+                .iter()
+                .find(|(_, module, _)| module.as_slice() == &path[..n])
+                .map(|(p, _, _)| (*p).clone())
+        })
+    };
+    let mut edges = Vec::new();
+    for (path, module, text) in &library {
+        let tokens = tokens(text);
+        let children: Vec<&String> = tokens
+            .windows(3)
+            .filter(|w| w[0] == "mod" && w[2] == ";")
+            .map(|w| &w[1])
+            .collect();
+        // The inline modules open at this point, with the brace depth each
+        // opened at.
+        let mut inline: Vec<(String, usize)> = Vec::new();
+        let mut depth = 0;
+        for at in 0..tokens.len() {
+            let token = &tokens[at];
+            match token.as_str() {
+                "{" => {
+                    if at >= 2 && tokens[at - 2] == "mod" {
+                        inline.push((tokens[at - 1].clone(), depth));
+                    }
+                    depth += 1;
+                    continue;
+                }
+                "}" => {
+                    depth -= 1;
+                    if inline.last().is_some_and(|(_, d)| *d == depth) {
+                        inline.pop();
+                    }
+                    continue;
+                }
+                _ => {}
+            }
+            let starts_path = tokens.get(at + 1).is_some_and(|t| t == "::")
+                && (at == 0 || tokens[at - 1] != "::");
+            if !starts_path {
+                continue;
+            }
+            let mut here = module.clone();
+            here.extend(inline.iter().map(|(name, _)| name.clone()));
+            let (base, from) = match token.as_str() {
+                "crate" => (Vec::new(), at + 2),
+                "self" => (here, at + 2),
+                "super" => {
+                    let mut base = here;
+                    let mut from = at;
+                    while tokens.get(from).is_some_and(|t| t == "super") {
+                        base.pop();
+                        from += 2;
+                    }
+                    (base, from)
+                }
+                name if inline.is_empty() && children.iter().any(|c| *c == name) => (here, at),
+                _ => continue,
+            };
+            let mut used = Vec::new();
+            use_tree(&tokens, from, &base, &mut used);
+            for used in used {
+                if let Some(target) = file_of(&used) {
+                    if target != **path {
+                        edges.push(((*path).clone(), target));
+                    }
+                }
+            }
+        }
+    }
+    edges.sort();
+    edges.dedup();
+    edges
+}
+
+/// The circles of files: each group of files that reach one another
+/// through their uses, as `a.rs <-> b.rs` with the edges inside it.
+fn cycles(files: &[(PathBuf, String)]) -> Vec<String> {
+    let edges = file_edges(files);
+    let mut nodes: Vec<&PathBuf> = edges.iter().flat_map(|(a, b)| [a, b]).collect();
+    nodes.sort();
+    nodes.dedup();
+    let index = |p: &PathBuf| nodes.iter().position(|n| *n == p).unwrap();
+    let mut reach = vec![vec![false; nodes.len()]; nodes.len()];
+    for (a, b) in &edges {
+        reach[index(a)][index(b)] = true;
+    }
+    // Transitive closure (Warshall): a few hundred files at most.
+    for k in 0..nodes.len() {
+        for i in 0..nodes.len() {
+            if reach[i][k] {
+                for j in 0..nodes.len() {
+                    if reach[k][j] {
+                        reach[i][j] = true;
+                    }
+                }
+            }
+        }
+    }
+    let shown = |p: &PathBuf| p.strip_prefix(src()).unwrap().display().to_string();
+    let mut seen = vec![false; nodes.len()];
+    let mut out = Vec::new();
+    for i in 0..nodes.len() {
+        if seen[i] || !reach[i][i] {
+            continue;
+        }
+        let group: Vec<usize> = (0..nodes.len())
+            .filter(|&j| reach[i][j] && reach[j][i])
+            .collect();
+        let names: Vec<String> = group.iter().map(|&j| shown(nodes[j])).collect();
+        let inside: Vec<String> = edges
+            .iter()
+            .filter(|(a, b)| group.contains(&index(a)) && group.contains(&index(b)))
+            .map(|(a, b)| format!("  {} uses {}", shown(a), shown(b)))
+            .collect();
+        out.push(format!("{}\n{}", names.join(" <-> "), inside.join("\n")));
+        for j in group {
+            seen[j] = true;
+        }
+    }
+    out
+}
+
+#[test]
+fn no_two_files_use_each_other() {
+    let found = cycles(&read_all());
+    assert!(
+        found.is_empty(),
+        "circles of files (move the shared item to a file both can use):\n{}",
+        found.join("\n")
+    );
+}
+
+#[test]
+fn the_cycle_check_rejects_a_circle_of_files() {
+    let file = |path: &str, text: &str| (src().join(path), text.to_string());
+    let files = [
+        // a and b use each other, one through a grouped use tree.
+        file(
+            "numeric/a.rs",
+            "use crate::numeric::{b::Beta, missing::Gamma};\nfn f() {}",
+        ),
+        file(
+            "numeric/b.rs",
+            "pub struct Beta;\nfn g() { crate::numeric::a::f() }",
+        ),
+        // c uses a, and its tests use c itself: no circle.
+        file(
+            "numeric/c.rs",
+            "use crate::numeric::a;\n// crate::numeric::b in a comment\n#[cfg(test)]\nmod tests { use super::*; }",
+        ),
+        // A parent that re-exports its child, which uses the parent.
+        file("model/p.rs", "mod q;\npub use q::Q;\npub struct P;"),
+        file("model/p/q.rs", "use super::P;\npub struct Q;"),
+    ];
+    let found = cycles(&files);
+    assert_eq!(found.len(), 2, "{found:#?}");
+    // Files sort by path components: model/p/q.rs before model/p.rs.
+    assert!(
+        found[0].starts_with("model/p/q.rs <-> model/p.rs\n"),
+        "{}",
+        found[0]
+    );
+    assert!(
+        found[1].starts_with("numeric/a.rs <-> numeric/b.rs\n"),
+        "{}",
+        found[1]
+    );
+    assert!(!found[1].contains("c.rs"), "{}", found[1]);
+}
+
+/// The files of `src/` that docs/design.md's layer table does not list, and
+/// the files it lists that do not exist. A row names a folder
+/// (`` `src/numeric/proof/` ``) and its files without `.rs`; `mod.rs`, which
+/// only declares a folder's files, is not listed.
+fn unlisted(table: &str, files: &[PathBuf]) -> Vec<String> {
+    let mut listed = Vec::new();
+    for row in table.lines().filter(|l| l.starts_with('|')) {
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        let (Some(folder), Some(names)) = (cells.get(2), cells.get(3)) else {
+            continue;
+        };
+        let Some(folder) = folder
+            .strip_prefix("`src/")
+            .and_then(|f| f.strip_suffix('`'))
+        else {
+            continue;
+        };
+        for name in names.split(',') {
+            // `claims` (+ `paper.toml`): the data beside a file is not a file
+            // of its own here.
+            let name = name
+                .split('(')
+                .next()
+                .unwrap_or("")
+                .trim()
+                .trim_matches('`');
+            listed.push(format!("{folder}{name}.rs"));
+        }
+    }
+    let mut wrong = Vec::new();
+    let mut actual = Vec::new();
+    for path in files {
+        let relative = path.strip_prefix(src()).unwrap().display().to_string();
+        if !relative.ends_with("mod.rs") {
+            if !listed.contains(&relative) {
+                wrong.push(format!("src/{relative} is not in the table"));
+            }
+            actual.push(relative);
+        }
+    }
+    for name in listed {
+        if !actual.contains(&name) {
+            wrong.push(format!("src/{name} is listed but does not exist"));
+        }
+    }
+    wrong
+}
+
+fn design() -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/design.md");
+    std::fs::read_to_string(path).unwrap()
+}
+
+#[test]
+fn the_design_table_lists_every_source_file() {
+    let files = sources(&src());
+    let wrong = unlisted(&design(), &files);
+    assert!(
+        wrong.is_empty(),
+        "docs/design.md's layer table is out of date:\n{}",
+        wrong.join("\n")
+    );
+}
+
+#[test]
+fn the_design_table_check_rejects_a_missing_and_a_stale_file() {
+    let table = "| layer | folder | files | owns |\n\
+                 |---|---|---|---|\n\
+                 | 1 algebra | `src/algebra/` | `expr`, `gone` | … |\n";
+    let files = [
+        src().join("algebra/expr.rs"),
+        src().join("algebra/mod.rs"),
+        src().join("algebra/symbol.rs"),
+    ];
+    let wrong = unlisted(table, &files);
+    assert_eq!(
+        wrong,
+        [
+            "src/algebra/symbol.rs is not in the table",
+            "src/algebra/gone.rs is listed but does not exist",
+        ],
+        "{wrong:#?}"
+    );
 }

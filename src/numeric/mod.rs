@@ -1,10 +1,11 @@
-//! Layer 3, numbers: stable evaluation of the closed forms, double-double
-//! arithmetic, and the numeric proof (quadrature, cross-check, simulation).
+//! Layer 3, numbers: the number types (`real`: double-double and the
+//! traits over it), stable evaluation of the closed forms (`forms`), the
+//! numeric proof (`proof`: quadrature and cross-check), the simulation
+//! (`simulate`), the noise covariance (`noise`) and the statistics a
+//! Monte-Carlo is judged by (`stats`).
 //!
-//! The numeric proof (`quadrature`, `simulate`, and for rotation schedules
-//! `schedule_orientation`, `schedule_quadrature`, `schedule_simulate`) is
-//! independent of the symbolic engine: its own matrices of numbers, no
-//! `Expr` or `Signal`.
+//! The numeric proof (`proof`, `simulate`) is independent of the symbolic
+//! engine: its own matrices of numbers, no `Expr` or `Signal`.
 //! Builds on [`algebra`](crate::algebra) and [`model`](crate::model).
 
 pub(crate) mod forms;

@@ -13,9 +13,9 @@
 //!
 //! The sample times are a [`Sampling`]: whole steps of 1/rate and a last
 //! step ending at exactly T. [`Simulation`] yields every sample in turn,
-//! in constant memory, so a caller can stream rows (the [`Rows`] it
+//! in constant memory, so a caller can stream rows (the [`Rows`](sampling::Rows) it
 //! selects) as they are computed; [`simulate`] collects them into a
-//! [`Series`]. A Monte-Carlo ([`monte_carlo`], [`noise_maxima`]) runs its
+//! [`Series`]. A Monte-Carlo ([`monte_carlo`](ensemble::monte_carlo), [`noise_maxima`](maxima::noise_maxima)) runs its
 //! runs in parallel, the same to the bit on any number of threads.
 //!
 //! ```
@@ -28,28 +28,24 @@
 //! Default sample rate: 1000 Hz, one of the STIM300's output rates (it
 //! samples internally at 2000 Hz and outputs 125-2000 Hz).
 
-mod ensemble;
-mod maxima;
-mod noise;
-mod parallel;
-mod resolution;
-mod sampling;
+pub(crate) mod cursor;
+pub(crate) mod ensemble;
+pub(crate) mod maxima;
+pub(crate) mod noise;
+pub(crate) mod parallel;
+pub(crate) mod resolution;
+pub(crate) mod sampling;
 pub(crate) mod schedule;
-
-pub use ensemble::{Ensemble, MonteCarlo, Spread, monte_carlo, monte_carlo_with};
-pub use maxima::{MaximumSummary, NoiseMaxima, Peaks, Quantiles, Reach, noise_maxima};
-pub use parallel::{PROGRESS_TICK, Progress};
-pub use resolution::resolved_with_measured_angle;
-pub use sampling::{Rows, Sampling, SimulateError};
 
 use nalgebra::{Matrix3, Vector3};
 
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::scenario::Scenario;
 use crate::numeric::proof::orientation::Turntable;
-use crate::numeric::proof::quadrature::Parameters;
+use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::sources::block_error_numeric;
-use crate::numeric::simulate::schedule::Cursor;
+use crate::numeric::simulate::cursor::Cursor;
+use crate::numeric::simulate::sampling::{Sampling, SimulateError};
 use noise::NoiseSource;
 
 /// The default sample rate, Hz.

@@ -22,8 +22,9 @@ use std::path::{Path, PathBuf};
 
 use crate::algebra::expr::Expr;
 use crate::algebra::symbol::Var;
+use crate::paper::claim::ClaimLine;
+use crate::paper::claim::error::ClaimError;
 use crate::paper::claim::eval::DeriveError;
-use crate::paper::claim::{ClaimError, ClaimLine};
 use crate::paper::verdict::{Verdict, verdict};
 
 /// The result of one claim line.

@@ -31,16 +31,16 @@
 
 use std::str::FromStr;
 
-use crate::algebra::dimension::DimensionError;
 use crate::algebra::expr::Expr;
 use crate::algebra::parse::{ParseError, ParseErrorKind};
-use crate::algebra::symbol::{Axis, Dimension};
-use crate::model::noise::derivation::{NoisePlatform, NoiseProcess};
-pub use crate::paper::claim::assumptions::Assumptions;
+use crate::algebra::symbol::Axis;
+use crate::model::noise::derivation::{NOISE_LABELS, NoisePlatform, NoiseProcess};
+use crate::paper::claim::assumptions::Assumptions;
+use crate::paper::claim::error::ClaimError;
 
 pub(crate) mod assumptions;
+pub(crate) mod error;
 pub(crate) mod eval;
-mod noise;
 
 /// Which quantity of the model a claim is about.
 #[derive(Clone, Debug, PartialEq)]
@@ -188,59 +188,6 @@ pub struct ClaimLine {
     pub formula: Expr,
 }
 
-/// A claim line that cannot be read.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-pub enum ClaimError {
-    /// Not of the form `target [@ assumptions] = formula`.
-    #[error("`{0}` is not a claim: expected `target [@ assumptions] = formula`")]
-    Shape(String),
-    /// A target the syntax does not know.
-    #[error("unknown target `{0}`")]
-    Target(String),
-    /// An assumption word the syntax does not know.
-    #[error(
-        "unknown assumption `{0}` (expected whole, any, exact, first-order, paper, complete, ideal, isotropic)"
-    )]
-    Assumption(String),
-    /// The formula, or the integrand of `int(…)`, does not parse; the
-    /// error's input and column are those of the whole claim line.
-    #[error(transparent)]
-    Formula(#[from] ParseError),
-    /// The formula adds terms of different dimensions.
-    #[error("the printed formula is dimensionally wrong")]
-    Dimension(#[source] DimensionError),
-    /// The formula's dimension is not the target's.
-    #[error("wrong dimension: the formula's terms are in {found} but {target} is in {expected}")]
-    WrongDimension {
-        /// The target as written.
-        target: String,
-        /// The formula's dimension.
-        found: Dimension,
-        /// The target's dimension.
-        expected: Dimension,
-    },
-}
-
-impl ClaimError {
-    /// The 1-based column, in characters, of the error in the claim line,
-    /// when it has one.
-    pub fn column(&self) -> Option<usize> {
-        match self {
-            ClaimError::Formula(e) => Some(e.column),
-            _ => None,
-        }
-    }
-
-    /// The same error, its column counted in `input`, where the text that
-    /// was parsed starts `offset` characters in.
-    fn within(self, input: &str, offset: usize) -> ClaimError {
-        match self {
-            ClaimError::Formula(e) => ClaimError::Formula(e.within(input, offset)),
-            other => other,
-        }
-    }
-}
-
 /// Characters before byte `at` of `s`.
 fn chars_before(s: &str, at: usize) -> usize {
     s[..at].chars().count()
@@ -275,6 +222,25 @@ fn two(ix: &[Axis]) -> Option<(Axis, Axis)> {
     }
 }
 
+/// Parses a noise claim's target, `(PROCESS, PLATFORM)[ROW, COL]` after
+/// `noise` ([`Target::Noise`]).
+fn noise_target(rest: &str) -> Option<Target> {
+    let (args, ix) = rest.strip_prefix('(')?.split_once(')')?;
+    let (process, platform) = args.split_once(',')?;
+    let (row, column) = ix
+        .trim()
+        .strip_prefix('[')?
+        .strip_suffix(']')?
+        .split_once(',')?;
+    let label = |s: &str| NOISE_LABELS.iter().position(|l| *l == s.trim());
+    Some(Target::Noise {
+        process: NoiseProcess::from_name(process.trim())?,
+        platform: NoisePlatform::from_name(platform.trim())?,
+        row: label(row)?,
+        column: label(column)?,
+    })
+}
+
 impl FromStr for Target {
     type Err = ClaimError;
 
@@ -291,7 +257,7 @@ impl FromStr for Target {
             }
         }
         if let Some(rest) = s.strip_prefix("noise") {
-            return noise::target(rest).ok_or_else(bad);
+            return noise_target(rest).ok_or_else(bad);
         }
         if let Some(rest) = s.strip_prefix("cycle(") {
             let (scheme, rest) = rest.split_once(").").ok_or_else(bad)?;

@@ -18,8 +18,10 @@
 //! so its sampled maximum is short by at most max|ΔV|·h.
 
 use crate::model::scenario::Scenario;
-use crate::numeric::noise::covariance::{NoiseError, noise_covariance};
-use crate::numeric::simulate::{MaximumSummary, Peaks, Sampling, SimulateError, noise_maxima};
+use crate::numeric::noise::covariance::noise_covariance;
+use crate::numeric::noise::error::NoiseError;
+use crate::numeric::simulate::maxima::{MaximumSummary, Peaks, noise_maxima};
+use crate::numeric::simulate::sampling::{Sampling, SimulateError};
 use crate::paper::stim300_noise::{CORRELATION_TIMES, SEED, VELOCITY_RANDOM_WALK, stim300_noise};
 use crate::paper::table2::Row;
 

@@ -19,104 +19,14 @@
 //! assert!((at(1e-9).unwrap() - 2.0).abs() < 1e-15);
 //! ```
 
-use std::ops::{Add, Div, Mul, Neg, Sub};
-
-use num_traits::ToPrimitive;
-
 use crate::algebra::expr::Expr;
 use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Angle, Var};
 use crate::algebra::trig::{Func, Trig};
+use crate::numeric::real::scalar::Real;
 
 /// Order of the Taylor series in ω used when |ωT| < 1.
 pub const SERIES_ORDER: i32 = 24;
-
-/// A real number type the closed forms can be evaluated in.
-pub trait Real:
-    Copy
-    + PartialOrd
-    + Add<Output = Self>
-    + Sub<Output = Self>
-    + Mul<Output = Self>
-    + Div<Output = Self>
-    + Neg<Output = Self>
-{
-    /// The value of an `f64`.
-    fn from_f64(x: f64) -> Self;
-    /// An exact rational coefficient, rounded to this type.
-    fn from_rational(r: &Rational) -> Self;
-    /// Cosine, argument in rad.
-    fn cos(self) -> Self;
-    /// Sine, argument in rad.
-    fn sin(self) -> Self;
-    /// Rounded to an `f64`.
-    fn to_f64(self) -> f64;
-    /// π in this type.
-    fn pi() -> Self;
-    /// An argument equal to k·w·t modulo 2π, for cos and sin of a long run:
-    /// the plain product by default.
-    fn phase(w: Self, t: Self, k: Self) -> Self {
-        w * t * k
-    }
-
-    /// Absolute value.
-    fn abs(self) -> Self {
-        if self < Self::from_f64(0.0) {
-            -self
-        } else {
-            self
-        }
-    }
-
-    /// `self` to the integer power `n` (reciprocal for negative `n`).
-    fn powi(self, n: i32) -> Self {
-        let mut acc = Self::from_f64(1.0);
-        for _ in 0..n.unsigned_abs() {
-            acc = acc * self;
-        }
-        if n < 0 {
-            Self::from_f64(1.0) / acc
-        } else {
-            acc
-        }
-    }
-}
-
-impl Real for f64 {
-    fn from_f64(x: f64) -> f64 {
-        x
-    }
-    fn from_rational(r: &Rational) -> f64 {
-        r.to_f64().expect("a rational coefficient fits in f64")
-    }
-    fn cos(self) -> f64 {
-        f64::cos(self)
-    }
-    fn sin(self) -> f64 {
-        f64::sin(self)
-    }
-    fn pi() -> f64 {
-        std::f64::consts::PI
-    }
-    /// Past |kwt| = 2^20 rad, where the f64 product's rounding passes
-    /// 1e-10 rad, the product of the doubles is formed and reduced mod 2π
-    /// in double-double (error about |kwt|·1e-32 rad); below, the plain
-    /// product, so results there are unchanged bit for bit.
-    fn phase(w: f64, t: f64, k: f64) -> f64 {
-        let x = w * t * k;
-        if x.abs() <= PHASE_EXACT_FROM {
-            return x;
-        }
-        let dd = crate::numeric::real::dd::DoubleDouble::from;
-        (dd(w) * dd(t) * dd(k)).reduced_turn().leading()
-    }
-    fn to_f64(self) -> f64 {
-        self
-    }
-    fn powi(self, n: i32) -> f64 {
-        f64::powi(self, n)
-    }
-}
 
 /// A multiple of a cos/sin atom as f64: exact, since the parser keeps
 /// multiples at most 2^53 (`MAX_MULTIPLE`).
@@ -124,10 +34,6 @@ impl Real for f64 {
 fn multiple_f64(m: u64) -> f64 {
     m as f64
 }
-
-/// The |ωT| past which f64 evaluation reduces the phase in double-double
-/// ([`Real::phase`]): 2^20 rad.
-pub const PHASE_EXACT_FROM: f64 = 1_048_576.0;
 
 /// The value of the atom `func(k·π/M)`: its argument is at most π/2 in the
 /// basis, so cos and sin are accurate to their last digit.

@@ -356,3 +356,38 @@ impl BoundShape {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::symbol::Axis;
+    use crate::model::frames::{AngleTreatment, Model};
+
+    /// The series of every segment shape, summed in i128 and in big
+    /// rationals: the same exact numbers (no overflow on the way).
+    #[test]
+    fn shape_series_are_the_same_in_small_and_big_rationals() {
+        let mut groups = 0;
+        for model in [Model::Paper, Model::Complete] {
+            for angle in [AngleTreatment::Exact, AngleTreatment::FirstOrder] {
+                for axis in [None, Some(Axis::X), Some(Axis::Y), Some(Axis::Z)] {
+                    let dphi = [false, axis == Some(Axis::Y)];
+                    for with_angle_error in dphi {
+                        let shape = SegmentShape::new(model, angle, with_angle_error, axis);
+                        for s in shape.velocity.iter().chain(shape.position.iter()) {
+                            let Ok(small) = series_groups_in::<Small>(s) else {
+                                panic!("a shape's series overflows i128")
+                            };
+                            let Ok(big) = series_groups_in::<Rational>(s) else {
+                                unreachable!("big rationals do not overflow")
+                            };
+                            groups += big.as_ref().map_or(0, Vec::len);
+                            assert_eq!(small, big);
+                        }
+                    }
+                }
+            }
+        }
+        assert!(groups > 100, "{groups} groups compared");
+    }
+}

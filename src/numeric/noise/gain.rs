@@ -20,8 +20,8 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::numeric::noise::segment::{M9, scale_columns, sparse_product};
-use crate::numeric::proof::quadrature::Number;
 use crate::numeric::real::dd::DoubleDouble;
+use crate::numeric::real::scalar::Number;
 use num_traits::{One, Zero};
 
 type D = DoubleDouble;

@@ -3,6 +3,7 @@
 //! their composition over a run.
 
 pub(crate) mod covariance;
+pub(crate) mod error;
 pub(crate) mod gain;
 pub(crate) mod process;
 pub(crate) mod propagation;

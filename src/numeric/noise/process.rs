@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 
 use crate::model::noise::Noise;
 use crate::model::schedule::Platform;
-use crate::numeric::noise::covariance::NoiseError;
+use crate::numeric::noise::error::NoiseError;
 use crate::numeric::noise::segment::M9;
 
 const AXES: [char; 3] = ['x', 'y', 'z'];

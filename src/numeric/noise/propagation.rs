@@ -8,15 +8,15 @@ use nalgebra::{Matrix3, Vector3};
 use crate::algebra::symbol::Axis;
 use crate::model::frames::AngleTreatment;
 use crate::model::schedule::{Motion, Platform};
-use crate::numeric::forms::evaluate::Real;
-use crate::numeric::noise::covariance::NoiseError;
+use crate::numeric::noise::error::NoiseError;
 use crate::numeric::noise::gain::Gain;
 use crate::numeric::noise::process::Process;
 use crate::numeric::noise::segment::{M9, noise_columns, transition};
 use crate::numeric::proof::orientation::rotation_about;
-use crate::numeric::proof::quadrature::Number;
 use crate::numeric::proof::schedule_orientation::{MAX_CYCLES, ScheduleOrientation, matrix_power};
 use crate::numeric::real::dd::DoubleDouble;
+use crate::numeric::real::scalar::Number;
+use crate::numeric::real::scalar::Real;
 use num_traits::Zero;
 
 type D = DoubleDouble;

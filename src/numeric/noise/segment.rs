@@ -26,10 +26,10 @@
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
 use crate::algebra::symbol::Axis;
-use crate::numeric::forms::evaluate::Real;
 use crate::numeric::proof::orientation::rotation_about;
-use crate::numeric::proof::quadrature::Number;
 use crate::numeric::real::dd::DoubleDouble;
+use crate::numeric::real::scalar::Number;
+use crate::numeric::real::scalar::Real;
 use num_traits::One;
 
 /// A 9×9 matrix of the state (n, q, p), or of (n, ΔV, ΔS).

@@ -13,9 +13,11 @@
 use crate::algebra::symbol::{Axis, Var};
 use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
-use crate::numeric::forms::evaluate::{ClosedForms, Real};
-use crate::numeric::proof::quadrature::{Parameters, integrate};
+use crate::numeric::forms::evaluate::ClosedForms;
+use crate::numeric::proof::parameters::Parameters;
+use crate::numeric::proof::quadrature::integrate;
 use crate::numeric::real::dd::DoubleDouble as D;
+use crate::numeric::real::scalar::Real;
 
 /// The rate of the cross-check, the paper's 0.63 rad/s.
 pub const RATE: f64 = 0.63;

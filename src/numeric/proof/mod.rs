@@ -5,6 +5,7 @@
 
 pub(crate) mod crosscheck;
 pub(crate) mod orientation;
+pub(crate) mod parameters;
 pub(crate) mod quadrature;
 pub(crate) mod schedule_orientation;
 pub(crate) mod schedule_quadrature;

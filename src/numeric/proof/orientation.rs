@@ -17,7 +17,7 @@ use nalgebra::Matrix3;
 
 use crate::algebra::symbol::Axis;
 use crate::model::frames::AngleTreatment;
-use crate::numeric::proof::quadrature::Number;
+use crate::numeric::real::scalar::Number;
 
 /// The right-handed rotation by an angle with cosine `c` and sine `s`
 /// about the block's x axis: `[[1,0,0],[0,c,−s],[0,s,c]]`.

@@ -22,106 +22,12 @@
 //! ```
 
 use nalgebra::Vector3;
-use num_traits::{One, Zero};
 
-use crate::algebra::symbol::Var;
 use crate::model::frames::{AngleTreatment, Model};
-use crate::numeric::forms::evaluate::Real;
 use crate::numeric::proof::orientation::Turntable;
+use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::sources::block_error_numeric;
-
-/// A number type the quadrature can run in.
-pub trait Number:
-    Real
-    + nalgebra::Scalar
-    + Zero
-    + One
-    + nalgebra::ClosedAddAssign
-    + nalgebra::ClosedSubAssign
-    + nalgebra::ClosedMulAssign
-{
-    /// 2π.
-    fn tau() -> Self;
-
-    /// cos and sin together (one argument reduction and one series in
-    /// double-double, where they are the cost of a quadrature node).
-    fn cos_sin(self) -> (Self, Self) {
-        (self.cos(), self.sin())
-    }
-
-    /// e^x, to the type's relative rounding.
-    fn exp(self) -> Self;
-}
-
-impl Number for f64 {
-    fn tau() -> f64 {
-        std::f64::consts::TAU
-    }
-
-    fn exp(self) -> f64 {
-        f64::exp(self)
-    }
-}
-
-impl Number for crate::numeric::real::dd::DoubleDouble {
-    fn tau() -> Self {
-        crate::numeric::real::dd::DoubleDouble::tau()
-    }
-
-    fn cos_sin(self) -> (Self, Self) {
-        crate::numeric::real::dd::DoubleDouble::cos_sin(self)
-    }
-
-    fn exp(self) -> Self {
-        crate::numeric::real::dd::DoubleDouble::exp(self)
-    }
-}
-
-/// The model's numbers: errors (4), angle error, rate, acceleration.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Parameters<R> {
-    /// Δ0x, Δ0y, Δ0z, m/s².
-    pub bias: [R; 3],
-    /// Δ1x, Δ1y, Δ1z, dimensionless.
-    pub scale: [R; 3],
-    /// α_ij at (i, j), rad; the diagonal is ignored.
-    pub nonorthogonality: [[R; 3]; 3],
-    /// Δφ, rad.
-    pub angle_error: R,
-    /// ω, rad/s.
-    pub rate: R,
-    /// A_P, the measured acceleration in the instrument frame, m/s².
-    pub acceleration: [R; 3],
-}
-
-impl<R: Number> Parameters<R> {
-    /// All errors zero, at the given rate.
-    pub fn zero(rate: f64) -> Parameters<R> {
-        let z = R::zero();
-        Parameters {
-            bias: [z; 3],
-            scale: [z; 3],
-            nonorthogonality: [[z; 3]; 3],
-            angle_error: z,
-            rate: R::from_f64(rate),
-            acceleration: [z; 3],
-        }
-    }
-
-    /// The value of a model variable, for the closed forms (T excluded).
-    pub fn value(&self, v: &Var) -> Option<R> {
-        Some(match v {
-            Var::Bias(a) => self.bias[a.index()],
-            Var::Scale(a) => self.scale[a.index()],
-            Var::NonOrthogonality(i, j) => self.nonorthogonality[i.index()][j.index()],
-            Var::AngleError => self.angle_error,
-            Var::Acceleration(a) => self.acceleration[a.index()],
-            Var::Rate => self.rate,
-            Var::Pi => R::tau() * R::from_f64(0.5),
-            Var::Time | Var::Noise(..) | Var::Unknown(_) => return None,
-        })
-    }
-}
+use crate::numeric::real::scalar::Number;
 
 /// ΔA_P at platform phase θ = ωt (mod 2π), from the matrices (12)-(17):
 /// the orientation of [`Turntable`] and the sources of
@@ -261,6 +167,7 @@ pub fn integrate<R: Number>(
 mod tests {
     use super::*;
     use crate::numeric::real::dd::DoubleDouble as D;
+    use crate::numeric::real::scalar::Real;
 
     #[test]
     fn the_double_double_rule_is_exact_to_its_degree() {

@@ -37,7 +37,7 @@ use crate::algebra::symbol::Axis;
 use crate::model::frames::AngleTreatment;
 use crate::model::schedule::{Motion, Schedule};
 use crate::numeric::proof::orientation::{cos_sin_degrees, rotation_about, rotation_y};
-use crate::numeric::proof::quadrature::Number;
+use crate::numeric::real::scalar::Number;
 
 /// The cycles [`ScheduleOrientation::locate`] counts: fewer than 2⁶³.
 pub const MAX_CYCLES: f64 = 9_223_372_036_854_775_808.0;

@@ -48,11 +48,13 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::schedule::{Motion, Schedule};
-use crate::numeric::proof::quadrature::{NODES, Number, Parameters, gauss_legendre};
+use crate::numeric::proof::parameters::Parameters;
+use crate::numeric::proof::quadrature::{NODES, gauss_legendre};
 use crate::numeric::proof::schedule_orientation::{
     ScheduleOrientation, ScheduleRunError, SegmentOrientation,
 };
 use crate::numeric::proof::sources::block_error_numeric;
+use crate::numeric::real::scalar::Number;
 
 /// K = K1 + K2 and K0 of (4), read from the numeric sources: K0 = f(0),
 /// column j of K = f(e_j) − f(0), f = [`block_error_numeric`].

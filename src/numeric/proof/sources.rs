@@ -5,7 +5,8 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::numeric::proof::quadrature::{Number, Parameters};
+use crate::numeric::proof::parameters::Parameters;
+use crate::numeric::real::scalar::Number;
 
 /// The numeric sources, by the scenario key of each, in the order of (4).
 pub const NUMERIC_SOURCES: [&str; 3] = ["scale", "nonorthogonality", "bias"];

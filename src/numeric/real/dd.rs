@@ -19,7 +19,7 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 use num_traits::ToPrimitive;
 
 use crate::algebra::rational::Rational;
-use crate::numeric::forms::evaluate::Real;
+use crate::numeric::real::scalar::{Number, Real};
 
 /// `hi + lo` with |lo| ≤ ulp(hi)/2.
 #[derive(Clone, Copy, Debug, PartialEq, PartialOrd, Default)]
@@ -283,6 +283,20 @@ impl Real for DoubleDouble {
     }
 }
 
+impl Number for DoubleDouble {
+    fn tau() -> Self {
+        DoubleDouble::tau()
+    }
+
+    fn cos_sin(self) -> (Self, Self) {
+        DoubleDouble::cos_sin(self)
+    }
+
+    fn exp(self) -> Self {
+        DoubleDouble::exp(self)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -353,39 +367,5 @@ mod tests {
         assert_eq!(d(-800.0).exp().to_f64(), 0.0);
         assert!(d(710.0).exp().to_f64().is_infinite());
         assert_eq!(d(0.0).exp().to_f64(), 1.0);
-    }
-}
-
-#[cfg(test)]
-mod phase_tests {
-    use crate::numeric::forms::evaluate::Real;
-
-    #[test]
-    fn the_phase_of_a_long_run_is_that_of_the_exact_product() {
-        // mpmath at 60 digits: (0.63 · 1e17) mod 2π and (3 · 0.63 · 1e21)
-        // mod 2π of the doubles as given. The f64 product has an ulp of
-        // 8 rad at 6.3e16; double-double's 2π leaves about |x|·2^-104
-        // (its 106 bits, the product's rounding): |x|·1e-31 bounds it.
-        let cases = [
-            (0.63, 1e17, 1.0, 1.408_179_134_495_840_3),
-            (0.63, 1e21, 3.0, -2.763_970_600_331_411_3),
-        ];
-        for (w, t, k, want) in cases {
-            let got = <f64 as Real>::phase(w, t, k);
-            let tolerance = (w * t * k).abs() * 1e-31;
-            assert!(
-                (got - want).abs() < tolerance,
-                "{w}·{t}·{k}: {got} vs {want}"
-            );
-            // The plain product is far off: the check can fail.
-            assert!(
-                ((w * t * k).rem_euclid(std::f64::consts::TAU)
-                    - want.rem_euclid(std::f64::consts::TAU))
-                .abs()
-                    > 1e-3
-            );
-        }
-        // Below 2^20 rad, the plain product, bit for bit.
-        assert_eq!(<f64 as Real>::phase(0.63, 5400.0, 2.0), 0.63 * 5400.0 * 2.0);
     }
 }

@@ -4,4 +4,6 @@
 //! coefficients.
 
 pub(crate) mod dd;
+pub(crate) mod float;
+pub(crate) mod scalar;
 pub(crate) mod small_rational;

@@ -144,7 +144,7 @@ impl NoiseMaxima {
 /// The maximum over [0, T] of |ΔV_i| and |ΔS_i| in each of `runs` runs of
 /// `scenario`'s noise alone (its instrument errors off), sampled as
 /// `sampling`, continuous rotation or schedule; `progress` as in
-/// [`monte_carlo_with`](crate::numeric::simulate::monte_carlo_with).
+/// [`monte_carlo_with`](crate::numeric::simulate::ensemble::monte_carlo_with).
 ///
 /// In parallel, and the same to the bit whatever the number of threads.
 /// An error when the scenario has no `[noise]`, for 0 runs, or for a

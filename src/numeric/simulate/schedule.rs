@@ -1,6 +1,7 @@
 //! A rotation schedule simulated sample by sample, as a user of an IMU
 //! would process it: independent of the closed forms and of the
-//! quadrature (its own loop; the orientation of [`ScheduleOrientation`]).
+//! quadrature (its own loop; the orientation of
+//! [`ScheduleOrientation`](crate::numeric::proof::schedule_orientation::ScheduleOrientation)).
 //!
 //! The run [0, T] is cut into n = ⌈T·f⌉ equal steps h = T/n, so the last
 //! sample falls on T exactly. At each sample the block sees f_B = C·A_P; the
@@ -14,7 +15,8 @@
 //! on samples. No noise: this is the deterministic check of the schedule
 //! against its closed forms. A schedule *scenario*, noise included, runs
 //! sample by sample through [`Simulation`](crate::numeric::simulate::Simulation)
-//! (`rotmod simulate`), on the same [`Cursor`].
+//! (`rotmod simulate`), on the same
+//! [`Cursor`](crate::numeric::simulate::cursor::Cursor).
 //!
 //! ```
 //! use rotmod::{Axis, Model, Parameters, Schedule, Stage, simulate_schedule};
@@ -25,60 +27,15 @@
 //! assert_eq!(series.time.last(), Some(&3.3));
 //! ```
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
-use crate::model::frames::{AngleTreatment, Model};
+use crate::model::frames::Model;
 use crate::model::schedule::Schedule;
-use crate::numeric::proof::quadrature::Parameters;
-use crate::numeric::proof::schedule_orientation::{ScheduleOrientation, ScheduleRunError};
+use crate::numeric::proof::parameters::Parameters;
+use crate::numeric::proof::schedule_orientation::ScheduleRunError;
 use crate::numeric::proof::sources::block_error_numeric;
 use crate::numeric::simulate::Series;
-
-/// Walks the schedule forward in time: the current cycle, its start matrix
-/// R_cᵏ and the current segment, so each sample costs one segment
-/// evaluation and no search. [`Simulation`](crate::numeric::simulate::Simulation)
-/// uses it for a schedule scenario, noise included.
-#[derive(Clone, Debug)]
-pub(crate) struct Cursor {
-    orientation: ScheduleOrientation<f64>,
-    cycle: u64,
-    start: Matrix3<f64>,
-    segment: usize,
-}
-
-impl Cursor {
-    /// The cursor at t = 0 of `schedule` with the angle error `angle_error`
-    /// (C̃ exact, (14)): an error for Δφ ≠ 0 with a turn off y.
-    pub(crate) fn new(schedule: &Schedule, angle_error: f64) -> Result<Cursor, ScheduleRunError> {
-        Ok(Cursor {
-            orientation: ScheduleOrientation::new(schedule, angle_error, AngleTreatment::Exact)?,
-            cycle: 0,
-            start: Matrix3::identity(),
-            segment: 0,
-        })
-    }
-
-    /// (C, C̃) at t, no earlier than the previous call's t.
-    pub(crate) fn at(&mut self, t: f64) -> (Matrix3<f64>, Matrix3<f64>) {
-        let o = &self.orientation;
-        let length = o.cycle();
-        let mut tau = t - self.cycle as f64 * length;
-        while tau >= length {
-            self.cycle += 1;
-            self.start *= o.net_rotation();
-            self.segment = 0;
-            tau = t - self.cycle as f64 * length;
-        }
-        let segments = o.segments();
-        while self.segment + 1 < segments.len() && tau >= segments[self.segment + 1].start {
-            self.segment += 1;
-        }
-        let s = &segments[self.segment];
-        let local = (tau - s.start).clamp(0.0, s.length);
-        let (c, back) = s.at(local);
-        (c * self.start, self.start.transpose() * back)
-    }
-}
+use crate::numeric::simulate::cursor::Cursor;
 
 /// The fastest turn of `schedule`, rad/s (`None` when it only dwells): what
 /// limits the samples per period of a simulation, as ω does for continuous

@@ -1,4 +1,5 @@
-//! A curve of a figure: what it shows ([`Role`]) and its points.
+//! What a panel of a figure draws: a curve, what it shows ([`Role`]) and its
+//! points, and a noise band ([`Band`]) around one.
 
 /// What a curve shows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -47,4 +48,27 @@ pub struct Curve {
     pub role: Role,
     /// (time in minutes, value in the panel's unit).
     pub points: Vec<(f64, f64)>,
+}
+
+/// One point of a band: the time, the curve's lower and upper value there
+/// (the same for a curve drawn point by point), and σ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BandPoint {
+    /// Time, minutes.
+    pub time: f64,
+    /// The curve's lower value (the lower envelope, or the value).
+    pub lower: f64,
+    /// The curve's upper value.
+    pub upper: f64,
+    /// 1σ of the error from noise alone at that time, panel's unit.
+    pub sigma: f64,
+}
+
+/// The noise band of one axis of a panel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Band {
+    /// The axis, `x` or `z`.
+    pub axis: char,
+    /// Its points, in time order.
+    pub points: Vec<BandPoint>,
 }

@@ -35,7 +35,7 @@ pub struct Panel {
     pub mode: usize,
     /// Bands of the noise around the closed forms (empty for none; see
     /// `output::noise_bands::add_noise_bands`).
-    pub noise: Vec<crate::output::figures::noise_bands::Band>,
+    pub noise: Vec<crate::output::figures::curve::Band>,
 }
 
 /// Fig. 3: velocity (A, B) and position (C, D) errors, mode 1 then mode 2;

@@ -7,36 +7,14 @@
 
 use crate::model::noise::Noise;
 use crate::model::scenario::Scenario;
-use crate::numeric::noise::covariance::{NoiseError, noise_covariance};
-use crate::output::figures::curve::{Curve, Role};
+use crate::numeric::noise::covariance::noise_covariance;
+use crate::numeric::noise::error::NoiseError;
+use crate::output::figures::curve::{Band, BandPoint, Curve, Role};
 use crate::output::figures::data::Fig3;
 
 /// At most this many times per band: σ(t) is smooth, and each costs a
 /// covariance (under a millisecond).
 pub const BAND_POINTS: usize = 200;
-
-/// One point of a band: the time, the curve's lower and upper value there
-/// (the same for a curve drawn point by point), and σ.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BandPoint {
-    /// Time, minutes.
-    pub time: f64,
-    /// The curve's lower value (the lower envelope, or the value).
-    pub lower: f64,
-    /// The curve's upper value.
-    pub upper: f64,
-    /// 1σ of the error from noise alone at that time, panel's unit.
-    pub sigma: f64,
-}
-
-/// The noise band of one axis of a panel.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Band {
-    /// The axis, `x` or `z`.
-    pub axis: char,
-    /// Its points, in time order.
-    pub points: Vec<BandPoint>,
-}
 
 fn find(curves: &[Curve], axis: char, role: Role) -> Option<&Curve> {
     curves.iter().find(|c| c.axis == axis && c.role == role)

@@ -5,6 +5,7 @@
 pub(crate) mod errata;
 pub(crate) mod pdf;
 pub(crate) mod reproduce;
+pub(crate) mod reproduce_error;
 pub(crate) mod schedule;
 pub(crate) mod schemes;
 pub(crate) mod sympy;

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-use crate::output::reports::reproduce::ReproduceError;
+use crate::output::reports::reproduce_error::ReproduceError;
 
 /// The most pdflatex runs: longtable settles its column widths in the
 /// second; a reference that still moves after the fourth never will.

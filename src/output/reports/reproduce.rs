@@ -16,8 +16,8 @@ use std::path::{Path, PathBuf};
 
 use crate::model::frames::Model;
 use crate::model::scenario::Scenario;
-use crate::numeric::forms::evaluate::Real as _;
 use crate::numeric::proof::crosscheck::{self, Comparison};
+use crate::numeric::real::scalar::Real as _;
 use crate::output::figures::data::{self, Efficiency};
 use crate::output::figures::pgfplots::fig3_data;
 use crate::output::figures::scheme_growth::{
@@ -28,6 +28,7 @@ use crate::output::figures::svg;
 use crate::output::format::table::Table;
 use crate::output::reports::errata;
 use crate::output::reports::pdf::compile_pdf;
+use crate::output::reports::reproduce_error::ReproduceError;
 use crate::output::reports::schemes::{SchemeFigures, comparison_table, figures_and_samples};
 use crate::output::reports::sympy::{EXPORTED_SCHEDULE_CHECKS, exported_schedules, sympy_script};
 use crate::output::reports::table2_noise::noise_artifacts;
@@ -43,57 +44,6 @@ pub const CROSSCHECK_PERIODS: f64 = 1e3;
 
 /// Points per curve of Fig. 3.
 pub const FIG3_POINTS: usize = 6000;
-
-/// Why `reproduce` failed.
-#[derive(Debug, thiserror::Error)]
-pub enum ReproduceError {
-    /// An artifact could not be written.
-    #[error("{path}: cannot write: {reason}")]
-    Write {
-        /// The file.
-        path: String,
-        /// What the system said.
-        reason: std::io::Error,
-    },
-    /// A figure could not be drawn.
-    #[error("{path}: cannot draw: {reason}")]
-    Draw {
-        /// The figure's file.
-        path: String,
-        /// What the plotting library said.
-        reason: String,
-    },
-    /// The closed forms and the quadrature disagree beyond the tolerance.
-    #[error("closed forms vs quadrature: {detail} (tolerance {tolerance:.0e})")]
-    Numeric {
-        /// The worst entry over the tolerance, or that none was compared.
-        detail: String,
-        /// The tolerance it was held to.
-        tolerance: f64,
-    },
-    /// A shipped scheme's errors could not be derived, or are not finite
-    /// numbers for the scenario.
-    #[error("schemes comparison: scheme {scheme}: {reason}")]
-    Schemes {
-        /// The scheme.
-        scheme: String,
-        /// What went wrong.
-        reason: String,
-    },
-    /// Table 2's figures against the sensor noise could not be computed.
-    #[error(transparent)]
-    Noise(#[from] crate::paper::table2_noise::Table2NoiseError),
-    /// pdflatex ran and did not make the PDF.
-    #[error("{tex}: pdflatex failed: {reason} (log: {log})")]
-    Pdf {
-        /// The document compiled.
-        tex: String,
-        /// pdflatex's error message, or why the runs did not settle.
-        reason: String,
-        /// The log, kept for the reader.
-        log: String,
-    },
-}
 
 /// What a run produced, for the summary.
 #[derive(Clone, Debug, Default)]

@@ -12,7 +12,7 @@ use std::fmt;
 use std::str::FromStr;
 
 use crate::model::frames::{AngleTreatment, Model, Periods};
-use crate::paper::claim::ClaimError;
+use crate::paper::claim::error::ClaimError;
 
 /// The conditions under which a claim is stated.
 #[derive(Clone, Copy, Debug, PartialEq)]

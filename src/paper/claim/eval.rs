@@ -13,9 +13,8 @@ use crate::model::schedule::Platform;
 use crate::model::schedule::derivation::derive_schedule;
 use crate::model::schedule::schemes::{EXAMPLE_SCHEMES, SHIPPED_SCHEMES, shipped_scheme};
 use crate::model::signal::Signal;
-use crate::paper::claim::{
-    ClaimError, ClaimLine, Part, Quantity, Source, Target, Transform, VectorKind,
-};
+use crate::paper::claim::error::ClaimError;
+use crate::paper::claim::{ClaimLine, Part, Quantity, Source, Target, Transform, VectorKind};
 
 /// The highest power of T in a term of an integrand that also holds
 /// cos/sin(m*w*T): integration by parts makes k + 1 terms of `T^k·cos`, and

@@ -1,0 +1,54 @@
+//! Why `reproduce` failed: the one error of its stages (writing, drawing,
+//! the numeric check, the schemes, Table 2's noise, pdflatex), in a file of
+//! its own so that the PDF stage can return it without using `reproduce`.
+
+/// Why `reproduce` failed.
+#[derive(Debug, thiserror::Error)]
+pub enum ReproduceError {
+    /// An artifact could not be written.
+    #[error("{path}: cannot write: {reason}")]
+    Write {
+        /// The file.
+        path: String,
+        /// What the system said.
+        reason: std::io::Error,
+    },
+    /// A figure could not be drawn.
+    #[error("{path}: cannot draw: {reason}")]
+    Draw {
+        /// The figure's file.
+        path: String,
+        /// What the plotting library said.
+        reason: String,
+    },
+    /// The closed forms and the quadrature disagree beyond the tolerance.
+    #[error("closed forms vs quadrature: {detail} (tolerance {tolerance:.0e})")]
+    Numeric {
+        /// The worst entry over the tolerance, or that none was compared.
+        detail: String,
+        /// The tolerance it was held to.
+        tolerance: f64,
+    },
+    /// A shipped scheme's errors could not be derived, or are not finite
+    /// numbers for the scenario.
+    #[error("schemes comparison: scheme {scheme}: {reason}")]
+    Schemes {
+        /// The scheme.
+        scheme: String,
+        /// What went wrong.
+        reason: String,
+    },
+    /// Table 2's figures against the sensor noise could not be computed.
+    #[error(transparent)]
+    Noise(#[from] crate::paper::table2_noise::Table2NoiseError),
+    /// pdflatex ran and did not make the PDF.
+    #[error("{tex}: pdflatex failed: {reason} (log: {log})")]
+    Pdf {
+        /// The document compiled.
+        tex: String,
+        /// pdflatex's error message, or why the runs did not settle.
+        reason: String,
+        /// The log, kept for the reader.
+        log: String,
+    },
+}

@@ -76,7 +76,7 @@ pub use numeric::forms::schedule::{
     BoundSchedule, ErrorVectors, Errors, PlatformForms, ScheduleForms,
 };
 pub use numeric::noise::covariance::{
-    NoiseCovariance, noise_covariance, noise_covariance_reference,
+    NoiseCovariance, noise_covariance, noise_covariance_reference, resolved_with_measured_angle,
 };
 pub use numeric::noise::error::{NOISE_ACCURACY, NOISE_ACCURACY_LIMIT, NoiseError};
 pub use numeric::proof::crosscheck::{
@@ -103,7 +103,6 @@ pub use numeric::simulate::maxima::{
     MaximumSummary, NoiseMaxima, Peaks, Quantiles, Reach, noise_maxima,
 };
 pub use numeric::simulate::parallel::{PROGRESS_TICK, Progress};
-pub use numeric::simulate::resolution::resolved_with_measured_angle;
 pub use numeric::simulate::sampling::{Rows, Sampling, SimulateError};
 pub use numeric::simulate::schedule::{fastest_turn, simulate_schedule};
 pub use numeric::simulate::{SAMPLE_RATE, Sample, Series, Simulation, simulate};

@@ -33,7 +33,6 @@ pub(crate) mod ensemble;
 pub(crate) mod maxima;
 pub(crate) mod noise;
 pub(crate) mod parallel;
-pub(crate) mod resolution;
 pub(crate) mod sampling;
 pub(crate) mod schedule;
 

@@ -1,5 +1,5 @@
 //! The syntax of a scenario file: the tables and keys serde reads, before
-//! [`Scenario::parse`](super::scenario::Scenario::parse) validates the
+//! [`Scenario::parse`](super::Scenario::parse) validates the
 //! values. Stricter than serde's defaults: a vector is exactly three
 //! numbers, and `nonorthogonality` only the table of its named angles.
 

@@ -1,7 +1,7 @@
 //! Exact rationals of i128 numerator and denominator, every operation
 //! checked: `None` on overflow, so that a caller falls back to
 //! [`Rational`] (big integers) and the result is the same exact number.
-//! The series of a segment shape ([`shape_forms`](crate::numeric::forms::shapes))
+//! The series of a segment shape ([`shapes`](crate::numeric::forms::shapes))
 //! sums hundreds of products of m^n/n! (n ≤ 24, 24! ≈ 6.2e23) and a
 //! coefficient: they fit in i128 and cost a fraction of a big-integer gcd.
 

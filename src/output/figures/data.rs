@@ -1,6 +1,6 @@
 //! The data of the figures: Fig. 3 (the paper's, re-drawn from the closed
 //! forms and the simulation) and the efficiency of auto-compensation
-//! against operating time. Drawn by [`figures`](super::figures).
+//! against operating time. Drawn by [`svg`](super::svg).
 
 use crate::algebra::symbol::Var;
 use crate::model::derivation::{derive, static_errors};

@@ -1,5 +1,5 @@
 //! Drawing the figures ([`Fig3`], [`Efficiency`], computed in
-//! [`figure_data`](super::figure_data)) with plotters' SVG backend (text as
+//! [`data`](super::data)) with plotters' SVG backend (text as
 //! SVG `<text>`, no system fonts).
 
 use plotters::prelude::*;

@@ -1,6 +1,6 @@
 //! LaTeX artifacts: the derived matrices (`matrices.tex`), the verdicts
 //! table (`verdicts.tex`) and the report that inputs them all with Fig. 3
-//! ([`pgfplots`](super::pgfplots)) (`report.tex`).
+//! ([`pgfplots`](crate::output::figures::pgfplots)) (`report.tex`).
 
 use std::fmt::Write as _;
 

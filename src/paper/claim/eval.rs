@@ -1,5 +1,5 @@
 //! What a claim's target is worth: the engine's derivation of it, and its
-//! physical dimension. The syntax lives in [`claim`](super::claim).
+//! physical dimension. The syntax lives in [`claim`](super).
 
 use nalgebra::Vector3;
 

@@ -305,10 +305,8 @@ fn file_edges(files: &[(PathBuf, String)]) -> Vec<(PathBuf, PathBuf)> {
             let mut used = Vec::new();
             use_tree(&tokens, from, &base, &mut used);
             for used in used {
-                if let Some(target) = file_of(&used) {
-                    if target != **path {
-                        edges.push(((*path).clone(), target));
-                    }
+                if let Some(target) = file_of(&used).filter(|t| t != *path) {
+                    edges.push(((*path).clone(), target));
                 }
             }
         }
@@ -332,13 +330,10 @@ fn cycles(files: &[(PathBuf, String)]) -> Vec<String> {
     }
     // Transitive closure (Warshall): a few hundred files at most.
     for k in 0..nodes.len() {
-        for i in 0..nodes.len() {
-            if reach[i][k] {
-                for j in 0..nodes.len() {
-                    if reach[k][j] {
-                        reach[i][j] = true;
-                    }
-                }
+        let through = reach[k].clone();
+        for row in reach.iter_mut().filter(|row| row[k]) {
+            for (cell, via) in row.iter_mut().zip(&through) {
+                *cell |= *via;
             }
         }
     }

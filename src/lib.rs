@@ -118,6 +118,7 @@ pub use paper::claim::{
 };
 pub use paper::claims::{Finding, PaperClaim, paper_claims, verify_paper};
 pub use paper::counts::{Counts, Tally};
+pub use paper::solve::Unsolvable;
 pub use paper::stim300_noise::{
     BIAS_INSTABILITY as STIM300_BIAS_INSTABILITY, CORRELATION_TIMES as STIM300_CORRELATION_TIMES,
     SEED as STIM300_SEED, VELOCITY_RANDOM_WALK as STIM300_VELOCITY_RANDOM_WALK, stim300_noise,
@@ -127,12 +128,14 @@ pub use paper::table2_noise::{
     MaximumLaw, NOISE_RATE, NOISE_RUNS, NoiseRow, Table2Noise, Table2NoiseError, table2_noise,
     table2_noise_with,
 };
-pub use paper::verdict::{Alternative, Solved, Unsolvable, Verdict, verdict};
+pub use paper::verdict::{Alternative, Solved, Verdict, verdict};
 
 // Layer 5: outputs.
 pub use model::schedule::schemes::{EXAMPLE_SCHEMES, example_schemes, shipped_scheme};
+pub use model::schedule::schemes::{SHIPPED_SCHEMES, Scheme, shipped_schemes};
+pub use output::figures::curve::{Curve, Role};
 pub use output::figures::data::{
-    Curve, DETAIL_PERIODS, ENVELOPE_MIN_PERIODS, Efficiency, Fig3, Panel, Role, efficiency, fig3,
+    DETAIL_PERIODS, ENVELOPE_MIN_PERIODS, Efficiency, Fig3, Panel, efficiency, fig3,
 };
 pub use output::figures::pgfplots::PGF_POINTS;
 pub use output::figures::scheme_growth::{
@@ -153,9 +156,8 @@ pub use output::reports::reproduce::{
 pub use output::reports::reproduce_error::ReproduceError;
 pub use output::reports::schedule::{growth_law, schedule_json, schedule_latex, schedule_text};
 pub use output::reports::schemes::{
-    CycleErrors, SHIPPED_SCHEMES, Scheme, SchemeFigures, comparison_table, cycle_errors,
-    figures as scheme_figures, figures_and_samples as scheme_figures_and_samples, parameters,
-    residual_table, shipped_schemes,
+    CycleErrors, SchemeFigures, comparison_table, cycle_errors, figures as scheme_figures,
+    figures_and_samples as scheme_figures_and_samples, parameters, residual_table,
 };
 pub use output::reports::sympy::{
     DATA_PREFIX, DATA_SUFFIX, data as sympy_data, data_text, script_with_data, sympy_script,

@@ -104,7 +104,7 @@ fn the_layer_check_rejects_a_back_edge() {
         file("algebra", "use crate::model::signal::Signal;"),
         file(
             "numeric",
-            "/// See [`x`](crate::output::reports::tex::escape).",
+            "/// See [`x`](crate::output::format::escape::escape).",
         ),
         file("model", "use crate::Expr;"),
         file(
@@ -492,4 +492,53 @@ fn the_design_table_check_rejects_a_missing_and_a_stale_file() {
         ],
         "{wrong:#?}"
     );
+}
+
+/// The re-exports of the library's modules: `pub use` outside lib.rs keeps
+/// a second path to an item alive. A `macro_rules!` macro made usable by
+/// path (`pub(crate) use forward_ring_ops;`, no `::`) is not one.
+fn re_exports(files: &[(PathBuf, String)]) -> Vec<String> {
+    let mut found = Vec::new();
+    for (path, text) in files.iter().filter(|(p, _)| layer_of(p).is_some()) {
+        for (n, line) in text.lines().enumerate() {
+            let line = line.trim_start();
+            let used = ["pub use ", "pub(crate) use ", "pub(super) use "]
+                .iter()
+                .find_map(|prefix| line.strip_prefix(prefix));
+            if used.is_some_and(|used| used.contains("::")) {
+                found.push(format!("{}:{}: {line}", path.display(), n + 1));
+            }
+        }
+    }
+    found
+}
+
+#[test]
+fn no_module_re_exports_another_modules_items() {
+    let found = re_exports(&read_all());
+    assert!(
+        found.is_empty(),
+        "re-exports (import the item from the file that defines it; lib.rs alone re-exports):\n{}",
+        found.join("\n")
+    );
+}
+
+#[test]
+fn the_re_export_check_rejects_a_shim() {
+    let file = |layer: &str, text: &str| (src().join(layer).join("x.rs"), text.to_string());
+    let files = [
+        file("paper", "pub use crate::paper::solve::Unsolvable;"),
+        file(
+            "output",
+            "    pub(crate) use crate::output::format::escape::escape;",
+        ),
+        file(
+            "algebra",
+            "pub(crate) use forward_ring_ops;\nuse crate::algebra::expr::Expr;",
+        ),
+    ];
+    let found = re_exports(&files);
+    assert_eq!(found.len(), 2, "{found:#?}");
+    assert!(found[0].ends_with("x.rs:1: pub use crate::paper::solve::Unsolvable;"));
+    assert!(found[1].contains("output"));
 }

@@ -26,7 +26,7 @@ use crate::model::frames::Convention;
 use crate::model::noise::gauss_markov::lorentz_reduced;
 use crate::paper::claim::ClaimLine;
 use crate::paper::claim::eval::DeriveError;
-pub use crate::paper::solve::Unsolvable;
+use crate::paper::solve::Unsolvable;
 use crate::paper::solve::{name, solve, substitute, unknowns};
 
 /// The outcome of comparing one claim.

@@ -9,7 +9,7 @@ use crate::model::scenario::Scenario;
 use crate::numeric::forms::evaluate::ClosedForms;
 use crate::numeric::forms::maximum::maximum_abs;
 use crate::numeric::simulate::{SAMPLE_RATE, Series, simulate};
-pub use crate::output::figures::curve::{Curve, Role};
+use crate::output::figures::curve::{Curve, Role};
 use crate::output::figures::envelope::{Bin, bins, every_nth};
 
 /// One panel of Fig. 3.

@@ -5,7 +5,8 @@
 
 use std::fmt::Write as _;
 
-use crate::output::figures::data::{Curve, Fig3, Panel, Role};
+use crate::output::figures::curve::{Curve, Role};
+use crate::output::figures::data::{Fig3, Panel};
 use crate::output::format::escape::escape;
 
 /// Points per closed-form curve drawn point by point in the PDF: a point

@@ -7,7 +7,8 @@ use plotters::prelude::*;
 use plotters::coord::Shift;
 
 use crate::numeric::simulate::SAMPLE_RATE;
-use crate::output::figures::data::{Curve, Efficiency, Fig3, Panel, Role};
+use crate::output::figures::curve::{Curve, Role};
+use crate::output::figures::data::{Efficiency, Fig3, Panel};
 
 const COLOURS: [RGBColor; 2] = [RGBColor(31, 119, 180), RGBColor(214, 39, 40)];
 

@@ -13,7 +13,7 @@
 
 use std::fmt::Write as _;
 
-use crate::output::reports::tex::escape;
+use crate::output::format::escape::escape;
 
 /// How a column's cells line up.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

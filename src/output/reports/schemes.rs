@@ -14,7 +14,7 @@ use crate::model::scenario::Scenario;
 use crate::model::schedule::Platform;
 use crate::model::schedule::derivation::derive_schedule;
 use crate::model::schedule::exact::ScheduleDerivationError;
-pub use crate::model::schedule::schemes::{SHIPPED_SCHEMES, Scheme, shipped_schemes};
+use crate::model::schedule::schemes::Scheme;
 use crate::numeric::forms::maximum::maximum_abs;
 use crate::numeric::forms::schedule::{ErrorVectors, PlatformForms};
 use crate::output::format::table::{Align, Cell, Table};

@@ -13,7 +13,7 @@ use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::output::figures::data::Fig3;
 use crate::output::figures::pgfplots::{self, fig3_tex};
 use crate::output::figures::scheme_growth::{SchemeGrowth, growth_preamble, growth_tex};
-pub(crate) use crate::output::format::escape::escape; // table.rs escapes its cells with it
+use crate::output::format::escape::escape;
 use crate::output::format::inline_math::{self, Breaks};
 use crate::output::reports::verdicts;
 use crate::paper::claim::eval::ideal_case;

@@ -30,87 +30,97 @@ mod paper;
 
 // Layer 1: the exact algebra.
 pub use algebra::cyclotomic::{MAX_PI_DENOMINATOR, pi_field_basis};
+pub use algebra::dimension::DimensionError;
 pub use algebra::display::{Collected, Group};
-pub use algebra::expr::{DimensionError, Expr, Func, Monomial, Rational, Trig, rational};
+pub use algebra::expr::{Expr, Monomial};
 pub use algebra::latex::Latex;
 pub use algebra::limits::{
     LimitError, MAX_DEPTH, MAX_DIGITS, MAX_EXPANDED_EXPONENT, MAX_MULTIPLE, MAX_POWER, MAX_TERMS,
 };
-pub use algebra::noise_symbol::NoiseParameter;
 pub use algebra::parse::{ParseError, ParseErrorKind};
+pub use algebra::rational::{Rational, rational};
+pub use algebra::symbol::NoiseParameter;
 pub use algebra::symbol::{Angle, Axis, Dimension, Source, Var};
+pub use algebra::trig::{Func, Trig};
 
 // Layer 2: the model.
 pub use model::derivation::{CheckError, Derivation, ErrorMatrices, derive, static_errors};
 pub use model::frames::{
     AngleTreatment, Convention, Model, Periods, Variant, acceleration_error, acceleration_vector,
     angle_error_matrix, bias_vector, instrument_to_platform, nonorthogonality_matrix,
-    platform_acceleration_error, platform_to_instrument, resolved_acceleration_error,
-    scale_factor_matrix, static_acceleration_error,
+    platform_acceleration_error, platform_to_instrument, scale_factor_matrix,
+    static_acceleration_error, resolved_acceleration_error,
 };
 pub use model::noise::Noise;
-pub use model::noise_derivation::{
+pub use model::noise::derivation::{
     NOISE_LABELS, NoiseDerivationError, NoiseForms, NoisePlatform, NoiseProcess, derive_noise,
 };
-pub use model::propagation::{Drive, ErrorState, ErrorStateSystem, Gain, Term, integrate_signals};
 pub use model::scenario::{MAX_FILE_SIZE, PAPER_EXPERIMENT, Scenario, ScenarioError};
-pub use model::schedule::{MAX_STAGES, Motion, Platform, Schedule, ScheduleError, Segment, Stage};
-pub use model::schedule_derivation::{ExactSegment, ScheduleDerivation, derive_schedule};
-pub use model::schedule_exact::{
+pub use model::schedule::derivation::{ExactSegment, ScheduleDerivation, derive_schedule};
+pub use model::schedule::exact::{
     MAX_SUPER_CYCLE, MAX_SUPER_CYCLE_SEGMENTS, ScheduleDerivationError, exact_decimal,
 };
-pub use model::schedule_shapes::{
+pub use model::schedule::shapes::{
     Reorientation, SegmentShape, reoriented_exprs, reoriented_signals,
 };
+pub use model::schedule::{MAX_STAGES, Motion, Platform, Schedule, ScheduleError, Segment, Stage};
 pub use model::signal::Signal;
+pub use model::propagation::{Drive, ErrorState, ErrorStateSystem, Gain, Term, integrate_signals};
 pub use model::sources::{FAMILIES, Layout, SensedQuantity, SourceFamily, block_error};
 
 // Layer 3: numbers and the numeric proof.
-pub use numeric::crosscheck::{
-    ANGLE_ERROR, Case, Comparison, RATE, TOLERANCE, cases, compare, tolerance, worst,
-};
-pub use numeric::dd::DoubleDouble;
-pub use numeric::evaluate::{
-    ClosedForms, Compiled, PHASE_EXACT_FROM, Real, SERIES_ORDER, Stable, eval_direct,
-};
-pub use numeric::integrand::{IntegrandParts, error_matrices};
-pub use numeric::maximum::{
+pub use numeric::forms::evaluate::{ClosedForms, Compiled, SERIES_ORDER, Stable, eval_direct};
+pub use numeric::forms::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
 };
-pub use numeric::noise_covariance::{
-    NOISE_ACCURACY, NOISE_ACCURACY_LIMIT, NoiseCovariance, NoiseError, noise_covariance,
-    noise_covariance_reference,
-};
-pub use numeric::orientation::{
-    Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
-};
-pub use numeric::parameters::Parameters;
-pub use numeric::quadrature::{NODES, Number, gauss_legendre};
-pub use numeric::schedule_eval::{
+pub use numeric::forms::schedule::{
     BoundSchedule, ErrorVectors, Errors, PlatformForms, ScheduleForms,
 };
-pub use numeric::schedule_orientation::{
+pub use numeric::noise::covariance::{
+    NoiseCovariance, noise_covariance, noise_covariance_reference, resolved_with_measured_angle,
+};
+pub use numeric::noise::error::{NOISE_ACCURACY, NOISE_ACCURACY_LIMIT, NoiseError};
+pub use numeric::proof::crosscheck::{
+    ANGLE_ERROR, Case, Comparison, RATE, TOLERANCE, cases, compare, tolerance, worst,
+};
+pub use numeric::proof::orientation::{
+    Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
+};
+pub use numeric::proof::parameters::Parameters;
+pub use numeric::proof::integrand::{IntegrandParts, error_matrices};
+pub use numeric::proof::quadrature::{NODES, gauss_legendre};
+pub use numeric::proof::schedule_orientation::{
     MAX_CYCLES, ScheduleOrientation, ScheduleRunError, SegmentOrientation,
 };
-pub use numeric::schedule_quadrature::{integrate, integrate_schedule};
-pub use numeric::schedule_simulate::fastest_turn;
-pub use numeric::simulate::{
-    Ensemble, MaximumSummary, MonteCarlo, NoiseMaxima, PROGRESS_TICK, Peaks, Progress, Quantiles,
-    Reach, Rows, SAMPLE_RATE, Sample, Sampling, Series, SimulateError, Simulation, Spread,
-    chi_square_quantile, monte_carlo, monte_carlo_with, noise_maxima, normal_cdf,
-    resolved_with_measured_angle, sd_ratio_interval, simulate,
+pub use numeric::proof::schedule_quadrature::{integrate, integrate_schedule};
+pub use numeric::proof::sources::{block_error_numeric, source_error};
+pub use numeric::real::dd::DoubleDouble;
+pub use numeric::real::float::PHASE_EXACT_FROM;
+pub use numeric::real::scalar::Number;
+pub use numeric::real::scalar::Real;
+pub use numeric::simulate::ensemble::{
+    Ensemble, MonteCarlo, Spread, monte_carlo, monte_carlo_with,
 };
-pub use numeric::sources::{block_error_numeric, source_error};
+pub use numeric::simulate::maxima::{
+    MaximumSummary, NoiseMaxima, Peaks, Quantiles, Reach, noise_maxima,
+};
+pub use numeric::simulate::parallel::{PROGRESS_TICK, Progress};
+pub use numeric::simulate::sampling::{Rows, Sampling, SimulateError};
+pub use numeric::simulate::schedule::fastest_turn;
+pub use numeric::simulate::{SAMPLE_RATE, Sample, Series, Simulation, simulate};
+pub use numeric::stats::chi_square::{chi_square_quantile, normal_cdf, sd_ratio_interval};
 
 // Layer 4: the paper.
 pub use paper::check::{CheckFailure, Checked, NoClaims, check_text, markdown_files};
+pub use paper::claim::assumptions::Assumptions;
+pub use paper::claim::error::ClaimError;
+pub use paper::claim::eval::{DeriveError, MAX_INTEGRAND_DEGREE, ideal_case};
 pub use paper::claim::{
-    Assumptions, ClaimError, ClaimLine, Part, Quantity, Source as ClaimSource, Target, Transform,
-    VectorKind,
+    ClaimLine, Part, Quantity, Source as ClaimSource, Target, Transform, VectorKind,
 };
-pub use paper::claim_eval::{DeriveError, MAX_INTEGRAND_DEGREE, ideal_case};
 pub use paper::claims::{Finding, PaperClaim, paper_claims, verify_paper};
 pub use paper::counts::{Counts, Tally};
+pub use paper::solve::Unsolvable;
 pub use paper::stim300_noise::{
     BIAS_INSTABILITY as STIM300_BIAS_INSTABILITY, CORRELATION_TIMES as STIM300_CORRELATION_TIMES,
     SEED as STIM300_SEED, VELOCITY_RANDOM_WALK as STIM300_VELOCITY_RANDOM_WALK, stim300_noise,
@@ -120,43 +130,47 @@ pub use paper::table2_noise::{
     MaximumLaw, NOISE_RATE, NOISE_RUNS, NoiseRow, Table2Noise, Table2NoiseError, table2_noise,
     table2_noise_with,
 };
-pub use paper::verdict::{Alternative, Solved, Unsolvable, Verdict, verdict};
+pub use paper::verdict::{Alternative, Solved, Verdict, verdict};
 
 // Layer 5: outputs.
-pub use model::schemes::{EXAMPLE_SCHEMES, example_schemes, shipped_scheme};
-pub use output::errata::markdown as errata_markdown;
-pub use output::escape::escape;
-pub use output::figure_data::{
-    Curve, DETAIL_PERIODS, ENVELOPE_MIN_PERIODS, Efficiency, Fig3, Panel, Role, efficiency, fig3,
+pub use model::schedule::schemes::{EXAMPLE_SCHEMES, example_schemes, shipped_scheme};
+pub use model::schedule::schemes::{SHIPPED_SCHEMES, Scheme, shipped_schemes};
+pub use output::figures::curve::{Curve, Role};
+pub use output::figures::data::{
+    DETAIL_PERIODS, ENVELOPE_MIN_PERIODS, Efficiency, Fig3, Panel, efficiency, fig3,
 };
-pub use output::figures::{efficiency_svg, fig3_svg};
-pub use output::pgfplots::PGF_POINTS;
-pub use output::render::{
+pub use output::figures::pgfplots::PGF_POINTS;
+pub use output::figures::scheme_growth::{
+    GROWTH_POINTS, GROWTH_SAMPLES, GrowthCurve, SchemeGrowth,
+};
+pub use output::figures::svg::{efficiency_svg, fig3_svg};
+pub use output::format::escape::escape;
+pub use output::format::render::{
     Grouping, Quantities, json as derivation_json, latex as derivation_latex, latex_matrix,
     latex_vector, matrices_json, quantities_latex, quantities_text, text as derivation_text,
 };
-pub use output::reproduce::{
-    CROSSCHECK_PERIODS, FIG3_POINTS, ReproduceError, SCHEMES_MODEL, Summary, check_numeric,
-    reproduce, schemes_comparison,
+pub use output::format::table::{Align, Cell, Table};
+pub use output::reports::errata::markdown as errata_markdown;
+pub use output::reports::reproduce::{
+    CROSSCHECK_PERIODS, FIG3_POINTS, SCHEMES_MODEL, Summary, check_numeric, reproduce,
+    schemes_comparison,
 };
-pub use output::schedule_report::{growth_law, schedule_json, schedule_latex, schedule_text};
-pub use output::scheme_growth::{GROWTH_POINTS, GROWTH_SAMPLES, GrowthCurve, SchemeGrowth};
-pub use output::schemes::{
-    CycleErrors, SHIPPED_SCHEMES, Scheme, SchemeFigures, comparison_table, cycle_errors,
-    figures as scheme_figures, figures_and_samples as scheme_figures_and_samples, parameters,
-    residual_table, shipped_schemes,
+pub use output::reports::reproduce_error::ReproduceError;
+pub use output::reports::schedule::{growth_law, schedule_json, schedule_latex, schedule_text};
+pub use output::reports::schemes::{
+    CycleErrors, SchemeFigures, comparison_table, cycle_errors, figures as scheme_figures,
+    figures_and_samples as scheme_figures_and_samples, parameters, residual_table,
 };
-pub use output::sympy::{
+pub use output::reports::sympy::{
     DATA_PREFIX, DATA_SUFFIX, data as sympy_data, data_text, script_with_data, sympy_script,
 };
-pub use output::table::{Align, Cell, Table};
-pub use output::table2_noise::{
+pub use output::reports::table2_noise::{
     RARE, finding as noise_finding, maximum_table as table2_maximum_table,
     sigma_table as table2_sigma_table,
 };
-pub use output::tables::{table1, table2_table};
-pub use output::tex::matrices_tex;
-pub use output::verdicts::{
+pub use output::reports::tables::{table1, table2_table};
+pub use output::reports::tex::matrices_tex;
+pub use output::reports::verdicts::{
     detail as finding_detail, json as verdicts_json, legend as symbols_legend,
     summary as verdicts_summary, text as verdicts_text,
 };

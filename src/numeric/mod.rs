@@ -1,31 +1,16 @@
-//! Layer 3, numbers: stable evaluation of the closed forms, double-double
-//! arithmetic, and the numeric proof (quadrature, cross-check, simulation).
+//! Layer 3, numbers: the number types (`real`: double-double and the
+//! traits over it), stable evaluation of the closed forms (`forms`), the
+//! numeric proof (`proof`: quadrature and cross-check), the simulation
+//! (`simulate`), the noise covariance (`noise`) and the statistics a
+//! Monte-Carlo is judged by (`stats`).
 //!
-//! The numeric proof (`orientation`, `schedule_orientation`, `parameters`,
-//! `sources`, `integrand`, `quadrature`, `schedule_quadrature`, and its own
-//! `simulate` with `schedule_simulate`) is independent of the symbolic
-//! engine: its own matrices of numbers, no `Expr` or `Signal` (a test,
-//! `tests/independence.rs`, reads its source to hold it so).
+//! The numeric proof (`proof`, `simulate`) is independent of the symbolic
+//! engine: its own matrices of numbers, no `Expr` or `Signal`.
 //! Builds on [`algebra`](crate::algebra) and [`model`](crate::model).
 
-pub(crate) mod crosscheck;
-pub(crate) mod dd;
-pub(crate) mod evaluate;
-pub(crate) mod integrand;
-pub(crate) mod maximum;
-pub(crate) mod noise_covariance;
-pub(crate) mod noise_gain;
-pub(crate) mod noise_process;
-pub(crate) mod noise_propagation;
-pub(crate) mod noise_segment;
-pub(crate) mod orientation;
-pub(crate) mod parameters;
-pub(crate) mod quadrature;
-pub(crate) mod schedule_eval;
-pub(crate) mod schedule_orientation;
-pub(crate) mod schedule_quadrature;
-pub(crate) mod schedule_simulate;
-pub(crate) mod shape_forms;
+pub(crate) mod forms;
+pub(crate) mod noise;
+pub(crate) mod proof;
+pub(crate) mod real;
 pub(crate) mod simulate;
-pub(crate) mod small_rational;
-pub(crate) mod sources;
+pub(crate) mod stats;

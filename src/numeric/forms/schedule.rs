@@ -1,0 +1,366 @@
+//! A schedule's exact closed forms evaluated at any T, in O(1) per call:
+//! the run is N super-cycles (after which C = I and the integrand repeats)
+//! plus a remainder r inside one, so
+//!
+//! V(NP + r) = N·V_P + V_c(r),
+//! S(NP + r) = N·S_P + P·N(N−1)/2·V_P + N·V_P·r + S_c(r),
+//!
+//! with V_c, S_c the errors within a super-cycle from zero: the start values
+//! of the segment holding r and its own signals at local time τ, evaluated
+//! stably (the series in the segment's rate when |wτ| < 1, as by
+//! [`Stable`](crate::numeric::forms::evaluate::Stable)). Thousands of cycles cost
+//! one evaluation, not thousands of symbolic steps; and the segments of one
+//! shape share its prepared forms ([`ShapeForms`]), bound once per segment
+//! to a few numbers.
+
+use num_traits::ToPrimitive;
+
+use crate::algebra::symbol::Var;
+use crate::model::derivation::derive;
+use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
+use crate::model::schedule::Platform;
+use crate::model::schedule::derivation::{ScheduleDerivation, derive_schedule};
+use crate::model::schedule::exact::ScheduleDerivationError;
+use crate::numeric::forms::evaluate::{ClosedForms, Compiled};
+use crate::numeric::forms::shapes::{BoundShape, ShapeForms};
+
+/// One segment, prepared.
+#[derive(Clone, Debug)]
+struct SegmentForms {
+    start: f64,
+    length: f64,
+    rate: f64,
+    shape: usize,
+    orientation: nalgebra::Matrix3<f64>,
+    velocity_start: [Compiled<f64>; 3],
+    position_start: [Compiled<f64>; 3],
+}
+
+/// The closed forms of a schedule, prepared for evaluation at any T.
+#[derive(Clone, Debug)]
+pub struct ScheduleForms {
+    shapes: Vec<ShapeForms>,
+    segments: Vec<SegmentForms>,
+    period: f64,
+    velocity_end: [Compiled<f64>; 3],
+    position_end: [Compiled<f64>; 3],
+}
+
+fn pi_or(value: &dyn Fn(&Var) -> Option<f64>, v: &Var) -> Option<f64> {
+    match v {
+        Var::Pi => Some(std::f64::consts::PI),
+        other => value(other),
+    }
+}
+
+impl ScheduleForms {
+    /// Prepares the forms of `d`.
+    pub fn new(d: &ScheduleDerivation) -> ScheduleForms {
+        let compile = |v: &nalgebra::Vector3<crate::algebra::expr::Expr>| {
+            [0, 1, 2].map(|i| Compiled::new(&v[i]))
+        };
+        let segments = d
+            .segments
+            .iter()
+            .map(|s| {
+                let rate = s.rate.as_ref().map_or(0.0, |w| {
+                    crate::numeric::forms::evaluate::eval_direct(w, &|v: &Var| pi_or(&|_| None, v))
+                        .expect("a rate is a number times pi")
+                });
+                SegmentForms {
+                    start: s.start.to_f64().unwrap_or(f64::NAN),
+                    length: s.length.to_f64().unwrap_or(f64::NAN),
+                    rate,
+                    shape: s.shape,
+                    // Exact numbers (cos(k*pi/M) atoms at most), each
+                    // rounded once.
+                    orientation: s.orientation.map(|e| {
+                        crate::numeric::forms::evaluate::eval_direct(&e, &|v: &Var| {
+                            pi_or(&|_| None, v)
+                        })
+                        .expect("an orientation entry is a number")
+                    }),
+                    velocity_start: compile(&s.velocity_start),
+                    position_start: compile(&s.position_start),
+                }
+            })
+            .collect();
+        let cycles = d.cycles_to_identity as f64;
+        ScheduleForms {
+            shapes: d.shapes.iter().map(ShapeForms::new).collect(),
+            segments,
+            period: d.cycle.to_f64().unwrap_or(f64::NAN) * cycles,
+            velocity_end: compile(&d.super_cycle_end.0),
+            position_end: compile(&d.super_cycle_end.1),
+        }
+    }
+
+    /// The forms with the error values bound once: the start and end values
+    /// of every segment become numbers, so each evaluation costs the six
+    /// forms of one segment (a scan for the maximum makes thousands).
+    /// `None` when a value is missing.
+    pub fn bind<'a>(&'a self, value: &'a dyn Fn(&Var) -> Option<f64>) -> Option<BoundSchedule<'a>> {
+        let fixed = |v: &Var| pi_or(value, v);
+        let numbers = |forms: &[Compiled<f64>; 3]| -> Option<[f64; 3]> {
+            Some([
+                forms[0].eval(&fixed)?,
+                forms[1].eval(&fixed)?,
+                forms[2].eval(&fixed)?,
+            ])
+        };
+        let starts = self
+            .segments
+            .iter()
+            .map(|s| Some((numbers(&s.velocity_start)?, numbers(&s.position_start)?)))
+            .collect::<Option<Vec<_>>>()?;
+        let bound = (0..self.segments.len())
+            .map(|j| self.bind_segment(j, value))
+            .collect::<Option<Vec<_>>>()?;
+        Some(BoundSchedule {
+            forms: self,
+            starts,
+            bound,
+            end: (numbers(&self.velocity_end)?, numbers(&self.position_end)?),
+        })
+    }
+
+    /// Segment `j`'s shape bound to its rate, orientation and the values.
+    fn bind_segment(&self, j: usize, value: &dyn Fn(&Var) -> Option<f64>) -> Option<BoundShape> {
+        let s = &self.segments[j];
+        let fixed = |v: &Var| pi_or(value, v);
+        self.shapes[s.shape].bind(&s.orientation, s.rate, &fixed)
+    }
+
+    /// The segment holding t: N whole super-cycles, the remainder r, the
+    /// segment's index and its local time τ.
+    fn locate(&self, t: f64) -> (f64, f64, usize, f64) {
+        let mut n = (t / self.period).floor();
+        // t − n·P in double-double: in f64 the product's rounding is an
+        // ulp of t (16 s at 1e17 s), here an ulp of r.
+        let dd = crate::numeric::real::dd::DoubleDouble::from;
+        let mut r = (dd(t) - dd(n) * dd(self.period)).leading();
+        // The quotient's rounding can leave r one period off.
+        if r < 0.0 {
+            n -= 1.0;
+            r += self.period;
+        } else if r >= self.period {
+            n += 1.0;
+            r -= self.period;
+        }
+        let r = r.clamp(0.0, self.period);
+        let j = self
+            .segments
+            .partition_point(|s| s.start <= r)
+            .saturating_sub(1);
+        let seg = &self.segments[j];
+        (n, r, j, (r - seg.start).clamp(0.0, seg.length))
+    }
+
+    /// The super-cycle P, seconds: C = I again after it.
+    pub fn period(&self) -> f64 {
+        self.period
+    }
+
+    /// ΔV(T) and ΔS(T), x y z, for the error values given by `value` (T,
+    /// w and π are supplied here). `None` when a value is missing or T < 0.
+    pub fn eval(
+        &self,
+        value: &dyn Fn(&Var) -> Option<f64>,
+        t: f64,
+    ) -> Option<([f64; 3], [f64; 3])> {
+        if !(t >= 0.0 && t.is_finite()) {
+            return None;
+        }
+        let fixed = |v: &Var| pi_or(value, v);
+        let numbers = |forms: &[Compiled<f64>; 3]| -> Option<[f64; 3]> {
+            Some([
+                forms[0].eval(&fixed)?,
+                forms[1].eval(&fixed)?,
+                forms[2].eval(&fixed)?,
+            ])
+        };
+        let (n, r, j, tau) = self.locate(t);
+        let seg = &self.segments[j];
+        let start = (numbers(&seg.velocity_start)?, numbers(&seg.position_start)?);
+        let end = (numbers(&self.velocity_end)?, numbers(&self.position_end)?);
+        let local = self.bind_segment(j, value)?.eval(tau);
+        Some(combine(self.period, n, r, tau, start, end, local))
+    }
+
+    /// The fastest turn's rate, rad/s (0 for a schedule of dwells): what a
+    /// search for the maximum over [0, T] must resolve.
+    pub fn fastest_rate(&self) -> f64 {
+        self.segments
+            .iter()
+            .map(|s| s.rate.abs())
+            .fold(0.0, f64::max)
+    }
+}
+
+/// The most times whose errors [`PlatformForms::with_values`] keeps for a
+/// schedule: about 4 MB, the coarse scans of a run of 1000 periods.
+const MEMO_LIMIT: usize = 1 << 16;
+
+/// ΔV and ΔS, x y z.
+pub type ErrorVectors = ([f64; 3], [f64; 3]);
+
+/// The errors as a function of time alone, the values bound.
+pub type Errors<'a> = Box<dyn Fn(f64) -> Option<ErrorVectors> + 'a>;
+
+/// The closed forms of any platform, continuous or scheduled, prepared.
+#[derive(Clone, Debug)]
+pub enum PlatformForms {
+    /// Continuous rotation at `rate` (0: static): the general-T forms.
+    Continuous {
+        /// The forms of [`derive`](crate::model::derivation::derive) at any T.
+        forms: Box<ClosedForms>,
+        /// The same forms by basis, for binding the values once.
+        shape: Box<ShapeForms>,
+        /// ω, rad/s.
+        rate: f64,
+    },
+    /// A schedule.
+    Schedule(Box<ScheduleForms>),
+}
+
+impl PlatformForms {
+    /// Derives and prepares the forms of `platform` for the model and Δφ
+    /// treatment given (`angle_error` only says whether Δφ is present).
+    pub fn new(
+        platform: &Platform,
+        model: Model,
+        angle: AngleTreatment,
+        angle_error: f64,
+    ) -> Result<PlatformForms, ScheduleDerivationError> {
+        Ok(match platform {
+            Platform::Continuous(rate) => {
+                let d = derive(Variant::new(model, angle, Periods::Any));
+                PlatformForms::Continuous {
+                    forms: Box::new(ClosedForms::new(&d)),
+                    shape: Box::new(ShapeForms::from_signals(&d.velocity, &d.position)),
+                    rate: *rate,
+                }
+            }
+            Platform::Schedule(s) => {
+                let d = derive_schedule(s, model, angle, angle_error)?;
+                PlatformForms::Schedule(Box::new(ScheduleForms::new(&d)))
+            }
+        })
+    }
+
+    /// ΔV(t), ΔS(t), x y z.
+    pub fn eval(
+        &self,
+        value: &dyn Fn(&Var) -> Option<f64>,
+        t: f64,
+    ) -> Option<([f64; 3], [f64; 3])> {
+        match self {
+            PlatformForms::Continuous { forms, rate, .. } => forms.eval(&|v: &Var| match v {
+                Var::Time => Some(t),
+                Var::Rate => Some(*rate),
+                other => pi_or(value, other),
+            }),
+            PlatformForms::Schedule(s) => s.eval(value, t),
+        }
+    }
+
+    /// ΔV(t), ΔS(t) as a function of t alone, the values bound once (for a
+    /// schedule, see [`ScheduleForms::bind`]); `None` when a value is missing.
+    pub fn with_values<'a>(&'a self, value: &'a dyn Fn(&Var) -> Option<f64>) -> Option<Errors<'a>> {
+        Some(match self {
+            PlatformForms::Continuous { shape, rate, .. } => {
+                let identity = nalgebra::Matrix3::identity();
+                let bound = shape.bind(&identity, *rate, &|v: &Var| pi_or(value, v))?;
+                Box::new(move |t| {
+                    let e = bound.eval(t);
+                    Some(([e[0], e[1], e[2]], [e[3], e[4], e[5]]))
+                })
+            }
+            PlatformForms::Schedule(s) => {
+                // A search for the maximum of each of the six components
+                // samples the same times six times: each time's errors are
+                // kept (up to MEMO_LIMIT of them), so the later scans reuse
+                // the numbers the first computed, bit for bit.
+                let bound = s.bind(value)?;
+                let memo = std::cell::RefCell::new(std::collections::HashMap::new());
+                Box::new(move |t| {
+                    if let Some(e) = memo.borrow().get(&t.to_bits()) {
+                        return Some(*e);
+                    }
+                    let e = bound.eval(t)?;
+                    let mut memo = memo.borrow_mut();
+                    if memo.len() < MEMO_LIMIT {
+                        memo.insert(t.to_bits(), e);
+                    }
+                    Some(e)
+                })
+            }
+        })
+    }
+
+    /// The rate a search for the maximum over [0, T] must resolve, rad/s:
+    /// the platform's rate, or for a schedule its fastest turn and at least
+    /// 16 samples' worth per cycle (the kinks between dwells and turns).
+    pub fn scan_rate(&self) -> f64 {
+        match self {
+            PlatformForms::Continuous { rate, .. } => rate.abs(),
+            PlatformForms::Schedule(s) => s
+                .fastest_rate()
+                .max(16.0 * std::f64::consts::TAU / s.period()),
+        }
+    }
+}
+
+/// V and S at NP + r from the super-cycle's end values, the segment's
+/// start values and its own errors at τ (see the module docs).
+fn combine(
+    period: f64,
+    n: f64,
+    r: f64,
+    tau: f64,
+    (v0, s0): ErrorVectors,
+    (vp, sp): ErrorVectors,
+    local: [f64; 6],
+) -> ErrorVectors {
+    let mut velocity = [0.0; 3];
+    let mut position = [0.0; 3];
+    for i in 0..3 {
+        let (vs, ss) = (local[i], local[3 + i]);
+        velocity[i] = n * vp[i] + v0[i] + vs;
+        position[i] = n * sp[i]
+            + period * n * (n - 1.0) / 2.0 * vp[i]
+            + n * vp[i] * r
+            + s0[i]
+            + v0[i] * tau
+            + ss;
+    }
+    (velocity, position)
+}
+
+/// A schedule's forms with the error values bound ([`ScheduleForms::bind`]).
+pub struct BoundSchedule<'a> {
+    forms: &'a ScheduleForms,
+    starts: Vec<ErrorVectors>,
+    bound: Vec<BoundShape>,
+    end: ErrorVectors,
+}
+
+impl BoundSchedule<'_> {
+    /// ΔV(t), ΔS(t), x y z: the same numbers as [`ScheduleForms::eval`].
+    pub fn eval(&self, t: f64) -> Option<ErrorVectors> {
+        if !(t >= 0.0 && t.is_finite()) {
+            return None;
+        }
+        let (n, r, j, tau) = self.forms.locate(t);
+        let local = self.bound[j].eval(tau);
+        Some(combine(
+            self.forms.period,
+            n,
+            r,
+            tau,
+            self.starts[j],
+            self.end,
+            local,
+        ))
+    }
+}

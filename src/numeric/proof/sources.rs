@@ -1,0 +1,100 @@
+//! The error sources of (4) with numbers, for the numeric proof: each
+//! family of the registry ([`FAMILIES`]) turned into its term of the
+//! block's error for a specific force f_B by its layout, with the values of
+//! its symbols from [`Parameters`], written independently of the symbolic
+//! model's terms (no `Expr`, no `Signal`).
+//!
+//! ```
+//! use nalgebra::Vector3;
+//! use rotmod::{Parameters, block_error_numeric};
+//! let mut p = Parameters::<f64>::zero(0.0);
+//! p.scale = [1e-3, 0.0, 0.0];
+//! p.bias = [0.0, 0.0, 0.01];
+//! assert_eq!(block_error_numeric(&p, &Vector3::new(2.0, 9.8, 0.0)), Vector3::new(2e-3, 0.0, 0.01));
+//! ```
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::algebra::symbol::Axis;
+use crate::model::sources::{FAMILIES, Layout, SensedQuantity, SourceFamily};
+use crate::numeric::proof::parameters::Parameters;
+use crate::numeric::real::scalar::Number;
+
+/// One family's term of ΔA_B (4) for the specific force `force`, by its
+/// layout, its symbols' values read from `p`.
+///
+/// **Panics** if `p` has no value for one of the family's symbols (a
+/// family declared without its field in [`Parameters::value`]).
+pub fn source_error<R: Number>(
+    family: &SourceFamily,
+    p: &Parameters<R>,
+    force: &Vector3<R>,
+) -> Vector3<R> {
+    let value = |i: usize, j: usize| {
+        p.value(&(family.symbol)(Axis::ALL[i], Axis::ALL[j]))
+            .expect("Parameters::value gives every error symbol")
+    };
+    match family.layout {
+        Layout::Added => Vector3::from_fn(|i, _| value(i, i)),
+        Layout::Diagonal => Vector3::from_fn(|i, _| value(i, i) * force[i]),
+        Layout::OffDiagonal => {
+            Matrix3::from_fn(|i, j| if i == j { R::zero() } else { value(i, j) }) * force
+        }
+    }
+}
+
+/// ΔA_B (4): the sum of the terms of every family that corrupts the
+/// specific force.
+pub fn block_error_numeric<R: Number>(p: &Parameters<R>, force: &Vector3<R>) -> Vector3<R> {
+    let mut sum = Vector3::zeros();
+    for family in FAMILIES
+        .iter()
+        .filter(|f| f.corrupts == SensedQuantity::SpecificForce)
+    {
+        sum += source_error(family, p, force);
+    }
+    sum
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::Vector3;
+
+    use super::*;
+    use crate::algebra::symbol::{Source, Var};
+    use crate::model::signal::Signal;
+    use crate::numeric::forms::evaluate::eval_direct;
+
+    #[test]
+    fn each_numeric_source_is_its_symbolic_term() {
+        let mut p = Parameters::<f64>::zero(0.0);
+        p.bias = [0.1, -0.2, 0.3];
+        p.scale = [1e-3, 2e-3, -3e-3];
+        p.nonorthogonality = [[0.0, 1e-4, 2e-4], [3e-4, 0.0, -4e-4], [5e-4, -6e-4, 0.0]];
+        let force = Vector3::new(0.7, -9.8, 1.3);
+        let symbolic_force = force.map(|f: f64| {
+            let text = format!("{f}");
+            Signal::constant(text.parse().expect("a decimal"))
+        });
+        let values = |v: &Var| match v {
+            Var::Bias(a) => Some(p.bias[a.index()]),
+            Var::Scale(a) => Some(p.scale[a.index()]),
+            Var::NonOrthogonality(i, j) => Some(p.nonorthogonality[i.index()][j.index()]),
+            _ => None,
+        };
+        for source in Source::ALL {
+            let numeric = source_error(source.family(), &p, &force);
+            let symbolic = source.block_error(&symbolic_force);
+            for i in 0..3 {
+                let value = eval_direct(&symbolic[i].at_time(), &values).expect("all values");
+                // Both are a few products of f64s: they agree to rounding.
+                approx::assert_relative_eq!(
+                    numeric[i],
+                    value,
+                    max_relative = 1e-14,
+                    epsilon = 1e-18
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,289 @@
+//! LaTeX artifacts: the derived matrices (`matrices.tex`), the verdicts
+//! table (`verdicts.tex`) and the report that inputs them all with Fig. 3
+//! ([`pgfplots`](crate::output::figures::pgfplots)) (`report.tex`).
+
+use std::fmt::Write as _;
+
+use crate::algebra::display::Collected;
+use crate::algebra::expr::Expr;
+use crate::algebra::latex::Latex;
+use crate::algebra::symbol::Axis;
+use crate::model::derivation::{Derivation, ErrorMatrices, derive};
+use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
+use crate::output::figures::data::Fig3;
+use crate::output::figures::pgfplots::{self, fig3_tex};
+use crate::output::figures::scheme_growth::{SchemeGrowth, growth_preamble, growth_tex};
+use crate::output::format::escape::escape;
+use crate::output::format::inline_math::{self, Breaks};
+use crate::output::reports::verdicts;
+use crate::paper::claim::eval::ideal_case;
+use crate::paper::claims::Finding;
+use crate::paper::verdict::{Alternative, Solved, Verdict};
+
+/// One entry as `align*` lines, a group of terms (one kinematic factor)
+/// per line, so that long general-T entries stay on the page.
+fn entry_lines(name: &str, e: &Expr) -> String {
+    let groups = e.collected().groups;
+    let mut lines = Vec::new();
+    for (i, g) in groups.into_iter().enumerate() {
+        let text = Collected { groups: vec![g] }.latex();
+        lines.push(match (i, text.strip_prefix('-')) {
+            (0, _) => format!("{name} &= {text}"),
+            (_, Some(rest)) => format!("&\\quad - {rest}"),
+            (_, None) => format!("&\\quad + {text}"),
+        });
+    }
+    // `\\*`: no page break inside an entry.
+    lines.join(" \\\\*\n")
+}
+
+fn matrices_section(out: &mut String, title: &str, v: &ErrorMatrices, s: &ErrorMatrices) {
+    let _ = writeln!(out, "\\subsection*{{{}}}", escape(title));
+    for (symbol, m) in [("\\Delta V", v), ("\\Delta S", s)] {
+        let _ = writeln!(
+            out,
+            "${symbol}_P(T) = M A_P + b$, nonzero entries:\n{{\\small\n\\begin{{align*}}"
+        );
+        let mut entries = Vec::new();
+        for (i, a) in Axis::ALL.iter().enumerate() {
+            for (j, b) in Axis::ALL.iter().enumerate() {
+                let e = &m.multiplicative[(i, j)];
+                if !e.is_empty() {
+                    entries.push(entry_lines(
+                        &format!("M_{{{}{}}}", a.letter(), b.letter()),
+                        e,
+                    ));
+                }
+            }
+        }
+        for (i, a) in Axis::ALL.iter().enumerate() {
+            if !m.bias[i].is_empty() {
+                entries.push(entry_lines(&format!("b_{{{}}}", a.letter()), &m.bias[i]));
+            }
+        }
+        let _ = writeln!(out, "{}\n\\end{{align*}}\n}}", entries.join(" \\\\\n"));
+    }
+}
+
+/// Every derived matrix, typeset.
+pub fn matrices_tex() -> String {
+    let first = derive(Variant::new(
+        Model::Paper,
+        AngleTreatment::FirstOrder,
+        Periods::Whole,
+    ));
+    let exact = derive(Variant::new(
+        Model::Paper,
+        AngleTreatment::Exact,
+        Periods::Whole,
+    ));
+    let any = derive(Variant::new(
+        Model::Paper,
+        AngleTreatment::FirstOrder,
+        Periods::Any,
+    ));
+    let complete = derive(Variant::new(
+        Model::Complete,
+        AngleTreatment::FirstOrder,
+        Periods::Whole,
+    ));
+    let ideal = |m: ErrorMatrices| ErrorMatrices {
+        multiplicative: m.multiplicative.map(|e| ideal_case(&e)),
+        bias: m.bias.map(|e| ideal_case(&e)),
+    };
+    let mut out = String::from("% Derived by rotmod; the paper's model (17) unless stated.\n");
+    let sections: [(&str, &Derivation); 4] = [
+        ("(18)-(24): whole periods, first order in dphi", &first),
+        ("Whole periods, exact in dphi", &exact),
+        ("Whole periods, first order, complete model", &complete),
+        ("Any T, first order in dphi", &any),
+    ];
+    for (title, d) in sections {
+        matrices_section(
+            &mut out,
+            title,
+            &d.velocity_matrices(),
+            &d.position_matrices(),
+        );
+    }
+    matrices_section(
+        &mut out,
+        "(25)-(26): the ideal case, alpha = 0, dphi = 0, whole periods",
+        &ideal(first.velocity_matrices()),
+        &ideal(first.position_matrices()),
+    );
+    out
+}
+
+fn math(e: &Expr) -> String {
+    inline_math::math(e, Breaks::Allowed)
+}
+
+fn values_math<'a>(values: impl Iterator<Item = (&'a str, &'a Expr)>) -> String {
+    inline_math::values_math(values, Breaks::Allowed)
+}
+
+/// Under which convention the claim holds, the values in math.
+fn alternative_tex(alt: &Option<Alternative>) -> String {
+    match alt {
+        None => "no tested convention reproduces it".into(),
+        Some(a) => {
+            let with = if a.values.is_empty() {
+                String::new()
+            } else {
+                let values = a.values.iter().map(|(k, v)| (k.as_str(), v));
+                format!(" (with {})", values_math(values))
+            };
+            let changes = escape(&a.convention.changes().join(" and "));
+            format!("it holds under {changes}{with}")
+        }
+    }
+}
+
+/// What was solved for, in words and math.
+fn solved_tex(s: &Solved) -> Vec<String> {
+    let mut parts = Vec::new();
+    if s.factors().next().is_some() {
+        parts.push(format!("solved {}", values_math(s.factors())));
+    }
+    if s.is_filled_in() {
+        parts.push(format!(
+            "filled in from the derivation: {}",
+            values_math(s.filled_in())
+        ));
+    }
+    parts
+}
+
+/// The detail of a verdict for the report: the same content as the
+/// terminal's [`verdicts::detail`], with the mathematics typeset.
+fn detail_tex(f: &Finding) -> String {
+    let parts = match &f.verdict {
+        Verdict::Agrees { solved } => {
+            let mut parts = solved_tex(solved);
+            parts.push("the rest agrees".into());
+            parts
+        }
+        Verdict::Differs {
+            difference,
+            solved,
+            holds_under,
+            ..
+        } => {
+            let mut parts = solved_tex(solved);
+            let rest = if solved.is_empty() {
+                ""
+            } else {
+                "the rest differs: "
+            };
+            parts.push(format!(
+                "{rest}derived $-$ printed $=$ {}",
+                math(difference)
+            ));
+            parts.push(alternative_tex(holds_under));
+            parts
+        }
+        Verdict::Unsolved { reason, .. } => vec![escape(&format!("cannot solve: {reason}"))],
+        Verdict::Illegible => vec![escape(&verdicts::detail(f))],
+    };
+    parts.join("; ")
+}
+
+/// The verdicts that are not a plain `agrees` (they differ, are unsolved
+/// or illegible, or needed solving), as a LaTeX table.
+pub(crate) fn verdicts_tex(findings: &[Finding]) -> String {
+    let mut out = String::from(
+        "\\begin{longtable}{lp{4.2cm}lp{8.4cm}}\n\\toprule\neq. & entry & verdict & detail \\\\\n\\midrule\n\\endhead\n",
+    );
+    for f in findings
+        .iter()
+        .filter(|f| !matches!(&f.verdict, Verdict::Agrees { solved } if solved.is_empty()))
+    {
+        let _ = writeln!(
+            out,
+            "({}) & {} & {} & {{\\footnotesize\\raggedright {}\\par}} \\\\",
+            f.claim.equation,
+            escape(&f.claim.entry),
+            f.verdict.word(),
+            detail_tex(f)
+        );
+    }
+    out.push_str("\\bottomrule\n\\end{longtable}\n");
+    out
+}
+
+/// The schemes comparison of the report: what it shows, and the figure
+/// (the table is `schemes.tex`).
+pub(crate) struct SchemesSection<'a> {
+    /// A sentence on what the table and figure show.
+    pub text: &'a str,
+    /// The figure of error growth per scheme.
+    pub growth: &'a SchemeGrowth,
+}
+
+/// The report that inputs every artifact, with `summary` as its abstract
+/// and `noise` (LaTeX, empty for none) after Table 2.
+///
+/// Long displays may break across pages (`\allowdisplaybreaks`), but not
+/// inside an entry (`\\*` between its lines); tables wider than the text
+/// are scaled to it. The PDF carries no date and no ID, so that two runs
+/// give the same bytes.
+pub(crate) fn report_tex(
+    fig: &Fig3,
+    summary: &str,
+    schemes: &SchemesSection,
+    noise: &str,
+) -> String {
+    let fit = |file: &str| {
+        format!(
+            "\\resizebox{{\\ifdim\\width>\\linewidth\\linewidth\\else\\width\\fi}}{{!}}{{\\input{{{file}}}}}"
+        )
+    };
+    format!(
+        "\\documentclass[a4paper,10pt]{{article}}\n\
+         % No creation date and no random ID in the PDF: two runs, same bytes.\n\
+         \\ifdefined\\pdfinfoomitdate\\pdfinfoomitdate=1\\fi\n\\ifdefined\\pdftrailerid\\pdftrailerid{{}}\\fi\n\
+         \\usepackage[margin=2cm]{{geometry}}\n\\usepackage{{amsmath,booktabs,graphicx,longtable}}\n\\allowdisplaybreaks\n\
+         \\usepackage{{pgfplots}}\n\\pgfplotsset{{compat=1.16}}\n{}{}\
+         \\title{{Auto-compensation of accelerometer errors: the paper re-derived by rotmod}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n\
+         \\noindent {}\n\n\\section*{{Table 1}}\n{}\n\n\\section*{{Table 2}}\n{{\\small {}}}\n\n{}\
+         \\clearpage\n\\section*{{Fig. 3}}\n{}\n\\clearpage\n\\section*{{Rotation schemes compared}}\n\\noindent {}\n\n\\noindent{{\\small {}}}\n\n\\medskip\n{}\n\\clearpage\n\\section*{{Derived matrices}}\n\\input{{matrices.tex}}\n\n\\section*{{Verdicts that differ or needed solving}}\n\\input{{verdicts.tex}}\n\\end{{document}}\n",
+        pgfplots::PREAMBLE,
+        growth_preamble(),
+        escape(summary),
+        fit("table1.tex"),
+        fit("table2.tex"),
+        noise,
+        fig3_tex(fig),
+        escape(schemes.text),
+        fit("schemes.tex"),
+        growth_tex(schemes.growth)
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::paper::claims::verify_paper;
+
+    #[test]
+    fn verdicts_are_typeset_as_mathematics() {
+        let tex = verdicts_tex(&verify_paper());
+        assert!(!tex.contains("\\texttt"), "{tex}");
+        let row = tex
+            .lines()
+            .find(|l| l.starts_with("(21) & K1\\textasciicircum{}P'[xx] (A)"))
+            .expect("the row of (21) A");
+        assert!(row.contains("& differs &"), "{row}");
+        assert!(row.contains("solved $\\kappa_{A} = \\frac{1}{4}$"), "{row}");
+        assert!(
+            row.contains(
+                "derived $-$ printed $=$ $\\frac{1}{2}\\bigl(\\alpha_{xz} \\Delta\\varphi"
+            ),
+            "{row}"
+        );
+        // Agreeing entries without unknowns are left out; filled-in ones stay.
+        assert!(!tex.contains("Table 1"));
+        assert!(tex.contains("filled in from the derivation: $\\mathord{?}\\mathrm{T}_{y} = T$"));
+    }
+}

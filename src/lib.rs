@@ -72,6 +72,9 @@ pub use numeric::dd::DoubleDouble;
 pub use numeric::evaluate::{
     ClosedForms, Compiled, PHASE_EXACT_FROM, Real, SERIES_ORDER, Stable, eval_direct,
 };
+pub use numeric::evaluation::{
+    EvaluationError, Evaluation, MAX_SCAN_PERIODS, Maxima, NotScanned, Options, Warning, evaluate,
+};
 pub use numeric::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
 };
@@ -83,6 +86,7 @@ pub use numeric::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
 };
 pub use numeric::quadrature::{NODES, Number, Parameters, gauss_legendre, integrate};
+pub use numeric::readable::{plain, significant};
 pub use numeric::schedule_eval::{
     BoundSchedule, ErrorVectors, Errors, PlatformForms, ScheduleForms,
 };

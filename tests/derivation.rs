@@ -20,6 +20,23 @@ fn variants() -> Vec<Variant> {
     out
 }
 
+/// The paper's model (17), exact in Δφ, whole periods: the variant these
+/// snapshots and checks were written for (the library's default model is
+/// the complete one, as on the command line).
+fn paper_variant() -> Variant {
+    Variant::new(Model::Paper, AngleTreatment::Exact, Periods::Whole)
+}
+
+#[test]
+fn the_default_variant_is_the_command_lines() {
+    // `rotmod derive` and `rotmod eval` default to --model complete,
+    // --dphi exact and (derive) --periods whole.
+    assert_eq!(
+        Variant::default(),
+        Variant::new(Model::Complete, AngleTreatment::Exact, Periods::Whole)
+    );
+}
+
 fn label(v: Variant) -> String {
     format!("{:?}-{:?}-{:?}", v.model, v.angle, v.periods).to_lowercase()
 }
@@ -62,7 +79,7 @@ fn snapshots_of_every_variant() {
     }
     let first_order = derive(Variant {
         angle: AngleTreatment::FirstOrder,
-        ..Variant::default()
+        ..paper_variant()
     });
     snapshot!(
         "derive-by-source",
@@ -93,17 +110,17 @@ fn derivative_and_dimension_checks_pass_for_every_variant() {
 
 #[test]
 fn derivative_check_rejects_a_wrong_position() {
-    let mut d = derive(Variant::default());
+    let mut d = derive(paper_variant());
     d.position[0] = &d.position[0] + &Signal::constant(p("D0x/w^2"));
     insta::assert_snapshot!(d.check_derivatives().unwrap_err(), @"dS x does not start from zero: at t = 0 it is `D0x*w^-2`");
-    let mut d = derive(Variant::default());
+    let mut d = derive(paper_variant());
     d.position[1] = &d.position[1] + &(Signal::time_power(1) * Signal::constant(p("D0y")));
     insta::assert_snapshot!(d.check_derivatives().unwrap_err(), @"d/dt of dS y differs from dV by `D0y`");
 }
 
 #[test]
 fn dimension_check_rejects_a_wrong_velocity() {
-    let mut d = derive(Variant::default());
+    let mut d = derive(paper_variant());
     d.velocity[1] = &d.velocity[1] + &(Signal::time_power(2) * Signal::constant(p("D0y")));
     insta::assert_snapshot!(d.check_dimensions().unwrap_err(), @"dV y should be in m s^-1: dimension mismatch: term `D0y*T` is m s^-1 but term `D0y*T^2` is m; value `D0y*T + D0y*T^2 + D1y*a_y*T`");
 }
@@ -128,7 +145,7 @@ fn velocity_bias_vanishes_over_whole_periods_in_the_ideal_case() {
     // the harmonic bias terms do not cancel.
     let any = derive(Variant {
         periods: Periods::Any,
-        ..Variant::default()
+        ..paper_variant()
     });
     assert_ne!(any.velocity_matrices().bias[0], Expr::zero());
 }
@@ -222,7 +239,7 @@ fn paper_and_complete_models_differ_only_by_misresolution() {
     // Complete − paper = ∫ (C̃C − I)·A_P: zero when Δφ = 0, not zero otherwise.
     let v = Variant {
         periods: Periods::Any,
-        ..Variant::default()
+        ..paper_variant()
     };
     let paper = derive(v);
     let complete = derive(Variant {
@@ -290,7 +307,7 @@ fn series_and_closed_form_agree_where_both_are_accurate() {
     // 0.9^25/25! ≈ 1e-26: they must agree to 1e-13 relative.
     let d = derive(Variant {
         periods: Periods::Any,
-        ..Variant::default()
+        ..paper_variant()
     });
     let value = |v: &Var| match v {
         Var::Rate => Some(0.9 / 5400.0),
@@ -312,7 +329,7 @@ fn stable_evaluation_at_tiny_rates_matches_the_static_ins() {
     // (~1e24) leaves rounding errors far above the result.
     let d = derive(Variant {
         periods: Periods::Any,
-        ..Variant::default()
+        ..paper_variant()
     });
     let forms = ClosedForms::new(&d);
     let value = |v: &Var| match v {

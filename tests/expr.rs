@@ -4,7 +4,9 @@ use proptest::prelude::*;
 use rotmod::eval_direct;
 use rotmod::{Expr, Latex, Var};
 
-use crate::strategies::expr;
+use quickcheck::quickcheck;
+
+use crate::strategies::{AnyExpr, expr};
 
 fn p(s: &str) -> Expr {
     s.parse().unwrap_or_else(|e| panic!("{e}"))
@@ -107,18 +109,23 @@ fn at(e: &Expr, point: &[f64; 5]) -> f64 {
     .unwrap()
 }
 
-proptest! {
-    #[test]
-    fn ring_laws(a in expr(), b in expr(), c in expr()) {
-        prop_assert_eq!(&a + &b, &b + &a);
-        prop_assert_eq!(&a * &b, &b * &a);
-        prop_assert_eq!((&a + &b) + &c, &a + (&b + &c));
-        prop_assert_eq!((&a * &b) * &c, &a * (&b * &c));
-        prop_assert_eq!(&a * (&b + &c), &a * &b + &a * &c);
-        prop_assert_eq!(&a - &a, Expr::zero());
-        prop_assert_eq!(&a * Expr::one(), a.clone());
+quickcheck! {
+    /// The commutative ring laws, structurally: the canonical form makes
+    /// equal values equal structures, so `==` is the law itself.
+    fn ring_laws(a: AnyExpr, b: AnyExpr, c: AnyExpr) -> bool {
+        let (a, b, c) = (&a.0, &b.0, &c.0);
+        a + b == b + a
+            && a * b == b * a
+            && (a + b) + c == a + (b + c)
+            && (a * b) * c == a * (b * c)
+            && a * (b + c) == a * b + a * c
+            && a - a == Expr::zero()
+            && a * &Expr::one() == a.clone()
+            && a + &Expr::zero() == a.clone()
     }
+}
 
+proptest! {
     #[test]
     fn display_parses_back(a in expr()) {
         prop_assert_eq!(p(&a.to_string()), a.clone());

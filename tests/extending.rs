@@ -89,3 +89,38 @@ fn a_new_error_source_goes_through_the_model_and_the_numeric_proof() {
         approx::assert_relative_eq!(exact, numeric[i], max_relative = 1e-12, epsilon = 1e-15);
     }
 }
+
+/// The scenario of "Add a rotation scheme" in docs/extending.md.
+fn scheme_of_the_guide() -> rotmod::Scenario {
+    let guide = include_str!("../docs/extending.md");
+    let section = guide.split("## Add a rotation scheme").nth(1).unwrap();
+    let toml = section
+        .split("```toml\n")
+        .nth(1)
+        .and_then(|s| s.split("```").next())
+        .expect("the section's TOML block");
+    rotmod::Scenario::parse(toml, "docs/extending.md").unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn the_guides_rotation_scheme_is_a_scenario_file_that_cancels_the_bias() {
+    let scheme = scheme_of_the_guide();
+    assert_eq!(scheme.schedule.as_ref().map(|s| s.stages().len()), Some(2));
+    let still = rotmod::Scenario {
+        schedule: None,
+        rate: 0.0,
+        ..scheme.clone()
+    };
+    let options = rotmod::Options::default();
+    let turning = rotmod::evaluate(&scheme, &options).unwrap();
+    let fixed = rotmod::evaluate(&still, &options).unwrap();
+    // Static, ΔV_x(T) is mostly the x bias times T, 9.8e-3 · 3600 = 35 m/s
+    // (38.9 m/s in all). Over whole cycles of two half-turns the same way
+    // the horizontal biases cancel, in the dwells (0° against 180°) and in
+    // the turns (through 90° against through 270°): to less than 1 % of it.
+    // (Two half-turns one each way would not: both turns pass 90°.)
+    for axis in [0, 2] {
+        let (on, off) = (turning.velocity_error[axis], fixed.velocity_error[axis]);
+        assert!(on.abs() < 0.01 * off.abs(), "axis {axis}: {on} against {off}");
+    }
+}

@@ -50,11 +50,8 @@ fn verdicts_text_and_json() {
 
 #[test]
 fn errata_document_is_up_to_date() {
-    let mode2 = Scenario::paper_experiment();
-    let mode1 = mode2.with_rate(0.0);
-    let rows = table2(&mode1, &mode2);
-    let noise = rotmod::table2_noise(&rows, &mode1, &mode2).unwrap();
-    let generated = rotmod::errata_markdown(&verify_paper(), &rows, Some(&noise));
+    let (rows, noise) = crate::fixtures::table2_with_noise();
+    let generated = rotmod::errata_markdown(&verify_paper(), rows, Some(noise));
     let committed = include_str!("../docs/errata.md");
     assert!(
         committed == generated,

@@ -1,4 +1,5 @@
-//! proptest strategies for random expressions and signals.
+//! Random expressions and signals: proptest strategies, and a quickcheck
+//! `Arbitrary` expression for the laws that only need a type.
 
 use proptest::prelude::*;
 use rotmod::{Angle, Axis, Expr, Func, Signal, Var, rational};
@@ -38,6 +39,74 @@ pub fn term() -> impl Strategy<Value = Expr> {
             }
             e
         })
+}
+
+/// An expression for quickcheck's type-driven laws ([`term`]'s distribution:
+/// up to five terms of small rationals, powers of D0x, D1z, T and ω, and
+/// atoms of ωT and Δφ). It shrinks by dropping terms. `Debug` shows the
+/// expression as text, so a failing law prints what it failed on.
+#[derive(Clone)]
+pub struct AnyExpr(pub Expr);
+
+impl std::fmt::Debug for AnyExpr {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "`{}`", self.0)
+    }
+}
+
+impl quickcheck::Arbitrary for AnyExpr {
+    fn arbitrary(g: &mut quickcheck::Gen) -> AnyExpr {
+        let mut pick = |values: std::ops::RangeInclusive<i64>| {
+            let values: Vec<i64> = values.collect();
+            *g.choose(&values).expect("a range that is not empty")
+        };
+        let terms = pick(0..=4);
+        let mut sum = Expr::zero();
+        for _ in 0..terms {
+            let mut e = Expr::constant(rational(pick(-6..=6), pick(1..=4)));
+            for v in [Var::Bias(Axis::X), Var::Scale(Axis::Z), Var::Time] {
+                e *= Expr::var(v).pow(pick(0..=2) as u32);
+            }
+            let w = pick(-2..=2);
+            let omega = Expr::var(Var::Rate);
+            e *= if w < 0 {
+                omega.inverse().unwrap().pow(w.unsigned_abs() as u32)
+            } else {
+                omega.pow(w as u32)
+            };
+            // 0: no atom; 1..=3 cos(mωT); 4..=6 sin of (m - 3)ωT.
+            match pick(0..=6) {
+                0 => {}
+                m @ 1..=3 => e *= atom(true, m, Angle::RateTime),
+                m => e *= atom(false, m - 3, Angle::RateTime),
+            }
+            match pick(0..=4) {
+                0 => {}
+                m @ 1..=2 => e *= atom(true, m, Angle::AngleError),
+                m => e *= atom(false, m - 2, Angle::AngleError),
+            }
+            sum += e;
+        }
+        AnyExpr(sum)
+    }
+
+    fn shrink(&self) -> Box<dyn Iterator<Item = AnyExpr>> {
+        let terms: Vec<Expr> = self
+            .0
+            .terms()
+            .map(|(m, c)| Expr::term(c.clone(), m.clone()))
+            .collect();
+        Box::new((0..terms.len()).map(move |skip| {
+            AnyExpr(
+                terms
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, _)| *i != skip)
+                    .map(|(_, t)| t.clone())
+                    .sum(),
+            )
+        }))
+    }
 }
 
 /// A random expression of up to five terms.

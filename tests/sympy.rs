@@ -3,7 +3,7 @@
 //! in SymPy, and catches a wrong derived entry, a wrong difference and a
 //! wrong per-cycle entry planted in its data, all else passing (one run of
 //! the script, about 20 s of CPU). Skipped, with a notice, when `python3` cannot
-//! import sympy.
+//! import sympy, and failed under `CI=true`.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -12,16 +12,14 @@ use rotmod::{DATA_PREFIX, DATA_SUFFIX, script_with_data};
 use serde_json::Value;
 
 use crate::cli::rotmod;
+use crate::tools::available;
 
 fn sympy_available() -> bool {
-    let ok = Command::new("python3")
-        .args(["-c", "import sympy"])
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !ok {
-        eprintln!("skipped: python3 with sympy is not importable (pip install sympy)");
-    }
-    ok
+    available(
+        "python3",
+        &["-c", "import sympy"],
+        "the SymPy re-check (python3 with sympy: pip install sympy)",
+    )
 }
 
 fn exported(name: &str) -> (PathBuf, String) {

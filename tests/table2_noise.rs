@@ -3,31 +3,18 @@
 //! excess in σ from the table's own figures, the Monte-Carlo summary as
 //! noise_maxima gives it, and the finding carrying the computed numbers.
 
-use std::sync::OnceLock;
-
 use rotmod::{
-    NOISE_RATE, NOISE_RUNS, Peaks, STIM300_CORRELATION_TIMES, Sampling, Scenario, Table2Noise,
-    noise_covariance, noise_finding, noise_maxima, stim300_noise, table2, table2_noise,
+    NOISE_RATE, NOISE_RUNS, Peaks, STIM300_CORRELATION_TIMES, Sampling, noise_covariance,
+    noise_finding, noise_maxima, stim300_noise,
 };
 
-fn modes() -> (Scenario, Scenario) {
-    let mode2 = Scenario::paper_experiment();
-    (mode2.with_rate(0.0), mode2)
-}
+use crate::fixtures::{paper_modes as modes, table2_with_noise as figures};
 
-/// Computed once for the tests of this file (about 3 s of CPU).
-fn figures() -> &'static (Vec<rotmod::Row>, Table2Noise) {
-    static FIGURES: OnceLock<(Vec<rotmod::Row>, Table2Noise)> = OnceLock::new();
-    FIGURES.get_or_init(|| {
-        let (mode1, mode2) = modes();
-        let rows = table2(&mode1, &mode2);
-        let noise = table2_noise(&rows, &mode1, &mode2).unwrap();
-        (rows, noise)
-    })
-}
-
+/// A determinism test: the table's σ is `noise_covariance`'s, computed the
+/// same way, so equal to the last bit (it fails if the table computed σ
+/// any other way, not if both were wrong).
 #[test]
-fn the_tables_sigma_is_the_closed_form_covariances() {
+fn determinism_the_tables_sigma_is_noise_covariance_bit_for_bit() {
     let (_, noise) = figures();
     let (mode1, mode2) = modes();
     for (k, tau) in STIM300_CORRELATION_TIMES.into_iter().enumerate() {
@@ -48,14 +35,22 @@ fn the_tables_sigma_is_the_closed_form_covariances() {
             }
         }
     }
-    // White noise dominates mode 2: sigma(dV(T)) is at least the static
-    // VRW·sqrt(T/1 h) (rotation does not reduce it), to 1e-12 relative.
+}
+
+#[test]
+fn mode_2s_sigma_is_at_least_the_white_noise_alone() {
+    // An independent bound: white noise dominates mode 2, and
+    // sigma(dV(T)) is at least the static VRW·sqrt(T/1 h) of the datasheet's
+    // 0.06 m/s/√h (rotation does not reduce it), to 1e-12 relative.
+    let (_, noise) = figures();
     let white = 0.06 * (5400.0f64 / 3600.0).sqrt();
     assert!(noise.rows[0].sigma[0][1] >= white * (1.0 - 1e-12));
 }
 
+/// A determinism test (the same operations on the same numbers), and a
+/// check that the excess follows the table's maximum.
 #[test]
-fn the_excess_in_sigma_comes_from_the_tables_own_figures() {
+fn determinism_the_excess_in_sigma_is_the_tables_own_figures() {
     let (rows, noise) = figures();
     for (row, n) in rows.iter().zip(&noise.rows) {
         for mode in 0..2 {
@@ -74,8 +69,10 @@ fn the_excess_in_sigma_comes_from_the_tables_own_figures() {
     assert!((changed[0].modes[1].excess() - rows[0].modes[1].excess() + 0.01).abs() < 1e-15);
 }
 
+/// A determinism test: the table's Monte-Carlo summary is `noise_maxima`'s
+/// for the same seed, bit for bit, whatever the thread count.
 #[test]
-fn the_monte_carlo_summary_is_noise_maxima_for_the_same_seed() {
+fn determinism_the_monte_carlo_summary_is_noise_maxima_for_the_same_seed() {
     let (rows, noise) = figures();
     let (_, mode2) = modes();
     let (k, tau) = (1, STIM300_CORRELATION_TIMES[1]);

@@ -6,19 +6,11 @@ use std::path::Path;
 
 use serde_json::json;
 
-use rotmod::{ClosedForms, Maximum, Model, PlatformForms, Scenario, Var, Variant, derive};
+use rotmod::{Maximum, Model, Options, Scenario, Variant, evaluate, plain, significant};
 
 use super::Failure;
 use super::args::EvalFormat;
-use super::eval_noise::{NoiseReport, noise_report};
-use super::number::{plain, significant};
-
-/// The longest run, in platform periods, whose maximum over [0, T] is
-/// searched: the scan takes 64 samples a period of each of the six forms,
-/// about 3 s of one core for this many periods in a release build (24 h at
-/// one turn in 10 s is 8640 periods). Beyond it the maximum is reported as
-/// not computed, with the reason, rather than keeping the user waiting.
-pub const MAX_SCAN_PERIODS: f64 = 1e4;
+use super::eval_noise::NoiseReport;
 
 /// The frame of ΔV and ΔS, in words.
 const FRAME: &str = "instrument frame P: x and z horizontal, y the rotation axis";
@@ -48,133 +40,36 @@ struct Quantity {
 
 pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String, Failure> {
     let scenario = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
-    let values = &scenario;
-    let at = |t: f64| {
-        move |v: &Var| match v {
-            Var::Time => Some(t),
-            other => values.value(other),
-        }
+    let options = Options {
+        model: variant.model,
+        angle: variant.angle,
     };
-    // Continuous rotation: each form alone (the scan evaluates one of six);
-    // a schedule: its piecewise forms, all six at a time.
-    let (continuous, scheduled) = match &scenario.schedule {
-        None => (Some(ClosedForms::new(&derive(variant))), None),
-        Some(_) => {
-            let forms = PlatformForms::new(
-                &scenario.platform(),
-                variant.model,
-                variant.angle,
-                scenario.angle_error,
-            )
-            .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
-            (None, Some(forms))
-        }
-    };
-    let value_of = |v: &Var| values.value(v);
-    // A schedule's forms bound to the values once; no memo of times: the
-    // one-pass scan below evaluates each sampled time once.
-    let bound = match &scheduled {
-        Some(PlatformForms::Schedule(forms)) => Some(forms.bind(&value_of).ok_or_else(|| {
-            Failure::Input(anyhow::anyhow!(
-                "{}: a value of the model is missing",
-                path.display()
-            ))
-        })?),
-        _ => None,
-    };
-    let missing = ([f64::NAN; 3], [f64::NAN; 3]);
-    // Component c of (ΔV x y z, ΔS x y z) at t: for continuous rotation one
-    // form alone; for a schedule all six are computed at a time anyway.
-    let component = |c: usize, t: f64| -> f64 {
-        match (&continuous, &bound) {
-            (Some(forms), _) => forms.form(c >= 3, c % 3).eval(&at(t)).unwrap_or(f64::NAN),
-            (_, Some(b)) => {
-                let (v, s) = b.eval(t).unwrap_or(missing);
-                if c >= 3 { s[c - 3] } else { v[c] }
-            }
-            _ => unreachable!("one of the two is built"),
-        }
-    };
-    let all = |t: f64| -> [f64; 6] {
-        match &bound {
-            Some(b) => {
-                let (v, s) = b.eval(t).unwrap_or(missing);
-                [v[0], v[1], v[2], s[0], s[1], s[2]]
-            }
-            None => std::array::from_fn(|c| component(c, t)),
-        }
-    };
-    let scan_rate = scheduled
-        .as_ref()
-        .map_or(scenario.rate, PlatformForms::scan_rate);
-    let scan_periods = scan_rate * scenario.duration / std::f64::consts::TAU;
-    // The phase of the fastest turn at T is resolved to about |ωT|·1e-31
-    // rad (double-double; `rotmod::PHASE_EXACT_FROM`): past 1e21 rad, said.
-    let phase = scan_rate * scenario.duration;
-    if phase > 1e21 {
-        super::output::note(&format!(
-            "warning: {}: the phase at T, w*T = {phase:.3e} rad, is resolved to about {:.1e} rad: the periodic parts of the values at T carry that error",
-            path.display(),
-            phase * 1e-31
-        ));
+    let evaluation = evaluate(&scenario, &options)
+        .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
+    for warning in &evaluation.warnings {
+        super::output::note(&format!("warning: {}: {warning}", path.display()));
     }
-    let at_end = all(scenario.duration);
-    let dv = [at_end[0], at_end[1], at_end[2]];
-    let ds = [at_end[3], at_end[4], at_end[5]];
-    let scan = scan_periods <= MAX_SCAN_PERIODS;
-    let check_end = |name: &str, position: bool, at_end: [f64; 3]| -> Result<(), Failure> {
-        for (axis, x) in AXES.into_iter().zip(at_end) {
-            if !x.is_finite() {
-                let why = not_finite(&scenario, name, axis, x, scenario.duration, position);
-                return Err(Failure::Input(anyhow::anyhow!("{}: {why}", path.display())));
-            }
-        }
-        Ok(())
-    };
-    // ΔV at T is checked before any scan (as when each was scanned alone).
-    check_end("dV", false, dv)?;
-    // The six maxima in one pass: one grid, each time's six errors once,
-    // then one golden-section refinement per component.
-    let maxima =
-        scan.then(|| rotmod::maximum_abs_each(&all, &component, 0.0, scenario.duration, scan_rate));
-    let mut quantities = Vec::new();
-    for (position, name, unit, at_end) in [(false, "dV", "m/s", dv), (true, "dS", "m", ds)] {
-        check_end(name, position, at_end)?;
-        let maxima = maxima.map(|m| {
-            let k = if position { 3 } else { 0 };
-            [m[k], m[k + 1], m[k + 2]]
-        });
-        if let Some(m) = maxima {
-            for (axis, m) in AXES.into_iter().zip(m) {
-                if !m.value.is_finite() {
-                    let why = not_finite(&scenario, name, axis, m.value, m.time, position);
-                    return Err(Failure::Input(anyhow::anyhow!("{}: {why}", path.display())));
-                }
-            }
-        }
-        quantities.push(Quantity {
-            name,
-            unit,
-            at_end,
-            maxima,
-        });
-    }
-    let note = (!scan).then(|| match &scheduled {
-        // A schedule's search grid follows its fastest turn, and at least
-        // 16 steps a cycle (dwells and turns have kinks): not turns.
-        Some(_) => format!(
-            "max |error| over [0, T] not computed: the search grid would span {} periods of the schedule's scan rate ({} rad/s: its fastest turn, or 16 per cycle when that is faster), more than the {} it scans",
-            significant(scan_periods, DIGITS),
-            significant(scan_rate, DIGITS),
-            significant(MAX_SCAN_PERIODS, 1)
-        ),
-        None => format!(
-            "max |error| over [0, T] not computed: the run has {} periods, more than the {} the search scans",
-            significant(scan_periods, DIGITS),
-            significant(MAX_SCAN_PERIODS, 1)
-        ),
-    });
-    let noise = noise_report(path, &scenario)?;
+    let maxima = evaluation.maxima.as_ref().ok();
+    let quantities = [
+        Quantity {
+            name: "dV",
+            unit: "m/s",
+            at_end: evaluation.velocity_error,
+            maxima: maxima.map(|m| m.velocity_error),
+        },
+        Quantity {
+            name: "dS",
+            unit: "m",
+            at_end: evaluation.position_error,
+            maxima: maxima.map(|m| m.position_error),
+        },
+    ];
+    let note = evaluation.maxima.as_ref().err().map(ToString::to_string);
+    let noise = scenario
+        .noise
+        .clone()
+        .zip(evaluation.noise)
+        .map(|(noise, covariance)| NoiseReport { noise, covariance });
     let noise = noise.as_ref();
     Ok(match format {
         EvalFormat::Json => json_output(path, &scenario, variant, &quantities, note, noise),
@@ -310,56 +205,6 @@ fn text_output(
         out.push_str(&format!("note: {note}\n"));
     }
     out
-}
-
-/// Why `quantity` along `axis` at time `t` is `value`, not a number: what
-/// overflowed, and the scenario's value that made it.
-fn not_finite(
-    scenario: &Scenario,
-    quantity: &str,
-    axis: char,
-    value: f64,
-    t: f64,
-    position: bool,
-) -> String {
-    let what = if value.is_nan() {
-        "an intermediate result overflowed the largest f64 (1.8e308) and the overflows cancelled"
-    } else {
-        "it overflows the largest f64 (1.8e308)"
-    };
-    let power = if position { 2 } else { 1 };
-    let growth_digits = f64::from(power) * scenario.duration.log10();
-    let cause = if growth_digits > 300.0 {
-        format!(
-            "{quantity} grows as T^{power}, and run.duration = {} s makes T^{power} = 1e{growth_digits:.0}",
-            plain(scenario.duration, 6)
-        )
-    } else {
-        let large: Vec<String> = [
-            ("accelerometers.bias", scenario.bias.amax()),
-            ("accelerometers.scale", scenario.scale.amax()),
-            (
-                "accelerometers.nonorthogonality",
-                scenario.nonorthogonality.amax(),
-            ),
-            ("motion.acceleration", scenario.acceleration.amax()),
-            ("platform.rate", scenario.rate),
-            ("run.duration", scenario.duration),
-        ]
-        .into_iter()
-        .filter(|(_, v)| v.abs() > 1e100)
-        .map(|(k, v)| format!("{k} up to {v:e}"))
-        .collect();
-        if large.is_empty() {
-            "the scenario's values are too large for f64".to_string()
-        } else {
-            format!("the scenario's values are too large: {}", large.join(", "))
-        }
-    };
-    format!(
-        "{quantity}_{axis} at t = {} s is {value}, not a finite number: {what}; {cause}. Shorten the run or reduce the values",
-        plain(t, 6)
-    )
 }
 
 /// The platform in a line: the rate and periods, or the schedule's cycle.

@@ -2,39 +2,20 @@
 //! closed-form covariance of (ΔV(T), ΔS(T)) per process and in all, its
 //! 1σ beside each value of the text, and the matrices in the JSON.
 
-use std::path::Path;
-
 use nalgebra::Matrix6;
 use serde_json::{Value, json};
 
-use rotmod::{Noise, NoiseCovariance, Scenario, noise_covariance};
-
-use super::Failure;
-use super::number::plain;
+use rotmod::{Noise, NoiseCovariance, plain};
 
 /// The order and units of the covariance, for the JSON's "units".
 const COVARIANCE_UNITS: &str = "6x6, rows and columns dV_x dV_y dV_z dS_x dS_y dS_z; m^2/s^2 (dV with dV), m^2/s (dV with dS), m^2 (dS with dS)";
 
 /// What the noise adds to the report.
 pub struct NoiseReport {
-    noise: Noise,
-    covariance: NoiseCovariance,
-}
-
-/// The covariance at T of the scenario's noise; `None` without `[noise]`.
-pub fn noise_report(path: &Path, scenario: &Scenario) -> Result<Option<NoiseReport>, Failure> {
-    let Some(noise) = &scenario.noise else {
-        return Ok(None);
-    };
-    let covariance = noise_covariance(&scenario.platform(), noise, scenario.duration)
-        .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
-    if let Some(w) = covariance.warning() {
-        super::output::note(&format!("warning: {}: {w}", path.display()));
-    }
-    Ok(Some(NoiseReport {
-        noise: noise.clone(),
-        covariance,
-    }))
+    /// The scenario's `[noise]`.
+    pub noise: Noise,
+    /// Its covariance at T, from [`rotmod::evaluate`].
+    pub covariance: NoiseCovariance,
 }
 
 fn rows(m: &Matrix6<f64>) -> Vec<Vec<f64>> {

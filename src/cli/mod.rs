@@ -7,7 +7,6 @@ mod derive_noise;
 mod eval;
 mod eval_noise;
 mod export;
-mod number;
 pub mod output;
 mod schemes;
 mod simulate;

@@ -19,15 +19,19 @@ use crate::model::signal::Signal;
 use crate::model::sources::block_error;
 
 /// Which error of the acceleration is integrated.
+///
+/// The default is [`Model::Complete`], as on the command line (`rotmod eval`,
+/// `derive`, `simulate`, `table`): a library user and the command line get
+/// the same numbers for the same scenario.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Model {
     /// Eq. (17): ΔA_P = C̃(K1 + K2)C·A_P + C̃·K0, the accelerometer errors
     /// carried through the transforms (the paper's model).
-    #[default]
     Paper,
     /// C̃(I + K1 + K2)C·A_P + C̃·K0 − A_P: also the misresolution of the true
-    /// acceleration by the angle error Δφ.
+    /// acceleration by the angle error Δφ, as a real INS sees it (the default).
+    #[default]
     Complete,
 }
 

@@ -10,6 +10,7 @@
 pub(crate) mod crosscheck;
 pub(crate) mod dd;
 pub(crate) mod evaluate;
+pub(crate) mod evaluation;
 pub(crate) mod maximum;
 pub(crate) mod noise_covariance;
 pub(crate) mod noise_gain;
@@ -18,6 +19,7 @@ pub(crate) mod noise_propagation;
 pub(crate) mod noise_segment;
 pub(crate) mod orientation;
 pub(crate) mod quadrature;
+pub(crate) mod readable;
 pub(crate) mod schedule_eval;
 pub(crate) mod schedule_orientation;
 pub(crate) mod schedule_quadrature;

@@ -14,6 +14,7 @@ use crate::model::schedule::Platform;
 use crate::model::schedule_derivation::derive_schedule;
 use crate::model::schedule_exact::ScheduleDerivationError;
 pub use crate::model::schemes::{SHIPPED_SCHEMES, Scheme, shipped_schemes};
+use crate::numeric::evaluation::MAX_SCAN_PERIODS;
 use crate::numeric::maximum::maximum_abs;
 use crate::numeric::schedule_eval::{ErrorVectors, PlatformForms};
 use crate::output::table::{Align, Cell, Table};
@@ -139,11 +140,6 @@ pub fn residual_table(scheme: &Scheme, errors: &CycleErrors) -> Table {
     }
     t
 }
-
-/// The longest run, in periods of the fastest turn, whose maxima over
-/// [0, T] are searched (as `eval`'s limit); past it they are reported as
-/// not computed.
-pub const MAX_SCAN_PERIODS: f64 = 1e4;
 
 /// One scheme's figures for a scenario: value at T and max over [0, T] of
 /// the horizontal (x, z) norm, and the vertical (y) channel at T.

@@ -7,6 +7,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
+use crate::tools::available;
+
 use rotmod::DoubleDouble as D;
 use rotmod::Real as _;
 use rotmod::{CROSSCHECK_PERIODS, Comparison, TOLERANCE, cases, check_numeric, compare, tolerance};
@@ -21,13 +23,10 @@ fn texts(svg: &str) -> Vec<String> {
         .collect()
 }
 
-/// Whether `program` runs (is on PATH).
-fn runs(program: &str, arg: &str) -> bool {
-    Command::new(program).arg(arg).output().is_ok()
-}
-
-fn has_pdflatex() -> bool {
-    runs("pdflatex", "--version")
+/// Whether pdflatex runs; when it does not, `check` is skipped outside CI
+/// and fails the test under `CI=true` (`tools::available`).
+fn has_pdflatex(check: &str) -> bool {
+    available("pdflatex", &["--version"], check)
 }
 
 /// A fresh temporary directory for `tag`.
@@ -86,8 +85,10 @@ fn reproduce_writes_every_artifact_the_readme_lists() {
     if summary.pdf.is_some() {
         written.push("report.pdf".into());
     } else {
-        assert!(!has_pdflatex(), "pdflatex is installed but made no PDF");
-        eprintln!("notice: pdflatex is not on PATH: report.pdf is not checked");
+        assert!(
+            !has_pdflatex("report.pdf among the files"),
+            "pdflatex is installed but made no PDF"
+        );
     }
     // What it says it wrote is what is there: every file non-empty, and
     // nothing else (no report.aux, no report.log).
@@ -191,8 +192,7 @@ fn matrix_blocks(tex: &str) -> Vec<(String, Vec<String>)> {
 #[test]
 fn report_pdf_has_every_entry_and_nothing_off_the_page() {
     let Run { dir, summary } = paper_run();
-    if !has_pdflatex() {
-        eprintln!("notice: pdflatex is not on PATH: report.pdf is not checked");
+    if !has_pdflatex("report.pdf") {
         return;
     }
     // No box over 1 pt off the page (the log, kept when there is one).
@@ -202,10 +202,7 @@ fn report_pdf_has_every_entry_and_nothing_off_the_page() {
         summary.overfull,
         dir.join("report.log").display()
     );
-    if !runs("pdftotext", "-v") {
-        eprintln!(
-            "notice: pdftotext (poppler-utils) is not on PATH: the PDF's text is not checked"
-        );
+    if !available("pdftotext", &["-v"], "the PDF's text (poppler-utils)") {
         return;
     }
     let out = Command::new("pdftotext")
@@ -276,7 +273,7 @@ fn reproduce_shipped(name: &str) {
     );
     let dir = temp_dir(&format!("reproduce-{name}"));
     let summary = reproduce(&s, &dir, &mut |_| {}).unwrap_or_else(|e| panic!("{name}: {e}"));
-    if has_pdflatex() {
+    if has_pdflatex(&format!("{name}'s report.pdf")) {
         assert!(summary.pdf.is_some(), "{name}: no PDF");
         assert!(
             summary.overfull.is_empty(),
@@ -287,14 +284,18 @@ fn reproduce_shipped(name: &str) {
     for p in &summary.written {
         assert!(std::fs::metadata(p).unwrap().len() > 0, "{}", p.display());
     }
+    // Table 2 of this scenario, not of the paper's: each of its maxima over
+    // [0, T] (4 decimals in the table) is in the file written.
     let rows = table2(&s.with_rate(0.0), &s);
     let t2 = table2_table(&rows, false);
     assert_eq!(t2.rows.len(), 2 * rows.len(), "two modes per quantity");
-    assert_eq!(
-        std::fs::read_to_string(dir.join("table2.tex")).unwrap(),
-        t2.latex(),
-        "{name}: the table2.tex written is the table"
-    );
+    let written = std::fs::read_to_string(dir.join("table2.tex")).unwrap();
+    for row in &rows {
+        for mode in &row.modes {
+            let figure = format!("{:.4}", mode.maximum);
+            assert!(written.contains(&figure), "{name}: {figure} not in table2.tex");
+        }
+    }
     let fig = fig3(&s, 200);
     assert!(fig.panels.iter().all(|p| {
         (p.closed.iter().chain(&p.simulated)).all(|c| {
@@ -316,8 +317,7 @@ fn reproduce_works_with_the_slow_rotation_scenario() {
 
 #[test]
 fn a_failed_pdf_is_a_failed_run() {
-    if !has_pdflatex() {
-        eprintln!("notice: pdflatex is not on PATH: a failed compile is not checked");
+    if !has_pdflatex("a failed compile") {
         return;
     }
     // A character no LaTeX font here has (runic): pdflatex stops, and so

@@ -1,6 +1,13 @@
 //! Numbers as a navigation engineer reads them: a few significant digits,
 //! in plain decimals over the range errors usually take, in powers of ten
-//! beyond it.
+//! beyond it. The messages of the library and every text output of the
+//! command line write their numbers with these.
+//!
+//! ```
+//! use rotmod::{plain, significant};
+//! assert_eq!(significant(0.153_815, 4), "0.1538");
+//! assert_eq!(plain(5400.0, 6), "5400");
+//! ```
 
 /// `x` to `digits` significant digits: `-0.02771`, `10.58`, `19038`,
 /// `1.057e-7`; zero is `0`.

@@ -47,8 +47,10 @@ fn main() {
         &scenario,
         rotmod::Model::Complete,
         rotmod::SAMPLE_RATE,
-        200,
-        0,
+        rotmod::SeriesRequest {
+            points: 200,
+            run: 0,
+        },
     )
     .expect("the paper's run at the default rate simulates");
     println!(

@@ -8,7 +8,8 @@
 //! (7)-(8) and (18)-(26) from the model (4), (12)-(17): symbols
 //! ([`Var`]) → exact expressions ([`Expr`]) → signals in time ([`Signal`])
 //! → the model's matrices ([`Variant`], [`block_error`]) → the derivation ([`derive()`]) →
-//! scenarios and numbers ([`Scenario`], [`ClosedForms`]).
+//! scenarios and numbers ([`Scenario`], [`ClosedForms`]), and what
+//! `rotmod eval` reports, in one call ([`evaluate`]).
 //!
 //! ```
 //! use rotmod::{derive, Variant};
@@ -73,7 +74,7 @@ pub use numeric::evaluate::{
     ClosedForms, Compiled, PHASE_EXACT_FROM, Real, SERIES_ORDER, Stable, eval_direct,
 };
 pub use numeric::evaluation::{
-    EvaluationError, Evaluation, MAX_SCAN_PERIODS, Maxima, NotScanned, Options, Warning, evaluate,
+    Evaluation, EvaluationError, MAX_SCAN_PERIODS, Maxima, NotScanned, Options, Warning, evaluate,
 };
 pub use numeric::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
@@ -97,8 +98,8 @@ pub use numeric::schedule_quadrature::{error_matrices, integrate_schedule};
 pub use numeric::schedule_simulate::{fastest_turn, simulate_schedule};
 pub use numeric::simulate::{
     Ensemble, MaximumSummary, MonteCarlo, NoiseMaxima, PROGRESS_TICK, Peaks, Progress, Quantiles,
-    Reach, Rows, SAMPLE_RATE, Sample, Sampling, Series, SimulateError, Simulation, Spread,
-    chi_square_quantile, monte_carlo, monte_carlo_with, noise_maxima, normal_cdf,
+    Reach, Rows, SAMPLE_RATE, Sample, Sampling, Series, SeriesRequest, SimulateError, Simulation,
+    Spread, chi_square_quantile, monte_carlo, monte_carlo_with, noise_maxima, normal_cdf,
     resolved_with_measured_angle, sd_ratio_interval, simulate,
 };
 pub use numeric::sources::{NUMERIC_SOURCES, block_error_numeric, source_error};

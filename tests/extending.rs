@@ -121,6 +121,9 @@ fn the_guides_rotation_scheme_is_a_scenario_file_that_cancels_the_bias() {
     // (Two half-turns one each way would not: both turns pass 90°.)
     for axis in [0, 2] {
         let (on, off) = (turning.velocity_error[axis], fixed.velocity_error[axis]);
-        assert!(on.abs() < 0.01 * off.abs(), "axis {axis}: {on} against {off}");
+        assert!(
+            on.abs() < 0.01 * off.abs(),
+            "axis {axis}: {on} against {off}"
+        );
     }
 }

@@ -14,6 +14,38 @@ macro_rules! snapshot {
     };
 }
 
+/// `text` with every decimal number of its comma-separated fields written
+/// to `digits` significant digits (`1.234567890e-2`), for a snapshot of
+/// floats: a change of the last bits (1e-15 relative, a reordered sum)
+/// does not move the snapshot, a change in the `digits`-th digit does.
+/// Lines starting with `#` are text and stay as they are.
+pub fn rounded_floats(text: &str, digits: usize) -> String {
+    let round = |field: &str| match field.parse::<f64>() {
+        Ok(x) if field.contains('.') || field.contains('e') => {
+            format!("{x:.*e}", digits - 1)
+        }
+        _ => field.to_string(),
+    };
+    text.lines()
+        .map(|line| {
+            if line.starts_with('#') {
+                line.to_string()
+            } else {
+                line.split(',').map(round).collect::<Vec<_>>().join(",")
+            }
+        })
+        .map(|line| line + "\n")
+        .collect()
+}
+
+#[test]
+fn rounded_floats_rounds_decimal_fields_only() {
+    assert_eq!(
+        rounded_floats("# 0.123456789\nq,1,0.011094835483205142,-1.5e-3\n", 4),
+        "# 0.123456789\nq,1,1.109e-2,-1.500e-3\n"
+    );
+}
+
 mod cli;
 mod derivation;
 mod expr;
@@ -21,6 +53,7 @@ mod extending;
 mod fixtures;
 mod fuzz;
 mod hostile;
+mod json_schema;
 mod layers;
 mod noise;
 mod noise_cli;

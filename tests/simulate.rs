@@ -12,7 +12,7 @@ mod stats;
 use rotmod::ClosedForms;
 use rotmod::Scenario;
 use rotmod::{AngleTreatment, Model, Periods, Variant, derive};
-use rotmod::{Sampling, SimulateError, monte_carlo, simulate};
+use rotmod::{Sampling, SeriesRequest, SimulateError, monte_carlo, simulate};
 
 fn scenario(rate: f64, duration: f64, noise: &str) -> Scenario {
     let text = format!(
@@ -46,7 +46,8 @@ fn trapezoidal_simulation_converges_at_second_order() {
             let s = scenario(0.63, duration, "");
             let (_, cs) = closed(&s, model);
             let error = |rate: f64| {
-                let series = simulate(&s, model, rate, 2, 0).unwrap();
+                let series =
+                    simulate(&s, model, rate, SeriesRequest { points: 2, run: 0 }).unwrap();
                 assert_eq!(*series.time.last().unwrap(), duration);
                 let end = series.position.last().unwrap();
                 (0..3).map(|i| (end[i] - cs[i]).abs()).fold(0.0, f64::max)
@@ -66,11 +67,23 @@ fn trapezoidal_simulation_converges_at_second_order() {
 #[test]
 fn a_run_shorter_than_a_step_is_an_error() {
     let s = scenario(0.63, 5400.0, "");
-    let e = simulate(&s, Model::Complete, 1e-9, 2, 0).unwrap_err();
+    let e = simulate(
+        &s,
+        Model::Complete,
+        1e-9,
+        SeriesRequest { points: 2, run: 0 },
+    )
+    .unwrap_err();
     assert!(matches!(e, SimulateError::NoStep { .. }), "{e}");
     insta::assert_snapshot!(e, @"sample rate 0.000000001 Hz: the step 1/rate = 999999999.9999999 s is longer than the run (T = 5400 s), no step fits; the rate must be at least 1/T = 0.00018518518518518518 Hz");
     // 0.001 Hz: five whole steps, then 400 s to T.
-    let series = simulate(&s, Model::Complete, 0.001, 7, 0).unwrap();
+    let series = simulate(
+        &s,
+        Model::Complete,
+        0.001,
+        SeriesRequest { points: 7, run: 0 },
+    )
+    .unwrap();
     assert_eq!(
         series.time,
         [0.0, 1000.0, 2000.0, 3000.0, 4000.0, 5000.0, 5400.0]
@@ -95,7 +108,7 @@ fn the_stated_harmonic_error_is_the_actual_one() {
         .harmonic_error(s.rate)
         .unwrap();
     let (cv, cs) = closed(&s, Model::Paper);
-    let series = simulate(&s, Model::Paper, rate, 2, 0).unwrap();
+    let series = simulate(&s, Model::Paper, rate, SeriesRequest { points: 2, run: 0 }).unwrap();
     let (v, p) = (series.velocity[1], series.position[1]);
     for i in [0, 2] {
         approx::assert_relative_eq!(1.0 - v[i] / cv[i], dv_error, max_relative = 1e-9);
@@ -111,17 +124,30 @@ fn exactly_the_points_asked_for() {
     // Before: 7 points gave 9 rows and 200 gave 201.
     let s = scenario(0.63, 5400.0, "");
     for points in [2, 7, 200, 5401] {
-        let series = simulate(&s, Model::Complete, 1.0, points, 0).unwrap();
+        let series = simulate(&s, Model::Complete, 1.0, SeriesRequest { points, run: 0 }).unwrap();
         assert_eq!(series.time.len() as u64, points);
         assert_eq!(series.time[0], 0.0);
         assert_eq!(*series.time.last().unwrap(), 5400.0);
     }
     assert!(matches!(
-        simulate(&s, Model::Complete, 1.0, 1, 0),
+        simulate(
+            &s,
+            Model::Complete,
+            1.0,
+            SeriesRequest { points: 1, run: 0 }
+        ),
         Err(SimulateError::TooFewPoints { points: 1 })
     ));
     assert!(matches!(
-        simulate(&s, Model::Complete, 1.0, 5402, 0),
+        simulate(
+            &s,
+            Model::Complete,
+            1.0,
+            SeriesRequest {
+                points: 5402,
+                run: 0
+            }
+        ),
         Err(SimulateError::TooManyPoints { samples: 5401, .. })
     ));
 }
@@ -132,7 +158,13 @@ fn the_simulated_run_matches_the_closed_forms() {
     // ~h²·T·|ΔA''|/12 ~ 1e-8 m; tolerance 1e-6 relative.
     let s = scenario(0.63, 5400.0, "");
     let (cv, cs) = closed(&s, Model::Complete);
-    let series = simulate(&s, Model::Complete, 1000.0, 10, 0).unwrap();
+    let series = simulate(
+        &s,
+        Model::Complete,
+        1000.0,
+        SeriesRequest { points: 10, run: 0 },
+    )
+    .unwrap();
     let (v, p) = (
         series.velocity.last().unwrap(),
         series.position.last().unwrap(),
@@ -181,7 +213,7 @@ fn a_monte_carlo_of_no_run_is_an_error_and_of_one_has_no_spread() {
         (1, None, None)
     );
     // Its mean is that run's end, the series' last row: the same numbers.
-    let run = simulate(&s, Model::Paper, 100.0, 2, 0).unwrap();
+    let run = simulate(&s, Model::Paper, 100.0, SeriesRequest { points: 2, run: 0 }).unwrap();
     assert_eq!(one.velocity.mean, run.velocity[1]);
     assert_eq!(one.position.mean, run.position[1]);
 }

@@ -4,13 +4,15 @@
 
 use std::path::Path;
 
-use serde_json::json;
+use serde::Serialize;
 
 use rotmod::{Maximum, Model, Options, Scenario, Variant, evaluate, plain, significant};
 
 use super::Failure;
 use super::args::EvalFormat;
-use super::eval_noise::NoiseReport;
+use super::eval_noise::{
+    COVARIANCE_UNITS, NoiseMatrices, NoiseReport, NoiseSigma, NoiseUnits, NoiseValues, SIGMA_UNITS,
+};
 
 /// The frame of ΔV and ΔS, in words.
 const FRAME: &str = "instrument frame P: x and z horizontal, y the rotation axis";
@@ -77,6 +79,75 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
     })
 }
 
+/// The JSON of `rotmod eval` (docs/json.md). The fields are in the order
+/// of their keys, sorted, as the output has always had them.
+#[derive(Serialize)]
+struct EvalJson<'a> {
+    angle_error: f64,
+    #[serde(flatten)]
+    noise_matrices: Option<NoiseMatrices>,
+    #[serde(rename = "dS")]
+    position_error: [f64; 3],
+    #[serde(rename = "dV")]
+    velocity_error: [f64; 3],
+    dphi: &'static str,
+    duration: f64,
+    frame: &'static str,
+    max_abs: Option<MaximaJson>,
+    max_abs_note: Option<String>,
+    model: &'static str,
+    #[serde(flatten)]
+    noise: Option<NoiseValues>,
+    periods: Option<f64>,
+    rate: Option<f64>,
+    scenario: &'a str,
+    scenario_file: String,
+    schedule: Option<ScheduleJson>,
+    #[serde(flatten)]
+    sigma: Option<NoiseSigma>,
+    units: EvalUnits,
+}
+
+/// max |error| over [0, T] per axis, x y z.
+#[derive(Serialize)]
+struct MaximaJson {
+    #[serde(rename = "dS")]
+    position_error: Vec<MaximumJson>,
+    #[serde(rename = "dV")]
+    velocity_error: Vec<MaximumJson>,
+}
+
+#[derive(Serialize)]
+struct MaximumJson {
+    time: f64,
+    value: f64,
+}
+
+#[derive(Serialize)]
+struct ScheduleJson {
+    cycle: f64,
+    cycles: f64,
+    stages: usize,
+}
+
+#[derive(Serialize)]
+struct EvalUnits {
+    angle_error: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    covariance: Option<&'static str>,
+    #[serde(rename = "dS")]
+    position_error: &'static str,
+    #[serde(rename = "dV")]
+    velocity_error: &'static str,
+    duration: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    noise: Option<NoiseUnits>,
+    rate: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sigma: Option<&'static str>,
+    time: &'static str,
+}
+
 fn json_output(
     path: &Path,
     scenario: &Scenario,
@@ -87,43 +158,55 @@ fn json_output(
 ) -> String {
     let maxima = |q: &Quantity| {
         q.maxima.map(|m| {
-            m.map(|m| json!({ "value": m.value, "time": m.time }))
-                .to_vec()
+            Vec::from(m.map(|m| MaximumJson {
+                time: m.time,
+                value: m.value,
+            }))
         })
     };
     let (dv, ds) = (&quantities[0], &quantities[1]);
-    let mut value = json!({
-        "scenario": scenario.name,
-        "scenario_file": path.display().to_string(),
-        "model": variant.model.name(),
-        "dphi": variant.angle.name(),
-        "frame": FRAME,
-        "units": {
-            "duration": "s", "rate": "rad/s", "angle_error": "rad",
-            "dV": "m/s", "dS": "m", "time": "s",
+    let max_abs = match (note.is_none(), maxima(dv), maxima(ds)) {
+        (true, Some(velocity_error), Some(position_error)) => Some(MaximaJson {
+            position_error,
+            velocity_error,
+        }),
+        _ => None,
+    };
+    let json = EvalJson {
+        angle_error: scenario.angle_error,
+        noise_matrices: noise.map(NoiseReport::matrices),
+        position_error: ds.at_end,
+        velocity_error: dv.at_end,
+        dphi: variant.angle.name(),
+        duration: scenario.duration,
+        frame: FRAME,
+        max_abs,
+        max_abs_note: note,
+        model: variant.model.name(),
+        noise: noise.map(NoiseReport::values),
+        periods: scenario.schedule.is_none().then(|| scenario.periods()),
+        rate: scenario.schedule.is_none().then_some(scenario.rate),
+        scenario: &scenario.name,
+        scenario_file: path.display().to_string(),
+        schedule: scenario.schedule.as_ref().map(|s| ScheduleJson {
+            cycle: s.cycle(),
+            cycles: scenario.duration / s.cycle(),
+            stages: s.stages().len(),
+        }),
+        sigma: noise.map(NoiseReport::sigma_json),
+        units: EvalUnits {
+            angle_error: "rad",
+            covariance: noise.map(|_| COVARIANCE_UNITS),
+            position_error: "m",
+            velocity_error: "m/s",
+            duration: "s",
+            noise: noise.map(|_| NoiseUnits::default()),
+            rate: "rad/s",
+            sigma: noise.map(|_| SIGMA_UNITS),
+            time: "s",
         },
-        "rate": scenario.schedule.is_none().then_some(scenario.rate),
-        "schedule": scenario.schedule.as_ref().map(|s| json!({
-            "stages": s.stages().len(),
-            "cycle": s.cycle(),
-            "cycles": scenario.duration / s.cycle(),
-        })),
-        "angle_error": scenario.angle_error,
-        "duration": scenario.duration,
-        "periods": scenario.schedule.is_none().then(|| scenario.periods()),
-        "dV": dv.at_end,
-        "dS": ds.at_end,
-        "max_abs": if note.is_none() {
-            json!({ "dV": maxima(dv), "dS": maxima(ds) })
-        } else {
-            serde_json::Value::Null
-        },
-        "max_abs_note": note,
-    });
-    if let Some(noise) = noise {
-        noise.add_to_json(&mut value);
-    }
-    serde_json::to_string_pretty(&value).expect("JSON of numbers and strings serialises") + "\n"
+    };
+    serde_json::to_string_pretty(&json).expect("JSON of numbers and strings serialises") + "\n"
 }
 
 fn text_output(

@@ -3,12 +3,83 @@
 //! 1σ beside each value of the text, and the matrices in the JSON.
 
 use nalgebra::Matrix6;
-use serde_json::{Value, json};
+use serde::Serialize;
 
 use rotmod::{Noise, NoiseCovariance, plain};
 
 /// The order and units of the covariance, for the JSON's "units".
-const COVARIANCE_UNITS: &str = "6x6, rows and columns dV_x dV_y dV_z dS_x dS_y dS_z; m^2/s^2 (dV with dV), m^2/s (dV with dS), m^2 (dS with dS)";
+pub const COVARIANCE_UNITS: &str = "6x6, rows and columns dV_x dV_y dV_z dS_x dS_y dS_z; m^2/s^2 (dV with dV), m^2/s (dV with dS), m^2 (dS with dS)";
+
+/// The units of σ, for the JSON's "units".
+pub const SIGMA_UNITS: &str = "1 sigma at T: dV m/s, dS m";
+
+/// The JSON's "covariance" and "covariance_by_process" (docs/json.md);
+/// flattened into the report, so in the order of the keys around them.
+#[derive(Serialize)]
+pub struct NoiseMatrices {
+    covariance: Vec<Vec<f64>>,
+    covariance_by_process: ByProcess,
+}
+
+#[derive(Serialize)]
+struct ByProcess {
+    gauss_markov: Vec<Vec<f64>>,
+    random_walk: Vec<Vec<f64>>,
+    white: Vec<Vec<f64>>,
+}
+
+/// The JSON's "sigma".
+#[derive(Serialize)]
+pub struct NoiseSigma {
+    sigma: SigmaJson,
+}
+
+#[derive(Serialize)]
+struct SigmaJson {
+    #[serde(rename = "dS")]
+    position_error: Vec<f64>,
+    #[serde(rename = "dV")]
+    velocity_error: Vec<f64>,
+}
+
+/// The JSON's "noise": the scenario's `[noise]` values.
+#[derive(Serialize)]
+pub struct NoiseValues {
+    noise: NoiseJson,
+}
+
+#[derive(Serialize)]
+struct NoiseJson {
+    bias_instability: Vec<f64>,
+    bias_random_walk: Vec<f64>,
+    correlation_time: Vec<f64>,
+    frame: &'static str,
+    velocity_random_walk: Vec<f64>,
+}
+
+/// The units of the JSON's "noise".
+#[derive(Serialize)]
+pub struct NoiseUnits {
+    bias_instability: &'static str,
+    bias_random_walk: &'static str,
+    correlation_time: &'static str,
+    velocity_random_walk: &'static str,
+}
+
+impl Default for NoiseUnits {
+    fn default() -> NoiseUnits {
+        NoiseUnits {
+            bias_instability: "m/s^2",
+            bias_random_walk: "m/s^2.5",
+            correlation_time: "s",
+            velocity_random_walk: "m/s/sqrt(h)",
+        }
+    }
+}
+
+fn xyz(v: &nalgebra::Vector3<f64>) -> Vec<f64> {
+    vec![v.x, v.y, v.z]
+}
 
 /// What the noise adds to the report.
 pub struct NoiseReport {
@@ -96,34 +167,41 @@ impl NoiseReport {
         out
     }
 
-    /// Adds "sigma", "covariance", "covariance_by_process", "noise" and
-    /// their units to the JSON object `value`.
-    pub fn add_to_json(&self, value: &mut Value) {
-        let (dv, ds) = self.covariance.sigma();
+    /// The covariance matrices, for the JSON.
+    pub fn matrices(&self) -> NoiseMatrices {
         let c = &self.covariance;
+        NoiseMatrices {
+            covariance: rows(&c.total()),
+            covariance_by_process: ByProcess {
+                gauss_markov: rows(&c.gauss_markov),
+                random_walk: rows(&c.random_walk),
+                white: rows(&c.white),
+            },
+        }
+    }
+
+    /// 1σ at T, for the JSON.
+    pub fn sigma_json(&self) -> NoiseSigma {
+        let (dv, ds) = self.covariance.sigma();
+        NoiseSigma {
+            sigma: SigmaJson {
+                position_error: xyz(&ds),
+                velocity_error: xyz(&dv),
+            },
+        }
+    }
+
+    /// The scenario's noise, for the JSON.
+    pub fn values(&self) -> NoiseValues {
         let n = &self.noise;
-        let xyz = |v: &nalgebra::Vector3<f64>| vec![v.x, v.y, v.z];
-        value["sigma"] = json!({ "dV": xyz(&dv), "dS": xyz(&ds) });
-        value["covariance"] = json!(rows(&c.total()));
-        value["covariance_by_process"] = json!({
-            "white": rows(&c.white),
-            "gauss_markov": rows(&c.gauss_markov),
-            "random_walk": rows(&c.random_walk),
-        });
-        value["noise"] = json!({
-            "velocity_random_walk": xyz(&n.velocity_random_walk),
-            "bias_instability": xyz(&n.bias_instability),
-            "correlation_time": xyz(&n.correlation_time),
-            "bias_random_walk": xyz(&n.bias_random_walk),
-            "frame": "block frame, resolved by the true C(t)",
-        });
-        value["units"]["sigma"] = json!("1 sigma at T: dV m/s, dS m");
-        value["units"]["covariance"] = json!(COVARIANCE_UNITS);
-        value["units"]["noise"] = json!({
-            "velocity_random_walk": "m/s/sqrt(h)",
-            "bias_instability": "m/s^2",
-            "correlation_time": "s",
-            "bias_random_walk": "m/s^2.5",
-        });
+        NoiseValues {
+            noise: NoiseJson {
+                bias_instability: xyz(&n.bias_instability),
+                bias_random_walk: xyz(&n.bias_random_walk),
+                correlation_time: xyz(&n.correlation_time),
+                frame: "block frame, resolved by the true C(t)",
+                velocity_random_walk: xyz(&n.velocity_random_walk),
+            },
+        }
     }
 }

@@ -1,7 +1,7 @@
 //! `rotmod verify`: a verdict on every printed formula, or (`--numeric`)
 //! every closed form against quadrature.
 
-use serde_json::json;
+use serde::Serialize;
 
 use rotmod::{Comparison, Real, Scenario};
 
@@ -28,6 +28,28 @@ pub fn verify(format: VerifyFormat) -> Result<String, Failure> {
     })
 }
 
+/// The JSON of `rotmod verify --numeric` (docs/json.md), keys sorted.
+#[derive(Serialize)]
+struct NumericJson<'a> {
+    entries: Vec<ComparisonJson<'a>>,
+    tolerance: f64,
+    worst: f64,
+}
+
+/// One entry: a closed form against its quadrature.
+#[derive(Serialize)]
+struct ComparisonJson<'a> {
+    axis: char,
+    case: &'a str,
+    closed: f64,
+    discrepancy: f64,
+    dphi: &'static str,
+    model: &'static str,
+    periods: f64,
+    quadrature: f64,
+    quantity: &'static str,
+}
+
 pub fn verify_numeric(periods: f64, format: VerifyFormat) -> Result<String, Failure> {
     if !(periods.is_finite() && periods > 0.0) {
         return Err(Failure::Input(anyhow::anyhow!(
@@ -39,22 +61,25 @@ pub fn verify_numeric(periods: f64, format: VerifyFormat) -> Result<String, Fail
     let tolerance = rotmod::tolerance(periods);
     let out = match format {
         VerifyFormat::Json => {
-            let rows: Vec<_> = all
-                .iter()
-                .map(|c| {
-                    json!({
-                        "case": c.case, "model": c.model.name(), "dphi": c.angle.name(),
-                        "periods": c.periods, "quantity": c.quantity, "axis": c.axis.to_string(),
-                        "closed": c.closed.to_f64(), "quadrature": c.quadrature.to_f64(),
-                        "discrepancy": c.discrepancy,
-                    })
+            let entries = (all.iter())
+                .map(|c| ComparisonJson {
+                    axis: c.axis,
+                    case: &c.case,
+                    closed: c.closed.to_f64(),
+                    discrepancy: c.discrepancy,
+                    dphi: c.angle.name(),
+                    model: c.model.name(),
+                    periods: c.periods,
+                    quadrature: c.quadrature.to_f64(),
+                    quantity: c.quantity,
                 })
                 .collect();
-            serde_json::to_string_pretty(
-                &json!({ "entries": rows, "worst": worst.discrepancy, "tolerance": tolerance }),
-            )
-            .expect("JSON serialises")
-                + "\n"
+            let json = NumericJson {
+                entries,
+                tolerance,
+                worst: worst.discrepancy,
+            };
+            serde_json::to_string_pretty(&json).expect("JSON serialises") + "\n"
         }
         VerifyFormat::Markdown => {
             let mut out = format!(

@@ -19,9 +19,10 @@
 //! runs in parallel, the same to the bit on any number of threads.
 //!
 //! ```
-//! use rotmod::{Model, Scenario, simulate};
+//! use rotmod::{Model, Scenario, SeriesRequest, simulate};
 //! let s = Scenario::paper_experiment();
-//! let series = simulate(&s, Model::Paper, 10.0, 7, 0).unwrap();
+//! let request = SeriesRequest { points: 7, run: 0 };
+//! let series = simulate(&s, Model::Paper, 10.0, request).unwrap();
 //! assert_eq!(series.time, [0.0, 900.0, 1800.0, 2700.0, 3600.0, 4500.0, 5400.0]);
 //! ```
 //!
@@ -252,8 +253,20 @@ impl Iterator for Simulation {
     }
 }
 
-/// Simulates run `run` of `scenario` at `sample_rate` Hz and keeps
-/// `points` rows, t = 0 and t = T included (see [`Sampling::rows`]).
+/// Which run of a scenario [`simulate`] draws, and how many of its samples
+/// it keeps: two counts that a signature of two `u64`s would let a caller
+/// swap unnoticed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SeriesRequest {
+    /// Rows kept, t = 0 and t = T included, at least 2 and at most the
+    /// sample count (see [`Sampling::rows`]).
+    pub points: u64,
+    /// The run: its noise is drawn with the scenario's seed + `run`.
+    pub run: u64,
+}
+
+/// Simulates run `request.run` of `scenario` at `sample_rate` Hz and keeps
+/// `request.points` rows, t = 0 and t = T included (see [`Sampling::rows`]).
 ///
 /// An error when no step fits, when `points` is below 2 or above the
 /// sample count, or when the result is not finite.
@@ -261,9 +274,9 @@ pub fn simulate(
     scenario: &Scenario,
     model: Model,
     sample_rate: f64,
-    points: u64,
-    run: u64,
+    request: SeriesRequest,
 ) -> Result<Series, SimulateError> {
+    let SeriesRequest { points, run } = request;
     let sampling = Sampling::new(scenario.duration, sample_rate)?;
     let mut rows = sampling.rows(points)?.peekable();
     let mut series = Series::default();

@@ -8,7 +8,7 @@ use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::scenario::Scenario;
 use crate::numeric::evaluate::ClosedForms;
 use crate::numeric::maximum::maximum_abs;
-use crate::numeric::simulate::{SAMPLE_RATE, Series, simulate};
+use crate::numeric::simulate::{SAMPLE_RATE, Series, SeriesRequest, simulate};
 pub use crate::output::curve::{Curve, Role};
 use crate::output::envelope::{Bin, bins, every_nth};
 
@@ -270,7 +270,16 @@ pub fn fig3(scenario: &Scenario, points: usize) -> Fig3 {
             // two samples (under a millisecond) is drawn without points.
             let samples = (s.duration * SAMPLE_RATE).ceil() + 1.0;
             let rows = (kept_samples(s) as f64).min(samples).max(2.0) as u64;
-            simulate(s, Model::Paper, SAMPLE_RATE, rows, 0).unwrap_or_default()
+            simulate(
+                s,
+                Model::Paper,
+                SAMPLE_RATE,
+                SeriesRequest {
+                    points: rows,
+                    run: 0,
+                },
+            )
+            .unwrap_or_default()
         })
         .collect();
     let (mut panels, mut details) = (Vec::new(), Vec::new());

@@ -293,7 +293,10 @@ fn reproduce_shipped(name: &str) {
     for row in &rows {
         for mode in &row.modes {
             let figure = format!("{:.4}", mode.maximum);
-            assert!(written.contains(&figure), "{name}: {figure} not in table2.tex");
+            assert!(
+                written.contains(&figure),
+                "{name}: {figure} not in table2.tex"
+            );
         }
     }
     let fig = fig3(&s, 200);

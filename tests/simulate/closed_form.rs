@@ -53,7 +53,11 @@ fn the_csv_has_sigma_and_ratio_beside_the_spread() {
         &["--rate", "10", "--runs", "200"],
     );
     assert_eq!(code, 0, "{err}");
-    // In the top-level snapshots/, two folders up from this file.
+    // In the top-level snapshots/, two folders up from this file. The
+    // figures to 10 significant digits: a Monte-Carlo of 200 runs is
+    // reproducible to the bit, but a reordered sum in the closed-form σ
+    // moves its last digits (1e-15) and would move the snapshot.
+    let out = crate::rounded_floats(&out, 10);
     insta::with_settings!({
         snapshot_path => "../../snapshots",
         prepend_module_to_snapshot => false,

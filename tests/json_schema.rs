@@ -1,0 +1,294 @@
+//! Every JSON output of `rotmod` against its schema, docs/json.md: each
+//! section's table of keys and types is what the command produces, over
+//! runs chosen to produce each optional key (a schedule, noise, a run past
+//! the scan's limit, a warning, a Monte-Carlo).
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use serde_json::Value;
+
+use crate::cli::rotmod;
+
+/// Key path → the set of JSON types seen there.
+type Shape = BTreeMap<String, BTreeSet<&'static str>>;
+
+fn type_name(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "boolean",
+        Value::Number(_) => "number",
+        Value::String(_) => "string",
+        Value::Array(_) => "array",
+        Value::Object(_) => "object",
+    }
+}
+
+/// Adds the keys of `v` under `path` to `shape`; an object at a path in
+/// `maps` is a map, its values under `path.*`.
+fn walk(v: &Value, path: &str, maps: &BTreeSet<String>, shape: &mut Shape) {
+    let mut add = |t| {
+        shape.entry(path.to_string()).or_default().insert(t);
+    };
+    let join = |key: &str| {
+        if path == "." {
+            key.to_string()
+        } else {
+            format!("{path}.{key}")
+        }
+    };
+    match v {
+        Value::Object(map) if maps.contains(path) => {
+            add("map");
+            for x in map.values() {
+                walk(x, &join("*"), maps, shape);
+            }
+        }
+        Value::Object(map) => {
+            add("object");
+            for (key, x) in map {
+                walk(x, &join(key), maps, shape);
+            }
+        }
+        Value::Array(items) => {
+            add("array");
+            let inner = if path == "." {
+                "[]".to_string()
+            } else {
+                format!("{path}[]")
+            };
+            for x in items {
+                walk(x, &inner, maps, shape);
+            }
+        }
+        other => add(type_name(other)),
+    }
+}
+
+/// The table of section `## name` of docs/json.md.
+fn documented(doc: &str, name: &str) -> Shape {
+    let section = doc
+        .split(&format!("\n## {name}\n"))
+        .nth(1)
+        .unwrap_or_else(|| panic!("docs/json.md has no section `## {name}`"));
+    let section = section.split("\n## ").next().unwrap();
+    let mut shape = Shape::new();
+    for row in section.lines().filter(|l| l.starts_with("| `")) {
+        let mut cells = row.split('|').map(str::trim).skip(1);
+        let key = cells.next().unwrap().trim_matches('`');
+        let types = cells.next().unwrap();
+        let types: BTreeSet<&'static str> = types
+            .split(" or ")
+            .map(|t| match t {
+                "null" => "null",
+                "boolean" => "boolean",
+                "number" => "number",
+                "string" => "string",
+                "array" => "array",
+                "object" => "object",
+                "map" => "map",
+                other => panic!("docs/json.md `## {name}`: `{key}` has the unknown type `{other}`"),
+            })
+            .collect();
+        assert!(
+            shape.insert(key.to_string(), types).is_none(),
+            "docs/json.md `## {name}`: `{key}` twice"
+        );
+    }
+    shape
+}
+
+/// The shape of the outputs of `runs`, with the maps the doc declares.
+fn produced(runs: &[Vec<String>], maps: &BTreeSet<String>) -> Shape {
+    let mut shape = Shape::new();
+    for args in runs {
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let (code, out, err) = rotmod(&args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        let value: Value =
+            serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?}: not JSON: {e}"));
+        walk(&value, ".", maps, &mut shape);
+    }
+    shape
+}
+
+/// What differs between the doc's table and the outputs, one line each.
+fn differences(doc: &Shape, out: &Shape) -> Vec<String> {
+    let mut bad = Vec::new();
+    for (key, types) in out {
+        match doc.get(key) {
+            None => bad.push(format!(
+                "`{key}` ({types:?}) is produced but not documented"
+            )),
+            Some(d) if d != types => bad.push(format!(
+                "`{key}` is documented as {d:?} but produced as {types:?}"
+            )),
+            Some(_) => {}
+        }
+    }
+    for key in doc.keys().filter(|k| !out.contains_key(*k)) {
+        bad.push(format!("`{key}` is documented but not produced"));
+    }
+    bad
+}
+
+fn maps_of(doc: &Shape) -> BTreeSet<String> {
+    (doc.iter())
+        .filter(|(_, t)| t.contains("map"))
+        .map(|(k, _)| k.clone())
+        .collect()
+}
+
+fn args(list: &[&str]) -> Vec<String> {
+    list.iter().map(|s| s.to_string()).collect()
+}
+
+/// A run of the tactical-grade scenario past the scan's 1e4 periods.
+fn long_run() -> String {
+    let dir = std::env::temp_dir().join(format!("rotmod-json-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = include_str!("../scenarios/tactical-grade.toml");
+    assert!(text.contains("duration = 3600.0"));
+    let path = dir.join("long.toml");
+    std::fs::write(&path, text.replace("duration = 3600.0", "duration = 1.0e6")).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
+/// Each section of docs/json.md and the runs that produce all its keys.
+fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
+    let json = ["--format", "json"];
+    let with = |first: &[&str]| {
+        let mut a = args(first);
+        a.extend(args(&json));
+        a
+    };
+    let long = long_run();
+    vec![
+        (
+            "eval",
+            vec![
+                with(&["eval", "--scenario", "scenarios/paper-stim300.toml"]),
+                with(&["eval", "--scenario", "scenarios/slow-rotation.toml"]),
+                with(&[
+                    "eval",
+                    "--scenario",
+                    "scenarios/schemes/four-stage-180.toml",
+                ]),
+                with(&["eval", "--scenario", "scenarios/tactical-grade.toml"]),
+                with(&["eval", "--scenario", &long]),
+            ],
+        ),
+        ("derive", vec![with(&["derive"])]),
+        (
+            "derive --scenario",
+            vec![with(&[
+                "derive",
+                "--scenario",
+                "scenarios/schemes/four-stage-180.toml",
+            ])],
+        ),
+        ("derive --noise", vec![with(&["derive", "--noise"])]),
+        ("verify", vec![with(&["verify"])]),
+        (
+            "verify --numeric",
+            vec![with(&["verify", "--numeric", "--periods", "10"])],
+        ),
+        (
+            "simulate",
+            vec![
+                with(&[
+                    "simulate",
+                    "--scenario",
+                    "scenarios/slow-rotation.toml",
+                    "--rate",
+                    "10",
+                    "--points",
+                    "3",
+                ]),
+                with(&[
+                    "simulate",
+                    "--scenario",
+                    "scenarios/slow-rotation.toml",
+                    "--rate",
+                    "10",
+                    "--runs",
+                    "2",
+                ]),
+                // Coarse sampling: a warning.
+                with(&[
+                    "simulate",
+                    "--scenario",
+                    "scenarios/tactical-grade.toml",
+                    "--rate",
+                    "0.5",
+                    "--points",
+                    "3",
+                ]),
+            ],
+        ),
+    ]
+}
+
+#[test]
+fn every_json_output_is_its_documented_schema() {
+    let doc = include_str!("../docs/json.md");
+    let mut bad = Vec::new();
+    for (name, runs) in sections() {
+        let documented = documented(doc, name);
+        let produced = produced(&runs, &maps_of(&documented));
+        bad.extend(
+            differences(&documented, &produced)
+                .into_iter()
+                .map(|d| format!("{name}: {d}")),
+        );
+    }
+    assert!(
+        bad.is_empty(),
+        "the JSON outputs and docs/json.md disagree (fix the output, or the doc if the change is meant):\n{}",
+        bad.join("\n")
+    );
+}
+
+#[test]
+fn the_schema_check_rejects_a_missing_an_extra_and_a_retyped_key() {
+    let doc = documented(
+        "\n## t\n\n| key | type |\n|---|---|\n| `.` | object |\n| `a` | number |\n| `b` | null or string |\n| `m` | map |\n| `m.*` | number |\n",
+        "t",
+    );
+    // The shape of the outputs `texts`, as of the runs of one command.
+    let shapes = |texts: &[&str]| {
+        let mut s = Shape::new();
+        for text in texts {
+            let value = serde_json::from_str(text).unwrap();
+            walk(&value, ".", &maps_of(&doc), &mut s);
+        }
+        s
+    };
+    let shape = |text: &str| shapes(&[text]);
+    let good = shapes(&[
+        r#"{"a": 1, "b": null, "m": {"x": 1, "y": 2}}"#,
+        r#"{"a": 2, "b": "s", "m": {"z": 3}}"#,
+    ]);
+    assert_eq!(differences(&doc, &good), Vec::<String>::new());
+    assert_eq!(
+        differences(&doc, &shape(r#"{"a": 1, "m": {}}"#)),
+        [
+            "`b` is documented but not produced",
+            "`m.*` is documented but not produced",
+        ]
+        .map(String::from)
+        .to_vec()
+    );
+    assert_eq!(
+        differences(
+            &doc,
+            &shape(r#"{"a": "1", "b": "s", "c": 0, "m": {"x": 1}}"#)
+        ),
+        [
+            "`a` is documented as {\"number\"} but produced as {\"string\"}",
+            "`b` is documented as {\"null\", \"string\"} but produced as {\"string\"}",
+            "`c` ({\"number\"}) is produced but not documented",
+        ]
+        .map(String::from)
+        .to_vec()
+    );
+}

@@ -8,7 +8,8 @@
 //! (7)-(8) and (18)-(26) from the model (4), (12)-(17): symbols
 //! ([`Var`]) → exact expressions ([`Expr`]) → signals in time ([`Signal`])
 //! → the model's matrices ([`Variant`], [`block_error`]) → the derivation ([`derive()`]) →
-//! scenarios and numbers ([`Scenario`], [`ClosedForms`]).
+//! scenarios and numbers ([`Scenario`], [`ClosedForms`]), and what
+//! `rotmod eval` reports, in one call ([`evaluate`]).
 //!
 //! ```
 //! use rotmod::{derive, Variant};
@@ -69,6 +70,9 @@ pub use model::propagation::{Drive, ErrorState, ErrorStateSystem, Gain, Term, in
 pub use model::sources::{FAMILIES, Layout, SensedQuantity, SourceFamily, block_error};
 
 // Layer 3: numbers and the numeric proof.
+pub use numeric::evaluation::{
+    Evaluation, EvaluationError, MAX_SCAN_PERIODS, Maxima, NotScanned, Options, Warning, evaluate,
+};
 pub use numeric::forms::evaluate::{ClosedForms, Compiled, SERIES_ORDER, Stable, eval_direct};
 pub use numeric::forms::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
@@ -98,6 +102,7 @@ pub use numeric::real::dd::DoubleDouble;
 pub use numeric::real::float::PHASE_EXACT_FROM;
 pub use numeric::real::scalar::Number;
 pub use numeric::real::scalar::Real;
+pub use numeric::readable::{plain, significant};
 pub use numeric::simulate::ensemble::{
     Ensemble, MonteCarlo, Spread, monte_carlo, monte_carlo_with,
 };
@@ -107,7 +112,7 @@ pub use numeric::simulate::maxima::{
 pub use numeric::simulate::parallel::{PROGRESS_TICK, Progress};
 pub use numeric::simulate::sampling::{Rows, Sampling, SimulateError};
 pub use numeric::simulate::schedule::fastest_turn;
-pub use numeric::simulate::{SAMPLE_RATE, Sample, Series, Simulation, simulate};
+pub use numeric::simulate::{SAMPLE_RATE, Sample, Series, SeriesRequest, Simulation, simulate};
 pub use numeric::stats::chi_square::{chi_square_quantile, normal_cdf, sd_ratio_interval};
 
 // Layer 4: the paper.

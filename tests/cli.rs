@@ -452,7 +452,7 @@ fn check_rejects_hostile_input() {
         if message.starts_with("no claims") {
             assert!(out.contains(&format!("no claims found in {name}")), "{out}");
             assert!(
-                out.ends_with("0 claims checked, 0 failed; 1 file without claims\n"),
+                out.ends_with("0 claims checked in 1 file, 0 failed; 1 file without claims\n"),
                 "{out}"
             );
         }
@@ -461,7 +461,10 @@ fn check_rejects_hostile_input() {
     let empty = scratch("empty-folder");
     let (code, out, _) = rotmod(&["check", empty.to_str().unwrap()]);
     assert_eq!(code, 1, "{out}");
-    assert!(out.contains("it holds no Markdown (.md) file"), "{out}");
+    assert!(
+        out.contains("it holds no Markdown (.md) file, sub-folders included"),
+        "{out}"
+    );
 }
 
 #[test]

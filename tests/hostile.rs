@@ -148,8 +148,8 @@ fn a_text_without_claims_is_an_error() {
             "no claims found in t.md (line 1 opens a block with ```clam: a mistyped ```claim?)",
         ),
         (
-            "~~~claim\nint(D0x) = D0x*T\n~~~\n",
-            "no claims found in t.md (line 1 opens a block with ~~~claim: a mistyped ```claim?)",
+            "```Claim\nint(D0x) = D0x*T\n```\n",
+            "no claims found in t.md (line 1 opens a block with ```Claim: a mistyped ```claim?)",
         ),
         (
             "``` Claims\nint(D0x) = D0x*T\n```\n",
@@ -162,9 +162,10 @@ fn a_text_without_claims_is_an_error() {
     // A block of another language is no near miss.
     let err = check_text("```rust\nfn main() {}\n```\n", "t.md").unwrap_err();
     assert_eq!(err.near_miss, None);
-    // A claim inside a blockquote is not checked: a near miss too.
-    let err = check_text("> ```claim\n> int(D0x) = D0x*T\n> ```\n", "t.md").unwrap_err();
-    assert_eq!(err.near_miss, Some((1, "> ```claim".to_string())));
+    // A claim block inside a blockquote is one for CommonMark: checked
+    // (tests/check.rs has the other containers).
+    let results = check_text("> ```claim\n> int(D0x) = D0x*T\n> ```\n", "t.md").unwrap();
+    assert_eq!((results.len(), results[0].line), (1, 2));
 }
 
 #[test]
@@ -172,11 +173,8 @@ fn a_false_claim_behind_a_mistyped_fence_fails_even_beside_a_valid_block() {
     // Before: with one valid block in the text, the other blocks' false
     // claims were skipped in silence and the file passed.
     let valid = "```claim\nint(D0x) = D0x*T\n```\n";
-    for (fence, close) in [
-        ("~~~claim", "~~~"),
-        ("```Claim", "```"),
-        ("> ```claim", "> ```"),
-    ] {
+    // `~~~claim` and `> ```claim` open claim blocks (tests/check.rs).
+    for (fence, close) in [("```Claim", "```"), ("``claim", "``")] {
         let text = format!("{valid}\n{fence}\nint(D0x) = 7*D0x*T\n{close}\n");
         let results = check_text(&text, "t.md").unwrap();
         assert_eq!(results.len(), 2, "{fence}");
@@ -209,9 +207,20 @@ fn a_fifo_named_md_is_an_error_not_a_hang() {
         return;
     }
     let err = rotmod::markdown_files(&dir).unwrap_err();
-    assert_eq!(err.kind(), std::io::ErrorKind::InvalidInput);
     assert!(
-        err.to_string().ends_with("pipe.md is not a regular file"),
+        matches!(
+            err,
+            rotmod::MarkdownError::NotAFile {
+                kind: "a named pipe",
+                ..
+            }
+        ),
+        "{err}"
+    );
+    assert!(
+        err.to_string().ends_with(
+            "pipe.md: a named pipe, not a regular file: not opened (a read could wait for ever)"
+        ),
         "{err}"
     );
     std::fs::remove_dir_all(&dir).unwrap();

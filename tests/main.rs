@@ -14,6 +14,7 @@ macro_rules! snapshot {
     };
 }
 
+mod check;
 mod cli;
 mod derivation;
 mod expr;

@@ -130,8 +130,16 @@ pub enum Command {
         out: Option<PathBuf>,
     },
     /// Check the claim blocks of derivation files (default: derivations/).
+    ///
+    /// Markdown is read as CommonMark reads it: a claim block is a fenced
+    /// code block (three or more backticks or tildes) whose language is
+    /// `claim`, in a blockquote or a list item too. A line that looks like a
+    /// claim fence but opens no claim block (the language `clam` or `Claim`,
+    /// two backticks, a fence indented into an indented code block) fails
+    /// at its line. The summary says how many claims and files were read.
     Check {
-        /// Files or folders of Markdown files.
+        /// Markdown files, or folders searched with their sub-folders for
+        /// *.md files (the extension in any case).
         paths: Vec<PathBuf>,
         /// Print every claim, not only failures.
         #[arg(long)]

@@ -4,6 +4,15 @@ use std::path::PathBuf;
 
 use super::Failure;
 
+/// `count` and `noun`, with the noun's plural unless the count is 1.
+fn counted(count: usize, noun: &str) -> String {
+    if count == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{count} {noun}s")
+    }
+}
+
 pub fn check(paths: Vec<PathBuf>, verbose: bool) -> Result<String, Failure> {
     let paths = if paths.is_empty() {
         vec![PathBuf::from("derivations")]
@@ -13,19 +22,20 @@ pub fn check(paths: Vec<PathBuf>, verbose: bool) -> Result<String, Failure> {
     let mut results = Vec::new();
     // Files (or folders) without a claim: each one a failure of its own.
     let mut empty = Vec::new();
+    let mut read = 0;
+    let mut empty_folders = 0;
     for path in &paths {
-        let files = rotmod::markdown_files(path)
-            .map_err(|e| Failure::Input(anyhow::anyhow!("{}: cannot read: {e}", path.display())))?;
+        let files = rotmod::markdown_files(path).map_err(|e| Failure::Input(e.into()))?;
         if files.is_empty() {
+            empty_folders += 1;
             empty.push(format!(
-                "no claims found in {}: it holds no Markdown (.md) file",
+                "no claims found in {}: it holds no Markdown (.md) file, sub-folders included",
                 path.display()
             ));
         }
         for file in files {
-            let text = std::fs::read_to_string(&file).map_err(|e| {
-                Failure::Input(anyhow::anyhow!("{}: cannot read: {e}", file.display()))
-            })?;
+            let text = rotmod::read_markdown(&file).map_err(|e| Failure::Input(e.into()))?;
+            read += 1;
             match rotmod::check_text(&text, &file.display().to_string()) {
                 Ok(checked) => results.extend(checked),
                 Err(none) => empty.push(none.to_string()),
@@ -41,14 +51,20 @@ pub fn check(paths: Vec<PathBuf>, verbose: bool) -> Result<String, Failure> {
         out.push_str(&format!("{line}\n"));
     }
     out.push_str(&format!(
-        "{} claims checked, {} failed",
-        results.len(),
-        failed
+        "{} checked in {}, {failed} failed",
+        counted(results.len(), "claim"),
+        counted(read, "file"),
     ));
-    match empty.len() {
-        0 => {}
-        1 => out.push_str("; 1 file without claims"),
-        n => out.push_str(&format!("; {n} files without claims")),
+    let without_claims = empty.len() - empty_folders;
+    if without_claims > 0 {
+        out.push_str(&format!(
+            "; {} without claims",
+            counted(without_claims, "file")
+        ));
+    }
+    if empty_folders > 0 {
+        let folders = counted(empty_folders, "folder");
+        out.push_str(&format!("; {folders} without Markdown files"));
     }
     out.push('\n');
     if failed > 0 || !empty.is_empty() {

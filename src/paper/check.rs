@@ -1,7 +1,10 @@
 //! Checked derivations: Markdown files whose ```` ```claim ```` blocks hold
 //! claim lines (see [`ClaimLine`]) that must agree exactly with the engine.
 //!
-//! A block line is a claim, a blank line, or a `#` comment. A claim that is
+//! The text is read as CommonMark reads it (by `pulldown-cmark`):
+//! a claim block is a fenced code block of language `claim`, with backticks
+//! or tildes, inside a blockquote or a list item too. A block line is a
+//! claim, a blank line, or a `#` comment. A claim that is
 //! false, dimensionally wrong, unparsable or not derivable is a failure
 //! naming the file, the line, the column when there is one, the claim and,
 //! for a false one, the exact difference. A text without any claim is an
@@ -18,11 +21,11 @@
 //! ```
 
 use std::error::Error;
-use std::path::{Path, PathBuf};
 
 use crate::algebra::expr::Expr;
 use crate::algebra::symbol::Var;
 use crate::paper::claim::{ClaimError, ClaimLine};
+use crate::paper::claim_blocks::claim_blocks;
 use crate::paper::claim_eval::DeriveError;
 use crate::paper::verdict::{Verdict, verdict};
 
@@ -55,10 +58,11 @@ pub enum CheckFailure {
     #[error("a checked derivation states no unknowns, but this claim has {}", .0.join(", "))]
     Unknowns(Vec<String>),
     /// A line that opens what looks like a claim block but is not one
-    /// (```` ```Claim ````, `~~~claim`, a fence inside a blockquote): its
-    /// lines would go unchecked, so the fence itself fails.
+    /// (```` ```Claim ````, ```` ```clam ````, ```` ``claim ````, a fence
+    /// indented into an indented code block): its lines would go
+    /// unchecked, so the fence itself fails.
     #[error(
-        "this opens a block that is not a ```claim block, so its lines are not checked: write ```claim at the start of the line"
+        "this opens a block that is not a ```claim block, so its lines are not checked: a claim block opens with ``` or ~~~ and the language `claim` in lower case, indented by at most 3 spaces"
     )]
     Fence,
     /// The claim is false.
@@ -132,113 +136,48 @@ fn check_line(text: &str) -> Result<(), CheckFailure> {
     }
 }
 
-/// Edit distance between two short strings.
-fn distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut previous = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let substitution = previous + usize::from(ca != *cb);
-            previous = row[j + 1];
-            row[j + 1] = substitution.min(previous + 1).min(row[j] + 1);
-        }
-    }
-    row[b.len()]
-}
-
-/// True for the line that opens a claim block.
-fn claim_fence(trimmed: &str) -> bool {
-    trimmed.starts_with("```") && trimmed.trim_start_matches('`').trim() == "claim"
-}
-
-/// True for a line that looks like a claim fence but is not one:
-/// ```` ```clam ````, ```` ```Claims ````, `~~~claim`, ```` ``claim ````,
-/// or any of these (or a true fence) behind a blockquote's `>`.
-fn near_fence(trimmed: &str) -> bool {
-    let unquoted = trimmed.trim_start_matches(|c: char| c == '>' || c.is_whitespace());
-    if unquoted.len() < trimmed.len() {
-        return claim_fence(unquoted) || near_fence(unquoted);
-    }
-    let info = trimmed.trim_start_matches(['`', '~']);
-    let fence = trimmed.len() - info.len();
-    let info = info.trim().to_lowercase();
-    fence >= 2 && !claim_fence(trimmed) && distance(&info, "claim") <= 2
-}
-
 /// Checks every claim block of one Markdown text; [`NoClaims`] when it has
 /// none (no block, empty blocks, or a mistyped fence). A mistyped fence in
 /// a text that has claims is a failure ([`CheckFailure::Fence`]) at its line.
 pub fn check_text(text: &str, file: &str) -> Result<Vec<Checked>, NoClaims> {
+    let blocks = claim_blocks(text);
     let mut out = Vec::new();
-    let mut in_block = false;
-    let mut near_miss = None;
-    // Near-miss fences: failures of their own once the text has a claim.
-    let mut fences = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let trimmed = line.trim();
-        if !in_block && near_fence(trimmed) {
-            near_miss.get_or_insert((i + 1, trimmed.to_string()));
-            fences.push(Checked {
-                file: file.to_string(),
-                line: i + 1,
-                column: None,
-                claim: trimmed.to_string(),
-                failure: Some(CheckFailure::Fence),
-            });
-        }
-        if trimmed.starts_with("```") {
-            in_block = !in_block && claim_fence(trimmed);
-            continue;
-        }
-        if !in_block || trimmed.is_empty() || trimmed.starts_with('#') {
+    for block_line in &blocks.lines {
+        let trimmed = block_line.text.trim();
+        if trimmed.is_empty() || trimmed.starts_with('#') {
             continue;
         }
         let failure = check_line(trimmed).err();
-        let indent = line[..line.len() - line.trim_start().len()].chars().count();
+        let indent = block_line.offset
+            + block_line.text[..block_line.text.len() - block_line.text.trim_start().len()]
+                .chars()
+                .count();
         let column = match &failure {
             Some(CheckFailure::Claim(e)) => e.column().map(|c| c + indent),
             _ => None,
         };
         out.push(Checked {
             file: file.to_string(),
-            line: i + 1,
+            line: block_line.line,
             column,
             claim: trimmed.to_string(),
             failure,
         });
     }
-    if !out.is_empty() {
-        out.extend(fences);
-        out.sort_by_key(|c| c.line);
-    }
     if out.is_empty() {
         return Err(NoClaims {
             file: file.to_string(),
-            near_miss,
+            near_miss: blocks.near_misses.first().map(|m| (m.line, m.text.clone())),
         });
     }
+    // Near misses: failures of their own once the text has a claim.
+    out.extend(blocks.near_misses.into_iter().map(|m| Checked {
+        file: file.to_string(),
+        line: m.line,
+        column: None,
+        claim: m.text,
+        failure: Some(CheckFailure::Fence),
+    }));
+    out.sort_by_key(|c| c.line);
     Ok(out)
-}
-
-/// The Markdown files under `path` (itself if a file), sorted. A `.md`
-/// entry that is not a regular file (a FIFO, a device) is an error, not a
-/// read that would wait for ever.
-pub fn markdown_files(path: &Path) -> std::io::Result<Vec<PathBuf>> {
-    if path.is_file() {
-        return Ok(vec![path.to_path_buf()]);
-    }
-    let mut files: Vec<PathBuf> = std::fs::read_dir(path)?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "md"))
-        .collect();
-    if let Some(odd) = files.iter().find(|p| !p.is_file() && !p.is_dir()) {
-        return Err(std::io::Error::new(
-            std::io::ErrorKind::InvalidInput,
-            format!("{} is not a regular file", odd.display()),
-        ));
-    }
-    files.sort();
-    Ok(files)
 }

@@ -7,9 +7,11 @@
 pub(crate) mod assumptions;
 pub(crate) mod check;
 pub(crate) mod claim;
+mod claim_blocks;
 pub(crate) mod claim_eval;
 pub(crate) mod claims;
 pub(crate) mod counts;
+pub(crate) mod markdown_files;
 mod noise_claim;
 pub(crate) mod solve;
 pub(crate) mod stim300_noise;

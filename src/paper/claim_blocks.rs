@@ -1,0 +1,276 @@
+//! The claim blocks of a Markdown text, read as CommonMark reads them.
+//!
+//! A claim block is a fenced code block whose language (the first word of
+//! its info string) is `claim`: ```` ```claim ````, `~~~claim`,
+//! ```` ```claim title="x" ````, inside a blockquote or a list item too, so
+//! that what a Markdown viewer shows as a claim block is what is checked.
+//! The parser ([`pulldown_cmark`]) decides where a block opens and closes; a
+//! ```` ````claim ```` block is closed by four backticks only.
+//!
+//! What looks like a claim block and is not one is a *near miss*, so that
+//! its lines are never skipped in silence: a fenced block whose language is
+//! a misspelt `claim` (```` ```clam ````, ```` ```Claim ````,
+//! ```` ```claims ````), and a line outside every fenced block that starts
+//! like a claim fence the parser did not take as one (```` ``claim ````, a
+//! fence indented into an indented code block, or inside an HTML comment).
+
+use pulldown_cmark::{CodeBlockKind, Event, Parser, Tag, TagEnd};
+
+/// The one language of claim blocks. Compared exactly: one spelling, so
+/// that a search for ```` ```claim ```` finds every claim.
+const LANGUAGE: &str = "claim";
+
+/// One line of a claim block, where it is in the source.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct BlockLine {
+    /// 1-based line in the source.
+    pub line: usize,
+    /// Characters before the line's content in the source line (a
+    /// blockquote's `> `, a list item's indent), for columns.
+    pub offset: usize,
+    /// The line's content, as the parser gives it (without its newline).
+    pub text: String,
+}
+
+/// A line that looks like a claim fence but opens no claim block.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct NearMiss {
+    /// 1-based line in the source.
+    pub line: usize,
+    /// The source line, trimmed.
+    pub text: String,
+}
+
+/// What a Markdown text holds for the claim checker.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub(crate) struct ClaimBlocks {
+    /// Every line of every claim block, in source order.
+    pub lines: Vec<BlockLine>,
+    /// The near misses, in source order.
+    pub near_misses: Vec<NearMiss>,
+}
+
+/// The byte offsets at which the lines of `text` start.
+fn line_starts(text: &str) -> Vec<usize> {
+    std::iter::once(0)
+        .chain(text.match_indices('\n').map(|(i, _)| i + 1))
+        .collect()
+}
+
+/// The 1-based line holding byte `offset`.
+fn line_of(starts: &[usize], offset: usize) -> usize {
+    starts.partition_point(|&s| s <= offset)
+}
+
+/// Edit distance between two short strings.
+fn distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut previous = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let substitution = previous + usize::from(ca != *cb);
+            previous = row[j + 1];
+            row[j + 1] = substitution.min(previous + 1).min(row[j] + 1);
+        }
+    }
+    row[b.len()]
+}
+
+/// The language of an info string: its first word. A `{` or `,` ends it
+/// too (```` ```claim{.numbered} ````), as for Pandoc's attributes.
+fn language(info: &str) -> &str {
+    info.trim_start()
+        .split(|c: char| c.is_whitespace() || c == '{' || c == ',')
+        .next()
+        .unwrap_or_default()
+}
+
+/// True for a language that is a misspelt `claim` (up to two edits, any
+/// case) but not `claim` itself.
+fn misspelt(language: &str) -> bool {
+    language != LANGUAGE && distance(&language.to_lowercase(), LANGUAGE) <= 2
+}
+
+/// True for a source line that starts like a claim fence (after a
+/// blockquote's `>` or a list marker): a run of two or more backticks or
+/// tildes, then a language near `claim`. A backtick run followed by another
+/// backtick is inline code (```` ``claim`` ````), not a fence.
+fn looks_like_fence(line: &str) -> bool {
+    let unmarked = line.trim_start_matches(|c: char| {
+        c.is_whitespace() || matches!(c, '>' | '-' | '*' | '+' | '.' | ')') || c.is_ascii_digit()
+    });
+    let Some(mark) = unmarked.chars().next().filter(|c| matches!(c, '`' | '~')) else {
+        return false;
+    };
+    let info = unmarked.trim_start_matches(mark);
+    if unmarked.len() - info.len() < 2 || (mark == '`' && info.contains('`')) {
+        return false;
+    }
+    let language = language(info);
+    language == LANGUAGE || misspelt(language)
+}
+
+/// The claim blocks and near misses of a Markdown text. A leading UTF-8
+/// byte-order mark is not part of the first line (CommonMark leaves it to
+/// the reader; the parser would take it for text, and hide a fence).
+pub(crate) fn claim_blocks(text: &str) -> ClaimBlocks {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let starts = line_starts(text);
+    let mut found = ClaimBlocks::default();
+    // Lines inside a fenced block (of any language): the parser has read
+    // them, so a fence-like line there is content, not a near miss.
+    let mut fenced = vec![false; starts.len() + 1];
+    // The content of the claim block being read: each character with its
+    // source offset, so that every line finds its place in the source.
+    let mut content: Option<Vec<(usize, char)>> = None;
+    for (event, range) in Parser::new(text).into_offset_iter() {
+        match event {
+            Event::Start(Tag::CodeBlock(CodeBlockKind::Fenced(info))) => {
+                let first = line_of(&starts, range.start);
+                let last = line_of(&starts, range.end.saturating_sub(1).max(range.start));
+                fenced[first..=last].iter_mut().for_each(|f| *f = true);
+                let language = language(&info);
+                if language == LANGUAGE {
+                    content = Some(Vec::new());
+                } else if misspelt(language) {
+                    found.near_misses.push(NearMiss {
+                        line: first,
+                        text: source_line(text, &starts, first).trim().to_string(),
+                    });
+                }
+            }
+            Event::Text(piece) if content.is_some() => {
+                let chars = content.as_mut().expect("inside a claim block");
+                // The parser's text is the source slice, except where it
+                // rewrites (a tab split by an indent): then the piece's
+                // start stands for each of its characters.
+                let verbatim = text.get(range.clone()) == Some(&*piece);
+                let mut at = range.start;
+                for c in piece.chars() {
+                    chars.push((at, c));
+                    if verbatim {
+                        at += c.len_utf8();
+                    }
+                }
+            }
+            Event::End(TagEnd::CodeBlock) => {
+                if let Some(chars) = content.take() {
+                    push_lines(text, &starts, &chars, &mut found.lines);
+                }
+            }
+            _ => {}
+        }
+    }
+    for (index, line) in text.lines().enumerate() {
+        if !fenced[index + 1] && looks_like_fence(line) {
+            found.near_misses.push(NearMiss {
+                line: index + 1,
+                text: line.trim().to_string(),
+            });
+        }
+    }
+    found.near_misses.sort_by_key(|m| m.line);
+    found
+}
+
+/// Line `line` (1-based) of `text`, without its line ending.
+fn source_line<'a>(text: &'a str, starts: &[usize], line: usize) -> &'a str {
+    let start = starts[line - 1];
+    let end = starts.get(line).map_or(text.len(), |&next| next - 1);
+    text[start..end].trim_end_matches('\r')
+}
+
+/// Splits a claim block's content into its lines, each placed in the source.
+fn push_lines(text: &str, starts: &[usize], chars: &[(usize, char)], out: &mut Vec<BlockLine>) {
+    for line in chars.split_inclusive(|&(_, c)| c == '\n') {
+        let Some(&(first, _)) = line.first() else {
+            continue;
+        };
+        let number = line_of(starts, first);
+        let content: String = line
+            .iter()
+            .map(|&(_, c)| c)
+            .filter(|&c| c != '\n')
+            .collect();
+        let content = content.strip_suffix('\r').unwrap_or(&content).to_string();
+        // An empty CRLF line starts at its `\n`: the `\r` is no indent.
+        let before = text[starts[number - 1]..first].trim_end_matches('\r');
+        let offset = before.chars().count();
+        out.push(BlockLine {
+            line: number,
+            offset,
+            text: content,
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// (line, offset, text) of every claim line.
+    fn lines(text: &str) -> Vec<(usize, usize, String)> {
+        claim_blocks(text)
+            .lines
+            .into_iter()
+            .map(|l| (l.line, l.offset, l.text))
+            .collect()
+    }
+
+    #[test]
+    fn block_lines_are_placed_in_the_source() {
+        let expected = |v: &[(usize, usize, &str)]| -> Vec<(usize, usize, String)> {
+            v.iter().map(|&(l, o, t)| (l, o, t.to_string())).collect()
+        };
+        assert_eq!(
+            lines("> ```claim\n> a = b\n>   c = d\n> ```\n"),
+            expected(&[(2, 2, "a = b"), (3, 2, "  c = d")])
+        );
+        assert_eq!(
+            lines("1. ```claim\n   a\n   b\n   ```\n"),
+            expected(&[(2, 3, "a"), (3, 3, "b")])
+        );
+        assert_eq!(
+            lines("```claim\r\na\r\n\r\nb\r\n```\r\n"),
+            expected(&[(2, 0, "a"), (3, 0, ""), (4, 0, "b")])
+        );
+        assert_eq!(
+            lines("\u{feff}```claim\na\n```\n"),
+            expected(&[(2, 0, "a")])
+        );
+        assert_eq!(
+            lines("````claim\na\n```\nb\n````\n"),
+            expected(&[(2, 0, "a"), (3, 0, "```"), (4, 0, "b")])
+        );
+    }
+
+    #[test]
+    fn languages_and_near_misses() {
+        for info in [
+            "claim",
+            "claim title=\"x\"",
+            "claim {.numbered}",
+            "claim{.numbered}",
+        ] {
+            assert_eq!(lines(&format!("```{info}\na\n```\n")).len(), 1, "{info}");
+        }
+        let near = |text: &str| -> Vec<usize> {
+            claim_blocks(text)
+                .near_misses
+                .iter()
+                .map(|m| m.line)
+                .collect()
+        };
+        assert_eq!(near("```clam\na\n```\n"), [1]);
+        assert_eq!(near("```Claim\na\n```\n"), [1]);
+        assert_eq!(near("``claim\na\n``\n"), [1]);
+        assert_eq!(near("text\n\n    ```claim\n    a\n    ```\n"), [3]);
+        assert_eq!(near("<!--\n```claim\na\n```\n-->\n"), [2]);
+        // Not near misses: another language, inline code, a fence's content.
+        assert!(near("```rust\nfn main() {}\n```\n").is_empty());
+        assert!(near("``claim`` blocks\n").is_empty());
+        assert!(near("````markdown\n```clam\n```\n````\n").is_empty());
+    }
+}

@@ -206,6 +206,17 @@ fn check_says_what_it_could_not_read() {
             bad.display()
         )
     );
+    // A regular file whose read fails (as root, no permission bit refuses
+    // a read; the kernel refuses this one at offset 0).
+    #[cfg(target_os = "linux")]
+    {
+        let (code, _, err) = rotmod(&["check", "/proc/self/mem"]);
+        assert_eq!(code, 2, "{err}");
+        assert!(
+            err.starts_with("error: cannot read /proc/self/mem: "),
+            "{err}"
+        );
+    }
     let (code, _, err) = rotmod(&["check", "no/such/folder"]);
     assert_eq!(code, 2, "{err}");
     assert_eq!(

@@ -108,7 +108,7 @@ pub use paper::claim::{
 pub use paper::claim_eval::{DeriveError, MAX_INTEGRAND_DEGREE, ideal_case};
 pub use paper::claims::{Finding, PaperClaim, paper_claims, verify_paper};
 pub use paper::counts::{Counts, Tally};
-pub use paper::markdown_files::{MarkdownError, markdown_files, read_markdown};
+pub use paper::markdown_files::{MarkdownError, markdown_files, read_markdown, shown_path};
 pub use paper::stim300_noise::{
     BIAS_INSTABILITY as STIM300_BIAS_INSTABILITY, CORRELATION_TIMES as STIM300_CORRELATION_TIMES,
     SEED as STIM300_SEED, VELOCITY_RANDOM_WALK as STIM300_VELOCITY_RANDOM_WALK, stim300_noise,

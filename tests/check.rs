@@ -35,12 +35,7 @@ fn a_byte_order_mark_does_not_hide_the_first_fence() {
 
 #[test]
 fn the_language_is_the_first_word_of_the_info_string() {
-    for info in [
-        "claim title=\"x\"",
-        "claim {.numbered}",
-        "claim{.numbered}",
-        "claim   ",
-    ] {
+    for info in ["claim title=\"x\"", "claim {.numbered}", "claim   "] {
         let text = format!("```{info}\n{FALSE_CLAIM}\n```\n\n{TRUE_BLOCK}");
         let found = failures(&text);
         assert_eq!(found.len(), 1, "{info}: {found:?}");
@@ -280,4 +275,110 @@ fn check_of_the_derivations_passes_with_the_readme_counts() {
         readme.replace("\n  ", " ").contains(&quoted),
         "README.md should quote {quoted}"
     );
+}
+
+/// A true and a false claim of the paper's static attitude error.
+const T: &str = "static.dA[x] = D1x*a_x + alpha_xy*a_y + alpha_xz*a_z + D0x";
+const F: &str = "static.dA[x] = 2*D1x*a_x + alpha_xy*a_y + alpha_xz*a_z + D0x";
+
+/// (line, is a failure, is a fence failure) of each result.
+fn outcomes(text: &str) -> Vec<(usize, bool, bool)> {
+    check_text(text, "t.md")
+        .unwrap()
+        .iter()
+        .map(|r| (r.line, r.failure.is_some(), r.is_fence_failure()))
+        .collect()
+}
+
+/// A lone CR ends a line for CommonMark (§2.1), as LF and CRLF do: the
+/// fence after it opens a claim block, a comment ends at it, a file of CR
+/// line endings is read line by line (before: the false claim was skipped).
+#[test]
+fn a_lone_carriage_return_ends_a_line() {
+    let text = format!("```claim\n{T}\n```\n\n```claim\r{F}\n```\n");
+    assert_eq!(outcomes(&text), [(2, false, false), (6, true, false)]);
+    let text = format!("```claim\n{T}\n# note\r{F}\n```\n");
+    assert_eq!(outcomes(&text), [(2, false, false), (4, true, false)]);
+    let text = format!("intro\r\r```claim\r{T}\r{F}\r```\r");
+    assert_eq!(outcomes(&text), [(4, false, false), (5, true, false)]);
+}
+
+/// `claim{.x}` and `claim,x` are the whole language for CommonMark: no
+/// claim block, so a fence failure, never a skip.
+#[test]
+fn a_language_with_attributes_attached_is_a_fence_failure() {
+    for info in ["claim{.x}", "claim,x"] {
+        let text = format!("```claim\n{T}\n```\n\n```{info}\n{F}\n```\n");
+        assert_eq!(
+            outcomes(&text),
+            [(2, false, false), (5, true, true)],
+            "{info}"
+        );
+    }
+}
+
+/// Every line where `claim` follows a fence-like run but no claim block
+/// opens fails, and so does a claim block with nothing to check.
+#[test]
+fn fence_like_text_and_empty_claim_blocks_fail() {
+    for line in [
+        "```claim`",
+        "\\```claim",
+        "# ```claim",
+        "| ```claim |",
+        "text ```claim",
+        "\u{feff}```claim",
+        "\u{200b}```claim",
+    ] {
+        let text = format!("```claim\n{T}\n```\n\n{line}\n{F}\n```\n");
+        assert_eq!(
+            outcomes(&text),
+            [(2, false, false), (5, true, true)],
+            "{line:?}"
+        );
+    }
+    // A lazy line ends the blockquote and its claim block: the block is
+    // empty, the false claim a paragraph.
+    let text = format!("```claim\n{T}\n```\n\n> ```claim\n{F}\n> ```\n");
+    assert_eq!(outcomes(&text), [(2, false, false), (5, true, true)]);
+    let r = check_text(&text, "t.md").unwrap().remove(1);
+    assert_eq!(r.failure, Some(CheckFailure::EmptyBlock), "{r}");
+    let text = format!("```claim\n{T}\n```\n\n```claim\n# only a comment\n\n```\n");
+    assert_eq!(outcomes(&text), [(2, false, false), (5, true, true)]);
+}
+
+/// Near misses and empty blocks are counted apart from the claims; each
+/// file is read once however often it is named; a file named `.md` is
+/// Markdown; a newline in a name is printed escaped.
+#[test]
+fn check_counts_claims_and_fence_failures_apart_and_each_file_once() {
+    let text = format!(
+        "```claim\n{T}\n```\n\ntext\n\n    ```claim\n    {F}\n    ```\n\n~~claim\n{F}\n~~\n"
+    );
+    let dir = folder("apart", &[("a.md", &text), ("sub/.md", &text)]);
+    let a = dir.join("a.md");
+    let (code, out, err) = rotmod(&["check", a.to_str().unwrap()]);
+    assert_eq!(code, 1, "{out}{err}");
+    assert!(
+        out.ends_with("1 claim checked in 1 file, 0 failed; 2 fence failures\n"),
+        "{out}"
+    );
+    let a = a.to_str().unwrap();
+    let (code, out, err) = rotmod(&["check", a, a, dir.to_str().unwrap()]);
+    assert_eq!(code, 1, "{out}{err}");
+    assert!(
+        out.ends_with("2 claims checked in 2 files, 0 failed; 4 fence failures\n"),
+        "{out}"
+    );
+    #[cfg(unix)]
+    {
+        let named = dir.join("two\nlines.md");
+        std::fs::write(&named, format!("```claim\n{F}\n```\n")).unwrap();
+        let (code, out, err) = rotmod(&["check", named.to_str().unwrap()]);
+        assert_eq!(code, 1, "{out}{err}");
+        let out = out.replace(&format!("{}/", dir.display()), "");
+        assert!(out.starts_with("two\\nlines.md:2: FAILED: "), "{out}");
+        assert_eq!(out.lines().count(), 2, "{out}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
 }

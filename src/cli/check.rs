@@ -24,25 +24,34 @@ pub fn check(paths: Vec<PathBuf>, verbose: bool) -> Result<String, Failure> {
     let mut empty = Vec::new();
     let mut read = 0;
     let mut empty_folders = 0;
+    // Each file once, however often it is named (`a.md a.md`, a file and
+    // its folder): by canonical path.
+    let mut seen = std::collections::HashSet::new();
     for path in &paths {
         let files = rotmod::markdown_files(path).map_err(|e| Failure::Input(e.into()))?;
         if files.is_empty() {
             empty_folders += 1;
             empty.push(format!(
                 "no claims found in {}: it holds no Markdown (.md) file, sub-folders included",
-                path.display()
+                rotmod::shown_path(path)
             ));
         }
         for file in files {
+            let canonical = std::fs::canonicalize(&file).unwrap_or_else(|_| file.clone());
+            if !seen.insert(canonical) {
+                continue;
+            }
             let text = rotmod::read_markdown(&file).map_err(|e| Failure::Input(e.into()))?;
             read += 1;
-            match rotmod::check_text(&text, &file.display().to_string()) {
+            match rotmod::check_text(&text, &rotmod::shown_path(&file)) {
                 Ok(checked) => results.extend(checked),
                 Err(none) => empty.push(none.to_string()),
             }
         }
     }
-    let failed = results.iter().filter(|r| r.failure.is_some()).count();
+    let fence_failures = results.iter().filter(|r| r.is_fence_failure()).count();
+    let claims = results.len() - fence_failures;
+    let failed = results.iter().filter(|r| r.failure.is_some()).count() - fence_failures;
     let mut out = String::new();
     for r in results.iter().filter(|r| verbose || r.failure.is_some()) {
         out.push_str(&format!("{r}\n"));
@@ -52,9 +61,12 @@ pub fn check(paths: Vec<PathBuf>, verbose: bool) -> Result<String, Failure> {
     }
     out.push_str(&format!(
         "{} checked in {}, {failed} failed",
-        counted(results.len(), "claim"),
+        counted(claims, "claim"),
         counted(read, "file"),
     ));
+    if fence_failures > 0 {
+        out.push_str(&format!("; {}", counted(fence_failures, "fence failure")));
+    }
     let without_claims = empty.len() - empty_folders;
     if without_claims > 0 {
         out.push_str(&format!(
@@ -67,7 +79,7 @@ pub fn check(paths: Vec<PathBuf>, verbose: bool) -> Result<String, Failure> {
         out.push_str(&format!("; {folders} without Markdown files"));
     }
     out.push('\n');
-    if failed > 0 || !empty.is_empty() {
+    if failed > 0 || fence_failures > 0 || !empty.is_empty() {
         Err(Failure::Check(out))
     } else {
         Ok(out)

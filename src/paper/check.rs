@@ -65,6 +65,10 @@ pub enum CheckFailure {
         "this opens a block that is not a ```claim block, so its lines are not checked: a claim block opens with ``` or ~~~ and the language `claim` in lower case, indented by at most 3 spaces"
     )]
     Fence,
+    /// A claim block with no claim line (only blank lines and comments, or
+    /// nothing: a blockquote's block cut short by a line without `>`).
+    #[error("this claim block holds no claim, so it checks nothing")]
+    EmptyBlock,
     /// The claim is false.
     #[error("derived - claimed = {}", .difference.collected())]
     Differs {
@@ -95,6 +99,17 @@ fn with_causes(e: &dyn Error) -> String {
         cause = c.source();
     }
     text
+}
+
+impl Checked {
+    /// True for a failure of a fence or a block ([`CheckFailure::Fence`],
+    /// [`CheckFailure::EmptyBlock`]), not of a claim line: counted apart.
+    pub fn is_fence_failure(&self) -> bool {
+        matches!(
+            self.failure,
+            Some(CheckFailure::Fence | CheckFailure::EmptyBlock)
+        )
+    }
 }
 
 impl std::fmt::Display for Checked {
@@ -142,27 +157,41 @@ fn check_line(text: &str) -> Result<(), CheckFailure> {
 pub fn check_text(text: &str, file: &str) -> Result<Vec<Checked>, NoClaims> {
     let blocks = claim_blocks(text);
     let mut out = Vec::new();
-    for block_line in &blocks.lines {
-        let trimmed = block_line.text.trim();
-        if trimmed.is_empty() || trimmed.starts_with('#') {
-            continue;
+    // Claim blocks that hold no claim: failures once the text has a claim.
+    let mut empty_blocks = Vec::new();
+    for block in &blocks.blocks {
+        let claims_before = out.len();
+        for block_line in &block.lines {
+            let trimmed = block_line.text.trim();
+            if trimmed.is_empty() || trimmed.starts_with('#') {
+                continue;
+            }
+            let failure = check_line(trimmed).err();
+            let indent = block_line.offset
+                + block_line.text[..block_line.text.len() - block_line.text.trim_start().len()]
+                    .chars()
+                    .count();
+            let column = match &failure {
+                Some(CheckFailure::Claim(e)) => e.column().map(|c| c + indent),
+                _ => None,
+            };
+            out.push(Checked {
+                file: file.to_string(),
+                line: block_line.line,
+                column,
+                claim: trimmed.to_string(),
+                failure,
+            });
         }
-        let failure = check_line(trimmed).err();
-        let indent = block_line.offset
-            + block_line.text[..block_line.text.len() - block_line.text.trim_start().len()]
-                .chars()
-                .count();
-        let column = match &failure {
-            Some(CheckFailure::Claim(e)) => e.column().map(|c| c + indent),
-            _ => None,
-        };
-        out.push(Checked {
-            file: file.to_string(),
-            line: block_line.line,
-            column,
-            claim: trimmed.to_string(),
-            failure,
-        });
+        if out.len() == claims_before {
+            empty_blocks.push(Checked {
+                file: file.to_string(),
+                line: block.line,
+                column: None,
+                claim: block.fence.clone(),
+                failure: Some(CheckFailure::EmptyBlock),
+            });
+        }
     }
     if out.is_empty() {
         return Err(NoClaims {
@@ -178,6 +207,7 @@ pub fn check_text(text: &str, file: &str) -> Result<Vec<Checked>, NoClaims> {
         claim: m.text,
         failure: Some(CheckFailure::Fence),
     }));
+    out.extend(empty_blocks);
     out.sort_by_key(|c| c.line);
     Ok(out)
 }

@@ -1,7 +1,7 @@
 //! The claim blocks of a Markdown text, read as CommonMark reads them.
 //!
 //! A claim block is a fenced code block whose language (the first word of
-//! its info string) is `claim`: ```` ```claim ````, `~~~claim`,
+//! its info string, up to whitespace) is `claim`: ```` ```claim ````, `~~~claim`,
 //! ```` ```claim title="x" ````, inside a blockquote or a list item too, so
 //! that what a Markdown viewer shows as a claim block is what is checked.
 //! The parser ([`pulldown_cmark`]) decides where a block opens and closes; a
@@ -10,9 +10,11 @@
 //! What looks like a claim block and is not one is a *near miss*, so that
 //! its lines are never skipped in silence: a fenced block whose language is
 //! a misspelt `claim` (```` ```clam ````, ```` ```Claim ````,
-//! ```` ```claims ````), and a line outside every fenced block that starts
-//! like a claim fence the parser did not take as one (```` ``claim ````, a
-//! fence indented into an indented code block, or inside an HTML comment).
+//! ```` ```claims ````, ```` ```claim{.x} ````), and a line outside every
+//! fenced block holding what looks like a claim fence the parser did not
+//! take as one (```` ``claim ````, a fence indented into an indented code
+//! block or inside an HTML comment, ```` # ```claim ````).
+//! Line endings are CommonMark's: LF, CRLF and a lone CR.
 
 use pulldown_cmark::{CodeBlockKind, Event, Parser, Tag, TagEnd};
 
@@ -41,11 +43,22 @@ pub(crate) struct NearMiss {
     pub text: String,
 }
 
+/// One claim block: where it opens and its lines.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct ClaimBlock {
+    /// 1-based line of the opening fence.
+    pub line: usize,
+    /// The opening fence's source line, trimmed.
+    pub fence: String,
+    /// Every line of the block, in source order.
+    pub lines: Vec<BlockLine>,
+}
+
 /// What a Markdown text holds for the claim checker.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub(crate) struct ClaimBlocks {
-    /// Every line of every claim block, in source order.
-    pub lines: Vec<BlockLine>,
+    /// Every claim block, in source order.
+    pub blocks: Vec<ClaimBlock>,
     /// The near misses, in source order.
     pub near_misses: Vec<NearMiss>,
 }
@@ -78,38 +91,61 @@ fn distance(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
-/// The language of an info string: its first word. A `{` or `,` ends it
-/// too (```` ```claim{.numbered} ````), as for Pandoc's attributes.
+/// The language of an info string: its first word, up to whitespace, as
+/// CommonMark has it (```` ```claim{.x} ```` has the language `claim{.x}`).
 fn language(info: &str) -> &str {
-    info.trim_start()
-        .split(|c: char| c.is_whitespace() || c == '{' || c == ',')
-        .next()
-        .unwrap_or_default()
+    info.split_whitespace().next().unwrap_or_default()
 }
 
 /// True for a language that is a misspelt `claim` (up to two edits, any
-/// case) but not `claim` itself.
+/// case) or `claim` with more attached (`Claim`, `claim{.x}`, `claim,x`),
+/// but not `claim` itself.
 fn misspelt(language: &str) -> bool {
-    language != LANGUAGE && distance(&language.to_lowercase(), LANGUAGE) <= 2
+    language != LANGUAGE
+        && (distance(&language.to_lowercase(), LANGUAGE) <= 2
+            || language.to_lowercase().starts_with(LANGUAGE))
 }
 
-/// True for a source line that starts like a claim fence (after a
-/// blockquote's `>` or a list marker): a run of two or more backticks or
-/// tildes, then a language near `claim`. A backtick run followed by another
-/// backtick is inline code (```` ``claim`` ````), not a fence.
-fn looks_like_fence(line: &str) -> bool {
-    let unmarked = line.trim_start_matches(|c: char| {
-        c.is_whitespace() || matches!(c, '>' | '-' | '*' | '+' | '.' | ')') || c.is_ascii_digit()
-    });
-    let Some(mark) = unmarked.chars().next().filter(|c| matches!(c, '`' | '~')) else {
-        return false;
-    };
-    let info = unmarked.trim_start_matches(mark);
-    if unmarked.len() - info.len() < 2 || (mark == '`' && info.contains('`')) {
-        return false;
+/// The byte offsets in `line` where a claim fence seems to start: a run of
+/// two or more backticks or tildes, then (after spaces) a word that is
+/// `claim` or a misspelt `claim`. Anywhere in the line, so that a fence the
+/// parser took for text (```` \```claim ````, ```` # ```claim ````,
+/// ```` text ```claim ````, a zero-width space before it) is found too.
+fn fence_like_runs(line: &str) -> Vec<usize> {
+    let bytes = line.as_bytes();
+    let mut found = Vec::new();
+    let mut at = 0;
+    while at < bytes.len() {
+        let mark = bytes[at];
+        if mark != b'`' && mark != b'~' {
+            at += 1;
+            continue;
+        }
+        let start = at;
+        while at < bytes.len() && bytes[at] == mark {
+            at += 1;
+        }
+        if at - start < 2 {
+            continue;
+        }
+        let word = language(&line[at..]);
+        let word = word.split(['`', '~']).next().unwrap_or_default();
+        if word == LANGUAGE || misspelt(word) {
+            found.push(start);
+        }
     }
-    let language = language(info);
-    language == LANGUAGE || misspelt(language)
+    found
+}
+
+/// Line endings made LF: CommonMark ends a line at LF, CRLF or a lone CR
+/// (§2.1), the parser and the line counts at LF only. Columns do not move:
+/// only line-ending characters go.
+fn with_lf_endings(text: &str) -> std::borrow::Cow<'_, str> {
+    if text.contains('\r') {
+        text.replace("\r\n", "\n").replace('\r', "\n").into()
+    } else {
+        text.into()
+    }
 }
 
 /// The claim blocks and near misses of a Markdown text. A leading UTF-8
@@ -117,11 +153,16 @@ fn looks_like_fence(line: &str) -> bool {
 /// the reader; the parser would take it for text, and hide a fence).
 pub(crate) fn claim_blocks(text: &str) -> ClaimBlocks {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let text = &*with_lf_endings(text);
     let starts = line_starts(text);
     let mut found = ClaimBlocks::default();
     // Lines inside a fenced block (of any language): the parser has read
     // them, so a fence-like line there is content, not a near miss.
     let mut fenced = vec![false; starts.len() + 1];
+    // Inline code spans on one line (```` ``claim`` ````): what they show
+    // is not a fence. One over lines (```` ``claim ```` … ```` `` ````) reads
+    // as a block, and is a near miss.
+    let mut inline_code: Vec<std::ops::Range<usize>> = Vec::new();
     // The content of the claim block being read: each character with its
     // source offset, so that every line finds its place in the source.
     let mut content: Option<Vec<(usize, char)>> = None;
@@ -132,15 +173,22 @@ pub(crate) fn claim_blocks(text: &str) -> ClaimBlocks {
                 let last = line_of(&starts, range.end.saturating_sub(1).max(range.start));
                 fenced[first..=last].iter_mut().for_each(|f| *f = true);
                 let language = language(&info);
+                let fence = source_line(text, &starts, first).trim().to_string();
                 if language == LANGUAGE {
+                    found.blocks.push(ClaimBlock {
+                        line: first,
+                        fence,
+                        lines: Vec::new(),
+                    });
                     content = Some(Vec::new());
                 } else if misspelt(language) {
                     found.near_misses.push(NearMiss {
                         line: first,
-                        text: source_line(text, &starts, first).trim().to_string(),
+                        text: fence,
                     });
                 }
             }
+            Event::Code(_) if !text[range.clone()].contains('\n') => inline_code.push(range),
             Event::Text(piece) if content.is_some() => {
                 let chars = content.as_mut().expect("inside a claim block");
                 // The parser's text is the source slice, except where it
@@ -157,14 +205,22 @@ pub(crate) fn claim_blocks(text: &str) -> ClaimBlocks {
             }
             Event::End(TagEnd::CodeBlock) => {
                 if let Some(chars) = content.take() {
-                    push_lines(text, &starts, &chars, &mut found.lines);
+                    let block = found.blocks.last_mut().expect("a claim block is open");
+                    push_lines(text, &starts, &chars, &mut block.lines);
                 }
             }
             _ => {}
         }
     }
-    for (index, line) in text.lines().enumerate() {
-        if !fenced[index + 1] && looks_like_fence(line) {
+    for (index, line) in text.split('\n').enumerate() {
+        let line_start = starts[index];
+        // The spans are in source order and do not overlap.
+        let in_code = |at: usize| {
+            let at = line_start + at;
+            let after = inline_code.partition_point(|r| r.end <= at);
+            inline_code.get(after).is_some_and(|r| r.contains(&at))
+        };
+        if !fenced[index + 1] && fence_like_runs(line).into_iter().any(|at| !in_code(at)) {
             found.near_misses.push(NearMiss {
                 line: index + 1,
                 text: line.trim().to_string(),
@@ -179,7 +235,7 @@ pub(crate) fn claim_blocks(text: &str) -> ClaimBlocks {
 fn source_line<'a>(text: &'a str, starts: &[usize], line: usize) -> &'a str {
     let start = starts[line - 1];
     let end = starts.get(line).map_or(text.len(), |&next| next - 1);
-    text[start..end].trim_end_matches('\r')
+    &text[start..end]
 }
 
 /// Splits a claim block's content into its lines, each placed in the source.
@@ -194,10 +250,7 @@ fn push_lines(text: &str, starts: &[usize], chars: &[(usize, char)], out: &mut V
             .map(|&(_, c)| c)
             .filter(|&c| c != '\n')
             .collect();
-        let content = content.strip_suffix('\r').unwrap_or(&content).to_string();
-        // An empty CRLF line starts at its `\n`: the `\r` is no indent.
-        let before = text[starts[number - 1]..first].trim_end_matches('\r');
-        let offset = before.chars().count();
+        let offset = text[starts[number - 1]..first].chars().count();
         out.push(BlockLine {
             line: number,
             offset,
@@ -213,8 +266,9 @@ mod tests {
     /// (line, offset, text) of every claim line.
     fn lines(text: &str) -> Vec<(usize, usize, String)> {
         claim_blocks(text)
-            .lines
+            .blocks
             .into_iter()
+            .flat_map(|b| b.lines)
             .map(|l| (l.line, l.offset, l.text))
             .collect()
     }
@@ -236,6 +290,11 @@ mod tests {
             lines("```claim\r\na\r\n\r\nb\r\n```\r\n"),
             expected(&[(2, 0, "a"), (3, 0, ""), (4, 0, "b")])
         );
+        // A lone CR ends a line too (CommonMark §2.1).
+        assert_eq!(
+            lines("```claim\ra\r# c\rb\n```\r"),
+            expected(&[(2, 0, "a"), (3, 0, "# c"), (4, 0, "b")])
+        );
         assert_eq!(
             lines("\u{feff}```claim\na\n```\n"),
             expected(&[(2, 0, "a")])
@@ -248,12 +307,7 @@ mod tests {
 
     #[test]
     fn languages_and_near_misses() {
-        for info in [
-            "claim",
-            "claim title=\"x\"",
-            "claim {.numbered}",
-            "claim{.numbered}",
-        ] {
+        for info in ["claim", "claim title=\"x\"", "claim {.numbered}"] {
             assert_eq!(lines(&format!("```{info}\na\n```\n")).len(), 1, "{info}");
         }
         let near = |text: &str| -> Vec<usize> {
@@ -264,6 +318,22 @@ mod tests {
                 .collect()
         };
         assert_eq!(near("```clam\na\n```\n"), [1]);
+        // CommonMark's language is the first word: `{` or `,` does not end it.
+        assert_eq!(near("```claim{.x}\na\n```\n"), [1]);
+        assert_eq!(near("```claim,x\na\n```\n"), [1]);
+        // Fence-like text the parser reads as a paragraph or a heading.
+        for line in [
+            "```claim`",
+            "\\```claim",
+            "# ```claim",
+            "| ```claim |",
+            "text ```claim",
+            "\u{200b}```claim",
+            "x\n\u{feff}```claim",
+        ] {
+            let at = 1 + line.matches('\n').count();
+            assert_eq!(near(&format!("{line}\na\n")), [at], "{line:?}");
+        }
         assert_eq!(near("```Claim\na\n```\n"), [1]);
         assert_eq!(near("``claim\na\n``\n"), [1]);
         assert_eq!(near("text\n\n    ```claim\n    a\n    ```\n"), [3]);
@@ -271,6 +341,7 @@ mod tests {
         // Not near misses: another language, inline code, a fence's content.
         assert!(near("```rust\nfn main() {}\n```\n").is_empty());
         assert!(near("``claim`` blocks\n").is_empty());
+        assert!(near("a ```` ```claim ```` block\n").is_empty());
         assert!(near("````markdown\n```clam\n```\n````\n").is_empty());
     }
 }

@@ -20,13 +20,13 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, thiserror::Error)]
 pub enum MarkdownError {
     /// The path does not exist.
-    #[error("{}: no such file or folder", .path.display())]
+    #[error("{}: no such file or folder", shown_path(.path))]
     Missing {
         /// The path, as given or found.
         path: PathBuf,
     },
     /// The path is neither a regular file nor a folder.
-    #[error("{}: {kind}, not a regular file: not opened (a read could wait for ever)", .path.display())]
+    #[error("{}: {kind}, not a regular file: not opened (a read could wait for ever)", shown_path(.path))]
     NotAFile {
         /// The path, as given or found.
         path: PathBuf,
@@ -34,7 +34,7 @@ pub enum MarkdownError {
         kind: &'static str,
     },
     /// Its metadata, or a folder's entries, cannot be read.
-    #[error("cannot list {}: {reason}", .path.display())]
+    #[error("cannot list {}: {reason}", shown_path(.path))]
     List {
         /// The path that could not be listed.
         path: PathBuf,
@@ -42,7 +42,7 @@ pub enum MarkdownError {
         reason: std::io::Error,
     },
     /// A file cannot be read.
-    #[error("cannot read {}: {reason}", .path.display())]
+    #[error("cannot read {}: {reason}", shown_path(.path))]
     Read {
         /// The file.
         path: PathBuf,
@@ -50,7 +50,7 @@ pub enum MarkdownError {
         reason: std::io::Error,
     },
     /// A file is not UTF-8 text.
-    #[error("cannot read {}: line {line} is not UTF-8 text", .path.display())]
+    #[error("cannot read {}: line {line} is not UTF-8 text", shown_path(.path))]
     NotUtf8 {
         /// The file.
         path: PathBuf,
@@ -90,10 +90,37 @@ fn metadata(path: &Path) -> Result<std::fs::Metadata, MarkdownError> {
     })
 }
 
-/// True for a name ending in `.md`, in any case.
+/// True for a name ending in `.md`, in any case: a file named `.md` too,
+/// which has no extension for [`Path::extension`].
 fn is_markdown(path: &Path) -> bool {
-    path.extension()
-        .is_some_and(|x| x.eq_ignore_ascii_case("md"))
+    path.file_name().is_some_and(|name| {
+        let name = name.as_encoded_bytes();
+        name.len() >= 3 && name[name.len() - 3..].eq_ignore_ascii_case(b".md")
+    })
+}
+
+/// A path as printed in a report or a message: its control characters
+/// escaped as Rust escapes them (`\n`, `\t`, `\u{1b}`), so that a file name
+/// with a newline cannot split a report line or forge one.
+///
+/// ```
+/// use rotmod::shown_path;
+/// assert_eq!(shown_path("a\nb.md".as_ref()), "a\\nb.md");
+/// assert_eq!(shown_path("dérivé.md".as_ref()), "dérivé.md");
+/// ```
+pub fn shown_path(path: &Path) -> String {
+    path.display()
+        .to_string()
+        .chars()
+        .flat_map(|c| {
+            let escaped: Vec<char> = if c.is_control() {
+                c.escape_debug().collect()
+            } else {
+                vec![c]
+            };
+            escaped
+        })
+        .collect()
 }
 
 /// The Markdown files under `path` (itself if a file, whatever its name),

@@ -116,7 +116,7 @@ pub use numeric::simulate::{SAMPLE_RATE, Sample, Series, SeriesRequest, Simulati
 pub use numeric::stats::chi_square::{chi_square_quantile, normal_cdf, sd_ratio_interval};
 
 // Layer 4: the paper.
-pub use paper::check::{CheckFailure, Checked, NoClaims, check_text, markdown_files};
+pub use paper::check::{CheckFailure, Checked, NoClaims, check_text};
 pub use paper::claim::assumptions::Assumptions;
 pub use paper::claim::error::ClaimError;
 pub use paper::claim::eval::{DeriveError, MAX_INTEGRAND_DEGREE, ideal_case};
@@ -126,6 +126,7 @@ pub use paper::claim::{
 pub use paper::claims::{Finding, PaperClaim, paper_claims, verify_paper};
 pub use paper::counts::{Counts, Tally};
 pub use paper::solve::Unsolvable;
+pub use paper::markdown_files::{MarkdownError, markdown_files, read_markdown, shown_path};
 pub use paper::stim300_noise::{
     BIAS_INSTABILITY as STIM300_BIAS_INSTABILITY, CORRELATION_TIMES as STIM300_CORRELATION_TIMES,
     SEED as STIM300_SEED, VELOCITY_RANDOM_WALK as STIM300_VELOCITY_RANDOM_WALK, stim300_noise,

@@ -46,6 +46,7 @@ fn rounded_floats_rounds_decimal_fields_only() {
     );
 }
 
+mod check;
 mod cli;
 mod derivation;
 mod expr;

@@ -6,8 +6,10 @@
 
 pub(crate) mod check;
 pub(crate) mod claim;
+mod claim_blocks;
 pub(crate) mod claims;
 pub(crate) mod counts;
+pub(crate) mod markdown_files;
 pub(crate) mod solve;
 pub(crate) mod stim300_noise;
 pub(crate) mod table2;

@@ -72,6 +72,10 @@ pub use numeric::dd::DoubleDouble;
 pub use numeric::evaluate::{
     ClosedForms, Compiled, PHASE_EXACT_FROM, Real, SERIES_ORDER, Stable, eval_direct,
 };
+pub use numeric::gyro_quadrature::{
+    AttitudeErrors, GyroRunError, integrate_gyro, integrate_gyro_schedule,
+};
+pub use numeric::gyro_rate::{GyroErrors, GyroMount, RateSegment, vee};
 pub use numeric::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
 };
@@ -83,6 +87,7 @@ pub use numeric::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
 };
 pub use numeric::quadrature::{NODES, Number, Parameters, gauss_legendre, integrate};
+pub use numeric::rate_plan::RatePlan;
 pub use numeric::schedule_eval::{
     BoundSchedule, ErrorVectors, Errors, PlatformForms, ScheduleForms,
 };
@@ -98,6 +103,7 @@ pub use numeric::simulate::{
     resolved_with_measured_angle, sd_ratio_interval, simulate,
 };
 pub use numeric::sources::{NUMERIC_SOURCES, block_error_numeric, source_error};
+pub use numeric::strapdown::{StrapdownSteps, rodrigues, rotation_vector, simulate_strapdown};
 
 // Layer 4: the paper.
 pub use paper::check::{CheckFailure, Checked, NoClaims, check_text, markdown_files};

@@ -2,7 +2,8 @@
 //! arithmetic, and the numeric proof (quadrature, cross-check, simulation).
 //!
 //! The numeric proof (`quadrature`, `simulate`, and for rotation schedules
-//! `schedule_orientation`, `schedule_quadrature`, `schedule_simulate`) is
+//! `schedule_orientation`, `schedule_quadrature`, `schedule_simulate`, and
+//! for the gyros `gyro_rate`, `rate_plan`, `gyro_quadrature`, `strapdown`) is
 //! independent of the symbolic engine: its own matrices of numbers, no
 //! `Expr` or `Signal`.
 //! Builds on [`algebra`](crate::algebra) and [`model`](crate::model).
@@ -10,6 +11,8 @@
 pub(crate) mod crosscheck;
 pub(crate) mod dd;
 pub(crate) mod evaluate;
+pub(crate) mod gyro_quadrature;
+pub(crate) mod gyro_rate;
 pub(crate) mod maximum;
 pub(crate) mod noise_covariance;
 pub(crate) mod noise_gain;
@@ -18,6 +21,7 @@ pub(crate) mod noise_propagation;
 pub(crate) mod noise_segment;
 pub(crate) mod orientation;
 pub(crate) mod quadrature;
+pub(crate) mod rate_plan;
 pub(crate) mod schedule_eval;
 pub(crate) mod schedule_orientation;
 pub(crate) mod schedule_quadrature;
@@ -26,3 +30,4 @@ pub(crate) mod shape_forms;
 pub(crate) mod simulate;
 pub(crate) mod small_rational;
 pub(crate) mod sources;
+pub(crate) mod strapdown;

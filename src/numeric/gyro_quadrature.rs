@@ -1,0 +1,231 @@
+//! ψ(T), ΔV(T), ΔS(T) with the gyro errors, by Gauss–Legendre quadrature
+//! in the working type (`f64` or double-double), independent of the
+//! symbolic engine (issue 18's first-order model).
+//!
+//! Mount "block": dψ/dt = C(t)ᵀ·Δω_O(t), ψ(0) = 0, and
+//! dΔV/dt = C(t)ᵀ(K1 + K2)C(t)·A_P + C(t)ᵀK0 + ψ × A_P, dΔS/dt = ΔV (no
+//! angle sensor, so Δφ must be 0). Mount "platform": dψ/dt = G0, the
+//! accelerometers resolved through C̃ with Δφ as today, plus ψ × A_P.
+//!
+//! The nested integrals reduce to single ones by Cauchy's formula:
+//! with ψ̇ the rate of ψ, ∫₀ᵀψ dt = ∫₀ᵀ(T − u)·ψ̇(u) du and
+//! ∫₀ᵀ(T − t)ψ(t) dt = ∫₀ᵀ(T − u)²/2·ψ̇(u) du, so
+//! ΔV(T) = ΔV_acc(T) + (∫(T − u)ψ̇) × A_P and
+//! ΔS(T) = ΔS_acc(T) + (∫(T − u)²/2·ψ̇) × A_P, the accelerometer parts
+//! ΔV_acc, ΔS_acc from [`integrate`] or [`integrate_schedule`].
+//!
+//! On cycle k (start kT_c, C = C₀(τ)·Pₖ) ψ̇ = Pₖᵀ·C₀(τ)ᵀ·Δω_O(τ), so the
+//! quadrature runs once over cycle 0 for m_j = ∫τʲ·C₀ᵀΔω_O (j = 0, 1, 2)
+//! and once over the last, partial cycle; with L = T − kT_c the cycle adds
+//! Pₖᵀm₀ to ψ, Pₖᵀ(L·m₀ − m₁) and Pₖᵀ(L²m₀ − 2L·m₁ + m₂)/2 to the two
+//! levers. A dwell is constant (exact moments); a turn gets [`NODES`]
+//! nodes per piece of at most 360°, as the accelerometers' quadrature.
+//!
+//! ```
+//! use rotmod::{AngleTreatment, GyroErrors, GyroMount, Model, Parameters, integrate_gyro};
+//! let mut p = Parameters::<f64>::zero(0.0); // static
+//! p.acceleration = [0.0, 9.81, 0.0];
+//! let mut g = GyroErrors::<f64>::zero();
+//! g.bias[0] = 1e-6;
+//! let e = integrate_gyro(&p, &g, GyroMount::Block, Model::Complete, AngleTreatment::Exact, 100.0).unwrap();
+//! assert!((e.attitude[0] - 1e-4).abs() < 1e-18); // ψ = G0·T
+//! assert!((e.velocity[2] - 1e-6 * 5000.0 * 9.81).abs() < 1e-15); // (G0 T²/2) × A_P
+//! ```
+
+use nalgebra::Vector3;
+
+use crate::model::frames::{AngleTreatment, Model};
+use crate::model::schedule::Schedule;
+use crate::numeric::gyro_rate::{GyroErrors, GyroMount};
+use crate::numeric::quadrature::{NODES, Number, Parameters, gauss_legendre, integrate};
+use crate::numeric::rate_plan::RatePlan;
+use crate::numeric::schedule_orientation::ScheduleRunError;
+use crate::numeric::schedule_quadrature::integrate_schedule;
+
+/// ψ(T), ΔV(T), ΔS(T).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AttitudeErrors<R> {
+    /// ψ, rad, instrument frame.
+    pub attitude: [R; 3],
+    /// ΔV, m/s.
+    pub velocity: [R; 3],
+    /// ΔS, m.
+    pub position: [R; 3],
+}
+
+/// A gyro run that cannot be made.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum GyroRunError {
+    /// Δφ ≠ 0 with the gyros on the block.
+    #[error(
+        "platform.angle_error = {value}: must be 0 with [gyroscopes] mount = \"block\"; a strapdown block has no angle sensor, its attitude comes from the gyros"
+    )]
+    AngleError {
+        /// The angle error given, rad.
+        value: f64,
+    },
+    /// A bad schedule or duration.
+    #[error(transparent)]
+    Schedule(#[from] ScheduleRunError),
+}
+
+/// ψ(T), ∫(T − u)ψ̇ du and ∫(T − u)²/2·ψ̇ du.
+type Levers<R> = (Vector3<R>, Vector3<R>, Vector3<R>);
+
+/// m₀, m₁, m₂ of C₀ᵀΔω_O over [0, upto] of cycle 0.
+fn moments<R: Number>(plan: &RatePlan<R>, gyro: &GyroErrors<R>, upto: R) -> Levers<R> {
+    let rule = gauss_legendre::<R>(NODES);
+    let (half, third) = (R::from_f64(0.5), R::one() / R::from_f64(3.0));
+    let (mut m0, mut m1, mut m2) = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
+    for segment in plan.segments() {
+        if segment.start >= upto {
+            break;
+        }
+        let left = upto - segment.start;
+        let run = if left < segment.length {
+            left
+        } else {
+            segment.length
+        };
+        match segment.axis {
+            None => {
+                // ω_rel = 0: the rate of ψ is C_sᵀ·G0 throughout.
+                let value = segment.initial.transpose() * Vector3::from(gyro.bias);
+                let (a, b) = (segment.start, segment.start + run);
+                m0 += value * run;
+                m1 += value * ((b * b - a * a) * half);
+                m2 += value * ((b * b * b - a * a * a) * third);
+            }
+            Some(_) => {
+                let turned = (segment.radians.abs() * (run / segment.length)).to_f64();
+                let pieces = (turned / std::f64::consts::TAU).ceil().max(1.0) as usize;
+                let piece = run / R::from_f64(pieces as f64);
+                for j in 0..pieces {
+                    let from = R::from_f64(j as f64) * piece;
+                    for &(x, w) in &rule {
+                        let local = from + (x + R::one()) * half * piece;
+                        let weight = w * half * piece;
+                        let rate = gyro.rate_error(&segment.relative_rate(local));
+                        let value = segment.orientation(local).transpose() * rate;
+                        let tau = segment.start + local;
+                        m0 += value * weight;
+                        m1 += value * (weight * tau);
+                        m2 += value * (weight * tau * tau);
+                    }
+                }
+            }
+        }
+    }
+    (m0, m1, m2)
+}
+
+/// ψ(T) and its two levers for gyros on the block, cycle by cycle.
+fn block_levers<R: Number>(plan: &RatePlan<R>, gyro: &GyroErrors<R>, duration: R) -> Levers<R> {
+    let (whole, rest) = plan.split(duration);
+    let half = R::from_f64(0.5);
+    let two = R::from_f64(2.0);
+    let (mut psi, mut first, mut second) = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
+    let mut add = |m: &Levers<R>, k: u64| {
+        let p = plan.cycle_start(k).transpose();
+        let lever = duration - R::from_f64(k as f64) * plan.cycle();
+        psi += p * m.0;
+        first += p * (m.0 * lever - m.1);
+        second += p * ((m.0 * (lever * lever) - m.1 * (two * lever) + m.2) * half);
+    };
+    if whole > 0 {
+        let full = moments(plan, gyro, plan.cycle());
+        for k in 0..whole {
+            add(&full, k);
+        }
+    }
+    if rest > R::zero() {
+        add(&moments(plan, gyro, rest), whole);
+    }
+    (psi, first, second)
+}
+
+/// ψ = G0·T and its levers G0·T²/2, G0·T³/6 for gyros fixed in P.
+fn platform_levers<R: Number>(gyro: &GyroErrors<R>, duration: R) -> Levers<R> {
+    let g0 = Vector3::from(gyro.bias);
+    let t = duration;
+    (
+        g0 * t,
+        g0 * (t * t / R::from_f64(2.0)),
+        g0 * (t * t * t / R::from_f64(6.0)),
+    )
+}
+
+/// Adds ψ × A_P's levers to the accelerometers' ΔV, ΔS.
+fn assemble<R: Number>(
+    accel: &Parameters<R>,
+    (velocity, position): ([R; 3], [R; 3]),
+    (psi, first, second): Levers<R>,
+) -> AttitudeErrors<R> {
+    let a = Vector3::from(accel.acceleration);
+    let v = Vector3::from(velocity) + first.cross(&a);
+    let s = Vector3::from(position) + second.cross(&a);
+    AttitudeErrors {
+        attitude: [psi[0], psi[1], psi[2]],
+        velocity: [v[0], v[1], v[2]],
+        position: [s[0], s[1], s[2]],
+    }
+}
+
+fn check<R: Number>(
+    accel: &Parameters<R>,
+    mount: GyroMount,
+    duration: R,
+) -> Result<(), GyroRunError> {
+    let total = duration.to_f64();
+    if !(total.is_finite() && total >= 0.0) {
+        return Err(ScheduleRunError::Duration { value: total }.into());
+    }
+    let dphi = accel.angle_error.to_f64();
+    if mount == GyroMount::Block && dphi != 0.0 {
+        return Err(GyroRunError::AngleError { value: dphi });
+    }
+    Ok(())
+}
+
+/// ψ(T), ΔV(T), ΔS(T) under continuous rotation about y at `accel.rate`
+/// (0: static), T = `duration` s. `model` and `angle` apply to the
+/// accelerometers of the platform mount (with Δφ = 0, as the block mount
+/// requires, both models are the same). An error for Δφ ≠ 0 with the
+/// block mount, and for a negative or non-finite duration.
+pub fn integrate_gyro<R: Number>(
+    accel: &Parameters<R>,
+    gyro: &GyroErrors<R>,
+    mount: GyroMount,
+    model: Model,
+    angle: AngleTreatment,
+    duration: R,
+) -> Result<AttitudeErrors<R>, GyroRunError> {
+    check(accel, mount, duration)?;
+    let levers = match mount {
+        GyroMount::Block => {
+            block_levers(&RatePlan::continuous(accel.rate, duration), gyro, duration)
+        }
+        GyroMount::Platform => platform_levers(gyro, duration),
+    };
+    let acc = integrate(accel, model, angle, duration);
+    Ok(assemble(accel, acc, levers))
+}
+
+/// [`integrate_gyro`] for a rotation schedule (`accel.rate` unused).
+pub fn integrate_gyro_schedule<R: Number>(
+    accel: &Parameters<R>,
+    gyro: &GyroErrors<R>,
+    schedule: &Schedule,
+    mount: GyroMount,
+    model: Model,
+    angle: AngleTreatment,
+    duration: R,
+) -> Result<AttitudeErrors<R>, GyroRunError> {
+    check(accel, mount, duration)?;
+    let levers = match mount {
+        GyroMount::Block => block_levers(&RatePlan::schedule(schedule)?, gyro, duration),
+        GyroMount::Platform => platform_levers(gyro, duration),
+    };
+    let acc = integrate_schedule(accel, schedule, model, angle, duration)?;
+    Ok(assemble(accel, acc, levers))
+}

@@ -1,0 +1,116 @@
+//! The per-cycle residual of each gyro parameter, per shipped scheme, by
+//! the double-double quadrature (gyros on the block, A_P of the schemes).
+//! The table is printed (`cargo test --test main gyro_schemes --
+//! --nocapture`); the facts derived by hand in derivations/11-gyro-notes.md
+//! are asserted.
+
+use rotmod::Real as _;
+use rotmod::{
+    AngleTreatment, AttitudeErrors, DoubleDouble as D, GyroErrors, GyroMount, Model, Parameters,
+    Platform, integrate_gyro, integrate_gyro_schedule, shipped_scheme,
+};
+
+const SCHEMES: [&str; 6] = [
+    "static",
+    "continuous",
+    "reversing",
+    "indexing-4",
+    "four-stage-180",
+    "dual-axis-16",
+];
+
+/// The 12 parameters: name and a unit error with only it set.
+fn parameters() -> Vec<(String, GyroErrors<D>)> {
+    let mut out = Vec::new();
+    for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+        let mut g = GyroErrors::<D>::zero();
+        g.bias[i] = D::from(1.0);
+        out.push((format!("G0{axis}"), g));
+    }
+    for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+        let mut g = GyroErrors::<D>::zero();
+        g.scale[i] = D::from(1.0);
+        out.push((format!("G1{axis}"), g));
+    }
+    for (i, j, name) in [
+        (0, 1, "xy"),
+        (0, 2, "xz"),
+        (1, 0, "yx"),
+        (1, 2, "yz"),
+        (2, 0, "zx"),
+        (2, 1, "zy"),
+    ] {
+        let mut g = GyroErrors::<D>::zero();
+        g.nonorthogonality[i][j] = D::from(1.0);
+        out.push((format!("gamma_{name}"), g));
+    }
+    out
+}
+
+/// ψ, ΔV, ΔS after one cycle (static: after 1 s) for a unit error.
+fn per_cycle(scheme: &str, g: &GyroErrors<D>) -> (f64, AttitudeErrors<D>) {
+    let mut p = Parameters::<D>::zero(0.0);
+    p.acceleration = [0.05, 9.81, -0.03].map(D::from);
+    let (model, angle) = (Model::Complete, AngleTreatment::Exact);
+    match shipped_scheme(scheme).expect("shipped").platform {
+        Platform::Continuous(w) => {
+            p.rate = D::from(w);
+            let t = if w == 0.0 {
+                D::from(1.0)
+            } else {
+                D::tau() / D::from(w)
+            };
+            let e = integrate_gyro(&p, g, GyroMount::Block, model, angle, t).unwrap();
+            (t.to_f64(), e)
+        }
+        Platform::Schedule(s) => {
+            let t = D::from(s.cycle());
+            let e = integrate_gyro_schedule(&p, g, &s, GyroMount::Block, model, angle, t).unwrap();
+            (t.to_f64(), e)
+        }
+    }
+}
+
+/// Below this a residual is a rounding of the cancelling cycle: the
+/// largest terms are ~|A_P|·T_c² ~ 1e6 per unit error, double-double's
+/// rounding 1e-32 of it.
+const ZERO: f64 = 1e-20;
+
+fn show(v: [D; 3]) -> String {
+    let f = |x: D| {
+        let x = x.to_f64();
+        if x.abs() < ZERO {
+            "0".to_string()
+        } else {
+            format!("{x:.6e}")
+        }
+    };
+    format!("({}, {}, {})", f(v[0]), f(v[1]), f(v[2]))
+}
+
+#[test]
+fn gyro_residuals_per_cycle_of_each_scheme() {
+    let mut zero_psi = Vec::new();
+    for scheme in SCHEMES {
+        for (name, g) in parameters() {
+            let (t, e) = per_cycle(scheme, &g);
+            eprintln!(
+                "{scheme:15} T_c={t:8.4} {name:9} psi={} dV={}",
+                show(e.attitude),
+                show(e.velocity)
+            );
+            if e.attitude.iter().all(|x| x.to_f64().abs() < ZERO) {
+                zero_psi.push(format!("{scheme}:{name}"));
+            }
+        }
+    }
+    let has = |s: &str| zero_psi.iter().any(|x| x == s);
+    // Continuous rotation about y returns a horizontal bias over a period
+    // but not G0y nor the scale error of y (notes, sections 1 and 2).
+    assert!(has("continuous:G0x") && has("continuous:G0z"));
+    assert!(!has("continuous:G0y") && !has("continuous:G1y"));
+    // Reversing and the four-stage scheme undo the turn: G1y's ψ returns.
+    assert!(has("reversing:G1y") && has("four-stage-180:G1y"));
+    // A static block keeps every bias (ψ = G0·t).
+    assert!(!has("static:G0x") && !has("static:G0y") && !has("static:G0z"));
+}

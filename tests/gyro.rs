@@ -294,6 +294,22 @@ fn reversing_returns_the_rotation_axis_scale_error_but_leaves_its_mean_tilt() {
         }
     }
     assert!(e.velocity[2].to_f64().abs() > 5e-4, "the residual is there");
+    // e_y × A_P = (a_z, 0, −a_x): with A_P vertical the tilt about y moves
+    // no velocity, the one condition under which reversing cancels G1y in
+    // ΔV and ΔS too.
+    let mut vertical = accelerometers(0.0);
+    vertical.acceleration = [d(0.0), d(9.81), d(0.0)];
+    let e = integrate_gyro_schedule(
+        &vertical,
+        &g,
+        &s,
+        GyroMount::Block,
+        Model::Complete,
+        AngleTreatment::Exact,
+        d(n * 20.0),
+    )
+    .unwrap();
+    assert_close(&e, zero3(), [1.0; 3], "vertical A_P");
 }
 
 #[test]

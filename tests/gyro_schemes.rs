@@ -1,7 +1,8 @@
 //! The per-cycle residual of each gyro parameter, per shipped scheme, by
 //! the double-double quadrature (gyros on the block, A_P of the schemes).
-//! The table is printed (`cargo test --test main gyro_schemes --
-//! --nocapture`); the facts derived by hand in derivations/11-gyro-notes.md
+//! The table is a snapshot (`snapshots/gyro_residuals_per_cycle.snap`,
+//! per unit error, floats to 7 significant digits, |x| < 1e-20 shown as
+//! 0); the facts derived by hand in derivations/notes/11-gyro-notes.md
 //! are asserted.
 
 use rotmod::Real as _;
@@ -47,7 +48,8 @@ fn parameters() -> Vec<(String, GyroErrors<D>)> {
     out
 }
 
-/// ψ, ΔV, ΔS after one cycle (static: after 1 s) for a unit error.
+/// ψ, ΔV, ΔS after one cycle for a unit error (static.toml is a one-stage
+/// dwell schedule of 360 s; continuous: one period 2π/ω).
 fn per_cycle(scheme: &str, g: &GyroErrors<D>) -> (f64, AttitudeErrors<D>) {
     let mut p = Parameters::<D>::zero(0.0);
     p.acceleration = [0.05, 9.81, -0.03].map(D::from);
@@ -91,11 +93,15 @@ fn show(v: [D; 3]) -> String {
 #[test]
 fn gyro_residuals_per_cycle_of_each_scheme() {
     let mut zero_psi = Vec::new();
+    let mut table = String::from(
+        "gyros on the block, A_P = (0.05, 9.81, -0.03) m/s^2, one cycle (static: 360 s), per unit error\n\
+         scheme          T_c (s)  parameter psi(T_c) (rad) dV(T_c) (m/s)\n",
+    );
     for scheme in SCHEMES {
         for (name, g) in parameters() {
             let (t, e) = per_cycle(scheme, &g);
-            eprintln!(
-                "{scheme:15} T_c={t:8.4} {name:9} psi={} dV={}",
+            table += &format!(
+                "{scheme:15} {t:8.4} {name:9} psi={} dV={}\n",
                 show(e.attitude),
                 show(e.velocity)
             );
@@ -104,6 +110,7 @@ fn gyro_residuals_per_cycle_of_each_scheme() {
             }
         }
     }
+    snapshot!("gyro_residuals_per_cycle", table);
     let has = |s: &str| zero_psi.iter().any(|x| x == s);
     // Continuous rotation about y returns a horizontal bias over a period
     // but not G0y nor the scale error of y (notes, sections 1 and 2).

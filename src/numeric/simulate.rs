@@ -36,6 +36,7 @@ pub(crate) mod noise;
 pub(crate) mod parallel;
 pub(crate) mod sampling;
 pub(crate) mod schedule;
+pub(crate) mod strapdown;
 
 use nalgebra::{Matrix3, Vector3};
 

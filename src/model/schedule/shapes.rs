@@ -17,8 +17,8 @@ use nalgebra::{Matrix3, Vector3};
 use num_traits::{One, Zero};
 
 use crate::algebra::expr::Expr;
-use crate::algebra::trig::Func;
 use crate::algebra::symbol::{Angle, Axis, Source, Var};
+use crate::algebra::trig::Func;
 use crate::model::frames::{AngleTreatment, Model, resolved_acceleration_error};
 use crate::model::propagation::{ErrorState, ErrorStateSystem, integrate_signals};
 use crate::model::signal::Signal;

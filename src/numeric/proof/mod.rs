@@ -4,10 +4,13 @@
 //! `Expr` or `Signal`.
 
 pub(crate) mod crosscheck;
+pub(crate) mod gyro_quadrature;
+pub(crate) mod gyro_rate;
 pub(crate) mod integrand;
 pub(crate) mod orientation;
 pub(crate) mod parameters;
 pub(crate) mod quadrature;
+pub(crate) mod rate_plan;
 pub(crate) mod schedule_orientation;
 pub(crate) mod schedule_quadrature;
 pub(crate) mod sources;

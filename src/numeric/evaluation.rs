@@ -111,7 +111,7 @@ pub enum Warning {
         phase: f64,
     },
     /// The noise covariance is less accurate than
-    /// [`NOISE_ACCURACY`](crate::numeric::noise::covariance::NOISE_ACCURACY)
+    /// [`NOISE_ACCURACY`](crate::numeric::noise::error::NOISE_ACCURACY)
     /// ([`NoiseCovariance::warning`]).
     NoiseAccuracy(String),
 }

@@ -133,7 +133,8 @@ pub use output::render::{
     latex_vector, matrices_json, quantities_latex, quantities_text, text as derivation_text,
 };
 pub use output::reproduce::{
-    CROSSCHECK_PERIODS, FIG3_POINTS, ReproduceError, SCHEMES_MODEL, Summary, check_numeric,
+    ARTIFACTS, CROSSCHECK_PERIODS, FIG3_POINTS, MAX_CLOSED_EVALUATIONS, MAX_SIMULATED_SAMPLES,
+    ReproduceError, SCHEMES_MODEL, Summary, Work as ReproduceWork, check_numeric, is_artifact,
     reproduce, schemes_comparison,
 };
 pub use output::schedule_report::{growth_law, schedule_json, schedule_latex, schedule_text};
@@ -144,7 +145,8 @@ pub use output::schemes::{
     residual_table, shipped_schemes,
 };
 pub use output::sympy::{
-    DATA_PREFIX, DATA_SUFFIX, data as sympy_data, data_text, script_with_data, sympy_script,
+    DATA_PREFIX, DATA_SUFFIX, EXPORTED_SCHEDULE_CHECKS, data as sympy_data, data_text,
+    exported_examples, exported_schedules, script_with_data, sympy_script,
 };
 pub use output::table::{Align, Cell, Table};
 pub use output::table2_noise::{

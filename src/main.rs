@@ -20,7 +20,11 @@ use rotmod::{Periods, Scenario, Variant};
 /// into `out` as it went.
 fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
     match cli.command {
-        Command::Reproduce { scenario, out } => {
+        Command::Reproduce {
+            scenario,
+            out,
+            force,
+        } => {
             let (scenario, file) = match &scenario {
                 Some(path) => (
                     Scenario::load(path).map_err(|e| Failure::Input(e.into()))?,
@@ -34,6 +38,13 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
             if scenario.schedule.is_some() {
                 return Err(Failure::Input(anyhow::anyhow!(
                     "{file}: [[platform.stage]]: reproduce re-derives the paper, whose platform turns continuously (`platform.rate`); for a schedule use `rotmod schemes --scenario` and `rotmod eval`"
+                )));
+            }
+            let work = rotmod::ReproduceWork::of(&scenario);
+            if let (Some(over), false) = (work.over_limit(), force) {
+                return Err(Failure::Input(anyhow::anyhow!(
+                    "{file}: run.duration = {} s: reproduce: {over}; pass --force to run it anyway, or shorten run.duration (`rotmod eval` gives the errors at any T at once)",
+                    scenario.duration
                 )));
             }
             let started = std::time::Instant::now();

@@ -224,6 +224,22 @@ fn a_write_failure_exits_3_and_the_codes_are_documented() {
     let (code, _, err) = rotmod(&["reproduce", "--out", "/dev/null/out"]);
     assert_eq!(code, 3, "{err}");
     assert!(err.contains("/dev/null/out: cannot write"), "{err}");
+    // --out a file: refused before any work, saying what was being done.
+    let file = "Cargo.toml";
+    let (code, _, err) = rotmod(&["reproduce", "--out", file]);
+    assert_eq!(code, 3, "{err}");
+    assert_eq!(
+        err,
+        "error: Cargo.toml: cannot write: making the output folder: it is a file, not a folder (name a new or empty folder)\n"
+    );
+    // A folder with files of one's own is not replaced.
+    let (code, _, err) = rotmod(&["reproduce", "--out", "scenarios"]);
+    assert_eq!(code, 3, "{err}");
+    assert!(
+        err.starts_with("error: scenarios: cannot write: replacing the output folder: it holds "),
+        "{err}"
+    );
+    assert!(std::path::Path::new("scenarios/paper-stim300.toml").is_file());
     let (_, help, _) = rotmod(&["--help"]);
     for line in ["  2  bad input", "  3  the output could not be written"] {
         assert!(help.contains(line), "{help}");
@@ -701,4 +717,54 @@ fn a_phase_past_1e21_rad_is_warned_of() {
             "{duration}: {err}"
         );
     }
+}
+
+/// `reproduce` simulates the whole run for Fig. 3: a long T is refused at
+/// once, naming the flag that lifts the limit (it was 301 s at 1e6 s, and
+/// killed at 1e9 s), while the paper's run is well within it.
+#[test]
+fn reproduce_refuses_a_run_too_long_to_simulate() {
+    let paper = include_str!("../scenarios/tactical-grade.toml");
+    let dir = std::env::temp_dir().join(format!("rotmod-long-run-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for duration in ["1.0e6", "1.0e9"] {
+        let scenario = dir.join(format!("long-{duration}.toml"));
+        std::fs::write(
+            &scenario,
+            paper.replace("duration = 3600.0", &format!("duration = {duration}")),
+        )
+        .unwrap();
+        let started = std::time::Instant::now();
+        let (code, _, err) = rotmod(&[
+            "reproduce",
+            "--scenario",
+            scenario.to_str().unwrap(),
+            "--out",
+            dir.join("out").to_str().unwrap(),
+        ]);
+        assert_eq!(code, 2, "{err}");
+        // A refusal, not the work: well under a second in a debug build.
+        assert!(started.elapsed().as_secs_f64() < 10.0, "{err}");
+        assert!(
+            err.contains(&format!(
+                "run.duration = {} s: reproduce: ",
+                duration.parse::<f64>().unwrap()
+            )),
+            "{err}"
+        );
+        assert!(
+            err.contains("samples to simulate for Fig. 3 (limit 1.1e9)"),
+            "{err}"
+        );
+        assert!(err.contains("pass --force to run it anyway"), "{err}");
+        assert!(!dir.join("out").exists());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    let paper = rotmod::ReproduceWork::of(&rotmod::Scenario::paper_experiment());
+    assert_eq!(paper.over_limit(), None);
+    // The limits are 100 times the paper's run, to 2 %.
+    let ratio = rotmod::MAX_SIMULATED_SAMPLES / paper.simulated_samples;
+    assert!((ratio / 100.0 - 1.0).abs() < 0.02, "{ratio}");
+    let ratio = rotmod::MAX_CLOSED_EVALUATIONS / paper.closed_evaluations;
+    assert!((ratio / 100.0 - 1.0).abs() < 0.02, "{ratio}");
 }

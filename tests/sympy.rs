@@ -18,10 +18,61 @@ fn sympy_available() -> bool {
         .args(["-c", "import sympy"])
         .output()
         .is_ok_and(|o| o.status.success());
+    // CI must run the script: there a missing sympy is a failure.
+    assert!(
+        ok || std::env::var_os("CI").is_none_or(|v| v != "true"),
+        "CI=true: python3 with sympy is not importable (pip install sympy)"
+    );
     if !ok {
         eprintln!("skipped: python3 with sympy is not importable (pip install sympy)");
     }
     ok
+}
+
+/// The number that follows `before` in `text`.
+fn number_after(text: &str, before: &str) -> usize {
+    let at = text
+        .find(before)
+        .unwrap_or_else(|| panic!("README.md: no `{before}` in {text}"));
+    let digits: String = text[at + before.len()..]
+        .chars()
+        .take_while(char::is_ascii_digit)
+        .collect();
+    digits
+        .parse()
+        .unwrap_or_else(|_| panic!("README.md: no number after `{before}`"))
+}
+
+/// What the README says of the script: (shipped schemes with a schedule,
+/// examples, checks, checks of the schemes).
+fn readme_script_counts() -> [usize; 4] {
+    let readme = include_str!("../README.md");
+    let line = (readme.lines())
+        .find(|l| l.starts_with("- `rotmod export --format sympy"))
+        .expect("the README's line on export --format sympy");
+    [
+        number_after(line, "for each of the "),
+        number_after(line, " shipped schemes with a schedule and the "),
+        number_after(line, "compared ("),
+        number_after(line, " checks, "),
+    ]
+}
+
+#[test]
+fn the_readme_quotes_the_scripts_scheme_counts() {
+    let [shipped, examples, _, scheme_checks] = readme_script_counts();
+    let fix = "update the README's line on `rotmod export --format sympy`";
+    assert_eq!(
+        shipped,
+        rotmod::exported_schedules() - rotmod::exported_examples(),
+        "{fix}"
+    );
+    assert_eq!(examples, rotmod::exported_examples(), "{fix}");
+    assert_eq!(
+        scheme_checks,
+        rotmod::exported_schedules() * rotmod::EXPORTED_SCHEDULE_CHECKS,
+        "{fix}"
+    );
 }
 
 fn exported(name: &str) -> (PathBuf, String) {
@@ -119,6 +170,13 @@ fn exported_script_catches_planted_errors() {
     assert_eq!(code, 1);
     assert!(failed >= 3, "{failures:#?}");
     assert!(passed > 1000, "only {passed} checks passed");
+    // A planted error fails a check; it does not add or remove one.
+    let checks = readme_script_counts()[2];
+    assert_eq!(
+        passed + failed,
+        checks,
+        "the README says the script makes {checks} checks: update its line on `rotmod export --format sympy`"
+    );
     // Everything else agrees: rotmod and SymPy differ only where planted.
     let planted = |l: &String| {
         l.contains("M[yy]")

@@ -101,9 +101,15 @@ pub enum Command {
         /// Scenario file (default: the embedded paper experiment).
         #[arg(long)]
         scenario: Option<PathBuf>,
-        /// Output folder.
+        /// Output folder: replaced as a whole when the run succeeds, so it
+        /// must be new, empty, or an earlier run's.
         #[arg(long, default_value = "out")]
         out: PathBuf,
+        /// Run even when Fig. 3's work (the simulation over the whole run,
+        /// the envelope of every period) is over its limit, 100 times the
+        /// paper's 90-minute run.
+        #[arg(long)]
+        force: bool,
     },
     /// What each rotation scheme cancels: for every error parameter alone,
     /// the exact residual per cycle of each shipped scheme; then the errors

@@ -49,6 +49,13 @@ pub fn schemes(
         scenario.name,
         model.name()
     );
+    if matches!(format, TableFormat::Latex) {
+        // The tables are booktabs tabulars: say so where a reader pastes them.
+        out.insert_str(
+            out.len() - 1,
+            "% The tables need \\usepackage{booktabs} (\\toprule, \\midrule, \\bottomrule) in the preamble.\n",
+        );
+    }
     let mut rows = Vec::new();
     for scheme in rotmod::shipped_schemes() {
         let errors = cycle_errors(&scheme.platform)

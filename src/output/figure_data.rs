@@ -259,6 +259,29 @@ fn kept_samples(s: &Scenario) -> usize {
     }
 }
 
+/// The work of [`fig3`] for `scenario`, counted before it starts:
+/// (simulated samples, closed-form evaluations). Both grow with the run's
+/// length: the simulation steps at [`SAMPLE_RATE`] over the whole run,
+/// and the envelope of mode 2 evaluates every period at
+/// `CLOSED_SAMPLES_PER_PERIOD` times.
+pub fn fig3_work(scenario: &Scenario, points: usize) -> (f64, f64) {
+    let modes = [scenario.with_rate(0.0), scenario.clone()];
+    let simulated = (modes.iter())
+        .map(|s| (s.duration * SAMPLE_RATE).ceil() + 1.0)
+        .sum();
+    // Per mode: velocity and position, x and z.
+    let closed = (modes.iter())
+        .map(|s| {
+            let per_curve = match many_periods(s) {
+                Some(p) => s.duration / (p / CLOSED_SAMPLES_PER_PERIOD) + 800.0 + 2.0,
+                None => points as f64 + 1.0,
+            };
+            4.0 * per_curve
+        })
+        .sum();
+    (simulated, closed)
+}
+
 /// The data of Fig. 3 for `scenario` (mode 2) and the same at rate 0
 /// (mode 1): `points` closed-form samples per curve drawn point by point.
 pub fn fig3(scenario: &Scenario, points: usize) -> Fig3 {

@@ -52,20 +52,20 @@ fn overfull(log: &str) -> Vec<String> {
         .collect()
 }
 
-/// Runs `program` (pdflatex) on report.tex in `out` until its references
+/// Runs `program` (pdflatex) on report.tex in `dir` until its references
 /// settle: the PDF, `None` when `program` is not on PATH (a notice, not an
 /// error: report.tex is complete), or an error when it fails. report.aux
-/// is removed, and report.log unless it records an overfull box.
+/// is removed, and report.log unless it records an overfull box. Files
+/// are named in messages by their place in `shown`, the folder `dir`
+/// becomes.
 pub(crate) fn compile_pdf(
-    out: &Path,
+    dir: &Path,
+    shown: &Path,
     program: &str,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Option<Pdf>, ReproduceError> {
-    let (tex, aux, log_path) = (
-        out.join("report.tex"),
-        out.join("report.aux"),
-        out.join("report.log"),
-    );
+    let (aux, log_file) = (dir.join("report.aux"), dir.join("report.log"));
+    let (tex, log_path) = (shown.join("report.tex"), shown.join("report.log"));
     let failed = |reason: String| ReproduceError::Pdf {
         tex: tex.display().to_string(),
         reason,
@@ -87,7 +87,7 @@ pub(crate) fn compile_pdf(
             ])
             .env("SOURCE_DATE_EPOCH", &epoch)
             .env("FORCE_SOURCE_DATE", "1")
-            .current_dir(out)
+            .current_dir(dir)
             .stdin(Stdio::null())
             .stdout(Stdio::null())
             .stderr(Stdio::null())
@@ -103,7 +103,7 @@ pub(crate) fn compile_pdf(
             Err(e) => return Err(failed(format!("cannot run {program}: {e}"))),
             Ok(status) => status,
         };
-        log = std::fs::read(&log_path)
+        log = std::fs::read(&log_file)
             .map(|b| String::from_utf8_lossy(&b).into_owned())
             .unwrap_or_default();
         if !status.success() {
@@ -122,7 +122,7 @@ pub(crate) fn compile_pdf(
     let _ = std::fs::remove_file(&aux);
     let boxes = overfull(&log);
     if boxes.is_empty() {
-        let _ = std::fs::remove_file(&log_path);
+        let _ = std::fs::remove_file(&log_file);
     } else {
         for b in &boxes {
             progress(&format!(
@@ -131,7 +131,7 @@ pub(crate) fn compile_pdf(
             ));
         }
     }
-    let path = out.join("report.pdf");
+    let path = shown.join("report.pdf");
     progress(&format!("wrote {}", path.display()));
     Ok(Some(Pdf {
         path,
@@ -173,7 +173,7 @@ mod tests {
         let out = std::env::temp_dir().join(format!("rotmod-no-pdflatex-{}", std::process::id()));
         std::fs::create_dir_all(&out).unwrap();
         let mut lines = Vec::new();
-        let pdf = compile_pdf(&out, "rotmod-no-such-pdflatex", &mut |l| {
+        let pdf = compile_pdf(&out, &out, "rotmod-no-such-pdflatex", &mut |l| {
             lines.push(l.to_string())
         });
         assert!(matches!(pdf, Ok(None)));
@@ -199,7 +199,7 @@ mod tests {
             "\\documentclass{article}\\begin{document}\\undefinedcommand\\end{document}\n",
         )
         .unwrap();
-        let err = compile_pdf(&out, "pdflatex", &mut |_| {})
+        let err = compile_pdf(&out, &out, "pdflatex", &mut |_| {})
             .err()
             .expect("an error");
         let text = err.to_string();

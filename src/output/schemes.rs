@@ -245,23 +245,18 @@ pub fn comparison_table(
             ("dS_y at T, m", Align::Right),
         ],
     );
-    let g = |x: f64| {
-        if x.is_nan() {
-            "-".to_string()
-        } else {
-            format!("{x:.4e}")
-        }
-    };
+    // Five significant digits, as `1.4267e2` in text, 1.4267×10² in LaTeX.
+    let g = |x: f64| Cell::scientific(x, 4);
     for (name, f) in rows {
         t.push(vec![
             name.clone().into(),
             format!("{}", f.angle_error).into(),
-            g(f.velocity_at_end).into(),
-            g(f.velocity_max).into(),
-            g(f.position_at_end).into(),
-            g(f.position_max).into(),
-            g(f.vertical_velocity).into(),
-            g(f.vertical_position).into(),
+            g(f.velocity_at_end),
+            g(f.velocity_max),
+            g(f.position_at_end),
+            g(f.position_max),
+            g(f.vertical_velocity),
+            g(f.vertical_position),
         ]);
     }
     t

@@ -132,12 +132,21 @@ pub fn data() -> Value {
 /// and of ΔS(T_c).
 pub const EXPORTED_SCHEDULE_CHECKS: usize = 1 + 2 * 12;
 
-/// How many shipped schemes the script re-checks per cycle: those with a
-/// schedule.
+/// How many schemes the script re-checks per cycle: the shipped schemes
+/// with a schedule, and the examples ([`exported_examples`]).
 pub fn exported_schedules() -> usize {
     shipped_schemes()
         .iter()
         .chain(&example_schemes())
+        .filter(|s| matches!(s.platform, Platform::Schedule(_)))
+        .count()
+}
+
+/// How many of [`exported_schedules`] are examples
+/// (`scenarios/examples/`), not shipped schemes.
+pub fn exported_examples() -> usize {
+    example_schemes()
+        .iter()
         .filter(|s| matches!(s.platform, Platform::Schedule(_)))
         .count()
 }

@@ -36,6 +36,15 @@ pub enum Cell {
         /// The LaTeX form, without dollars.
         latex: String,
     },
+    /// A number: `plain` (as `1.4267e2`) in text and Markdown, `$latex$`
+    /// (as `1.4267\times10^{2}`) in LaTeX, where an `e` is not read as an
+    /// exponent.
+    Number {
+        /// The plain-text form.
+        plain: String,
+        /// The LaTeX form, without dollars.
+        latex: String,
+    },
 }
 
 impl Cell {
@@ -47,10 +56,27 @@ impl Cell {
         }
     }
 
+    /// `x` in scientific notation with `decimals` digits after the point:
+    /// `1.4267e2` in text, $1.4267\times10^{2}$ in LaTeX (no `\times10^{0}`).
+    /// A NaN is `-`, as a value not computed; an infinity `inf`.
+    pub fn scientific(x: f64, decimals: usize) -> Cell {
+        if x.is_nan() {
+            return Cell::from("-");
+        }
+        let plain = format!("{x:.decimals$e}");
+        let latex = match plain.split_once('e') {
+            _ if !x.is_finite() => format!("{}\\infty", if x < 0.0 { "-" } else { "" }),
+            Some((mantissa, "0")) => mantissa.to_string(),
+            Some((mantissa, exponent)) => format!("{mantissa}\\times10^{{{exponent}}}"),
+            None => plain.clone(),
+        };
+        Cell::Number { plain, latex }
+    }
+
     fn text(&self) -> &str {
         match self {
             Cell::Text(t) => t,
-            Cell::Math { plain, .. } => plain,
+            Cell::Math { plain, .. } | Cell::Number { plain, .. } => plain,
         }
     }
 
@@ -58,13 +84,14 @@ impl Cell {
         match self {
             Cell::Text(t) => t.clone(),
             Cell::Math { latex, .. } => format!("${latex}$"),
+            Cell::Number { plain, .. } => plain.clone(),
         }
     }
 
     fn latex(&self) -> String {
         match self {
             Cell::Text(t) => escape(t),
-            Cell::Math { latex, .. } => format!("${latex}$"),
+            Cell::Math { latex, .. } | Cell::Number { latex, .. } => format!("${latex}$"),
         }
     }
 }

@@ -189,6 +189,81 @@ fn detail_tex(f: &Finding) -> String {
     parts.join("; ")
 }
 
+/// A claim's entry label as the paper prints it: `K1^P'[xx] (A)` is
+/// $(K_1^{P'})_{xx}$ (A), `C~[zx]` $\tilde C_{zx}$, `dV_P[x]`
+/// $(\Delta V_P)_x$, `d2/dT2 dS` $\frac{d^2}{dT^2}\Delta S$. Words (a
+/// `Table 1, ` before it, an `(ideal)` or a name after) stay text; a label
+/// of another shape is text, escaped.
+pub(crate) fn entry_tex(label: &str) -> String {
+    let (prefix, rest) = match label.strip_prefix("Table 1, ") {
+        Some(rest) => ("Table 1, ", rest),
+        None => ("", label),
+    };
+    let (derivative, rest) = if let Some(r) = rest.strip_prefix("d/dT ") {
+        ("\\frac{d}{dT}", r)
+    } else if let Some(r) = rest.strip_prefix("d2/dT2 ") {
+        ("\\frac{d^2}{dT^2}", r)
+    } else {
+        ("", rest)
+    };
+    let end = rest.find([' ', '[']).unwrap_or(rest.len());
+    let (symbol, mut rest) = rest.split_at(end);
+    let Some(symbol) = symbol_tex(symbol) else {
+        return escape(label);
+    };
+    // `K0^P (ideal)[x] (A)`: the words may come before the index.
+    let mut words = String::new();
+    if let Some(r) = rest.strip_prefix(" (ideal)") {
+        words.push_str(" (ideal)");
+        rest = r;
+    }
+    let index = match rest.strip_prefix('[').and_then(|r| r.split_once(']')) {
+        Some((ix, r)) if !ix.is_empty() && ix.chars().all(|c| "xyz".contains(c)) => {
+            rest = r;
+            Some(ix)
+        }
+        _ => None,
+    };
+    words.push_str(rest);
+    let math = match (index, symbol.contains(['_', '^'])) {
+        (None, _) => symbol,
+        (Some(ix), true) => format!("\\left({symbol}\\right)_{{{ix}}}"),
+        (Some(ix), false) => format!("{symbol}_{{{ix}}}"),
+    };
+    format!("{prefix}${derivative}{math}${}", escape(&words))
+}
+
+/// `K1^P'` as $K_1^{P'}$, `C~` $\tilde C$, `dA_P` $\Delta A_P$; `None`
+/// for a name of another shape.
+fn symbol_tex(name: &str) -> Option<String> {
+    let (delta, rest) = match name.strip_prefix('d') {
+        Some(r) => ("\\Delta ", r),
+        None => ("", name),
+    };
+    let mut chars = rest.chars().peekable();
+    let letter = chars.next().filter(char::is_ascii_uppercase)?;
+    let mut out = format!("{delta}{letter}");
+    if chars.next_if_eq(&'~').is_some() {
+        out = format!("\\tilde{{{letter}}}");
+    }
+    if let Some(d) = chars.next_if(char::is_ascii_digit) {
+        out.push_str(&format!("_{{{d}}}"));
+    }
+    let tail: String = chars.collect();
+    match tail.as_str() {
+        "" => {}
+        "^P" => out.push_str("^{P}"),
+        "^P'" => out.push_str("^{P'}"),
+        t => {
+            let sub = t
+                .strip_prefix('_')
+                .filter(|s| s.len() == 1 && s.chars().all(|c| c.is_ascii_uppercase()))?;
+            out.push_str(&format!("_{{{sub}}}"));
+        }
+    }
+    Some(out)
+}
+
 /// The verdicts that are not a plain `agrees` (they differ, are unsolved
 /// or illegible, or needed solving), as a LaTeX table.
 pub(crate) fn verdicts_tex(findings: &[Finding]) -> String {
@@ -203,7 +278,7 @@ pub(crate) fn verdicts_tex(findings: &[Finding]) -> String {
             out,
             "({}) & {} & {} & {{\\footnotesize\\raggedright {}\\par}} \\\\",
             f.claim.equation,
-            escape(&f.claim.entry),
+            entry_tex(&f.claim.entry),
             f.verdict.word(),
             detail_tex(f)
         );
@@ -215,7 +290,7 @@ pub(crate) fn verdicts_tex(findings: &[Finding]) -> String {
 /// The schemes comparison of the report: what it shows, and the figure
 /// (the table is `schemes.tex`).
 pub(crate) struct SchemesSection<'a> {
-    /// A sentence on what the table and figure show.
+    /// A sentence on what the table and figure show, LaTeX.
     pub text: &'a str,
     /// The figure of error growth per scheme.
     pub growth: &'a SchemeGrowth,
@@ -243,7 +318,9 @@ pub(crate) fn report_tex(
         "\\documentclass[a4paper,10pt]{{article}}\n\
          % No creation date and no random ID in the PDF: two runs, same bytes.\n\
          \\ifdefined\\pdfinfoomitdate\\pdfinfoomitdate=1\\fi\n\\ifdefined\\pdftrailerid\\pdftrailerid{{}}\\fi\n\
-         \\usepackage[margin=2cm]{{geometry}}\n\\usepackage{{amsmath,booktabs,graphicx,longtable}}\n\\allowdisplaybreaks\n\
+         \\usepackage[margin=2cm]{{geometry}}\n\
+         % An inline fraction is taller than a line: keep 3pt between it and the next.\n\
+         \\setlength{{\\lineskiplimit}}{{2pt}}\\setlength{{\\lineskip}}{{3pt}}\n\\usepackage{{amsmath,booktabs,graphicx,longtable}}\n\\allowdisplaybreaks\n\
          \\usepackage{{pgfplots}}\n\\pgfplotsset{{compat=1.16}}\n{}{}\
          \\title{{Auto-compensation of accelerometer errors: the paper re-derived by rotmod}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n\
          \\noindent {}\n\n\\section*{{Table 1}}\n{}\n\n\\section*{{Table 2}}\n{{\\small {}}}\n\n{}\
@@ -255,7 +332,7 @@ pub(crate) fn report_tex(
         fit("table2.tex"),
         noise,
         fig3_tex(fig),
-        escape(schemes.text),
+        schemes.text,
         fit("schemes.tex"),
         growth_tex(schemes.growth)
     )
@@ -272,7 +349,7 @@ mod tests {
         assert!(!tex.contains("\\texttt"), "{tex}");
         let row = tex
             .lines()
-            .find(|l| l.starts_with("(21) & K1\\textasciicircum{}P'[xx] (A)"))
+            .find(|l| l.starts_with("(21) & $\\left(K_{1}^{P'}\\right)_{xx}$ (A) &"))
             .expect("the row of (21) A");
         assert!(row.contains("& differs &"), "{row}");
         assert!(row.contains("solved $\\kappa_{A} = \\frac{1}{4}$"), "{row}");
@@ -285,5 +362,32 @@ mod tests {
         // Agreeing entries without unknowns are left out; filled-in ones stay.
         assert!(!tex.contains("Table 1"));
         assert!(tex.contains("filled in from the derivation: $\\mathord{?}\\mathrm{T}_{y} = T$"));
+        // No entry is left as a raw name (`C~[xx]`, `dV_P[x]`).
+        for line in tex.lines().filter(|l| l.starts_with('(')) {
+            let entry = line.split(" & ").nth(1).unwrap();
+            assert!(entry.starts_with('$'), "{line}");
+            assert!(
+                !entry.contains("textasciicircum") && !entry.contains("textasciitilde"),
+                "{line}"
+            );
+        }
+    }
+
+    #[test]
+    fn entry_labels_are_typeset_as_the_paper_prints_them() {
+        for (label, tex) in [
+            ("K1^P'[xx] (A)", "$\\left(K_{1}^{P'}\\right)_{xx}$ (A)"),
+            ("C~[zx]", "$\\tilde{C}_{zx}$"),
+            ("C[xx]", "$C_{xx}$"),
+            ("dV_P[x]", "$\\left(\\Delta V_{P}\\right)_{x}$"),
+            ("dA_B", "$\\Delta A_{B}$"),
+            ("K0^P (ideal)[y]", "$\\left(K_{0}^{P}\\right)_{y}$ (ideal)"),
+            ("d2/dT2 dS[z]", "$\\frac{d^2}{dT^2}\\Delta S_{z}$"),
+            ("Table 1, dV[x]", "Table 1, $\\Delta V_{x}$"),
+            // Another shape is text, never a broken formula.
+            ("x_y^z", "x\\_y\\textasciicircum{}z"),
+        ] {
+            assert_eq!(entry_tex(label), tex, "{label}");
+        }
     }
 }

@@ -275,7 +275,30 @@ fn reproduce_shipped(name: &str) {
         s.name, s.angle_error, s.rate
     );
     let dir = temp_dir(&format!("reproduce-{name}"));
+    // An earlier run of the paper's scenario left files this one does not
+    // write (its noise tables, a panel E of Fig. 3, a PDF): none may stay.
+    std::fs::create_dir_all(&dir).unwrap();
+    for stale in [
+        "table2-noise.tex",
+        "fig3-e-noise.dat",
+        "report.pdf",
+        "report.log",
+    ] {
+        std::fs::write(dir.join(stale), "stale").unwrap();
+    }
     let summary = reproduce(&s, &dir, &mut |_| {}).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let mut present: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| file_name(&e.unwrap().path()))
+        .collect();
+    present.sort();
+    let mut listed: Vec<String> = summary.written.iter().map(|p| file_name(p)).collect();
+    listed.extend(summary.pdf.as_ref().map(|_| "report.pdf".to_string()));
+    listed.sort();
+    assert_eq!(
+        present, listed,
+        "{name}: the folder holds what the run wrote"
+    );
     if has_pdflatex() {
         assert!(summary.pdf.is_some(), "{name}: no PDF");
         assert!(
@@ -432,4 +455,78 @@ fn the_report_compares_the_shipped_schemes() {
     let data = read("schemes-growth.dat");
     let rows_of_data = data.lines().filter(|l| !l.starts_with('#')).count();
     assert_eq!(rows_of_data, 1 + rotmod::GROWTH_POINTS, "header and points");
+}
+
+/// The README's table of what `reproduce` writes is the list of names
+/// `reproduce` may replace, and pdflatex's by-products.
+#[test]
+fn the_files_reproduce_may_replace_are_the_readmes() {
+    let mut readme = readme_files();
+    readme.extend(["report.log", "report.aux", "report.out"].map(String::from));
+    readme.sort();
+    let mut artifacts: Vec<String> = rotmod::ARTIFACTS.iter().map(|s| s.to_string()).collect();
+    artifacts.sort();
+    assert_eq!(readme, artifacts);
+    assert!(rotmod::is_artifact("fig3-b-sim.dat"));
+    assert!(!rotmod::is_artifact("notes.txt"));
+    assert!(!rotmod::is_artifact("fig3-.txt"));
+}
+
+/// The file names `wrote PATH` lines of a run's stderr name, and that
+/// line's folder.
+fn reported(stderr: &str) -> Vec<String> {
+    let mut names: Vec<String> = (stderr.lines())
+        .filter_map(|l| l.strip_prefix("wrote "))
+        .map(|p| file_name(Path::new(p)))
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn two_concurrent_runs_leave_one_complete_folder() {
+    let dir = temp_dir("reproduce-concurrent");
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("out");
+    let scenario = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/tactical-grade.toml");
+    let start = || {
+        Command::new(env!("CARGO_BIN_EXE_rotmod"))
+            .args(["reproduce", "--scenario", scenario, "--out"])
+            .arg(&out)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    let runs = [start(), start()];
+    let mut lists = Vec::new();
+    for run in runs {
+        let o = run.wait_with_output().unwrap();
+        let (stdout, stderr) = (
+            String::from_utf8_lossy(&o.stdout),
+            String::from_utf8_lossy(&o.stderr),
+        );
+        assert_eq!(o.status.code(), Some(0), "{stderr}");
+        if has_pdflatex() {
+            assert!(stdout.contains("/out/report.pdf"), "{stdout}");
+        }
+        lists.push(reported(&stderr));
+    }
+    // The folder is one run's, whole: what each said it wrote is there,
+    // and nothing else (no log, no aux, no half of the other run).
+    let mut present: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| file_name(&e.unwrap().path()))
+        .collect();
+    present.sort();
+    for list in &lists {
+        assert_eq!(&present, list);
+    }
+    // No fresh or moved-aside folder is left beside it.
+    let beside: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| file_name(&e.unwrap().path()))
+        .collect();
+    assert_eq!(beside, ["out"]);
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -10,11 +10,17 @@
 //! that reaches 1 % on σ (issue 12: the ratio printed).
 //! `cargo bench --bench numeric -- monte-carlo` runs the speed-up alone,
 //! `-- closed-form` the noise covariances' timing and the ratio alone,
-//! `-- noise` the noise covariances' timing alone, `-- eval` the `rotmod eval` line alone.
+//! `-- noise` the noise covariances' timing alone, `-- eval` the `rotmod eval` line alone,
+//! `-- reproduce` the paper's `reproduce` twice (issue 20: ≤ 8 s wall on 2
+//! cores with the PDF, the same bytes from both runs), its time by step.
 
 use std::time::Instant;
 
 fn main() {
+    if std::env::args().any(|a| a == "reproduce") {
+        reproduce_twice();
+        return;
+    }
     if std::env::args().any(|a| a == "monte-carlo") {
         monte_carlo_speedup();
         return;
@@ -430,4 +436,100 @@ fn closed_form_against_monte_carlo() {
         per_run,
         monte_carlo / closed
     );
+}
+
+/// This process's CPU time (user + system) so far, s, and that of the
+/// children it waited for (pdflatex), from /proc (Linux; 0 elsewhere).
+fn cpu_seconds() -> (f64, f64) {
+    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    // The fields after the command's `(name)`; utime is the 14th field.
+    let fields: Vec<f64> = stat
+        .rsplit_once(')')
+        .map(|(_, rest)| {
+            rest.split_whitespace()
+                .filter_map(|f| f.parse().ok())
+                .collect()
+        })
+        .unwrap_or_default();
+    // Clock ticks: 100 a second on Linux.
+    let tick = |i: usize| fields.get(i).copied().unwrap_or(0.0) / 100.0;
+    // Fields 14-17 (utime, stime, cutime, cstime) are 11-14 after the name and state.
+    (tick(11) + tick(12), tick(13) + tick(14))
+}
+
+/// The paper's `reproduce`, twice, into fresh folders: wall and CPU time,
+/// the time to each step (from its progress lines), the load average, and
+/// whether both runs wrote the same bytes.
+fn reproduce_twice() {
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    println!("reproduce: load average before: {}", load.trim());
+    let mut outputs = Vec::new();
+    for run in 1..=2 {
+        let out = std::env::temp_dir().join(format!(
+            "rotmod-bench-reproduce-{}-{run}",
+            std::process::id()
+        ));
+        let _ = std::fs::remove_dir_all(&out);
+        let start = Instant::now();
+        let cpu = cpu_seconds();
+        let mut steps: Vec<(f64, String)> = Vec::new();
+        let summary = rotmod::reproduce(&rotmod::Scenario::paper_experiment(), &out, &mut |line| {
+            steps.push((start.elapsed().as_secs_f64(), line.to_string()));
+        })
+        .expect("the paper reproduces");
+        let wall = start.elapsed().as_secs_f64();
+        let end = cpu_seconds();
+        assert!(
+            summary.pdf.is_some(),
+            "the benchmark needs pdflatex on PATH"
+        );
+        println!(
+            "reproduce run {run}: {wall:.1} s wall; CPU {:.1} s in rotmod, {:.1} s in pdflatex",
+            end.0 - cpu.0,
+            end.1 - cpu.1
+        );
+        // The steps: the time since the last one, at the file that ends it.
+        let mut last = 0.0;
+        for (at, line) in &steps {
+            let name = line.rsplit('/').next().unwrap_or(line);
+            if [
+                "table2-noise.tex",
+                "verdicts.tex",
+                "fig3.svg",
+                "schemes.tex",
+                "report.tex",
+                "report.pdf",
+            ]
+            .iter()
+            .any(|n| name == *n)
+            {
+                println!("  {:>6.2} s to {name}", at - last);
+                last = *at;
+            }
+        }
+        outputs.push(out);
+    }
+    let names = |dir: &std::path::Path| {
+        let mut n: Vec<_> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        n.sort();
+        n
+    };
+    let (a, b) = (&outputs[0], &outputs[1]);
+    let same = names(a) == names(b)
+        && names(a)
+            .iter()
+            .all(|n| std::fs::read(a.join(n)).unwrap() == std::fs::read(b.join(n)).unwrap());
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    println!(
+        "reproduce: the two runs wrote {} bytes; load average after: {}",
+        if same { "the same" } else { "DIFFERENT" },
+        load.trim()
+    );
+    for out in outputs {
+        let _ = std::fs::remove_dir_all(out);
+    }
+    assert!(same, "two runs of reproduce wrote different bytes");
 }

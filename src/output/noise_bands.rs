@@ -11,9 +11,19 @@ use crate::numeric::noise_covariance::{NoiseError, noise_covariance};
 use crate::output::curve::{Curve, Role};
 use crate::output::figure_data::Fig3;
 
-/// At most this many times per band: σ(t) is smooth, and each costs a
-/// covariance (under a millisecond).
-pub const BAND_POINTS: usize = 200;
+/// About this many times per band (and the last) around a curve over the
+/// whole run: σ(t) and the curve are smooth there, so a band drawn
+/// straight between them is within 0.02 % of its panel's range of the
+/// exact edge in the paper's Fig. 3 (a test holds every band, at every
+/// midpoint, to 0.2 %: 0.08 mm of a 4 cm axis);
+/// and pgfplots' fills cost in proportion to them (at 200 a band, a
+/// quarter of the report's compile time).
+pub const BAND_POINTS: usize = 50;
+
+/// Times per band around an envelope, which rises steeply at first, and
+/// in a detail panel (the last periods, drawn in full), whose edges follow
+/// the oscillation: 50 would be 0.7 % of the range off, 200 are 0.15 %.
+pub const DETAIL_BAND_POINTS: usize = 200;
 
 /// One point of a band: the time, the curve's lower and upper value there
 /// (the same for a curve drawn point by point), and σ.
@@ -70,7 +80,14 @@ pub fn add_noise_bands(
                 _ => continue,
             };
             let n = lower.points.len().min(upper.points.len());
-            let every = n.div_ceil(BAND_POINTS).max(1);
+            // A detail panel is a window that starts after 0; an envelope
+            // has a lower curve of its own.
+            let most = if panel.window.0 > 0.0 || !std::ptr::eq(lower, upper) {
+                DETAIL_BAND_POINTS
+            } else {
+                BAND_POINTS
+            };
+            let every = n.div_ceil(most).max(1);
             let mut indices: Vec<usize> = (0..n).step_by(every).collect();
             if n > 0 && indices.last() != Some(&(n - 1)) {
                 indices.push(n - 1);
@@ -98,4 +115,57 @@ pub fn add_noise_bands(
     }
     fig.noise = words.to_string();
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::output::figure_data::fig3;
+    use crate::paper::stim300_noise::stim300_noise;
+
+    #[test]
+    fn a_band_drawn_straight_between_its_points_is_within_0_2_percent_of_its_panel() {
+        let scenario = Scenario::paper_experiment();
+        let noise = stim300_noise(3600.0);
+        let mut fig = fig3(&scenario, 6000);
+        add_noise_bands(&mut fig, &scenario, &noise, "").unwrap();
+        let platforms = [scenario.with_rate(0.0).platform(), scenario.platform()];
+        let mut worsts = Vec::new();
+        for panel in &fig.panels {
+            let mut worst = 0.0f64;
+            let position = panel.unit == "km";
+            let scale = if position { 1e-3 } else { 1.0 };
+            for band in &panel.noise {
+                let index = if band.axis == 'x' { 0 } else { 2 };
+                let upper = (panel.closed.iter())
+                    .find(|c| c.axis == band.axis && matches!(c.role, Role::Upper | Role::Value))
+                    .unwrap();
+                let edge = |p: &BandPoint| p.upper + 3.0 * p.sigma;
+                let (top, bottom) = band.points.iter().fold((f64::MIN, f64::MAX), |(t, b), p| {
+                    (t.max(edge(p)), b.min(p.lower - 3.0 * p.sigma))
+                });
+                for w in band.points.windows(2) {
+                    // The curve's own point nearest the middle, and σ there.
+                    let middle = (w[0].time + w[1].time) / 2.0;
+                    let &(time, value) = (upper.points.iter())
+                        .min_by(|a, b| (a.0 - middle).abs().total_cmp(&(b.0 - middle).abs()))
+                        .unwrap();
+                    let (dv, ds) =
+                        noise_covariance(&platforms[panel.mode - 1], &noise, time * 60.0)
+                            .unwrap()
+                            .sigma();
+                    let sigma = if position { ds } else { dv }[index] * scale;
+                    let f = (time - w[0].time) / (w[1].time - w[0].time);
+                    let chord = edge(&w[0]) + f * (edge(&w[1]) - edge(&w[0]));
+                    worst = worst.max((chord - (value + 3.0 * sigma)).abs() / (top - bottom));
+                }
+            }
+            worsts.push((panel.title.clone(), worst));
+        }
+        assert!(
+            // 0.2 % of a 4 cm axis is 0.08 mm: not to be seen.
+            worsts.iter().all(|(_, w)| *w <= 2e-3),
+            "the worst of each panel, of its range: {worsts:#?}"
+        );
+    }
 }

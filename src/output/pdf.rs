@@ -11,6 +11,13 @@ use crate::output::reproduce::ReproduceError;
 /// second; a reference that still moves after the fourth never will.
 const PDFLATEX_RUNS: usize = 4;
 
+/// The first run, with the figures left out (`report.tex` skips them when
+/// this macro is defined): the only reference to settle is the verdicts'
+/// longtable, whose widths do not depend on the figures, and the figures
+/// are most of a run's time. The runs after it are whole, and give the
+/// bytes two whole runs give.
+const WITHOUT_FIGURES: &str = "\\def\\rotmodnofigures{}\\input{report.tex}";
+
 /// An overfull box up to this much (pt) is invisible; over it, text runs
 /// into the margin or off the page.
 const OVERFULL_PT: f64 = 1.0;
@@ -77,13 +84,18 @@ pub(crate) fn compile_pdf(
     // a SOURCE_DATE_EPOCH of the caller's is kept.
     let epoch = std::env::var_os("SOURCE_DATE_EPOCH").unwrap_or_else(|| "0".into());
     let mut log = String::new();
-    for run in 1..=PDFLATEX_RUNS {
+    for run in 0..=PDFLATEX_RUNS {
+        let input = if run == 0 {
+            WITHOUT_FIGURES
+        } else {
+            "report.tex"
+        };
         let status = Command::new(program)
             .args([
                 "-interaction=nonstopmode",
                 "-halt-on-error",
                 "-no-shell-escape",
-                "report.tex",
+                input,
             ])
             .env("SOURCE_DATE_EPOCH", &epoch)
             .env("FORCE_SOURCE_DATE", "1")
@@ -110,7 +122,7 @@ pub(crate) fn compile_pdf(
             let _ = std::fs::remove_file(&aux);
             return Err(failed(first_error(&log)));
         }
-        if !log.contains("Rerun") {
+        if run > 0 && !log.contains("Rerun") {
             break;
         }
         if run == PDFLATEX_RUNS {

@@ -296,6 +296,13 @@ pub(crate) struct SchemesSection<'a> {
     pub growth: &'a SchemeGrowth,
 }
 
+/// A figure that a first pdflatex run may leave out: with
+/// `\rotmodnofigures` defined, it only settles the references (see
+/// [`compile_pdf`](super::pdf)).
+fn figure(tex: &str) -> String {
+    format!("\\ifdefined\\rotmodnofigures\\else\n{tex}\\fi\n")
+}
+
 /// The report that inputs every artifact, with `summary` as its abstract
 /// and `noise` (LaTeX, empty for none) after Table 2.
 ///
@@ -331,10 +338,10 @@ pub(crate) fn report_tex(
         fit("table1.tex"),
         fit("table2.tex"),
         noise,
-        fig3_tex(fig),
+        figure(&fig3_tex(fig)),
         schemes.text,
         fit("schemes.tex"),
-        growth_tex(schemes.growth)
+        figure(&growth_tex(schemes.growth))
     )
 }
 

@@ -227,7 +227,8 @@ pub(crate) fn entry_tex(label: &str) -> String {
     words.push_str(rest);
     let math = match (index, symbol.contains(['_', '^'])) {
         (None, _) => symbol,
-        (Some(ix), true) => format!("\\left({symbol}\\right)_{{{ix}}}"),
+        // Plain parentheses: \left( would stretch them over the scripts.
+        (Some(ix), true) => format!("({symbol})_{{{ix}}}"),
         (Some(ix), false) => format!("{symbol}_{{{ix}}}"),
     };
     format!("{prefix}${derivative}{math}${}", escape(&words))
@@ -356,7 +357,7 @@ mod tests {
         assert!(!tex.contains("\\texttt"), "{tex}");
         let row = tex
             .lines()
-            .find(|l| l.starts_with("(21) & $\\left(K_{1}^{P'}\\right)_{xx}$ (A) &"))
+            .find(|l| l.starts_with("(21) & $(K_{1}^{P'})_{xx}$ (A) &"))
             .expect("the row of (21) A");
         assert!(row.contains("& differs &"), "{row}");
         assert!(row.contains("solved $\\kappa_{A} = \\frac{1}{4}$"), "{row}");
@@ -383,12 +384,12 @@ mod tests {
     #[test]
     fn entry_labels_are_typeset_as_the_paper_prints_them() {
         for (label, tex) in [
-            ("K1^P'[xx] (A)", "$\\left(K_{1}^{P'}\\right)_{xx}$ (A)"),
+            ("K1^P'[xx] (A)", "$(K_{1}^{P'})_{xx}$ (A)"),
             ("C~[zx]", "$\\tilde{C}_{zx}$"),
             ("C[xx]", "$C_{xx}$"),
-            ("dV_P[x]", "$\\left(\\Delta V_{P}\\right)_{x}$"),
+            ("dV_P[x]", "$(\\Delta V_{P})_{x}$"),
             ("dA_B", "$\\Delta A_{B}$"),
-            ("K0^P (ideal)[y]", "$\\left(K_{0}^{P}\\right)_{y}$ (ideal)"),
+            ("K0^P (ideal)[y]", "$(K_{0}^{P})_{y}$ (ideal)"),
             ("d2/dT2 dS[z]", "$\\frac{d^2}{dT^2}\\Delta S_{z}$"),
             ("Table 1, dV[x]", "Table 1, $\\Delta V_{x}$"),
             // Another shape is text, never a broken formula.

@@ -440,7 +440,7 @@ fn closed_form_against_monte_carlo() {
 
 /// This process's CPU time (user + system) so far, s, and that of the
 /// children it waited for (pdflatex), from /proc (Linux; 0 elsewhere).
-fn cpu_seconds() -> (f64, f64) {
+fn cpu_with_children_seconds() -> (f64, f64) {
     let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
     // The fields after the command's `(name)`; utime is the 14th field.
     let fields: Vec<f64> = stat
@@ -471,14 +471,14 @@ fn reproduce_twice() {
         ));
         let _ = std::fs::remove_dir_all(&out);
         let start = Instant::now();
-        let cpu = cpu_seconds();
+        let cpu = cpu_with_children_seconds();
         let mut steps: Vec<(f64, String)> = Vec::new();
         let summary = rotmod::reproduce(&rotmod::Scenario::paper_experiment(), &out, &mut |line| {
             steps.push((start.elapsed().as_secs_f64(), line.to_string()));
         })
         .expect("the paper reproduces");
         let wall = start.elapsed().as_secs_f64();
-        let end = cpu_seconds();
+        let end = cpu_with_children_seconds();
         assert!(
             summary.pdf.is_some(),
             "the benchmark needs pdflatex on PATH"
@@ -500,8 +500,7 @@ fn reproduce_twice() {
                 "report.tex",
                 "report.pdf",
             ]
-            .iter()
-            .any(|n| name == *n)
+            .contains(&name)
             {
                 println!("  {:>6.2} s to {name}", at - last);
                 last = *at;

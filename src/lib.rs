@@ -127,15 +127,17 @@ pub use output::figure_data::{
     Curve, DETAIL_PERIODS, ENVELOPE_MIN_PERIODS, Efficiency, Fig3, Panel, Role, efficiency, fig3,
 };
 pub use output::figures::{efficiency_svg, fig3_svg};
+pub use output::out_folder::{ARTIFACTS, FolderError, is_artifact};
 pub use output::pgfplots::PGF_POINTS;
 pub use output::render::{
     Grouping, Quantities, json as derivation_json, latex as derivation_latex, latex_matrix,
     latex_vector, matrices_json, quantities_latex, quantities_text, text as derivation_text,
 };
 pub use output::reproduce::{
-    ARTIFACTS, CROSSCHECK_PERIODS, FIG3_POINTS, MAX_CLOSED_EVALUATIONS, MAX_SIMULATED_SAMPLES,
-    ReproduceError, SCHEMES_MODEL, Summary, Work as ReproduceWork, check_numeric, is_artifact,
-    reproduce, schemes_comparison,
+    CROSSCHECK_PERIODS, FIG3_POINTS, ReproduceError, Summary, check_numeric, reproduce,
+};
+pub use output::reproduce_work::{
+    MAX_CLOSED_EVALUATIONS, MAX_SIMULATED_SAMPLES, Work as ReproduceWork,
 };
 pub use output::schedule_report::{growth_law, schedule_json, schedule_latex, schedule_text};
 pub use output::scheme_growth::{GROWTH_POINTS, GROWTH_SAMPLES, GrowthCurve, SchemeGrowth};
@@ -144,6 +146,7 @@ pub use output::schemes::{
     figures as scheme_figures, figures_and_samples as scheme_figures_and_samples, parameters,
     residual_table, shipped_schemes,
 };
+pub use output::schemes_section::{SCHEMES_MODEL, SchemesError, schemes_comparison};
 pub use output::sympy::{
     DATA_PREFIX, DATA_SUFFIX, EXPORTED_SCHEDULE_CHECKS, data as sympy_data, data_text,
     exported_examples, exported_schedules, script_with_data, sympy_script,

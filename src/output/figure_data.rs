@@ -61,7 +61,7 @@ const MAX_BINS: f64 = 600.0;
 /// Closed-form samples per period for the envelope: the peak of the
 /// second harmonic is then found within 1 − cos(π/128) ≈ 0.03 % of its
 /// amplitude.
-const CLOSED_SAMPLES_PER_PERIOD: f64 = 256.0;
+pub(crate) const CLOSED_SAMPLES_PER_PERIOD: f64 = 256.0;
 /// Simulated samples kept per period for the envelope: the peak of the
 /// second harmonic within 0.03 % of the amplitude, its mean (trapezoidal
 /// over the period) within (4π/256)²/12 = 0.02 %; and the fewest with
@@ -96,7 +96,7 @@ fn period(s: &Scenario) -> Option<f64> {
 }
 
 /// The period of `s` when its run is long enough for an envelope.
-fn many_periods(s: &Scenario) -> Option<f64> {
+pub(crate) fn many_periods(s: &Scenario) -> Option<f64> {
     period(s).filter(|p| s.duration / p >= ENVELOPE_MIN_PERIODS)
 }
 
@@ -257,29 +257,6 @@ fn kept_samples(s: &Scenario) -> usize {
         }
         None => MARKERS * 10,
     }
-}
-
-/// The work of [`fig3`] for `scenario`, counted before it starts:
-/// (simulated samples, closed-form evaluations). Both grow with the run's
-/// length: the simulation steps at [`SAMPLE_RATE`] over the whole run,
-/// and the envelope of mode 2 evaluates every period at
-/// `CLOSED_SAMPLES_PER_PERIOD` times.
-pub fn fig3_work(scenario: &Scenario, points: usize) -> (f64, f64) {
-    let modes = [scenario.with_rate(0.0), scenario.clone()];
-    let simulated = (modes.iter())
-        .map(|s| (s.duration * SAMPLE_RATE).ceil() + 1.0)
-        .sum();
-    // Per mode: velocity and position, x and z.
-    let closed = (modes.iter())
-        .map(|s| {
-            let per_curve = match many_periods(s) {
-                Some(p) => s.duration / (p / CLOSED_SAMPLES_PER_PERIOD) + 800.0 + 2.0,
-                None => points as f64 + 1.0,
-            };
-            4.0 * per_curve
-        })
-        .sum();
-    (simulated, closed)
 }
 
 /// The data of Fig. 3 for `scenario` (mode 2) and the same at rate 0

@@ -4,6 +4,7 @@
 //! Nothing below imports from here.
 
 pub(crate) mod curve;
+pub(crate) mod entry_tex;
 pub(crate) mod envelope;
 pub(crate) mod errata;
 pub(crate) mod escape;
@@ -11,13 +12,16 @@ pub(crate) mod figure_data;
 pub(crate) mod figures;
 pub(crate) mod inline_math;
 pub(crate) mod noise_bands;
+pub(crate) mod out_folder;
 pub(crate) mod pdf;
 pub(crate) mod pgfplots;
 pub(crate) mod render;
 pub(crate) mod reproduce;
+pub(crate) mod reproduce_work;
 pub(crate) mod schedule_report;
 pub(crate) mod scheme_growth;
 pub(crate) mod schemes;
+pub(crate) mod schemes_section;
 pub(crate) mod sympy;
 pub(crate) mod table;
 pub(crate) mod table2_noise;

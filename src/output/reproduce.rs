@@ -14,25 +14,20 @@
 use std::cmp::Ordering::{Equal, Less};
 use std::path::{Path, PathBuf};
 
-use crate::model::frames::Model;
 use crate::model::scenario::Scenario;
 use crate::numeric::crosscheck::{self, Comparison};
 use crate::numeric::evaluate::Real as _;
 use crate::output::errata;
-use crate::output::escape::escape;
 use crate::output::figure_data::{self, Efficiency};
 use crate::output::figures;
+use crate::output::out_folder::{FolderError, check_out, fresh_folder, install};
 use crate::output::pdf::compile_pdf;
 use crate::output::pgfplots::fig3_data;
-use crate::output::scheme_growth::{
-    GROWTH_DATA_FILE, GrowthCurve, SchemeGrowth, growth_data, growth_point_times, growth_svg,
-    growth_times,
-};
-use crate::output::schemes::{SchemeFigures, comparison_table, figures_and_samples};
+use crate::output::scheme_growth::{GROWTH_DATA_FILE, growth_data, growth_svg};
+use crate::output::schemes_section::{SchemesError, schemes_comparison};
 use crate::output::sympy::{
     EXPORTED_SCHEDULE_CHECKS, exported_examples, exported_schedules, sympy_script,
 };
-use crate::output::table::Table;
 use crate::output::table2_noise::noise_artifacts;
 use crate::output::tables::{table1, table2_table};
 use crate::output::tex::{SchemesSection, matrices_tex, report_tex, verdicts_tex};
@@ -51,15 +46,8 @@ pub const FIG3_POINTS: usize = 6000;
 #[derive(Debug, thiserror::Error)]
 pub enum ReproduceError {
     /// The output folder could not be made or replaced.
-    #[error("{path}: cannot write: {doing}: {reason}")]
-    Folder {
-        /// The folder given as `--out`.
-        path: String,
-        /// What was being done.
-        doing: String,
-        /// What the system said, or why it was not tried.
-        reason: String,
-    },
+    #[error(transparent)]
+    Folder(#[from] FolderError),
     /// An artifact could not be written.
     #[error("{path}: cannot write: {reason}")]
     Write {
@@ -86,13 +74,8 @@ pub enum ReproduceError {
     },
     /// A shipped scheme's errors could not be derived, or are not finite
     /// numbers for the scenario.
-    #[error("schemes comparison: scheme {scheme}: {reason}")]
-    Schemes {
-        /// The scheme.
-        scheme: String,
-        /// What went wrong.
-        reason: String,
-    },
+    #[error(transparent)]
+    Schemes(#[from] SchemesError),
     /// Table 2's figures against the sensor noise could not be computed.
     #[error(transparent)]
     Noise(#[from] crate::paper::table2_noise::Table2NoiseError),
@@ -181,330 +164,6 @@ fn write(
     Ok(())
 }
 
-/// The names of the files a run may leave in `--out`: those of the
-/// README's table "What `reproduce` writes", and pdflatex's log (kept when
-/// a box runs off the page or the compile fails). `*` stands for any text.
-pub const ARTIFACTS: [&str; 23] = [
-    "table1.tex",
-    "table1.md",
-    "table2.tex",
-    "table2.md",
-    "table2-noise.tex",
-    "table2-maximum.tex",
-    "table2-noise.md",
-    "matrices.tex",
-    "errata.md",
-    "verdicts.tex",
-    "fig3.svg",
-    "fig3-*.dat",
-    "efficiency.svg",
-    "schemes.tex",
-    "schemes.md",
-    "schemes-growth.svg",
-    "schemes-growth.dat",
-    "check_sympy.py",
-    "report.tex",
-    "report.pdf",
-    "report.log",
-    "report.aux",
-    "report.out",
-];
-
-/// Whether `name` is one of [`ARTIFACTS`].
-pub fn is_artifact(name: &str) -> bool {
-    ARTIFACTS
-        .iter()
-        .any(|pattern| match pattern.split_once('*') {
-            Some((head, tail)) => {
-                name.len() >= head.len() + tail.len()
-                    && name.starts_with(head)
-                    && name.ends_with(tail)
-            }
-            None => *pattern == name,
-        })
-}
-
-fn folder_error(out: &Path, doing: &str, reason: impl std::fmt::Display) -> ReproduceError {
-    ReproduceError::Folder {
-        path: out.display().to_string(),
-        doing: doing.to_string(),
-        reason: reason.to_string(),
-    }
-}
-
-/// The folder `out` will be made in: its parent, `.` for a bare name.
-fn parent_of(out: &Path) -> &Path {
-    match out.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    }
-}
-
-/// Refuses an `out` that is not a folder, or a folder with anything in it
-/// that a run does not write: the run replaces the whole folder, and must
-/// not take a user's own files with it.
-fn check_out(out: &Path) -> Result<(), ReproduceError> {
-    if out.file_name().is_none() {
-        return Err(folder_error(
-            out,
-            "replacing the output folder",
-            "the path does not end in a folder name (reproduce replaces the whole folder: name a new or empty one, as out/)",
-        ));
-    }
-    let meta = match std::fs::symlink_metadata(out) {
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
-        Err(e) => return Err(folder_error(out, "reading the output folder", e)),
-        Ok(meta) => meta,
-    };
-    if !meta.is_dir() {
-        return Err(folder_error(
-            out,
-            "making the output folder",
-            "it is a file, not a folder (name a new or empty folder)",
-        ));
-    }
-    let entries =
-        std::fs::read_dir(out).map_err(|e| folder_error(out, "reading the output folder", e))?;
-    for entry in entries {
-        let entry = entry.map_err(|e| folder_error(out, "reading the output folder", e))?;
-        let name = entry.file_name().to_string_lossy().into_owned();
-        let is_file = entry.file_type().is_ok_and(|t| t.is_file());
-        if !is_file || !is_artifact(&name) {
-            return Err(folder_error(
-                out,
-                "replacing the output folder",
-                format!(
-                    "it holds {name}, which reproduce does not write (reproduce replaces the whole folder: name a new or empty one)"
-                ),
-            ));
-        }
-    }
-    Ok(())
-}
-
-/// How many times a run moves an earlier `out` aside before it gives up:
-/// each retry means another run installed its folder in between.
-const INSTALL_TRIES: usize = 100;
-
-/// Makes `staging` the folder `out`, in one rename, moving an earlier
-/// `out` aside (and deleting it) first. Two runs that install at the same
-/// time each put a complete folder in place; the last one stays.
-fn install(staging: tempfile::TempDir, out: &Path) -> Result<(), ReproduceError> {
-    let parent = parent_of(out);
-    for _ in 0..INSTALL_TRIES {
-        match std::fs::rename(staging.path(), out) {
-            Ok(()) => {
-                // The folder is `out` now: nothing to delete.
-                let _ = staging.keep();
-                return Ok(());
-            }
-            Err(_) if out.is_dir() => {
-                let aside = tempfile::Builder::new()
-                    .prefix(".rotmod-old-")
-                    .tempdir_in(parent)
-                    .map_err(|e| folder_error(out, "moving the earlier output folder aside", e))?;
-                match std::fs::rename(out, aside.path()) {
-                    // Dropping `aside` deletes the earlier folder.
-                    Ok(()) => drop(aside),
-                    // Another run moved it first.
-                    Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
-                    Err(e) => {
-                        return Err(folder_error(
-                            out,
-                            "moving the earlier output folder aside",
-                            e,
-                        ));
-                    }
-                }
-            }
-            Err(e) => {
-                return Err(folder_error(
-                    out,
-                    "putting the new output folder in place",
-                    e,
-                ));
-            }
-        }
-    }
-    Err(folder_error(
-        out,
-        "putting the new output folder in place",
-        format!("other runs replaced it {INSTALL_TRIES} times in a row"),
-    ))
-}
-
-/// The model the schemes are compared in: the default of every command.
-pub const SCHEMES_MODEL: Model = Model::Complete;
-
-/// The schemes comparison for `scenario`'s errors: the table of
-/// [`comparison_table`] (as `rotmod schemes`), the figure of error growth,
-/// and a sentence on what they show (LaTeX), its figures from the
-/// computation.
-pub fn schemes_comparison(
-    scenario: &Scenario,
-) -> Result<(Table, SchemeGrowth, String), ReproduceError> {
-    let times = growth_times(scenario.duration);
-    let mut rows: Vec<(String, SchemeFigures)> = Vec::new();
-    let mut curves = Vec::new();
-    for scheme in crate::model::schemes::shipped_schemes() {
-        let failed = |reason: String| ReproduceError::Schemes {
-            scheme: scheme.name.clone(),
-            reason,
-        };
-        let (f, samples) = figures_and_samples(scenario, &scheme, SCHEMES_MODEL, &times)
-            .map_err(|e| failed(e.to_string()))?;
-        let values: Vec<f64> = samples
-            .iter()
-            .map(|(_, s)| s[0].hypot(s[2]) / 1e3)
-            .collect();
-        let finite = [
-            f.velocity_at_end,
-            f.position_at_end,
-            f.vertical_velocity,
-            f.vertical_position,
-        ];
-        if !(finite.iter().chain(&values)).all(|x| x.is_finite()) {
-            return Err(failed(format!(
-                "the errors of {} are not finite numbers over [0, {} s]",
-                scenario.name, scenario.duration
-            )));
-        }
-        curves.push(GrowthCurve::from_samples(&scheme.name, &values));
-        rows.push((scheme.name.clone(), f));
-    }
-    let table = comparison_table(scenario, &rows, SCHEMES_MODEL);
-    let growth = SchemeGrowth {
-        title: "Error growth per rotation scheme: horizontal position error".into(),
-        errors: format!(
-            "errors of {}, {} model",
-            scenario.name,
-            SCHEMES_MODEL.name()
-        ),
-        times: growth_point_times(scenario.duration),
-        curves,
-    };
-    let text = format!(
-        "{} Table: {}.",
-        schemes_sentence(scenario, &rows),
-        escape(&table.caption)
-    );
-    Ok((table, growth, text))
-}
-
-/// A length in m, to 3 significant digits, in km from 1 km up.
-fn length(metres: f64) -> String {
-    let (x, unit) = if metres.abs() >= 1e3 {
-        (metres / 1e3, "km")
-    } else {
-        (metres, "m")
-    };
-    if x == 0.0 || !x.is_finite() {
-        return format!("{x} {unit}");
-    }
-    let decimals = (2 - x.abs().log10().floor() as i32).max(0) as usize;
-    format!("{x:.decimals$} {unit}")
-}
-
-/// A ratio in LaTeX, to 2 significant digits: `3.4`, `42`, and from 100
-/// on as the schemes table writes its numbers, $9.2\times10^{5}$.
-fn ratio_tex(ratio: f64) -> String {
-    if ratio < 100.0 {
-        let digits = if ratio < 10.0 { 1 } else { 0 };
-        return format!("{ratio:.digits$}");
-    }
-    let (mantissa, exponent) = format!("{ratio:.1e}")
-        .split_once('e')
-        .map(|(m, e)| (m.to_string(), e.to_string()))
-        .unwrap_or_default();
-    format!("${mantissa}\\times10^{{{exponent}}}$")
-}
-
-/// What the comparison shows, in one or two sentences, as LaTeX.
-fn schemes_sentence(scenario: &Scenario, rows: &[(String, SchemeFigures)]) -> String {
-    let peak = |f: &SchemeFigures| {
-        if f.position_max.is_nan() {
-            f.position_at_end
-        } else {
-            f.position_max
-        }
-    };
-    let by_peak = |a: &&(String, SchemeFigures), b: &&(String, SchemeFigures)| {
-        peak(&a.1).total_cmp(&peak(&b.1))
-    };
-    let Some(best) = rows.iter().min_by(by_peak) else {
-        return "No scheme was compared.".into();
-    };
-    let worst = rows.iter().max_by(by_peak).unwrap_or(best);
-    let km = |x: f64| length(x);
-    let text = format!(
-        "With the errors of {} over T = {} s, the horizontal position error peaks at {} under {} (the worst scheme) and at {} under {} (the best)",
-        scenario.name,
-        scenario.duration,
-        km(peak(&worst.1)),
-        worst.0,
-        km(peak(&best.1)),
-        best.0
-    );
-    let mut text = escape(&text);
-    let ratio = peak(&worst.1) / peak(&best.1);
-    if ratio.is_finite() {
-        text += &format!(", {} times less", ratio_tex(ratio));
-    }
-    text.push_str(". The table gives, per scheme, the errors at $T$ and their maxima over $[0, T]$; the figure, the horizontal position error against time.");
-    text
-}
-
-/// The most samples `reproduce` simulates for Fig. 3 without `--force`:
-/// 100 times the paper's 90-minute run (two modes at 1 kHz), tens of
-/// seconds of CPU. The simulation steps over the whole run, so its work
-/// grows with T.
-pub const MAX_SIMULATED_SAMPLES: f64 = 1.1e9;
-
-/// The most closed-form evaluations for Fig. 3's envelope without
-/// `--force`: every period at 256 times, 100 times the paper's run.
-pub const MAX_CLOSED_EVALUATIONS: f64 = 5.8e7;
-
-/// The work of a run of [`reproduce`] that grows with the scenario's
-/// duration, counted before it starts.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Work {
-    /// Samples simulated for Fig. 3 (both modes).
-    pub simulated_samples: f64,
-    /// Closed-form evaluations for Fig. 3's curves and envelopes.
-    pub closed_evaluations: f64,
-}
-
-impl Work {
-    /// The work of reproducing `scenario`.
-    pub fn of(scenario: &Scenario) -> Work {
-        let (simulated_samples, closed_evaluations) = figure_data::fig3_work(scenario, FIG3_POINTS);
-        Work {
-            simulated_samples,
-            closed_evaluations,
-        }
-    }
-
-    /// Why the work is over the limits ([`MAX_SIMULATED_SAMPLES`],
-    /// [`MAX_CLOSED_EVALUATIONS`]), or `None` when it is within them.
-    pub fn over_limit(&self) -> Option<String> {
-        let mut over = Vec::new();
-        // A NaN is over too.
-        if self.simulated_samples.is_nan() || self.simulated_samples > MAX_SIMULATED_SAMPLES {
-            over.push(format!(
-                "{:.1e} samples to simulate for Fig. 3 (limit {MAX_SIMULATED_SAMPLES:.1e})",
-                self.simulated_samples
-            ));
-        }
-        if self.closed_evaluations.is_nan() || self.closed_evaluations > MAX_CLOSED_EVALUATIONS {
-            over.push(format!(
-                "{:.1e} closed-form evaluations for Fig. 3's envelopes (limit {MAX_CLOSED_EVALUATIONS:.1e})",
-                self.closed_evaluations
-            ));
-        }
-        (!over.is_empty()).then(|| over.join(" and "))
-    }
-}
-
 /// Reproduces the paper for `scenario` into `out`.
 ///
 /// The files are written into a fresh folder beside `out`, which then
@@ -518,24 +177,7 @@ pub fn reproduce(
     progress: &mut dyn FnMut(&str),
 ) -> Result<Summary, ReproduceError> {
     check_out(out)?;
-    let parent = parent_of(out);
-    std::fs::create_dir_all(parent).map_err(|e| {
-        folder_error(
-            out,
-            &format!("making the folder it goes in, {}", parent.display()),
-            e,
-        )
-    })?;
-    let staging = tempfile::Builder::new()
-        .prefix(".rotmod-new-")
-        .tempdir_in(parent)
-        .map_err(|e| {
-            folder_error(
-                out,
-                &format!("making a fresh folder in {}", parent.display()),
-                e,
-            )
-        })?;
+    let staging = fresh_folder(out)?;
     let folders = Folders {
         staging: staging.path(),
         out,

@@ -453,8 +453,9 @@ fn cpu_with_children_seconds() -> (f64, f64) {
         .unwrap_or_default();
     // Clock ticks: 100 a second on Linux.
     let tick = |i: usize| fields.get(i).copied().unwrap_or(0.0) / 100.0;
-    // Fields 14-17 (utime, stime, cutime, cstime) are 11-14 after the name and state.
-    (tick(11) + tick(12), tick(13) + tick(14))
+    // Fields 14-17 (utime, stime, cutime, cstime) are 10-13 of the numbers
+    // after the name (the state, a letter, is not one).
+    (tick(10) + tick(11), tick(12) + tick(13))
 }
 
 /// The paper's `reproduce`, twice, into fresh folders: wall and CPU time,

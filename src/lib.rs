@@ -49,13 +49,14 @@ pub use model::derivation::{CheckError, Derivation, ErrorMatrices, derive, stati
 pub use model::frames::{
     AngleTreatment, Convention, Model, Periods, Variant, acceleration_error, acceleration_vector,
     angle_error_matrix, bias_vector, instrument_to_platform, nonorthogonality_matrix,
-    platform_acceleration_error, platform_to_instrument, scale_factor_matrix,
-    static_acceleration_error, resolved_acceleration_error,
+    platform_acceleration_error, platform_to_instrument, resolved_acceleration_error,
+    scale_factor_matrix, static_acceleration_error,
 };
 pub use model::noise::Noise;
 pub use model::noise::derivation::{
     NOISE_LABELS, NoiseDerivationError, NoiseForms, NoisePlatform, NoiseProcess, derive_noise,
 };
+pub use model::propagation::{Drive, ErrorState, ErrorStateSystem, Gain, Term, integrate_signals};
 pub use model::scenario::{MAX_FILE_SIZE, PAPER_EXPERIMENT, Scenario, ScenarioError};
 pub use model::schedule::derivation::{ExactSegment, ScheduleDerivation, derive_schedule};
 pub use model::schedule::exact::{
@@ -66,7 +67,6 @@ pub use model::schedule::shapes::{
 };
 pub use model::schedule::{MAX_STAGES, Motion, Platform, Schedule, ScheduleError, Segment, Stage};
 pub use model::signal::Signal;
-pub use model::propagation::{Drive, ErrorState, ErrorStateSystem, Gain, Term, integrate_signals};
 pub use model::sources::{FAMILIES, Layout, SensedQuantity, SourceFamily, block_error};
 
 // Layer 3: numbers and the numeric proof.
@@ -87,22 +87,22 @@ pub use numeric::noise::error::{NOISE_ACCURACY, NOISE_ACCURACY_LIMIT, NoiseError
 pub use numeric::proof::crosscheck::{
     ANGLE_ERROR, Case, Comparison, RATE, TOLERANCE, cases, compare, tolerance, worst,
 };
+pub use numeric::proof::integrand::{IntegrandParts, error_matrices};
 pub use numeric::proof::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
 };
 pub use numeric::proof::parameters::Parameters;
-pub use numeric::proof::integrand::{IntegrandParts, error_matrices};
 pub use numeric::proof::quadrature::{NODES, gauss_legendre};
 pub use numeric::proof::schedule_orientation::{
     MAX_CYCLES, ScheduleOrientation, ScheduleRunError, SegmentOrientation,
 };
 pub use numeric::proof::schedule_quadrature::{integrate, integrate_schedule};
 pub use numeric::proof::sources::{block_error_numeric, source_error};
+pub use numeric::readable::{plain, significant};
 pub use numeric::real::dd::DoubleDouble;
 pub use numeric::real::float::PHASE_EXACT_FROM;
 pub use numeric::real::scalar::Number;
 pub use numeric::real::scalar::Real;
-pub use numeric::readable::{plain, significant};
 pub use numeric::simulate::ensemble::{
     Ensemble, MonteCarlo, Spread, monte_carlo, monte_carlo_with,
 };
@@ -156,18 +156,23 @@ pub use output::format::render::{
 };
 pub use output::format::table::{Align, Cell, Table};
 pub use output::reports::errata::markdown as errata_markdown;
+pub use output::reports::out_folder::{ARTIFACTS, FolderError, is_artifact};
 pub use output::reports::reproduce::{
-    CROSSCHECK_PERIODS, FIG3_POINTS, SCHEMES_MODEL, Summary, check_numeric, reproduce,
-    schemes_comparison,
+    CROSSCHECK_PERIODS, FIG3_POINTS, Summary, check_numeric, reproduce,
 };
 pub use output::reports::reproduce_error::ReproduceError;
+pub use output::reports::reproduce_work::{
+    MAX_CLOSED_EVALUATIONS, MAX_SIMULATED_SAMPLES, Work as ReproduceWork,
+};
 pub use output::reports::schedule::{growth_law, schedule_json, schedule_latex, schedule_text};
 pub use output::reports::schemes::{
     CycleErrors, SchemeFigures, comparison_table, cycle_errors, figures as scheme_figures,
     figures_and_samples as scheme_figures_and_samples, parameters, residual_table,
 };
+pub use output::reports::schemes_section::{SCHEMES_MODEL, SchemesError, schemes_comparison};
 pub use output::reports::sympy::{
-    DATA_PREFIX, DATA_SUFFIX, data as sympy_data, data_text, script_with_data, sympy_script,
+    DATA_PREFIX, DATA_SUFFIX, EXPORTED_SCHEDULE_CHECKS, data as sympy_data, data_text,
+    exported_examples, exported_schedules, script_with_data, sympy_script,
 };
 pub use output::reports::table2_noise::{
     RARE, finding as noise_finding, maximum_table as table2_maximum_table,

@@ -29,10 +29,10 @@ use crate::model::scenario::Scenario;
 use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::numeric::forms::evaluate::ClosedForms;
 use crate::numeric::forms::maximum::{Maximum, maximum_abs_each};
+use crate::numeric::forms::schedule::PlatformForms;
 use crate::numeric::noise::covariance::{NoiseCovariance, noise_covariance};
 use crate::numeric::noise::error::NoiseError;
 use crate::numeric::readable::{plain, significant};
-use crate::numeric::forms::schedule::PlatformForms;
 
 /// The longest run, in periods of the scan rate, whose maximum over [0, T]
 /// is searched: the scan takes 64 samples a period of each of the six

@@ -36,11 +36,10 @@ use num_traits::ToPrimitive;
 use crate::algebra::cyclotomic::MAX_PI_DENOMINATOR;
 use crate::algebra::expr::Expr;
 use crate::algebra::rational::Rational;
-use crate::algebra::trig::{Func, Trig};
 use crate::algebra::symbol::{Angle, Axis, Var};
+use crate::algebra::trig::{Func, Trig};
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::propagation::{ErrorState, ErrorStateSystem, Gain};
-use crate::model::schedule::{Motion, Schedule};
 use crate::model::schedule::exact::{
     MAX_SUPER_CYCLE, MAX_SUPER_CYCLE_SEGMENTS, Piece, ScheduleDerivationError, candidate_order,
     exact_decimal,
@@ -48,6 +47,7 @@ use crate::model::schedule::exact::{
 use crate::model::schedule::shapes::{
     Reorientation, SegmentShape, reoriented_exprs, reoriented_signals, rotation,
 };
+use crate::model::schedule::{Motion, Schedule};
 use crate::model::signal::Signal;
 
 /// One segment of the (super-)cycle, exactly.

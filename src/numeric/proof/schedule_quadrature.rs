@@ -52,10 +52,10 @@ use crate::model::schedule::{Motion, Schedule};
 use crate::numeric::proof::integrand::{IntegrandParts, error_matrices};
 use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::quadrature::{NODES, gauss_legendre};
-use crate::numeric::real::scalar::Number;
 use crate::numeric::proof::schedule_orientation::{
     ScheduleOrientation, ScheduleRunError, SegmentOrientation,
 };
+use crate::numeric::real::scalar::Number;
 
 /// ∫M, ∫τM, ∫g, ∫τg over part of cycle 0 (τ from the cycle's start).
 #[derive(Clone, Copy, Debug)]

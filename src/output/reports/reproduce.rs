@@ -14,23 +14,21 @@
 use std::cmp::Ordering::{Equal, Less};
 use std::path::{Path, PathBuf};
 
-use crate::model::frames::Model;
 use crate::model::scenario::Scenario;
 use crate::numeric::proof::crosscheck::{self, Comparison};
 use crate::numeric::real::scalar::Real as _;
 use crate::output::figures::data::{self, Efficiency};
 use crate::output::figures::pgfplots::fig3_data;
-use crate::output::figures::scheme_growth::{
-    GROWTH_DATA_FILE, GrowthCurve, SchemeGrowth, growth_data, growth_point_times, growth_svg,
-    growth_times,
-};
+use crate::output::figures::scheme_growth::{GROWTH_DATA_FILE, growth_data, growth_svg};
 use crate::output::figures::svg;
-use crate::output::format::table::Table;
 use crate::output::reports::errata;
+use crate::output::reports::out_folder::{check_out, fresh_folder, install};
 use crate::output::reports::pdf::compile_pdf;
 use crate::output::reports::reproduce_error::ReproduceError;
-use crate::output::reports::schemes::{SchemeFigures, comparison_table, figures_and_samples};
-use crate::output::reports::sympy::{EXPORTED_SCHEDULE_CHECKS, exported_schedules, sympy_script};
+use crate::output::reports::schemes_section::schemes_comparison;
+use crate::output::reports::sympy::{
+    EXPORTED_SCHEDULE_CHECKS, exported_examples, exported_schedules, sympy_script,
+};
 use crate::output::reports::table2_noise::noise_artifacts;
 use crate::output::reports::tables::{table1, table2_table};
 use crate::output::reports::tex::{SchemesSection, matrices_tex, report_tex, verdicts_tex};
@@ -93,15 +91,23 @@ pub fn check_numeric(comparisons: &[Comparison], tolerance: f64) -> Result<f64, 
     }
 }
 
+/// Where a run writes: the fresh folder it fills, and `--out`, which that
+/// folder becomes when the run is over. Files are named by their place in
+/// `--out`.
+struct Folders<'a> {
+    staging: &'a Path,
+    out: &'a Path,
+}
+
 fn write(
-    out: &Path,
+    out: &Folders,
     name: &str,
     text: &str,
     summary: &mut Summary,
     progress: &mut dyn FnMut(&str),
 ) -> Result<(), ReproduceError> {
-    let path = out.join(name);
-    std::fs::write(&path, text).map_err(|reason| ReproduceError::Write {
+    let path = out.out.join(name);
+    std::fs::write(out.staging.join(name), text).map_err(|reason| ReproduceError::Write {
         path: path.display().to_string(),
         reason,
     })?;
@@ -110,122 +116,44 @@ fn write(
     Ok(())
 }
 
-/// The model the schemes are compared in: the default of every command.
-pub const SCHEMES_MODEL: Model = Model::Complete;
-
-/// The schemes comparison for `scenario`'s errors: the table of
-/// [`comparison_table`] (as `rotmod schemes`), the figure of error growth,
-/// and a sentence on what they show, its figures from the computation.
-pub fn schemes_comparison(
-    scenario: &Scenario,
-) -> Result<(Table, SchemeGrowth, String), ReproduceError> {
-    let times = growth_times(scenario.duration);
-    let mut rows: Vec<(String, SchemeFigures)> = Vec::new();
-    let mut curves = Vec::new();
-    for scheme in crate::model::schedule::schemes::shipped_schemes() {
-        let failed = |reason: String| ReproduceError::Schemes {
-            scheme: scheme.name.clone(),
-            reason,
-        };
-        let (f, samples) = figures_and_samples(scenario, &scheme, SCHEMES_MODEL, &times)
-            .map_err(|e| failed(e.to_string()))?;
-        let values: Vec<f64> = samples
-            .iter()
-            .map(|(_, s)| s[0].hypot(s[2]) / 1e3)
-            .collect();
-        let finite = [
-            f.velocity_at_end,
-            f.position_at_end,
-            f.vertical_velocity,
-            f.vertical_position,
-        ];
-        if !(finite.iter().chain(&values)).all(|x| x.is_finite()) {
-            return Err(failed(format!(
-                "the errors of {} are not finite numbers over [0, {} s]",
-                scenario.name, scenario.duration
-            )));
-        }
-        curves.push(GrowthCurve::from_samples(&scheme.name, &values));
-        rows.push((scheme.name.clone(), f));
-    }
-    let table = comparison_table(scenario, &rows, SCHEMES_MODEL);
-    let growth = SchemeGrowth {
-        title: "Error growth per rotation scheme: horizontal position error".into(),
-        errors: format!(
-            "errors of {}, {} model",
-            scenario.name,
-            SCHEMES_MODEL.name()
-        ),
-        times: growth_point_times(scenario.duration),
-        curves,
-    };
-    let text = format!(
-        "{} Table: {}.",
-        schemes_sentence(scenario, &rows),
-        table.caption
-    );
-    Ok((table, growth, text))
-}
-
-/// A length in m, to 3 significant digits, in km from 1 km up.
-fn length(metres: f64) -> String {
-    let (x, unit) = if metres.abs() >= 1e3 {
-        (metres / 1e3, "km")
-    } else {
-        (metres, "m")
-    };
-    if x == 0.0 || !x.is_finite() {
-        return format!("{x} {unit}");
-    }
-    let decimals = (2 - x.abs().log10().floor() as i32).max(0) as usize;
-    format!("{x:.decimals$} {unit}")
-}
-
-/// What the comparison shows, in one or two sentences.
-fn schemes_sentence(scenario: &Scenario, rows: &[(String, SchemeFigures)]) -> String {
-    let peak = |f: &SchemeFigures| {
-        if f.position_max.is_nan() {
-            f.position_at_end
-        } else {
-            f.position_max
-        }
-    };
-    let by_peak = |a: &&(String, SchemeFigures), b: &&(String, SchemeFigures)| {
-        peak(&a.1).total_cmp(&peak(&b.1))
-    };
-    let Some(best) = rows.iter().min_by(by_peak) else {
-        return "No scheme was compared.".into();
-    };
-    let worst = rows.iter().max_by(by_peak).unwrap_or(best);
-    let km = |x: f64| length(x);
-    let mut text = format!(
-        "With the errors of {} over T = {} s, the horizontal position error peaks at {} under {} (the worst scheme) and at {} under {} (the best)",
-        scenario.name,
-        scenario.duration,
-        km(peak(&worst.1)),
-        worst.0,
-        km(peak(&best.1)),
-        best.0
-    );
-    let ratio = peak(&worst.1) / peak(&best.1);
-    if ratio.is_finite() {
-        let digits = if ratio < 100.0 { 1 } else { 0 };
-        text += &format!(", {ratio:.digits$} times less");
-    }
-    text.push_str(". The table gives, per scheme, the errors at T and their maxima over [0, T]; the figure, the horizontal position error against time.");
-    text
-}
-
 /// Reproduces the paper for `scenario` into `out`.
+///
+/// The files are written into a fresh folder beside `out`, which then
+/// replaces `out` in one rename: no file of an earlier run is left, and a
+/// run that fails leaves `out` as it was (but for a failed pdflatex, whose
+/// folder is put in place for its `report.log`). `out` must be new, empty,
+/// or hold only files a run writes ([`ARTIFACTS`]).
 pub fn reproduce(
     scenario: &Scenario,
     out: &Path,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Summary, ReproduceError> {
-    std::fs::create_dir_all(out).map_err(|reason| ReproduceError::Write {
-        path: out.display().to_string(),
-        reason,
-    })?;
+    check_out(out)?;
+    let staging = fresh_folder(out)?;
+    let folders = Folders {
+        staging: staging.path(),
+        out,
+    };
+    match write_all(scenario, &folders, progress) {
+        Ok(summary) => {
+            install(staging, out)?;
+            Ok(summary)
+        }
+        Err(e @ ReproduceError::Pdf { .. }) => {
+            install(staging, out)?;
+            Err(e)
+        }
+        // Dropping `staging` deletes what this run wrote.
+        Err(e) => Err(e),
+    }
+}
+
+/// Writes every file of the run into `out.staging`.
+fn write_all(
+    scenario: &Scenario,
+    out: &Folders,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Summary, ReproduceError> {
     let mut summary = Summary::default();
     let is_paper = *scenario == Scenario::paper_experiment();
 
@@ -273,7 +201,7 @@ pub fn reproduce(
     crate::output::reports::table2_noise::fig3_noise(&mut fig, scenario, is_paper)?;
     let draw = |name: &str, r: Result<String, Box<dyn std::error::Error>>| {
         r.map_err(|e| ReproduceError::Draw {
-            path: out.join(name).display().to_string(),
+            path: out.out.join(name).display().to_string(),
             reason: e.to_string(),
         })
     };
@@ -321,11 +249,12 @@ pub fn reproduce(
         progress,
     )?;
     let line = format!(
-        "Paper: Mathematical model of the method of auto-compensation of instrumental errors of accelerometers in inertial navigation systems of a cruising moving object (in Ukrainian, with an English abstract; the scan shows no authors or journal). Scenario: {}. {}. Worst closed-form vs quadrature discrepancy: {:.1e}. Every derived entry and every verdict, and the per-cycle errors of the {} shipped schemes with a schedule ({} checks, from C(t) rebuilt segment by segment), can be re-checked in SymPy, independently of rotmod: run python3 check_sympy.py in this folder (it needs only sympy; it ends with N passed, M failed).",
+        "Paper: Mathematical model of the method of auto-compensation of instrumental errors of accelerometers in inertial navigation systems of a cruising moving object (in Ukrainian, with an English abstract; the scan shows no authors or journal). Scenario: {}. {}. Worst closed-form vs quadrature discrepancy: {:.1e}. Every derived entry and every verdict, and the per-cycle errors of the {} shipped schemes with a schedule and of the {} examples ({} checks, from C(t) rebuilt segment by segment), can be re-checked in SymPy, independently of rotmod: run python3 check_sympy.py in this folder (it needs only sympy; it ends with N passed, M failed).",
         scenario.name,
         summary.counts,
         summary.worst_discrepancy,
-        exported_schedules(),
+        exported_schedules() - exported_examples(),
+        exported_examples(),
         exported_schedules() * EXPORTED_SCHEDULE_CHECKS
     );
     write(
@@ -343,7 +272,7 @@ pub fn reproduce(
         &mut summary,
         progress,
     )?;
-    if let Some(pdf) = compile_pdf(out, "pdflatex", progress)? {
+    if let Some(pdf) = compile_pdf(out.staging, out.out, "pdflatex", progress)? {
         summary.pdf = Some(pdf.path.display().to_string());
         summary.overfull = pdf.overfull;
     }

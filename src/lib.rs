@@ -165,18 +165,23 @@ pub use output::format::render::{
 };
 pub use output::format::table::{Align, Cell, Table};
 pub use output::reports::errata::markdown as errata_markdown;
+pub use output::reports::out_folder::{ARTIFACTS, FolderError, is_artifact};
 pub use output::reports::reproduce::{
-    CROSSCHECK_PERIODS, FIG3_POINTS, SCHEMES_MODEL, Summary, check_numeric, reproduce,
-    schemes_comparison,
+    CROSSCHECK_PERIODS, FIG3_POINTS, Summary, check_numeric, reproduce,
 };
 pub use output::reports::reproduce_error::ReproduceError;
+pub use output::reports::reproduce_work::{
+    MAX_CLOSED_EVALUATIONS, MAX_SIMULATED_SAMPLES, Work as ReproduceWork,
+};
 pub use output::reports::schedule::{growth_law, schedule_json, schedule_latex, schedule_text};
 pub use output::reports::schemes::{
     CycleErrors, SchemeFigures, comparison_table, cycle_errors, figures as scheme_figures,
     figures_and_samples as scheme_figures_and_samples, parameters, residual_table,
 };
+pub use output::reports::schemes_section::{SCHEMES_MODEL, SchemesError, schemes_comparison};
 pub use output::reports::sympy::{
-    DATA_PREFIX, DATA_SUFFIX, data as sympy_data, data_text, script_with_data, sympy_script,
+    DATA_PREFIX, DATA_SUFFIX, EXPORTED_SCHEDULE_CHECKS, data as sympy_data, data_text,
+    exported_examples, exported_schedules, script_with_data, sympy_script,
 };
 pub use output::reports::table2_noise::{
     RARE, finding as noise_finding, maximum_table as table2_maximum_table,

@@ -61,7 +61,7 @@ const MAX_BINS: f64 = 600.0;
 /// Closed-form samples per period for the envelope: the peak of the
 /// second harmonic is then found within 1 − cos(π/128) ≈ 0.03 % of its
 /// amplitude.
-const CLOSED_SAMPLES_PER_PERIOD: f64 = 256.0;
+pub(crate) const CLOSED_SAMPLES_PER_PERIOD: f64 = 256.0;
 /// Simulated samples kept per period for the envelope: the peak of the
 /// second harmonic within 0.03 % of the amplitude, its mean (trapezoidal
 /// over the period) within (4π/256)²/12 = 0.02 %; and the fewest with
@@ -96,7 +96,7 @@ fn period(s: &Scenario) -> Option<f64> {
 }
 
 /// The period of `s` when its run is long enough for an envelope.
-fn many_periods(s: &Scenario) -> Option<f64> {
+pub(crate) fn many_periods(s: &Scenario) -> Option<f64> {
     period(s).filter(|p| s.duration / p >= ENVELOPE_MIN_PERIODS)
 }
 

@@ -1,10 +1,13 @@
-//! Why `reproduce` failed: the one error of its stages (writing, drawing,
-//! the numeric check, the schemes, Table 2's noise, pdflatex), in a file of
+//! Why `reproduce` failed: the one error of its stages (the output folder,
+//! writing, drawing, the numeric check, the schemes, Table 2's noise, pdflatex), in a file of
 //! its own so that the PDF stage can return it without using `reproduce`.
 
 /// Why `reproduce` failed.
 #[derive(Debug, thiserror::Error)]
 pub enum ReproduceError {
+    /// The output folder could not be made or replaced.
+    #[error(transparent)]
+    Folder(#[from] crate::output::reports::out_folder::FolderError),
     /// An artifact could not be written.
     #[error("{path}: cannot write: {reason}")]
     Write {
@@ -31,13 +34,8 @@ pub enum ReproduceError {
     },
     /// A shipped scheme's errors could not be derived, or are not finite
     /// numbers for the scenario.
-    #[error("schemes comparison: scheme {scheme}: {reason}")]
-    Schemes {
-        /// The scheme.
-        scheme: String,
-        /// What went wrong.
-        reason: String,
-    },
+    #[error(transparent)]
+    Schemes(#[from] crate::output::reports::schemes_section::SchemesError),
     /// Table 2's figures against the sensor noise could not be computed.
     #[error(transparent)]
     Noise(#[from] crate::paper::table2_noise::Table2NoiseError),

@@ -15,6 +15,7 @@ use crate::output::figures::pgfplots::{self, fig3_tex};
 use crate::output::figures::scheme_growth::{SchemeGrowth, growth_preamble, growth_tex};
 use crate::output::format::escape::escape;
 use crate::output::format::inline_math::{self, Breaks};
+use crate::output::reports::entry_tex::entry_tex;
 use crate::output::reports::verdicts;
 use crate::paper::claim::eval::ideal_case;
 use crate::paper::claims::Finding;
@@ -203,7 +204,7 @@ pub(crate) fn verdicts_tex(findings: &[Finding]) -> String {
             out,
             "({}) & {} & {} & {{\\footnotesize\\raggedright {}\\par}} \\\\",
             f.claim.equation,
-            escape(&f.claim.entry),
+            entry_tex(&f.claim.entry),
             f.verdict.word(),
             detail_tex(f)
         );
@@ -215,10 +216,17 @@ pub(crate) fn verdicts_tex(findings: &[Finding]) -> String {
 /// The schemes comparison of the report: what it shows, and the figure
 /// (the table is `schemes.tex`).
 pub(crate) struct SchemesSection<'a> {
-    /// A sentence on what the table and figure show.
+    /// A sentence on what the table and figure show, LaTeX.
     pub text: &'a str,
     /// The figure of error growth per scheme.
     pub growth: &'a SchemeGrowth,
+}
+
+/// A figure that a first pdflatex run may leave out: with
+/// `\rotmodnofigures` defined, it only settles the references (see
+/// [`compile_pdf`](super::pdf)).
+fn figure(tex: &str) -> String {
+    format!("\\ifdefined\\rotmodnofigures\\else\n{tex}\\fi\n")
 }
 
 /// The report that inputs every artifact, with `summary` as its abstract
@@ -243,7 +251,9 @@ pub(crate) fn report_tex(
         "\\documentclass[a4paper,10pt]{{article}}\n\
          % No creation date and no random ID in the PDF: two runs, same bytes.\n\
          \\ifdefined\\pdfinfoomitdate\\pdfinfoomitdate=1\\fi\n\\ifdefined\\pdftrailerid\\pdftrailerid{{}}\\fi\n\
-         \\usepackage[margin=2cm]{{geometry}}\n\\usepackage{{amsmath,booktabs,graphicx,longtable}}\n\\allowdisplaybreaks\n\
+         \\usepackage[margin=2cm]{{geometry}}\n\
+         % An inline fraction is taller than a line: keep 3pt between it and the next.\n\
+         \\setlength{{\\lineskiplimit}}{{2pt}}\\setlength{{\\lineskip}}{{3pt}}\n\\usepackage{{amsmath,booktabs,graphicx,longtable}}\n\\allowdisplaybreaks\n\
          \\usepackage{{pgfplots}}\n\\pgfplotsset{{compat=1.16}}\n{}{}\
          \\title{{Auto-compensation of accelerometer errors: the paper re-derived by rotmod}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n\
          \\noindent {}\n\n\\section*{{Table 1}}\n{}\n\n\\section*{{Table 2}}\n{{\\small {}}}\n\n{}\
@@ -254,10 +264,10 @@ pub(crate) fn report_tex(
         fit("table1.tex"),
         fit("table2.tex"),
         noise,
-        fig3_tex(fig),
-        escape(schemes.text),
+        figure(&fig3_tex(fig)),
+        schemes.text,
         fit("schemes.tex"),
-        growth_tex(schemes.growth)
+        figure(&growth_tex(schemes.growth))
     )
 }
 
@@ -272,7 +282,7 @@ mod tests {
         assert!(!tex.contains("\\texttt"), "{tex}");
         let row = tex
             .lines()
-            .find(|l| l.starts_with("(21) & K1\\textasciicircum{}P'[xx] (A)"))
+            .find(|l| l.starts_with("(21) & $(K_{1}^{P'})_{xx}$ (A) &"))
             .expect("the row of (21) A");
         assert!(row.contains("& differs &"), "{row}");
         assert!(row.contains("solved $\\kappa_{A} = \\frac{1}{4}$"), "{row}");
@@ -285,5 +295,14 @@ mod tests {
         // Agreeing entries without unknowns are left out; filled-in ones stay.
         assert!(!tex.contains("Table 1"));
         assert!(tex.contains("filled in from the derivation: $\\mathord{?}\\mathrm{T}_{y} = T$"));
+        // No entry is left as a raw name (`C~[xx]`, `dV_P[x]`).
+        for line in tex.lines().filter(|l| l.starts_with('(')) {
+            let entry = line.split(" & ").nth(1).unwrap();
+            assert!(entry.starts_with('$'), "{line}");
+            assert!(
+                !entry.contains("textasciicircum") && !entry.contains("textasciitilde"),
+                "{line}"
+            );
+        }
     }
 }

@@ -83,6 +83,10 @@ pub use numeric::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
 };
 pub use numeric::quadrature::{NODES, Number, Parameters, gauss_legendre, integrate};
+pub use numeric::run_maximum::{
+    MAX_PERIOD_SAMPLES, MIN_SEGMENT_SAMPLES, REFINE_MARGIN, RunMaximum, RunMaximumError,
+    SAMPLES_PER_TURN, TIE, run_maxima,
+};
 pub use numeric::schedule_eval::{
     BoundSchedule, ErrorVectors, Errors, PlatformForms, ScheduleForms,
 };

@@ -347,9 +347,16 @@ fn eval_text_reads_like_a_navigation_report() {
     assert_eq!(row("dV_x")[..3], ["m/s", "-0.02771", "0.06257"]);
     assert_eq!(row("dV_y"), ["m/s", "0", "0", "-"]);
     assert_eq!(row("dS_z")[..3], ["m", "197.2", "197.2"]);
-    // No powers of ten (`1.057680e1`) for numbers of everyday size.
+    // No powers of ten (`1.057680e1`) for numbers of everyday size (the
+    // numbers of the row; its words, "again every", are not numbers).
     for name in ["dV_x", "dV_z", "dS_x", "dS_z"] {
-        assert!(row(name).iter().all(|t| !t.contains('e')), "{name}: {text}");
+        let numbers = row(name)
+            .into_iter()
+            .filter(|t| t.starts_with(|c: char| c.is_ascii_digit() || c == '-'));
+        assert!(
+            numbers.into_iter().all(|t| !t.contains('e')),
+            "{name}: {text}"
+        );
     }
     let v = json(&[
         "eval",
@@ -371,23 +378,44 @@ fn eval_text_reads_like_a_navigation_report() {
 }
 
 #[test]
-fn a_run_too_long_to_scan_says_so() {
-    // 63 rad/s for 90 min: 54145 periods, more than eval scans for the maximum.
-    let path = scenario_file("fast.toml", ("rate = 0.63", "rate = 63.0"));
-    let path = path.to_str().unwrap();
-    let v = json(&["eval", "--scenario", path, "--format", "json"]);
-    assert!(v["max_abs"].is_null());
-    let note = v["max_abs_note"].as_str().unwrap();
-    assert!(
-        note.contains("54145 periods, more than the 10000"),
-        "{note}"
-    );
-    let (code, text, _) = rotmod(&["eval", "--scenario", path]);
-    assert_eq!(code, 0);
-    assert!(
-        text.contains("note: max |error| over [0, T] not computed"),
-        "{text}"
-    );
+fn the_maximum_is_given_for_a_run_of_any_length() {
+    // 63 rad/s for 90 min (54145 periods) and the paper's rate for 1e9 s
+    // (1e8 periods): a dense scan printed "-" past 1e4 periods.
+    for (edit, name) in [
+        (("rate = 0.63", "rate = 63.0"), "fast.toml"),
+        (("duration = 5400.0", "duration = 1e9"), "long.toml"),
+    ] {
+        let path = scenario_file(name, edit);
+        let path = path.to_str().unwrap();
+        let v = json(&["eval", "--scenario", path, "--format", "json"]);
+        assert!(v["max_abs_note"].is_null(), "{v}");
+        for q in ["dV", "dS"] {
+            for axis in 0..3 {
+                let m = &v["max_abs"][q][axis];
+                let at_end = v[q][axis].as_f64().unwrap().abs();
+                // The maximum over [0, T] is at least the value at T, to
+                // the rounding of the two evaluations (1e-12 relative).
+                assert!(
+                    m["value"].as_f64().unwrap() >= at_end * (1.0 - 1e-12),
+                    "{q} {axis}: {m}"
+                );
+            }
+        }
+        // dV_x of the paper's bias is periodic: reached first within the
+        // first turn, and said to repeat every turn (2π/ω).
+        let m = &v["max_abs"]["dV"][0];
+        let rate = if name == "fast.toml" { 63.0 } else { 0.63 };
+        let period = std::f64::consts::TAU / rate;
+        assert!(m["time"].as_f64().unwrap() < period, "{m}");
+        // 1e-15 relative: 2π/ω in double-double, rounded once.
+        let every = m["repeats_every"].as_f64().unwrap();
+        assert!((every - period).abs() <= 1e-15 * period, "{m}");
+        let (code, text, _) = rotmod(&["eval", "--scenario", path]);
+        assert_eq!(code, 0);
+        assert!(!text.contains("not computed"), "{text}");
+        let row = text.lines().find(|l| l.starts_with("dV_x")).unwrap();
+        assert!(row.contains(", again every "), "{text}");
+    }
 }
 
 /// A fresh folder for this test's files.
@@ -589,9 +617,9 @@ fn schemes_latex_opens_with_a_comment() {
 }
 
 #[test]
-fn a_schedule_too_long_to_scan_says_what_its_grid_counts() {
-    // Before: "the run has 11520 periods" for 720 turns: the count is of the
-    // search grid's periods (16 a cycle here), not of turns.
+fn a_long_schedule_has_its_maximum() {
+    // Before: 100 h of four-stage-180 was "not computed: the search grid
+    // would span 16000 periods"; the maximum is now from one super-cycle.
     let dir = std::env::temp_dir().join(format!("rotmod-scan-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let text = std::fs::read_to_string("scenarios/schemes/four-stage-180.toml")
@@ -602,8 +630,10 @@ fn a_schedule_too_long_to_scan_says_what_its_grid_counts() {
     std::fs::write(&path, text).unwrap();
     let (code, out, _) = rotmod(&["eval", "--scenario", path.to_str().unwrap()]);
     assert_eq!(code, 0);
+    assert!(!out.contains("not computed"), "{out}");
     assert!(
-        out.contains("the search grid would span 16000 periods of the schedule's scan rate"),
+        !out.lines()
+            .any(|l| l.starts_with("dS_x") && l.ends_with('-')),
         "{out}"
     );
     std::fs::remove_dir_all(&dir).unwrap();

@@ -31,6 +31,7 @@ mod noise_quadrature;
 mod numeric;
 mod paper;
 mod reproduce;
+mod run_maximum;
 mod scenario;
 mod schedule;
 mod schedule_crosscheck;

@@ -6,19 +6,12 @@ use std::path::Path;
 
 use serde_json::json;
 
-use rotmod::{ClosedForms, Maximum, Model, PlatformForms, Scenario, Var, Variant, derive};
+use rotmod::{ClosedForms, Model, PlatformForms, RunMaximum, Scenario, Var, Variant, derive};
 
 use super::Failure;
 use super::args::EvalFormat;
 use super::eval_noise::{NoiseReport, noise_report};
 use super::number::{plain, significant};
-
-/// The longest run, in platform periods, whose maximum over [0, T] is
-/// searched: the scan takes 64 samples a period of each of the six forms,
-/// about 3 s of one core for this many periods in a release build (24 h at
-/// one turn in 10 s is 8640 periods). Beyond it the maximum is reported as
-/// not computed, with the reason, rather than keeping the user waiting.
-pub const MAX_SCAN_PERIODS: f64 = 1e4;
 
 /// The frame of ΔV and ΔS, in words.
 const FRAME: &str = "instrument frame P: x and z horizontal, y the rotation axis";
@@ -43,7 +36,7 @@ struct Quantity {
     name: &'static str,
     unit: &'static str,
     at_end: [f64; 3],
-    maxima: Option<[Maximum; 3]>,
+    maxima: Option<[RunMaximum; 3]>,
 }
 
 pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String, Failure> {
@@ -104,13 +97,12 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
             None => std::array::from_fn(|c| component(c, t)),
         }
     };
-    let scan_rate = scheduled
-        .as_ref()
-        .map_or(scenario.rate, PlatformForms::scan_rate);
-    let scan_periods = scan_rate * scenario.duration / std::f64::consts::TAU;
     // The phase of the fastest turn at T is resolved to about |ωT|·1e-31
     // rad (double-double; `rotmod::PHASE_EXACT_FROM`): past 1e21 rad, said.
-    let phase = scan_rate * scenario.duration;
+    let phase = scheduled
+        .as_ref()
+        .map_or(scenario.rate, PlatformForms::scan_rate)
+        * scenario.duration;
     if phase > 1e21 {
         super::output::note(&format!(
             "warning: {}: the phase at T, w*T = {phase:.3e} rad, is resolved to about {:.1e} rad: the periodic parts of the values at T carry that error",
@@ -121,7 +113,6 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
     let at_end = all(scenario.duration);
     let dv = [at_end[0], at_end[1], at_end[2]];
     let ds = [at_end[3], at_end[4], at_end[5]];
-    let scan = scan_periods <= MAX_SCAN_PERIODS;
     let check_end = |name: &str, position: bool, at_end: [f64; 3]| -> Result<(), Failure> {
         for (axis, x) in AXES.into_iter().zip(at_end) {
             if !x.is_finite() {
@@ -133,10 +124,28 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
     };
     // ΔV at T is checked before any scan (as when each was scanned alone).
     check_end("dV", false, dv)?;
-    // The six maxima in one pass: one grid, each time's six errors once,
-    // then one golden-section refinement per component.
-    let maxima =
-        scan.then(|| rotmod::maximum_abs_each(&all, &component, 0.0, scenario.duration, scan_rate));
+    // The six maxima over [0, T] from one period's forms and the growth
+    // law, for any T (`rotmod::run_maxima`).
+    let continuous_forms;
+    let platform_forms = match &scheduled {
+        Some(forms) => forms,
+        None => {
+            continuous_forms = PlatformForms::new(
+                &scenario.platform(),
+                variant.model,
+                variant.angle,
+                scenario.angle_error,
+            )
+            .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
+            &continuous_forms
+        }
+    };
+    let maxima = rotmod::run_maxima(platform_forms, &value_of, scenario.duration);
+    let note = maxima
+        .as_ref()
+        .err()
+        .map(|e| format!("max |error| over [0, T] not computed: {e}"));
+    let maxima = maxima.ok();
     let mut quantities = Vec::new();
     for (position, name, unit, at_end) in [(false, "dV", "m/s", dv), (true, "dS", "m", ds)] {
         check_end(name, position, at_end)?;
@@ -159,21 +168,6 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
             maxima,
         });
     }
-    let note = (!scan).then(|| match &scheduled {
-        // A schedule's search grid follows its fastest turn, and at least
-        // 16 steps a cycle (dwells and turns have kinks): not turns.
-        Some(_) => format!(
-            "max |error| over [0, T] not computed: the search grid would span {} periods of the schedule's scan rate ({} rad/s: its fastest turn, or 16 per cycle when that is faster), more than the {} it scans",
-            significant(scan_periods, DIGITS),
-            significant(scan_rate, DIGITS),
-            significant(MAX_SCAN_PERIODS, 1)
-        ),
-        None => format!(
-            "max |error| over [0, T] not computed: the run has {} periods, more than the {} the search scans",
-            significant(scan_periods, DIGITS),
-            significant(MAX_SCAN_PERIODS, 1)
-        ),
-    });
     let noise = noise_report(path, &scenario)?;
     let noise = noise.as_ref();
     Ok(match format {
@@ -192,7 +186,7 @@ fn json_output(
 ) -> String {
     let maxima = |q: &Quantity| {
         q.maxima.map(|m| {
-            m.map(|m| json!({ "value": m.value, "time": m.time }))
+            m.map(|m| json!({ "value": m.value, "time": m.time, "repeats_every": m.repeats_every }))
                 .to_vec()
         })
     };
@@ -264,7 +258,19 @@ fn text_output(
         for axis in 0..3 {
             let (max, time) = match q.maxima {
                 Some(m) if m[axis].value == 0.0 => ("0".to_string(), "-".to_string()),
-                Some(m) => (significant(m[axis].value, DIGITS), plain(m[axis].time, 6)),
+                Some(m) => (
+                    significant(m[axis].value, DIGITS),
+                    match m[axis].repeats_every {
+                        Some(period) => {
+                            format!(
+                                "{}, again every {}",
+                                plain(m[axis].time, 6),
+                                plain(period, 6)
+                            )
+                        }
+                        None => plain(m[axis].time, 6),
+                    },
+                ),
                 None => ("-".to_string(), "-".to_string()),
             };
             rows.push([

@@ -21,7 +21,7 @@ use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::schedule::Platform;
 use crate::model::schedule_derivation::{ScheduleDerivation, derive_schedule};
 use crate::model::schedule_exact::ScheduleDerivationError;
-use crate::numeric::evaluate::{ClosedForms, Compiled};
+use crate::numeric::evaluate::{ClosedForms, Compiled, Stable};
 use crate::numeric::shape_forms::{BoundShape, ShapeForms};
 
 /// One segment, prepared.
@@ -216,6 +216,10 @@ pub enum PlatformForms {
         shape: Box<ShapeForms>,
         /// ω, rad/s.
         rate: f64,
+        /// ΔV x y z, ΔS x y z at whole periods, T = n·2π/ω (the cos and
+        /// sin of mωT at 1 and 0, exactly): at T = 2π/ω the drift of each
+        /// period, the parts that cancel over a period exactly 0.
+        whole_periods: Box<[Stable; 6]>,
     },
     /// A schedule.
     Schedule(Box<ScheduleForms>),
@@ -237,6 +241,14 @@ impl PlatformForms {
                     forms: Box::new(ClosedForms::new(&d)),
                     shape: Box::new(ShapeForms::from_signals(&d.velocity, &d.position)),
                     rate: *rate,
+                    whole_periods: Box::new(std::array::from_fn(|c| {
+                        let signal = if c < 3 {
+                            &d.velocity[c]
+                        } else {
+                            &d.position[c - 3]
+                        };
+                        Stable::new(&signal.at_whole_periods())
+                    })),
                 }
             }
             Platform::Schedule(s) => {
@@ -344,6 +356,40 @@ pub struct BoundSchedule<'a> {
 }
 
 impl BoundSchedule<'_> {
+    /// The super-cycle's segments: start and length (s) within it, and the
+    /// fastest frequency of its harmonics (rad/s, see
+    /// [`BoundShape::fastest_frequency`]).
+    pub fn segments(&self) -> impl Iterator<Item = (f64, f64, f64)> + '_ {
+        self.forms
+            .segments
+            .iter()
+            .zip(&self.bound)
+            .map(|(s, b)| (s.start, s.length, b.fastest_frequency()))
+    }
+
+    /// ΔV, ΔS at the end of the super-cycle, from its start: the drift of
+    /// each super-cycle (see the module docs).
+    pub fn super_cycle_end(&self) -> ErrorVectors {
+        self.end
+    }
+
+    /// ΔV, ΔS of the first super-cycle at local time τ of segment `j`
+    /// (ΔV x y z then ΔS x y z): the errors within a super-cycle from zero,
+    /// evaluated in the segment's own time, as [`BoundSchedule::eval`] does.
+    pub fn in_first_super_cycle(&self, j: usize, tau: f64) -> [f64; 6] {
+        let start = self.forms.segments[j].start;
+        let (v, s) = combine(
+            self.forms.period,
+            0.0,
+            start + tau,
+            tau,
+            self.starts[j],
+            self.end,
+            self.bound[j].eval(tau),
+        );
+        [v[0], v[1], v[2], s[0], s[1], s[2]]
+    }
+
     /// ΔV(t), ΔS(t), x y z: the same numbers as [`ScheduleForms::eval`].
     pub fn eval(&self, t: f64) -> Option<ErrorVectors> {
         if !(t >= 0.0 && t.is_finite()) {

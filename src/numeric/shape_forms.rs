@@ -314,6 +314,16 @@ pub struct BoundShape {
 }
 
 impl BoundShape {
+    /// The fastest angular frequency among the harmonics cos, sin(m·w·τ),
+    /// |m·w| in rad/s (0 for a dwell or a form without harmonics): what a
+    /// search over τ must resolve.
+    pub fn fastest_frequency(&self) -> f64 {
+        self.harmonics
+            .iter()
+            .map(|&(_, m)| (m * self.rate).abs())
+            .fold(0.0, f64::max)
+    }
+
     /// ΔV_seg(τ) then ΔS_seg(τ), x y z: the series where |wτ| < 1 (and
     /// the form has a limit at w = 0), the closed form elsewhere.
     pub fn eval(&self, tau: f64) -> [f64; 6] {

@@ -1,0 +1,414 @@
+//! The maximum of each |error| over a whole run [0, T], for any T, from one
+//! period's forms and the growth law, without a grid over the run.
+//!
+//! Over a period P after which the platform is back where it started (one
+//! turn 2π/ω of continuous rotation; a schedule's super-cycle), the
+//! integrand repeats, so at t = nP + r (0 ≤ r ≤ P)
+//!
+//! $$ ΔV(t) = g_V(r) + n·V_P, \qquad
+//!    ΔS(t) = g_S(r) + n·S_P + P·n(n−1)/2·V_P + n·V_P·r, $$
+//!
+//! with g the errors of the first period and V_P, S_P its end values (see
+//! [`ScheduleForms`](crate::numeric::schedule_eval::ScheduleForms)). For a
+//! fixed r, ΔV is affine in n and ΔS quadratic, A·n² + B(r)·n + g_S(r) with
+//! A = P·V_P/2 and B(r) = S_P − P·V_P/2 + V_P·r: |ΔV| is largest in the first
+//! or the last whole period, |ΔS| there or next to the vertex
+//! n*(r) = −B(r)/(2A), which moves by exactly one period as r runs over
+//! [0, P]. So at most five whole periods can hold the maximum (the first,
+//! the last, up to three at the vertex), plus the partial period that ends
+//! the run; each is searched over its r alone.
+//!
+//! One period's search: each segment (its piece of the period, on which the
+//! errors are smooth) is sampled at [`SAMPLES_PER_TURN`] per turn of its
+//! fastest harmonic (at least [`MIN_SEGMENT_SAMPLES`], both ends included,
+//! so a kink between segments is a sample), and every sampled local maximum
+//! within [`REFINE_MARGIN`] of the period's best is refined by golden
+//! section to 0.618⁶⁰ ≈ 3e-13 of its two-sample bracket. Near a smooth
+//! maximum the value is quadratic in the time's error, so the value found
+//! is the forms' maximum to f64 rounding; the time is to about 1e-13 of a
+//! sample step. Equal maxima (within [`TIE`] relative) are reported at
+//! their first time; a component whose drift is exactly 0 (its periodic
+//! part alone) reaches its maximum again every period, and says so.
+//!
+//! ```
+//! use rotmod::{Model, AngleTreatment, Platform, PlatformForms, Var, run_maxima};
+//! let forms = PlatformForms::new(&Platform::Continuous(0.63), Model::Paper,
+//!     AngleTreatment::Ignore, 0.0).unwrap();
+//! let value = |v: &Var| Some(match v {
+//!     Var::Bias(rotmod::Axis::X) => 0.023,
+//!     Var::Acceleration(rotmod::Axis::Y) => 9.81,
+//!     _ => 0.0,
+//! });
+//! // A year, 5e6 periods: no grid over the run.
+//! let m = run_maxima(&forms, &value, 3.15e7).unwrap();
+//! // dV_x of a bias along x is periodic, 0.023·sin(ωt)/ω: its peak
+//! // 0.023/0.63, first reached after a quarter turn.
+//! assert!((m[0].value - 0.023 / 0.63).abs() < 1e-15);
+//! assert!((m[0].time - std::f64::consts::FRAC_PI_2 / 0.63).abs() < 1e-6);
+//! assert!(m[0].repeats_every.is_some());
+//! ```
+
+use crate::algebra::symbol::Var;
+use crate::numeric::dd::DoubleDouble;
+use crate::numeric::schedule_eval::{ErrorVectors, PlatformForms};
+
+/// Samples per turn of a segment's fastest harmonic: a harmonic of
+/// amplitude a is sampled within a·(1 − cos(π/32)) ≈ 0.5 % of its peak.
+pub const SAMPLES_PER_TURN: f64 = 64.0;
+
+/// The fewest samples of one segment (a dwell is a polynomial of low
+/// degree in τ: its maximum is at an end or a turning point).
+pub const MIN_SEGMENT_SAMPLES: f64 = 64.0;
+
+/// Sampled local maxima within this fraction of a period's best sample are
+/// refined: ten times the 0.5 % a sample can fall below its peak.
+pub const REFINE_MARGIN: f64 = 0.05;
+
+/// Maxima equal to this relative difference are the same maximum, reported
+/// at the first time it is reached (a periodic maximum computed in two
+/// periods differs by rounding only).
+pub const TIE: f64 = 1e-12;
+
+/// The most samples of one period the search takes (about 2 s of one core
+/// in a release build): a period with more turns is refused, not waited on.
+pub const MAX_PERIOD_SAMPLES: f64 = 4e6;
+
+/// Golden-section steps: 0.618⁶⁰ ≈ 3e-13 of the bracket.
+const REFINEMENTS: usize = 60;
+
+/// Where |error| is largest over [0, T], and whether it comes back.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunMaximum {
+    /// max |error(t)| over [0, T].
+    pub value: f64,
+    /// The first t at which it is reached, s.
+    pub time: f64,
+    /// `Some(P)` when the error is periodic (its drift is exactly 0) and
+    /// the maximum is reached again every P seconds within the run.
+    pub repeats_every: Option<f64>,
+}
+
+/// Why the maximum over the run was not computed.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum RunMaximumError {
+    /// A value the forms need is missing.
+    #[error("a value of the model is missing")]
+    MissingValue,
+    /// One period needs more samples than [`MAX_PERIOD_SAMPLES`].
+    #[error(
+        "one period of {period:e} s would take {samples:.3e} samples (its turns at {frequency:e} rad/s), more than the {limit:e} the search takes"
+    )]
+    TooManySamples {
+        /// The period, s.
+        period: f64,
+        /// The samples it would take.
+        samples: f64,
+        /// Its fastest harmonic, rad/s.
+        frequency: f64,
+        /// [`MAX_PERIOD_SAMPLES`].
+        limit: f64,
+    },
+}
+
+/// One smooth piece of the period: start, length, fastest frequency.
+struct Piece {
+    start: f64,
+    length: f64,
+    frequency: f64,
+}
+
+/// A run as one period's errors and the drift law.
+struct Periodic<'a> {
+    /// P; `None` for a static platform (no period: one piece, the run).
+    period: Option<DoubleDouble>,
+    drift: ErrorVectors,
+    pieces: Vec<Piece>,
+    /// The first period's errors, piece j at local time τ.
+    errors: Box<dyn Fn(usize, f64) -> [f64; 6] + 'a>,
+}
+
+/// max |ΔV_x|, |ΔV_y|, |ΔV_z|, |ΔS_x|, |ΔS_y|, |ΔS_z| over [0, `duration`]
+/// for the platform's forms and the error values given by `value` (see the
+/// module docs for the method and its accuracy). A non-finite error is
+/// returned as the maximum, at its time, for the caller to explain.
+pub fn run_maxima(
+    forms: &PlatformForms,
+    value: &dyn Fn(&Var) -> Option<f64>,
+    duration: f64,
+) -> Result<[RunMaximum; 6], RunMaximumError> {
+    let with_pi = |v: &Var| match v {
+        Var::Pi => Some(std::f64::consts::PI),
+        other => value(other),
+    };
+    match forms {
+        PlatformForms::Continuous {
+            shape,
+            rate,
+            whole_periods,
+            ..
+        } => {
+            let bound = shape
+                .bind(&nalgebra::Matrix3::identity(), *rate, &with_pi)
+                .ok_or(RunMaximumError::MissingValue)?;
+            let rate = rate.abs();
+            let turn = DoubleDouble::tau() / DoubleDouble::from(rate);
+            let period = (rate > 0.0 && turn.leading().is_finite()).then_some(turn);
+            let length = period.map_or(duration, DoubleDouble::leading);
+            let drift = match period {
+                Some(p) => {
+                    let at = |v: &Var| match v {
+                        Var::Time => Some(p.leading()),
+                        Var::Rate => Some(rate),
+                        other => with_pi(other),
+                    };
+                    let mut end = [0.0; 6];
+                    for (e, form) in end.iter_mut().zip(whole_periods.iter()) {
+                        *e = form.eval(&at).ok_or(RunMaximumError::MissingValue)?;
+                    }
+                    ([end[0], end[1], end[2]], [end[3], end[4], end[5]])
+                }
+                None => ([0.0; 3], [0.0; 3]),
+            };
+            let periodic = Periodic {
+                period,
+                drift,
+                pieces: vec![Piece {
+                    start: 0.0,
+                    length,
+                    frequency: bound.fastest_frequency(),
+                }],
+                errors: Box::new(move |_, tau| bound.eval(tau)),
+            };
+            search(&periodic, duration)
+        }
+        PlatformForms::Schedule(s) => {
+            let bound = s.bind(value).ok_or(RunMaximumError::MissingValue)?;
+            let pieces = bound
+                .segments()
+                .map(|(start, length, frequency)| Piece {
+                    start,
+                    length,
+                    frequency,
+                })
+                .collect();
+            let periodic = Periodic {
+                period: Some(DoubleDouble::from(s.period())),
+                drift: bound.super_cycle_end(),
+                pieces,
+                errors: Box::new(move |j, tau| bound.in_first_super_cycle(j, tau)),
+            };
+            search(&periodic, duration)
+        }
+    }
+}
+
+/// The samples of one piece (clipped to the range searched).
+struct Sampled {
+    piece: usize,
+    start: f64,
+    length: f64,
+    taus: Vec<f64>,
+    values: Vec<[f64; 6]>,
+}
+
+/// Samples a piece of `length` at `frequency` rad/s takes.
+fn sample_count(length: f64, frequency: f64) -> f64 {
+    (SAMPLES_PER_TURN * frequency * length / std::f64::consts::TAU)
+        .ceil()
+        .max(MIN_SEGMENT_SAMPLES)
+}
+
+/// The pieces of the first period clipped to [0, `upto`], sampled.
+fn sample(p: &Periodic, upto: f64) -> Vec<Sampled> {
+    p.pieces
+        .iter()
+        .enumerate()
+        .filter(|(_, piece)| piece.start < upto || (piece.start == 0.0 && upto == 0.0))
+        .map(|(j, piece)| {
+            let length = piece.length.min(upto - piece.start).max(0.0);
+            // Bounded by MAX_PERIOD_SAMPLES, checked before.
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let count = sample_count(length, piece.frequency) as usize;
+            #[allow(clippy::cast_precision_loss)] // count < 2^53
+            let taus: Vec<f64> = (0..=count)
+                .map(|k| length * k as f64 / count as f64)
+                .collect();
+            let values = taus.iter().map(|&tau| (p.errors)(j, tau)).collect();
+            Sampled {
+                piece: j,
+                start: piece.start,
+                length,
+                taus,
+                values,
+            }
+        })
+        .collect()
+}
+
+/// Component `c` of the errors in period `n` at r, from the first
+/// period's `g` there (the growth law of the module docs).
+fn in_period(p: &Periodic, c: usize, n: f64, r: f64, g: &[f64; 6]) -> f64 {
+    if n == 0.0 {
+        return g[c];
+    }
+    let period = p.period.map_or(0.0, DoubleDouble::leading);
+    let (vp, sp) = p.drift;
+    let i = c % 3;
+    if c < 3 {
+        g[c] + n * vp[i]
+    } else {
+        g[c] + n * sp[i] + period * n * (n - 1.0) / 2.0 * vp[i] + n * vp[i] * r
+    }
+}
+
+/// The largest |component c| in period `n` over the sampled range: its
+/// value and r; a non-finite value wins at once.
+fn period_maximum(p: &Periodic, samples: &[Sampled], c: usize, n: f64) -> (f64, f64) {
+    let abs_at =
+        |s: &Sampled, k: usize| in_period(p, c, n, s.start + s.taus[k], &s.values[k]).abs();
+    let mut best = (f64::MIN, 0.0);
+    for s in samples {
+        for k in 0..s.taus.len() {
+            let v = abs_at(s, k);
+            if !v.is_finite() {
+                return (v, s.start + s.taus[k]);
+            }
+            if v > best.0 {
+                best = (v, s.start + s.taus[k]);
+            }
+        }
+    }
+    let threshold = best.0 * (1.0 - REFINE_MARGIN);
+    let mut found = (f64::MIN, 0.0);
+    for s in samples {
+        let last = s.taus.len() - 1;
+        for k in 0..=last {
+            let v = abs_at(s, k);
+            let left = if k > 0 { abs_at(s, k - 1) } else { f64::MIN };
+            let right = if k < last { abs_at(s, k + 1) } else { f64::MIN };
+            if v < threshold || v < left || v < right {
+                continue;
+            }
+            let at = |tau: f64| {
+                let g = (p.errors)(s.piece, tau);
+                in_period(p, c, n, s.start + tau, &g).abs()
+            };
+            let (mut lo, mut hi) = (s.taus[k.saturating_sub(1)], s.taus[(k + 1).min(last)]);
+            let golden = (5f64.sqrt() - 1.0) / 2.0;
+            for _ in 0..REFINEMENTS {
+                let (a, b) = (hi - golden * (hi - lo), lo + golden * (hi - lo));
+                if at(a) > at(b) {
+                    hi = b;
+                } else {
+                    lo = a;
+                }
+            }
+            let middle = (lo + hi) / 2.0;
+            let (value, tau) = if at(middle) > v {
+                (at(middle), middle)
+            } else {
+                (v, s.taus[k])
+            };
+            if value > found.0 * (1.0 + TIE) {
+                found = (value, s.start + tau.min(s.length));
+            }
+        }
+    }
+    found
+}
+
+/// Whole periods in `duration` and the remainder, the product in
+/// double-double (an f64 product is an ulp of T off: 16 s at 1e17 s).
+fn whole_periods(duration: f64, period: DoubleDouble) -> (f64, f64) {
+    let mut n = (duration / period.leading()).floor();
+    let mut r = (DoubleDouble::from(duration) - DoubleDouble::from(n) * period).leading();
+    if r < 0.0 {
+        n -= 1.0;
+        r += period.leading();
+    }
+    (n, r.max(0.0))
+}
+
+fn search(p: &Periodic, duration: f64) -> Result<[RunMaximum; 6], RunMaximumError> {
+    let (full, rest) = match p.period {
+        Some(period) => whole_periods(duration, period),
+        None => (0.0, duration),
+    };
+    let length = p.period.map_or(duration, DoubleDouble::leading);
+    let samples: f64 = p
+        .pieces
+        .iter()
+        .map(|s| sample_count(s.length, s.frequency))
+        .sum();
+    if samples > MAX_PERIOD_SAMPLES {
+        return Err(RunMaximumError::TooManySamples {
+            period: length,
+            samples,
+            frequency: p.pieces.iter().map(|s| s.frequency).fold(0.0, f64::max),
+            limit: MAX_PERIOD_SAMPLES,
+        });
+    }
+    let whole = (full >= 1.0).then(|| sample(p, length));
+    let partial = (rest > 0.0 || full == 0.0).then(|| sample(p, rest));
+    let (vp, sp) = p.drift;
+    Ok(std::array::from_fn(|c| {
+        let i = c % 3;
+        // The whole periods that can hold the maximum (module docs).
+        let mut periods = Vec::new();
+        if full >= 1.0 {
+            periods.extend([0.0, full - 1.0]);
+            if c >= 3 && vp[i] != 0.0 {
+                let period = length;
+                let vertex =
+                    |r: f64| -(sp[i] - period * vp[i] / 2.0 + vp[i] * r) / (period * vp[i]);
+                let (a, b) = (vertex(0.0), vertex(period));
+                // a and b are one period apart; one more on each side for
+                // the rounding of the floors. A count, not a float loop: at
+                // n past 2^53, n + 1 = n.
+                let (low, high) = (a.min(b).floor() - 1.0, a.max(b).ceil() + 1.0);
+                for k in 0..6u8 {
+                    let n = low + f64::from(k);
+                    if !(n <= high) {
+                        break;
+                    }
+                    if (0.0..full).contains(&n) {
+                        periods.push(n);
+                    }
+                }
+            }
+        }
+        periods.sort_by(f64::total_cmp);
+        periods.dedup();
+        let mut candidates: Vec<(f64, &[Sampled])> = periods
+            .into_iter()
+            .filter_map(|n| whole.as_deref().map(|s| (n, s)))
+            .collect();
+        if let Some(s) = partial.as_deref() {
+            candidates.push((full, s));
+        }
+        let mut best = (f64::MIN, 0.0, 0.0);
+        for (n, s) in candidates {
+            let (value, r) = period_maximum(p, s, c, n);
+            if !value.is_finite() {
+                best = (value, n, r);
+                break;
+            }
+            if value > best.0 * (1.0 + TIE) {
+                best = (value, n, r);
+            }
+        }
+        let (value, n, r) = best;
+        let time = match p.period {
+            Some(period) => (DoubleDouble::from(n) * period + DoubleDouble::from(r)).leading(),
+            None => r,
+        };
+        let periodic = vp[i] == 0.0 && (c < 3 || sp[i] == 0.0);
+        let repeats_every =
+            (periodic && time + length <= duration && p.period.is_some()).then_some(length);
+        RunMaximum {
+            value,
+            time,
+            repeats_every,
+        }
+    }))
+}

@@ -83,6 +83,10 @@ pub use numeric::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
 };
 pub use numeric::quadrature::{NODES, Number, Parameters, gauss_legendre, integrate};
+pub use numeric::quadrature_fallback::{
+    DD_ROUNDING, MAX_QUADRATURE_WORK, QuadratureError, QuadratureValues, quadrature_at_end,
+    quadrature_work,
+};
 pub use numeric::run_maximum::{
     MAX_PERIOD_SAMPLES, MIN_SEGMENT_SAMPLES, REFINE_MARGIN, RunMaximum, RunMaximumError,
     SAMPLES_PER_TURN, TIE, run_maxima,
@@ -143,9 +147,9 @@ pub use output::reproduce::{
 pub use output::schedule_report::{growth_law, schedule_json, schedule_latex, schedule_text};
 pub use output::scheme_growth::{GROWTH_POINTS, GROWTH_SAMPLES, GrowthCurve, SchemeGrowth};
 pub use output::schemes::{
-    CycleErrors, SHIPPED_SCHEMES, Scheme, SchemeFigures, comparison_table, cycle_errors,
-    figures as scheme_figures, figures_and_samples as scheme_figures_and_samples, parameters,
-    residual_table, shipped_schemes,
+    CycleErrors, OwnPlatformError, SHIPPED_SCHEMES, Scheme, SchemeFigures, comparison_table,
+    cycle_errors, figures as scheme_figures, figures_and_samples as scheme_figures_and_samples,
+    own_platform_figures, parameters, residual_table, shipped_schemes,
 };
 pub use output::sympy::{
     DATA_PREFIX, DATA_SUFFIX, data as sympy_data, data_text, script_with_data, sympy_script,

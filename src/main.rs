@@ -62,9 +62,10 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
             dphi,
             model,
             format,
+            max_quadrature_work,
         } => {
             let variant = Variant::new(model.into(), dphi.into(), Periods::Any);
-            cli::eval(&scenario, variant, format)
+            cli::eval(&scenario, variant, format, max_quadrature_work)
         }
         Command::Derive {
             scenario,
@@ -90,7 +91,13 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
             scenario,
             model,
             format,
-        } => cli::schemes(scenario.as_deref(), model.into(), format),
+            max_quadrature_work,
+        } => cli::schemes(
+            scenario.as_deref(),
+            model.into(),
+            format,
+            max_quadrature_work,
+        ),
         Command::Export { format, out } => cli::export(format, out.as_deref()),
     }
 }

@@ -660,23 +660,37 @@ fn angles_that_are_not_quarter_turns_run_or_are_refused_by_name() {
     );
     let path = dir.join("endless.toml");
     std::fs::write(&path, endless).unwrap();
-    for cmd in ["eval", "derive"] {
-        let (code, _, err) = rotmod(&[cmd, "--scenario", path.to_str().unwrap()]);
-        assert_eq!(code, 2, "{cmd}: {err}");
-        assert!(
-            err.contains("platform.stage: the cycle's net rotation does not return"),
-            "{err}"
-        );
-    }
+    // derive refuses it; eval gives its values at T by the quadrature,
+    // with the refusal of the exact forms said (issue 20).
+    let (code, _, err) = rotmod(&["derive", "--scenario", path.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("platform.stage: the cycle's net rotation does not return"),
+        "{err}"
+    );
+    let (code, out, err) = rotmod(&["eval", "--scenario", path.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains(
+            "the exact forms are refused (platform.stage: the cycle's net rotation does not return"
+        ),
+        "{out}"
+    );
     // 0.1°: a field past M = 360, named by its key.
     let fine = std::fs::read_to_string(example)
         .unwrap()
         .replace("angle = 45.0", "angle = 0.1");
     let path = dir.join("fine.toml");
     std::fs::write(&path, fine).unwrap();
-    let (code, _, err) = rotmod(&["eval", "--scenario", path.to_str().unwrap()]);
+    let (code, _, err) = rotmod(&["derive", "--scenario", path.to_str().unwrap()]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("platform.stage[0].angle = 0.1"), "{err}");
+    let (code, out, err) = rotmod(&["eval", "--scenario", path.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("the exact forms are refused (platform.stage[0].angle = 0.1"),
+        "{out}"
+    );
 }
 
 #[test]

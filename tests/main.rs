@@ -16,6 +16,7 @@ macro_rules! snapshot {
 
 mod cli;
 mod derivation;
+mod eval_rules;
 mod expr;
 mod extending;
 mod fuzz;

@@ -40,6 +40,11 @@ pub enum Command {
         model: ModelArg,
         #[arg(long, value_enum, default_value_t = EvalFormat::Text)]
         format: EvalFormat,
+        /// For a schedule whose exact forms are refused: the most steps
+        /// (integrand values and cycles) of the double-double quadrature
+        /// that gives its values at T instead.
+        #[arg(long, default_value_t = rotmod::MAX_QUADRATURE_WORK)]
+        max_quadrature_work: f64,
     },
     /// Print the derived error matrices; with --scenario of a rotation
     /// schedule, the errors after one cycle and the growth law over N cycles.
@@ -117,6 +122,11 @@ pub enum Command {
         model: ModelArg,
         #[arg(long, value_enum, default_value_t = TableFormat::Text)]
         format: TableFormat,
+        /// For the scenario's own schedule when its exact forms are refused:
+        /// the most steps of the quadrature that gives its values at T (as
+        /// `eval --max-quadrature-work`).
+        #[arg(long, default_value_t = rotmod::MAX_QUADRATURE_WORK)]
+        max_quadrature_work: f64,
     },
     /// Export the derivation and the verdicts for an independent re-check.
     Export {

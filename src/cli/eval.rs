@@ -39,7 +39,19 @@ struct Quantity {
     maxima: Option<[RunMaximum; 3]>,
 }
 
-pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String, Failure> {
+/// Values at T from the schedule quadrature, and why the exact forms
+/// were refused.
+struct ByQuadrature {
+    values: rotmod::QuadratureValues,
+    refused: String,
+}
+
+pub fn eval(
+    path: &Path,
+    variant: Variant,
+    format: EvalFormat,
+    max_quadrature_work: f64,
+) -> Result<String, Failure> {
     let scenario = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
     let values = &scenario;
     let at = |t: f64| {
@@ -48,20 +60,43 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
             other => values.value(other),
         }
     };
+    let mut quadrature = None;
     // Continuous rotation: each form alone (the scan evaluates one of six);
     // a schedule: its piecewise forms, all six at a time.
     let (continuous, scheduled) = match &scenario.schedule {
         None => (Some(ClosedForms::new(&derive(variant))), None),
-        Some(_) => {
-            let forms = PlatformForms::new(
-                &scenario.platform(),
-                variant.model,
-                variant.angle,
-                scenario.angle_error,
-            )
-            .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
-            (None, Some(forms))
-        }
+        Some(_) => match PlatformForms::new(
+            &scenario.platform(),
+            variant.model,
+            variant.angle,
+            scenario.angle_error,
+        ) {
+            Ok(forms) => (None, Some(forms)),
+            // The exact forms are refused for their size, not for the
+            // scenario: the values at T by the double-double quadrature.
+            Err(refused) if refused.is_size_limit() => {
+                let values = rotmod::quadrature_at_end(
+                    &scenario,
+                    variant.model,
+                    variant.angle,
+                    max_quadrature_work,
+                )
+                .map_err(|e| {
+                    Failure::Input(anyhow::anyhow!(
+                        "{}: {refused}; and the quadrature instead: {e}",
+                        path.display()
+                    ))
+                })?;
+                quadrature = Some(ByQuadrature {
+                    values,
+                    refused: refused.to_string(),
+                });
+                (None, None)
+            }
+            Err(e) => {
+                return Err(Failure::Input(anyhow::anyhow!("{}: {e}", path.display())));
+            }
+        },
     };
     let value_of = |v: &Var| values.value(v);
     // A schedule's forms bound to the values once; no memo of times: the
@@ -85,7 +120,7 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
                 let (v, s) = b.eval(t).unwrap_or(missing);
                 if c >= 3 { s[c - 3] } else { v[c] }
             }
-            _ => unreachable!("one of the two is built"),
+            _ => f64::NAN,
         }
     };
     let all = |t: f64| -> [f64; 6] {
@@ -110,7 +145,25 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
             phase * 1e-31
         ));
     }
-    let at_end = all(scenario.duration);
+    // A rate is read as the nearest double, a stage angle as its exact
+    // decimal: where the difference shows in the phase at T (1e-9 rad in
+    // the periodic parts; 6e-6 rad at 1e12 s at 0.63 rad/s), said.
+    let rate_rounding = scenario.rate_phase_rounding();
+    if rate_rounding.abs() > 1e-9 {
+        super::output::note(&format!(
+            "warning: {}: platform.rate = {} is used as the nearest double, {:.25}, not the exact decimal: at T the phase differs from the decimal's by {rate_rounding:.2e} rad, which the periodic parts of the values carry",
+            path.display(),
+            scenario.rate,
+            scenario.rate
+        ));
+    }
+    let at_end = match &quadrature {
+        Some(q) => {
+            let (v, s) = (q.values.velocity, q.values.position);
+            [v[0], v[1], v[2], s[0], s[1], s[2]]
+        }
+        None => all(scenario.duration),
+    };
     let dv = [at_end[0], at_end[1], at_end[2]];
     let ds = [at_end[3], at_end[4], at_end[5]];
     let check_end = |name: &str, position: bool, at_end: [f64; 3]| -> Result<(), Failure> {
@@ -127,9 +180,10 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
     // The six maxima over [0, T] from one period's forms and the growth
     // law, for any T (`rotmod::run_maxima`).
     let continuous_forms;
-    let platform_forms = match &scheduled {
-        Some(forms) => forms,
-        None => {
+    let platform_forms = match (&scheduled, &quadrature) {
+        (Some(forms), _) => Some(forms),
+        (None, Some(_)) => None,
+        (None, None) => {
             continuous_forms = PlatformForms::new(
                 &scenario.platform(),
                 variant.model,
@@ -137,15 +191,22 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
                 scenario.angle_error,
             )
             .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
-            &continuous_forms
+            Some(&continuous_forms)
         }
     };
-    let maxima = rotmod::run_maxima(platform_forms, &value_of, scenario.duration);
-    let note = maxima
-        .as_ref()
-        .err()
-        .map(|e| format!("max |error| over [0, T] not computed: {e}"));
-    let maxima = maxima.ok();
+    let (maxima, note) = match platform_forms {
+        Some(forms) => match rotmod::run_maxima(forms, &value_of, scenario.duration) {
+            Ok(m) => (Some(m), None),
+            Err(e) => (None, Some(format!("max |error| over [0, T] not computed: {e}"))),
+        },
+        None => (
+            None,
+            Some(
+                "max |error| over [0, T] not computed: the schedule's exact forms are refused, and the quadrature gives the values at T only"
+                    .to_string(),
+            ),
+        ),
+    };
     let mut quantities = Vec::new();
     for (position, name, unit, at_end) in [(false, "dV", "m/s", dv), (true, "dS", "m", ds)] {
         check_end(name, position, at_end)?;
@@ -171,8 +232,24 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
     let noise = noise_report(path, &scenario)?;
     let noise = noise.as_ref();
     Ok(match format {
-        EvalFormat::Json => json_output(path, &scenario, variant, &quantities, note, noise),
-        EvalFormat::Text => text_output(path, &scenario, variant, &quantities, note, noise),
+        EvalFormat::Json => json_output(
+            path,
+            &scenario,
+            variant,
+            &quantities,
+            note,
+            noise,
+            quadrature.as_ref(),
+        ),
+        EvalFormat::Text => text_output(
+            path,
+            &scenario,
+            variant,
+            &quantities,
+            note,
+            noise,
+            quadrature.as_ref(),
+        ),
     })
 }
 
@@ -183,6 +260,7 @@ fn json_output(
     quantities: &[Quantity],
     note: Option<String>,
     noise: Option<&NoiseReport>,
+    quadrature: Option<&ByQuadrature>,
 ) -> String {
     let maxima = |q: &Quantity| {
         q.maxima.map(|m| {
@@ -219,6 +297,15 @@ fn json_output(
         },
         "max_abs_note": note,
     });
+    if let Some(q) = quadrature {
+        value["values_at_end"] = json!({
+            "method": "double-double schedule quadrature",
+            "accuracy": q.values.accuracy,
+            "accuracy_of": "the errors' scale, relative",
+            "work": q.values.work,
+            "exact_forms_refused": q.refused,
+        });
+    }
     if let Some(noise) = noise {
         noise.add_to_json(&mut value);
     }
@@ -232,6 +319,7 @@ fn text_output(
     quantities: &[Quantity],
     note: Option<String>,
     noise: Option<&NoiseReport>,
+    quadrature: Option<&ByQuadrature>,
 ) -> String {
     let duration = scenario.duration;
     let mut out = format!(
@@ -244,6 +332,14 @@ fn text_output(
         plain(scenario.angle_error, 6),
         platform_line(scenario),
     );
+    if let Some(q) = quadrature {
+        // Before the blank line that ends the header.
+        out.pop();
+        out.push_str(&format!(
+            "  values at T    by the double-double schedule quadrature, to about {:.0e} of the errors' scale: the exact forms are refused ({})\n\n",
+            q.values.accuracy, q.refused
+        ));
+    }
     let mut rows = vec![[
         "error".to_string(),
         "unit".to_string(),

@@ -24,7 +24,9 @@ pub fn schemes(
     scenario: Option<&Path>,
     model: Model,
     format: TableFormat,
+    max_quadrature_work: f64,
 ) -> Result<String, Failure> {
+    let own = scenario.is_some();
     let (scenario, file) = match scenario {
         Some(path) => (
             Scenario::load(path).map_err(|e| Failure::Input(e.into()))?,
@@ -72,8 +74,37 @@ pub fn schemes(
         }
         rows.push((scheme.name.clone(), figures));
     }
+    // The scenario's own platform as a row, under eval's rules: an error
+    // where eval refuses it, the quadrature's values at T where eval
+    // falls back to it.
+    let mut by_quadrature = None;
+    if own {
+        let (figures, quadrature) =
+            rotmod::own_platform_figures(&scenario, model, max_quadrature_work)
+                .map_err(|e| Failure::Input(anyhow::anyhow!("{file}: its own platform: {e}")))?;
+        by_quadrature = quadrature;
+        let values = [
+            figures.velocity_at_end,
+            figures.position_at_end,
+            figures.vertical_velocity,
+            figures.vertical_position,
+        ];
+        if values.iter().any(|x| !x.is_finite()) {
+            return Err(Failure::Input(anyhow::anyhow!(
+                "{file}: run.duration = {} s: the errors of its own platform are not finite numbers there",
+                scenario.duration
+            )));
+        }
+        rows.push(("(this scenario's own platform)".to_string(), figures));
+    }
     let mut table = comparison_table(&scenario, &rows, model);
     table.caption = format!("{} (errors from {file})", table.caption);
+    if let Some(q) = by_quadrature {
+        table.caption = format!(
+            "{}; the scenario's own platform: its exact forms are refused for their size, its values at T are by the double-double schedule quadrature, to about {:.0e} of the errors' scale, and its max is not searched",
+            table.caption, q.accuracy
+        );
+    }
     out += &render(&table, format);
     Ok(out)
 }

@@ -103,7 +103,15 @@ pub enum ScenarioError {
 fn context(table: &Option<String>) -> String {
     table
         .as_ref()
-        .map_or(String::new(), |t| format!(" in [{t}]"))
+        // An element of an array of tables is named by its index, the
+        // others by their header.
+        .map_or(String::new(), |t| {
+            if t.ends_with(']') {
+                format!(" in {t}")
+            } else {
+                format!(" in [{t}]")
+            }
+        })
 }
 
 fn source_line(text: &str) -> String {
@@ -114,18 +122,24 @@ fn source_line(text: &str) -> String {
     }
 }
 
-/// The `[table]` header in force at `line` (1-based), if any.
+/// The table in force at `line` (1-based), if any: `platform` for a
+/// `[platform]` header, `platform.stage[3]` (0-based, as the schedule's
+/// messages count) inside the fourth `[[platform.stage]]`.
 fn table_at(text: &str, line: usize) -> Option<String> {
-    text.lines()
-        .take(line)
-        .filter_map(|l| {
-            let l = l.trim();
-            l.strip_prefix('[')
-                .and_then(|r| r.split(']').next())
-                .filter(|_| !l.starts_with("[["))
-                .map(|t| t.trim().to_string())
-        })
-        .last()
+    let mut elements: std::collections::BTreeMap<String, usize> = Default::default();
+    let mut current = None;
+    for l in text.lines().take(line) {
+        let l = l.trim();
+        if let Some(rest) = l.strip_prefix("[[") {
+            let name = rest.split("]]").next().unwrap_or("").trim().to_string();
+            let index = elements.entry(name.clone()).or_insert(0);
+            current = Some(format!("{name}[{index}]"));
+            *index += 1;
+        } else if let Some(rest) = l.strip_prefix('[') {
+            current = rest.split(']').next().map(|t| t.trim().to_string());
+        }
+    }
+    current
 }
 
 /// The largest scenario file read, in bytes: a scenario is a few hundred.
@@ -321,6 +335,15 @@ impl Scenario {
                 ),
             });
         }
+        // An empty name would print as a blank first line of every output.
+        if raw.name.trim().is_empty() {
+            return Err(ScenarioError::Invalid {
+                file: file.to_string(),
+                key: "name".to_string(),
+                value: format!("{:?}", raw.name),
+                reason: "must not be empty: a name titles every output".to_string(),
+            });
+        }
         if raw.run.duration <= 0.0 {
             return Err(invalid("run.duration", raw.run.duration, "must be > 0 s"));
         }
@@ -369,6 +392,25 @@ impl Scenario {
             Some(s) => Platform::Schedule(s.clone()),
             None => Platform::Continuous(self.rate),
         }
+    }
+
+    /// The phase at T by which the rate used, the f64 nearest the decimal
+    /// written as `platform.rate`, differs from that exact decimal:
+    /// (ω_f64 − ω_decimal)·T, rad (stage angles are read as exact decimals;
+    /// a rate as the nearest double, up to 1.1e-16 relative off).
+    /// 0 for a schedule.
+    pub fn rate_phase_rounding(&self) -> f64 {
+        use num_traits::ToPrimitive;
+        if self.schedule.is_some() {
+            return 0.0;
+        }
+        let (Ok(decimal), Some(double)) = (
+            crate::model::schedule_exact::exact_decimal("platform.rate", self.rate),
+            crate::algebra::expr::Rational::from_float(self.rate),
+        ) else {
+            return 0.0;
+        };
+        (double - decimal).to_f64().unwrap_or(0.0) * self.duration
     }
 
     /// Number of platform periods in the run, ωT/2π.

@@ -74,6 +74,21 @@ pub enum ScheduleDerivationError {
     },
 }
 
+impl ScheduleDerivationError {
+    /// Whether the exact forms are refused for their size alone (a field
+    /// of cos(kπ/M) past the limit, no super-cycle, one too long to
+    /// derive), not for the scenario: the numeric quadrature then gives
+    /// the values at T instead.
+    pub fn is_size_limit(&self) -> bool {
+        matches!(
+            self,
+            ScheduleDerivationError::AngleField { .. }
+                | ScheduleDerivationError::NoReturn { .. }
+                | ScheduleDerivationError::SuperCycleTooLong { .. }
+        )
+    }
+}
+
 /// `x` as written in a scenario, or in exponent form when that is far
 /// shorter (1e-300, not 300 digits).
 pub(crate) fn short(x: f64) -> String {

@@ -18,6 +18,7 @@ pub(crate) mod noise_propagation;
 pub(crate) mod noise_segment;
 pub(crate) mod orientation;
 pub(crate) mod quadrature;
+pub(crate) mod quadrature_fallback;
 pub(crate) mod run_maximum;
 pub(crate) mod schedule_eval;
 pub(crate) mod schedule_orientation;

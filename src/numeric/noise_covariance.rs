@@ -158,10 +158,13 @@ pub enum NoiseError {
     /// [`NOISE_ACCURACY_LIMIT`]: too many radians of rotation for the
     /// rounding of the cycle map, or too many in one stage.
     #[error(
-        "run.duration = {duration} s: the noise covariance would be accurate only to about {estimate:.1e} of each entry's scale (the rounding of {turn:.1e} rad of rotation, {largest:.1e} rad in one step), past the limit of {limit:e}; shorten the run or the stages' angles",
+        "run.duration = {duration} s: the noise covariance would be accurate only to about {estimate:.1e} of each entry's scale (the rounding of {turn:.1e} rad of rotation, {largest:.1e} rad in one step), past the limit of {limit:e}; {advice}",
         limit = NOISE_ACCURACY_LIMIT
     )]
     Inaccurate {
+        /// What brings it within: for a schedule, shorter stages' angles;
+        /// for continuous rotation, a lower rate.
+        advice: &'static str,
         /// The run length, s.
         duration: f64,
         /// The estimated relative error.
@@ -285,6 +288,10 @@ fn covariance_in<R: Number>(
         let estimate = accuracy.estimate(rounding::<R>(), !process.quiet());
         if estimate > NOISE_ACCURACY_LIMIT {
             return Err(NoiseError::Inaccurate {
+                advice: match platform {
+                    Platform::Schedule(_) => "shorten the run or the stages' angles",
+                    Platform::Continuous(_) => "shorten the run or lower platform.rate",
+                },
                 duration: t,
                 estimate,
                 turn: accuracy.total_turn,

@@ -96,7 +96,7 @@ pub enum RunMaximumError {
     MissingValue,
     /// One period needs more samples than [`MAX_PERIOD_SAMPLES`].
     #[error(
-        "one period of {period:e} s would take {samples:.3e} samples (its turns at {frequency:e} rad/s), more than the {limit:e} the search takes"
+        "one period of {period:.6e} s would take {samples:.3e} samples (its turns at {frequency:.3e} rad/s), more than the {limit:e} the search takes"
     )]
     TooManySamples {
         /// The period, s.

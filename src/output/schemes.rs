@@ -15,6 +15,7 @@ use crate::model::schedule_derivation::derive_schedule;
 use crate::model::schedule_exact::ScheduleDerivationError;
 pub use crate::model::schemes::{SHIPPED_SCHEMES, Scheme, shipped_schemes};
 use crate::numeric::maximum::maximum_abs;
+use crate::numeric::quadrature_fallback::{QuadratureError, QuadratureValues, quadrature_at_end};
 use crate::numeric::schedule_eval::{ErrorVectors, PlatformForms};
 use crate::output::table::{Align, Cell, Table};
 
@@ -192,6 +193,68 @@ pub fn figures_and_samples(
     };
     let dphi = if about_y { scenario.angle_error } else { 0.0 };
     let forms = PlatformForms::new(&scheme.platform, model, AngleTreatment::Exact, dphi)?;
+    Ok(figures_from_forms(scenario, &forms, dphi, times))
+}
+
+/// Why the scenario's own platform has no row in the comparison.
+#[derive(Debug, thiserror::Error)]
+pub enum OwnPlatformError {
+    /// Its exact forms are refused for a reason the quadrature shares.
+    #[error(transparent)]
+    Derivation(ScheduleDerivationError),
+    /// Its exact forms are refused for their size, and the quadrature too.
+    #[error("{refused}; and the quadrature instead: {quadrature}")]
+    Quadrature {
+        /// Why the exact forms were refused.
+        refused: ScheduleDerivationError,
+        /// Why the quadrature was.
+        quadrature: QuadratureError,
+    },
+}
+
+/// The figures of the scenario's own platform, under `eval`'s rules: its
+/// Δφ as given (an error when a stage turns off y, not a silent 0), and
+/// for a schedule whose exact forms are refused for their size
+/// ([`ScheduleDerivationError::is_size_limit`]), its values at T by the
+/// double-double quadrature within `max_quadrature_work`, its maxima not
+/// searched (NaN); the quadrature's values are returned then.
+pub fn own_platform_figures(
+    scenario: &Scenario,
+    model: Model,
+    max_quadrature_work: f64,
+) -> Result<(SchemeFigures, Option<QuadratureValues>), OwnPlatformError> {
+    let dphi = scenario.angle_error;
+    match PlatformForms::new(&scenario.platform(), model, AngleTreatment::Exact, dphi) {
+        Ok(forms) => Ok((figures_from_forms(scenario, &forms, dphi, &[]).0, None)),
+        Err(refused) if refused.is_size_limit() => {
+            let q = quadrature_at_end(scenario, model, AngleTreatment::Exact, max_quadrature_work)
+                .map_err(|quadrature| OwnPlatformError::Quadrature {
+                    refused,
+                    quadrature,
+                })?;
+            let horizontal = |v: [f64; 3]| v[0].hypot(v[2]);
+            let figures = SchemeFigures {
+                angle_error: dphi,
+                velocity_at_end: horizontal(q.velocity),
+                velocity_max: f64::NAN,
+                position_at_end: horizontal(q.position),
+                position_max: f64::NAN,
+                vertical_velocity: q.velocity[1],
+                vertical_position: q.position[1],
+            };
+            Ok((figures, Some(q)))
+        }
+        Err(e) => Err(OwnPlatformError::Derivation(e)),
+    }
+}
+
+/// [`figures_and_samples`] from prepared forms.
+fn figures_from_forms(
+    scenario: &Scenario,
+    forms: &PlatformForms,
+    dphi: f64,
+    times: &[f64],
+) -> (SchemeFigures, Vec<ErrorVectors>) {
     let value = |v: &Var| match v {
         Var::AngleError => Some(dphi),
         other => scenario.value(other),
@@ -218,7 +281,7 @@ pub fn figures_and_samples(
         vertical_velocity: v[1],
         vertical_position: s[1],
     };
-    Ok((figures, times.iter().map(|&t| at(t)).collect()))
+    (figures, times.iter().map(|&t| at(t)).collect())
 }
 
 /// The comparison table of `schemes` for one scenario.

@@ -6,6 +6,7 @@ mod derive;
 mod derive_noise;
 mod eval;
 mod eval_noise;
+mod eval_output;
 mod export;
 mod number;
 pub mod output;

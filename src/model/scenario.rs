@@ -31,7 +31,7 @@ use std::path::Path;
 
 use crate::algebra::symbol::Var;
 use crate::model::noise::Noise;
-use crate::model::scenario_file::{File, schedule};
+use crate::model::scenario_file::{File, context, schedule, source_line, table_at};
 use crate::model::schedule::{Platform, Schedule, ScheduleError};
 use nalgebra::{Matrix3, Vector3};
 
@@ -98,48 +98,6 @@ pub enum ScenarioError {
         /// The rule it breaks.
         reason: String,
     },
-}
-
-fn context(table: &Option<String>) -> String {
-    table
-        .as_ref()
-        // An element of an array of tables is named by its index, the
-        // others by their header.
-        .map_or(String::new(), |t| {
-            if t.ends_with(']') {
-                format!(" in {t}")
-            } else {
-                format!(" in [{t}]")
-            }
-        })
-}
-
-fn source_line(text: &str) -> String {
-    if text.is_empty() {
-        String::new()
-    } else {
-        format!(": `{text}`")
-    }
-}
-
-/// The table in force at `line` (1-based), if any: `platform` for a
-/// `[platform]` header, `platform.stage[3]` (0-based, as the schedule's
-/// messages count) inside the fourth `[[platform.stage]]`.
-fn table_at(text: &str, line: usize) -> Option<String> {
-    let mut elements: std::collections::BTreeMap<String, usize> = Default::default();
-    let mut current = None;
-    for l in text.lines().take(line) {
-        let l = l.trim();
-        if let Some(rest) = l.strip_prefix("[[") {
-            let name = rest.split("]]").next().unwrap_or("").trim().to_string();
-            let index = elements.entry(name.clone()).or_insert(0);
-            current = Some(format!("{name}[{index}]"));
-            *index += 1;
-        } else if let Some(rest) = l.strip_prefix('[') {
-            current = rest.split(']').next().map(|t| t.trim().to_string());
-        }
-    }
-    current
 }
 
 /// The largest scenario file read, in bytes: a scenario is a few hundred.

@@ -172,3 +172,46 @@ pub(super) fn schedule(stages: Vec<StageFile>) -> Result<Schedule, ScheduleError
     }
     Schedule::new(out)
 }
+
+/// `in [table]` of a syntax message (see [`table_at`]).
+pub(super) fn context(table: &Option<String>) -> String {
+    table
+        .as_ref()
+        // An element of an array of tables is named by its index, the
+        // others by their header.
+        .map_or(String::new(), |t| {
+            if t.ends_with(']') {
+                format!(" in {t}")
+            } else {
+                format!(" in [{t}]")
+            }
+        })
+}
+
+pub(super) fn source_line(text: &str) -> String {
+    if text.is_empty() {
+        String::new()
+    } else {
+        format!(": `{text}`")
+    }
+}
+
+/// The table in force at `line` (1-based), if any: `platform` for a
+/// `[platform]` header, `platform.stage[3]` (0-based, as the schedule's
+/// messages count) inside the fourth `[[platform.stage]]`.
+pub(super) fn table_at(text: &str, line: usize) -> Option<String> {
+    let mut elements: std::collections::BTreeMap<String, usize> = Default::default();
+    let mut current = None;
+    for l in text.lines().take(line) {
+        let l = l.trim();
+        if let Some(rest) = l.strip_prefix("[[") {
+            let name = rest.split("]]").next().unwrap_or("").trim().to_string();
+            let index = elements.entry(name.clone()).or_insert(0);
+            current = Some(format!("{name}[{index}]"));
+            *index += 1;
+        } else if let Some(rest) = l.strip_prefix('[') {
+            current = rest.split(']').next().map(|t| t.trim().to_string());
+        }
+    }
+    current
+}

@@ -126,7 +126,8 @@ pub fn quadrature_at_end(
         .as_ref()
         .ok_or(QuadratureError::NotASchedule)?;
     let work = quadrature_work(schedule, scenario.duration, scenario.angle_error, angle)?;
-    if !(work <= work_limit) {
+    // A NaN work or limit is refused too.
+    if work.partial_cmp(&work_limit) != Some(std::cmp::Ordering::Less) && work != work_limit {
         return Err(QuadratureError::TooMuchWork {
             work,
             limit: work_limit,

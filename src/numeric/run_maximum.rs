@@ -41,8 +41,7 @@
 //! });
 //! // A year, 5e6 periods: no grid over the run.
 //! let m = run_maxima(&forms, &value, 3.15e7).unwrap();
-//! // dV_x of a bias along x is periodic, 0.023·sin(ωt)/ω: its peak
-//! // 0.023/0.63, first reached after a quarter turn.
+//! // dV_x = 0.023·sin(ωt)/ω: its peak 0.023/0.63 first after a quarter turn.
 //! assert!((m[0].value - 0.023 / 0.63).abs() < 1e-15);
 //! assert!((m[0].time - std::f64::consts::FRAC_PI_2 / 0.63).abs() < 1e-6);
 //! assert!(m[0].repeats_every.is_some());
@@ -52,25 +51,19 @@ use crate::algebra::symbol::Var;
 use crate::numeric::dd::DoubleDouble;
 use crate::numeric::schedule_eval::{ErrorVectors, PlatformForms};
 
-/// Samples per turn of a segment's fastest harmonic: a harmonic of
-/// amplitude a is sampled within a·(1 − cos(π/32)) ≈ 0.5 % of its peak.
+/// Samples per turn of a segment's fastest harmonic (within 0.5 % of a peak).
 pub const SAMPLES_PER_TURN: f64 = 64.0;
 
-/// The fewest samples of one segment (a dwell is a polynomial of low
-/// degree in τ: its maximum is at an end or a turning point).
+/// The fewest samples of one segment (a dwell: a polynomial of low degree).
 pub const MIN_SEGMENT_SAMPLES: f64 = 64.0;
 
-/// Sampled local maxima within this fraction of a period's best sample are
-/// refined: ten times the 0.5 % a sample can fall below its peak.
+/// Sampled maxima within this of a period's best are refined (10 × 0.5 %).
 pub const REFINE_MARGIN: f64 = 0.05;
 
-/// Maxima equal to this relative difference are the same maximum, reported
-/// at the first time it is reached (a periodic maximum computed in two
-/// periods differs by rounding only).
+/// Maxima this close (relative) are one, reported at their first time.
 pub const TIE: f64 = 1e-12;
 
-/// The most samples of one period the search takes (about 2 s of one core
-/// in a release build): a period with more turns is refused, not waited on.
+/// The most samples of one period (about 2 s of one core, release): refused past it.
 pub const MAX_PERIOD_SAMPLES: f64 = 4e6;
 
 /// Golden-section steps: 0.618⁶⁰ ≈ 3e-13 of the bracket.
@@ -83,8 +76,7 @@ pub struct RunMaximum {
     pub value: f64,
     /// The first t at which it is reached, s.
     pub time: f64,
-    /// `Some(P)` when the error is periodic (its drift is exactly 0) and
-    /// the maximum is reached again every P seconds within the run.
+    /// `Some(P)`: periodic (drift exactly 0), reached again every P s.
     pub repeats_every: Option<f64>,
 }
 
@@ -183,18 +175,15 @@ pub fn run_maxima(
         }
         PlatformForms::Schedule(s) => {
             let bound = s.bind(value).ok_or(RunMaximumError::MissingValue)?;
-            let pieces = bound
-                .segments()
-                .map(|(start, length, frequency)| Piece {
-                    start,
-                    length,
-                    frequency,
-                })
-                .collect();
+            let piece = |(start, length, frequency)| Piece {
+                start,
+                length,
+                frequency,
+            };
             let periodic = Periodic {
                 period: Some(DoubleDouble::from(s.period())),
                 drift: bound.super_cycle_end(),
-                pieces,
+                pieces: bound.segments().map(piece).collect(),
                 errors: Box::new(move |j, tau| bound.in_first_super_cycle(j, tau)),
             };
             search(&periodic, duration)
@@ -289,10 +278,7 @@ fn period_maximum(p: &Periodic, samples: &[Sampled], c: usize, n: f64) -> (f64, 
             if v < threshold || v < left || v < right {
                 continue;
             }
-            let at = |tau: f64| {
-                let g = (p.errors)(s.piece, tau);
-                in_period(p, c, n, s.start + tau, &g).abs()
-            };
+            let at = |tau: f64| in_period(p, c, n, s.start + tau, &(p.errors)(s.piece, tau)).abs();
             let (mut lo, mut hi) = (s.taus[k.saturating_sub(1)], s.taus[(k + 1).min(last)]);
             let golden = (5f64.sqrt() - 1.0) / 2.0;
             for _ in 0..REFINEMENTS {
@@ -317,8 +303,7 @@ fn period_maximum(p: &Periodic, samples: &[Sampled], c: usize, n: f64) -> (f64, 
     found
 }
 
-/// Whole periods in `duration` and the remainder, the product in
-/// double-double (an f64 product is an ulp of T off: 16 s at 1e17 s).
+/// Whole periods in `duration` and the rest, in double-double (16 s at 1e17 s in f64).
 fn whole_periods(duration: f64, period: DoubleDouble) -> (f64, f64) {
     let mut n = (duration / period.leading()).floor();
     let mut r = (DoubleDouble::from(duration) - DoubleDouble::from(n) * period).leading();
@@ -362,13 +347,14 @@ fn search(p: &Periodic, duration: f64) -> Result<[RunMaximum; 6], RunMaximumErro
                 let vertex =
                     |r: f64| -(sp[i] - period * vp[i] / 2.0 + vp[i] * r) / (period * vp[i]);
                 let (a, b) = (vertex(0.0), vertex(period));
-                // a and b are one period apart; one more on each side for
-                // the rounding of the floors. A count, not a float loop: at
-                // n past 2^53, n + 1 = n.
+                // One more each side for rounding; a count, as n + 1 = n past 2^53.
                 let (low, high) = (a.min(b).floor() - 1.0, a.max(b).ceil() + 1.0);
                 for k in 0..6u8 {
                     let n = low + f64::from(k);
-                    if !(n <= high) {
+                    // NaN ends it too.
+                    if n.partial_cmp(&high)
+                        .is_none_or(|o| o == std::cmp::Ordering::Greater)
+                    {
                         break;
                     }
                     if (0.0..full).contains(&n) {

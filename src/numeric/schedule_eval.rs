@@ -216,9 +216,7 @@ pub enum PlatformForms {
         shape: Box<ShapeForms>,
         /// ω, rad/s.
         rate: f64,
-        /// ΔV x y z, ΔS x y z at whole periods, T = n·2π/ω (the cos and
-        /// sin of mωT at 1 and 0, exactly): at T = 2π/ω the drift of each
-        /// period, the parts that cancel over a period exactly 0.
+        /// ΔV, ΔS at T = n·2π/ω: at T = 2π/ω, a period's exact drift.
         whole_periods: Box<[Stable; 6]>,
     },
     /// A schedule.
@@ -242,12 +240,8 @@ impl PlatformForms {
                     shape: Box::new(ShapeForms::from_signals(&d.velocity, &d.position)),
                     rate: *rate,
                     whole_periods: Box::new(std::array::from_fn(|c| {
-                        let signal = if c < 3 {
-                            &d.velocity[c]
-                        } else {
-                            &d.position[c - 3]
-                        };
-                        Stable::new(&signal.at_whole_periods())
+                        let mut components = d.velocity.iter().chain(&d.position);
+                        Stable::new(&components.nth(c).expect("six").at_whole_periods())
                     })),
                 }
             }
@@ -356,9 +350,7 @@ pub struct BoundSchedule<'a> {
 }
 
 impl BoundSchedule<'_> {
-    /// The super-cycle's segments: start and length (s) within it, and the
-    /// fastest frequency of its harmonics (rad/s, see
-    /// [`BoundShape::fastest_frequency`]).
+    /// Each segment's start, length (s) and fastest harmonic (rad/s).
     pub fn segments(&self) -> impl Iterator<Item = (f64, f64, f64)> + '_ {
         self.forms
             .segments
@@ -367,15 +359,13 @@ impl BoundSchedule<'_> {
             .map(|(s, b)| (s.start, s.length, b.fastest_frequency()))
     }
 
-    /// ΔV, ΔS at the end of the super-cycle, from its start: the drift of
-    /// each super-cycle (see the module docs).
+    /// ΔV, ΔS over one super-cycle from zero: its drift (module docs).
     pub fn super_cycle_end(&self) -> ErrorVectors {
         self.end
     }
 
-    /// ΔV, ΔS of the first super-cycle at local time τ of segment `j`
-    /// (ΔV x y z then ΔS x y z): the errors within a super-cycle from zero,
-    /// evaluated in the segment's own time, as [`BoundSchedule::eval`] does.
+    /// ΔV x y z, ΔS x y z of the first super-cycle at local time τ of
+    /// segment `j`, as [`BoundSchedule::eval`] computes them.
     pub fn in_first_super_cycle(&self, j: usize, tau: f64) -> [f64; 6] {
         let start = self.forms.segments[j].start;
         let (v, s) = combine(

@@ -33,7 +33,7 @@
 //! ```
 //! use rotmod::{Model, AngleTreatment, Platform, PlatformForms, Var, run_maxima};
 //! let forms = PlatformForms::new(&Platform::Continuous(0.63), Model::Paper,
-//!     AngleTreatment::Ignore, 0.0).unwrap();
+//!     AngleTreatment::Exact, 0.0).unwrap();
 //! let value = |v: &Var| Some(match v {
 //!     Var::Bias(rotmod::Axis::X) => 0.023,
 //!     Var::Acceleration(rotmod::Axis::Y) => 9.81,

@@ -49,13 +49,14 @@ pub use model::derivation::{CheckError, Derivation, ErrorMatrices, derive, stati
 pub use model::frames::{
     AngleTreatment, Convention, Model, Periods, Variant, acceleration_error, acceleration_vector,
     angle_error_matrix, bias_vector, instrument_to_platform, nonorthogonality_matrix,
-    platform_acceleration_error, platform_to_instrument, scale_factor_matrix,
-    static_acceleration_error, resolved_acceleration_error,
+    platform_acceleration_error, platform_to_instrument, resolved_acceleration_error,
+    scale_factor_matrix, static_acceleration_error,
 };
 pub use model::noise::Noise;
 pub use model::noise::derivation::{
     NOISE_LABELS, NoiseDerivationError, NoiseForms, NoisePlatform, NoiseProcess, derive_noise,
 };
+pub use model::propagation::{Drive, ErrorState, ErrorStateSystem, Gain, Term, integrate_signals};
 pub use model::scenario::{MAX_FILE_SIZE, PAPER_EXPERIMENT, Scenario, ScenarioError};
 pub use model::schedule::derivation::{ExactSegment, ScheduleDerivation, derive_schedule};
 pub use model::schedule::exact::{
@@ -66,16 +67,20 @@ pub use model::schedule::shapes::{
 };
 pub use model::schedule::{MAX_STAGES, Motion, Platform, Schedule, ScheduleError, Segment, Stage};
 pub use model::signal::Signal;
-pub use model::propagation::{Drive, ErrorState, ErrorStateSystem, Gain, Term, integrate_signals};
 pub use model::sources::{FAMILIES, Layout, SensedQuantity, SourceFamily, block_error};
 
 // Layer 3: numbers and the numeric proof.
 pub use numeric::evaluation::{
-    Evaluation, EvaluationError, MAX_SCAN_PERIODS, Maxima, NotScanned, Options, Warning, evaluate,
+    ByQuadrature, Evaluation, EvaluationError, MAX_SCAN_PERIODS, Maxima, NotScanned, Options,
+    Warning, evaluate,
 };
 pub use numeric::forms::evaluate::{ClosedForms, Compiled, SERIES_ORDER, Stable, eval_direct};
 pub use numeric::forms::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
+};
+pub use numeric::forms::run_maximum::{
+    MAX_PERIOD_SAMPLES, MIN_SEGMENT_SAMPLES, REFINE_MARGIN, RunMaximum, RunMaximumError,
+    SAMPLES_PER_TURN, TIE, run_maxima,
 };
 pub use numeric::forms::schedule::{
     BoundSchedule, ErrorVectors, Errors, PlatformForms, ScheduleForms,
@@ -87,22 +92,26 @@ pub use numeric::noise::error::{NOISE_ACCURACY, NOISE_ACCURACY_LIMIT, NoiseError
 pub use numeric::proof::crosscheck::{
     ANGLE_ERROR, Case, Comparison, RATE, TOLERANCE, cases, compare, tolerance, worst,
 };
+pub use numeric::proof::integrand::{IntegrandParts, error_matrices};
 pub use numeric::proof::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
 };
 pub use numeric::proof::parameters::Parameters;
-pub use numeric::proof::integrand::{IntegrandParts, error_matrices};
 pub use numeric::proof::quadrature::{NODES, gauss_legendre};
+pub use numeric::proof::quadrature_fallback::{
+    DD_ROUNDING, MAX_QUADRATURE_WORK, QuadratureError, QuadratureValues, quadrature_at_end,
+    quadrature_work,
+};
 pub use numeric::proof::schedule_orientation::{
     MAX_CYCLES, ScheduleOrientation, ScheduleRunError, SegmentOrientation,
 };
 pub use numeric::proof::schedule_quadrature::{integrate, integrate_schedule};
 pub use numeric::proof::sources::{block_error_numeric, source_error};
+pub use numeric::readable::{plain, significant};
 pub use numeric::real::dd::DoubleDouble;
 pub use numeric::real::float::PHASE_EXACT_FROM;
 pub use numeric::real::scalar::Number;
 pub use numeric::real::scalar::Real;
-pub use numeric::readable::{plain, significant};
 pub use numeric::simulate::ensemble::{
     Ensemble, MonteCarlo, Spread, monte_carlo, monte_carlo_with,
 };
@@ -163,8 +172,9 @@ pub use output::reports::reproduce::{
 pub use output::reports::reproduce_error::ReproduceError;
 pub use output::reports::schedule::{growth_law, schedule_json, schedule_latex, schedule_text};
 pub use output::reports::schemes::{
-    CycleErrors, SchemeFigures, comparison_table, cycle_errors, figures as scheme_figures,
-    figures_and_samples as scheme_figures_and_samples, parameters, residual_table,
+    CycleErrors, OwnPlatformError, SchemeFigures, comparison_table, cycle_errors,
+    figures as scheme_figures, figures_and_samples as scheme_figures_and_samples,
+    own_platform_figures, parameters, residual_table,
 };
 pub use output::reports::sympy::{
     DATA_PREFIX, DATA_SUFFIX, data as sympy_data, data_text, script_with_data, sympy_script,

@@ -4,5 +4,6 @@
 
 pub(crate) mod evaluate;
 pub(crate) mod maximum;
+pub(crate) mod run_maximum;
 pub(crate) mod schedule;
 pub(crate) mod shapes;

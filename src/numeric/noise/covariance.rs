@@ -216,6 +216,10 @@ fn covariance_in<R: Number>(
         let estimate = accuracy.estimate(rounding::<R>(), !process.quiet());
         if estimate > NOISE_ACCURACY_LIMIT {
             return Err(NoiseError::Inaccurate {
+                advice: match platform {
+                    Platform::Schedule(_) => "shorten the run or the stages' angles",
+                    Platform::Continuous(_) => "shorten the run or lower platform.rate",
+                },
                 duration: t,
                 estimate,
                 turn: accuracy.total_turn,

@@ -8,6 +8,7 @@ pub(crate) mod integrand;
 pub(crate) mod orientation;
 pub(crate) mod parameters;
 pub(crate) mod quadrature;
+pub(crate) mod quadrature_fallback;
 pub(crate) mod schedule_orientation;
 pub(crate) mod schedule_quadrature;
 pub(crate) mod sources;

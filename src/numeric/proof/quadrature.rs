@@ -11,8 +11,6 @@
 //! assert!((total - 2.0).abs() < 1e-14); // the weights integrate 1 over [-1, 1]
 //! ```
 
-
-
 use crate::numeric::real::scalar::Number;
 
 /// Gauss–Legendre nodes and weights on [−1, 1], by Newton's method on the

@@ -71,11 +71,16 @@ pub use model::sources::{FAMILIES, Layout, SensedQuantity, SourceFamily, block_e
 
 // Layer 3: numbers and the numeric proof.
 pub use numeric::evaluation::{
-    Evaluation, EvaluationError, MAX_SCAN_PERIODS, Maxima, NotScanned, Options, Warning, evaluate,
+    ByQuadrature, Evaluation, EvaluationError, MAX_SCAN_PERIODS, Maxima, NotScanned, Options,
+    Warning, evaluate,
 };
 pub use numeric::forms::evaluate::{ClosedForms, Compiled, SERIES_ORDER, Stable, eval_direct};
 pub use numeric::forms::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
+};
+pub use numeric::forms::run_maximum::{
+    MAX_PERIOD_SAMPLES, MIN_SEGMENT_SAMPLES, REFINE_MARGIN, RunMaximum, RunMaximumError,
+    SAMPLES_PER_TURN, TIE, run_maxima,
 };
 pub use numeric::forms::schedule::{
     BoundSchedule, ErrorVectors, Errors, PlatformForms, ScheduleForms,
@@ -97,6 +102,10 @@ pub use numeric::proof::orientation::{
 };
 pub use numeric::proof::parameters::Parameters;
 pub use numeric::proof::quadrature::{NODES, gauss_legendre};
+pub use numeric::proof::quadrature_fallback::{
+    DD_ROUNDING, MAX_QUADRATURE_WORK, QuadratureError, QuadratureValues, quadrature_at_end,
+    quadrature_work,
+};
 pub use numeric::proof::rate_plan::RatePlan;
 pub use numeric::proof::schedule_orientation::{
     MAX_CYCLES, ScheduleOrientation, ScheduleRunError, SegmentOrientation,
@@ -175,8 +184,9 @@ pub use output::reports::reproduce_work::{
 };
 pub use output::reports::schedule::{growth_law, schedule_json, schedule_latex, schedule_text};
 pub use output::reports::schemes::{
-    CycleErrors, SchemeFigures, comparison_table, cycle_errors, figures as scheme_figures,
-    figures_and_samples as scheme_figures_and_samples, parameters, residual_table,
+    CycleErrors, OwnPlatformError, SchemeFigures, comparison_table, cycle_errors,
+    figures as scheme_figures, figures_and_samples as scheme_figures_and_samples,
+    own_platform_figures, parameters, residual_table,
 };
 pub use output::reports::schemes_section::{SCHEMES_MODEL, SchemesError, schemes_comparison};
 pub use output::reports::sympy::{

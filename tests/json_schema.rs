@@ -142,7 +142,8 @@ fn args(list: &[&str]) -> Vec<String> {
     list.iter().map(|s| s.to_string()).collect()
 }
 
-/// A run of the tactical-grade scenario past the scan's 1e4 periods.
+/// A run of the tactical-grade scenario past the old grid scan's 1e4
+/// periods (its maxima are now found for any T).
 fn long_run() -> String {
     let dir = std::env::temp_dir().join(format!("rotmod-json-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -150,6 +151,22 @@ fn long_run() -> String {
     assert!(text.contains("duration = 3600.0"));
     let path = dir.join("long.toml");
     std::fs::write(&path, text.replace("duration = 3600.0", "duration = 1.0e6")).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
+/// A schedule whose exact forms are refused (a quarter turn about x, then
+/// 45° steps about y: no return to I): its values at T by the quadrature
+/// (`values_at_end`), its maxima not computed (`max_abs` null).
+fn refused_forms() -> String {
+    let dir = std::env::temp_dir().join(format!("rotmod-json-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = include_str!("../scenarios/examples/indexing-8.toml").replacen(
+        "[[platform.stage]]",
+        "[[platform.stage]]\naxis = \"x\"\nangle = 90.0\nduration = 10.0\ndwell_before = 0.0\ndwell_after = 0.0\n[[platform.stage]]",
+        1,
+    );
+    let path = dir.join("refused.toml");
+    std::fs::write(&path, text).unwrap();
     path.to_string_lossy().into_owned()
 }
 
@@ -162,6 +179,7 @@ fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
         a
     };
     let long = long_run();
+    let refused = refused_forms();
     vec![
         (
             "eval",
@@ -175,6 +193,7 @@ fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
                 ]),
                 with(&["eval", "--scenario", "scenarios/tactical-grade.toml"]),
                 with(&["eval", "--scenario", &long]),
+                with(&["eval", "--scenario", &refused]),
             ],
         ),
         ("derive", vec![with(&["derive"])]),

@@ -49,6 +49,7 @@ fn rounded_floats_rounds_decimal_fields_only() {
 mod check;
 mod cli;
 mod derivation;
+mod eval_rules;
 mod expr;
 mod extending;
 mod fixtures;
@@ -71,6 +72,7 @@ mod numeric;
 mod outputs;
 mod paper;
 mod reproduce;
+mod run_maximum;
 mod scenario;
 mod schedule;
 mod schedule_crosscheck;

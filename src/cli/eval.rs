@@ -1,50 +1,28 @@
 //! `rotmod eval`: the closed forms at a scenario's duration T, and the
 //! maximum of each |error| over [0, T] with the time it is reached (on a
-//! rotating platform the value at T is a snapshot of the phase).
+//! rotating platform the value at T is a snapshot of the phase). What is
+//! reported is `rotmod::evaluate`'s; this file and `eval_output.rs` format it.
 
 use std::path::Path;
 
-use serde::Serialize;
-
-use rotmod::{Maximum, Model, Options, Scenario, Variant, evaluate, plain, significant};
+use rotmod::{Options, Scenario, Variant, evaluate};
 
 use super::Failure;
 use super::args::EvalFormat;
-use super::eval_noise::{
-    COVARIANCE_UNITS, NoiseMatrices, NoiseReport, NoiseSigma, NoiseUnits, NoiseValues, SIGMA_UNITS,
-};
+use super::eval_noise::NoiseReport;
+use super::eval_output::{Quantity, json_output, text_output};
 
-/// The frame of ΔV and ΔS, in words.
-const FRAME: &str = "instrument frame P: x and z horizontal, y the rotation axis";
-
-/// Significant digits of the text output (JSON has every digit).
-const DIGITS: usize = 4;
-
-const AXES: [char; 3] = ['x', 'y', 'z'];
-
-/// The model, in a line.
-fn model_description(model: Model) -> &'static str {
-    match model {
-        Model::Paper => "eq. (17), the accelerometer errors carried through C and C~",
-        Model::Complete => {
-            "eq. (17) and the misresolution of the true acceleration by the angle error dphi"
-        }
-    }
-}
-
-/// One quantity's values at T and maxima over [0, T].
-struct Quantity {
-    name: &'static str,
-    unit: &'static str,
-    at_end: [f64; 3],
-    maxima: Option<[Maximum; 3]>,
-}
-
-pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String, Failure> {
+pub fn eval(
+    path: &Path,
+    variant: Variant,
+    format: EvalFormat,
+    max_quadrature_work: f64,
+) -> Result<String, Failure> {
     let scenario = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
     let options = Options {
         model: variant.model,
         angle: variant.angle,
+        max_quadrature_work,
     };
     let evaluation = evaluate(&scenario, &options)
         .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
@@ -74,242 +52,23 @@ pub fn eval(path: &Path, variant: Variant, format: EvalFormat) -> Result<String,
         .map(|(noise, covariance)| NoiseReport { noise, covariance });
     let noise = noise.as_ref();
     Ok(match format {
-        EvalFormat::Json => json_output(path, &scenario, variant, &quantities, note, noise),
-        EvalFormat::Text => text_output(path, &scenario, variant, &quantities, note, noise),
+        EvalFormat::Json => json_output(
+            path,
+            &scenario,
+            variant,
+            &quantities,
+            note,
+            noise,
+            evaluation.quadrature.as_ref(),
+        ),
+        EvalFormat::Text => text_output(
+            path,
+            &scenario,
+            variant,
+            &quantities,
+            note,
+            noise,
+            evaluation.quadrature.as_ref(),
+        ),
     })
-}
-
-/// The JSON of `rotmod eval` (docs/json.md). The fields are in the order
-/// of their keys, sorted, as the output has always had them.
-#[derive(Serialize)]
-struct EvalJson<'a> {
-    angle_error: f64,
-    #[serde(flatten)]
-    noise_matrices: Option<NoiseMatrices>,
-    #[serde(rename = "dS")]
-    position_error: [f64; 3],
-    #[serde(rename = "dV")]
-    velocity_error: [f64; 3],
-    dphi: &'static str,
-    duration: f64,
-    frame: &'static str,
-    max_abs: Option<MaximaJson>,
-    max_abs_note: Option<String>,
-    model: &'static str,
-    #[serde(flatten)]
-    noise: Option<NoiseValues>,
-    periods: Option<f64>,
-    rate: Option<f64>,
-    scenario: &'a str,
-    scenario_file: String,
-    schedule: Option<ScheduleJson>,
-    #[serde(flatten)]
-    sigma: Option<NoiseSigma>,
-    units: EvalUnits,
-}
-
-/// max |error| over [0, T] per axis, x y z.
-#[derive(Serialize)]
-struct MaximaJson {
-    #[serde(rename = "dS")]
-    position_error: Vec<MaximumJson>,
-    #[serde(rename = "dV")]
-    velocity_error: Vec<MaximumJson>,
-}
-
-#[derive(Serialize)]
-struct MaximumJson {
-    time: f64,
-    value: f64,
-}
-
-#[derive(Serialize)]
-struct ScheduleJson {
-    cycle: f64,
-    cycles: f64,
-    stages: usize,
-}
-
-#[derive(Serialize)]
-struct EvalUnits {
-    angle_error: &'static str,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    covariance: Option<&'static str>,
-    #[serde(rename = "dS")]
-    position_error: &'static str,
-    #[serde(rename = "dV")]
-    velocity_error: &'static str,
-    duration: &'static str,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    noise: Option<NoiseUnits>,
-    rate: &'static str,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    sigma: Option<&'static str>,
-    time: &'static str,
-}
-
-fn json_output(
-    path: &Path,
-    scenario: &Scenario,
-    variant: Variant,
-    quantities: &[Quantity],
-    note: Option<String>,
-    noise: Option<&NoiseReport>,
-) -> String {
-    let maxima = |q: &Quantity| {
-        q.maxima.map(|m| {
-            Vec::from(m.map(|m| MaximumJson {
-                time: m.time,
-                value: m.value,
-            }))
-        })
-    };
-    let (dv, ds) = (&quantities[0], &quantities[1]);
-    let max_abs = match (note.is_none(), maxima(dv), maxima(ds)) {
-        (true, Some(velocity_error), Some(position_error)) => Some(MaximaJson {
-            position_error,
-            velocity_error,
-        }),
-        _ => None,
-    };
-    let json = EvalJson {
-        angle_error: scenario.angle_error,
-        noise_matrices: noise.map(NoiseReport::matrices),
-        position_error: ds.at_end,
-        velocity_error: dv.at_end,
-        dphi: variant.angle.name(),
-        duration: scenario.duration,
-        frame: FRAME,
-        max_abs,
-        max_abs_note: note,
-        model: variant.model.name(),
-        noise: noise.map(NoiseReport::values),
-        periods: scenario.schedule.is_none().then(|| scenario.periods()),
-        rate: scenario.schedule.is_none().then_some(scenario.rate),
-        scenario: &scenario.name,
-        scenario_file: path.display().to_string(),
-        schedule: scenario.schedule.as_ref().map(|s| ScheduleJson {
-            cycle: s.cycle(),
-            cycles: scenario.duration / s.cycle(),
-            stages: s.stages().len(),
-        }),
-        sigma: noise.map(NoiseReport::sigma_json),
-        units: EvalUnits {
-            angle_error: "rad",
-            covariance: noise.map(|_| COVARIANCE_UNITS),
-            position_error: "m",
-            velocity_error: "m/s",
-            duration: "s",
-            noise: noise.map(|_| NoiseUnits::default()),
-            rate: "rad/s",
-            sigma: noise.map(|_| SIGMA_UNITS),
-            time: "s",
-        },
-    };
-    serde_json::to_string_pretty(&json).expect("JSON of numbers and strings serialises") + "\n"
-}
-
-fn text_output(
-    path: &Path,
-    scenario: &Scenario,
-    variant: Variant,
-    quantities: &[Quantity],
-    note: Option<String>,
-    noise: Option<&NoiseReport>,
-) -> String {
-    let duration = scenario.duration;
-    let mut out = format!(
-        "{}\n  scenario file  {}\n  model          {}: {}\n  dphi           {} (dphi = {} rad)\n  platform       {}\n  frame          {FRAME}\n\n",
-        scenario.name,
-        path.display(),
-        variant.model.name(),
-        model_description(variant.model),
-        variant.angle.name(),
-        plain(scenario.angle_error, 6),
-        platform_line(scenario),
-    );
-    let mut rows = vec![[
-        "error".to_string(),
-        "unit".to_string(),
-        match noise {
-            None => format!("at T = {} s", plain(duration, 6)),
-            Some(_) => format!("at T = {} s, ± 1σ noise", plain(duration, 6)),
-        },
-        "max |error| over [0, T]".to_string(),
-        "reached at t, s".to_string(),
-    ]];
-    for q in quantities {
-        for axis in 0..3 {
-            let (max, time) = match q.maxima {
-                Some(m) if m[axis].value == 0.0 => ("0".to_string(), "-".to_string()),
-                Some(m) => (significant(m[axis].value, DIGITS), plain(m[axis].time, 6)),
-                None => ("-".to_string(), "-".to_string()),
-            };
-            rows.push([
-                format!("{}_{}", q.name, AXES[axis]),
-                q.unit.to_string(),
-                match noise {
-                    None => significant(q.at_end[axis], DIGITS),
-                    Some(n) => format!(
-                        "{} ± {}",
-                        significant(q.at_end[axis], DIGITS),
-                        significant(n.sigma(q.name == "dS", axis), DIGITS)
-                    ),
-                },
-                max,
-                time,
-            ]);
-        }
-    }
-    let widths: Vec<usize> = (0..5)
-        .map(|j| rows.iter().map(|r| r[j].chars().count()).max().unwrap_or(0))
-        .collect();
-    for r in &rows {
-        let line = format!(
-            "{:<w0$}  {:<w1$}  {:>w2$}  {:>w3$}  {:>w4$}",
-            r[0],
-            r[1],
-            r[2],
-            r[3],
-            r[4],
-            w0 = widths[0],
-            w1 = widths[1],
-            w2 = widths[2],
-            w3 = widths[3],
-            w4 = widths[4]
-        );
-        out.push_str(line.trim_end());
-        out.push('\n');
-    }
-    if let Some(noise) = noise {
-        out.push_str(&noise.text_lines(duration));
-    }
-    if let Some(note) = note {
-        out.push_str(&format!("note: {note}\n"));
-    }
-    out
-}
-
-/// The platform in a line: the rate and periods, or the schedule's cycle.
-fn platform_line(scenario: &Scenario) -> String {
-    let duration = scenario.duration;
-    let run = format!(
-        "T = {} s ({} min)",
-        plain(duration, 6),
-        plain(duration / 60.0, 6)
-    );
-    match &scenario.schedule {
-        None => format!(
-            "w = {} rad/s, {} periods in {run}",
-            plain(scenario.rate, 6),
-            significant(scenario.periods(), DIGITS)
-        ),
-        Some(s) => format!(
-            "schedule of {} stage{}, cycle T_c = {} s, {} cycles in {run}",
-            s.stages().len(),
-            if s.stages().len() == 1 { "" } else { "s" },
-            plain(s.cycle(), 6),
-            significant(duration / s.cycle(), DIGITS)
-        ),
-    }
 }

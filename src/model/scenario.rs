@@ -31,7 +31,7 @@ use std::path::Path;
 
 use crate::algebra::symbol::Var;
 use crate::model::noise::Noise;
-use crate::model::scenario::file::{File, schedule};
+use crate::model::scenario::file::{File, context, schedule, source_line, table_at};
 use crate::model::schedule::{Platform, Schedule, ScheduleError};
 use nalgebra::{Matrix3, Vector3};
 
@@ -100,34 +100,6 @@ pub enum ScenarioError {
         /// The rule it breaks.
         reason: String,
     },
-}
-
-fn context(table: &Option<String>) -> String {
-    table
-        .as_ref()
-        .map_or(String::new(), |t| format!(" in [{t}]"))
-}
-
-fn source_line(text: &str) -> String {
-    if text.is_empty() {
-        String::new()
-    } else {
-        format!(": `{text}`")
-    }
-}
-
-/// The `[table]` header in force at `line` (1-based), if any.
-fn table_at(text: &str, line: usize) -> Option<String> {
-    text.lines()
-        .take(line)
-        .filter_map(|l| {
-            let l = l.trim();
-            l.strip_prefix('[')
-                .and_then(|r| r.split(']').next())
-                .filter(|_| !l.starts_with("[["))
-                .map(|t| t.trim().to_string())
-        })
-        .last()
 }
 
 /// The largest scenario file read, in bytes: a scenario is a few hundred.
@@ -323,6 +295,15 @@ impl Scenario {
                 ),
             });
         }
+        // An empty name would print as a blank first line of every output.
+        if raw.name.trim().is_empty() {
+            return Err(ScenarioError::Invalid {
+                file: file.to_string(),
+                key: "name".to_string(),
+                value: format!("{:?}", raw.name),
+                reason: "must not be empty: a name titles every output".to_string(),
+            });
+        }
         if raw.run.duration <= 0.0 {
             return Err(invalid("run.duration", raw.run.duration, "must be > 0 s"));
         }
@@ -371,6 +352,25 @@ impl Scenario {
             Some(s) => Platform::Schedule(s.clone()),
             None => Platform::Continuous(self.rate),
         }
+    }
+
+    /// The phase at T by which the rate used, the f64 nearest the decimal
+    /// written as `platform.rate`, differs from that exact decimal:
+    /// (ω_f64 − ω_decimal)·T, rad (stage angles are read as exact decimals;
+    /// a rate as the nearest double, up to 1.1e-16 relative off).
+    /// 0 for a schedule.
+    pub fn rate_phase_rounding(&self) -> f64 {
+        use num_traits::ToPrimitive;
+        if self.schedule.is_some() {
+            return 0.0;
+        }
+        let (Ok(decimal), Some(double)) = (
+            crate::model::schedule::exact::exact_decimal("platform.rate", self.rate),
+            crate::algebra::rational::Rational::from_float(self.rate),
+        ) else {
+            return 0.0;
+        };
+        (double - decimal).to_f64().unwrap_or(0.0) * self.duration
     }
 
     /// Number of platform periods in the run, ωT/2π.

@@ -3,15 +3,18 @@
 //! over [0, T] with the time it is reached (on a rotating platform the value
 //! at T is a snapshot of the phase), and, for a scenario with `[noise]`, the
 //! noise covariance at T. [`evaluate`] chooses the forms (continuous
-//! rotation or a schedule), the scan of the maxima and its rate, checks that
-//! every number is finite, and returns its warnings as data.
+//! rotation or a schedule; for a schedule whose exact forms are refused for
+//! their size, the values at T by the double-double quadrature), finds the
+//! maxima over [0, T] for any T from one period's forms and the growth law
+//! ([`run_maxima`](crate::numeric::forms::run_maximum::run_maxima)), checks
+//! that every number is finite, and returns its warnings as data.
 //!
 //! ```
 //! use rotmod::{Options, Scenario, evaluate};
 //! let scenario = Scenario::load("scenarios/tactical-grade.toml".as_ref())?;
 //! let evaluation = evaluate(&scenario, &Options::default())?;
 //! let dv_x = evaluation.velocity_error[0]; // ΔV_x at T, m/s
-//! let largest = evaluation.maxima.as_ref().expect("a one-hour run is scanned");
+//! let largest = evaluation.maxima.as_ref().expect("the maxima of a one-hour run");
 //! let peak = largest.velocity_error[0]; // max |ΔV_x| over [0, T]
 //! println!("dV_x = {dv_x:.4} m/s at T, {:.4} m/s at t = {:.1} s", peak.value, peak.time);
 //! // `rotmod eval scenarios/tactical-grade.toml` prints the same 0.1538 m/s.
@@ -28,18 +31,20 @@ use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::scenario::Scenario;
 use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::numeric::forms::evaluate::ClosedForms;
-use crate::numeric::forms::maximum::{Maximum, maximum_abs_each};
+use crate::numeric::forms::run_maximum::{RunMaximum, RunMaximumError, run_maxima};
 use crate::numeric::forms::schedule::PlatformForms;
 use crate::numeric::noise::covariance::{NoiseCovariance, noise_covariance};
 use crate::numeric::noise::error::NoiseError;
-use crate::numeric::readable::{plain, significant};
+use crate::numeric::proof::quadrature_fallback::{
+    MAX_QUADRATURE_WORK, QuadratureError, QuadratureValues, quadrature_at_end,
+};
+use crate::numeric::readable::plain;
 
-/// The longest run, in periods of the scan rate, whose maximum over [0, T]
-/// is searched: the scan takes 64 samples a period of each of the six
-/// forms, about 3 s of one core for this many periods in a release build
-/// (24 h at one turn in 10 s is 8640 periods). Beyond it the maximum is
-/// reported as not computed ([`NotScanned`]), rather than keeping the user
-/// waiting.
+/// The longest run, in periods of the scan rate, whose maxima over [0, T]
+/// `schemes` searches on a grid over the run (64 samples a period, about
+/// 3 s of one core for this many periods in a release build); past it they
+/// are reported as not computed. [`evaluate`] has no such limit: its maxima
+/// come from one period's forms and the growth law.
 pub const MAX_SCAN_PERIODS: f64 = 1e4;
 
 /// Past this phase ωT of the fastest turn, in rad, the value at T carries a
@@ -48,57 +53,76 @@ pub const MAX_SCAN_PERIODS: f64 = 1e4;
 /// so 1e-10 rad here.
 const PHASE_WARNING_FROM: f64 = 1e21;
 
+/// Past this phase difference at T, in rad, between the rate used (the
+/// nearest double) and the decimal written, a warning: 1e-9 rad in the
+/// periodic parts (6e-6 rad at 1e12 s at 0.63 rad/s).
+const RATE_ROUNDING_WARNING_FROM: f64 = 1e-9;
+
 /// How to evaluate: the command line's defaults (`rotmod eval` without
-/// `--model` or `--dphi`) are [`Options::default`].
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// `--model`, `--dphi` or `--max-quadrature-work`) are [`Options::default`].
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
     /// The paper's model (17) or the complete one (the default).
     pub model: Model,
     /// C̃ exact (14) (the default) or to first order in Δφ (15)-(16).
     pub angle: AngleTreatment,
+    /// The most work of the double-double schedule quadrature, for a
+    /// schedule whose exact forms are refused for their size
+    /// ([`quadrature_work`](crate::numeric::proof::quadrature_fallback::quadrature_work));
+    /// [`MAX_QUADRATURE_WORK`] by default.
+    pub max_quadrature_work: f64,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            model: Model::default(),
+            angle: AngleTreatment::default(),
+            max_quadrature_work: MAX_QUADRATURE_WORK,
+        }
+    }
 }
 
 /// The maxima of the six |errors| over [0, T].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Maxima {
-    /// max |ΔV_i| over [0, T] (m/s), x y z, with the time it is reached.
-    pub velocity_error: [Maximum; 3],
-    /// max |ΔS_i| over [0, T] (m), x y z, with the time it is reached.
-    pub position_error: [Maximum; 3],
+    /// max |ΔV_i| over [0, T] (m/s), x y z, with the first time it is
+    /// reached and whether it is reached again every period.
+    pub velocity_error: [RunMaximum; 3],
+    /// max |ΔS_i| over [0, T] (m), x y z, likewise.
+    pub position_error: [RunMaximum; 3],
 }
 
-/// Why the maxima over [0, T] were not searched: the run is too long for
-/// the scan ([`MAX_SCAN_PERIODS`]).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct NotScanned {
-    /// Periods of the scan rate in [0, T].
-    pub periods: f64,
-    /// The scan rate, rad/s: the platform rate, or for a schedule its
-    /// fastest turn (at least 16 steps a cycle).
-    pub scan_rate: f64,
-    /// Whether the platform follows a schedule.
-    pub schedule: bool,
+/// Why the maxima over [0, T] were not computed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum NotScanned {
+    /// The search of one period is refused ([`RunMaximumError`]).
+    Search(RunMaximumError),
+    /// The schedule's exact forms are refused, and the quadrature gives the
+    /// values at T only ([`Evaluation::quadrature`]).
+    Quadrature,
 }
 
 impl fmt::Display for NotScanned {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let periods = significant(self.periods, 4);
-        let limit = significant(MAX_SCAN_PERIODS, 1);
-        if self.schedule {
-            // A schedule's search grid follows its fastest turn, and at
-            // least 16 steps a cycle (dwells and turns have kinks): not turns.
-            write!(
-                f,
-                "max |error| over [0, T] not computed: the search grid would span {periods} periods of the schedule's scan rate ({} rad/s: its fastest turn, or 16 per cycle when that is faster), more than the {limit} it scans",
-                significant(self.scan_rate, 4)
-            )
-        } else {
-            write!(
-                f,
-                "max |error| over [0, T] not computed: the run has {periods} periods, more than the {limit} the search scans"
-            )
+        match self {
+            NotScanned::Search(e) => write!(f, "max |error| over [0, T] not computed: {e}"),
+            NotScanned::Quadrature => f.write_str(
+                "max |error| over [0, T] not computed: the schedule's exact forms are refused, and the quadrature gives the values at T only",
+            ),
         }
     }
+}
+
+/// The values at T by the double-double schedule quadrature, where the
+/// exact forms are refused for their size.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ByQuadrature {
+    /// ΔV(T), ΔS(T), their accuracy and the work taken.
+    pub values: QuadratureValues,
+    /// Why the exact forms were refused
+    /// ([`ScheduleDerivationError::is_size_limit`]).
+    pub refused: ScheduleDerivationError,
 }
 
 /// What the caller should know about a result that is still given.
@@ -109,6 +133,16 @@ pub enum Warning {
     Phase {
         /// ωT, rad.
         phase: f64,
+    },
+    /// `platform.rate` is used as the nearest double, not the exact decimal
+    /// written (a stage angle is read as its exact decimal), and the phase
+    /// at T differs from the decimal's by more than 1e-9 rad
+    /// ([`Scenario::rate_phase_rounding`]).
+    RateRounding {
+        /// The rate, rad/s.
+        rate: f64,
+        /// (ω_f64 − ω_decimal)·T, rad.
+        rounding: f64,
     },
     /// The noise covariance is less accurate than
     /// [`NOISE_ACCURACY`](crate::numeric::noise::error::NOISE_ACCURACY)
@@ -124,6 +158,10 @@ impl fmt::Display for Warning {
                 "the phase at T, w*T = {phase:.3e} rad, is resolved to about {:.1e} rad: the periodic parts of the values at T carry that error",
                 phase * 1e-31
             ),
+            Warning::RateRounding { rate, rounding } => write!(
+                f,
+                "platform.rate = {rate} is used as the nearest double, {rate:.25}, not the exact decimal: at T the phase differs from the decimal's by {rounding:.2e} rad, which the periodic parts of the values carry"
+            ),
             Warning::NoiseAccuracy(why) => f.write_str(why),
         }
     }
@@ -135,6 +173,14 @@ pub enum EvaluationError {
     /// The schedule's exact forms cannot be derived.
     #[error(transparent)]
     Forms(#[from] ScheduleDerivationError),
+    /// The exact forms are refused for their size, and the quadrature too.
+    #[error("{refused}; and the quadrature instead: {quadrature}")]
+    Quadrature {
+        /// Why the exact forms were refused.
+        refused: ScheduleDerivationError,
+        /// Why the quadrature was.
+        quadrature: QuadratureError,
+    },
     /// A symbol of the forms has no value in the scenario.
     #[error("a value of the model is missing")]
     MissingValue,
@@ -168,8 +214,11 @@ pub struct Evaluation {
     pub velocity_error: [f64; 3],
     /// ΔS(T), m, in the instrument frame P.
     pub position_error: [f64; 3],
-    /// The maxima over [0, T], or why they were not searched.
+    /// The maxima over [0, T], or why they were not computed.
     pub maxima: Result<Maxima, NotScanned>,
+    /// `Some` where the values at T are the double-double quadrature's,
+    /// the schedule's exact forms being refused for their size.
+    pub quadrature: Option<ByQuadrature>,
     /// The covariance at T of the scenario's `[noise]`; `None` without one.
     pub noise: Option<NoiseCovariance>,
     /// What the caller should know (the command line prints them on stderr).
@@ -179,15 +228,17 @@ pub struct Evaluation {
 const AXES: [char; 3] = ['x', 'y', 'z'];
 
 /// Evaluates `scenario` as `rotmod eval` does: the forms at any T of
-/// continuous rotation or the piecewise forms of a schedule, the values at
-/// T, the maxima over [0, T] (one scan of all six, at the scan rate), and
-/// the noise covariance at T.
+/// continuous rotation or the piecewise forms of a schedule (where those
+/// are refused for their size, the double-double quadrature of the values
+/// at T within `options.max_quadrature_work`), the values at T, the maxima
+/// over [0, T] for any T ([`run_maxima`]), and the noise covariance at T.
 ///
 /// # Errors
 ///
-/// [`EvaluationError`]: a schedule the exact derivation cannot take, a value
-/// that is not finite (ΔV at T is checked before the scan), or noise whose
-/// covariance cannot be computed.
+/// [`EvaluationError`]: a schedule the exact derivation cannot take (and,
+/// where refused for its size, the quadrature neither), a value that is not
+/// finite (ΔV at T is checked before the maxima), or noise whose covariance
+/// cannot be computed.
 pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, EvaluationError> {
     let variant = Variant::new(options.model, options.angle, Periods::Any);
     let value_of = |v: &Var| scenario.value(v);
@@ -197,22 +248,38 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
             other => scenario.value(other),
         }
     };
-    // Continuous rotation: each form alone (the scan evaluates one of six);
-    // a schedule: its piecewise forms, all six at a time.
+    let mut quadrature = None;
+    // Continuous rotation: each form alone; a schedule: its piecewise
+    // forms, all six at a time.
     let (continuous, scheduled) = match &scenario.schedule {
         None => (Some(ClosedForms::new(&derive(variant))), None),
-        Some(_) => {
-            let forms = PlatformForms::new(
-                &scenario.platform(),
-                variant.model,
-                variant.angle,
-                scenario.angle_error,
-            )?;
-            (None, Some(forms))
-        }
+        Some(_) => match PlatformForms::new(
+            &scenario.platform(),
+            variant.model,
+            variant.angle,
+            scenario.angle_error,
+        ) {
+            Ok(forms) => (None, Some(forms)),
+            // The exact forms are refused for their size, not for the
+            // scenario: the values at T by the double-double quadrature.
+            Err(refused) if refused.is_size_limit() => {
+                let values = quadrature_at_end(
+                    scenario,
+                    variant.model,
+                    variant.angle,
+                    options.max_quadrature_work,
+                )
+                .map_err(|quadrature| EvaluationError::Quadrature {
+                    refused: refused.clone(),
+                    quadrature,
+                })?;
+                quadrature = Some(ByQuadrature { values, refused });
+                (None, None)
+            }
+            Err(e) => return Err(e.into()),
+        },
     };
-    // A schedule's forms bound to the values once; no memo of times: the
-    // one-pass scan below evaluates each sampled time once.
+    // A schedule's forms bound to the values once.
     let bound = match &scheduled {
         Some(PlatformForms::Schedule(forms)) => {
             Some(forms.bind(&value_of).ok_or(EvaluationError::MissingValue)?)
@@ -220,36 +287,44 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         _ => None,
     };
     let missing = ([f64::NAN; 3], [f64::NAN; 3]);
-    // Component c of (ΔV x y z, ΔS x y z) at t: for continuous rotation one
-    // form alone; for a schedule all six are computed at a time anyway.
-    let component = |c: usize, t: f64| -> f64 {
-        match (&continuous, &bound) {
-            (Some(forms), _) => forms.form(c >= 3, c % 3).eval(&at(t)).unwrap_or(f64::NAN),
-            (_, Some(b)) => {
-                let (v, s) = b.eval(t).unwrap_or(missing);
-                if c >= 3 { s[c - 3] } else { v[c] }
-            }
-            _ => unreachable!("one of the two is built"),
-        }
-    };
     let all = |t: f64| -> [f64; 6] {
-        match &bound {
-            Some(b) => {
+        match (&continuous, &bound) {
+            (Some(forms), _) => {
+                std::array::from_fn(|c| forms.form(c >= 3, c % 3).eval(&at(t)).unwrap_or(f64::NAN))
+            }
+            (_, Some(b)) => {
                 let (v, s) = b.eval(t).unwrap_or(missing);
                 [v[0], v[1], v[2], s[0], s[1], s[2]]
             }
-            None => std::array::from_fn(|c| component(c, t)),
+            _ => [f64::NAN; 6],
         }
     };
-    let scan_rate = scheduled
-        .as_ref()
-        .map_or(scenario.rate, PlatformForms::scan_rate);
     let mut warnings = Vec::new();
-    let phase = scan_rate * scenario.duration;
+    // The phase of the fastest turn at T is resolved to about |ωT|·1e-31
+    // rad (double-double): past 1e21 rad, said.
+    let phase = scheduled
+        .as_ref()
+        .map_or(scenario.rate, PlatformForms::scan_rate)
+        * scenario.duration;
     if phase > PHASE_WARNING_FROM {
         warnings.push(Warning::Phase { phase });
     }
-    let at_end = all(scenario.duration);
+    // A rate is read as the nearest double, a stage angle as its exact
+    // decimal: where the difference shows in the phase at T, said.
+    let rounding = scenario.rate_phase_rounding();
+    if rounding.abs() > RATE_ROUNDING_WARNING_FROM {
+        warnings.push(Warning::RateRounding {
+            rate: scenario.rate,
+            rounding,
+        });
+    }
+    let at_end = match &quadrature {
+        Some(q) => {
+            let (v, s) = (q.values.velocity, q.values.position);
+            [v[0], v[1], v[2], s[0], s[1], s[2]]
+        }
+        None => all(scenario.duration),
+    };
     let velocity_error = [at_end[0], at_end[1], at_end[2]];
     let position_error = [at_end[3], at_end[4], at_end[5]];
     let finite = |quantity: &'static str, position: bool, values: [f64; 3], times: [f64; 3]| {
@@ -268,23 +343,32 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         Ok(())
     };
     let end = [scenario.duration; 3];
-    // ΔV at T is checked before the scan, which would only repeat its overflow.
+    // ΔV at T is checked before the maxima, which would only repeat its overflow.
     finite("dV", false, velocity_error, end)?;
-    let periods = scan_rate * scenario.duration / std::f64::consts::TAU;
-    let maxima = if periods <= MAX_SCAN_PERIODS {
-        // The six maxima in one pass: one grid, each time's six errors once,
-        // then one golden-section refinement per component.
-        let m = maximum_abs_each(&all, &component, 0.0, scenario.duration, scan_rate);
-        Ok(Maxima {
-            velocity_error: [m[0], m[1], m[2]],
-            position_error: [m[3], m[4], m[5]],
-        })
-    } else {
-        Err(NotScanned {
-            periods,
-            scan_rate,
-            schedule: scheduled.is_some(),
-        })
+    // The six maxima over [0, T] from one period's forms and the growth
+    // law, for any T.
+    let continuous_forms;
+    let platform_forms = match (&scheduled, &quadrature) {
+        (Some(forms), _) => Some(forms),
+        (None, Some(_)) => None,
+        (None, None) => {
+            continuous_forms = PlatformForms::new(
+                &scenario.platform(),
+                variant.model,
+                variant.angle,
+                scenario.angle_error,
+            )?;
+            Some(&continuous_forms)
+        }
+    };
+    let maxima = match platform_forms {
+        Some(forms) => run_maxima(forms, &value_of, scenario.duration)
+            .map(|m| Maxima {
+                velocity_error: [m[0], m[1], m[2]],
+                position_error: [m[3], m[4], m[5]],
+            })
+            .map_err(NotScanned::Search),
+        None => Err(NotScanned::Quadrature),
     };
     if let Ok(m) = &maxima {
         finite(
@@ -315,6 +399,7 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         velocity_error,
         position_error,
         maxima,
+        quadrature,
         noise,
         warnings,
     })

@@ -21,7 +21,7 @@ use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::schedule::Platform;
 use crate::model::schedule::derivation::{ScheduleDerivation, derive_schedule};
 use crate::model::schedule::exact::ScheduleDerivationError;
-use crate::numeric::forms::evaluate::{ClosedForms, Compiled};
+use crate::numeric::forms::evaluate::{ClosedForms, Compiled, Stable};
 use crate::numeric::forms::shapes::{BoundShape, ShapeForms};
 
 /// One segment, prepared.
@@ -218,6 +218,8 @@ pub enum PlatformForms {
         shape: Box<ShapeForms>,
         /// ω, rad/s.
         rate: f64,
+        /// ΔV, ΔS at T = n·2π/ω: at T = 2π/ω, a period's exact drift.
+        whole_periods: Box<[Stable; 6]>,
     },
     /// A schedule.
     Schedule(Box<ScheduleForms>),
@@ -239,6 +241,10 @@ impl PlatformForms {
                     forms: Box::new(ClosedForms::new(&d)),
                     shape: Box::new(ShapeForms::from_signals(&d.velocity, &d.position)),
                     rate: *rate,
+                    whole_periods: Box::new(std::array::from_fn(|c| {
+                        let mut components = d.velocity.iter().chain(&d.position);
+                        Stable::new(&components.nth(c).expect("six").at_whole_periods())
+                    })),
                 }
             }
             Platform::Schedule(s) => {
@@ -346,6 +352,36 @@ pub struct BoundSchedule<'a> {
 }
 
 impl BoundSchedule<'_> {
+    /// Each segment's start, length (s) and fastest harmonic (rad/s).
+    pub fn segments(&self) -> impl Iterator<Item = (f64, f64, f64)> + '_ {
+        self.forms
+            .segments
+            .iter()
+            .zip(&self.bound)
+            .map(|(s, b)| (s.start, s.length, b.fastest_frequency()))
+    }
+
+    /// ΔV, ΔS over one super-cycle from zero: its drift (module docs).
+    pub fn super_cycle_end(&self) -> ErrorVectors {
+        self.end
+    }
+
+    /// ΔV x y z, ΔS x y z of the first super-cycle at local time τ of
+    /// segment `j`, as [`BoundSchedule::eval`] computes them.
+    pub fn in_first_super_cycle(&self, j: usize, tau: f64) -> [f64; 6] {
+        let start = self.forms.segments[j].start;
+        let (v, s) = combine(
+            self.forms.period,
+            0.0,
+            start + tau,
+            tau,
+            self.starts[j],
+            self.end,
+            self.bound[j].eval(tau),
+        );
+        [v[0], v[1], v[2], s[0], s[1], s[2]]
+    }
+
     /// ΔV(t), ΔS(t), x y z: the same numbers as [`ScheduleForms::eval`].
     pub fn eval(&self, t: f64) -> Option<ErrorVectors> {
         if !(t >= 0.0 && t.is_finite()) {

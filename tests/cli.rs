@@ -702,3 +702,74 @@ fn a_phase_past_1e21_rad_is_warned_of() {
         );
     }
 }
+
+/// Every command, its stdout on a full disk: exit 3 (the documented code of
+/// a failed write), the error on stderr. `simulate` exited 2, as for bad
+/// input; a Monte-Carlo and a reproduce too, whose summary goes to stdout.
+#[test]
+fn every_command_on_a_full_disk_exits_3() {
+    let paper = "scenarios/paper-stim300.toml";
+    let folder = std::env::temp_dir().join(format!("rotmod-full-{}", std::process::id()));
+    let out_folder = folder.to_str().unwrap().to_string();
+    let commands: Vec<Vec<&str>> = vec![
+        vec!["derive"],
+        vec!["derive", "--noise"],
+        vec!["eval", "--scenario", paper],
+        vec!["verify"],
+        vec!["verify", "--numeric"],
+        vec!["simulate", "--scenario", paper, "--rate", "10"],
+        vec![
+            "simulate",
+            "--scenario",
+            "scenarios/slow-rotation.toml",
+            "--rate",
+            "1",
+            "--runs",
+            "2",
+        ],
+        vec!["schemes"],
+        vec!["check", "derivations"],
+        vec!["export", "--format", "sympy"],
+        vec!["reproduce", "--out", &out_folder],
+    ];
+    for args in commands {
+        let full = std::fs::File::create("/dev/full").expect("Linux has /dev/full");
+        let out = Command::new(env!("CARGO_BIN_EXE_rotmod"))
+            .args(&args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .stdout(full)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(3), "{args:?}: {err}");
+        assert!(
+            err.contains("error: cannot write to stdout: No space left"),
+            "{args:?}: {err}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&folder);
+}
+
+/// ω = 1e300 rad/s overflows the noise covariance whatever the noise's
+/// size (its drive is scaled to 1): the advice was "reduce
+/// noise.velocity_random_walk", which cannot help; it names the rate.
+#[test]
+fn an_overflow_of_the_rotation_is_not_blamed_on_the_noise() {
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/slow-rotation.toml"),
+    )
+    .unwrap();
+    let (head, tail) = text.split_once("rate = 0.01").expect("the scenario's rate");
+    let fast = format!("{head}rate = 1e300{tail}");
+    let path = std::env::temp_dir().join(format!("rotmod-fast-{}.toml", std::process::id()));
+    std::fs::write(&path, fast).unwrap();
+    let (code, _, err) = rotmod(&["eval", "--scenario", path.to_str().unwrap()]);
+    let _ = std::fs::remove_file(&path);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("for any size of noise")
+            && err.contains("at the fastest rate of 1e300 rad/s; lower platform.rate")
+            && !err.contains("reduce noise."),
+        "{err}"
+    );
+}

@@ -16,6 +16,7 @@ macro_rules! snapshot {
 
 mod cli;
 mod derivation;
+mod double_double;
 mod expr;
 mod extending;
 mod fuzz;

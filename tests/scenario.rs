@@ -151,21 +151,25 @@ fn bad_schedules_name_the_key() {
     insta::assert_snapshot!(schedule_error(&STAGE.replace("duration = 30.0", "duration = -1.0")), @"s.toml: platform.stage[0].duration = -1: must be a finite number of seconds >= 0");
     insta::assert_snapshot!(schedule_error(&STAGE.replace("dwell_after = 30.0", "dwell_after = nan")), @"s.toml: platform.stage[0].dwell_after = NaN: must be a finite number of seconds >= 0");
     insta::assert_snapshot!(schedule_error(&STAGE.replace("duration = 30.0", "duration = 0.0")), @"s.toml: platform.stage[0]: angle = 180 with duration = 0: a turn needs time (give a duration > 0, or angle = 0 for a pure dwell)");
-    // Too many stages (before: 1000 stages took 2.3 GB and 1500 MB of
-    // address space aborted on a failed allocation).
-    let many = STAGE.repeat(rotmod::MAX_STAGES + 1);
-    insta::assert_snapshot!(schedule_error(&many), @"s.toml: platform.stage: 129 stages, more than the 128 a schedule may have (the exact derivation keeps every segment's forms, about 2 MB a stage)");
-    assert!(
-        Scenario::parse(
-            &GOOD.replacen("rate = 0.63", "", 1).replacen(
-                "[accelerometers]",
-                &format!("{}[accelerometers]", STAGE.repeat(rotmod::MAX_STAGES)),
-                1
-            ),
-            "s.toml"
-        )
-        .is_ok()
+    // Too many stages for the exact derivation (before its limit, 1000
+    // stages took 2.3 GB): refused by the derivation, not by the schedule,
+    // which `simulate` takes with any number of stages.
+    let many = GOOD.replacen("rate = 0.63", "", 1).replacen(
+        "[accelerometers]",
+        &format!("{}[accelerometers]", STAGE.repeat(rotmod::MAX_STAGES + 1)),
+        1,
     );
+    let scenario = Scenario::parse(&many, "s.toml").expect("a schedule of any length");
+    let schedule = scenario.schedule.as_ref().expect("stages");
+    let refused = rotmod::derive_schedule(
+        schedule,
+        rotmod::Model::Complete,
+        rotmod::AngleTreatment::Exact,
+        0.0,
+    )
+    .unwrap_err()
+    .to_string();
+    insta::assert_snapshot!(refused, @"platform.stage: 129 stages, more than the 128 the exact derivation takes (it keeps every segment's forms, about 2 MB a stage); simulate takes it");
     let missing = schedule_error(&STAGE.replace("dwell_before = 30.0\n", ""));
     assert!(
         missing.contains("missing field `dwell_before`"),
@@ -247,6 +251,17 @@ fn bad_noise_values_name_the_key_and_axis() {
         (
             all("0", "[0, 0, 1e-4]", "[600, 600, 0]", "0"),
             "n.toml: key `noise.correlation_time[z]` = 0: must be > 0 when noise.bias_instability is set",
+        ),
+        // −1 hears the same bound as 0 (it was told ">= 0", then 0 "> 0").
+        (
+            all("0", "1e-4", "-1", "0"),
+            "n.toml: key `noise.correlation_time` = -1: must be > 0 when noise.bias_instability is set",
+        ),
+        // Without a bias instability τ is unused, and 0 is allowed: >= 0 is
+        // then the true bound.
+        (
+            all("0", "[1e-4, 1e-4, 0]", "[600, 600, -1]", "0"),
+            "n.toml: key `noise.correlation_time[z]` = -1: must be >= 0 (it is unused while noise.bias_instability is 0)",
         ),
         (
             all("0", "0", "0", "[\"a\", 0, 0]"),

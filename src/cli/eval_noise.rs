@@ -26,8 +26,12 @@ pub fn noise_report(path: &Path, scenario: &Scenario) -> Result<Option<NoiseRepo
     let Some(noise) = &scenario.noise else {
         return Ok(None);
     };
+    // Resolved with the measured C̃, as a navigation (and `simulate`) does:
+    // with Δφ ≠ 0 and unequal x and z noise the true C's σ is not the
+    // error's (σ(ΔV_z) was 0 where the runs spread by 0.059 m/s).
     let covariance = noise_covariance(&scenario.platform(), noise, scenario.duration)
-        .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
+        .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?
+        .resolved_with_measured_angle(scenario.angle_error);
     if let Some(w) = covariance.warning() {
         super::output::note(&format!("warning: {}: {w}", path.display()));
     }
@@ -101,7 +105,7 @@ impl NoiseReport {
     pub fn text_lines(&self, duration: f64) -> String {
         let (on, off) = self.processes();
         let mut out = format!(
-            "noise: ± is 1σ at T = {} s of the noise alone, from its closed-form covariance\n  (noise in the block frame, resolved by the true C(t))\n  on:  {}\n",
+            "noise: ± is 1σ at T = {} s of the noise alone, from its closed-form covariance\n  (noise in the block frame, resolved by the measured C~(t), as a navigation does)\n  on:  {}\n",
             plain(duration, 6),
             if on.is_empty() {
                 "none".to_string()
@@ -134,7 +138,7 @@ impl NoiseReport {
             "bias_instability": xyz(&n.bias_instability),
             "correlation_time": xyz(&n.correlation_time),
             "bias_random_walk": xyz(&n.bias_random_walk),
-            "frame": "block frame, resolved by the true C(t)",
+            "frame": "block frame, resolved by the measured C~(t) (14), as a navigation does",
         });
         value["units"]["sigma"] = json!("1 sigma at T: dV m/s, dS m");
         value["units"]["covariance"] = json!(COVARIANCE_UNITS);

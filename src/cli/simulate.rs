@@ -39,7 +39,8 @@ fn written(result: io::Result<()>) -> Result<String, Failure> {
     match result {
         Ok(()) => Ok(String::new()),
         Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Ok(String::new()),
-        Err(e) => Err(Failure::Input(anyhow!("writing the output: {e}"))),
+        // A full disk is no fault of the input: exit 3, as every command.
+        Err(e) => Err(Failure::Output(anyhow!("cannot write to stdout: {e}"))),
     }
 }
 

@@ -155,7 +155,10 @@ impl PerAxis {
                     reason: "must be a finite number",
                 });
             }
-            if x < 0.0 {
+            // A correlation time's bound depends on the bias instability
+            // of its axis (> 0 where it is set, >= 0 elsewhere): checked in
+            // `validate`, which knows both, so that −1 and 0 hear one bound.
+            if x < 0.0 && key != "correlation_time" {
                 return Err(Invalid {
                     key: name(i),
                     value: crate::model::schedule_exact::short(x),
@@ -193,15 +196,22 @@ impl NoiseFile {
                     reason: "too small: 1/τ is not a finite number",
                 });
             }
-            if noise.bias_instability[i] > 0.0 && noise.correlation_time[i] == 0.0 {
-                let key = match self.correlation_time {
-                    PerAxis::Scalar(_) => "noise.correlation_time".to_string(),
-                    PerAxis::Xyz(_) => format!("noise.correlation_time[{}]", ["x", "y", "z"][i]),
-                };
+            let key = || match self.correlation_time {
+                PerAxis::Scalar(_) => "noise.correlation_time".to_string(),
+                PerAxis::Xyz(_) => format!("noise.correlation_time[{}]", ["x", "y", "z"][i]),
+            };
+            if noise.bias_instability[i] > 0.0 && tau <= 0.0 {
                 return Err(Invalid {
-                    key,
-                    value: "0".to_string(),
+                    key: key(),
+                    value: crate::model::schedule_exact::short(tau),
                     reason: "must be > 0 when noise.bias_instability is set",
+                });
+            }
+            if tau < 0.0 {
+                return Err(Invalid {
+                    key: key(),
+                    value: crate::model::schedule_exact::short(tau),
+                    reason: "must be >= 0 (it is unused while noise.bias_instability is 0)",
                 });
             }
         }

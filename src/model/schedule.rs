@@ -142,19 +142,13 @@ pub enum ScheduleError {
     /// A cycle of zero length.
     #[error("platform.stage: every duration and dwell is 0, so the cycle has no length")]
     NoTime,
-    /// More stages than [`MAX_STAGES`].
-    #[error(
-        "platform.stage: {count} stages, more than the {MAX_STAGES} a schedule may have (the exact derivation keeps every segment's forms, about 2 MB a stage)"
-    )]
-    TooMany {
-        /// The number of stages given.
-        count: usize,
-    },
 }
 
-/// The most stages a schedule may have. The shipped schemes have at most
-/// 16; the exact derivation holds about 2 MB of forms per stage, so 128
-/// stages take about 250 MB, and 1000 took 2.3 GB before this limit.
+/// The most stages the exact derivation takes (`derive_schedule` refuses
+/// more; a schedule itself may have any number, as `simulate` takes them).
+/// The shipped schemes have at most 16; the derivation holds about 2 MB of
+/// forms per stage, so 128 stages take about 250 MB, and 1000 took 2.3 GB
+/// before this limit.
 pub const MAX_STAGES: usize = 128;
 
 /// A cycle of stages, validated.
@@ -168,11 +162,6 @@ impl Schedule {
     pub fn new(stages: Vec<Stage>) -> Result<Schedule, ScheduleError> {
         if stages.is_empty() {
             return Err(ScheduleError::Empty);
-        }
-        if stages.len() > MAX_STAGES {
-            return Err(ScheduleError::TooMany {
-                count: stages.len(),
-            });
         }
         for (i, s) in stages.iter().enumerate() {
             for (key, value) in [

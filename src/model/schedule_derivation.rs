@@ -154,6 +154,11 @@ pub fn derive_schedule(
     angle: AngleTreatment,
     angle_error: f64,
 ) -> Result<ScheduleDerivation, ScheduleDerivationError> {
+    // The derivation's memory, before any of it is spent.
+    let count = schedule.stages().len();
+    if count > crate::model::schedule::MAX_STAGES {
+        return Err(ScheduleDerivationError::TooManyStages { count });
+    }
     if angle_error != 0.0 && !schedule.about_y_only() {
         let (stage, s) = schedule
             .stages()

@@ -64,6 +64,15 @@ pub enum ScheduleDerivationError {
         /// Its axis.
         axis: char,
     },
+    /// More stages than [`MAX_STAGES`](crate::model::schedule::MAX_STAGES).
+    #[error(
+        "platform.stage: {count} stages, more than the {max} the exact derivation takes (it keeps every segment's forms, about 2 MB a stage); simulate takes it",
+        max = crate::model::schedule::MAX_STAGES
+    )]
+    TooManyStages {
+        /// The number of stages given.
+        count: usize,
+    },
     /// A number that has no exact decimal form (not finite).
     #[error("{key} = {value}: not a finite number")]
     NotFinite {

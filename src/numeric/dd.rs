@@ -91,7 +91,11 @@ impl DoubleDouble {
         let k = (self / DoubleDouble::half_pi()).round();
         let r = self - k * DoubleDouble::half_pi();
         let (c, s) = taylor(r);
-        match (k.hi.rem_euclid(4.0)) as i64 {
+        // k = hi + lo, both integers after rounding; past 2^53 the quotient's
+        // ones digit lives in lo (sin(1e17) took its sign from hi alone), so
+        // the quadrant is k mod 4 of the sum: each rem_euclid is exact.
+        let quadrant = (k.hi.rem_euclid(4.0) + k.lo.rem_euclid(4.0)).rem_euclid(4.0);
+        match quadrant as i64 {
             0 => (c, s),
             1 => (-s, c),
             2 => (-c, -s),

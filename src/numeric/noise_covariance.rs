@@ -2,8 +2,9 @@
 //! for a static platform, continuous rotation and any rotation schedule.
 //!
 //! The noise n(t) is in the block's frame and enters as C(t)ᵀ·n(t), C the
-//! *true* orientation (the navigation resolves with C̃, which differs
-//! from Cᵀ by O(Δφ): a relative O(Δφ) change of the covariance, left out):
+//! *true* orientation. The navigation resolves with C̃ = C(t)ᵀR_y(Δφ)ᵀ:
+//! [`NoiseCovariance::resolved_with_measured_angle`] turns this covariance
+//! into that one exactly (what `eval` and `simulate` print):
 //! ΔV̇ = C(t)ᵀn, ΔṠ = ΔV.
 //! Three independent processes, per axis i, independent across axes
 //! ([`Noise`]): white noise of density N_i²; a Gauss–Markov bias
@@ -115,6 +116,10 @@ impl NoiseCovariance {
     }
 }
 
+/// A rate past which a transition's overflow is put down to the rotation
+/// (its powers of ω), not to the run's length: ω² is 1e200 there.
+const LARGE_RATE: f64 = 1e100;
+
 /// Why a noise covariance cannot be computed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum NoiseError {
@@ -185,6 +190,24 @@ pub enum NoiseError {
         tau: f64,
         /// The run length, s.
         duration: f64,
+    },
+    /// A transition that overflows for a unit drive: the rotation, not
+    /// the noise's size, is out of f64's range (ω = 1e300 rad/s).
+    #[error(
+        "the {process} noise covariance at T = {duration} s is not a finite number for any size of noise: {}",
+        if *rate > LARGE_RATE {
+            format!("the rotation's transition overflows f64 at the fastest rate of {rate:e} rad/s; lower platform.rate (or the stages' rates)")
+        } else {
+            "the powers of T in its transition overflow f64; shorten the run".to_string()
+        }
+    )]
+    UnitOverflow {
+        /// "white", "Gauss-Markov" or "random-walk".
+        process: &'static str,
+        /// The run length, s.
+        duration: f64,
+        /// The platform's fastest rate, rad/s.
+        rate: f64,
     },
     /// A result too large for f64.
     #[error(
@@ -274,10 +297,22 @@ fn covariance_in<R: Number>(
             return Err(overflow());
         }
         let scaled = process.scaled(1.0 / unit);
+        // The drive is scaled to 1: a map or block that overflows here
+        // does so for any size of noise, and the advice is the rotation's
+        // (it was "reduce velocity_random_walk" for ω = 1e300 rad/s).
+        let unit_overflow = || NoiseError::UnitOverflow {
+            process: process.name,
+            duration: t,
+            rate: crate::numeric::noise_process::fastest_rate(platform),
+        };
         let (map, accuracy) =
-            run_map::<R>(platform, &scaled, t, precision)?.ok_or_else(overflow)?;
+            run_map::<R>(platform, &scaled, t, precision)?.ok_or_else(unit_overflow)?;
         let p = map.apply(&scaled.initial.map(R::from_f64));
-        let block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64() * unit);
+        let unit_block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64());
+        if unit_block.iter().any(|x| !x.is_finite()) {
+            return Err(unit_overflow());
+        }
+        let block = unit_block * unit;
         if block.iter().any(|x| !x.is_finite()) {
             return Err(overflow());
         }

@@ -72,7 +72,7 @@ const WHITE_TURN: f64 = 1e-9;
 const SMALLEST_STEP: f64 = 1e-284;
 
 /// The fastest |ω| of `platform`, rad/s.
-fn fastest_rate(platform: &Platform) -> f64 {
+pub(crate) fn fastest_rate(platform: &Platform) -> f64 {
     match platform {
         Platform::Continuous(rate) => rate.abs(),
         Platform::Schedule(s) => s

@@ -205,7 +205,7 @@ pub fn integrate<R: Number>(
     let zero = Vector3::<R>::zeros();
     let (mut velocity, mut position) = (zero, zero);
     // One segment [start, start + length] whose phases are ω(t − start).
-    let mut segment = |start: R, length: R, repeat: Option<usize>| {
+    let mut segment = |start: R, length: R, repeat: Option<R>| {
         let nodes: Vec<(R, R, Vector3<R>)> = rule
             .iter()
             .map(|&(x, w)| {
@@ -227,14 +227,16 @@ pub fn integrate<R: Number>(
             // `count` whole periods from t = 0, same phases in each: the
             // node's value a_k is common, so sum its weights over the periods
             // first (Σ_p w_k and Σ_p w_k·(T − pP − τ_k)), then scale a_k once.
+            // The lever sum in closed form, Σ_{p<n}(T − pP − τ) =
+            // n(T − τ) − P·n(n−1)/2, costs the same for any n (a loop over
+            // the periods took 84 s at 1e6 of them); n(n−1) is exact in
+            // double-double below 2^53 periods, and the two terms, about
+            // n²P and n²P/2, cancel by one bit only.
             Some(count) => {
+                let pairs = count * (count - R::one()) * half;
                 for (tau, w, a) in &nodes {
-                    let mut lever = R::zero();
-                    for period in 0..count {
-                        let offset = R::from_f64(period as f64) * length;
-                        lever += duration - offset - *tau;
-                    }
-                    velocity += a * (*w * R::from_f64(count as f64));
+                    let lever = count * (duration - *tau) - length * pairs;
+                    velocity += a * (*w * count);
                     position += a * (*w * lever);
                 }
             }
@@ -245,9 +247,9 @@ pub fn integrate<R: Number>(
     } else {
         // The period of ΔA_P in t, for either sense of rotation.
         let period = R::tau() / p.rate.abs();
-        let whole = (duration / period).to_f64().floor().max(0.0) as usize;
-        let done = R::from_f64(whole as f64) * period;
-        segment(R::zero(), period, Some(whole));
+        let whole = (duration / period).to_f64().floor().max(0.0);
+        let done = R::from_f64(whole) * period;
+        segment(R::zero(), period, Some(R::from_f64(whole)));
         let rest = duration - done;
         if rest.to_f64() > 0.0 {
             segment(done, rest, None);

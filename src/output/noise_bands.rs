@@ -79,8 +79,9 @@ pub fn add_noise_bands(
             for (j, k) in indices.into_iter().enumerate() {
                 let time = lower.points[k].0;
                 if sigmas.get(j).is_none_or(|(t, _)| *t != time) {
-                    let (dv, ds) =
-                        noise_covariance(platform, noise, (time * 60.0).max(0.0))?.sigma();
+                    let (dv, ds) = noise_covariance(platform, noise, (time * 60.0).max(0.0))?
+                        .resolved_with_measured_angle(scenario.angle_error)
+                        .sigma();
                     let s = if position { ds } else { dv } * scale;
                     sigmas.truncate(j);
                     sigmas.push((time, s));

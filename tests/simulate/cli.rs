@@ -329,3 +329,52 @@ fn a_seed_past_u64_is_an_error() {
         "{err}"
     );
 }
+
+/// A schedule of `stages` half-turns about y (with the noise given).
+fn stages_file(name: &str, stages: usize, noise: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("rotmod-simulate-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    let stage =
+        "[[platform.stage]]\naxis=\"y\"\nangle=180\nduration=3\ndwell_before=0\ndwell_after=1\n";
+    let text = format!(
+        "name = 'many stages'\n[platform]\nangle_error = 0.0\n{}\
+         [accelerometers]\nbias = [0.023, 0.0, 0.013]\nscale = [0.0, 0.0, 0.0]\n\
+         nonorthogonality = {{ xy = 0.0, xz = 0.0, yx = 0.0, yz = 0.0, zx = 0.0, zy = 0.0 }}\n\
+         [motion]\nacceleration = [0.0, 9.81, 0.0]\n[run]\nduration = 600.0\n{noise}",
+        stage.repeat(stages)
+    );
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+/// `simulate` refused 129 stages for the exact derivation's memory, which
+/// it does not use; its own limit is its estimated work, the set-up of
+/// each run included (a run builds the schedule's segments), with --force.
+#[test]
+fn simulate_takes_any_number_of_stages_within_its_own_work_limit() {
+    let many = stages_file("stages-129.toml", rotmod::MAX_STAGES + 1, "");
+    let (code, out, err) = simulate(&many, &["--rate", "10", "--points", "3"]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(data(&out).last().map(|row| row[0]), Some(600.0), "{out}");
+    // The exact derivation still refuses them, saying simulate takes them.
+    let (code, _, err) = crate::cli::rotmod(&["eval", "--scenario", many.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("129 stages, more than the 128 the exact derivation takes")
+            && err.contains("simulate takes it"),
+        "{err}"
+    );
+    // 12 000 stages (about the most a 1 MiB scenario file holds at this
+    // spelling) and 4e6 runs of 7 samples: the samples are nothing, the
+    // set-up of every run is the work (5 ms or more each, 1e4 s on two
+    // threads): refused past the hour, naming --force, before anything runs.
+    let huge = stages_file("stages-12000.toml", 12_000, NOISE);
+    let (code, out, err) = simulate(&huge, &["--rate", "0.01", "--runs", "4000000"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(out.is_empty(), "{out}");
+    assert!(
+        err.contains("set-up per run") && err.contains("over the limit of an hour; pass --force"),
+        "{err}"
+    );
+}

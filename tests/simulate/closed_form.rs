@@ -175,7 +175,91 @@ fn resolving_with_the_measured_angle_turns_unequal_x_and_z_noise() {
         &["--rate", "10", "--runs", "3"],
     );
     assert!(
-        out.contains("the closed form is the simulation's exactly"),
+        out.contains("so the true C(t) would give the same sigma"),
         "{out}"
+    );
+}
+
+/// The defect of issue 20: white noise on x only, none on z, static,
+/// Δφ = 0.5 rad. `eval` printed σ(ΔV_z) = 0 (the true C's) where the runs
+/// spread by sin Δφ of x's. Now both commands give the measured C̃'s σ.
+#[test]
+fn eval_and_simulate_resolve_the_noise_with_the_measured_angle() {
+    let noise = "[noise]\nvelocity_random_walk = [0.2, 0.1, 0.0]\nbias_instability = 0.0\ncorrelation_time = 0.0\nbias_random_walk = 0.0\nseed = 21\n";
+    let contents = text("rate = 0.0\nangle_error = 0.5", false, noise);
+    // Independent reference, by hand: static, ΔV = R_y(Δφ)ᵀ∫n dt, so
+    // ΔV_z = sin Δφ·∫n_x + cos Δφ·∫n_z and ΔV_x = cos Δφ·∫n_x − sin Δφ·∫n_z,
+    // each ∫n_i of variance (N_i/60)²·T (N in m/s/√h, T = 60 s); ΔS the
+    // same with T³/3. Tolerance 1e-13 relative: the covariance is exact to
+    // ~1e-15 here (no rotation), the turn and the roots add a few ulps.
+    let (s, c) = 0.5f64.sin_cos();
+    let white = |n: f64| (n / 60.0) * (n / 60.0);
+    let t: f64 = 60.0;
+    let want_v = [
+        (c * c * white(0.2) * t).sqrt(),
+        (white(0.1) * t).sqrt(),
+        (s * s * white(0.2) * t).sqrt(),
+    ];
+    let want_s: Vec<f64> = want_v.iter().map(|v| v * (t * t / 3.0).sqrt()).collect();
+    let dir = std::env::temp_dir().join(format!("rotmod-closed-form-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("measured.toml"), &contents).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_rotmod"))
+        .args(["eval", "--scenario", "measured.toml", "--format", "json"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let eval: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for i in 0..3 {
+        let (v, p) = (
+            eval["sigma"]["dV"][i].as_f64().unwrap(),
+            eval["sigma"]["dS"][i].as_f64().unwrap(),
+        );
+        assert!(
+            (v / want_v[i] - 1.0).abs() < 1e-13,
+            "dV {i}: {v} vs {}",
+            want_v[i]
+        );
+        assert!(
+            (p / want_s[i] - 1.0).abs() < 1e-13,
+            "dS {i}: {p} vs {}",
+            want_s[i]
+        );
+    }
+    // The Monte-Carlo's spread against it: every ratio sd/σ inside the
+    // 99.9 % chi-square interval of 2000 runs (before: σ_z = 0, no ratio,
+    // and a warning that the runs spread where the closed form said 0).
+    let (code, out, err) = run(
+        "measured.toml",
+        &contents,
+        &["--rate", "10", "--runs", "2000", "--format", "json"],
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(!err.contains("the closed form gives sigma = 0"), "{err}");
+    let sim: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let closed = &sim["closed_form"];
+    let low = closed["ratio_interval"][0].as_f64().unwrap();
+    let high = closed["ratio_interval"][1].as_f64().unwrap();
+    for key in ["dV_ratio", "dS_ratio"] {
+        for i in 0..3 {
+            let r = closed[key][i].as_f64().unwrap_or(f64::NAN);
+            assert!(
+                (low..=high).contains(&r),
+                "{key} {i}: {r} not in [{low}, {high}]"
+            );
+        }
+    }
+    // What the true C would have given is said, the zero axis by name.
+    let resolution = closed["resolution"].as_str().unwrap();
+    assert!(
+        resolution.contains("dV_z sigma 0.000000e0 with C against 1.237871e-2")
+            && resolution.contains("dS_z sigma 0.000000e0 with C against"),
+        "{resolution}"
     );
 }

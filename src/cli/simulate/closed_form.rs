@@ -4,7 +4,7 @@
 
 use serde_json::{Value, json};
 
-use rotmod::{MonteCarlo, Noise, Scenario, noise_covariance, resolved_with_measured_angle};
+use rotmod::{MonteCarlo, Noise, Scenario, noise_covariance};
 
 /// The probability of the ratio's interval.
 const CONFIDENCE: f64 = 0.999;
@@ -16,6 +16,32 @@ pub struct ClosedForm {
     /// How the closed form's resolution (true C) and the simulation's
     /// (measured C̃) compare here, in words.
     resolution: String,
+}
+
+/// How far the true C's σ is from the measured C̃'s, in words: the worst
+/// relative difference over the components where both are > 0, and every
+/// component that one of them gives as 0 while the other does not (a
+/// relative difference would leave those out, and they are the largest).
+fn true_c_difference(true_c: &nalgebra::Matrix6<f64>, measured: &nalgebra::Matrix6<f64>) -> String {
+    const NAMES: [&str; 6] = ["dV_x", "dV_y", "dV_z", "dS_x", "dS_y", "dS_z"];
+    let sigma = |m: &nalgebra::Matrix6<f64>, i: usize| m[(i, i)].max(0.0).sqrt();
+    let mut worst: f64 = 0.0;
+    let mut zero = Vec::new();
+    for (i, name) in NAMES.iter().enumerate() {
+        let (t, m) = (sigma(true_c, i), sigma(measured, i));
+        if t > 0.0 && m > 0.0 {
+            worst = worst.max((t / m - 1.0).abs());
+        } else if t != m {
+            zero.push(format!(
+                "{name} sigma {t:.6e} with C against {m:.6e} with C~"
+            ));
+        }
+    }
+    let mut out = format!("off by up to {worst:.3e} relative");
+    if !zero.is_empty() {
+        out.push_str(&format!(", and {}", zero.join(", ")));
+    }
+    out
 }
 
 /// sd/σ, `None` where σ = 0 (then the spread must be 0 too).
@@ -39,32 +65,26 @@ impl ClosedForm {
     /// The closed form of `scenario`'s noise at T: an error message (the
     /// library's, naming the key) when it cannot be computed.
     pub fn new(scenario: &Scenario, noise: &Noise) -> Result<ClosedForm, String> {
-        let covariance = noise_covariance(&scenario.platform(), noise, scenario.duration)
+        let true_c = noise_covariance(&scenario.platform(), noise, scenario.duration)
             .map_err(|e| e.to_string())?;
-        if let Some(w) = covariance.warning() {
+        if let Some(w) = true_c.warning() {
             crate::cli::output::note(&format!("warning: {w}"));
         }
+        let dphi = scenario.angle_error;
+        let covariance = true_c.resolved_with_measured_angle(dphi);
         let (dv, ds) = covariance.sigma();
         let sigma = [[dv.x, dv.y, dv.z], [ds.x, ds.y, ds.z]];
-        let head = "the closed form resolves the noise with the true C(t), the simulation with the measured C~(t) = C(t)^T R_y(dphi)^T (14)";
-        let dphi = scenario.angle_error;
+        let head = "the closed form resolves the noise with the measured C~(t) = C(t)^T R_y(dphi)^T (14), as the simulation does";
         let resolution = if dphi == 0.0 {
-            format!("{head}: the same here, dphi = 0")
+            format!("{head}: C~ = C^T here, dphi = 0")
         } else if same_x_and_z(noise) {
             format!(
-                "{head}: dphi = {dphi} rad turns the block-frame noise by R_y(dphi)^T, which leaves it unchanged here (the x and z noise are the same), so the closed form is the simulation's exactly"
+                "{head}: dphi = {dphi} rad turns the block-frame noise by R_y(dphi)^T, which leaves it unchanged here (the x and z noise are the same), so the true C(t) would give the same sigma"
             )
         } else {
-            let turned = resolved_with_measured_angle(&covariance.total(), dphi);
-            let worst = (0..6)
-                .filter(|&i| covariance.total()[(i, i)] > 0.0)
-                .map(|i| {
-                    ((turned[(i, i)].max(0.0) / covariance.total()[(i, i)]).sqrt() - 1.0).abs()
-                })
-                .fold(0.0, f64::max);
             format!(
-                "{head}: dphi = {dphi} rad turns the block-frame noise by R_y(dphi)^T, and the x and z noise differ here, so the simulation's sigma is the closed form's turned, off it by up to {:.3e} relative (G P G^T, G = diag(R_y(dphi)^T, R_y(dphi)^T), rotmod::resolved_with_measured_angle)",
-                worst
+                "{head}: dphi = {dphi} rad turns the block-frame noise by R_y(dphi)^T, and the x and z noise differ here, so the true C(t) would give other sigmas: {} (G P G^T, G = diag(R_y(dphi)^T, R_y(dphi)^T), rotmod::resolved_with_measured_angle)",
+                true_c_difference(&true_c.total(), &covariance.total())
             )
         };
         Ok(ClosedForm { sigma, resolution })

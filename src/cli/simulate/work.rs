@@ -27,6 +27,10 @@ pub struct Estimate {
     /// The threads the runs share (1 for a single run, which is sequential).
     pub threads: usize,
     pub per_sample: Duration,
+    /// The set-up of one run (its schedule's segments, its noise): each
+    /// run builds its own, so a schedule of many stages costs it per run
+    /// (13 787 stages, the most a scenario file holds, take about 0.1 s).
+    pub setup: Duration,
     /// `None`: measured on the whole run.
     pub batches: Option<usize>,
 }
@@ -41,7 +45,9 @@ impl Estimate {
         sampling: &Sampling,
         runs: u64,
     ) -> Result<Estimate, SimulateError> {
+        let started = Instant::now();
         let mut simulation = Simulation::new(scenario, model, sampling, 0)?;
+        let setup = started.elapsed();
         let mut time = |n: u64| {
             let start = Instant::now();
             std::hint::black_box(simulation.by_ref().take(n as usize).last());
@@ -66,6 +72,7 @@ impl Estimate {
             runs,
             threads,
             per_sample,
+            setup,
             batches,
         })
     }
@@ -79,7 +86,15 @@ impl Estimate {
     /// runs per thread, the last round maybe not full).
     pub fn seconds(&self) -> f64 {
         let rounds = self.runs.div_ceil(self.threads as u64);
-        self.per_sample.as_secs_f64() * self.samples as f64 * rounds as f64
+        (self.per_sample.as_secs_f64() * self.samples as f64 + self.setup.as_secs_f64())
+            * rounds as f64
+    }
+
+    /// Whether the set-up is worth stating: 1 % of the estimate or more.
+    fn setup_matters(&self) -> bool {
+        let rounds = self.runs.div_ceil(self.threads as u64) as f64;
+        self.setup.as_secs_f64() * rounds >= 0.01 * self.seconds()
+            && self.setup >= Duration::from_millis(1)
     }
 
     pub fn too_long(&self) -> bool {
@@ -107,9 +122,13 @@ impl std::fmt::Display for Estimate {
             self.per_sample.as_secs_f64() * 1e9,
         )?;
         match self.batches {
-            Some(n) => write!(f, "the median of {n} batches of {BATCH} timed)"),
-            None => write!(f, "timed on the whole run)"),
+            Some(n) => write!(f, "the median of {n} batches of {BATCH} timed")?,
+            None => write!(f, "timed on the whole run")?,
         }
+        if self.setup_matters() {
+            write!(f, "; {:.3} s of set-up per run", self.setup.as_secs_f64())?;
+        }
+        write!(f, ")")
     }
 }
 

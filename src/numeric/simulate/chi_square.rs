@@ -99,10 +99,17 @@ fn invert(f: impl Fn(f64) -> f64, p: f64, mut low: f64, mut high: f64) -> f64 {
     0.5 * (low + high)
 }
 
-/// Φ(z), the standard normal distribution function (from P(1/2, z²/2)).
+/// Φ(z), the standard normal distribution function, as erfc(−z/√2)/2
+/// (statrs): the lower tail is computed directly, not as 1/2 − P(1/2, z²/2)/2,
+/// which cancels (Φ(−8) came out 1.8 % off, Φ(−9) as 0).
+///
+/// ```
+/// // Φ(−9) = 1.1285884059538e-19 (mpmath); 1e-13 relative.
+/// let tail = rotmod::normal_cdf(-9.0);
+/// assert!((tail / 1.128_588_405_953_840_6e-19 - 1.0).abs() < 1e-13);
+/// ```
 pub fn normal_cdf(z: f64) -> f64 {
-    let half = gamma_p(0.5, z * z / 2.0) / 2.0;
-    if z >= 0.0 { 0.5 + half } else { 0.5 - half }
+    0.5 * statrs::function::erf::erfc(-z / std::f64::consts::SQRT_2)
 }
 
 /// The quantile p of the standard normal law.
@@ -162,6 +169,24 @@ mod tests {
         assert_eq!(normal_cdf(0.0), 0.5);
         assert!((normal_cdf(-1.3) + normal_cdf(1.3) - 1.0).abs() < 1e-15);
         assert!((normal_quantile(0.975) - 1.959_964).abs() < 1e-6);
+        // The lower tail, where 1/2 − P(1/2, z²/2)/2 cancelled: mpmath's
+        // Φ(z) at 30 digits; 1e-13 relative (statrs' erfc is within a few
+        // ulps, and −z/√2 carries one rounding, z times its relative size).
+        for (z, want) in [
+            (-1.0, 0.158_655_253_931_457_05),
+            (-3.0, 1.349_898_031_630_094_5e-3),
+            (-8.0, 6.220_960_574_271_784e-16),
+            (-9.0, 1.128_588_405_953_840_6e-19),
+            (-10.0, 7.619_853_024_160_527e-24),
+            (-20.0, 2.753_624_118_606_233_7e-89),
+            (-37.0, 5.725_571_222_524_577e-300),
+        ] {
+            let got = normal_cdf(z);
+            assert!(
+                (got / want - 1.0).abs() < 1e-13,
+                "Φ({z}) = {got:e}, want {want:e}"
+            );
+        }
         // Wilson–Hilferty against the quantiles from P: at k = 1999 and the
         // 99.9% bounds they agree to 1e-4 relative (its error is O(1/k)).
         for p in [0.0005, 0.9995] {

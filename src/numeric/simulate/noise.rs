@@ -8,9 +8,16 @@ use rand_distr::{Distribution, Normal};
 
 use crate::model::noise::Noise;
 
+/// The stream of a run: ChaCha with 12 rounds, named rather than rand's
+/// `StdRng`, whose algorithm rand may change in any release (and with it
+/// every Monte-Carlo figure). Twelve rounds because it is the algorithm
+/// `StdRng` is in rand 0.9: the figures this program printed before stay
+/// bit for bit; rand_chacha keeps a version's stream value-stable.
+type Stream = rand_chacha::ChaCha12Rng;
+
 /// The noise of one run, sample after sample, per axis of the block.
 pub(super) struct NoiseSource {
-    rng: rand::rngs::StdRng,
+    rng: Stream,
     /// σ of one white sample per axis (density N over √step).
     white: Vector3<f64>,
     /// The Gauss–Markov increment σ and decay over a whole step.
@@ -26,7 +33,7 @@ pub(super) struct NoiseSource {
 }
 
 /// A standard normal sample.
-fn standard(rng: &mut rand::rngs::StdRng) -> f64 {
+fn standard(rng: &mut Stream) -> f64 {
     Normal::new(0.0, 1.0).expect("σ = 1 is valid").sample(rng)
 }
 
@@ -37,7 +44,7 @@ impl NoiseSource {
     pub(super) fn new(noise: &Noise, step: f64, seed: u64) -> NoiseSource {
         // N [m/s/√h] → m/s/√s; white noise of σ = N/√h per sample gives σ_v = N√T.
         let density = noise.velocity_random_walk / 60.0;
-        let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+        let mut rng = Stream::seed_from_u64(seed);
         let (markov, decay) = Self::markov(noise, step);
         let bias = Vector3::from_fn(|i, _| noise.bias_instability[i] * standard(&mut rng));
         NoiseSource {

@@ -25,3 +25,42 @@ pub fn resolved_with_measured_angle(covariance: &Matrix6<f64>, angle_error: f64)
     g.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
     g * covariance * g.transpose()
 }
+
+impl crate::numeric::noise_covariance::NoiseCovariance {
+    /// The covariance as the navigation resolves the noise, with the
+    /// measured C̃ (an `angle_error` Δφ about y): each process's P turned
+    /// to G·P·Gᵀ, exactly (the rotation commutes with every turn about y).
+    /// The relative error estimate is kept as it is: the turn mixes the x
+    /// and z entries, so it bounds each turned entry against the larger of
+    /// the two scales mixed into it.
+    ///
+    /// ```
+    /// use nalgebra::Vector3;
+    /// use rotmod::{Noise, Platform, noise_covariance};
+    /// // White noise on x only, static, Δφ = 0.5 rad: the z axis sees
+    /// // sin Δφ of it, σ(ΔV_z) = 0.2·sin 0.5 m/s over one hour.
+    /// let noise = Noise {
+    ///     velocity_random_walk: Vector3::new(0.2, 0.0, 0.0),
+    ///     bias_instability: Vector3::zeros(),
+    ///     correlation_time: Vector3::zeros(),
+    ///     bias_random_walk: Vector3::zeros(),
+    ///     seed: 1,
+    /// };
+    /// let true_c = noise_covariance(&Platform::Continuous(0.0), &noise, 3600.0).unwrap();
+    /// let measured = true_c.resolved_with_measured_angle(0.5);
+    /// assert_eq!(true_c.sigma().0.z, 0.0);
+    /// assert!((measured.sigma().0.z - 0.2 * 0.5f64.sin()).abs() < 1e-15);
+    /// ```
+    pub fn resolved_with_measured_angle(&self, angle_error: f64) -> Self {
+        if angle_error == 0.0 {
+            return self.clone();
+        }
+        let turn = |p: &Matrix6<f64>| resolved_with_measured_angle(p, angle_error);
+        Self {
+            white: turn(&self.white),
+            gauss_markov: turn(&self.gauss_markov),
+            random_walk: turn(&self.random_walk),
+            relative_error: self.relative_error,
+        }
+    }
+}

@@ -773,3 +773,46 @@ fn an_overflow_of_the_rotation_is_not_blamed_on_the_noise() {
         "{err}"
     );
 }
+
+/// `verify --numeric --periods N` summed the quadrature's weights period
+/// by period: 84 s at 1e6, unbounded at 1e12. The sum is in closed form
+/// now; 1e12 periods must finish well within 60 s (it takes well under
+/// a second), and within the tolerance the command states.
+#[test]
+fn verify_numeric_is_bounded_in_the_number_of_periods() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rotmod"))
+        .args([
+            "verify",
+            "--numeric",
+            "--periods",
+            "1e12",
+            "--format",
+            "json",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if started.elapsed() > std::time::Duration::from_secs(60) {
+            child.kill().unwrap();
+            panic!("verify --numeric --periods 1e12 still running after 60 s");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let (worst, tolerance) = (
+        v["worst"].as_f64().unwrap(),
+        v["tolerance"].as_f64().unwrap(),
+    );
+    assert!(worst <= tolerance, "{worst} > {tolerance}");
+}

@@ -190,3 +190,23 @@ fn white_noise_rotating_and_scheduled() {
     check_variances(&scenario("rate = 0.63\nangle_error = 0.0", noise), expected).unwrap();
     passes_and_rejects_20_percent(&scenario(schedule, noise), expected);
 }
+
+/// Φ in the lower tail, where 1/2 − P(1/2, z²/2)/2 cancelled (Φ(−8) 1.8 %
+/// off, Φ(−9) = 0): mpmath's ncdf at 30 digits; 1e-13 relative (statrs'
+/// erfc is within a few ulps, and −z/√2 adds one rounding).
+#[test]
+fn the_normal_tail_is_right_to_1e_13() {
+    for (z, want) in [
+        (-1.0, 0.158_655_253_931_457_05),
+        (-8.0, 6.220_960_574_271_784e-16),
+        (-9.0, 1.128_588_405_953_840_6e-19),
+        (-20.0, 2.753_624_118_606_233_7e-89),
+        (-37.0, 5.725_571_222_524_577e-300),
+    ] {
+        let got = rotmod::normal_cdf(z);
+        assert!(
+            (got / want - 1.0).abs() < 1e-13,
+            "Φ({z}) = {got:e}, want {want:e}"
+        );
+    }
+}

@@ -780,6 +780,10 @@ fn an_overflow_of_the_rotation_is_not_blamed_on_the_noise() {
 /// a second), and within the tolerance the command states.
 #[test]
 fn verify_numeric_is_bounded_in_the_number_of_periods() {
+    // stdout to a file: an unread pipe (the JSON is ~150 kB) would block
+    // the child and fake a hang.
+    let path = std::env::temp_dir().join(format!("rotmod-verify-{}.json", std::process::id()));
+    let file = std::fs::File::create(&path).unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_rotmod"))
         .args([
             "verify",
@@ -790,8 +794,8 @@ fn verify_numeric_is_bounded_in_the_number_of_periods() {
             "json",
         ])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
+        .stdout(file)
+        .stderr(std::process::Stdio::null())
         .spawn()
         .unwrap();
     let started = std::time::Instant::now();
@@ -802,14 +806,11 @@ fn verify_numeric_is_bounded_in_the_number_of_periods() {
         }
         std::thread::sleep(std::time::Duration::from_millis(50));
     }
-    let out = child.wait_with_output().unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(0));
+    let json = std::fs::read(&path).unwrap();
+    let _ = std::fs::remove_file(&path);
+    let v: serde_json::Value = serde_json::from_slice(&json).unwrap();
     let (worst, tolerance) = (
         v["worst"].as_f64().unwrap(),
         v["tolerance"].as_f64().unwrap(),

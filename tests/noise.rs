@@ -242,8 +242,10 @@ fn bad_inputs_are_named_errors() {
         "noise.correlation_time[y] = NaN: must be a finite number >= 0"
     );
     let e = noise_covariance(&p, &n, 1e300).unwrap_err();
-    assert!(matches!(e, NoiseError::Overflow { .. }), "{e}");
-    assert!(msg(e).contains("it overflows the largest f64"));
+    // T = 1e300 s overflows for a unit drive: the run's length is the
+    // cause, and the advice says so (no noise value could help).
+    assert!(matches!(e, NoiseError::UnitOverflow { .. }), "{e}");
+    assert!(msg(e).contains("the powers of T in its transition overflow f64; shorten the run"));
     // 1e25 s of the 360 s four-stage cycle: 2.8e22 cycles, past a u64
     // count (which would saturate and give a wrong, finite answer).
     assert_eq!(

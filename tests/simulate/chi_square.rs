@@ -192,21 +192,34 @@ fn white_noise_rotating_and_scheduled() {
 }
 
 /// Φ in the lower tail, where 1/2 − P(1/2, z²/2)/2 cancelled (Φ(−8) 1.8 %
-/// off, Φ(−9) = 0): mpmath's ncdf at 30 digits; 1e-13 relative (statrs'
-/// erfc is within a few ulps, and −z/√2 adds one rounding).
+/// off, Φ(−9) = 0): mpmath's ncdf at 30 digits, to 1e-14 + 4e-16·z²
+/// relative (e^{−z²/2} takes its argument's rounding, ~z²·1e-16, as a
+/// relative error); and statrs' erfc, a second opinion to 1e-9 only (it
+/// is itself 8.6e-11 off at z = −1).
 #[test]
 fn the_normal_tail_is_right_to_1e_13() {
     for (z, want) in [
         (-1.0, 0.158_655_253_931_457_05),
+        (-3.0, 1.349_898_031_630_094_5e-3),
         (-8.0, 6.220_960_574_271_784e-16),
         (-9.0, 1.128_588_405_953_840_6e-19),
         (-20.0, 2.753_624_118_606_233_7e-89),
         (-37.0, 5.725_571_222_524_577e-300),
     ] {
         let got = rotmod::normal_cdf(z);
+        let tolerance = 1e-14 + 4e-16 * z * z;
         assert!(
-            (got / want - 1.0).abs() < 1e-13,
+            (got / want - 1.0).abs() < tolerance,
             "Φ({z}) = {got:e}, want {want:e}"
+        );
+    }
+    for k in 0..=70 {
+        let z = -0.5 * k as f64;
+        let statrs = 0.5 * statrs::function::erf::erfc(-z / std::f64::consts::SQRT_2);
+        let got = rotmod::normal_cdf(z);
+        assert!(
+            (got / statrs - 1.0).abs() < 1e-9,
+            "Φ({z}) = {got:e}, statrs {statrs:e}"
         );
     }
 }

@@ -101,7 +101,7 @@ fn the_json_ratios_are_sd_over_sigma_and_lie_in_the_interval() {
         c["resolution"]
             .as_str()
             .unwrap()
-            .contains("the same here, dphi = 0")
+            .contains("C~ = C^T here, dphi = 0")
     );
 }
 

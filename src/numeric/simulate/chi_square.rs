@@ -58,7 +58,16 @@ fn gamma_p(a: f64, x: f64) -> f64 {
         }
         (sum * prefactor).min(1.0)
     } else {
-        // Q(a, x) by its continued fraction (modified Lentz).
+        (1.0 - upper_gamma_fraction(a, x)).max(0.0)
+    }
+}
+
+/// The regularized upper incomplete gamma Q(a, x) = 1 − P(a, x) by its
+/// continued fraction (modified Lentz), for x ≥ a + 1, computed as itself:
+/// no 1 − P, which cancels where Q is small.
+fn upper_gamma_fraction(a: f64, x: f64) -> f64 {
+    let prefactor = (-x + a * x.ln() - ln_gamma(a)).exp();
+    {
         let tiny = 1e-300;
         let mut b = x + 1.0 - a;
         let (mut c, mut d) = (1.0 / tiny, 1.0 / b);
@@ -81,7 +90,7 @@ fn gamma_p(a: f64, x: f64) -> f64 {
                 break;
             }
         }
-        (1.0 - prefactor * h).max(0.0)
+        prefactor * h
     }
 }
 
@@ -99,17 +108,24 @@ fn invert(f: impl Fn(f64) -> f64, p: f64, mut low: f64, mut high: f64) -> f64 {
     0.5 * (low + high)
 }
 
-/// Φ(z), the standard normal distribution function, as erfc(−z/√2)/2
-/// (statrs): the lower tail is computed directly, not as 1/2 − P(1/2, z²/2)/2,
-/// which cancels (Φ(−8) came out 1.8 % off, Φ(−9) as 0).
+/// Φ(z), the standard normal distribution function, from P(1/2, z²/2)
+/// and, in the lower tail (z²/2 ≥ 3/2), from Q(1/2, z²/2)/2 = erfc(|z|/√2)/2
+/// computed directly: 1/2 − P/2 cancels there (Φ(−8) came out 1.8 % off,
+/// Φ(−9) as 0). statrs' `erfc` was tried and is off by 8.6e-11 at z = −1;
+/// the tests check this one against mpmath and against statrs.
 ///
 /// ```
-/// // Φ(−9) = 1.1285884059538e-19 (mpmath); 1e-13 relative.
+/// // Φ(−9) = 1.1285884059538e-19 (mpmath); 1e-13 relative (see the tests).
 /// let tail = rotmod::normal_cdf(-9.0);
 /// assert!((tail / 1.128_588_405_953_840_6e-19 - 1.0).abs() < 1e-13);
 /// ```
 pub fn normal_cdf(z: f64) -> f64 {
-    0.5 * statrs::function::erf::erfc(-z / std::f64::consts::SQRT_2)
+    let x = z * z / 2.0;
+    if z < 0.0 && x >= 1.5 {
+        return upper_gamma_fraction(0.5, x) / 2.0;
+    }
+    let half = gamma_p(0.5, x) / 2.0;
+    if z >= 0.0 { 0.5 + half } else { 0.5 - half }
 }
 
 /// The quantile p of the standard normal law.
@@ -170,8 +186,9 @@ mod tests {
         assert!((normal_cdf(-1.3) + normal_cdf(1.3) - 1.0).abs() < 1e-15);
         assert!((normal_quantile(0.975) - 1.959_964).abs() < 1e-6);
         // The lower tail, where 1/2 − P(1/2, z²/2)/2 cancelled: mpmath's
-        // Φ(z) at 30 digits; 1e-13 relative (statrs' erfc is within a few
-        // ulps, and −z/√2 carries one rounding, z times its relative size).
+        // Φ(z) at 30 digits. Tolerance 1e-14 + 4e-16·z² relative: ln Γ and
+        // the fraction to ~1e-15, and e^{−z²/2} takes the absolute rounding
+        // of its argument (about z²·1e-16) as a relative error.
         for (z, want) in [
             (-1.0, 0.158_655_253_931_457_05),
             (-3.0, 1.349_898_031_630_094_5e-3),
@@ -183,7 +200,7 @@ mod tests {
         ] {
             let got = normal_cdf(z);
             assert!(
-                (got / want - 1.0).abs() < 1e-13,
+                (got / want - 1.0).abs() < 1e-14 + 4e-16 * z * z,
                 "Φ({z}) = {got:e}, want {want:e}"
             );
         }

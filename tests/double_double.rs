@@ -47,8 +47,8 @@ fn to_f64(x: &BigFloat) -> f64 {
     let (words, _, sign, exponent, _) = x.as_raw_parts().expect("a finite oracle value");
     let top = *words.last().expect("a mantissa has a word") as f64;
     // value = 0.m · 2^e, the top word holding the leading 64 bits of m.
-    let half = (exponent as i32 - 64) / 2;
-    let magnitude = top * 2f64.powi(half) * 2f64.powi(exponent as i32 - 64 - half);
+    let half = (exponent - 64) / 2;
+    let magnitude = top * 2f64.powi(half) * 2f64.powi(exponent - 64 - half);
     if sign == Sign::Neg {
         -magnitude
     } else {

@@ -48,6 +48,7 @@ fn rounded_floats_rounds_decimal_fields_only() {
 
 mod cli;
 mod derivation;
+mod double_double;
 mod expr;
 mod extending;
 mod fixtures;

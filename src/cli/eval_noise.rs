@@ -153,7 +153,7 @@ impl NoiseReport {
     pub fn text_lines(&self, duration: f64) -> String {
         let (on, off) = self.processes();
         let mut out = format!(
-            "noise: ± is 1σ at T = {} s of the noise alone, from its closed-form covariance\n  (noise in the block frame, resolved by the true C(t))\n  on:  {}\n",
+            "noise: ± is 1σ at T = {} s of the noise alone, from its closed-form covariance\n  (noise in the block frame, resolved by the measured C~(t), as a navigation does)\n  on:  {}\n",
             plain(duration, 6),
             if on.is_empty() {
                 "none".to_string()
@@ -199,7 +199,7 @@ impl NoiseReport {
                 bias_instability: xyz(&n.bias_instability),
                 bias_random_walk: xyz(&n.bias_random_walk),
                 correlation_time: xyz(&n.correlation_time),
-                frame: "block frame, resolved by the true C(t)",
+                frame: "block frame, resolved by the measured C~(t) (14), as a navigation does",
                 velocity_random_walk: xyz(&n.velocity_random_walk),
             },
         }

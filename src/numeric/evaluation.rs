@@ -29,10 +29,10 @@ use crate::model::scenario::Scenario;
 use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::numeric::forms::evaluate::ClosedForms;
 use crate::numeric::forms::maximum::{Maximum, maximum_abs_each};
+use crate::numeric::forms::schedule::PlatformForms;
 use crate::numeric::noise::covariance::{NoiseCovariance, noise_covariance};
 use crate::numeric::noise::error::NoiseError;
 use crate::numeric::readable::{plain, significant};
-use crate::numeric::forms::schedule::PlatformForms;
 
 /// The longest run, in periods of the scan rate, whose maximum over [0, T]
 /// is searched: the scan takes 64 samples a period of each of the six
@@ -170,7 +170,8 @@ pub struct Evaluation {
     pub position_error: [f64; 3],
     /// The maxima over [0, T], or why they were not searched.
     pub maxima: Result<Maxima, NotScanned>,
-    /// The covariance at T of the scenario's `[noise]`; `None` without one.
+    /// The covariance at T of the scenario's `[noise]`, resolved with the
+    /// measured C̃ (14) as a navigation does; `None` without one.
     pub noise: Option<NoiseCovariance>,
     /// What the caller should know (the command line prints them on stderr).
     pub warnings: Vec<Warning>,
@@ -306,7 +307,11 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
     let noise = match &scenario.noise {
         None => None,
         Some(noise) => {
-            let covariance = noise_covariance(&scenario.platform(), noise, scenario.duration)?;
+            // Resolved with the measured C̃, as a navigation (and `simulate`)
+            // does: with Δφ ≠ 0 and unequal x and z noise the true C's σ is
+            // not the error's (σ(ΔV_z) was 0 where the runs spread by 0.059 m/s).
+            let covariance = noise_covariance(&scenario.platform(), noise, scenario.duration)?
+                .resolved_with_measured_angle(scenario.angle_error);
             warnings.extend(covariance.warning().map(Warning::NoiseAccuracy));
             Some(covariance)
         }

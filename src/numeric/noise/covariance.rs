@@ -2,8 +2,9 @@
 //! for a static platform, continuous rotation and any rotation schedule.
 //!
 //! The noise n(t) is in the block's frame and enters as C(t)ᵀ·n(t), C the
-//! *true* orientation (the navigation resolves with C̃, which differs
-//! from Cᵀ by O(Δφ): a relative O(Δφ) change of the covariance, left out):
+//! *true* orientation. The navigation resolves with C̃ = C(t)ᵀR_y(Δφ)ᵀ:
+//! [`NoiseCovariance::resolved_with_measured_angle`] turns this covariance
+//! into that one exactly (what `eval` and `simulate` print):
 //! ΔV̇ = C(t)ᵀn, ΔṠ = ΔV.
 //! Three independent processes, per axis i, independent across axes
 //! ([`Noise`]): white noise of density N_i²; a Gauss–Markov bias
@@ -106,6 +107,43 @@ impl NoiseCovariance {
             Vector3::new(root(3), root(4), root(5)),
         )
     }
+
+    /// The covariance as the navigation resolves the noise, with the
+    /// measured C̃ (an `angle_error` Δφ about y): each process's P turned
+    /// to G·P·Gᵀ by [`resolved_with_measured_angle`], exactly (the rotation
+    /// commutes with every turn about y). The relative error estimate is
+    /// kept as it is: the turn mixes the x and z entries, so it bounds each
+    /// turned entry against the larger of the two scales mixed into it.
+    ///
+    /// ```
+    /// use nalgebra::Vector3;
+    /// use rotmod::{Noise, Platform, noise_covariance};
+    /// // White noise on x only, static, Δφ = 0.5 rad: the z axis sees
+    /// // sin Δφ of it, σ(ΔV_z) = 0.2·sin 0.5 m/s over one hour.
+    /// let noise = Noise {
+    ///     velocity_random_walk: Vector3::new(0.2, 0.0, 0.0),
+    ///     bias_instability: Vector3::zeros(),
+    ///     correlation_time: Vector3::zeros(),
+    ///     bias_random_walk: Vector3::zeros(),
+    ///     seed: 1,
+    /// };
+    /// let true_c = noise_covariance(&Platform::Continuous(0.0), &noise, 3600.0).unwrap();
+    /// let measured = true_c.resolved_with_measured_angle(0.5);
+    /// assert_eq!(true_c.sigma().0.z, 0.0);
+    /// assert!((measured.sigma().0.z - 0.2 * 0.5f64.sin()).abs() < 1e-15);
+    /// ```
+    pub fn resolved_with_measured_angle(&self, angle_error: f64) -> Self {
+        if angle_error == 0.0 {
+            return self.clone();
+        }
+        let turn = |p: &Matrix6<f64>| resolved_with_measured_angle(p, angle_error);
+        Self {
+            white: turn(&self.white),
+            gauss_markov: turn(&self.gauss_markov),
+            random_walk: turn(&self.random_walk),
+            relative_error: self.relative_error,
+        }
+    }
 }
 
 /// The covariance of (ΔV(t), ΔS(t)) on `platform` under `noise`, t ≥ 0 s.
@@ -205,10 +243,22 @@ fn covariance_in<R: Number>(
             return Err(overflow());
         }
         let scaled = process.scaled(1.0 / unit);
+        // The drive is scaled to 1: a map or block that overflows here
+        // does so for any size of noise, and the advice is the rotation's
+        // (it was "reduce velocity_random_walk" for ω = 1e300 rad/s).
+        let unit_overflow = || NoiseError::UnitOverflow {
+            process: process.name,
+            duration: t,
+            rate: crate::numeric::noise::process::fastest_rate(platform),
+        };
         let (map, accuracy) =
-            run_map::<R>(platform, &scaled, t, precision)?.ok_or_else(overflow)?;
+            run_map::<R>(platform, &scaled, t, precision)?.ok_or_else(unit_overflow)?;
         let p = map.apply(&scaled.initial.map(R::from_f64));
-        let block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64() * unit);
+        let unit_block = p.fixed_view::<6, 6>(3, 3).map(|x| x.to_f64());
+        if unit_block.iter().any(|x| !x.is_finite()) {
+            return Err(unit_overflow());
+        }
+        let block = unit_block * unit;
         if block.iter().any(|x| !x.is_finite()) {
             return Err(overflow());
         }

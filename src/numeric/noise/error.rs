@@ -12,6 +12,10 @@ pub const NOISE_ACCURACY: f64 = 1e-10;
 /// six printed digits.
 pub const NOISE_ACCURACY_LIMIT: f64 = 1e-6;
 
+/// A rate past which a transition's overflow is put down to the rotation
+/// (its powers of ω), not to the run's length: ω² is 1e200 there.
+const LARGE_RATE: f64 = 1e100;
+
 /// Why a noise covariance cannot be computed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum NoiseError {
@@ -82,6 +86,24 @@ pub enum NoiseError {
         tau: f64,
         /// The run length, s.
         duration: f64,
+    },
+    /// A transition that overflows for a unit drive: the rotation, not
+    /// the noise's size, is out of f64's range (ω = 1e300 rad/s).
+    #[error(
+        "the {process} noise covariance at T = {duration} s is not a finite number for any size of noise: {}",
+        if *rate > LARGE_RATE {
+            format!("the rotation's transition overflows f64 at the fastest rate of {rate:e} rad/s; lower platform.rate (or the stages' rates)")
+        } else {
+            "the powers of T in its transition overflow f64; shorten the run".to_string()
+        }
+    )]
+    UnitOverflow {
+        /// "white", "Gauss-Markov" or "random-walk".
+        process: &'static str,
+        /// The run length, s.
+        duration: f64,
+        /// The platform's fastest rate, rad/s.
+        rate: f64,
     },
     /// A result too large for f64.
     #[error(

@@ -219,7 +219,8 @@ pub struct Evaluation {
     /// `Some` where the values at T are the double-double quadrature's,
     /// the schedule's exact forms being refused for their size.
     pub quadrature: Option<ByQuadrature>,
-    /// The covariance at T of the scenario's `[noise]`; `None` without one.
+    /// The covariance at T of the scenario's `[noise]`, resolved with the
+    /// measured C̃ (14) as a navigation does; `None` without one.
     pub noise: Option<NoiseCovariance>,
     /// What the caller should know (the command line prints them on stderr).
     pub warnings: Vec<Warning>,
@@ -390,7 +391,11 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
     let noise = match &scenario.noise {
         None => None,
         Some(noise) => {
-            let covariance = noise_covariance(&scenario.platform(), noise, scenario.duration)?;
+            // Resolved with the measured C̃, as a navigation (and `simulate`)
+            // does: with Δφ ≠ 0 and unequal x and z noise the true C's σ is
+            // not the error's (σ(ΔV_z) was 0 where the runs spread by 0.059 m/s).
+            let covariance = noise_covariance(&scenario.platform(), noise, scenario.duration)?
+                .resolved_with_measured_angle(scenario.angle_error);
             warnings.extend(covariance.warning().map(Warning::NoiseAccuracy));
             Some(covariance)
         }

@@ -258,12 +258,18 @@ fn integrate_orientation<R: Number>(
         let order = if grouped { orientation.order() } else { None };
         match order {
             // Residue classes k = j + n·i, i < c_j: Σ(T − kT_c) =
-            // c_j·T − T_c·(c_j·j + n·c_j(c_j − 1)/2).
+            // c_j·T − T_c·(c_j·j + n·c_j(c_j − 1)/2), in closed form, so
+            // the cost is the same for any number of cycles (continuous
+            // rotation is order 1: n(T − τ) − P·n(n−1)/2 over its periods).
+            // n·c(c−1)/2 is computed in `R`, not in u64, which overflowed
+            // past 4e9 cycles (verify --numeric --periods 1e12); c(c−1) is
+            // exact in double-double below 2^53 cycles.
             Some(order) => {
+                let half = R::from_f64(0.5);
                 for j in 0..(order as u64).min(whole) {
                     let c = (whole - j - 1) / order as u64 + 1;
                     let (cr, jr) = (R::from_f64(c as f64), R::from_f64(j as f64));
-                    let pairs = R::from_f64((order as u64 * c * (c - 1) / 2) as f64);
+                    let pairs = R::from_f64(order as f64) * (cr * (cr - R::one()) * half);
                     let lever = cr * duration - cycle * (cr * jr + pairs);
                     add(&full, &orientation.cycle_start(j), cr, lever);
                 }

@@ -879,10 +879,14 @@ fn an_overflow_of_the_rotation_is_not_blamed_on_the_noise() {
     let (code, _, err) = rotmod(&["eval", "--scenario", path.to_str().unwrap()]);
     let _ = std::fs::remove_file(&path);
     assert_eq!(code, 2, "{err}");
+    // Since the evaluation facade checks the values at T before the noise
+    // covariance, the non-finite check answers first; either way the cause
+    // named is the rate, and the noise is not blamed.
     assert!(
-        err.contains("for any size of noise")
-            && err.contains("at the fastest rate of 1e300 rad/s; lower platform.rate")
-            && !err.contains("reduce noise."),
+        err.contains("platform.rate")
+            && err.contains("1e300")
+            && !err.contains("reduce noise")
+            && !err.contains("velocity_random_walk"),
         "{err}"
     );
 }

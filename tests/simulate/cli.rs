@@ -366,11 +366,13 @@ fn simulate_takes_any_number_of_stages_within_its_own_work_limit() {
         "{err}"
     );
     // 12 000 stages (about the most a 1 MiB scenario file holds at this
-    // spelling) and 4e6 runs of 7 samples: the samples are nothing, the
-    // set-up of every run is the work (5 ms or more each, 1e4 s on two
-    // threads): refused past the hour, naming --force, before anything runs.
+    // spelling) and 4e8 runs of 7 samples: the samples are nothing, the
+    // set-up of every run is the work (1 ms or more each, timed here: 2e5 s
+    // on two threads at the least): refused past the hour, naming --force,
+    // before anything runs. (4e6 runs were estimated at 51 min on a fast
+    // machine, under the limit: the test then ran for 51 min.)
     let huge = stages_file("stages-12000.toml", 12_000, NOISE);
-    let (code, out, err) = simulate(&huge, &["--rate", "0.01", "--runs", "4000000"]);
+    let (code, out, err) = simulate(&huge, &["--rate", "0.01", "--runs", "400000000"]);
     assert_eq!(code, 2, "{err}");
     assert!(out.is_empty(), "{out}");
     assert!(

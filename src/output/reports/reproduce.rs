@@ -122,7 +122,7 @@ fn write(
 /// replaces `out` in one rename: no file of an earlier run is left, and a
 /// run that fails leaves `out` as it was (but for a failed pdflatex, whose
 /// folder is put in place for its `report.log`). `out` must be new, empty,
-/// or hold only files a run writes ([`ARTIFACTS`]).
+/// or hold only files a run writes ([`ARTIFACTS`](crate::output::reports::out_folder::ARTIFACTS)).
 pub fn reproduce(
     scenario: &Scenario,
     out: &Path,

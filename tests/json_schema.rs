@@ -1,10 +1,15 @@
 //! Every JSON output of `rotmod` against its schema, docs/json.md: each
 //! section's table of keys and types is what the command produces, over
 //! runs chosen to produce each optional key (a schedule, noise, a run past
-//! the scan's limit, a warning, a Monte-Carlo).
+//! the scan's limit, a warning, a Monte-Carlo); and every object lists its
+//! keys sorted, as the doc says (the outputs are typed structs, whose
+//! fields serialise in declaration order: this holds the declarations to
+//! the order `json!` gave).
 
+use std::cell::RefCell;
 use std::collections::{BTreeMap, BTreeSet};
 
+use serde::de::{DeserializeSeed, MapAccess, SeqAccess, Visitor};
 use serde_json::Value;
 
 use crate::cli::rotmod;
@@ -97,8 +102,99 @@ fn documented(doc: &str, name: &str) -> Shape {
     shape
 }
 
-/// The shape of the outputs of `runs`, with the maps the doc declares.
-fn produced(runs: &[Vec<String>], maps: &BTreeSet<String>) -> Shape {
+/// Walks a JSON text in its own order (a `Value` would sort it) and notes
+/// each object key that does not come after the one before it.
+struct KeyOrder<'a> {
+    path: String,
+    /// Whether the keys of this object are exempt (`simulate`'s header,
+    /// written in the order it streams).
+    exempt: bool,
+    unsorted: &'a RefCell<Vec<String>>,
+}
+
+impl<'a> KeyOrder<'a> {
+    fn inner(&self, path: String) -> KeyOrder<'a> {
+        KeyOrder {
+            path,
+            exempt: false,
+            unsorted: self.unsorted,
+        }
+    }
+}
+
+impl<'de> DeserializeSeed<'de> for KeyOrder<'_> {
+    type Value = ();
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
+        d.deserialize_any(self)
+    }
+}
+
+impl<'de> Visitor<'de> for KeyOrder<'_> {
+    type Value = ();
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("JSON")
+    }
+    fn visit_bool<E>(self, _: bool) -> Result<(), E> {
+        Ok(())
+    }
+    fn visit_i64<E>(self, _: i64) -> Result<(), E> {
+        Ok(())
+    }
+    fn visit_u64<E>(self, _: u64) -> Result<(), E> {
+        Ok(())
+    }
+    fn visit_f64<E>(self, _: f64) -> Result<(), E> {
+        Ok(())
+    }
+    fn visit_str<E>(self, _: &str) -> Result<(), E> {
+        Ok(())
+    }
+    fn visit_unit<E>(self) -> Result<(), E> {
+        Ok(())
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
+        while seq
+            .next_element_seed(self.inner(format!("{}[]", self.path)))?
+            .is_some()
+        {}
+        Ok(())
+    }
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<(), A::Error> {
+        let mut last: Option<String> = None;
+        while let Some(key) = map.next_key::<String>()? {
+            if let Some(last) = last.as_ref().filter(|l| **l >= key && !self.exempt) {
+                let at = if self.path.is_empty() {
+                    "."
+                } else {
+                    &self.path
+                };
+                (self.unsorted.borrow_mut()).push(format!("{at}: `{key}` after `{last}`"));
+            }
+            map.next_value_seed(self.inner(format!("{}.{key}", self.path)))?;
+            last = Some(key);
+        }
+        Ok(())
+    }
+}
+
+/// The objects of `text` whose keys are not sorted, one line per key out
+/// of order; the top object's keys are exempt when `exempt_top`.
+fn unsorted_keys(text: &str, exempt_top: bool) -> Vec<String> {
+    let unsorted = RefCell::new(Vec::new());
+    let order = KeyOrder {
+        path: String::new(),
+        exempt: exempt_top,
+        unsorted: &unsorted,
+    };
+    order
+        .deserialize(&mut serde_json::Deserializer::from_str(text))
+        .expect("JSON");
+    unsorted.into_inner()
+}
+
+/// The shape of the outputs of `runs`, with the maps the doc declares;
+/// each object whose keys are not sorted is added to `unsorted`.
+fn produced(runs: &[Vec<String>], maps: &BTreeSet<String>, unsorted: &mut Vec<String>) -> Shape {
     let mut shape = Shape::new();
     for args in runs {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
@@ -107,6 +203,12 @@ fn produced(runs: &[Vec<String>], maps: &BTreeSet<String>) -> Shape {
         let value: Value =
             serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?}: not JSON: {e}"));
         walk(&value, ".", maps, &mut shape);
+        let header_streams = args[0] == "simulate";
+        unsorted.extend(
+            unsorted_keys(&out, header_streams)
+                .into_iter()
+                .map(|u| format!("{args:?}: keys not sorted at {u}")),
+        );
     }
     shape
 }
@@ -253,7 +355,7 @@ fn every_json_output_is_its_documented_schema() {
     let mut bad = Vec::new();
     for (name, runs) in sections() {
         let documented = documented(doc, name);
-        let produced = produced(&runs, &maps_of(&documented));
+        let produced = produced(&runs, &maps_of(&documented), &mut bad);
         bad.extend(
             differences(&documented, &produced)
                 .into_iter()
@@ -264,6 +366,31 @@ fn every_json_output_is_its_documented_schema() {
         bad.is_empty(),
         "the JSON outputs and docs/json.md disagree (fix the output, or the doc if the change is meant):\n{}",
         bad.join("\n")
+    );
+}
+
+#[test]
+fn the_key_order_check_rejects_unsorted_keys_at_any_depth() {
+    let text = r#"{"b": 1, "a": [{"y": 0, "x": 0}], "c": {"e": 1, "d": 2, "f": 3}}"#;
+    assert_eq!(
+        unsorted_keys(text, false),
+        [
+            ".: `a` after `b`",
+            ".a[]: `x` after `y`",
+            ".c: `d` after `e`",
+        ]
+        .map(String::from)
+        .to_vec()
+    );
+    assert_eq!(
+        unsorted_keys(text, true),
+        [".a[]: `x` after `y`", ".c: `d` after `e`"]
+            .map(String::from)
+            .to_vec()
+    );
+    assert_eq!(
+        unsorted_keys(r#"{"a": {"b": 1, "c": [1, null, "s"]}}"#, false),
+        Vec::<String>::new()
     );
 }
 

@@ -32,7 +32,7 @@ fn every_claim_is_dimensionally_consistent() {
 fn verdicts_text_and_json() {
     let findings = verify_paper();
     snapshot!("verify-text", rotmod::verdicts_text(&findings));
-    let json = rotmod::verdicts_json(&findings);
+    let json = serde_json::to_value(rotmod::verdicts_json(&findings)).unwrap();
     for record in json.as_array().unwrap() {
         for key in ["equation", "entry", "verdict", "detail", "solved"] {
             assert!(record.get(key).is_some(), "{key} missing in {record}");
@@ -190,7 +190,7 @@ fn solved_factors_whose_rest_differs_are_differences() {
             "({eq}) {entry}"
         );
     }
-    let json = rotmod::verdicts_json(&findings);
+    let json = serde_json::to_value(rotmod::verdicts_json(&findings)).unwrap();
     let differs = json
         .as_array()
         .unwrap()

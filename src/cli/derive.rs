@@ -1,16 +1,49 @@
 //! `rotmod derive`: the derived error matrices of a variant.
 
-use serde_json::json;
-
 use std::path::Path;
+
+use serde::Serialize;
 
 use rotmod::{AngleTreatment, Grouping, Scenario, Variant};
 
 use super::Failure;
 use super::args::DeriveFormat;
 
-fn variant_json(v: Variant) -> serde_json::Value {
-    json!({ "model": v.model.name(), "dphi": v.angle.name(), "periods": v.periods.name() })
+/// The `variant` key of `derive`'s JSON (fields in sorted order, as every
+/// JSON object of rotmod lists its keys).
+#[derive(Serialize)]
+struct VariantJson {
+    dphi: &'static str,
+    model: &'static str,
+    periods: &'static str,
+}
+
+fn variant_json(v: Variant) -> VariantJson {
+    VariantJson {
+        dphi: v.angle.name(),
+        model: v.model.name(),
+        periods: v.periods.name(),
+    }
+}
+
+/// The `variant` key of `derive --scenario`'s JSON.
+#[derive(Serialize)]
+struct ScheduleVariantJson<'a> {
+    dphi: &'static str,
+    model: &'static str,
+    scenario: &'a str,
+    scenario_file: String,
+    units: CycleUnits,
+}
+
+/// The units of `derive --scenario`'s JSON.
+#[derive(Serialize)]
+struct CycleUnits {
+    cycle: &'static str,
+    #[serde(rename = "dS")]
+    position: &'static str,
+    #[serde(rename = "dV")]
+    velocity: &'static str,
 }
 
 /// The matrices of `variant`, split by `group`, in `format`.
@@ -86,13 +119,17 @@ fn derive_schedule(
         DeriveFormat::Text => rotmod::schedule_text(&d, &title, group),
         DeriveFormat::Latex => rotmod::schedule_latex(&d, &title, group),
         DeriveFormat::Json => {
-            let info = json!({
-                "model": variant.model.name(),
-                "dphi": variant.angle.name(),
-                "scenario": scenario.name,
-                "scenario_file": path.display().to_string(),
-                "units": { "cycle": "s", "dV": "m/s", "dS": "m" },
-            });
+            let info = ScheduleVariantJson {
+                dphi: variant.angle.name(),
+                model: variant.model.name(),
+                scenario: &scenario.name,
+                scenario_file: path.display().to_string(),
+                units: CycleUnits {
+                    cycle: "s",
+                    position: "m",
+                    velocity: "m/s",
+                },
+            };
             serde_json::to_string_pretty(&rotmod::schedule_json(&d, info))
                 .expect("JSON of strings serialises")
                 + "\n"

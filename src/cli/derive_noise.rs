@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use serde_json::json;
+use serde::Serialize;
 
 use rotmod::{Latex, NOISE_LABELS, NoiseForms, NoisePlatform, NoiseProcess, Scenario, escape};
 
@@ -147,33 +147,84 @@ fn latex(platforms: &[NoisePlatform], source: &str) -> String {
     out
 }
 
+/// The JSON of `derive --noise` (fields in sorted order, as every JSON
+/// object of rotmod lists its keys; docs/json.md).
+#[derive(Serialize)]
+struct NoiseJson<'a> {
+    forms: Vec<NoiseFormJson>,
+    frame: &'static str,
+    order: [&'static str; 6],
+    source: &'a str,
+    symbols: &'static str,
+    units: NoiseUnits,
+}
+
+/// One process on one platform: its covariance, or why there is none.
+#[derive(Serialize)]
+struct NoiseFormJson {
+    available: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    covariance: Option<Vec<Vec<String>>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    hand_derived: Option<bool>,
+    platform: &'static str,
+    process: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    why: Option<String>,
+}
+
+#[derive(Serialize)]
+struct NoiseUnits {
+    #[serde(rename = "dS dS")]
+    position_position: &'static str,
+    #[serde(rename = "dV dS")]
+    velocity_position: &'static str,
+    #[serde(rename = "dV dV")]
+    velocity_velocity: &'static str,
+}
+
 fn json(platforms: &[NoisePlatform], source: &str) -> String {
     let mut forms = Vec::new();
     for &platform in platforms {
         for process in NoiseProcess::ALL {
-            let value = match rotmod::derive_noise(process, platform) {
-                Err(e) => json!({ "process": process.name(), "platform": platform.name(),
-                    "available": false, "why": e.to_string() }),
-                Ok(c) => json!({
-                    "process": process.name(),
-                    "platform": platform.name(),
-                    "available": true,
-                    "hand_derived": c.hand_derived,
-                    "covariance": (0..6).map(|i| (0..6).map(|j| c.entry(i, j).to_string())
-                        .collect::<Vec<_>>()).collect::<Vec<_>>(),
-                }),
-            };
-            forms.push(value);
+            let derived = rotmod::derive_noise(process, platform);
+            let (process, platform) = (process.name(), platform.name());
+            forms.push(match derived {
+                Err(e) => NoiseFormJson {
+                    available: false,
+                    covariance: None,
+                    hand_derived: None,
+                    platform,
+                    process,
+                    why: Some(e.to_string()),
+                },
+                Ok(c) => NoiseFormJson {
+                    available: true,
+                    covariance: Some(
+                        (0..6)
+                            .map(|i| (0..6).map(|j| c.entry(i, j).to_string()).collect())
+                            .collect(),
+                    ),
+                    hand_derived: Some(c.hand_derived),
+                    platform,
+                    process,
+                    why: None,
+                },
+            });
         }
     }
-    let value = json!({
-        "source": source.trim_start_matches(": "),
-        "order": NOISE_LABELS,
-        "frame": FRAME,
-        "symbols": SYMBOLS,
-        "units": { "dV dV": "m^2/s^2", "dV dS": "m^2/s", "dS dS": "m^2" },
-        "forms": forms,
-    });
+    let value = NoiseJson {
+        forms,
+        frame: FRAME,
+        order: NOISE_LABELS,
+        source: source.trim_start_matches(": "),
+        symbols: SYMBOLS,
+        units: NoiseUnits {
+            position_position: "m^2",
+            velocity_position: "m^2/s",
+            velocity_velocity: "m^2/s^2",
+        },
+    };
     serde_json::to_string_pretty(&value).expect("JSON of strings serialises") + "\n"
 }
 

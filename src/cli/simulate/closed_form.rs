@@ -2,12 +2,30 @@
 //! `noise_covariance` (what `eval` prints), the ratio sd/σ per component,
 //! and the 99.9 % chi-square interval of that ratio for the number of runs.
 
-use serde_json::{Value, json};
+use serde::Serialize;
 
 use rotmod::{MonteCarlo, Noise, Scenario, noise_covariance};
 
 /// The probability of the ratio's interval.
 const CONFIDENCE: f64 = 0.999;
+
+/// The `closed_form` key of `simulate`'s JSON (fields in sorted order, as
+/// every JSON object of rotmod lists its keys; docs/json.md).
+#[derive(Serialize)]
+struct ClosedFormJson<'a> {
+    #[serde(rename = "dS_ratio")]
+    position_ratio: [Option<f64>; 3],
+    #[serde(rename = "dS_sigma")]
+    position_sigma: [f64; 3],
+    #[serde(rename = "dV_ratio")]
+    velocity_ratio: [Option<f64>; 3],
+    #[serde(rename = "dV_sigma")]
+    velocity_sigma: [f64; 3],
+    interval_meaning: String,
+    ratio_interval: Option<[f64; 2]>,
+    ratio_interval_probability: f64,
+    resolution: &'a str,
+}
 
 /// The closed form of one Monte-Carlo's scenario.
 pub struct ClosedForm {
@@ -146,16 +164,16 @@ impl ClosedForm {
     pub fn json(&self, spread: &MonteCarlo) -> String {
         let [rv, rs] = self.ratios(spread);
         let interval = rotmod::sd_ratio_interval(spread.runs, CONFIDENCE);
-        let value: Value = json!({
-            "dV_sigma": self.sigma[0],
-            "dS_sigma": self.sigma[1],
-            "dV_ratio": rv,
-            "dS_ratio": rs,
-            "ratio_interval": interval.map(|(low, high)| [low, high]),
-            "ratio_interval_probability": CONFIDENCE,
-            "interval_meaning": interval_text(spread.runs),
-            "resolution": self.resolution,
-        });
+        let value = ClosedFormJson {
+            position_ratio: rs,
+            position_sigma: self.sigma[1],
+            velocity_ratio: rv,
+            velocity_sigma: self.sigma[0],
+            interval_meaning: interval_text(spread.runs),
+            ratio_interval: interval.map(|(low, high)| [low, high]),
+            ratio_interval_probability: CONFIDENCE,
+            resolution: &self.resolution,
+        };
         format!(
             "  \"closed_form\": {},\n",
             serde_json::to_string(&value).expect("JSON serialises")

@@ -3,9 +3,53 @@
 
 use std::path::Path;
 
-use serde_json::{Value, json};
+use serde::Serialize;
+use serde_json::Value;
 
 use rotmod::{Model, Sampling, Scenario};
+
+/// A field's JSON value, from its typed form.
+fn value(x: impl Serialize) -> Value {
+    serde_json::to_value(x).expect("a description field serialises")
+}
+
+/// The `scenario` key.
+#[derive(Serialize)]
+struct ScenarioJson<'a> {
+    file: String,
+    name: &'a str,
+}
+
+/// The `noise` key, each value one number or `[x, y, z]` (fields in sorted
+/// order, as every JSON object of rotmod lists its keys; docs/json.md).
+#[derive(Serialize)]
+struct NoiseJson {
+    bias_instability_m_s2: PerAxis,
+    bias_random_walk_m_s2_5: PerAxis,
+    correlation_time_s: PerAxis,
+    velocity_random_walk_m_s_per_sqrt_h: PerAxis,
+}
+
+/// The `units` key.
+#[derive(Serialize)]
+struct UnitsJson {
+    #[serde(rename = "dS")]
+    position: &'static str,
+    #[serde(rename = "dV")]
+    velocity: &'static str,
+    frame: &'static str,
+    t: &'static str,
+}
+
+/// A per-axis noise value as the file may give it.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum PerAxis {
+    /// The three axes agree.
+    One(f64),
+    /// `[x, y, z]`.
+    Three([f64; 3]),
+}
 
 /// The description of a run: (JSON key, JSON value, CSV comment) per field.
 pub struct Description {
@@ -47,7 +91,10 @@ impl Description {
         let mut add = |key, value, comment: String| fields.push((key, value, comment));
         add(
             "scenario",
-            json!({ "name": run.scenario.name, "file": run.path.display().to_string() }),
+            value(ScenarioJson {
+                file: run.path.display().to_string(),
+                name: &run.scenario.name,
+            }),
             format!(
                 "scenario: {} (file {})",
                 one_line(&run.scenario.name),
@@ -56,12 +103,12 @@ impl Description {
         );
         add(
             "model",
-            json!(run.model.name()),
+            value(run.model.name()),
             format!("model: {} ({})", run.model.name(), model_formula(run.model)),
         );
         add(
             "dphi",
-            json!("exact"),
+            value("exact"),
             if run.scenario.schedule.is_some() {
                 "dphi: exact (the simulation resolves with the measured orientation of the schedule, its turns about y measured + dphi, eq. (14))"
             } else {
@@ -76,7 +123,7 @@ impl Description {
         };
         add(
             "sample_rate_hz",
-            json!(s.rate()),
+            value(s.rate()),
             format!(
                 "sample rate: {} Hz (step {} s; {} samples from t = 0 to T = {} s{last}; trapezoidal rule)",
                 s.rate(),
@@ -85,14 +132,14 @@ impl Description {
                 s.duration()
             ),
         );
-        add("step_s", json!(s.step()), String::new());
-        add("last_step_s", json!(s.last_step()), String::new());
-        add("samples", json!(s.samples()), String::new());
-        add("duration_s", json!(s.duration()), String::new());
+        add("step_s", value(s.step()), String::new());
+        add("last_step_s", value(s.last_step()), String::new());
+        add("samples", value(s.samples()), String::new());
+        add("duration_s", value(s.duration()), String::new());
         match run.points {
             Some(points) => add(
                 "points",
-                json!(points),
+                value(points),
                 format!(
                     "points: {points} (rows at the samples nearest to t = T·j/{}, j = 0..{}, not interpolated; t = 0 and T exact)",
                     points - 1,
@@ -107,7 +154,7 @@ impl Description {
         }
         add(
             "row_times",
-            json!(if run.points.is_some() {
+            value(if run.points.is_some() {
                 "the sample nearest to T*j/(points - 1), j = 0..points - 1 (the next one when two would coincide)"
             } else {
                 "T"
@@ -126,11 +173,11 @@ impl Description {
                 let (rw, rw_text) = per_axis(n.bias_random_walk);
                 add(
                     "noise",
-                    json!({
-                        "velocity_random_walk_m_s_per_sqrt_h": vrw,
-                        "bias_instability_m_s2": bi,
-                        "correlation_time_s": tau,
-                        "bias_random_walk_m_s2_5": rw,
+                    value(NoiseJson {
+                        bias_instability_m_s2: bi,
+                        bias_random_walk_m_s2_5: rw,
+                        correlation_time_s: tau,
+                        velocity_random_walk_m_s_per_sqrt_h: vrw,
                     }),
                     format!(
                         "noise: on (velocity random walk {vrw_text} m/s/sqrt(h), bias instability {bi_text} m/s^2, correlation time {tau_text} s, bias random walk {rw_text} m/s^2.5)"
@@ -138,20 +185,25 @@ impl Description {
                 );
                 add(
                     "seed",
-                    json!(n.seed),
+                    value(n.seed),
                     format!("seed: {} (run k has the seed + k, k from 0)", n.seed),
                 );
             }
         }
-        add("runs", json!(run.runs), format!("runs: {}", run.runs));
+        add("runs", value(run.runs), format!("runs: {}", run.runs));
         add(
             "units",
-            json!({ "t": "s", "dV": "m/s", "dS": "m", "frame": "instrument (P)" }),
+            value(UnitsJson {
+                position: "m",
+                velocity: "m/s",
+                frame: "instrument (P)",
+                t: "s",
+            }),
             "units: t in s, dV in m/s, dS in m (instrument frame P)".to_string(),
         );
         add(
             "warnings",
-            json!(run.warnings),
+            value(run.warnings),
             run.warnings
                 .iter()
                 .map(|w| format!("warning: {w}"))
@@ -176,25 +228,19 @@ impl Description {
     pub fn json(&self) -> String {
         self.fields
             .iter()
-            .map(|(key, value, _)| {
-                format!(
-                    "  {}: {},\n",
-                    json!(key),
-                    serde_json::to_string(value).expect("JSON serialises")
-                )
-            })
+            .map(|(key, field, _)| format!("  {}: {field},\n", value(key)))
             .collect()
     }
 }
 
 /// A per-axis noise value as the file may give it: one number when the
 /// three axes agree, else `[x, y, z]`.
-fn per_axis(v: nalgebra::Vector3<f64>) -> (Value, String) {
+fn per_axis(v: nalgebra::Vector3<f64>) -> (PerAxis, String) {
     if v.x == v.y && v.y == v.z {
-        (json!(v.x), v.x.to_string())
+        (PerAxis::One(v.x), v.x.to_string())
     } else {
         (
-            json!([v.x, v.y, v.z]),
+            PerAxis::Three([v.x, v.y, v.z]),
             format!("[{}, {}, {}]", v.x, v.y, v.z),
         )
     }

@@ -4,7 +4,7 @@
 //! grouped by their power of T and ω), the way the paper prints (20)-(26).
 
 use nalgebra::{Matrix3, Vector3};
-use serde_json::json;
+use serde::Serialize;
 
 use crate::algebra::expr::Expr;
 use crate::algebra::latex::Latex;
@@ -247,20 +247,51 @@ pub fn quantities_latex(q: &Quantities, title: &str, grouping: Grouping) -> Stri
     out
 }
 
-/// JSON: for `dV` and `dS`, the multiplicative matrix and bias as strings.
-pub fn json(d: &Derivation, variant: serde_json::Value) -> serde_json::Value {
-    let q = Quantities::of_derivation(d);
-    json!({
-        "variant": variant,
-        "dV": matrices_json(&q.matrices[0]),
-        "dS": matrices_json(&q.matrices[1]),
-    })
+/// The JSON of `rotmod derive`: the matrices of ΔV and ΔS and the variant
+/// they are of. Fields are declared in sorted order, the order every JSON
+/// object of rotmod lists its keys in (docs/json.md).
+#[derive(Serialize)]
+pub struct DerivationJson<V> {
+    /// ΔS(T).
+    #[serde(rename = "dS")]
+    pub position: MatricesJson,
+    /// ΔV(T).
+    #[serde(rename = "dV")]
+    pub velocity: MatricesJson,
+    /// What was derived (model, Δφ, periods, …), as the caller describes it.
+    pub variant: V,
 }
 
-/// `{"multiplicative": [[…]], "bias": […]}` with entries as strings.
-pub fn matrices_json(m: &ErrorMatrices) -> serde_json::Value {
-    json!({
-        "multiplicative": (0..3).map(|i| (0..3).map(|j| m.multiplicative[(i, j)].to_string()).collect::<Vec<_>>()).collect::<Vec<_>>(),
-        "bias": (0..3).map(|i| m.bias[i].to_string()).collect::<Vec<_>>(),
-    })
+/// One quantity's errors as JSON, `{"bias": […], "multiplicative": [[…]]}`,
+/// each entry in the claim syntax.
+#[derive(Serialize)]
+pub struct MatricesJson {
+    /// The bias vector b (K0 terms).
+    pub bias: Vec<String>,
+    /// The matrix M multiplying A_P, row by row.
+    pub multiplicative: Vec<Vec<String>>,
+}
+
+/// JSON: for `dV` and `dS`, the multiplicative matrix and bias as strings.
+pub fn json<V: Serialize>(d: &Derivation, variant: V) -> DerivationJson<V> {
+    let q = Quantities::of_derivation(d);
+    DerivationJson {
+        position: matrices_json(&q.matrices[1]),
+        velocity: matrices_json(&q.matrices[0]),
+        variant,
+    }
+}
+
+/// The entries of `m` as strings.
+pub fn matrices_json(m: &ErrorMatrices) -> MatricesJson {
+    MatricesJson {
+        bias: (0..3).map(|i| m.bias[i].to_string()).collect(),
+        multiplicative: (0..3)
+            .map(|i| {
+                (0..3)
+                    .map(|j| m.multiplicative[(i, j)].to_string())
+                    .collect()
+            })
+            .collect(),
+    }
 }

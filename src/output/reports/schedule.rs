@@ -2,13 +2,13 @@
 //! after one cycle, and the growth law over N cycles, in text, LaTeX and
 //! JSON.
 
-use serde_json::json;
+use serde::Serialize;
 
 use crate::algebra::expr::Expr;
 use crate::algebra::latex::Latex;
 use crate::model::schedule::derivation::ScheduleDerivation;
 use crate::output::format::render::{
-    Grouping, Quantities, matrices_json, quantities_latex, quantities_text,
+    Grouping, MatricesJson, Quantities, matrices_json, quantities_latex, quantities_text,
 };
 
 fn rational_text(e: &Expr) -> String {
@@ -93,30 +93,73 @@ pub fn schedule_latex(d: &ScheduleDerivation, title: &str, grouping: Grouping) -
     out
 }
 
+/// The JSON of `rotmod derive --scenario` for a schedule. Fields in sorted
+/// order, as every JSON object of rotmod lists its keys (docs/json.md).
+#[derive(Serialize)]
+pub struct ScheduleJson<V> {
+    /// T_c in seconds (null if it does not fit a float).
+    pub cycle: Option<f64>,
+    /// T_c exactly.
+    pub cycle_exact: String,
+    /// How many cycles bring C back to I.
+    pub cycles_to_identity: usize,
+    /// ΔS(T_c).
+    #[serde(rename = "dS")]
+    pub position: MatricesJson,
+    /// ΔV(T_c).
+    #[serde(rename = "dV")]
+    pub velocity: MatricesJson,
+    /// The errors after N cycles.
+    pub growth_law: String,
+    /// C at the end of one cycle, entries exact.
+    pub net_rotation: Vec<Vec<String>>,
+    /// Whether one cycle brings C back to I.
+    pub returns_to_identity: bool,
+    /// The errors after the super-cycle, when one cycle does not return to I.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub super_cycle: Option<SuperCycleJson>,
+    /// What was derived, as the caller describes it.
+    pub variant: V,
+}
+
+/// The errors after the super-cycle of [`ScheduleJson`].
+#[derive(Serialize)]
+pub struct SuperCycleJson {
+    /// Cycles in the super-cycle.
+    pub cycles: usize,
+    /// ΔS after the super-cycle.
+    #[serde(rename = "dS")]
+    pub position: MatricesJson,
+    /// ΔV after the super-cycle.
+    #[serde(rename = "dV")]
+    pub velocity: MatricesJson,
+}
+
 /// JSON: `dV`, `dS` after one cycle (as `derive`'s JSON), `cycle` in
 /// seconds, and the super-cycle when the cycle does not return to C = I.
-pub fn schedule_json(d: &ScheduleDerivation, info: serde_json::Value) -> serde_json::Value {
+pub fn schedule_json<V: Serialize>(d: &ScheduleDerivation, info: V) -> ScheduleJson<V> {
     let q = quantities(d);
     let (_, one) = &q[0];
     let [v, s] = one.matrices();
-    let mut out = json!({
-        "variant": info,
-        "cycle": num_traits::ToPrimitive::to_f64(&d.cycle),
-        "cycle_exact": Expr::constant(d.cycle.clone()).to_string(),
-        "returns_to_identity": d.cycles_to_identity == 1,
-        "cycles_to_identity": d.cycles_to_identity,
-        "net_rotation": (0..3).map(|i| (0..3).map(|j| d.net_rotation[(i, j)].to_string()).collect::<Vec<_>>()).collect::<Vec<_>>(),
-        "dV": matrices_json(v),
-        "dS": matrices_json(s),
-        "growth_law": growth_law(d),
-    });
-    if let Some((_, sup)) = q.get(1) {
-        let [v, s] = sup.matrices();
-        out["super_cycle"] = json!({
-            "cycles": d.cycles_to_identity,
-            "dV": matrices_json(v),
-            "dS": matrices_json(s),
-        });
+    ScheduleJson {
+        cycle: num_traits::ToPrimitive::to_f64(&d.cycle),
+        cycle_exact: Expr::constant(d.cycle.clone()).to_string(),
+        cycles_to_identity: d.cycles_to_identity,
+        position: matrices_json(s),
+        velocity: matrices_json(v),
+        growth_law: growth_law(d),
+        net_rotation: (0..3)
+            .map(|i| (0..3).map(|j| d.net_rotation[(i, j)].to_string()).collect())
+            .collect(),
+        returns_to_identity: d.cycles_to_identity == 1,
+        super_cycle: q.get(1).map(|(_, sup)| {
+            let [v, s] = sup.matrices();
+            SuperCycleJson {
+                cycles: d.cycles_to_identity,
+                position: matrices_json(s),
+                velocity: matrices_json(v),
+            }
+        }),
+        variant: info,
     }
-    out
 }

@@ -28,7 +28,8 @@
 
 use std::collections::BTreeMap;
 
-use serde_json::{Value, json};
+use serde::Serialize;
+use serde_json::Value;
 
 use crate::algebra::expr::Expr;
 use crate::model::derivation::{ErrorMatrices, derive};
@@ -80,7 +81,6 @@ pub fn data_text(data: &Value) -> String {
 pub fn data() -> Value {
     let findings = verify_paper();
     let records = verdicts::json(&findings);
-    let records = records.as_array().expect("verdict records are a list");
     let mut variants = Vec::new();
     for model in [Model::Paper, Model::Complete] {
         for angle in [AngleTreatment::Exact, AngleTreatment::FirstOrder] {
@@ -92,9 +92,9 @@ pub fn data() -> Value {
     // A claim that differs is tried under every convention: its variant's
     // derivations under each, at any T and whole periods, so that the
     // script can check where it holds and where it does not.
-    for (f, record) in findings.iter().zip(records) {
+    for (f, record) in findings.iter().zip(&records) {
         let Some(line) = &f.claim.claim else { continue };
-        if record["difference"].is_null() {
+        if record.difference.is_none() {
             continue;
         }
         for convention in Convention::all() {
@@ -109,23 +109,109 @@ pub fn data() -> Value {
             }
         }
     }
-    let derivations: Vec<Value> = variants
+    let derivations = variants
         .iter()
         .map(|&v| {
             let d = derive(v);
-            json!({
-                "variant": v,
-                "dV": matrices(&d.velocity_matrices()),
-                "dS": matrices(&d.position_matrices()),
-            })
+            DerivationData {
+                position: matrices(&d.position_matrices()),
+                velocity: matrices(&d.velocity_matrices()),
+                variant: v,
+            }
         })
         .collect();
-    json!({
-        "rotmod": env!("CARGO_PKG_VERSION"),
-        "derivations": derivations,
-        "claims": claims(&findings, records),
-        "schedules": schedules(),
-    })
+    let data = Data {
+        claims: claims(&findings, &records),
+        derivations,
+        rotmod: env!("CARGO_PKG_VERSION"),
+        schedules: schedules(),
+    };
+    // A `Value` (keys sorted, serde_json without `preserve_order`) rather
+    // than the struct: tests plant errors in it before writing the script.
+    serde_json::to_value(data).expect("the data of strings serialises")
+}
+
+/// The script's `DATA`.
+#[derive(Serialize)]
+struct Data {
+    claims: Vec<ClaimData>,
+    derivations: Vec<DerivationData>,
+    rotmod: &'static str,
+    schedules: Vec<ScheduleData>,
+}
+
+/// The matrices of one variant.
+#[derive(Serialize)]
+struct DerivationData {
+    #[serde(rename = "dS")]
+    position: MatricesData,
+    #[serde(rename = "dV")]
+    velocity: MatricesData,
+    variant: Variant,
+}
+
+/// A quantity's errors, entries in the claim syntax.
+#[derive(Serialize)]
+struct MatricesData {
+    bias: Vec<String>,
+    multiplicative: Vec<Vec<String>>,
+}
+
+/// One shipped scheme's errors after a cycle.
+#[derive(Serialize)]
+struct ScheduleData {
+    cycle: String,
+    #[serde(rename = "dS")]
+    position: MatricesData,
+    #[serde(rename = "dV")]
+    velocity: MatricesData,
+    scheme: String,
+    stages: Vec<StageData>,
+}
+
+/// A stage, its numbers exact.
+#[derive(Serialize)]
+struct StageData {
+    angle: String,
+    axis: String,
+    duration: String,
+    dwell_after: String,
+    dwell_before: String,
+}
+
+/// A verdict record and what the checker needs to redo it.
+#[derive(Serialize)]
+struct ClaimData {
+    #[serde(flatten)]
+    record: verdicts::VerdictRecord,
+    /// The target's text, null for a claim without a parsed line.
+    target: Option<String>,
+    #[serde(flatten)]
+    line: Option<LineData>,
+}
+
+/// A parsed claim line: its assumptions, the printed and derived formulas,
+/// and the convention it holds under.
+#[derive(Serialize)]
+struct LineData {
+    alternative: Option<AlternativeData>,
+    assume: AssumeData,
+    derived: Option<String>,
+    printed: String,
+}
+
+#[derive(Serialize)]
+struct AssumeData {
+    angle: AngleTreatment,
+    ideal: bool,
+    model: Model,
+    periods: Periods,
+}
+
+#[derive(Serialize)]
+struct AlternativeData {
+    convention: Convention,
+    values: BTreeMap<String, String>,
 }
 
 /// The script's checks of one scheme: T_c, then the 9 + 3 entries of ΔV(T_c)
@@ -158,7 +244,7 @@ pub fn exported_examples() -> usize {
 ///
 /// **Panics** if a shipped scheme does not derive: `cargo test` derives
 /// them all.
-fn schedules() -> Vec<Value> {
+fn schedules() -> Vec<ScheduleData> {
     shipped_schemes()
         .into_iter()
         .chain(example_schemes())
@@ -169,24 +255,22 @@ fn schedules() -> Vec<Value> {
         .map(|(name, s)| {
             let d = derive_schedule(&s, Model::Paper, AngleTreatment::Exact, 0.0)
                 .unwrap_or_else(|e| panic!("shipped scheme {name}: {e}"));
-            let stages: Vec<Value> = (s.stages().iter())
-                .map(|k| {
-                    json!({
-                        "axis": k.axis.letter().to_string(),
-                        "angle": k.angle.to_string(),
-                        "duration": k.duration.to_string(),
-                        "dwell_before": k.dwell_before.to_string(),
-                        "dwell_after": k.dwell_after.to_string(),
-                    })
+            let stages = (s.stages().iter())
+                .map(|k| StageData {
+                    angle: k.angle.to_string(),
+                    axis: k.axis.letter().to_string(),
+                    duration: k.duration.to_string(),
+                    dwell_after: k.dwell_after.to_string(),
+                    dwell_before: k.dwell_before.to_string(),
                 })
                 .collect();
-            json!({
-                "scheme": name,
-                "stages": stages,
-                "cycle": Expr::constant(d.cycle.clone()).to_string(),
-                "dV": matrices(&ErrorMatrices::split(&d.cycle_end.0)),
-                "dS": matrices(&ErrorMatrices::split(&d.cycle_end.1)),
-            })
+            ScheduleData {
+                cycle: Expr::constant(d.cycle.clone()).to_string(),
+                position: matrices(&ErrorMatrices::split(&d.cycle_end.1)),
+                velocity: matrices(&ErrorMatrices::split(&d.cycle_end.0)),
+                scheme: name,
+                stages,
+            }
         })
         .collect()
 }
@@ -195,12 +279,12 @@ fn strings(v: impl Iterator<Item = Expr>) -> Vec<String> {
     v.map(|e| e.to_string()).collect()
 }
 
-fn matrices(m: &ErrorMatrices) -> Value {
+fn matrices(m: &ErrorMatrices) -> MatricesData {
     let row = |i: usize| strings((0..3).map(|j| m.multiplicative[(i, j)].clone()));
-    json!({
-        "multiplicative": (0..3).map(row).collect::<Vec<_>>(),
-        "bias": strings(m.bias.iter().cloned()),
-    })
+    MatricesData {
+        bias: strings(m.bias.iter().cloned()),
+        multiplicative: (0..3).map(row).collect(),
+    }
 }
 
 /// The convention under which rotmod says a claim holds, and the unknowns'
@@ -217,40 +301,41 @@ fn alternative(v: &Verdict) -> Option<(Convention, &BTreeMap<String, Expr>)> {
 /// The verdict records of `rotmod verify --format json`, each with what the
 /// checker needs to redo it: target, assumptions, printed and derived
 /// formulas, and the alternative convention.
-fn claims(findings: &[Finding], records: &[Value]) -> Vec<Value> {
+fn claims(findings: &[Finding], records: &[verdicts::VerdictRecord]) -> Vec<ClaimData> {
     findings
         .iter()
         .zip(records)
         .map(|(f, record)| {
-            let mut record = record.clone();
-            let extra = match &f.claim.claim {
-                None => json!({ "target": null }),
-                Some(line) => {
-                    let a = line.assumptions;
-                    let alt = alternative(&f.verdict).map(|(convention, values)| {
-                        let values: BTreeMap<_, _> =
-                            values.iter().map(|(k, v)| (k, v.to_string())).collect();
-                        json!({ "convention": convention, "values": values })
-                    });
-                    json!({
-                        "target": line.target_text,
-                        "assume": {
-                            "periods": a.periods, "angle": a.angle,
-                            "model": a.model, "ideal": a.ideal,
-                        },
-                        "printed": line.formula.to_string(),
-                        "derived": line.derived(Convention::default()).ok().map(|e| e.to_string()),
-                        "alternative": alt,
-                    })
+            let line = f.claim.claim.as_ref().map(|line| {
+                let a = line.assumptions;
+                LineData {
+                    alternative: alternative(&f.verdict).map(|(convention, values)| {
+                        AlternativeData {
+                            convention,
+                            values: values
+                                .iter()
+                                .map(|(k, v)| (k.clone(), v.to_string()))
+                                .collect(),
+                        }
+                    }),
+                    assume: AssumeData {
+                        angle: a.angle,
+                        ideal: a.ideal,
+                        model: a.model,
+                        periods: a.periods,
+                    },
+                    derived: line
+                        .derived(Convention::default())
+                        .ok()
+                        .map(|e| e.to_string()),
+                    printed: line.formula.to_string(),
                 }
-            };
-            let map = record
-                .as_object_mut()
-                .expect("a verdict record is an object");
-            for (k, v) in extra.as_object().expect("an object") {
-                map.insert(k.clone(), v.clone());
+            });
+            ClaimData {
+                record: record.clone(),
+                target: f.claim.claim.as_ref().map(|l| l.target_text.clone()),
+                line,
             }
-            record
         })
         .collect()
 }

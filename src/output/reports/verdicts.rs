@@ -4,7 +4,7 @@
 
 use std::collections::BTreeMap;
 
-use serde_json::json;
+use serde::Serialize;
 
 use crate::algebra::expr::Expr;
 use crate::algebra::symbol::{Axis, Var};
@@ -158,22 +158,51 @@ pub fn summary(findings: &[Finding]) -> String {
     Counts::of(findings).to_string()
 }
 
+/// The JSON record of one claim, as `rotmod verify --format json` prints
+/// it (fields in sorted order, as every JSON object of rotmod lists its
+/// keys; docs/json.md).
+#[derive(Clone, Debug, Serialize)]
+pub struct VerdictRecord {
+    /// The paper's conditions, as printed.
+    pub assumptions: String,
+    /// The printed formula.
+    pub claim: String,
+    /// The one-line detail of the verdict.
+    pub detail: String,
+    /// Derived − printed, for a claim that differs.
+    pub difference: Option<String>,
+    /// The matrix entry, e.g. `K1^P[1,1]`.
+    pub entry: String,
+    /// The paper's equation number.
+    pub equation: String,
+    /// Whether a value solved for is a whole term taken from the derivation.
+    pub filled_in: bool,
+    /// The changes of convention under which a differing claim holds.
+    pub holds_under: Option<Vec<&'static str>>,
+    /// The claim's name.
+    pub name: String,
+    /// The unknowns solved for and their values.
+    pub solved: BTreeMap<String, String>,
+    /// One of agrees, differs, unsolved, illegible.
+    pub verdict: &'static str,
+}
+
 /// JSON records, one per claim: `verdict` is one of agrees, differs,
 /// unsolved, illegible; `solved` the values solved for, `filled_in` whether
 /// one of them is a whole term taken from the derivation.
-pub fn json(findings: &[Finding]) -> serde_json::Value {
-    let records: Vec<_> = findings
+pub fn json(findings: &[Finding]) -> Vec<VerdictRecord> {
+    findings
         .iter()
         .map(|f| {
-            let solved: serde_json::Map<String, serde_json::Value> = f
+            let solved = f
                 .verdict
                 .solved()
                 .into_iter()
                 .flat_map(|s| s.values.iter())
-                .map(|(k, v)| (k.clone(), json!(v.to_string())))
+                .map(|(k, v)| (k.clone(), v.to_string()))
                 .collect();
             let filled_in = f.verdict.solved().is_some_and(Solved::is_filled_in);
-            let (difference, convention) = match &f.verdict {
+            let (difference, holds_under) = match &f.verdict {
                 Verdict::Differs {
                     difference,
                     holds_under,
@@ -184,20 +213,19 @@ pub fn json(findings: &[Finding]) -> serde_json::Value {
                 ),
                 _ => (None, None),
             };
-            json!({
-                "equation": f.claim.equation,
-                "entry": f.claim.entry,
-                "name": f.claim.name,
-                "claim": f.claim.text,
-                "assumptions": f.claim.assumptions,
-                "verdict": f.verdict.word(),
-                "detail": detail(f),
-                "solved": solved,
-                "filled_in": filled_in,
-                "difference": difference,
-                "holds_under": convention,
-            })
+            VerdictRecord {
+                assumptions: f.claim.assumptions.clone(),
+                claim: f.claim.text.clone(),
+                detail: detail(f),
+                difference,
+                entry: f.claim.entry.clone(),
+                equation: f.claim.equation.clone(),
+                filled_in,
+                holds_under,
+                name: f.claim.name.clone(),
+                solved,
+                verdict: f.verdict.word(),
+            }
         })
-        .collect();
-    json!(records)
+        .collect()
 }

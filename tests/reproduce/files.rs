@@ -36,13 +36,13 @@ fn temp_dir(tag: &str) -> PathBuf {
     dir
 }
 
-struct Run {
-    dir: PathBuf,
+pub(super) struct Run {
+    pub(super) dir: PathBuf,
     summary: Summary,
 }
 
 /// The paper's scenario, reproduced once for the tests that read its files.
-fn paper_run() -> &'static Run {
+pub(super) fn paper_run() -> &'static Run {
     static RUN: OnceLock<Run> = OnceLock::new();
     RUN.get_or_init(|| {
         let dir = temp_dir("reproduce-paper");
@@ -420,28 +420,18 @@ fn the_numeric_gate_catches_a_planted_error() {
     assert!(paper_run().summary.worst_discrepancy <= TOLERANCE);
 }
 
+/// The report's comparison of the schemes: its files and figures are
+/// there (the table's numbers are checked against closed forms in
+/// [`schemes_table`](super::schemes_table)).
 #[test]
 fn the_report_compares_the_shipped_schemes() {
     let Run { dir, .. } = paper_run();
-    let s = Scenario::paper_experiment();
-    // The table is `rotmod schemes`'s, for the report's scenario.
-    let rows: Vec<_> = (rotmod::shipped_schemes().iter())
-        .map(|k| {
-            let f = rotmod::scheme_figures(&s, k, rotmod::Model::Complete).unwrap();
-            (k.name.clone(), f)
-        })
-        .collect();
-    let table = rotmod::comparison_table(&s, &rows, rotmod::Model::Complete);
     let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
-    assert_eq!(read("schemes.tex"), table.latex());
-    assert!(read("schemes.md").ends_with(&table.markdown()));
     let report = read("report.tex");
     assert!(report.contains("\\input{schemes.tex}"));
     assert!(report.contains("table[x=t, y=fourstage180] {schemes-growth.dat};"));
-    // The sentence's figures are the table's: the static platform is the
-    // worst, at its max |dS_xz| (3.8520e5 m in the table, 385 km).
-    let static_max = rows[0].1.position_max;
-    assert!((static_max / 1e3 - 385.0).abs() < 0.5, "{static_max}");
+    // The sentence's figure is the static platform's max |dS_xz|, b_xz·T²/2
+    // = 385.2 km (b_xz = |(0.023, 0.013)| m/s², T = 5400 s).
     assert!(
         report.contains("peaks at 385 km under static (the worst scheme)"),
         "{report}"

@@ -97,7 +97,7 @@ fn closed_forms_of_schedules() {
             start.elapsed().as_secs_f64() * 1e3
         );
     }
-    let Some(schedule) = &scenario.schedule else {
+    let Some(schedule) = scenario.schedule() else {
         panic!("a schedule")
     };
     let start = Instant::now();
@@ -173,7 +173,7 @@ fn eval_case(label: &str, text: &str) {
         let scenario = rotmod::Scenario::load(&path).expect("a valid scenario");
         assert_eq!(scenario.duration, 5400.0, "the 90-minute run");
         let forms = PlatformForms::new(
-            &scenario.platform(),
+            &scenario.platform,
             Model::Complete,
             AngleTreatment::Exact,
             scenario.angle_error,
@@ -372,7 +372,7 @@ fn noise_covariances() {
     };
     let paper = rotmod::Scenario::paper_experiment();
     for (label, platform) in [
-        ("paper, continuous", paper.platform()),
+        ("paper, continuous", paper.platform.clone()),
         ("dual-axis-16", rotmod::Platform::Schedule(dual_axis_16())),
     ] {
         let runs = 200;
@@ -409,7 +409,7 @@ fn closed_form_against_monte_carlo() {
     let mut covariance = None;
     for _ in 0..calls {
         covariance = Some(
-            rotmod::noise_covariance(&scenario.platform(), &noise, scenario.duration)
+            rotmod::noise_covariance(&scenario.platform, &noise, scenario.duration)
                 .expect("a covariance"),
         );
     }

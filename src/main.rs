@@ -35,7 +35,7 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
                     "the paper's scenario".to_string(),
                 ),
             };
-            if scenario.schedule.is_some() {
+            if scenario.schedule().is_some() {
                 return Err(Failure::Input(anyhow::anyhow!(
                     "{file}: [[platform.stage]]: reproduce re-derives the paper, whose platform turns continuously (`platform.rate`); for a schedule use `rotmod schemes --scenario` and `rotmod eval`"
                 )));

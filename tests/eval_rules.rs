@@ -73,7 +73,7 @@ fn the_quadrature_agrees_with_the_exact_forms() {
         let s = Scenario::parse(&text, file).unwrap();
         let q = quadrature_at_end(&s, Model::Complete, AngleTreatment::Exact, 1e7).unwrap();
         let forms = PlatformForms::new(
-            &s.platform(),
+            &s.platform,
             Model::Complete,
             AngleTreatment::Exact,
             s.angle_error,

@@ -105,10 +105,9 @@ fn scheme_of_the_guide() -> rotmod::Scenario {
 #[test]
 fn the_guides_rotation_scheme_is_a_scenario_file_that_cancels_the_bias() {
     let scheme = scheme_of_the_guide();
-    assert_eq!(scheme.schedule.as_ref().map(|s| s.stages().len()), Some(2));
+    assert_eq!(scheme.schedule().map(|s| s.stages().len()), Some(2));
     let still = rotmod::Scenario {
-        schedule: None,
-        rate: 0.0,
+        platform: rotmod::Platform::Continuous(0.0),
         ..scheme.clone()
     };
     let options = rotmod::Options::default();

@@ -38,7 +38,7 @@ fn with_platform(platform: &str, duration: f64) -> Scenario {
 
 fn forms(s: &Scenario) -> PlatformForms {
     PlatformForms::new(
-        &s.platform(),
+        &s.platform,
         rotmod::Model::Complete,
         rotmod::AngleTreatment::Exact,
         s.angle_error,

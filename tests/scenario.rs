@@ -19,8 +19,8 @@ fn error(edit: (&str, &str)) -> String {
 fn the_shipped_scenario_parses() {
     let s = Scenario::parse(GOOD, "paper.toml").unwrap();
     assert_eq!(
-        (s.rate, s.duration, s.bias[0], s.bias[2]),
-        (0.63, 5400.0, 0.023, 0.013)
+        (s.rate(), s.duration, s.bias[0], s.bias[2]),
+        (Some(0.63), 5400.0, 0.023, 0.013)
     );
 }
 
@@ -140,6 +140,38 @@ fn schedule_error(platform: &str) -> String {
     Scenario::parse(&text, "s.toml").unwrap_err().to_string()
 }
 
+/// A scenario holds one platform: continuous rotation has a rate and no
+/// schedule, a schedule has stages and no rate (the type has no field in
+/// which to write "rate 0" beside a schedule).
+#[test]
+fn a_scenario_is_a_rate_or_a_schedule_never_both() {
+    let continuous = Scenario::parse(GOOD, "paper.toml").unwrap();
+    assert_eq!(continuous.platform, rotmod::Platform::Continuous(0.63));
+    assert_eq!(
+        (continuous.rate(), continuous.schedule()),
+        (Some(0.63), None)
+    );
+    assert_eq!(
+        continuous.periods(),
+        Some(0.63 * 5400.0 / std::f64::consts::TAU)
+    );
+    let staged = GOOD.replacen("rate = 0.63", "", 1).replacen(
+        "[accelerometers]",
+        &format!("{STAGE}[accelerometers]"),
+        1,
+    );
+    let staged = Scenario::parse(&staged, "s.toml").unwrap();
+    assert!(matches!(staged.platform, rotmod::Platform::Schedule(_)));
+    assert_eq!((staged.rate(), staged.periods()), (None, None));
+    assert_eq!(staged.schedule().map(|s| s.stages().len()), Some(1));
+    // with_rate makes any platform continuous (mode 1 of a schedule is the
+    // static platform, not the schedule at rate 0).
+    assert_eq!(
+        staged.with_rate(0.0).platform,
+        rotmod::Platform::Continuous(0.0)
+    );
+}
+
 #[test]
 fn bad_schedules_name_the_key() {
     // Both a rate and stages.
@@ -160,7 +192,7 @@ fn bad_schedules_name_the_key() {
         1,
     );
     let scenario = Scenario::parse(&many, "s.toml").expect("a schedule of any length");
-    let schedule = scenario.schedule.as_ref().expect("stages");
+    let schedule = scenario.schedule().expect("stages");
     let refused = rotmod::derive_schedule(
         schedule,
         rotmod::Model::Complete,

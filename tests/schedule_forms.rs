@@ -71,7 +71,7 @@ fn the_prepared_forms_are_the_per_segment_forms() {
     ];
     for (name, dphi) in cases {
         let s = scheme(name, dphi);
-        let schedule = s.schedule.as_ref().expect("a schedule");
+        let schedule = s.schedule().expect("a schedule");
         for model in [Model::Complete, Model::Paper] {
             for angle in [AngleTreatment::Exact, AngleTreatment::FirstOrder] {
                 let d = derive_schedule(schedule, model, angle, s.angle_error).expect("exact");

@@ -25,8 +25,7 @@ pub(crate) fn schedule_scenario(
 ) -> Scenario {
     Scenario {
         name: "schedule".to_string(),
-        rate: 0.0,
-        schedule: Some(schedule.clone()),
+        platform: rotmod::Platform::Schedule(schedule.clone()),
         angle_error: p.angle_error,
         bias: p.bias.into(),
         scale: p.scale.into(),
@@ -153,7 +152,7 @@ fn the_stated_harmonic_error_is_the_actual_one() {
     let rate = 1.0; // ≈ 10 samples per period
     let (dv_error, ds_error) = Sampling::new(s.duration, rate)
         .unwrap()
-        .harmonic_error(s.rate)
+        .harmonic_error(s.rate().unwrap())
         .unwrap();
     let (cv, cs) = closed(&s, Model::Paper);
     let series = simulate(&s, Model::Paper, rate, SeriesRequest { points: 2, run: 0 }).unwrap();

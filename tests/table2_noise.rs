@@ -19,7 +19,7 @@ fn determinism_the_tables_sigma_is_noise_covariance_bit_for_bit() {
     let (mode1, mode2) = modes();
     for (k, tau) in STIM300_CORRELATION_TIMES.into_iter().enumerate() {
         for (m, s) in [&mode1, &mode2].into_iter().enumerate() {
-            let (dv, ds) = noise_covariance(&s.platform(), &stim300_noise(tau), s.duration)
+            let (dv, ds) = noise_covariance(&s.platform, &stim300_noise(tau), s.duration)
                 .unwrap()
                 .sigma();
             let expected = [dv.x, dv.z, ds.x * 1e-3, ds.z * 1e-3];

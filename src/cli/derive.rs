@@ -66,7 +66,7 @@ pub fn derive(
     }
     if let Some(path) = scenario {
         let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
-        let Some(schedule) = &s.schedule else {
+        let Some(schedule) = s.schedule() else {
             return Err(Failure::Input(anyhow::anyhow!(
                 "{}: --scenario takes a schedule (`[[platform.stage]]`); this scenario turns continuously (`platform.rate`), whose matrices `rotmod derive` without --scenario gives",
                 path.display()

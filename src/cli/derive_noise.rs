@@ -21,27 +21,22 @@ const HAND_DERIVED: &str = "not derived by the engine (the algebra has no expone
 
 fn platform_of(path: &Path) -> Result<(NoisePlatform, String), Failure> {
     let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
-    if s.schedule.is_some() {
+    let Some(rate) = s.rate() else {
         return Err(Failure::Input(anyhow::anyhow!(
             "{}: derive --noise has no symbolic form for a schedule (`[[platform.stage]]`): \
              only the static platform (`platform.rate = 0`) and continuous rotation are derived symbolically; \
              the covariance of a schedule can only be computed numerically",
             path.display()
         )));
-    }
-    let platform = if s.rate == 0.0 {
+    };
+    let platform = if rate == 0.0 {
         NoisePlatform::Static
     } else {
         NoisePlatform::Continuous
     };
     Ok((
         platform,
-        format!(
-            "{} ({}), platform.rate = {}",
-            s.name,
-            path.display(),
-            s.rate
-        ),
+        format!("{} ({}), platform.rate = {}", s.name, path.display(), rate),
     ))
 }
 

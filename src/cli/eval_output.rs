@@ -4,7 +4,7 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use rotmod::{ByQuadrature, Model, RunMaximum, Scenario, Variant, plain, significant};
+use rotmod::{ByQuadrature, Model, Platform, RunMaximum, Scenario, Variant, plain, significant};
 
 use super::eval_noise::{
     COVARIANCE_UNITS, NoiseMatrices, NoiseReport, NoiseSigma, NoiseUnits, NoiseValues, SIGMA_UNITS,
@@ -158,11 +158,11 @@ pub(super) fn json_output(
         max_abs_note: note,
         model: variant.model.name(),
         noise: noise.map(NoiseReport::values),
-        periods: scenario.schedule.is_none().then(|| scenario.periods()),
-        rate: scenario.schedule.is_none().then_some(scenario.rate),
+        periods: scenario.periods(),
+        rate: scenario.rate(),
         scenario: &scenario.name,
         scenario_file: path.display().to_string(),
-        schedule: scenario.schedule.as_ref().map(|s| ScheduleJson {
+        schedule: scenario.schedule().map(|s| ScheduleJson {
             cycle: s.cycle(),
             cycles: scenario.duration / s.cycle(),
             stages: s.stages().len(),
@@ -300,13 +300,13 @@ fn platform_line(scenario: &Scenario) -> String {
         plain(duration, 6),
         plain(duration / 60.0, 6)
     );
-    match &scenario.schedule {
-        None => format!(
+    match &scenario.platform {
+        &Platform::Continuous(rate) => format!(
             "w = {} rad/s, {} periods in {run}",
-            plain(scenario.rate, 6),
-            significant(scenario.periods(), DIGITS)
+            plain(rate, 6),
+            significant(scenario.periods().unwrap_or(f64::NAN), DIGITS)
         ),
-        Some(s) => format!(
+        Platform::Schedule(s) => format!(
             "schedule of {} stage{}, cycle T_c = {} s, {} cycles in {run}",
             s.stages().len(),
             if s.stages().len() == 1 { "" } else { "s" },

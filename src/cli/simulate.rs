@@ -14,7 +14,7 @@ use std::io::{self, BufWriter, Write};
 
 use anyhow::anyhow;
 
-use rotmod::{Model, MonteCarlo, Sampling, Scenario, SimulateError, Simulation};
+use rotmod::{Model, MonteCarlo, Platform, Sampling, Scenario, SimulateError, Simulation};
 
 use super::Failure;
 use super::args::{SimulateArgs, SimulateFormat};
@@ -48,9 +48,9 @@ fn written(result: io::Result<()>) -> Result<String, Failure> {
 /// against ω for continuous rotation, the fastest turn's rate for a
 /// schedule (a turn is a rotation at that rate while it lasts).
 fn coarseness(scenario: &Scenario, sampling: &Sampling) -> Vec<String> {
-    let (rate, what) = match &scenario.schedule {
-        None => (scenario.rate, "the rotation"),
-        Some(schedule) => match rotmod::fastest_turn(schedule) {
+    let (rate, what) = match &scenario.platform {
+        &Platform::Continuous(rate) => (rate, "the rotation"),
+        Platform::Schedule(schedule) => match rotmod::fastest_turn(schedule) {
             Some(rate) => (rate, "the fastest turn of the schedule"),
             None => return Vec::new(),
         },

@@ -114,11 +114,11 @@ pub const PAPER_EXPERIMENT: &str = include_str!("../../scenarios/paper-stim300.t
 pub struct Scenario {
     /// The scenario's `name`.
     pub name: String,
-    /// ω, rad/s, ≥ 0 (0 for a schedule: see `schedule`).
-    pub rate: f64,
-    /// The rotation schedule, when the platform has `[[platform.stage]]`
-    /// tables instead of a `rate`.
-    pub schedule: Option<Schedule>,
+    /// How the block moves: continuous rotation about y at ω ≥ 0 rad/s
+    /// (`platform.rate`; 0 is the static platform), or the schedule of its
+    /// `[[platform.stage]]` tables. One or the other: a schedule has no
+    /// rate.
+    pub platform: Platform,
     /// Δφ, rad.
     pub angle_error: f64,
     /// K0, m/s².
@@ -309,8 +309,10 @@ impl Scenario {
         }
         Ok(Scenario {
             name: raw.name,
-            rate,
-            schedule,
+            platform: match schedule {
+                Some(schedule) => Platform::Schedule(schedule),
+                None => Platform::Continuous(rate),
+            },
             angle_error: raw.platform.angle_error,
             bias: raw.accelerometers.bias.into(),
             scale: raw.accelerometers.scale.into(),
@@ -330,27 +332,36 @@ impl Scenario {
             Var::NonOrthogonality(i, j) => self.nonorthogonality[(i.index(), j.index())],
             Var::AngleError => self.angle_error,
             Var::Acceleration(a) => self.acceleration[a.index()],
-            Var::Rate => self.rate,
+            Var::Rate => self.rate()?,
             Var::Time => self.duration,
             Var::Pi => std::f64::consts::PI,
-            Var::Noise(p, a) => self.noise.as_ref()?.value(*p, *a, self.duration, self.rate),
+            Var::Noise(p, a) => (self.noise.as_ref()?).value(*p, *a, self.duration, self.rate()?),
             Var::Unknown(_) => return None,
         })
     }
 
-    /// The same scenario with another platform rate (0: static).
+    /// The same scenario turning continuously at `rate` (0: static),
+    /// whatever its platform was.
     pub fn with_rate(&self, rate: f64) -> Scenario {
         Scenario {
-            rate,
+            platform: Platform::Continuous(rate),
             ..self.clone()
         }
     }
 
-    /// How the block moves.
-    pub fn platform(&self) -> Platform {
-        match &self.schedule {
-            Some(s) => Platform::Schedule(s.clone()),
-            None => Platform::Continuous(self.rate),
+    /// ω of continuous rotation, rad/s; `None` for a schedule.
+    pub fn rate(&self) -> Option<f64> {
+        match self.platform {
+            Platform::Continuous(rate) => Some(rate),
+            Platform::Schedule(_) => None,
+        }
+    }
+
+    /// The schedule, `None` for continuous rotation.
+    pub fn schedule(&self) -> Option<&Schedule> {
+        match &self.platform {
+            Platform::Continuous(_) => None,
+            Platform::Schedule(s) => Some(s),
         }
     }
 
@@ -361,20 +372,21 @@ impl Scenario {
     /// 0 for a schedule.
     pub fn rate_phase_rounding(&self) -> f64 {
         use num_traits::ToPrimitive;
-        if self.schedule.is_some() {
+        let Some(rate) = self.rate() else {
             return 0.0;
-        }
+        };
         let (Ok(decimal), Some(double)) = (
-            crate::model::schedule::exact::exact_decimal("platform.rate", self.rate),
-            crate::algebra::rational::Rational::from_float(self.rate),
+            crate::model::schedule::exact::exact_decimal("platform.rate", rate),
+            crate::algebra::rational::Rational::from_float(rate),
         ) else {
             return 0.0;
         };
         (double - decimal).to_f64().unwrap_or(0.0) * self.duration
     }
 
-    /// Number of platform periods in the run, ωT/2π.
-    pub fn periods(&self) -> f64 {
-        self.rate * self.duration / std::f64::consts::TAU
+    /// Number of platform periods in the run, ωT/2π; `None` for a
+    /// schedule.
+    pub fn periods(&self) -> Option<f64> {
+        Some(self.rate()? * self.duration / std::f64::consts::TAU)
     }
 }

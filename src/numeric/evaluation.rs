@@ -252,10 +252,10 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
     let mut quadrature = None;
     // Continuous rotation: each form alone; a schedule: its piecewise
     // forms, all six at a time.
-    let (continuous, scheduled) = match &scenario.schedule {
+    let (continuous, scheduled) = match scenario.schedule() {
         None => (Some(ClosedForms::new(&derive(variant))), None),
         Some(_) => match PlatformForms::new(
-            &scenario.platform(),
+            &scenario.platform,
             variant.model,
             variant.angle,
             scenario.angle_error,
@@ -303,9 +303,10 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
     let mut warnings = Vec::new();
     // The phase of the fastest turn at T is resolved to about |ωT|·1e-31
     // rad (double-double): past 1e21 rad, said.
-    let phase = scheduled
-        .as_ref()
-        .map_or(scenario.rate, PlatformForms::scan_rate)
+    // (A schedule whose forms are refused has neither: no phase is said.)
+    let phase = (scheduled.as_ref().map(PlatformForms::scan_rate))
+        .or(scenario.rate())
+        .unwrap_or(0.0)
         * scenario.duration;
     if phase > PHASE_WARNING_FROM {
         warnings.push(Warning::Phase { phase });
@@ -313,11 +314,10 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
     // A rate is read as the nearest double, a stage angle as its exact
     // decimal: where the difference shows in the phase at T, said.
     let rounding = scenario.rate_phase_rounding();
-    if rounding.abs() > RATE_ROUNDING_WARNING_FROM {
-        warnings.push(Warning::RateRounding {
-            rate: scenario.rate,
-            rounding,
-        });
+    if let Some(rate) = scenario.rate()
+        && rounding.abs() > RATE_ROUNDING_WARNING_FROM
+    {
+        warnings.push(Warning::RateRounding { rate, rounding });
     }
     let at_end = match &quadrature {
         Some(q) => {
@@ -354,7 +354,7 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         (None, Some(_)) => None,
         (None, None) => {
             continuous_forms = PlatformForms::new(
-                &scenario.platform(),
+                &scenario.platform,
                 variant.model,
                 variant.angle,
                 scenario.angle_error,
@@ -394,7 +394,7 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
             // Resolved with the measured C̃, as a navigation (and `simulate`)
             // does: with Δφ ≠ 0 and unequal x and z noise the true C's σ is
             // not the error's (σ(ΔV_z) was 0 where the runs spread by 0.059 m/s).
-            let covariance = noise_covariance(&scenario.platform(), noise, scenario.duration)?
+            let covariance = noise_covariance(&scenario.platform, noise, scenario.duration)?
                 .resolved_with_measured_angle(scenario.angle_error);
             warnings.extend(covariance.warning().map(Warning::NoiseAccuracy));
             Some(covariance)
@@ -434,7 +434,8 @@ fn not_finite_cause(scenario: &Scenario, quantity: &str, value: f64, position: b
                 scenario.nonorthogonality.amax(),
             ),
             ("motion.acceleration", scenario.acceleration.amax()),
-            ("platform.rate", scenario.rate),
+            // A schedule has no rate: nothing to check there.
+            ("platform.rate", scenario.rate().unwrap_or(0.0)),
             ("run.duration", scenario.duration),
         ]
         .into_iter()

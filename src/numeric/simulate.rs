@@ -42,6 +42,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::scenario::Scenario;
+use crate::model::schedule::Platform;
 use crate::numeric::proof::orientation::Turntable;
 use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::sources::block_error_numeric;
@@ -94,7 +95,8 @@ pub struct Series {
 
 /// The scenario's errors as the numeric sources read them.
 fn parameters(scenario: &Scenario) -> Parameters<f64> {
-    let mut p = Parameters::zero(scenario.rate);
+    // Under a schedule the orientation is the cursor's, and `p.rate` unused.
+    let mut p = Parameters::zero(scenario.rate().unwrap_or(0.0));
     p.bias = scenario.bias.into();
     p.scale = scenario.scale.into();
     p.nonorthogonality =
@@ -155,17 +157,17 @@ impl Simulation {
             ),
             None => None,
         };
-        let orientation = match &scenario.schedule {
-            Some(schedule) => Orientation::Schedule(
+        let orientation = match &scenario.platform {
+            Platform::Schedule(schedule) => Orientation::Schedule(
                 Cursor::new(schedule, scenario.angle_error).map_err(SimulateError::Schedule)?,
             ),
-            None => Orientation::Turntable {
+            &Platform::Continuous(rate) => Orientation::Turntable {
                 table: Turntable {
-                    rate: scenario.rate,
+                    rate,
                     angle_error: scenario.angle_error,
                     angle: AngleTreatment::Exact,
                 },
-                omega: scenario.rate,
+                omega: rate,
             },
         };
         Ok(Simulation {

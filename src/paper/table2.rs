@@ -198,7 +198,13 @@ pub fn table2(mode1: &Scenario, mode2: &Scenario) -> Vec<Row> {
                     formula: name,
                     recomputed,
                     at_end: at(scenario.duration),
-                    maximum: maximum_abs(&at, 0.0, scenario.duration, scenario.rate).value,
+                    maximum: maximum_abs(
+                        &at,
+                        0.0,
+                        scenario.duration,
+                        scenario.rate().unwrap_or(0.0),
+                    )
+                    .value,
                     experiment,
                 }
             };

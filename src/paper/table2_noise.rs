@@ -168,10 +168,9 @@ pub fn table2_noise_with(
         for (mode, scenario) in [(1, mode2), (0, mode1)] {
             let mut noisy = scenario.clone();
             noisy.noise = Some(stim300_noise(tau));
-            let covariance =
-                noise_covariance(&noisy.platform(), &stim300_noise(tau), noisy.duration)
-                    .map_err(|source| Table2NoiseError::Covariance { tau, source })?
-                    .resolved_with_measured_angle(noisy.angle_error);
+            let covariance = noise_covariance(&noisy.platform, &stim300_noise(tau), noisy.duration)
+                .map_err(|source| Table2NoiseError::Covariance { tau, source })?
+                .resolved_with_measured_angle(noisy.angle_error);
             let mut thresholds = Peaks::default();
             for (r, e) in rows.iter().zip(&excess) {
                 let (axis, scale) = axis_and_scale(r.quantity);

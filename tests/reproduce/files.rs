@@ -269,7 +269,9 @@ fn reproduce_shipped(name: &str) {
     // A name in Unicode, as a user writes it, must typeset.
     s.name = format!(
         "{} (Δφ = {} rad, ω = {} rad/s, Ω ± 1°)",
-        s.name, s.angle_error, s.rate
+        s.name,
+        s.angle_error,
+        s.rate().unwrap()
     );
     let dir = temp_dir(&format!("reproduce-{name}"));
     // An earlier run of the paper's scenario left files this one does not

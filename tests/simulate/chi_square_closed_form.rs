@@ -39,7 +39,7 @@ const RANDOM_WALK: &str = "velocity_random_walk = 0.0\nbias_instability = 0.0\nc
 
 /// The closed-form covariance of `s` at T.
 fn closed(s: &Scenario) -> Matrix6<f64> {
-    noise_covariance(&s.platform(), s.noise.as_ref().unwrap(), s.duration)
+    noise_covariance(&s.platform, s.noise.as_ref().unwrap(), s.duration)
         .unwrap()
         .total()
 }

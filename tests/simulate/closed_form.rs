@@ -79,7 +79,7 @@ fn the_json_ratios_are_sd_over_sigma_and_lie_in_the_interval() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let c = &v["closed_form"];
     let s = Scenario::parse(&contents, "json.toml").unwrap();
-    let cov = noise_covariance(&s.platform(), s.noise.as_ref().unwrap(), s.duration).unwrap();
+    let cov = noise_covariance(&s.platform, s.noise.as_ref().unwrap(), s.duration).unwrap();
     let (dv, ds) = cov.sigma();
     let interval = rotmod::sd_ratio_interval(400, 0.999).unwrap();
     let bound = |j: usize| c["ratio_interval"][j].as_f64().unwrap();
@@ -149,7 +149,7 @@ fn resolving_with_the_measured_angle_turns_unequal_x_and_z_noise() {
     .unwrap();
     let runs = 2000;
     let mc = monte_carlo(&s, Model::Complete, 10.0, runs).unwrap();
-    let p = noise_covariance(&s.platform(), s.noise.as_ref().unwrap(), s.duration)
+    let p = noise_covariance(&s.platform, s.noise.as_ref().unwrap(), s.duration)
         .unwrap()
         .total();
     let turned = resolved_with_measured_angle(&p, 0.5);

@@ -83,7 +83,7 @@ impl ClosedForm {
     /// The closed form of `scenario`'s noise at T: an error message (the
     /// library's, naming the key) when it cannot be computed.
     pub fn new(scenario: &Scenario, noise: &Noise) -> Result<ClosedForm, String> {
-        let true_c = noise_covariance(&scenario.platform(), noise, scenario.duration)
+        let true_c = noise_covariance(&scenario.platform, noise, scenario.duration)
             .map_err(|e| e.to_string())?;
         if let Some(w) = true_c.warning() {
             crate::cli::output::note(&format!("warning: {w}"));

@@ -109,7 +109,7 @@ impl Description {
         add(
             "dphi",
             value("exact"),
-            if run.scenario.schedule.is_some() {
+            if run.scenario.schedule().is_some() {
                 "dphi: exact (the simulation resolves with the measured orientation of the schedule, its turns about y measured + dphi, eq. (14))"
             } else {
                 "dphi: exact (the simulation resolves with the measured angle w·t + dphi, eq. (14))"

@@ -64,7 +64,7 @@ fn parsed(list: &[(&str, &str)], folder: &str) -> Vec<Scheme> {
             let s = Scenario::parse(text, &file).unwrap_or_else(|e| panic!("{e}"));
             Scheme {
                 name: (*name).to_string(),
-                platform: s.platform(),
+                platform: s.platform.clone(),
             }
         })
         .collect()

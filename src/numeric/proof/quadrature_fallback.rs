@@ -122,10 +122,7 @@ pub fn quadrature_at_end(
     angle: AngleTreatment,
     work_limit: f64,
 ) -> Result<QuadratureValues, QuadratureError> {
-    let schedule = scenario
-        .schedule
-        .as_ref()
-        .ok_or(QuadratureError::NotASchedule)?;
+    let schedule = scenario.schedule().ok_or(QuadratureError::NotASchedule)?;
     let work = quadrature_work(schedule, scenario.duration, scenario.angle_error, angle)?;
     // A NaN work or limit is refused too.
     if work.partial_cmp(&work_limit) != Some(std::cmp::Ordering::Less) && work != work_limit {

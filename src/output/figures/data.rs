@@ -90,9 +90,16 @@ fn forms(rotating: bool) -> ClosedForms {
     }
 }
 
+/// The paper's ω of `s`: its continuous rate. The paper's figures are of
+/// continuous rotation (`reproduce` refuses a schedule before it comes
+/// here); a schedule is drawn as the static platform it would be at ω = 0.
+pub(crate) fn paper_rate(s: &Scenario) -> f64 {
+    s.rate().unwrap_or(0.0)
+}
+
 /// The platform period of `s`, when it turns.
 fn period(s: &Scenario) -> Option<f64> {
-    (s.rate > 0.0).then(|| std::f64::consts::TAU / s.rate)
+    (s.rate().filter(|&w| w > 0.0)).map(|w| std::f64::consts::TAU / w)
 }
 
 /// The period of `s` when its run is long enough for an envelope.
@@ -312,7 +319,7 @@ pub fn fig3(scenario: &Scenario, points: usize) -> Fig3 {
             let title = format!(
                 "{letter}: {quantity} error, mode {} (ω = {} rad/s)",
                 mode + 1,
-                s.rate
+                paper_rate(s)
             );
             let run = (0.0, s.duration);
             let envelope = many_periods(s).and_then(|p| Some((p, source.envelope(p)?)));
@@ -368,16 +375,12 @@ pub fn efficiency(scenario: &Scenario) -> Efficiency {
                     .expect("values")
             };
             let (sv, ss) = at(&sta, &stat, t);
-            let period = if scenario.rate > 0.0 {
-                std::f64::consts::TAU / scenario.rate
-            } else {
-                t
-            };
+            let period = period(scenario).unwrap_or(t);
             let velocity = maximum_abs(
                 &|u| horizontal(at(&rot, scenario, u).0),
                 (t - period).max(0.0),
                 t,
-                scenario.rate,
+                paper_rate(scenario),
             )
             .value;
             let (_, rs) = at(&rot, scenario, t);

@@ -38,7 +38,10 @@ pub fn add_noise_bands(
     noise: &Noise,
     words: &str,
 ) -> Result<(), NoiseError> {
-    let platforms = [scenario.with_rate(0.0).platform(), scenario.platform()];
+    let platforms = [
+        scenario.with_rate(0.0).platform.clone(),
+        scenario.platform.clone(),
+    ];
     for panel in &mut fig.panels {
         let platform = &platforms[panel.mode - 1];
         let position = panel.unit == "km";
@@ -108,7 +111,10 @@ mod tests {
         let noise = stim300_noise(3600.0);
         let mut fig = fig3(&scenario, 6000);
         add_noise_bands(&mut fig, &scenario, &noise, "").unwrap();
-        let platforms = [scenario.with_rate(0.0).platform(), scenario.platform()];
+        let platforms = [
+            scenario.with_rate(0.0).platform.clone(),
+            scenario.platform.clone(),
+        ];
         let mut worsts = Vec::new();
         for panel in &fig.panels {
             let mut worst = 0.0f64;

@@ -223,7 +223,7 @@ pub fn own_platform_figures(
     max_quadrature_work: f64,
 ) -> Result<(SchemeFigures, Option<QuadratureValues>), OwnPlatformError> {
     let dphi = scenario.angle_error;
-    match PlatformForms::new(&scenario.platform(), model, AngleTreatment::Exact, dphi) {
+    match PlatformForms::new(&scenario.platform, model, AngleTreatment::Exact, dphi) {
         Ok(forms) => Ok((figures_from_forms(scenario, &forms, dphi, &[]).0, None)),
         Err(refused) if refused.is_size_limit() => {
             let q = quadrature_at_end(scenario, model, AngleTreatment::Exact, max_quadrature_work)

@@ -38,10 +38,10 @@ pub use algebra::latex::Latex;
 pub use algebra::limits::{
     LimitError, MAX_DEPTH, MAX_DIGITS, MAX_EXPANDED_EXPONENT, MAX_MULTIPLE, MAX_POWER, MAX_TERMS,
 };
+pub use algebra::parse::parse_with;
 pub use algebra::parse::{ParseError, ParseErrorKind};
 pub use algebra::rational::{Rational, rational};
-pub use algebra::symbol::NoiseParameter;
-pub use algebra::symbol::{Angle, Axis, Dimension, Source, Var};
+pub use algebra::symbol::{Angle, Axis, Dimension, Index, Symbol, SymbolKind, Var};
 pub use algebra::trig::{Func, Trig};
 
 // Layer 2: the model.
@@ -56,6 +56,7 @@ pub use model::noise::Noise;
 pub use model::noise::derivation::{
     NOISE_LABELS, NoiseDerivationError, NoiseForms, NoisePlatform, NoiseProcess, derive_noise,
 };
+pub use model::noise::parameter::NoiseParameter;
 pub use model::propagation::{Drive, ErrorState, ErrorStateSystem, Gain, Term, integrate_signals};
 pub use model::scenario::{MAX_FILE_SIZE, PAPER_EXPERIMENT, Scenario, ScenarioError};
 pub use model::schedule::derivation::{ExactSegment, ScheduleDerivation, derive_schedule};
@@ -67,7 +68,10 @@ pub use model::schedule::shapes::{
 };
 pub use model::schedule::{MAX_STAGES, Motion, Platform, Schedule, ScheduleError, Segment, Stage};
 pub use model::signal::Signal;
-pub use model::sources::{FAMILIES, Layout, SensedQuantity, SourceFamily, block_error};
+pub use model::sources::{FAMILIES, Layout, SensedQuantity, Source, SourceFamily, block_error};
+pub use model::symbols::{
+    acceleration, angle_error, angle_error_argument, is_kind, var_named, vocabulary,
+};
 
 // Layer 3: numbers and the numeric proof.
 pub use numeric::evaluation::{

@@ -48,7 +48,7 @@ fn p(s: &str) -> Expr {
 /// Sets Δφ = 0 everywhere, atoms included.
 fn without_angle_error(e: &Expr) -> Expr {
     e.first_order_in_angle_error()
-        .substitute(&Var::AngleError, &Expr::zero())
+        .substitute(&rotmod::angle_error(), &Expr::zero())
         .unwrap()
 }
 
@@ -56,7 +56,7 @@ fn without_angle_error(e: &Expr) -> Expr {
 fn without_nonorthogonality(e: &Expr) -> Expr {
     e.filter(|m| {
         m.powers()
-            .all(|(v, _)| !matches!(v, Var::NonOrthogonality(..)))
+            .all(|(v, _)| !matches!(v, symbol!("alpha_##", _, _)))
     })
 }
 
@@ -261,21 +261,21 @@ fn paper_and_complete_models_differ_only_by_misresolution() {
 fn generic(v: &Var) -> Option<f64> {
     use rotmod::Axis::*;
     Some(match v {
-        Var::Bias(X) => 0.023,
-        Var::Bias(Y) => -0.004,
-        Var::Bias(Z) => 0.013,
-        Var::Scale(X) => 2e-4,
-        Var::Scale(Y) => -1e-4,
-        Var::Scale(Z) => 3e-4,
-        Var::NonOrthogonality(i, j) => 1e-4 * (1.0 + i.index() as f64 + 2.0 * j.index() as f64),
-        Var::AngleError => 1e-3,
-        Var::Acceleration(X) => 0.3,
-        Var::Acceleration(Y) => 9.81,
-        Var::Acceleration(Z) => -0.2,
+        symbol!("D0#", X) => 0.023,
+        symbol!("D0#", Y) => -0.004,
+        symbol!("D0#", Z) => 0.013,
+        symbol!("D1#", X) => 2e-4,
+        symbol!("D1#", Y) => -1e-4,
+        symbol!("D1#", Z) => 3e-4,
+        symbol!("alpha_##", i, j) => 1e-4 * (1.0 + i.index() as f64 + 2.0 * j.index() as f64),
+        symbol!("dphi") => 1e-3,
+        symbol!("a_#", X) => 0.3,
+        symbol!("a_#", Y) => 9.81,
+        symbol!("a_#", Z) => -0.2,
         Var::Rate => 0.63,
         Var::Time => 100.0 * std::f64::consts::TAU / 0.63,
         Var::Pi => std::f64::consts::PI,
-        Var::Noise(..) | Var::Unknown(_) => return None,
+        _ => return None,
     })
 }
 
@@ -335,7 +335,7 @@ fn stable_evaluation_at_tiny_rates_matches_the_static_ins() {
     let value = |v: &Var| match v {
         Var::Rate => Some(1e-12),
         Var::Time => Some(5400.0),
-        Var::AngleError => Some(0.0),
+        symbol!("dphi") => Some(0.0),
         other => generic(other),
     };
     let (dv, ds) = forms.eval(&value).unwrap();

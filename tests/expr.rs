@@ -98,11 +98,11 @@ fn latex_in_the_papers_notation() {
 fn at(e: &Expr, point: &[f64; 5]) -> f64 {
     eval_direct(e, &|v: &Var| {
         Some(match v {
-            Var::Bias(_) => point[0],
-            Var::Scale(_) => point[1],
+            symbol!("D0#", _) => point[0],
+            symbol!("D1#", _) => point[1],
             Var::Time => point[2],
             Var::Rate => point[3],
-            Var::AngleError => point[4],
+            symbol!("dphi") => point[4],
             _ => return None,
         })
     })

@@ -4,19 +4,35 @@
 //! sources are (ΔA_P = C̃·ΔA_B(C·A_P), eq. (17)), integrated exactly, and
 //! checked against an independent numeric form integrated by Gauss–Legendre.
 //!
-//! Out of tree, K_i are claim unknowns (`?K2x` …); in tree, the guide says
-//! which files give them a `Var` and a scenario key of their own.
+//! Its symbols K_i are declared as the tree declares its own, as data the
+//! algebra does not interpret (a `SymbolKind`: name `D2#`, LaTeX,
+//! dimension s²/m, place in the order of terms); here in the test build
+//! only, in tree in its `SourceFamily` of `src/model/sources.rs`.
 
 use nalgebra::{Matrix3, Vector3};
 use rotmod::{
-    AngleTreatment, Convention, Expr, Signal, Turntable, Var, eval_direct, gauss_legendre,
-    instrument_to_platform, platform_to_instrument,
+    AngleTreatment, Axis, Convention, Dimension, Expr, Index, Signal, SymbolKind, Turntable, Var,
+    eval_direct, gauss_legendre, instrument_to_platform, parse_with, platform_to_instrument,
 };
+
+/// The new source's symbols, as docs/extending.md declares them.
+static QUADRATIC_SCALE: SymbolKind = SymbolKind {
+    order: 11,
+    text: "D2#",
+    latex: "\\Delta_{2#}",
+    dimension: Dimension::new(-1, 2),
+    angle: false,
+};
+
+/// K_i, the new symbol of axis i.
+fn k(axis: Axis) -> Var {
+    Var::Symbol(QUADRATIC_SCALE.at(Index::One(axis)).expect("one axis"))
+}
 
 /// The new source's term of ΔA_B for the block's specific force: K_i·f_i².
 fn quadratic_scale(force: &Vector3<Signal>) -> Vector3<Signal> {
     Vector3::from_fn(|i, _| {
-        let k = Signal::constant(Expr::var(Var::Unknown(format!("K2{}", ['x', 'y', 'z'][i]))));
+        let k = Signal::constant(Expr::var(k(Axis::ALL[i])));
         &k * &(&force[i] * &force[i])
     })
 }
@@ -34,9 +50,9 @@ const A: [f64; 3] = [0.5, -9.81, 1.2]; // m/s²
 fn value(v: &Var) -> Option<f64> {
     match v {
         Var::Rate => Some(RATE),
-        Var::AngleError => Some(ANGLE_ERROR),
-        Var::Acceleration(a) => Some(A[a.index()]),
-        Var::Unknown(name) => Some(K[usize::from(name.as_bytes()[2] - b'x')]),
+        symbol!("dphi") => Some(ANGLE_ERROR),
+        symbol!("a_#", a) => Some(A[a.index()]),
+        symbol!("D2#", a) => Some(K[a.index()]),
         _ => None,
     }
 }
@@ -48,13 +64,25 @@ fn a_new_error_source_goes_through_the_model_and_the_numeric_proof() {
     let c = instrument_to_platform(convention);
     let back = platform_to_instrument(AngleTreatment::Exact, convention);
     let a = Vector3::from_fn(|i, _| {
-        Signal::constant(Expr::var(Var::Acceleration(rotmod::Axis::ALL[i])))
+        Signal::constant(Expr::var(rotmod::acceleration(rotmod::Axis::ALL[i])))
     });
     let error = &back * quadratic_scale(&(&c * &a));
     let velocity: Vec<Expr> = error.iter().map(|s| s.integral().at_time()).collect();
     // The square of a harmonic has a mean: the x and z channels drift even
     // over whole periods, unlike a bias (24).
     assert!(velocity[0].to_string().contains('T'), "{}", velocity[0]);
+    // Declared symbols print, parse (with the declaration among the kinds
+    // the parser knows) and carry their dimension: s²/m · (m/s²)² · s.
+    let mut kinds = rotmod::vocabulary();
+    kinds.push(&QUADRATIC_SCALE);
+    let text = velocity[0].to_string();
+    assert!(text.contains("D2x"), "{text}");
+    assert_eq!(parse_with(&text, &kinds).as_ref(), Ok(&velocity[0]));
+    assert!(
+        text.parse::<Expr>().is_err(),
+        "D2x is not a symbol of the tree"
+    );
+    assert_eq!(velocity[0].dimension(), Ok(Some(Dimension::VELOCITY)));
 
     // Numeric: Gauss–Legendre over 3.3 periods, 24 nodes per period.
     let duration = 3.3 * std::f64::consts::TAU / RATE;

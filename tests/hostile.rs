@@ -5,7 +5,7 @@ use std::time::{Duration, Instant};
 
 use rotmod::{
     Angle, CheckFailure, ClaimError, ClaimLine, DeriveError, Expr, Func, LimitError,
-    ParseErrorKind, Var, check_text, verdict,
+    ParseErrorKind, check_text, verdict,
 };
 
 fn block(line: &str) -> String {
@@ -63,7 +63,7 @@ fn a_huge_exponent_is_an_error_at_once() {
     insta::assert_snapshot!(r, @"t.md:3:14: FAILED: int(D0x*dphi^100000000) = D0x*dphi^100000000*T: cannot parse `int(D0x*dphi^100000000) = D0x*dphi^100000000*T` at column 14: the power 100000000 of `dphi` is past the limit of 1000000");
     // In the engine, a power of a symbol is computed at once, not by 10^8 products.
     let started = Instant::now();
-    let p = Expr::var(Var::AngleError).pow(100_000_000);
+    let p = Expr::var(rotmod::angle_error()).pow(100_000_000);
     assert!(started.elapsed() < AT_ONCE);
     assert_eq!(p.to_string(), "dphi^100000000");
     // Up to the limit the claim is checked, and true.

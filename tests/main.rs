@@ -14,6 +14,31 @@ macro_rules! snapshot {
     };
 }
 
+/// A pattern for a declared symbol by its kind's name and its axes:
+/// `symbol!("D0#", a)` matches `D0x` (a = X), `symbol!("dphi")` matches Δφ.
+/// Tests match names as the user writes them, not a list of the model's
+/// symbols that a new source family would have to extend.
+macro_rules! symbol {
+    ($text:literal) => {
+        rotmod::Var::Symbol(rotmod::Symbol {
+            kind: rotmod::SymbolKind { text: $text, .. },
+            index: rotmod::Index::None,
+        })
+    };
+    ($text:literal, $i:pat) => {
+        rotmod::Var::Symbol(rotmod::Symbol {
+            kind: rotmod::SymbolKind { text: $text, .. },
+            index: rotmod::Index::One($i),
+        })
+    };
+    ($text:literal, $i:pat, $j:pat) => {
+        rotmod::Var::Symbol(rotmod::Symbol {
+            kind: rotmod::SymbolKind { text: $text, .. },
+            index: rotmod::Index::Pair($i, $j),
+        })
+    };
+}
+
 /// `text` with every decimal number of its comma-separated fields written
 /// to `digits` significant digits (`1.234567890e-2`), for a snapshot of
 /// floats: a change of the last bits (1e-15 relative, a reordered sum)
@@ -87,3 +112,4 @@ mod strategies;
 mod sympy;
 mod table2_noise;
 mod tools;
+mod vocabulary;

@@ -146,7 +146,8 @@ fn value(rate: f64, duration: f64) -> impl Fn(&Var) -> Option<f64> {
     move |v: &Var| match v {
         Var::Rate => Some(rate),
         Var::Time => Some(duration),
-        Var::Noise(p, a) => {
+        v if rotmod::NoiseParameter::of(v).is_some() => {
+            let (p, a) = rotmod::NoiseParameter::of(v).expect("a noise symbol");
             let i = a.index();
             Some(match p {
                 NoiseParameter::White => WHITE[i],

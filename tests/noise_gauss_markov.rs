@@ -49,7 +49,8 @@ impl Case {
         move |v: &Var| match v {
             Var::Rate => Some(R::from_f64(self.rate)),
             Var::Time => Some(R::from_f64(self.duration)),
-            Var::Noise(p, a) => {
+            v if rotmod::NoiseParameter::of(v).is_some() => {
+                let (p, a) = rotmod::NoiseParameter::of(v).expect("a noise symbol");
                 let i = a.index();
                 let tau = R::from_f64(self.tau[i]);
                 Some(match p {

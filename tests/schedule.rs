@@ -27,11 +27,11 @@ const VARIANTS: [(Model, AngleTreatment); 4] = [
 /// Values of every error parameter, for numeric comparisons.
 fn value(v: &Var) -> Option<f64> {
     Some(match v {
-        Var::Bias(a) => [0.023, -0.004, 0.013][a.index()],
-        Var::Scale(a) => [1e-3, -2e-3, 5e-4][a.index()],
-        Var::NonOrthogonality(i, j) => 1e-4 * (1 + 3 * i.index() + j.index()) as f64,
-        Var::AngleError => 1e-3,
-        Var::Acceleration(a) => [0.4, 9.81, -0.7][a.index()],
+        symbol!("D0#", a) => [0.023, -0.004, 0.013][a.index()],
+        symbol!("D1#", a) => [1e-3, -2e-3, 5e-4][a.index()],
+        symbol!("alpha_##", i, j) => 1e-4 * (1 + 3 * i.index() + j.index()) as f64,
+        symbol!("dphi") => 1e-3,
+        symbol!("a_#", a) => [0.4, 9.81, -0.7][a.index()],
         Var::Pi => std::f64::consts::PI,
         _ => return None,
     })
@@ -190,13 +190,16 @@ fn the_four_stage_scheme_cancels_a_horizontal_bias_in_velocity() {
     let d = derive_schedule(&schedule, Model::Paper, AngleTreatment::Exact, 0.0).unwrap();
     let bias_only = |e: &Expr, var: Var| e.filter(|m| m.power(&var) == 1);
     for axis in [Axis::X, Axis::Z] {
-        let v: Vector3<Expr> = d.cycle_end.0.map(|e| bias_only(&e, Var::Bias(axis)));
+        let v: Vector3<Expr> = d
+            .cycle_end
+            .0
+            .map(|e| bias_only(&e, rotmod::Source::Bias.at(axis)));
         assert!(v.iter().all(Expr::is_empty), "{axis:?}: {v:?}");
     }
     // A bias along the turning axis is not modulated.
     assert_eq!(
         d.cycle_end.0[1]
-            .filter(|m| m.power(&Var::Bias(Axis::Y)) == 1)
+            .filter(|m| m.power(&rotmod::Source::Bias.at(Axis::Y)) == 1)
             .to_string(),
         "360*D0y",
         "the cycle is 4 × 90 s"
@@ -277,13 +280,16 @@ fn eight_position_indexing_returns_after_eight_cycles_exactly() {
     for i in [0, 2] {
         for b in [Axis::X, Axis::Z] {
             assert!(
-                v[i].coefficient(&Var::Bias(b), 1).is_empty(),
+                v[i].coefficient(&rotmod::Source::Bias.at(b), 1).is_empty(),
                 "{i} {b:?}: {}",
                 v[i]
             );
         }
     }
-    assert_eq!(v[1].coefficient(&Var::Bias(Axis::Y), 1), Expr::int(300));
+    assert_eq!(
+        v[1].coefficient(&rotmod::Source::Bias.at(Axis::Y), 1),
+        Expr::int(300)
+    );
 }
 
 #[test]
@@ -427,8 +433,8 @@ fn a_long_schedule_run_lands_in_the_right_place_of_its_cycle() {
     let forms = ScheduleForms::new(&d);
     assert_eq!(forms.period(), 300.0);
     let only_x = |v: &Var| match v {
-        Var::Bias(Axis::X) => Some(0.01),
-        Var::Acceleration(a) => Some([0.0, 9.81, 0.0][a.index()]),
+        symbol!("D0#", Axis::X) => Some(0.01),
+        symbol!("a_#", a) => Some([0.0, 9.81, 0.0][a.index()]),
         Var::Pi => Some(std::f64::consts::PI),
         _ => Some(0.0),
     };

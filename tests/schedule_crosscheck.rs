@@ -24,11 +24,11 @@ fn alpha(i: usize, j: usize) -> f64 {
 
 fn value(v: &Var) -> Option<f64> {
     Some(match v {
-        Var::Bias(a) => BIAS[a.index()],
-        Var::Scale(a) => SCALE[a.index()],
-        Var::NonOrthogonality(i, j) => alpha(i.index(), j.index()),
-        Var::Acceleration(a) => ACCELERATION[a.index()],
-        Var::AngleError => 0.0,
+        symbol!("D0#", a) => BIAS[a.index()],
+        symbol!("D1#", a) => SCALE[a.index()],
+        symbol!("alpha_##", i, j) => alpha(i.index(), j.index()),
+        symbol!("a_#", a) => ACCELERATION[a.index()],
+        symbol!("dphi") => 0.0,
         _ => return None,
     })
 }

@@ -128,7 +128,7 @@ fn continuous_rotation_bound_is_its_stable_closed_forms() {
                 let forms = rotmod::PlatformForms::new(&platform, model, angle, 1e-3)
                     .expect("continuous rotation");
                 let value = |v: &Var| match v {
-                    Var::AngleError => Some(1e-3),
+                    symbol!("dphi") => Some(1e-3),
                     other => s.value(other),
                 };
                 let bound = forms.with_values(&value).expect("every value");

@@ -20,7 +20,11 @@ pub fn term() -> impl Strategy<Value = Expr> {
         prop::option::of((any::<bool>(), 1i64..=2)),
     )
         .prop_map(|(n, d, powers, w, wt, dphi)| {
-            let vars = [Var::Bias(Axis::X), Var::Scale(Axis::Z), Var::Time];
+            let vars = [
+                rotmod::Source::Bias.at(Axis::X),
+                rotmod::Source::ScaleFactor.at(Axis::Z),
+                Var::Time,
+            ];
             let mut e = Expr::constant(rational(n, d));
             for (v, p) in vars.into_iter().zip(powers) {
                 e *= Expr::var(v).pow(p);
@@ -35,7 +39,7 @@ pub fn term() -> impl Strategy<Value = Expr> {
                 e *= atom(f, m, Angle::RateTime);
             }
             if let Some((f, m)) = dphi {
-                e *= atom(f, m, Angle::AngleError);
+                e *= atom(f, m, rotmod::angle_error_argument());
             }
             e
         })
@@ -64,7 +68,11 @@ impl quickcheck::Arbitrary for AnyExpr {
         let mut sum = Expr::zero();
         for _ in 0..terms {
             let mut e = Expr::constant(rational(pick(-6..=6), pick(1..=4)));
-            for v in [Var::Bias(Axis::X), Var::Scale(Axis::Z), Var::Time] {
+            for v in [
+                rotmod::Source::Bias.at(Axis::X),
+                rotmod::Source::ScaleFactor.at(Axis::Z),
+                Var::Time,
+            ] {
                 e *= Expr::var(v).pow(pick(0..=2) as u32);
             }
             let w = pick(-2..=2);
@@ -82,8 +90,8 @@ impl quickcheck::Arbitrary for AnyExpr {
             }
             match pick(0..=4) {
                 0 => {}
-                m @ 1..=2 => e *= atom(true, m, Angle::AngleError),
-                m => e *= atom(false, m - 2, Angle::AngleError),
+                m @ 1..=2 => e *= atom(true, m, rotmod::angle_error_argument()),
+                m => e *= atom(false, m - 2, rotmod::angle_error_argument()),
             }
             sum += e;
         }
@@ -126,7 +134,7 @@ pub fn signal() -> impl Strategy<Value = Signal> {
                 } else {
                     Signal::sin(m)
                 };
-                Signal::constant(Expr::int(c) * Expr::var(Var::Bias(Axis::Z)))
+                Signal::constant(Expr::int(c) * Expr::var(rotmod::Source::Bias.at(Axis::Z)))
                     * Signal::time_power(k)
                     * h
             })

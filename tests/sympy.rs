@@ -191,3 +191,28 @@ fn exported_script_catches_planted_errors() {
         "{failures:#?}"
     );
 }
+
+/// The script's list of names is the model's vocabulary (DATA's
+/// `symbols`): a name its own model uses that rotmod does not declare
+/// stops it at once, naming the name.
+#[test]
+fn exported_script_rejects_a_name_rotmod_does_not_declare() {
+    if !sympy_available() {
+        return;
+    }
+    let mut data = rotmod::sympy_data();
+    let symbols = data["symbols"].as_array_mut().expect("a list of names");
+    assert!(symbols.iter().any(|s| s == "D0x") && symbols.iter().any(|s| s == "N_x"));
+    symbols.retain(|s| s != "alpha_xz");
+    let dir = std::env::temp_dir().join(format!("rotmod-sympy-names-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("undeclared.py");
+    std::fs::write(&path, script_with_data(&data)).unwrap();
+    let out = Command::new("python3").arg(&path).output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_ne!(out.status.code(), Some(0), "{stderr}");
+    assert!(
+        stderr.contains("the script's model uses `alpha_xz`, which rotmod does not declare"),
+        "{stderr}"
+    );
+}

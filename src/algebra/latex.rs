@@ -58,8 +58,8 @@ fn atoms(m: &Monomial) -> String {
             };
             match angle {
                 Angle::RateTime => format!("{f}({k}{})", angle.latex()),
-                Angle::AngleError if k.is_empty() => format!("{f}{}", angle.latex()),
-                Angle::AngleError => format!("{f}({k}{})", angle.latex()),
+                Angle::Symbol(_) if k.is_empty() => format!("{f}{}", angle.latex()),
+                Angle::Symbol(_) => format!("{f}({k}{})", angle.latex()),
                 Angle::PiOver(m) => {
                     let (k, m) = crate::algebra::display::lowest_terms(t.multiple, u64::from(m));
                     let k = if k == 1 { String::new() } else { k.to_string() };

@@ -18,8 +18,6 @@
 //! assert!("D1q*T".parse::<Expr>().is_err());
 //! ```
 
-use std::str::FromStr;
-
 use num_bigint::BigInt;
 
 use crate::algebra::cyclotomic::MAX_PI_DENOMINATOR;
@@ -27,7 +25,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::limits::{self, LimitError, MAX_DEPTH, MAX_DIGITS};
 use crate::algebra::parse_trig::{angle_sum, pi_multiple, trig_of_sum};
 use crate::algebra::rational::Rational;
-use crate::algebra::symbol::{Angle, Var};
+use crate::algebra::symbol::{Angle, SymbolKind, Var};
 use crate::algebra::trig::Func;
 
 /// Why a string is not an expression, and where.
@@ -84,11 +82,18 @@ pub enum ParseErrorKind {
     /// A negative power of a sum or an atom.
     #[error("cannot raise `{0}` to a negative power")]
     NegativePower(Expr),
-    /// cos/sin of something else than `m*w*T + n*dphi` or `k*pi/M`.
+    /// cos/sin of something else than an integer combination of `w*T`
+    /// and the angle symbols (`m*w*T + n*dphi`), or `k*pi/M`.
     #[error(
-        "cos/sin take an integer combination of `w*T` and `dphi`, or a rational multiple k*pi/M of pi with an even M at most {MAX_PI_DENOMINATOR}, not `{0}`"
+        "cos/sin take an integer combination of {angles}, or a rational multiple k*pi/M of pi with an even M at most {MAX_PI_DENOMINATOR}, not `{argument}`"
     )]
-    TrigArgument(Expr),
+    TrigArgument {
+        /// The argument given.
+        argument: Expr,
+        /// The angles it may combine, as the message lists them
+        /// (`` `w*T` and `dphi` ``).
+        angles: String,
+    },
     /// Atoms `cos(k*pi/M)` whose common field is past the limit.
     #[error(
         "the atoms cos(k*pi/M) of this expression have no common M at most {MAX_PI_DENOMINATOR}"
@@ -113,6 +118,8 @@ impl ParseError {
 
 struct Parser<'a> {
     input: &'a str,
+    /// The kinds of symbol a name may spell.
+    kinds: &'a [&'static SymbolKind],
     /// Byte offset, always at a character boundary.
     pos: usize,
     depth: usize,
@@ -315,7 +322,7 @@ impl<'a> Parser<'a> {
                 if let Some(func) = func {
                     return self.trig(func);
                 }
-                match Var::from_name(name) {
+                match self.named_var(name) {
                     Some(v) => Ok(Expr::var(v)),
                     None => self.error_at(at, ParseErrorKind::Symbol(name.to_string())),
                 }
@@ -335,35 +342,62 @@ impl<'a> Parser<'a> {
         if !self.eat(')') {
             return self.error(ParseErrorKind::Close);
         }
-        match angle_sum(&arg) {
-            Some(Ok((rate_time, angle_error))) => Ok(trig_of_sum(func, rate_time, angle_error)),
+        let angles: Vec<&'static SymbolKind> =
+            self.kinds.iter().copied().filter(|k| k.angle).collect();
+        match angle_sum(&arg, &angles) {
+            Some(Ok((rate_time, others))) => Ok(trig_of_sum(func, rate_time, &others)),
             Some(Err(e)) => self.error_at(at, e),
             None => match pi_multiple(&arg) {
                 Some((k, m)) => Ok(Expr::trig(func, k, Angle::PiOver(m))),
-                None => self.error_at(at, ParseErrorKind::TrigArgument(arg)),
+                None => self.error_at(
+                    at,
+                    ParseErrorKind::TrigArgument {
+                        argument: arg,
+                        angles: angle_names(&angles),
+                    },
+                ),
             },
         }
     }
+
+    /// `w`, `T`, `pi` or a symbol of the vocabulary.
+    fn named_var(&self, name: &str) -> Option<Var> {
+        Var::algebraic(name).or_else(|| {
+            self.kinds.iter().find_map(|kind| {
+                let index = kind.index_of(name)?;
+                kind.at(index).map(Var::Symbol)
+            })
+        })
+    }
 }
 
-impl FromStr for Expr {
-    type Err = ParseError;
+/// `` `w*T` and `dphi` ``: the angles cos and sin may combine.
+fn angle_names(angles: &[&'static SymbolKind]) -> String {
+    let mut names: Vec<String> = vec!["`w*T`".to_string()];
+    names.extend(angles.iter().map(|k| format!("`{}`", k.text)));
+    match names.split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} and {last}", rest.join(", ")),
+        _ => names.concat(),
+    }
+}
 
-    fn from_str(s: &str) -> Result<Expr, ParseError> {
-        let mut p = Parser {
-            input: s,
-            pos: 0,
-            depth: 0,
-        };
-        let e = p.sum()?;
-        match p.peek() {
-            // Atoms of several fields meet in their common one.
-            None => match e.in_common_pi_field() {
-                Some(e) => Ok(e),
-                None => p.error(ParseErrorKind::PiField),
-            },
-            Some(c) if !c.is_ascii() => p.error(ParseErrorKind::NonAscii(c)),
-            Some(_) => p.error(ParseErrorKind::Trailing),
-        }
+/// Parses `s` with the symbols of the `kinds` given (the model's, through
+/// `Expr`'s `FromStr`): what `Display` prints reads back.
+pub fn parse_with(s: &str, kinds: &[&'static SymbolKind]) -> Result<Expr, ParseError> {
+    let mut p = Parser {
+        input: s,
+        kinds,
+        pos: 0,
+        depth: 0,
+    };
+    let e = p.sum()?;
+    match p.peek() {
+        // Atoms of several fields meet in their common one.
+        None => match e.in_common_pi_field() {
+            Some(e) => Ok(e),
+            None => p.error(ParseErrorKind::PiField),
+        },
+        Some(c) if !c.is_ascii() => p.error(ParseErrorKind::NonAscii(c)),
+        Some(_) => p.error(ParseErrorKind::Trailing),
     }
 }

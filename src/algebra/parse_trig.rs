@@ -1,5 +1,6 @@
 //! The arguments cos and sin take in the syntax: an integer combination of
-//! `w*T` and `dphi`, or a rational multiple of `pi`.
+//! `w*T` and the declared angle symbols (`dphi`), or a rational multiple
+//! of `pi`.
 
 use num_bigint::BigInt;
 use num_traits::{One, ToPrimitive};
@@ -8,15 +9,19 @@ use crate::algebra::cyclotomic::MAX_PI_DENOMINATOR;
 use crate::algebra::expr::Expr;
 use crate::algebra::limits::{LimitError, MAX_MULTIPLE};
 use crate::algebra::rational::Rational;
-use crate::algebra::symbol::{Angle, Var};
+use crate::algebra::symbol::{Angle, Symbol, SymbolKind, Var};
 use crate::algebra::trig::Func;
 
-/// Splits `m1*w*T + m2*dphi` into its integer multiples: `None` for another
-/// argument, an error for a multiple past [`MAX_MULTIPLE`].
-pub(crate) fn angle_sum(arg: &Expr) -> Option<Result<(i64, i64), LimitError>> {
+/// The integer multiples of `w*T` and of each angle symbol (of a kind in
+/// `angles`) that `arg` adds up: `None` for another argument, an error
+/// for a multiple past [`MAX_MULTIPLE`].
+pub(crate) fn angle_sum(
+    arg: &Expr,
+    angles: &[&'static SymbolKind],
+) -> Option<Result<(i64, Vec<(i64, Symbol)>), LimitError>> {
     let rate_time = Expr::var(Var::Rate) * Expr::var(Var::Time);
-    let angle_error = Expr::var(Var::AngleError);
-    let (mut a, mut b) = (BigInt::default(), BigInt::default());
+    let mut a = BigInt::default();
+    let mut others: Vec<(BigInt, Symbol)> = Vec::new();
     for (m, c) in arg.terms() {
         let term = Expr::term(c.clone(), m.clone());
         let k = |unit: &Expr| {
@@ -27,8 +32,18 @@ pub(crate) fn angle_sum(arg: &Expr) -> Option<Result<(i64, i64), LimitError>> {
         };
         if let Some(k) = k(&rate_time) {
             a += k;
-        } else {
-            b += k(&angle_error)?;
+            continue;
+        }
+        // A term of degree one in a single angle symbol.
+        let mut powers = m.powers();
+        let symbol = match (powers.next(), powers.next(), m.trig().next()) {
+            (Some((Var::Symbol(s), 1)), None, None) if angles.contains(&s.kind) => *s,
+            _ => return None,
+        };
+        let k = k(&Expr::var(Var::Symbol(symbol)))?;
+        match others.iter_mut().find(|(_, s)| *s == symbol) {
+            Some((b, _)) => *b += k,
+            None => others.push((k, symbol)),
         }
     }
     // Within ±2^53, so both fit an i64.
@@ -38,7 +53,15 @@ pub(crate) fn angle_sum(arg: &Expr) -> Option<Result<(i64, i64), LimitError>> {
             multiple: num_traits::Signed::abs(&k),
         }),
     };
-    Some(small(a).and_then(|a| Ok((a, small(b)?))))
+    let multiples = (|| {
+        let a = small(a)?;
+        let others = others
+            .into_iter()
+            .map(|(b, s)| Ok((small(b)?, s)))
+            .collect::<Result<Vec<_>, LimitError>>()?;
+        Ok((a, others))
+    })();
+    Some(multiples)
 }
 
 /// `r·pi` as (k, M) with r = k/M, M the least even denominator, when M is
@@ -57,13 +80,22 @@ pub(crate) fn pi_multiple(arg: &Expr) -> Option<(i64, u32)> {
     Some((k.to_i64()?, m))
 }
 
-/// cos or sin of `a·ωT + b·Δφ`, by the angle-sum formulas.
-pub(crate) fn trig_of_sum(func: Func, a: i64, b: i64) -> Expr {
+/// cos or sin of `a·ωT + Σ b·s` (s an angle symbol), by the angle-sum
+/// formulas.
+pub(crate) fn trig_of_sum(func: Func, a: i64, others: &[(i64, Symbol)]) -> Expr {
     let c = |m, angle| Expr::trig(Func::Cos, m, angle);
     let s = |m, angle| Expr::trig(Func::Sin, m, angle);
-    let (x, y) = (Angle::RateTime, Angle::AngleError);
+    let x = Angle::RateTime;
+    let (mut cos, mut sin) = (c(a, x), s(a, x));
+    for &(b, symbol) in others {
+        let y = Angle::Symbol(symbol);
+        (cos, sin) = (
+            cos.clone() * c(b, y) - sin.clone() * s(b, y),
+            sin * c(b, y) + cos * s(b, y),
+        );
+    }
     match func {
-        Func::Cos => c(a, x) * c(b, y) - s(a, x) * s(b, y),
-        Func::Sin => s(a, x) * c(b, y) + c(a, x) * s(b, y),
+        Func::Cos => cos,
+        Func::Sin => sin,
     }
 }

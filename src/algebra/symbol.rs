@@ -1,23 +1,36 @@
-//! The symbols of the model (eqs. (4), (9)-(11)) and their physical dimensions.
+//! Symbols as data, and their physical dimensions.
 //!
-//! A [`Var`] is a polynomial variable; an [`Angle`] is an argument of a
-//! trigonometric atom (`cos(m*w*T)`, `sin(m*dphi)`). Every symbol carries a
-//! [`Dimension`] so that an expression mixing dimensions is caught.
+//! A [`Var`] is a polynomial variable: a [`Symbol`] (a kind, which gives
+//! its name, LaTeX and dimension, and an [`Index`] of axes), or one of the
+//! variables the algebra works with itself: the time T it integrates in,
+//! the rate ω of its trigonometric atoms and series, π, and a claim's
+//! unknowns. An [`Angle`] is an argument of a trigonometric atom
+//! (`cos(m*w*T)`, `sin(m*dphi)`). Every symbol carries a [`Dimension`] so
+//! that an expression mixing dimensions is caught. Which symbols exist is
+//! not known here: the layers above declare their kinds.
 //!
 //! ```
-//! use rotmod::{Axis, Var};
-//! assert_eq!(Var::Bias(Axis::X).to_string(), "D0x");
-//! assert_eq!(Var::Bias(Axis::X).dimension().to_string(), "m s^-2");
+//! use rotmod::{Axis, Dimension, Index, SymbolKind, Var};
+//! static KIND: SymbolKind = SymbolKind {
+//!     order: 0,
+//!     text: "b#",
+//!     latex: "b_{#}",
+//!     dimension: Dimension::ACCELERATION,
+//!     angle: false,
+//! };
+//! let b = Var::Symbol(KIND.at(Index::One(Axis::X)).unwrap());
+//! assert_eq!(b.to_string(), "bx");
+//! assert_eq!(b.dimension().to_string(), "m s^-2");
 //! ```
 
 use std::fmt;
 
-/// An axis of the block, platform or instrument frame.
+/// An axis, the index of a symbol or of a row of a matrix.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Axis {
     /// The x axis (index 0).
     X,
-    /// The y axis (index 1), the rotation axis of the platform.
+    /// The y axis (index 1).
     Y,
     /// The z axis (index 2).
     Z,
@@ -37,7 +50,8 @@ impl Axis {
         ['x', 'y', 'z'][self.index()]
     }
 
-    fn from_letter(c: char) -> Option<Axis> {
+    /// The axis of a letter of a name.
+    pub fn from_letter(c: char) -> Option<Axis> {
         match c {
             'x' => Some(Axis::X),
             'y' => Some(Axis::Y),
@@ -47,33 +61,185 @@ impl Axis {
     }
 }
 
-/// Where an error term comes from (eq. (4)): the grouping a reader asks for.
+/// What an index of a [`Symbol`] is: none, one axis, or an ordered pair
+/// of distinct axes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Source {
-    /// Scale-factor errors, K1.
-    ScaleFactor,
-    /// Non-orthogonality angles, K2.
-    NonOrthogonality,
-    /// Additive errors (biases), K0.
-    Bias,
+pub enum Index {
+    /// A scalar symbol (`dphi`).
+    None,
+    /// One axis (`D0x`).
+    One(Axis),
+    /// An ordered pair of distinct axes (`alpha_xz`).
+    Pair(Axis, Axis),
 }
 
-/// A polynomial variable of the model.
+impl Index {
+    /// The axes, in order.
+    pub fn axes(self) -> Vec<Axis> {
+        match self {
+            Index::None => Vec::new(),
+            Index::One(a) => vec![a],
+            Index::Pair(i, j) => vec![i, j],
+        }
+    }
+
+    fn from_axes(axes: &[Axis]) -> Option<Index> {
+        match *axes {
+            [] => Some(Index::None),
+            [a] => Some(Index::One(a)),
+            [i, j] if i != j => Some(Index::Pair(i, j)),
+            _ => None,
+        }
+    }
+}
+
+/// A family of symbols as the algebra sees it: data it prints, parses and
+/// checks the dimension of, and never interprets. Which kinds exist is
+/// declared above the algebra (the model's source families and noise
+/// parameters).
+///
+/// The templates write `#` for each axis of the index, in order.
+#[derive(Clone, Copy, Debug)]
+pub struct SymbolKind {
+    /// The kind's place in the canonical order of symbols: terms are
+    /// ordered by it, so that printed forms do not depend on the order in
+    /// which kinds are declared. Unique among kinds.
+    pub order: u16,
+    /// The ASCII name, `D0#` for `D0x`.
+    pub text: &'static str,
+    /// The LaTeX form, `\Delta_{0#}` for `\Delta_{0x}`.
+    pub latex: &'static str,
+    /// The physical dimension (radians count as dimensionless).
+    pub dimension: Dimension,
+    /// True when the symbol may be the argument of cos or sin
+    /// (`cos(m*dphi)`), as the rate times the time may.
+    pub angle: bool,
+}
+
+impl SymbolKind {
+    /// How many axes its index has: the `#` of its name.
+    pub fn arity(&self) -> usize {
+        self.text.matches('#').count()
+    }
+
+    /// Its symbol at `index`, `None` when the index has not its arity.
+    pub fn at(&'static self, index: Index) -> Option<Symbol> {
+        (index.axes().len() == self.arity()).then_some(Symbol { kind: self, index })
+    }
+
+    /// The index that spells `name` with this kind's name (`D0x` → x).
+    pub fn index_of(&self, name: &str) -> Option<Index> {
+        let mut axes = Vec::new();
+        let mut rest = name.chars();
+        for t in self.text.chars() {
+            let c = rest.next()?;
+            if t == '#' {
+                axes.push(Axis::from_letter(c)?);
+            } else if t != c {
+                return None;
+            }
+        }
+        if rest.next().is_some() {
+            return None;
+        }
+        Index::from_axes(&axes)
+    }
+
+    fn fill(template: &str, index: Index) -> String {
+        let mut letters = index.axes().into_iter().map(Axis::letter);
+        template
+            .chars()
+            .map(|c| match c {
+                '#' => letters.next().unwrap_or('#'),
+                c => c,
+            })
+            .collect()
+    }
+}
+
+impl PartialEq for SymbolKind {
+    fn eq(&self, other: &SymbolKind) -> bool {
+        self.order == other.order
+    }
+}
+
+impl Eq for SymbolKind {}
+
+/// A symbol the model declares: its kind (name, dimension) and its index.
+/// Equal, ordered and hashed by (kind order, index), so that equality is
+/// structural and the canonical order is the declaration's.
+#[derive(Clone, Copy, Debug)]
+pub struct Symbol {
+    /// Its kind.
+    pub kind: &'static SymbolKind,
+    /// Its axes.
+    pub index: Index,
+}
+
+impl Symbol {
+    fn key(&self) -> (u16, Index) {
+        (self.kind.order, self.index)
+    }
+
+    /// Its first axis (x for a scalar).
+    pub fn axis(&self) -> Axis {
+        self.index.axes().first().copied().unwrap_or(Axis::X)
+    }
+
+    /// Its pair of axes, (i, i) for one axis.
+    pub fn pair(&self) -> (Axis, Axis) {
+        match self.index {
+            Index::Pair(i, j) => (i, j),
+            _ => (self.axis(), self.axis()),
+        }
+    }
+
+    /// LaTeX, from its kind's template.
+    pub fn latex(&self) -> String {
+        SymbolKind::fill(self.kind.latex, self.index)
+    }
+}
+
+impl PartialEq for Symbol {
+    fn eq(&self, other: &Symbol) -> bool {
+        self.key() == other.key()
+    }
+}
+
+impl Eq for Symbol {}
+
+impl PartialOrd for Symbol {
+    fn partial_cmp(&self, other: &Symbol) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Symbol {
+    fn cmp(&self, other: &Symbol) -> std::cmp::Ordering {
+        self.key().cmp(&other.key())
+    }
+}
+
+impl std::hash::Hash for Symbol {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        self.key().hash(state);
+    }
+}
+
+impl fmt::Display for Symbol {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&SymbolKind::fill(self.kind.text, self.index))
+    }
+}
+
+/// A polynomial variable: a declared symbol, or one of the variables the
+/// algebra itself works with (it integrates in T, expands series in ω,
+/// keeps π exact and carries a claim's unknowns).
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Var {
-    /// Δ0i, additive error (bias) of accelerometer i, m/s².
-    Bias(Axis),
-    /// Δ1i, scale-factor error of accelerometer i, dimensionless.
-    Scale(Axis),
-    /// α_ij, non-orthogonality angle, rad.
-    NonOrthogonality(Axis, Axis),
-    /// Δφ, error of the platform angle sensor, rad.
-    AngleError,
-    /// a_iP, measured acceleration in the instrument frame, m/s².
-    Acceleration(Axis),
-    /// A noise parameter of accelerometer i (the scenario's `[noise]`):
-    /// `N_x`, `sigma_x`, `tau_x`, `K_x`, and `E_x` = e^{−T/τ_x}.
-    Noise(NoiseParameter, Axis),
+    /// A symbol the model declares (listed first: declared symbols come
+    /// before T, ω and π in the canonical order).
+    Symbol(Symbol),
     /// T, operating time, s.
     Time,
     /// ω, platform rate, rad/s.
@@ -88,86 +254,40 @@ impl Var {
     /// Physical dimension of the variable; radians count as dimensionless.
     pub fn dimension(&self) -> Dimension {
         match self {
-            Var::Bias(_) | Var::Acceleration(_) => Dimension::ACCELERATION,
-            Var::Scale(_)
-            | Var::NonOrthogonality(..)
-            | Var::AngleError
-            | Var::Pi
-            | Var::Unknown(_) => Dimension::NONE,
+            Var::Symbol(s) => s.kind.dimension,
+            Var::Pi | Var::Unknown(_) => Dimension::NONE,
             Var::Rate => Dimension::new(0, -1),
             Var::Time => Dimension::new(0, 1),
-            Var::Noise(p, _) => p.dimension(),
         }
     }
 
-    /// The error source this variable belongs to, if it is an error parameter.
-    pub fn source(&self) -> Option<Source> {
+    /// The declared symbol, if it is one.
+    pub fn symbol(&self) -> Option<&Symbol> {
         match self {
-            Var::Bias(_) => Some(Source::Bias),
-            Var::Scale(_) => Some(Source::ScaleFactor),
-            Var::NonOrthogonality(..) => Some(Source::NonOrthogonality),
+            Var::Symbol(s) => Some(s),
             _ => None,
         }
     }
 
-    /// Parses the ASCII name of a variable (`D0x`, `D1z`, `alpha_xz`, `dphi`,
-    /// `a_y`, `w`, `T`); unknowns are written `?name` and handled by the parser.
-    pub fn from_name(name: &str) -> Option<Var> {
-        let axis = |s: &str| {
-            let mut chars = s.chars();
-            match (chars.next(), chars.next()) {
-                (Some(c), None) => Axis::from_letter(c),
-                _ => None,
-            }
-        };
+    /// The variable the algebra itself names (`w`, `T`, `pi`); declared
+    /// symbols are looked up by the caller, unknowns are written `?name`
+    /// and handled by the parser.
+    pub fn algebraic(name: &str) -> Option<Var> {
         match name {
-            "dphi" => return Some(Var::AngleError),
-            "w" => return Some(Var::Rate),
-            "T" => return Some(Var::Time),
-            "pi" => return Some(Var::Pi),
-            _ => {}
+            "w" => Some(Var::Rate),
+            "T" => Some(Var::Time),
+            "pi" => Some(Var::Pi),
+            _ => None,
         }
-        for p in NoiseParameter::ALL {
-            if let Some(rest) = name
-                .strip_prefix(p.name())
-                .and_then(|r| r.strip_prefix('_'))
-            {
-                return axis(rest).map(|a| Var::Noise(p, a));
-            }
-        }
-        if let Some(rest) = name.strip_prefix("D0") {
-            return axis(rest).map(Var::Bias);
-        }
-        if let Some(rest) = name.strip_prefix("D1") {
-            return axis(rest).map(Var::Scale);
-        }
-        if let Some(rest) = name.strip_prefix("a_") {
-            return axis(rest).map(Var::Acceleration);
-        }
-        if let Some(rest) = name.strip_prefix("alpha_") {
-            let mut chars = rest.chars();
-            if let (Some(i), Some(j), None) = (chars.next(), chars.next(), chars.next()) {
-                let (i, j) = (Axis::from_letter(i)?, Axis::from_letter(j)?);
-                if i != j {
-                    return Some(Var::NonOrthogonality(i, j));
-                }
-            }
-        }
-        None
     }
 
     /// LaTeX in the paper's notation.
     pub fn latex(&self) -> String {
         match self {
-            Var::Bias(a) => format!("\\Delta_{{0{}}}", a.letter()),
-            Var::Scale(a) => format!("\\Delta_{{1{}}}", a.letter()),
-            Var::NonOrthogonality(i, j) => format!("\\alpha_{{{}{}}}", i.letter(), j.letter()),
-            Var::AngleError => "\\Delta\\varphi".to_string(),
-            Var::Acceleration(a) => format!("a_{{{}P}}", a.letter()),
+            Var::Symbol(s) => s.latex(),
             Var::Rate => "\\omega".to_string(),
             Var::Time => "T".to_string(),
             Var::Pi => "\\pi".to_string(),
-            Var::Noise(p, a) => p.latex(*a),
             // `kappa_A` → κ_A; other names marked as unknown: `T2_y` → ?T2_y.
             Var::Unknown(name) => {
                 let (base, sub) = match name.split_once('_') {
@@ -188,103 +308,11 @@ impl Var {
 impl fmt::Display for Var {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Var::Bias(a) => write!(f, "D0{}", a.letter()),
-            Var::Scale(a) => write!(f, "D1{}", a.letter()),
-            Var::NonOrthogonality(i, j) => write!(f, "alpha_{}{}", i.letter(), j.letter()),
-            Var::AngleError => f.write_str("dphi"),
-            Var::Acceleration(a) => write!(f, "a_{}", a.letter()),
+            Var::Symbol(s) => s.fmt(f),
             Var::Rate => f.write_str("w"),
             Var::Time => f.write_str("T"),
             Var::Pi => f.write_str("pi"),
-            Var::Noise(p, a) => write!(f, "{}_{}", p.name(), a.letter()),
             Var::Unknown(name) => write!(f, "?{name}"),
-        }
-    }
-}
-
-/// Which noise parameter a [`Var::Noise`] is, per axis of the block.
-///
-/// The ASCII names, as claims write them: `N_x` (white noise, the root of
-/// its two-sided density N² = (VRW/60)², m/s/√s), `sigma_x` (steady-state σ
-/// of the Gauss–Markov bias, m/s²), `tau_x` (its correlation time, s), `K_x`
-/// (the bias random walk, Var b(t) = K²t, m/s^(5/2)) and `E_x`, which
-/// stands for e^{−T/τ_x} in the hand-derived Gauss–Markov forms (the
-/// algebra has no exponential atom: `E_x` is not differentiated or
-/// integrated, only evaluated), and `L_x`, which stands for
-/// 1/(1 + ω²τ_x²) in the Gauss–Markov forms under rotation (the algebra
-/// has no polynomial denominator; likewise only evaluated, and the relation
-/// L_x·(1 + ω²τ_x²) = 1 is applied by the forms' canonical reduction,
-/// not by the algebra).
-///
-/// ```
-/// use rotmod::{Axis, NoiseParameter, Var};
-/// let n = Var::Noise(NoiseParameter::White, Axis::X);
-/// assert_eq!(n.to_string(), "N_x");
-/// assert_eq!(n.dimension().to_string(), "m s^(-3/2)");
-/// assert_eq!(Var::from_name("tau_z"), Some(Var::Noise(NoiseParameter::CorrelationTime, Axis::Z)));
-/// assert_eq!(Var::from_name("L_x"), Some(Var::Noise(NoiseParameter::Lorentz, Axis::X)));
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum NoiseParameter {
-    /// N, white acceleration noise, m/s/√s.
-    White,
-    /// σ, Gauss–Markov bias instability, m/s².
-    Instability,
-    /// τ, Gauss–Markov correlation time, s.
-    CorrelationTime,
-    /// K, bias random walk, m/s^(5/2).
-    Walk,
-    /// E = e^{−T/τ}, dimensionless.
-    Decay,
-    /// L = 1/(1 + ω²τ²), dimensionless.
-    Lorentz,
-}
-
-impl NoiseParameter {
-    /// Every parameter.
-    pub const ALL: [NoiseParameter; 6] = [
-        NoiseParameter::White,
-        NoiseParameter::Instability,
-        NoiseParameter::CorrelationTime,
-        NoiseParameter::Walk,
-        NoiseParameter::Decay,
-        NoiseParameter::Lorentz,
-    ];
-
-    /// The ASCII name before `_axis`: `N`, `sigma`, `tau`, `K`, `E`, `L`.
-    pub fn name(self) -> &'static str {
-        match self {
-            NoiseParameter::White => "N",
-            NoiseParameter::Instability => "sigma",
-            NoiseParameter::CorrelationTime => "tau",
-            NoiseParameter::Walk => "K",
-            NoiseParameter::Decay => "E",
-            NoiseParameter::Lorentz => "L",
-        }
-    }
-
-    /// Physical dimension.
-    pub fn dimension(self) -> Dimension {
-        match self {
-            NoiseParameter::White => Dimension::new(1, -2).with_half_second(),
-            NoiseParameter::Instability => Dimension::ACCELERATION,
-            NoiseParameter::CorrelationTime => Dimension::new(0, 1),
-            NoiseParameter::Walk => Dimension::new(1, -3).with_half_second(),
-            NoiseParameter::Decay | NoiseParameter::Lorentz => Dimension::NONE,
-        }
-    }
-
-    pub(crate) fn latex(self, a: Axis) -> String {
-        let x = a.letter();
-        match self {
-            NoiseParameter::White => format!("N_{{{x}}}"),
-            NoiseParameter::Instability => format!("\\sigma_{{{x}}}"),
-            NoiseParameter::CorrelationTime => format!("\\tau_{{{x}}}"),
-            NoiseParameter::Walk => format!("K_{{{x}}}"),
-            NoiseParameter::Decay => format!("{{e^{{-T/\\tau_{{{x}}}}}}}"),
-            NoiseParameter::Lorentz => {
-                format!("\\left(\\frac{{1}}{{1+\\omega^{{2}}\\tau_{{{x}}}^{{2}}}}\\right)")
-            }
         }
     }
 }
@@ -294,8 +322,8 @@ impl NoiseParameter {
 pub enum Angle {
     /// ωT, the platform angle at the end of the run.
     RateTime,
-    /// Δφ, the angle-sensor error (exact model, eq. (14)).
-    AngleError,
+    /// A declared symbol whose kind is an angle (`dphi`, eq. (14)).
+    Symbol(Symbol),
     /// π/M for an even M ≤ [`MAX_PI_DENOMINATOR`](crate::algebra::cyclotomic::MAX_PI_DENOMINATOR):
     /// the atoms `cos(k*pi/M)` of a stage angle that is not a multiple of
     /// 90°, kept in the canonical basis of their field
@@ -307,7 +335,7 @@ impl Angle {
     pub(crate) fn text(self) -> String {
         match self {
             Angle::RateTime => "w*T".to_string(),
-            Angle::AngleError => "dphi".to_string(),
+            Angle::Symbol(s) => s.to_string(),
             Angle::PiOver(m) => format!("pi/{m}"),
         }
     }
@@ -315,7 +343,7 @@ impl Angle {
     pub(crate) fn latex(self) -> String {
         match self {
             Angle::RateTime => "\\omega T".to_string(),
-            Angle::AngleError => "\\Delta\\varphi".to_string(),
+            Angle::Symbol(s) => s.latex(),
             Angle::PiOver(m) => format!("\\pi/{m}"),
         }
     }
@@ -403,43 +431,41 @@ impl fmt::Display for Dimension {
 mod tests {
     use super::*;
 
+    const PAIR: SymbolKind = SymbolKind {
+        order: 7,
+        text: "q_##",
+        latex: "q_{##}",
+        dimension: Dimension::NONE,
+        angle: false,
+    };
+
     #[test]
     fn names_round_trip() {
-        let vars = [
-            Var::Bias(Axis::Z),
-            Var::Scale(Axis::Y),
-            Var::NonOrthogonality(Axis::Z, Axis::X),
-            Var::AngleError,
-            Var::Acceleration(Axis::X),
-            Var::Rate,
-            Var::Time,
-            Var::Pi,
-            Var::Noise(NoiseParameter::White, Axis::X),
-            Var::Noise(NoiseParameter::Instability, Axis::Y),
-            Var::Noise(NoiseParameter::CorrelationTime, Axis::Z),
-            Var::Noise(NoiseParameter::Walk, Axis::X),
-            Var::Noise(NoiseParameter::Decay, Axis::Y),
-        ];
-        for v in vars {
-            assert_eq!(Var::from_name(&v.to_string()), Some(v));
+        static KIND: SymbolKind = PAIR;
+        let s = KIND.at(Index::Pair(Axis::Z, Axis::X)).unwrap();
+        assert_eq!(s.to_string(), "q_zx");
+        assert_eq!(s.latex(), "q_{zx}");
+        assert_eq!(KIND.index_of("q_zx"), Some(s.index));
+        for v in [Var::Rate, Var::Time, Var::Pi] {
+            assert_eq!(Var::algebraic(&v.to_string()), Some(v));
         }
     }
 
     #[test]
     fn rejects_bad_names() {
-        for bad in [
-            "D0q", "alpha_xx", "alpha_x", "D2x", "a_", "omega", "t", "N_q", "Nx", "sigma_",
-            "tau_xy", "K", "E_",
-        ] {
-            assert_eq!(Var::from_name(bad), None, "{bad}");
+        for bad in ["q_xx", "q_x", "q_xyz", "q_qx", "Q_xy", "q_"] {
+            assert_eq!(PAIR.index_of(bad), None, "{bad}");
+        }
+        for bad in ["omega", "t", "Pi"] {
+            assert_eq!(Var::algebraic(bad), None, "{bad}");
         }
     }
 
     #[test]
-    fn noise_dimensions_have_half_seconds() {
-        let n = Var::Noise(NoiseParameter::White, Axis::X).dimension();
+    fn half_second_dimensions_multiply() {
+        let n = Dimension::new(1, -2).with_half_second();
         assert_eq!(n.to_string(), "m s^(-3/2)");
-        let k = Var::Noise(NoiseParameter::Walk, Axis::Z).dimension();
+        let k = Dimension::new(1, -3).with_half_second();
         assert_eq!(k.to_string(), "m s^(-5/2)");
         // N²·T is a variance of velocity, K²·T³ too.
         let time = Dimension::new(0, 1);

@@ -20,10 +20,12 @@ use std::sync::{Mutex, OnceLock};
 use nalgebra::{Matrix3, Vector3};
 
 use crate::algebra::expr::Expr;
-use crate::algebra::symbol::{Axis, Dimension, Source, Var};
+use crate::algebra::symbol::{Axis, Dimension};
 use crate::model::frames::{self, Periods, Variant};
 use crate::model::propagation::{ErrorState, ErrorStateSystem, integrate_signals};
 use crate::model::signal::Signal;
+use crate::model::sources::Source;
+use crate::model::symbols::acceleration;
 
 /// Acceleration, velocity and position errors of one variant, as signals.
 #[derive(Clone, Debug, PartialEq)]
@@ -245,7 +247,7 @@ impl ErrorMatrices {
     /// If a term holds a power of an acceleration other than 1, or two of
     /// them: the model is linear in A_P, so that is a defect of the model.
     pub fn split(v: &Vector3<Expr>) -> ErrorMatrices {
-        let accel = |j: usize| Var::Acceleration(Axis::ALL[j]);
+        let accel = |j: usize| acceleration(Axis::ALL[j]);
         let multiplicative = Matrix3::from_fn(|i, j| v[i].coefficient(&accel(j), 1));
         let bias = v.map(|e| e.filter(|m| (0..3).all(|j| m.power(&accel(j)) == 0)));
         let split = ErrorMatrices {
@@ -271,7 +273,7 @@ impl ErrorMatrices {
     /// The terms that come from one error source (scale factor,
     /// non-orthogonality or bias), whatever their order in Δφ.
     pub fn by_source(&self, source: Source) -> ErrorMatrices {
-        self.map(|e| e.filter(|m| m.powers().any(|(v, _)| v.source() == Some(source))))
+        self.map(|e| e.filter(|m| m.powers().any(|(v, _)| Source::of(v) == Some(source))))
     }
 
     /// The terms of a given degree in Δφ (first-order variant).

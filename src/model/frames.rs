@@ -13,10 +13,12 @@ use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
 
 use crate::algebra::expr::Expr;
-use crate::algebra::symbol::{Angle, Axis, Source, Var};
+use crate::algebra::symbol::{Axis, Var};
 use crate::algebra::trig::Func;
 use crate::model::signal::Signal;
+use crate::model::sources::Source;
 use crate::model::sources::block_error;
+use crate::model::symbols::{acceleration, angle_error, angle_error_argument};
 
 /// Which error of the acceleration is integrated.
 ///
@@ -196,10 +198,10 @@ pub fn platform_to_instrument(angle: AngleTreatment, convention: Convention) -> 
     });
     let (cos_error, sin_error) = match angle {
         AngleTreatment::Exact => (
-            Expr::trig(Func::Cos, 1, Angle::AngleError),
-            Expr::trig(Func::Sin, 1, Angle::AngleError),
+            Expr::trig(Func::Cos, 1, angle_error_argument()),
+            Expr::trig(Func::Sin, 1, angle_error_argument()),
         ),
-        AngleTreatment::FirstOrder => (Expr::one(), var(Var::AngleError)),
+        AngleTreatment::FirstOrder => (Expr::one(), var(angle_error())),
     };
     let (cd, sd) = (
         Signal::constant(cos_error),
@@ -223,7 +225,7 @@ pub fn platform_to_instrument(angle: AngleTreatment, convention: Convention) -> 
 
 /// D of (16), so that C̃ ≈ Cᵀ − D (15).
 pub fn angle_error_matrix() -> Matrix3<Signal> {
-    let d = Signal::constant(var(Var::AngleError));
+    let d = Signal::constant(var(angle_error()));
     let (c, s) = (&Signal::cos(1) * &d, &Signal::sin(1) * &d);
     let o = Signal::default();
     Matrix3::new(
@@ -241,7 +243,9 @@ pub fn angle_error_matrix() -> Matrix3<Signal> {
 
 /// K1 = diag(Δ1x, Δ1y, Δ1z), scale-factor errors (4).
 pub fn scale_factor_matrix() -> Matrix3<Expr> {
-    Matrix3::from_diagonal(&Vector3::from_fn(|i, _| var(Var::Scale(Axis::ALL[i]))))
+    Matrix3::from_diagonal(&Vector3::from_fn(|i, _| {
+        var(Source::ScaleFactor.at(Axis::ALL[i]))
+    }))
 }
 
 /// K2, non-orthogonality angles α_ij off the diagonal (4).
@@ -250,19 +254,19 @@ pub fn nonorthogonality_matrix() -> Matrix3<Expr> {
         if i == j {
             Expr::zero()
         } else {
-            var(Var::NonOrthogonality(Axis::ALL[i], Axis::ALL[j]))
+            var(Source::NonOrthogonality.symbol(Axis::ALL[i], Axis::ALL[j]))
         }
     })
 }
 
 /// K0 = [Δ0x, Δ0y, Δ0z]ᵀ, biases (4).
 pub fn bias_vector() -> Vector3<Expr> {
-    Vector3::from_fn(|i, _| var(Var::Bias(Axis::ALL[i])))
+    Vector3::from_fn(|i, _| var(Source::Bias.at(Axis::ALL[i])))
 }
 
 /// A_P = [a_x, a_y, a_z]ᵀ, measured acceleration in the instrument frame (11).
 pub fn acceleration_vector() -> Vector3<Expr> {
-    Vector3::from_fn(|i, _| var(Var::Acceleration(Axis::ALL[i])))
+    Vector3::from_fn(|i, _| var(acceleration(Axis::ALL[i])))
 }
 
 fn constant<const R: usize, const C: usize>(

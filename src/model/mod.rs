@@ -12,4 +12,5 @@ pub(crate) mod scenario;
 pub(crate) mod schedule;
 pub(crate) mod signal;
 pub(crate) mod sources;
+pub(crate) mod symbols;
 mod transforms;

@@ -33,11 +33,12 @@
 use nalgebra::Vector3;
 
 use crate::algebra::symbol::Axis;
-use crate::algebra::symbol::NoiseParameter;
+use crate::model::noise::parameter::NoiseParameter;
 use serde::Deserialize;
 
 pub(crate) mod derivation;
 pub(crate) mod gauss_markov;
+pub(crate) mod parameter;
 
 /// The accelerometers' noise, per axis of the block.
 #[derive(Clone, Debug, PartialEq)]

@@ -31,8 +31,11 @@ use std::path::Path;
 
 use crate::algebra::symbol::Var;
 use crate::model::noise::Noise;
+use crate::model::noise::parameter::NoiseParameter;
 use crate::model::scenario::file::{File, context, schedule, source_line, table_at};
 use crate::model::schedule::{Platform, Schedule, ScheduleError};
+use crate::model::sources::Source;
+use crate::model::symbols::{ANGLE_ERROR, MEASURED_ACCELERATION, is_kind};
 use nalgebra::{Matrix3, Vector3};
 
 mod file;
@@ -325,15 +328,23 @@ impl Scenario {
     /// and for a noise parameter when the scenario has no `[noise]`).
     pub fn value(&self, var: &Var) -> Option<f64> {
         Some(match var {
-            Var::Bias(a) => self.bias[a.index()],
-            Var::Scale(a) => self.scale[a.index()],
-            Var::NonOrthogonality(i, j) => self.nonorthogonality[(i.index(), j.index())],
-            Var::AngleError => self.angle_error,
-            Var::Acceleration(a) => self.acceleration[a.index()],
+            Var::Symbol(s) => {
+                let (i, j) = s.pair();
+                match Source::of(var) {
+                    Some(Source::Bias) => self.bias[i.index()],
+                    Some(Source::ScaleFactor) => self.scale[i.index()],
+                    Some(Source::NonOrthogonality) => self.nonorthogonality[(i.index(), j.index())],
+                    None if is_kind(var, &ANGLE_ERROR) => self.angle_error,
+                    None if is_kind(var, &MEASURED_ACCELERATION) => self.acceleration[i.index()],
+                    None => {
+                        let (p, a) = NoiseParameter::of(var)?;
+                        self.noise.as_ref()?.value(p, a, self.duration, self.rate)
+                    }
+                }
+            }
             Var::Rate => self.rate,
             Var::Time => self.duration,
             Var::Pi => std::f64::consts::PI,
-            Var::Noise(p, a) => self.noise.as_ref()?.value(*p, *a, self.duration, self.rate),
             Var::Unknown(_) => return None,
         })
     }

@@ -12,13 +12,25 @@
 //! assert_eq!(Source::Bias.family().layout, Layout::Added);
 //! assert_eq!(Source::Bias.symbols()[0].to_string(), "D0x");
 //! assert_eq!(Source::Bias.dimension().to_string(), "m s^-2");
+//! assert_eq!(Source::of(&Source::ScaleFactor.symbols()[1]), Some(Source::ScaleFactor));
 //! ```
 
 use nalgebra::Vector3;
 
 use crate::algebra::expr::Expr;
-use crate::algebra::symbol::{Axis, Dimension, Source, Var};
+use crate::algebra::symbol::{Axis, Dimension, Index, SymbolKind, Var};
 use crate::model::signal::Signal;
+
+/// Where an error term comes from (eq. (4)): the grouping a reader asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Source {
+    /// Scale-factor errors, K1.
+    ScaleFactor,
+    /// Non-orthogonality angles, K2.
+    NonOrthogonality,
+    /// Additive errors (biases), K0.
+    Bias,
+}
 
 /// The quantity a source family corrupts: what its sensor measures.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -44,7 +56,7 @@ pub enum Layout {
 /// One family of error sources, declared once.
 #[derive(Clone, Copy, Debug)]
 pub struct SourceFamily {
-    /// Its tag, the grouping of the symbols ([`Var::source`]).
+    /// Its tag, the grouping of the symbols ([`Source::of`]).
     pub source: Source,
     /// The scenario file's table that holds its key.
     pub table: &'static str,
@@ -54,11 +66,9 @@ pub struct SourceFamily {
     pub corrupts: SensedQuantity,
     /// How its symbols act on that quantity.
     pub layout: Layout,
-    /// The dimension of its symbols.
-    pub dimension: Dimension,
-    /// Its symbol at (row, column): the pair for [`Layout::OffDiagonal`],
-    /// (i, i) for the others.
-    pub symbol: fn(Axis, Axis) -> Var,
+    /// Its kind of symbol: name (`#` for each axis of the index), LaTeX,
+    /// dimension, and place in the canonical order of terms.
+    pub symbols: &'static SymbolKind,
 }
 
 /// Every source family, in the order of (4): K1, K2, K0.
@@ -69,8 +79,13 @@ pub const FAMILIES: [SourceFamily; 3] = [
         key: "scale",
         corrupts: SensedQuantity::SpecificForce,
         layout: Layout::Diagonal,
-        dimension: Dimension::NONE,
-        symbol: scale_symbol,
+        symbols: &SymbolKind {
+            order: 1,
+            text: "D1#",
+            latex: "\\Delta_{1#}",
+            dimension: Dimension::NONE,
+            angle: false,
+        },
     },
     SourceFamily {
         source: Source::NonOrthogonality,
@@ -78,8 +93,13 @@ pub const FAMILIES: [SourceFamily; 3] = [
         key: "nonorthogonality",
         corrupts: SensedQuantity::SpecificForce,
         layout: Layout::OffDiagonal,
-        dimension: Dimension::NONE,
-        symbol: Var::NonOrthogonality,
+        symbols: &SymbolKind {
+            order: 2,
+            text: "alpha_##",
+            latex: "\\alpha_{##}",
+            dimension: Dimension::NONE,
+            angle: false,
+        },
     },
     SourceFamily {
         source: Source::Bias,
@@ -87,29 +107,42 @@ pub const FAMILIES: [SourceFamily; 3] = [
         key: "bias",
         corrupts: SensedQuantity::SpecificForce,
         layout: Layout::Added,
-        dimension: Dimension::ACCELERATION,
-        symbol: bias_symbol,
+        symbols: &SymbolKind {
+            order: 0,
+            text: "D0#",
+            latex: "\\Delta_{0#}",
+            dimension: Dimension::ACCELERATION,
+            angle: false,
+        },
     },
 ];
 
-fn scale_symbol(i: Axis, _: Axis) -> Var {
-    Var::Scale(i)
-}
-
-fn bias_symbol(i: Axis, _: Axis) -> Var {
-    Var::Bias(i)
-}
-
 impl SourceFamily {
+    /// Its symbol at (row, column): the pair for [`Layout::OffDiagonal`],
+    /// (i, i) for the others.
+    pub fn symbol(&self, i: Axis, j: Axis) -> Var {
+        let index = match self.layout {
+            Layout::Added | Layout::Diagonal => Index::One(i),
+            Layout::OffDiagonal => Index::Pair(i, j),
+        };
+        let symbol = self.symbols.at(index);
+        Var::Symbol(symbol.expect("a family's name has one `#` per axis of its layout"))
+    }
+
+    /// The dimension of its symbols.
+    pub fn dimension(&self) -> Dimension {
+        self.symbols.dimension
+    }
+
     /// Its symbols, in matrix order (row by row).
     pub fn symbols(&self) -> Vec<Var> {
         let axes = Axis::ALL;
         match self.layout {
-            Layout::Added | Layout::Diagonal => axes.iter().map(|&a| (self.symbol)(a, a)).collect(),
+            Layout::Added | Layout::Diagonal => axes.iter().map(|&a| self.symbol(a, a)).collect(),
             Layout::OffDiagonal => axes
                 .iter()
                 .flat_map(|&i| axes.iter().filter(move |&&j| j != i).map(move |&j| (i, j)))
-                .map(|(i, j)| (self.symbol)(i, j))
+                .map(|(i, j)| self.symbol(i, j))
                 .collect(),
         }
     }
@@ -127,6 +160,16 @@ impl Source {
             .expect("every source is declared in FAMILIES")
     }
 
+    /// Its symbol of axis `a` (a bias or a scale factor: `D0x`).
+    pub fn at(self, a: Axis) -> Var {
+        self.family().symbol(a, a)
+    }
+
+    /// Its symbol at (row, column): `alpha_xz` for the non-orthogonality.
+    pub fn symbol(self, i: Axis, j: Axis) -> Var {
+        self.family().symbol(i, j)
+    }
+
     /// Its symbols, in matrix order.
     pub fn symbols(self) -> Vec<Var> {
         self.family().symbols()
@@ -134,7 +177,16 @@ impl Source {
 
     /// The dimension of its symbols.
     pub fn dimension(self) -> Dimension {
-        self.family().dimension
+        self.family().dimension()
+    }
+
+    /// The source a symbol belongs to, if it is an error parameter.
+    pub fn of(v: &Var) -> Option<Source> {
+        let kind = v.symbol()?.kind;
+        FAMILIES
+            .iter()
+            .find(|f| *f.symbols == *kind)
+            .map(|f| f.source)
     }
 
     /// The key of its table in a scenario file that sets it.
@@ -147,7 +199,7 @@ impl Source {
     pub fn block_error(self, force: &Vector3<Signal>) -> Vector3<Signal> {
         let family = self.family();
         let symbol = |i: usize, j: usize| {
-            Signal::constant(Expr::var((family.symbol)(Axis::ALL[i], Axis::ALL[j])))
+            Signal::constant(Expr::var(family.symbol(Axis::ALL[i], Axis::ALL[j])))
         };
         match family.layout {
             Layout::Added => Vector3::from_fn(|i, _| symbol(i, i)),
@@ -180,28 +232,29 @@ pub fn block_error(sources: &[Source], force: &Vector3<Signal>) -> Vector3<Signa
 mod tests {
     use super::*;
 
-    /// What a declaration must agree with: its symbols' own dimension and
-    /// grouping in the algebra, one symbol per axis or per pair, and a key
-    /// no other family of its table uses.
+    /// What a declaration must agree with: a name with one `#` per axis of
+    /// its layout, its symbols grouped under its own tag, and a key no
+    /// other family of its table uses.
     fn declaration_errors(family: &SourceFamily) -> Vec<String> {
         let mut bad = Vec::new();
-        let symbols = family.symbols();
-        let expected = match family.layout {
-            Layout::Added | Layout::Diagonal => 3,
-            Layout::OffDiagonal => 6,
+        let hashes = family.symbols.arity();
+        let arity = match family.layout {
+            Layout::Added | Layout::Diagonal => 1,
+            Layout::OffDiagonal => 2,
         };
-        if symbols.len() != expected {
-            bad.push(format!("{}: {} symbols", family.key, symbols.len()));
+        if hashes != arity {
+            bad.push(format!(
+                "{}: {} has {hashes} axes, its layout {arity}",
+                family.key, family.symbols.text
+            ));
+            return bad;
         }
-        for v in &symbols {
-            if v.dimension() != family.dimension {
-                bad.push(format!("{}: {v} is in {}", family.key, v.dimension()));
-            }
-            if v.source() != Some(family.source) {
+        for v in &family.symbols() {
+            if Source::of(v) != Some(family.source) {
                 bad.push(format!(
                     "{}: {v} is grouped as {:?}",
                     family.key,
-                    v.source()
+                    Source::of(v)
                 ));
             }
         }
@@ -227,13 +280,25 @@ mod tests {
     }
 
     #[test]
-    fn the_declaration_check_rejects_a_wrong_dimension() {
+    fn the_declaration_check_rejects_a_name_without_its_axes() {
         let wrong = SourceFamily {
-            dimension: Dimension::VELOCITY,
+            layout: Layout::OffDiagonal,
+            ..FAMILIES[2]
+        };
+        assert_eq!(
+            declaration_errors(&wrong),
+            ["bias: D0# has 1 axes, its layout 2"]
+        );
+    }
+
+    #[test]
+    fn the_declaration_check_rejects_a_symbol_of_another_family() {
+        let wrong = SourceFamily {
+            source: Source::ScaleFactor,
             ..FAMILIES[2]
         };
         let bad = declaration_errors(&wrong);
         assert_eq!(bad.len(), 3, "{bad:?}");
-        assert_eq!(bad[0], "bias: D0x is in m s^-2");
+        assert_eq!(bad[0], "bias: D0x is grouped as Some(Bias)");
     }
 }

@@ -16,6 +16,7 @@ use crate::algebra::expr::{Expr, Monomial};
 use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Angle, Var};
 use crate::algebra::trig::{Func, Trig};
+use crate::model::symbols::{angle_error, angle_error_argument};
 
 impl Expr {
     /// d/dT, with the chain rule on the `w*T` atoms.
@@ -57,8 +58,8 @@ impl Expr {
     /// every term of degree ≥ 2 in Δφ dropped.
     pub fn first_order_in_angle_error(&self) -> Expr {
         let expanded = self.map_terms(|m, c| {
-            let rest = Expr::term(c.clone(), m.clone().with_trig(Angle::AngleError, None));
-            match m.trig_of(Angle::AngleError) {
+            let rest = Expr::term(c.clone(), m.clone().with_trig(angle_error_argument(), None));
+            match m.trig_of(angle_error_argument()) {
                 None => rest,
                 Some(Trig {
                     func: Func::Cos, ..
@@ -68,15 +69,15 @@ impl Expr {
                     multiple,
                 }) => {
                     rest * Expr::constant(Rational::from_integer(BigInt::from(multiple)))
-                        * Expr::var(Var::AngleError)
+                        * Expr::var(angle_error())
                 }
             }
         });
-        expanded.filter(|m| m.power(&Var::AngleError) <= 1)
+        expanded.filter(|m| m.power(&angle_error()) <= 1)
     }
 
     /// Part of order `order` in Δφ (its power in each term).
     pub fn order_in_angle_error(&self, order: i32) -> Expr {
-        self.filter(|m| m.power(&Var::AngleError) == order)
+        self.filter(|m| m.power(&angle_error()) == order)
     }
 }

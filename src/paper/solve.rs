@@ -13,6 +13,7 @@ use std::collections::BTreeMap;
 use crate::algebra::expr::{Expr, Monomial};
 use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Axis, Var};
+use crate::model::symbols::acceleration;
 
 /// Why the unknowns of a printed formula could not be solved for.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -52,7 +53,7 @@ pub(crate) fn unknowns(e: &Expr) -> Vec<Var> {
 }
 
 fn accelerations(m: &Monomial) -> [i32; 3] {
-    Axis::ALL.map(|a| m.power(&Var::Acceleration(a)))
+    Axis::ALL.map(|a| m.power(&acceleration(a)))
 }
 
 /// `a / b` when the quotient is exact and `b` is a single term, or the

@@ -26,6 +26,7 @@ use crate::algebra::symbol::Var;
 use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::scenario::Scenario;
+use crate::model::symbols::acceleration;
 use crate::numeric::forms::evaluate::{ClosedForms, eval_direct};
 use crate::numeric::forms::maximum::maximum_abs;
 use crate::paper::claims::paper_claims;
@@ -127,7 +128,7 @@ fn ideal_entry(equation: &str, velocity: bool, axis: usize) -> (Expr, String) {
     let mut e = printed_formula(equation, &format!("{b}[{row}]"));
     for (j, a) in ['x', 'y', 'z'].into_iter().enumerate() {
         let m = printed_formula(equation, &format!("{m}[{row}{a}]"));
-        e += m * Expr::var(Var::Acceleration(crate::algebra::symbol::Axis::ALL[j]));
+        e += m * Expr::var(acceleration(crate::algebra::symbol::Axis::ALL[j]));
     }
     (e, format!("({equation}) row {row}"))
 }

@@ -34,10 +34,10 @@
 use nalgebra::{Matrix3, SMatrix};
 
 use crate::algebra::expr::Expr;
-use crate::algebra::symbol::NoiseParameter;
 use crate::algebra::symbol::{Axis, Var};
 use crate::model::frames::{Convention, instrument_to_platform};
 use crate::model::noise::gauss_markov::{gauss_markov_rotating, gauss_markov_static};
+use crate::model::noise::parameter::NoiseParameter;
 use crate::model::signal::Signal;
 
 /// A noise process of the accelerometers (the scenario's `[noise]`).
@@ -150,7 +150,7 @@ impl NoiseForms {
 }
 
 fn noise_var(p: NoiseParameter, a: Axis) -> Expr {
-    Expr::var(Var::Noise(p, a))
+    Expr::var(p.var(a))
 }
 
 /// C(t)ᵀ: block to instrument, so that column i is the direction axis i

@@ -26,11 +26,11 @@
 use nalgebra::SMatrix;
 
 use crate::algebra::expr::Expr;
-use crate::algebra::symbol::NoiseParameter;
 use crate::algebra::symbol::{Axis, Var};
+use crate::model::noise::parameter::NoiseParameter;
 
 fn noise_var(p: NoiseParameter, a: Axis) -> Expr {
-    Expr::var(Var::Noise(p, a))
+    Expr::var(p.var(a))
 }
 
 /// `template` with `A` written as the axis letter, parsed, times σ_a².
@@ -136,7 +136,7 @@ pub(crate) fn lorentz_reduced(e: &Expr) -> Expr {
             let term = Expr::term(c.clone(), m.clone());
             let lorentz: Vec<Axis> = Axis::ALL
                 .into_iter()
-                .filter(|a| m.power(&Var::Noise(NoiseParameter::Lorentz, *a)) > 0)
+                .filter(|a| m.power(&NoiseParameter::Lorentz.var(*a)) > 0)
                 .collect();
             let [a] = lorentz[..] else {
                 return term;
@@ -146,8 +146,8 @@ pub(crate) fn lorentz_reduced(e: &Expr) -> Expr {
                 return term;
             }
             changed = true;
-            let l = Var::Noise(NoiseParameter::Lorentz, a);
-            let tau = Var::Noise(NoiseParameter::CorrelationTime, a);
+            let l = NoiseParameter::Lorentz.var(a);
+            let tau = NoiseParameter::CorrelationTime.var(a);
             let j = m.power(&l);
             let n = m.power(&tau);
             let with = |rate: i32, tau_power: i32, l_power: i32| {

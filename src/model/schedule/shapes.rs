@@ -17,11 +17,13 @@ use nalgebra::{Matrix3, Vector3};
 use num_traits::{One, Zero};
 
 use crate::algebra::expr::Expr;
-use crate::algebra::symbol::{Angle, Axis, Source, Var};
+use crate::algebra::symbol::Axis;
 use crate::algebra::trig::Func;
 use crate::model::frames::{AngleTreatment, Model, resolved_acceleration_error};
 use crate::model::propagation::{ErrorState, ErrorStateSystem, integrate_signals};
 use crate::model::signal::Signal;
+use crate::model::sources::Source;
+use crate::model::symbols::{acceleration, angle_error_argument};
 
 /// R_axis(θ) from cos θ and sin θ, right-handed.
 pub(crate) fn rotation<T: Clone + Zero + One + std::ops::Neg<Output = T>>(
@@ -121,8 +123,8 @@ fn resolution(
 ) -> Matrix3<Signal> {
     let measured = if with_angle_error {
         let (cd, sd) = (
-            Expr::trig(Func::Cos, 1, Angle::AngleError),
-            Expr::trig(Func::Sin, 1, Angle::AngleError),
+            Expr::trig(Func::Cos, 1, angle_error_argument()),
+            Expr::trig(Func::Sin, 1, angle_error_argument()),
         );
         rotation(Axis::Y, cd, sd).map(Signal::constant) * c
     } else {
@@ -192,7 +194,7 @@ impl Reorientation {
         if !negate && self.is_identity() {
             return e.clone();
         }
-        let accel = |i: usize| Var::Acceleration(Axis::ALL[i]);
+        let accel = |i: usize| acceleration(Axis::ALL[i]);
         e.map_terms(|m, c| {
             let powers = [0, 1, 2].map(|j| m.power(&accel(j)));
             let mut renamed = m.clone();
@@ -241,7 +243,7 @@ impl Reorientation {
 /// `e` with A_j replaced by `A′_j = Σ_l c_jl·A_l`, all at once: the start
 /// orientation of a segment that is not a signed permutation.
 fn rename_general(c: &Matrix3<Expr>, e: &Expr) -> Expr {
-    let accel = |i: usize| Var::Acceleration(Axis::ALL[i]);
+    let accel = |i: usize| acceleration(Axis::ALL[i]);
     let primed: [Expr; 3] = std::array::from_fn(|j| {
         (0..3).fold(Expr::zero(), |sum, l| {
             sum + &c[(j, l)] * Expr::var(accel(l))

@@ -70,7 +70,7 @@ pub fn eval_direct<R: Real>(e: &Expr, value: &dyn Fn(&Var) -> Option<R>) -> Opti
             let k = R::from_f64(multiple_f64(atom.multiple));
             let x = match angle {
                 Angle::RateTime => R::phase(value(&Var::Rate)?, value(&Var::Time)?, k),
-                Angle::AngleError => value(&Var::AngleError)? * k,
+                Angle::Symbol(s) => value(&Var::Symbol(s))? * k,
                 Angle::PiOver(_) => {
                     t = t * pi_atom(angle, atom);
                     continue;
@@ -91,7 +91,9 @@ pub fn eval_direct<R: Real>(e: &Expr, value: &dyn Fn(&Var) -> Option<R>) -> Opti
 struct CompiledTerm<R> {
     coefficient: R,
     powers: Vec<(usize, i32)>,
-    trig: Vec<(Angle, Func, R)>,
+    /// Each atom: its angle, the number of its angle symbol's variable
+    /// (unused for ωT), its function and its multiple.
+    trig: Vec<(Angle, usize, Func, R)>,
 }
 
 /// An expression with its coefficients in `R` and its variables numbered,
@@ -105,7 +107,7 @@ pub struct Compiled<R> {
 impl<R: Real> Compiled<R> {
     /// Compiles `e`: converts its coefficients to `R` and numbers its variables.
     pub fn new(e: &Expr) -> Compiled<R> {
-        let mut vars: Vec<Var> = vec![Var::Rate, Var::Time, Var::AngleError];
+        let mut vars: Vec<Var> = vec![Var::Rate, Var::Time];
         let mut index = |v: &Var| match vars.iter().position(|x| x == v) {
             Some(i) => i,
             None => {
@@ -125,7 +127,13 @@ impl<R: Real> Compiled<R> {
                 trig: m
                     .trig()
                     .filter(|(a, _)| !matches!(a, Angle::PiOver(_)))
-                    .map(|(a, t)| (a, t.func, R::from_f64(multiple_f64(t.multiple))))
+                    .map(|(a, t)| {
+                        let symbol = match a {
+                            Angle::Symbol(s) => index(&Var::Symbol(s)),
+                            _ => 0,
+                        };
+                        (a, symbol, t.func, R::from_f64(multiple_f64(t.multiple)))
+                    })
                     .collect(),
             })
             .collect();
@@ -152,13 +160,13 @@ impl<R: Real> Compiled<R> {
                 }
                 t = t * x.powi(p);
             }
-            for &(angle, func, k) in &term.trig {
+            for &(angle, symbol, func, k) in &term.trig {
                 let x = match angle {
                     Angle::RateTime => {
                         rate_time?;
                         R::phase(values[0]?, values[1]?, k)
                     }
-                    Angle::AngleError => values[2]? * k,
+                    Angle::Symbol(_) => values[symbol]? * k,
                     Angle::PiOver(_) => unreachable!("folded into the coefficient"),
                 };
                 t = t * match func {

@@ -31,12 +31,13 @@
 //! part alone) reaches its maximum again every period, and says so.
 //!
 //! ```
-//! use rotmod::{Model, AngleTreatment, Platform, PlatformForms, Var, run_maxima};
+//! use rotmod::{Model, AngleTreatment, Axis, Platform, PlatformForms, Source, Var};
+//! use rotmod::{acceleration, run_maxima};
 //! let forms = PlatformForms::new(&Platform::Continuous(0.63), Model::Paper,
 //!     AngleTreatment::Exact, 0.0).unwrap();
 //! let value = |v: &Var| Some(match v {
-//!     Var::Bias(rotmod::Axis::X) => 0.023,
-//!     Var::Acceleration(rotmod::Axis::Y) => 9.81,
+//!     v if *v == Source::Bias.at(Axis::X) => 0.023,
+//!     v if *v == acceleration(Axis::Y) => 9.81,
 //!     _ => 0.0,
 //! });
 //! // A year, 5e6 periods: no grid over the run.

@@ -29,6 +29,7 @@ use crate::algebra::symbol::Var;
 use crate::algebra::trig::Func;
 use crate::model::schedule::shapes::SegmentShape;
 use crate::model::signal::Signal;
+use crate::model::symbols::{MEASURED_ACCELERATION, acceleration, is_kind};
 use crate::numeric::forms::evaluate::{Compiled, SERIES_ORDER};
 use crate::numeric::real::small_rational::{Exact, Small};
 
@@ -219,8 +220,7 @@ impl ShapeForms {
             let mut sum: Option<f64> = None;
             for l in 0..3 {
                 if c[(j, l)] != 0.0 {
-                    let x = c[(j, l)]
-                        * value(&Var::Acceleration(crate::algebra::symbol::Axis::ALL[l]))?;
+                    let x = c[(j, l)] * value(&acceleration(crate::algebra::symbol::Axis::ALL[l]))?;
                     sum = Some(sum.map_or(x, |s| s + x));
                 }
             }
@@ -228,7 +228,7 @@ impl ShapeForms {
         }
         let local = |v: &Var| match v {
             Var::Rate => Some(w),
-            Var::Acceleration(a) => Some(primed[a.index()]),
+            Var::Symbol(s) if is_kind(v, &MEASURED_ACCELERATION) => Some(primed[s.axis().index()]),
             other => value(other),
         };
         // The shape's own components at A′.

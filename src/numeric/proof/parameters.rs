@@ -4,14 +4,16 @@
 //! [`DoubleDouble`](crate::numeric::real::dd::DoubleDouble)).
 //!
 //! ```
-//! use rotmod::{Parameters, Var, Axis};
+//! use rotmod::{Axis, Parameters, Source, Var};
 //! let mut p = Parameters::<f64>::zero(0.63);
 //! p.bias[2] = 0.01;
-//! assert_eq!(p.value(&Var::Bias(Axis::Z)), Some(0.01));
+//! assert_eq!(p.value(&Source::Bias.at(Axis::Z)), Some(0.01));
 //! assert_eq!(p.value(&Var::Time), None); // T is the caller's
 //! ```
 
 use crate::algebra::symbol::Var;
+use crate::model::sources::Source;
+use crate::model::symbols::{ANGLE_ERROR, MEASURED_ACCELERATION, is_kind};
 use crate::numeric::real::scalar::Number;
 
 /// The model's numbers: errors (4), angle error, rate, acceleration.
@@ -48,14 +50,21 @@ impl<R: Number> Parameters<R> {
     /// The value of a model variable, for the closed forms (T excluded).
     pub fn value(&self, v: &Var) -> Option<R> {
         Some(match v {
-            Var::Bias(a) => self.bias[a.index()],
-            Var::Scale(a) => self.scale[a.index()],
-            Var::NonOrthogonality(i, j) => self.nonorthogonality[i.index()][j.index()],
-            Var::AngleError => self.angle_error,
-            Var::Acceleration(a) => self.acceleration[a.index()],
+            Var::Symbol(s) => {
+                let (i, j) = s.pair();
+                match Source::of(v) {
+                    Some(Source::Bias) => self.bias[i.index()],
+                    Some(Source::ScaleFactor) => self.scale[i.index()],
+                    Some(Source::NonOrthogonality) => self.nonorthogonality[i.index()][j.index()],
+                    None if is_kind(v, &ANGLE_ERROR) => self.angle_error,
+                    None if is_kind(v, &MEASURED_ACCELERATION) => self.acceleration[i.index()],
+                    // The noise parameters are the noise forms'.
+                    None => return None,
+                }
+            }
             Var::Rate => self.rate,
             Var::Pi => R::tau() * R::from_f64(0.5),
-            Var::Time | Var::Noise(..) | Var::Unknown(_) => return None,
+            Var::Time | Var::Unknown(_) => return None,
         })
     }
 }

@@ -31,7 +31,7 @@ pub fn source_error<R: Number>(
     force: &Vector3<R>,
 ) -> Vector3<R> {
     let value = |i: usize, j: usize| {
-        p.value(&(family.symbol)(Axis::ALL[i], Axis::ALL[j]))
+        p.value(&family.symbol(Axis::ALL[i], Axis::ALL[j]))
             .expect("Parameters::value gives every error symbol")
     };
     match family.layout {
@@ -61,8 +61,9 @@ mod tests {
     use nalgebra::Vector3;
 
     use super::*;
-    use crate::algebra::symbol::{Source, Var};
+    use crate::algebra::symbol::Var;
     use crate::model::signal::Signal;
+    use crate::model::sources::Source;
     use crate::numeric::forms::evaluate::eval_direct;
 
     #[test]
@@ -76,11 +77,13 @@ mod tests {
             let text = format!("{f}");
             Signal::constant(text.parse().expect("a decimal"))
         });
-        let values = |v: &Var| match v {
-            Var::Bias(a) => Some(p.bias[a.index()]),
-            Var::Scale(a) => Some(p.scale[a.index()]),
-            Var::NonOrthogonality(i, j) => Some(p.nonorthogonality[i.index()][j.index()]),
-            _ => None,
+        let values = |v: &Var| {
+            let (i, j) = v.symbol()?.pair();
+            match Source::of(v)? {
+                Source::Bias => Some(p.bias[i.index()]),
+                Source::ScaleFactor => Some(p.scale[i.index()]),
+                Source::NonOrthogonality => Some(p.nonorthogonality[i.index()][j.index()]),
+            }
         };
         for source in Source::ALL {
             let numeric = source_error(source.family(), &p, &force);

@@ -8,8 +8,9 @@ use serde_json::json;
 
 use crate::algebra::expr::Expr;
 use crate::algebra::latex::Latex;
-use crate::algebra::symbol::{Axis, Source};
+use crate::algebra::symbol::Axis;
 use crate::model::derivation::{Derivation, ErrorMatrices};
+use crate::model::sources::Source;
 
 /// How the entries of the result are split for the reader.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -72,7 +73,7 @@ fn parts(m: &ErrorMatrices, grouping: Grouping, velocity: bool, paper: bool) -> 
             .collect();
             // The complete model's misresolution of A_P by Δφ has no error
             // parameter: without this part the groups would not add up.
-            let free = |e: &Expr| e.filter(|t| t.powers().all(|(v, _)| v.source().is_none()));
+            let free = |e: &Expr| e.filter(|t| t.powers().all(|(v, _)| Source::of(v).is_none()));
             let matrix = m.multiplicative.map(|e| free(&e));
             let bias = m.bias.map(|e| free(&e));
             if matrix.iter().chain(bias.iter()).any(|e| *e != Expr::zero()) {

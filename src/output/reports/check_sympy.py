@@ -65,17 +65,29 @@ w = sp.Symbol("w", positive=True)  # platform rate omega
 T = sp.Symbol("T", positive=True)  # operating time (t in signals)
 t = sp.Symbol("t", positive=True)  # integration variable
 n = sp.Symbol("n", integer=True, positive=True)  # whole periods
-dphi = sp.Symbol("dphi", real=True)  # angle-sensor error
-D0 = [sp.Symbol("D0" + a, real=True) for a in AXES]  # biases
-D1 = [sp.Symbol("D1" + a, real=True) for a in AXES]  # scale factors
+# The names rotmod declares (its model's vocabulary, DATA["symbols"]): the
+# ones an exported expression may use. The model below is this script's
+# own; a name it takes that rotmod does not declare is an error here.
+DECLARED = {name: sp.Symbol(name, real=True) for name in DATA["symbols"]}
+
+
+def declared(name):
+    if name not in DECLARED:
+        raise KeyError(f"the script's model uses `{name}`, which rotmod does not declare")
+    return DECLARED[name]
+
+
+dphi = declared("dphi")  # angle-sensor error
+D0 = [declared("D0" + a) for a in AXES]  # biases
+D1 = [declared("D1" + a) for a in AXES]  # scale factors
 ALPHA = {
-    (i, j): sp.Symbol(f"alpha_{AXES[i]}{AXES[j]}", real=True)
+    (i, j): declared(f"alpha_{AXES[i]}{AXES[j]}")
     for i in range(3)
     for j in range(3)
     if i != j
 }
-ACC = [sp.Symbol("a_" + a, real=True) for a in AXES]  # A_P
-NAMES = {str(s): s for s in [w, T, dphi, *D0, *D1, *ALPHA.values(), *ACC]}
+ACC = [declared("a_" + a) for a in AXES]  # A_P
+NAMES = {"w": w, "T": T, **DECLARED}
 UNKNOWN = "U_"  # `?name` of rotmod is the symbol U_name here
 X, Y = sp.symbols("X Y")  # e^(i*w*T), e^(i*dphi)
 

@@ -5,6 +5,7 @@
 use crate::algebra::expr::Expr;
 use crate::algebra::rational::rational;
 use crate::algebra::symbol::{Axis, Var};
+use crate::model::symbols::{acceleration, angle_error};
 use crate::output::format::inline_math::{self, Breaks};
 use crate::output::reports::table2_noise::noise_markdown;
 use crate::output::reports::tables::table2_table;
@@ -16,17 +17,14 @@ use crate::paper::verdict::{Alternative, Solved, Verdict};
 
 /// A one-line explanation of a difference, for the errata.
 fn explanation(printed: &Expr, derived: &Expr, difference: &Expr) -> String {
-    let dphi = |e: &Expr| e.terms().all(|(m, _)| m.power(&Var::AngleError) > 0);
+    let dphi = |e: &Expr| e.terms().all(|(m, _)| m.power(&angle_error()) > 0);
     let secular = |e: &Expr| {
         e.terms()
             .all(|(m, _)| m.power(&Var::Time) + m.power(&Var::Rate) == 0 && m.power(&Var::Rate) < 0)
     };
     let accelerations = |e: &Expr| {
-        e.terms().any(|(m, _)| {
-            Axis::ALL
-                .iter()
-                .any(|a| m.power(&Var::Acceleration(*a)) != 0)
-        })
+        e.terms()
+            .any(|(m, _)| Axis::ALL.iter().any(|a| m.power(&acceleration(*a)) != 0))
     };
     if derived.is_empty() {
         "The derivation gives 0: over whole periods this term cancels, since the errors start from zero.".into()

@@ -7,7 +7,7 @@ use nalgebra::Vector3;
 use crate::algebra::expr::Expr;
 use crate::algebra::latex::Latex;
 use crate::algebra::rational::rational;
-use crate::algebra::symbol::{Source, Var};
+use crate::algebra::symbol::Var;
 use crate::model::derivation::{derive, static_errors};
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::scenario::Scenario;
@@ -15,6 +15,8 @@ use crate::model::schedule::Platform;
 use crate::model::schedule::derivation::derive_schedule;
 use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::model::schedule::schemes::Scheme;
+use crate::model::sources::Source;
+use crate::model::symbols::angle_error;
 use crate::numeric::evaluation::MAX_SCAN_PERIODS;
 use crate::numeric::forms::maximum::maximum_abs;
 use crate::numeric::forms::schedule::{ErrorVectors, PlatformForms};
@@ -255,7 +257,7 @@ fn figures_from_forms(
     times: &[f64],
 ) -> (SchemeFigures, Vec<ErrorVectors>) {
     let value = |v: &Var| match v {
-        Var::AngleError => Some(dphi),
+        v if *v == angle_error() => Some(dphi),
         other => scenario.value(other),
     };
     let bound = forms.with_values(&value).expect("every value is given");

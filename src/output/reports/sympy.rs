@@ -31,11 +31,13 @@ use std::collections::BTreeMap;
 use serde_json::{Value, json};
 
 use crate::algebra::expr::Expr;
+use crate::algebra::symbol::{Axis, Index};
 use crate::model::derivation::{ErrorMatrices, derive};
 use crate::model::frames::{AngleTreatment, Convention, Model, Periods, Variant};
 use crate::model::schedule::Platform;
 use crate::model::schedule::derivation::derive_schedule;
 use crate::model::schedule::schemes::{example_schemes, shipped_schemes};
+use crate::model::symbols::vocabulary;
 use crate::output::reports::verdicts;
 use crate::paper::claims::{Finding, verify_paper};
 use crate::paper::verdict::Verdict;
@@ -125,7 +127,36 @@ pub fn data() -> Value {
         "derivations": derivations,
         "claims": claims(&findings, records),
         "schedules": schedules(),
+        "symbols": declared_symbols(),
     })
+}
+
+/// The ASCII name of every symbol the model declares
+/// ([`vocabulary`](crate::model::symbols::vocabulary)), every index
+/// spelled out: the names the script may parse. The script builds its
+/// own model from them; a name it uses that is not here is an error.
+pub fn declared_symbols() -> Vec<String> {
+    let pairs = Axis::ALL
+        .into_iter()
+        .flat_map(|i| Axis::ALL.into_iter().map(move |j| (i, j)));
+    let mut names = Vec::new();
+    for kind in vocabulary() {
+        let indices: Vec<Index> = match kind.arity() {
+            0 => vec![Index::None],
+            1 => Axis::ALL.into_iter().map(Index::One).collect(),
+            _ => pairs
+                .clone()
+                .filter(|(i, j)| i != j)
+                .map(|(i, j)| Index::Pair(i, j))
+                .collect(),
+        };
+        for index in indices {
+            if let Some(symbol) = kind.at(index) {
+                names.push(symbol.to_string());
+            }
+        }
+    }
+    names
 }
 
 /// The script's checks of one scheme: T_c, then the 9 + 3 entries of ΔV(T_c)

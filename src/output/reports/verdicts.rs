@@ -8,6 +8,8 @@ use serde_json::json;
 
 use crate::algebra::expr::Expr;
 use crate::algebra::symbol::{Axis, Var};
+use crate::model::sources::Source;
+use crate::model::symbols::{acceleration, angle_error};
 use crate::paper::claims::Finding;
 use crate::paper::counts::Counts;
 use crate::paper::verdict::{Alternative, Solved, Verdict};
@@ -105,11 +107,14 @@ fn wrap<'a>(units: impl IntoIterator<Item = &'a str>, width: usize) -> String {
 pub fn legend() -> String {
     let (x, z) = (Axis::X, Axis::Z);
     let symbols = [
-        (Var::Bias(x), "Δ0x (bias)"),
-        (Var::Scale(x), "Δ1x (scale-factor error)"),
-        (Var::NonOrthogonality(x, z), "α_xz (non-orthogonality)"),
-        (Var::Acceleration(x), "a_xP (measured acceleration)"),
-        (Var::AngleError, "Δφ (angle-sensor error)"),
+        (Source::Bias.at(x), "Δ0x (bias)"),
+        (Source::ScaleFactor.at(x), "Δ1x (scale-factor error)"),
+        (
+            Source::NonOrthogonality.symbol(x, z),
+            "α_xz (non-orthogonality)",
+        ),
+        (acceleration(x), "a_xP (measured acceleration)"),
+        (angle_error(), "Δφ (angle-sensor error)"),
         (Var::Rate, "ω (platform rate)"),
         (Var::Time, "the operating time"),
     ];

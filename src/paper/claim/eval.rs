@@ -4,15 +4,17 @@
 use nalgebra::Vector3;
 
 use crate::algebra::expr::Expr;
-use crate::algebra::symbol::NoiseParameter;
 use crate::algebra::symbol::{Angle, Axis, Dimension, Var};
 use crate::model::derivation::{Derivation, ErrorMatrices, derive, static_errors};
 use crate::model::frames::{self, AngleTreatment, Convention, Periods, Variant};
 use crate::model::noise::derivation::{NoiseDerivationError, derive_noise};
+use crate::model::noise::parameter::NoiseParameter;
 use crate::model::schedule::Platform;
 use crate::model::schedule::derivation::derive_schedule;
 use crate::model::schedule::schemes::{EXAMPLE_SCHEMES, SHIPPED_SCHEMES, shipped_scheme};
 use crate::model::signal::Signal;
+use crate::model::sources::Source as ErrorSource;
+use crate::model::symbols::angle_error;
 use crate::paper::claim::error::ClaimError;
 use crate::paper::claim::{ClaimLine, Part, Quantity, Source, Target, Transform, VectorKind};
 
@@ -82,8 +84,9 @@ fn integrand(f: &Expr) -> Result<Signal, DeriveError> {
 /// Sets every α_ij = 0 and Δφ = 0, atoms of Δφ included.
 pub fn ideal_case(e: &Expr) -> Expr {
     e.first_order_in_angle_error().filter(|m| {
-        m.powers()
-            .all(|(v, _)| !matches!(v, Var::NonOrthogonality(..) | Var::AngleError))
+        m.powers().all(|(v, _)| {
+            ErrorSource::of(v) != Some(ErrorSource::NonOrthogonality) && *v != angle_error()
+        })
     })
 }
 
@@ -91,10 +94,10 @@ pub fn ideal_case(e: &Expr) -> Expr {
 fn isotropic(e: &Expr) -> Expr {
     let mut out = e.clone();
     for p in NoiseParameter::ALL {
-        let x = Expr::var(Var::Noise(p, Axis::X));
+        let x = Expr::var(p.var(Axis::X));
         for a in [Axis::Y, Axis::Z] {
             out = out
-                .substitute(&Var::Noise(p, a), &x)
+                .substitute(&p.var(a), &x)
                 .expect("a monomial substitutes for any power");
         }
     }

@@ -67,25 +67,27 @@ fn declared_names(text: &str) -> Vec<String> {
     for line in code(text).lines() {
         let words = identifiers(line);
         if in_enum {
+            let variant = words
+                .first()
+                .filter(|w| w.chars().next().is_some_and(char::is_uppercase));
             if line.starts_with('}') {
                 in_enum = false;
-            } else if line.starts_with("    ") && !line.starts_with("     ") {
-                if let Some(first) = words.first() {
-                    if first.chars().next().is_some_and(char::is_uppercase) {
-                        names.push(first.to_string());
-                    }
-                }
+            } else if let Some(first) = variant
+                && line.starts_with("    ")
+                && !line.starts_with("     ")
+            {
+                names.push(first.to_string());
             }
             continue;
         }
         if !line.starts_with("pub ") {
             continue;
         }
-        if let ["pub", kind, name, ..] = words.as_slice() {
-            if ["enum", "struct", "const", "static", "fn", "trait", "type"].contains(kind) {
-                names.push(name.to_string());
-                in_enum = *kind == "enum";
-            }
+        if let ["pub", kind, name, ..] = words.as_slice()
+            && ["enum", "struct", "const", "static", "fn", "trait", "type"].contains(kind)
+        {
+            names.push(name.to_string());
+            in_enum = *kind == "enum";
         }
     }
     names

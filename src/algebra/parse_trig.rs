@@ -12,13 +12,17 @@ use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Angle, Symbol, SymbolKind, Var};
 use crate::algebra::trig::Func;
 
+/// An argument of cos or sin as the integer multiple of `w*T` and those
+/// of the angle symbols it adds up.
+pub(crate) type Multiples = (i64, Vec<(i64, Symbol)>);
+
 /// The integer multiples of `w*T` and of each angle symbol (of a kind in
 /// `angles`) that `arg` adds up: `None` for another argument, an error
 /// for a multiple past [`MAX_MULTIPLE`].
 pub(crate) fn angle_sum(
     arg: &Expr,
     angles: &[&'static SymbolKind],
-) -> Option<Result<(i64, Vec<(i64, Symbol)>), LimitError>> {
+) -> Option<Result<Multiples, LimitError>> {
     let rate_time = Expr::var(Var::Rate) * Expr::var(Var::Time);
     let mut a = BigInt::default();
     let mut others: Vec<(BigInt, Symbol)> = Vec::new();

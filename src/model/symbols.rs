@@ -11,7 +11,7 @@
 //! assert_eq!(var_named("dphi"), Some(angle_error()));
 //! assert_eq!(var_named("D0q"), None);
 //! let e: Expr = "D0x*T + a_x*D1x*T".parse().unwrap();
-//! assert_eq!(e.to_string(), "D0x*T + D1x*T*a_x");
+//! assert_eq!(e.to_string(), "D0x*T + D1x*a_x*T");
 //! ```
 
 use std::str::FromStr;

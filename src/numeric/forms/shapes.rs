@@ -234,6 +234,11 @@ impl ShapeForms {
         // The shape's own components at A′.
         let mut own_closed: Vec<Vec<(i32, Option<usize>, f64)>> = Vec::with_capacity(6);
         let mut own_series: Vec<Option<Vec<f64>>> = Vec::with_capacity(6);
+        // The same series in x = wτ: b_k τ^k = (b_k / w^k) x^k, with
+        // b_k / w^k = p·s·w^(−dimension) free of w^n. Used when the τ
+        // coefficients overflow (w^n past 1.8e308: a 1e20° turn in 1e4 s
+        // has w = 1.7e13 and w^24 = inf, and inf·0 at τ = 0 was NaN).
+        let mut own_scaled: Vec<Option<Vec<f64>>> = Vec::with_capacity(6);
         for form in &self.components {
             own_closed.push(
                 form.closed
@@ -241,23 +246,39 @@ impl ShapeForms {
                     .map(|(k, h, a)| Some((*k, *h, a.eval(&local)?)))
                     .collect::<Option<_>>()?,
             );
-            own_series.push(match &form.series {
-                None => None,
+            let (tau_series, x_series) = match &form.series {
+                None => (None, None),
                 Some(groups) => {
                     let mut b: Vec<f64> = Vec::new();
+                    let mut scaled: Vec<f64> = Vec::new();
                     for g in groups {
                         let p = g.monomial.eval(&local)?;
                         for &(n, s) in &g.coefficients {
                             let power = usize::try_from(g.dimension + n).ok()?;
                             if b.len() <= power {
                                 b.resize(power + 1, 0.0);
+                                scaled.resize(power + 1, 0.0);
                             }
                             b[power] += p * s * w.powi(n);
+                            scaled[power] += p * s * w.powi(-g.dimension);
                         }
                     }
-                    Some(b)
+                    (Some(b), Some(scaled))
                 }
-            });
+            };
+            own_series.push(tau_series);
+            own_scaled.push(x_series);
+        }
+        // The τ form where its coefficients are numbers (every shipped
+        // scenario: its results unchanged), the x form where they overflow.
+        let in_rate_time = w != 0.0
+            && own_series
+                .iter()
+                .flatten()
+                .flatten()
+                .any(|b| !b.is_finite());
+        if in_rate_time {
+            own_series = own_scaled;
         }
         let mut closed: [Vec<(i32, Option<usize>, f64)>; 6] = Default::default();
         let mut series: [Option<Vec<f64>>; 6] = Default::default();
@@ -297,6 +318,7 @@ impl ShapeForms {
             rate: w,
             closed,
             series,
+            in_rate_time,
         })
     }
 }
@@ -313,6 +335,8 @@ pub struct BoundShape {
     rate: f64,
     closed: [Vec<(i32, Option<usize>, f64)>; 6],
     series: [Option<Vec<f64>>; 6],
+    /// The series are polynomials in x = wτ rather than in τ (see `bind`).
+    in_rate_time: bool,
 }
 
 impl BoundShape {
@@ -336,7 +360,10 @@ impl BoundShape {
         let mut trig = [0.0; MAX_HARMONICS];
         let mut trig_done = false;
         std::array::from_fn(|c| match (&self.series[c], small) {
-            (Some(b), true) => b.iter().rev().fold(0.0, |acc, &b| acc * tau + b),
+            (Some(b), true) => {
+                let variable = if self.in_rate_time { x } else { tau };
+                b.iter().rev().fold(0.0, |acc, &b| acc * variable + b)
+            }
             _ => {
                 if !trig_done {
                     for (v, &(f, m)) in trig.iter_mut().zip(&self.harmonics) {

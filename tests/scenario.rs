@@ -27,7 +27,7 @@ fn the_shipped_scenario_parses() {
 #[test]
 fn bad_input_messages() {
     insta::assert_snapshot!(error(("rate = 0.63", "rat = 0.63")), @"paper.toml:3:1: unknown field `rat`, expected one of `rate`, `angle_error`, `stage` in [platform]: `rat = 0.63`");
-    insta::assert_snapshot!(error(("duration = 5400.0", "")), @"paper.toml:11:1: missing field `duration` in [run]");
+    insta::assert_snapshot!(error(("duration = 5400.0", "")), @"paper.toml:11:1: missing key `run.duration`");
     insta::assert_snapshot!(error(("rate = 0.63", "rate = nan")), @"paper.toml: key `platform.rate` = NaN: must be a finite number");
     insta::assert_snapshot!(error(("0.013]", "inf]")), @"paper.toml: key `accelerometers.bias[z]` = inf: must be a finite number");
     insta::assert_snapshot!(error(("duration = 5400.0", "duration = -90.0")), @"paper.toml: key `run.duration` = -90: must be > 0 s");
@@ -172,7 +172,7 @@ fn bad_schedules_name_the_key() {
     insta::assert_snapshot!(refused, @"platform.stage: 129 stages, more than the 128 the exact derivation takes (it keeps every segment's forms, about 2 MB a stage); simulate takes it");
     let missing = schedule_error(&STAGE.replace("dwell_before = 30.0\n", ""));
     assert!(
-        missing.contains("missing field `dwell_before`"),
+        missing.contains("missing key `platform.stage[0].dwell_before`"),
         "{missing}"
     );
     // An angle error with a turn about x.
@@ -277,7 +277,7 @@ fn bad_noise_values_name_the_key_and_axis() {
         "velocity_random_walk = 0\nbias_instability = 0\ncorrelation_time = 0\nseed = 1\n",
     )
     .unwrap_err();
-    assert!(err.contains("missing field `bias_random_walk`"), "{err}");
+    assert!(err.contains("missing key `noise.bias_random_walk`"), "{err}");
 }
 
 #[test]

@@ -135,6 +135,14 @@ pub struct Scenario {
     pub noise: Option<Noise>,
 }
 
+/// The key of serde's "missing field `key`" message.
+fn missing_field(message: &str) -> Option<&str> {
+    message
+        .strip_prefix("missing field `")?
+        .strip_suffix('`')
+        .filter(|key| !key.contains('`'))
+}
+
 fn line_column(text: &str, offset: usize) -> (usize, usize) {
     let before = &text[..offset.min(text.len())];
     let line = before.matches('\n').count() + 1;
@@ -186,13 +194,25 @@ impl Scenario {
             let source = source.split('#').next().unwrap_or("").trim();
             // An error inside a table names the table; on a header line
             // (a missing key points there) the table is all there is to show.
-            let table = table_at(text, line);
-            let source = if source.starts_with('[') { "" } else { source };
+            let mut table = table_at(text, line);
+            let header = source.starts_with('[');
+            let source = if header { "" } else { source };
+            let mut message = e.message().trim().to_string();
+            // A key missing from a table is reported at the table's header:
+            // name it by its full dotted path, `platform.stage[3].dwell_after`,
+            // as the value messages do. (A key missing from an inline table
+            // points at its own line, whose table the header does not name.)
+            if let (true, Some(t)) = (header, &table)
+                && let Some(key) = missing_field(&message)
+            {
+                message = format!("missing key `{t}.{key}`");
+                table = None;
+            }
             ScenarioError::Syntax {
                 file: file.to_string(),
                 line,
                 column,
-                message: e.message().trim().to_string(),
+                message,
                 table,
                 text: source.to_string(),
             }

@@ -49,6 +49,7 @@ fn rounded_floats_rounds_decimal_fields_only() {
 mod check;
 mod cli;
 mod derivation;
+mod derive_cli;
 mod double_double;
 mod eval_rules;
 mod expr;

@@ -49,9 +49,9 @@ pub enum Command {
     /// Print the derived error matrices; with --scenario of a rotation
     /// schedule, the errors after one cycle and the growth law over N cycles.
     Derive {
-        /// A scenario whose `[platform]` has `[[platform.stage]]` tables: its
-        /// schedule is derived exactly (--periods does not apply, and is
-        /// refused with it).
+        /// A scenario: a schedule (`[[platform.stage]]` tables) is derived
+        /// exactly, a continuous rotation (`rate`) for any T with its values
+        /// named (--periods does not apply, and is refused with it).
         #[arg(long, conflicts_with = "periods")]
         scenario: Option<PathBuf>,
         /// Whole number of periods (the paper's (18)-(26)) or any T.

@@ -33,13 +33,10 @@ pub fn derive(
     }
     if let Some(path) = scenario {
         let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
-        let Some(schedule) = &s.schedule else {
-            return Err(Failure::Input(anyhow::anyhow!(
-                "{}: --scenario takes a schedule (`[[platform.stage]]`); this scenario turns continuously (`platform.rate`), whose matrices `rotmod derive` without --scenario gives",
-                path.display()
-            )));
+        return match &s.schedule {
+            Some(schedule) => derive_schedule(path, &s, schedule, variant, group, format),
+            None => Ok(derive_continuous(path, &s, variant, group, format)),
         };
-        return derive_schedule(path, &s, schedule, variant, group, format);
     }
     let d = rotmod::derive(variant);
     let title = format!(
@@ -98,4 +95,59 @@ fn derive_schedule(
                 + "\n"
         }
     })
+}
+
+/// The errors of a scenario's continuous rotation (or static platform)
+/// at its T: the forms for any T (its T is not a whole number of periods
+/// in general), symbolic in ω, T, Δφ and the error parameters, the
+/// scenario's values of ω, Δφ and T named in the title.
+fn derive_continuous(
+    path: &Path,
+    scenario: &Scenario,
+    variant: Variant,
+    group: Grouping,
+    format: DeriveFormat,
+) -> String {
+    let variant = Variant {
+        periods: rotmod::Periods::Any,
+        ..variant
+    };
+    let (d, platform) = if scenario.rate == 0.0 {
+        // ω = 0: the forms in ω divide by it; the static INS's (5)-(8) are
+        // its limit.
+        (rotmod::static_errors(), "static platform (rate 0)".to_string())
+    } else {
+        (
+            rotmod::derive(variant),
+            format!(
+                "rate w = {} rad/s, {:.6} periods in T",
+                scenario.rate,
+                scenario.periods()
+            ),
+        )
+    };
+    let title = format!(
+        "{} ({}): {platform}, dphi = {} rad, T = {} s; model {}, dphi {}, any T; w, T, dphi and the error parameters symbolic",
+        scenario.name,
+        path.display(),
+        scenario.angle_error,
+        scenario.duration,
+        variant.model.name(),
+        variant.angle.name(),
+    );
+    match format {
+        DeriveFormat::Text => rotmod::derivation_text(&d, &title, group),
+        DeriveFormat::Latex => rotmod::derivation_latex(&d, &title, group),
+        DeriveFormat::Json => {
+            let mut info = variant_json(variant);
+            info["scenario"] = json!(scenario.name);
+            info["scenario_file"] = json!(path.display().to_string());
+            info["rate"] = json!(scenario.rate);
+            info["angle_error"] = json!(scenario.angle_error);
+            info["duration"] = json!(scenario.duration);
+            serde_json::to_string_pretty(&rotmod::derivation_json(&d, info))
+                .expect("JSON of strings serialises")
+                + "\n"
+        }
+    }
 }

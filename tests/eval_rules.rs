@@ -201,16 +201,19 @@ fn schemes_gives_the_scenarios_own_platform_as_a_row() {
 
 #[test]
 fn a_stage_key_is_named_with_its_index() {
-    // Before: "missing field `dwell_after` in [platform]".
+    // Before: "missing field `dwell_after` in [platform]", then
+    // "missing field `dwell_after` in platform.stage[3]": the key's own
+    // dotted path is what the value messages print.
     let text = std::fs::read_to_string("scenarios/schemes/four-stage-180.toml").unwrap();
     let fourth = text.match_indices("dwell_after").nth(3).unwrap().0;
     let end = fourth + text[fourth..].find('\n').unwrap();
     let missing = format!("{}{}", &text[..fourth], &text[end + 1..]);
     let err = Scenario::parse(&missing, "a.toml").unwrap_err().to_string();
     assert!(
-        err.contains("missing field `dwell_after` in platform.stage[3]"),
+        err.starts_with("a.toml:") && err.contains(": missing key `platform.stage[3].dwell_after`"),
         "{err}"
     );
+    assert!(!err.contains(" in platform.stage[3]"), "named twice: {err}");
     let typed = format!("{}dwell_after = 'x'{}", &text[..fourth], &text[end..]);
     let err = Scenario::parse(&typed, "a.toml").unwrap_err().to_string();
     assert!(
@@ -278,4 +281,56 @@ fn a_rate_read_as_the_nearest_double_is_said_where_it_shows() {
     let (code, _, err) = rotmod(&["eval", "--scenario", "scenarios/paper-stim300.toml"]);
     assert_eq!(code, 0);
     assert!(!err.contains("nearest double"), "{err}");
+}
+
+/// A scenario of the paper's experiment whose platform is `platform`.
+fn paper_with(platform: &str, duration: f64) -> String {
+    format!(
+        "name = \"fast\"\n[platform]\nangle_error = 0.0\n{platform}\n\
+         [accelerometers]\nbias = [0.023, 0.0, 0.013]\nscale = [0.0, 0.0, 0.0]\n\
+         nonorthogonality = {{ xy = 0.0, xz = 0.0, yx = 0.0, yz = 0.0, zx = 0.0, zy = 0.0 }}\n\
+         [motion]\nacceleration = [0.0, 9.81, 0.0]\n[run]\nduration = {duration:?}\n"
+    )
+}
+
+fn eval_json(text: &str, name: &str) -> (i32, serde_json::Value, String) {
+    let path = std::env::temp_dir().join(format!("rotmod-{name}-{}.toml", std::process::id()));
+    std::fs::write(&path, text).unwrap();
+    let (code, out, err) = rotmod(&["eval", "--scenario", path.to_str().unwrap(), "--format", "json"]);
+    let _ = std::fs::remove_file(&path);
+    (code, serde_json::from_str(&out).unwrap_or(serde_json::Value::Null), err)
+}
+
+/// A stage of 1e20° in 10 000 s (ω = 1.7e14 rad/s) was refused as NaN, as
+/// was the same rate: the series the search and the segments use where
+/// |ωτ| < 1 had coefficients b_k = p·ω^n that overflow (ω^24 = inf, and
+/// inf·0 at τ = 0 is NaN), though each term b_k·τ^k is tiny there.
+#[test]
+fn a_huge_rate_evaluates_as_a_stage_and_as_a_rate() {
+    let (d0x, d0z) = (0.023_f64, 0.013_f64);
+    let stage = "[[platform.stage]]\naxis = \"y\"\nangle = 1e20\nduration = 10000.0\n\
+                 dwell_before = 0.0\ndwell_after = 0.0";
+    let (code, json, err) = eval_json(&paper_with(stage, 10000.0), "huge-stage");
+    assert_eq!(code, 0, "{err}");
+    // The paper's (24) at Δφ = 0 with θ = ωT, reduced exactly: 1e20° is
+    // 280° modulo 360° (an integer), ω = 1e20° / 1e4 s.
+    let theta = ((10u128.pow(20) % 360) as f64).to_radians();
+    let w = 1e20_f64.to_radians() / 1e4;
+    let want = [
+        (d0z * (theta.cos() - 1.0) + d0x * theta.sin()) / w,
+        (d0x * (1.0 - theta.cos()) + d0z * theta.sin()) / w,
+    ];
+    let dv = &json["dV"];
+    for (got, want) in [dv[0].as_f64().unwrap(), dv[2].as_f64().unwrap()].into_iter().zip(want) {
+        // f64 rounding of ω and of the trigonometry at 280°: 1e-12 relative.
+        assert!((got - want).abs() <= 1e-12 * want.abs(), "{got} vs {want}");
+    }
+    // The same rate: its values and maxima are numbers. |ΔV_x| = |D0z·cos θ
+    // + D0x·sin θ − D0z|/ω peaks at (√(D0x² + D0z²) + D0z)/ω.
+    let (code, json, err) = eval_json(&paper_with(&format!("rate = {w:?}"), 5400.0), "huge-rate");
+    assert_eq!(code, 0, "{err}");
+    let peak = json["max_abs"]["dV"][0]["value"].as_f64().unwrap();
+    let want = (d0x.hypot(d0z) + d0z) / w;
+    // Golden section to 3e-13 of the bracket: the value is f64-exact to 1e-9.
+    assert!((peak - want).abs() <= 1e-9 * want, "{peak} vs {want}");
 }

@@ -5,7 +5,7 @@
 use crate::algebra::expr::Expr;
 use crate::algebra::rational::rational;
 use crate::algebra::symbol::{Axis, Var};
-use crate::output::format::inline_math::{self, Breaks};
+use crate::output::format::inline_math::{self, Breaks, ConventionWording};
 use crate::output::reports::table2_noise::noise_markdown;
 use crate::output::reports::tables::table2_table;
 use crate::paper::claims::Finding;
@@ -69,21 +69,13 @@ fn values_math<'a>(values: impl Iterator<Item = (&'a str, &'a Expr)>) -> String 
 
 /// The sentence under which convention the form would hold, values in math.
 fn alternative_sentence(alt: &Option<Alternative>) -> String {
-    match alt {
-        None => "No tested convention reproduces it.".to_string(),
-        Some(a) => {
-            let with = if a.values.is_empty() {
-                String::new()
-            } else {
-                let values = a.values.iter().map(|(k, v)| (k.as_str(), v));
-                format!(" (with {})", values_math(values))
-            };
-            format!(
-                "It would hold under {}{with}.",
-                a.convention.changes().join(" and ")
-            )
-        }
-    }
+    let wording = ConventionWording {
+        none: "No tested convention reproduces it.",
+        holds_under: "It would hold under ",
+        end: ".",
+        latex_prose: false,
+    };
+    inline_math::convention_sentence(alt, &wording, Breaks::None)
 }
 
 /// True for the findings the errata detail: all but the plain agreements.

@@ -14,7 +14,7 @@ use crate::output::figures::data::Fig3;
 use crate::output::figures::pgfplots::{self, fig3_tex};
 use crate::output::figures::scheme_growth::{SchemeGrowth, growth_preamble, growth_tex};
 use crate::output::format::escape::escape;
-use crate::output::format::inline_math::{self, Breaks};
+use crate::output::format::inline_math::{self, Breaks, ConventionWording};
 use crate::output::reports::entry_tex::entry_tex;
 use crate::output::reports::verdicts;
 use crate::paper::claim::eval::ideal_case;
@@ -126,19 +126,13 @@ fn values_math<'a>(values: impl Iterator<Item = (&'a str, &'a Expr)>) -> String 
 
 /// Under which convention the claim holds, the values in math.
 fn alternative_tex(alt: &Option<Alternative>) -> String {
-    match alt {
-        None => "no tested convention reproduces it".into(),
-        Some(a) => {
-            let with = if a.values.is_empty() {
-                String::new()
-            } else {
-                let values = a.values.iter().map(|(k, v)| (k.as_str(), v));
-                format!(" (with {})", values_math(values))
-            };
-            let changes = escape(&a.convention.changes().join(" and "));
-            format!("it holds under {changes}{with}")
-        }
-    }
+    let wording = ConventionWording {
+        none: "no tested convention reproduces it",
+        holds_under: "it holds under ",
+        end: "",
+        latex_prose: true,
+    };
+    inline_math::convention_sentence(alt, &wording, Breaks::Allowed)
 }
 
 /// What was solved for, in words and math.

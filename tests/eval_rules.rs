@@ -296,9 +296,19 @@ fn paper_with(platform: &str, duration: f64) -> String {
 fn eval_json(text: &str, name: &str) -> (i32, serde_json::Value, String) {
     let path = std::env::temp_dir().join(format!("rotmod-{name}-{}.toml", std::process::id()));
     std::fs::write(&path, text).unwrap();
-    let (code, out, err) = rotmod(&["eval", "--scenario", path.to_str().unwrap(), "--format", "json"]);
+    let (code, out, err) = rotmod(&[
+        "eval",
+        "--scenario",
+        path.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
     let _ = std::fs::remove_file(&path);
-    (code, serde_json::from_str(&out).unwrap_or(serde_json::Value::Null), err)
+    (
+        code,
+        serde_json::from_str(&out).unwrap_or(serde_json::Value::Null),
+        err,
+    )
 }
 
 /// A stage of 1e20° in 10 000 s (ω = 1.7e14 rad/s) was refused as NaN, as
@@ -321,7 +331,10 @@ fn a_huge_rate_evaluates_as_a_stage_and_as_a_rate() {
         (d0x * (1.0 - theta.cos()) + d0z * theta.sin()) / w,
     ];
     let dv = &json["dV"];
-    for (got, want) in [dv[0].as_f64().unwrap(), dv[2].as_f64().unwrap()].into_iter().zip(want) {
+    for (got, want) in [dv[0].as_f64().unwrap(), dv[2].as_f64().unwrap()]
+        .into_iter()
+        .zip(want)
+    {
         // f64 rounding of ω and of the trigonometry at 280°: 1e-12 relative.
         assert!((got - want).abs() <= 1e-12 * want.abs(), "{got} vs {want}");
     }

@@ -277,7 +277,10 @@ fn bad_noise_values_name_the_key_and_axis() {
         "velocity_random_walk = 0\nbias_instability = 0\ncorrelation_time = 0\nseed = 1\n",
     )
     .unwrap_err();
-    assert!(err.contains("missing key `noise.bias_random_walk`"), "{err}");
+    assert!(
+        err.contains("missing key `noise.bias_random_walk`"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -115,7 +115,10 @@ fn derive_continuous(
     let (d, platform) = if scenario.rate == 0.0 {
         // ω = 0: the forms in ω divide by it; the static INS's (5)-(8) are
         // its limit.
-        (rotmod::static_errors(), "static platform (rate 0)".to_string())
+        (
+            rotmod::static_errors(),
+            "static platform (rate 0)".to_string(),
+        )
     } else {
         (
             rotmod::derive(variant),

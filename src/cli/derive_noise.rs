@@ -6,7 +6,7 @@ use std::path::Path;
 
 use serde_json::json;
 
-use rotmod::{Latex, NOISE_LABELS, NoiseForms, NoisePlatform, NoiseProcess, Scenario, escape};
+use rotmod::{NOISE_LABELS, NoiseForms, NoisePlatform, NoiseProcess, Scenario, escape};
 
 use super::Failure;
 use super::args::DeriveFormat;
@@ -111,8 +111,9 @@ fn label_latex(i: usize) -> String {
 fn latex(platforms: &[NoisePlatform], source: &str) -> String {
     let mut out = format!(
         "% Noise covariance of (dV, dS) at T, exact{}\n% {FRAME}\n% {SYMBOLS}\n\
-         % symmetric: the upper triangle is listed; entries not listed are 0\n",
-        source
+         % symmetric: the upper triangle is listed; entries not listed are 0\n{}",
+        source,
+        rotmod::ALIGN_PREAMBLE
     );
     for &platform in platforms {
         out.push_str(&format!("\n\\paragraph{{{}}}\n", platform_latex(platform)));
@@ -130,12 +131,12 @@ fn latex(platforms: &[NoisePlatform], source: &str) -> String {
                     out.push_str("\\begin{align*}\n");
                     let lines: Vec<String> = entries(&c)
                         .map(|(i, j, e)| {
-                            format!(
-                                "\\operatorname{{Cov}}({}, {}) &= {}",
+                            let name = format!(
+                                "\\operatorname{{Cov}}({}, {})",
                                 label_latex(i),
-                                label_latex(j),
-                                e.collected().latex()
-                            )
+                                label_latex(j)
+                            );
+                            rotmod::latex_entry_rows(&name, &e)
                         })
                         .collect();
                     out.push_str(&lines.join(" \\\\\n"));
@@ -144,7 +145,7 @@ fn latex(platforms: &[NoisePlatform], source: &str) -> String {
             }
         }
     }
-    out
+    out + "}\n"
 }
 
 fn json(platforms: &[NoisePlatform], source: &str) -> String {

@@ -212,14 +212,16 @@ pub fn latex_vector(v: &Vector3<Expr>) -> String {
     )
 }
 
-/// LaTeX (amsmath) for the derived matrices, one `align*`-free equation per part.
+/// LaTeX (amsmath) for the derived matrices, one `align*` per part.
 pub fn latex(d: &Derivation, title: &str, grouping: Grouping) -> String {
     quantities_latex(&Quantities::of_derivation(d), title, grouping)
 }
 
-/// LaTeX for any ΔV, ΔS split as M·A_P + b.
+/// LaTeX for any ΔV, ΔS split as M·A_P + b: per part an `align*` of its
+/// nonzero entries, each broken between its terms into rows that fit an
+/// article's text width (see [`latex_entry_rows`]). Needs amsmath.
 pub fn quantities_latex(q: &Quantities, title: &str, grouping: Grouping) -> String {
-    let mut out = format!("% {title}\n");
+    let mut out = format!("% {title}\n{ALIGN_PREAMBLE}");
     for (name, _, m, velocity) in q.each() {
         let time = if q.paper { "T" } else { "T_c" };
         let symbol = if velocity {
@@ -229,22 +231,140 @@ pub fn quantities_latex(q: &Quantities, title: &str, grouping: Grouping) -> Stri
         };
         out.push_str(&format!("% {name}\n"));
         for part in parts(m, grouping, velocity, q.paper) {
-            out.push_str(&format!(
-                "% {}\n\\begin{{multline*}}\n{symbol}\\colon\\ ",
-                part.title
-            ));
-            let mut pieces = Vec::new();
+            let mut rows = Vec::new();
             if let Some(matrix) = &part.matrix {
-                pieces.push(format!("{}A_P", latex_matrix(matrix)));
+                for (i, a) in Axis::ALL.iter().enumerate() {
+                    for (j, b) in Axis::ALL.iter().enumerate() {
+                        let e = &matrix[(i, j)];
+                        if !e.is_empty() {
+                            let name = format!("M_{{{}{}}}", a.letter(), b.letter());
+                            rows.push(latex_entry_rows(&name, e));
+                        }
+                    }
+                }
             }
             if let Some(bias) = &part.bias {
-                pieces.push(latex_vector(bias));
+                for (i, a) in Axis::ALL.iter().enumerate() {
+                    if !bias[i].is_empty() {
+                        rows.push(latex_entry_rows(&format!("b_{{{}}}", a.letter()), &bias[i]));
+                    }
+                }
             }
-            out.push_str(&pieces.join("\n+ "));
-            out.push_str("\n\\end{multline*}\n");
+            let form = match (&part.matrix, &part.bias) {
+                (Some(_), Some(_)) => "M A_P + b",
+                (Some(_), None) => "M A_P",
+                _ => "b",
+            };
+            let entries = if rows.is_empty() {
+                "every entry 0"
+            } else {
+                "nonzero entries"
+            };
+            rows.insert(
+                0,
+                format!("{symbol} &= {form}\\colon\\ \\text{{{entries}}}"),
+            );
+            out.push_str(&format!(
+                "% {}\n\\begin{{align*}}\n{}\n\\end{{align*}}\n",
+                part.title,
+                rows.join(" \\\\\n")
+            ));
         }
     }
+    out + "}\n"
+}
+
+/// What opens a LaTeX fragment of broken entries: the package it needs,
+/// and page breaks allowed between the rows of an `align*` (an entry of
+/// the noise covariance is longer than a page), in a group closed at
+/// the fragment's end so that the including document keeps its own rule.
+pub const ALIGN_PREAMBLE: &str = "% needs \\usepackage{amsmath}\n{\\allowdisplaybreaks % page breaks between rows, in this group\n";
+
+/// The widest row of a broken entry, in estimated characters of typeset
+/// math (see [`typeset_width`]): at about 5.5 pt a character, the 345 pt
+/// of an article's text width less the entry's name and indent.
+const ROW_WIDTH: usize = 48;
+
+/// `name &= …` as `align*` rows: the sum broken between its terms, also
+/// inside parentheses (typeset `\bigl( … \bigr)`, which a row may end
+/// inside, unlike `\left( … \right)`), into rows of at most [`ROW_WIDTH`]
+/// estimated characters. A single term wider than that stays whole.
+pub fn latex_entry_rows(name: &str, e: &Expr) -> String {
+    let text = e.collected().latex_breakable();
+    let mut rows: Vec<String> = Vec::new();
+    let mut row = String::new();
+    for term in top_level_terms(&text) {
+        if !row.is_empty() && typeset_width(&row) + typeset_width(term) > ROW_WIDTH {
+            rows.push(std::mem::take(&mut row));
+        }
+        if !row.is_empty() {
+            row.push(' ');
+        }
+        row.push_str(term);
+    }
+    rows.push(row);
+    let mut out = format!("{name} &= {}", rows[0]);
+    for r in &rows[1..] {
+        out.push_str(&format!(" \\\\\n&\\quad {r}"));
+    }
     out
+}
+
+/// `text` cut before each ` + ` and ` - ` outside braces (so not inside a
+/// fraction, a subscript or an argument), each piece its sign first.
+fn top_level_terms(text: &str) -> Vec<&str> {
+    let mut terms = Vec::new();
+    let mut depth = 0usize;
+    let mut start = 0;
+    let bytes = text.as_bytes();
+    for (i, &b) in bytes.iter().enumerate() {
+        match b {
+            b'{' => depth += 1,
+            b'}' => depth = depth.saturating_sub(1),
+            b' ' if depth == 0
+                && i > start
+                && matches!(bytes.get(i + 1), Some(b'+' | b'-'))
+                && bytes.get(i + 2) == Some(&b' ') =>
+            {
+                terms.push(&text[start..i]);
+                start = i + 1;
+            }
+            _ => {}
+        }
+    }
+    terms.push(&text[start..]);
+    terms
+}
+
+/// A conservative estimate of the typeset width of math `latex`, in
+/// characters: a command that prints a glyph counts 1 (`\cos` 3), one that
+/// only shapes (`\frac`, `\bigl`) 0, a binary operator 2 for its spacing;
+/// both parts of a fraction count, as do sub- and superscripts at full size.
+fn typeset_width(latex: &str) -> usize {
+    let mut width = 0;
+    let mut chars = latex.chars().peekable();
+    while let Some(c) = chars.next() {
+        width += match c {
+            '\\' => {
+                let mut command = String::new();
+                while let Some(&n) = chars.peek().filter(|n| n.is_ascii_alphabetic()) {
+                    command.push(n);
+                    chars.next();
+                }
+                match command.as_str() {
+                    "" => usize::from(chars.next().is_some()),
+                    "frac" | "left" | "right" | "bigl" | "bigr" | "operatorname" | "mathrm" => 0,
+                    "cos" | "sin" => 3,
+                    "quad" | "qquad" => 2,
+                    _ => 1,
+                }
+            }
+            '{' | '}' | '^' | '_' | ' ' => 0,
+            '+' | '-' | '=' => 2,
+            _ => 1,
+        };
+    }
+    width
 }
 
 /// JSON: for `dV` and `dS`, the multiplicative matrix and bias as strings.

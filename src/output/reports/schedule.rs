@@ -87,7 +87,7 @@ pub fn schedule_latex(d: &ScheduleDerivation, title: &str, grouping: Grouping) -
     }
     let tc = Expr::constant(d.cycle.clone()).latex();
     out += &format!(
-        "% growth law over N cycles (super-cycle of {n} cycles, T_c = {tc} s)\n\\[\n\\Delta V(N T_s) = N\\,\\Delta V(T_s),\\qquad \\Delta S(N T_s) = N\\,\\Delta S(T_s) + T_s\\frac{{N(N-1)}}{{2}}\\Delta V(T_s),\\qquad T_s = {n}\\,T_c\n\\]\n",
+        "% growth law over N cycles (super-cycle of {n} cycles, T_c = {tc} s)\n\\begin{{gather*}}\n\\Delta V(N T_s) = N\\,\\Delta V(T_s), \\\\\n\\Delta S(N T_s) = N\\,\\Delta S(T_s) + T_s\\frac{{N(N-1)}}{{2}}\\Delta V(T_s), \\\\\nT_s = {n}\\,T_c\n\\end{{gather*}}\n",
         n = d.cycles_to_identity
     );
     out

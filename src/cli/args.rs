@@ -47,7 +47,8 @@ pub enum Command {
         max_quadrature_work: f64,
     },
     /// Print the derived error matrices; with --scenario of a rotation
-    /// schedule, the errors after one cycle and the growth law over N cycles.
+    /// schedule, the errors after one cycle and the growth law over N cycles
+    /// (of a continuous rotation, its forms for any T).
     Derive {
         /// A scenario: a schedule (`[[platform.stage]]` tables) is derived
         /// exactly, a continuous rotation (`rate`) for any T with its values

@@ -81,3 +81,59 @@ pub(crate) fn convention_sentence(
     };
     format!("{}{changes}{with}{}", wording.holds_under, wording.end)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::frames::Convention;
+
+    #[test]
+    fn the_convention_sentence_in_each_wording() {
+        let markdown = ConventionWording {
+            none: "None.",
+            holds_under: "It would hold under ",
+            end: ".",
+            latex_prose: false,
+        };
+        let report = ConventionWording {
+            latex_prose: true,
+            ..markdown
+        };
+        assert_eq!(convention_sentence(&None, &markdown, Breaks::None), "None.");
+        let reversed = Alternative {
+            convention: Convention {
+                reversed_rotation: true,
+                ..Convention::default()
+            },
+            values: [("k".to_string(), "1/2*T".parse::<Expr>().unwrap())].into(),
+        };
+        let alt = Some(reversed);
+        // The prose's `~` and `^`: escaped for LaTeX only.
+        let negated = Some(Alternative {
+            convention: Convention {
+                negated_angle_error: true,
+                ..Convention::default()
+            },
+            values: Default::default(),
+        });
+        assert_eq!(
+            convention_sentence(&negated, &markdown, Breaks::None),
+            "It would hold under the opposite sign of dphi (C~ = C^T + D in (15))."
+        );
+        assert_ne!(
+            convention_sentence(&negated, &report, Breaks::None),
+            convention_sentence(&negated, &markdown, Breaks::None)
+        );
+        // The values in math, breakable only when asked.
+        let unbroken = convention_sentence(&alt, &markdown, Breaks::None);
+        let broken = convention_sentence(&alt, &markdown, Breaks::Allowed);
+        assert!(
+            unbroken.starts_with(
+                "It would hold under the opposite sense of rotation (phi = -w*t) (with $"
+            ),
+            "{unbroken}"
+        );
+        assert!(unbroken.ends_with("$)."), "{unbroken}");
+        assert!(broken.contains(" (with $"), "{broken}");
+    }
+}

@@ -136,7 +136,7 @@ fn latex(platforms: &[NoisePlatform], source: &str) -> String {
                                 label_latex(i),
                                 label_latex(j)
                             );
-                            rotmod::latex_entry_rows(&name, &e)
+                            rotmod::latex_entry_rows(&name, e)
                         })
                         .collect();
                     out.push_str(&lines.join(" \\\\\n"));

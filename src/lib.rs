@@ -169,9 +169,9 @@ pub use output::figures::scheme_growth::{
 pub use output::figures::svg::{efficiency_svg, fig3_svg};
 pub use output::format::escape::escape;
 pub use output::format::render::{
-    ALIGN_PREAMBLE, Grouping, Quantities, json as derivation_json, latex as derivation_latex,
-    latex_entry_rows, latex_matrix, latex_vector, matrices_json, quantities_latex, quantities_text,
-    text as derivation_text,
+    ALIGN_END, ALIGN_PREAMBLE, Grouping, Quantities, json as derivation_json,
+    latex as derivation_latex, latex_entry_rows, latex_matrix, latex_vector, matrices_json,
+    quantities_latex, quantities_text, text as derivation_text,
 };
 pub use output::format::table::{Align, Cell, Table};
 pub use output::reports::errata::markdown as errata_markdown;

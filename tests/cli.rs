@@ -63,7 +63,8 @@ fn derive_json_and_latex() {
     assert_eq!(v["variant"]["dphi"], "first-order");
     let (code, out, _) = rotmod(&["derive", "--format", "latex", "--periods", "any"]);
     assert_eq!(code, 0);
-    assert!(out.contains("\\begin{bmatrix}"));
+    // Each part an align* of entries broken into rows (tests/derive_cli.rs).
+    assert!(out.contains("\\begin{align*}") && out.contains("\n&\\quad "));
 }
 
 /// A scenario file in a scratch folder: the paper's, with `edit` applied.
@@ -562,9 +563,14 @@ fn schedules_are_never_silently_ignored() {
         out.contains("measured orientation of the schedule"),
         "{out}"
     );
-    let (code, _, err) = rotmod(&["derive", "--scenario", "scenarios/tactical-grade.toml"]);
-    assert_eq!(code, 2, "{err}");
-    assert!(err.contains("--scenario takes a schedule"), "{err}");
+    // A continuous rotation's own matrices (tests/derive_cli.rs), not a
+    // schedule ignored.
+    let (code, out, err) = rotmod(&["derive", "--scenario", "scenarios/tactical-grade.toml"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("rate w = ") && !out.contains("schedule"),
+        "{out}"
+    );
     // A bad stage is said once.
     let dir = scratch("stage");
     let bad = std::fs::read_to_string(scheme)

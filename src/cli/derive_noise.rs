@@ -145,7 +145,7 @@ fn latex(platforms: &[NoisePlatform], source: &str) -> String {
             }
         }
     }
-    out + "}\n"
+    out + rotmod::ALIGN_END
 }
 
 fn json(platforms: &[NoisePlatform], source: &str) -> String {

@@ -271,7 +271,7 @@ pub fn quantities_latex(q: &Quantities, title: &str, grouping: Grouping) -> Stri
             ));
         }
     }
-    out + "}\n"
+    out + ALIGN_END
 }
 
 /// What opens a LaTeX fragment of broken entries: the package it needs,
@@ -279,6 +279,9 @@ pub fn quantities_latex(q: &Quantities, title: &str, grouping: Grouping) -> Stri
 /// the noise covariance is longer than a page), in a group closed at
 /// the fragment's end so that the including document keeps its own rule.
 pub const ALIGN_PREAMBLE: &str = "% needs \\usepackage{amsmath}\n{\\allowdisplaybreaks % page breaks between rows, in this group\n";
+
+/// What closes a fragment opened by [`ALIGN_PREAMBLE`]: its group.
+pub const ALIGN_END: &str = "}\n";
 
 /// The widest row of a broken entry, in estimated characters of typeset
 /// math (see [`typeset_width`]): at about 5.5 pt a character, the 345 pt

@@ -36,6 +36,19 @@ struct ScheduleVariantJson<'a> {
     units: CycleUnits,
 }
 
+/// The `variant` key of `derive --scenario` on a continuous rotation.
+#[derive(Serialize)]
+struct ContinuousVariantJson<'a> {
+    angle_error: f64,
+    dphi: &'static str,
+    duration: f64,
+    model: &'static str,
+    periods: &'static str,
+    rate: f64,
+    scenario: &'a str,
+    scenario_file: String,
+}
+
 /// The units of `derive --scenario`'s JSON.
 #[derive(Serialize)]
 struct CycleUnits {
@@ -66,13 +79,10 @@ pub fn derive(
     }
     if let Some(path) = scenario {
         let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
-        let Some(schedule) = s.schedule() else {
-            return Err(Failure::Input(anyhow::anyhow!(
-                "{}: --scenario takes a schedule (`[[platform.stage]]`); this scenario turns continuously (`platform.rate`), whose matrices `rotmod derive` without --scenario gives",
-                path.display()
-            )));
+        return match s.schedule() {
+            Some(schedule) => derive_schedule(path, &s, schedule, variant, group, format),
+            None => Ok(derive_continuous(path, &s, variant, group, format)),
         };
-        return derive_schedule(path, &s, schedule, variant, group, format);
     }
     let d = rotmod::derive(variant);
     let title = format!(
@@ -135,4 +145,68 @@ fn derive_schedule(
                 + "\n"
         }
     })
+}
+
+/// The errors of a scenario's continuous rotation (or static platform)
+/// at its T: the forms for any T (its T is not a whole number of periods
+/// in general), symbolic in ω, T, Δφ and the error parameters, the
+/// scenario's values of ω, Δφ and T named in the title.
+fn derive_continuous(
+    path: &Path,
+    scenario: &Scenario,
+    variant: Variant,
+    group: Grouping,
+    format: DeriveFormat,
+) -> String {
+    let variant = Variant {
+        periods: rotmod::Periods::Any,
+        ..variant
+    };
+    // The caller sends only a scenario without a schedule here.
+    let rate = scenario.rate().unwrap_or(0.0);
+    let (d, platform) = if rate == 0.0 {
+        // ω = 0: the forms in ω divide by it; the static INS's (5)-(8) are
+        // its limit.
+        (
+            rotmod::static_errors(),
+            "static platform (rate 0)".to_string(),
+        )
+    } else {
+        (
+            rotmod::derive(variant),
+            format!(
+                "rate w = {} rad/s, {:.6} periods in T",
+                rate,
+                scenario.periods().unwrap_or(0.0)
+            ),
+        )
+    };
+    let title = format!(
+        "{} ({}): {platform}, dphi = {} rad, T = {} s; model {}, dphi {}, any T; w, T, dphi and the error parameters symbolic",
+        scenario.name,
+        path.display(),
+        scenario.angle_error,
+        scenario.duration,
+        variant.model.name(),
+        variant.angle.name(),
+    );
+    match format {
+        DeriveFormat::Text => rotmod::derivation_text(&d, &title, group),
+        DeriveFormat::Latex => rotmod::derivation_latex(&d, &title, group),
+        DeriveFormat::Json => {
+            let info = ContinuousVariantJson {
+                angle_error: scenario.angle_error,
+                dphi: variant.angle.name(),
+                duration: scenario.duration,
+                model: variant.model.name(),
+                periods: variant.periods.name(),
+                rate,
+                scenario: &scenario.name,
+                scenario_file: path.display().to_string(),
+            };
+            serde_json::to_string_pretty(&rotmod::derivation_json(&d, info))
+                .expect("JSON of strings serialises")
+                + "\n"
+        }
+    }
 }

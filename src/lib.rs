@@ -89,6 +89,7 @@ pub use numeric::noise::covariance::{
     NoiseCovariance, noise_covariance, noise_covariance_reference, resolved_with_measured_angle,
 };
 pub use numeric::noise::error::{NOISE_ACCURACY, NOISE_ACCURACY_LIMIT, NoiseError};
+pub use numeric::proof::collocation::{Collocation, LinearStep};
 pub use numeric::proof::crosscheck::{
     ANGLE_ERROR, Case, Comparison, RATE, TOLERANCE, cases, compare, tolerance, worst,
 };
@@ -97,6 +98,12 @@ pub use numeric::proof::gyro_quadrature::{
 };
 pub use numeric::proof::gyro_rate::{GyroErrors, GyroMount, RateSegment, vee};
 pub use numeric::proof::integrand::{IntegrandParts, error_matrices};
+pub use numeric::proof::navigation_model::{
+    NavigationError, NavigationSettings, NavigationState, Vertical, cross_matrix,
+};
+pub use numeric::proof::navigation_ode::{
+    NavigationErrors, NavigationRunError, OdeSteps, STAGES, integrate_navigation,
+};
 pub use numeric::proof::orientation::{
     Turntable, cos_sin_degrees, rotation_about, rotation_x, rotation_y, rotation_z,
 };
@@ -122,6 +129,9 @@ pub use numeric::simulate::ensemble::{
 };
 pub use numeric::simulate::maxima::{
     MaximumSummary, NoiseMaxima, Peaks, Quantiles, Reach, noise_maxima,
+};
+pub use numeric::simulate::navigation_strapdown::{
+    SIMULATION_STAGES, SimulatedNavigation, simulate_navigation,
 };
 pub use numeric::simulate::parallel::{PROGRESS_TICK, Progress};
 pub use numeric::simulate::sampling::{Rows, Sampling, SimulateError};

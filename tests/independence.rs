@@ -8,8 +8,12 @@ use std::path::{Path, PathBuf};
 
 /// The files of the numeric proof, by name: found wherever they sit under
 /// `src/numeric/` (so moving them into a sub-folder keeps the rule).
-const PROOF_FILES: [&str; 8] = [
+const PROOF_FILES: [&str; 12] = [
     "orientation.rs",
+    "collocation.rs",
+    "navigation_model.rs",
+    "navigation_ode.rs",
+    "navigation_strapdown.rs",
     "schedule_orientation.rs",
     "quadrature.rs",
     "schedule_quadrature.rs",

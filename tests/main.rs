@@ -62,6 +62,8 @@ mod hostile;
 mod independence;
 mod json_schema;
 mod layers;
+mod navigation_proof;
+mod navigation_strapdown;
 mod noise;
 mod noise_cli;
 mod noise_derivation;

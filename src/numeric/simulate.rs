@@ -32,6 +32,7 @@
 pub(crate) mod cursor;
 pub(crate) mod ensemble;
 pub(crate) mod maxima;
+pub(crate) mod navigation_strapdown;
 pub(crate) mod noise;
 pub(crate) mod parallel;
 pub(crate) mod sampling;

@@ -3,10 +3,13 @@
 //! rotation schedules, and the cross-check against the closed forms. No
 //! `Expr` or `Signal`.
 
+pub(crate) mod collocation;
 pub(crate) mod crosscheck;
 pub(crate) mod gyro_quadrature;
 pub(crate) mod gyro_rate;
 pub(crate) mod integrand;
+pub(crate) mod navigation_model;
+pub(crate) mod navigation_ode;
 pub(crate) mod orientation;
 pub(crate) mod parameters;
 pub(crate) mod quadrature;

@@ -522,3 +522,54 @@ fn measure_the_coriolis_case_search() {
         }
     }
 }
+
+/// A stage of any angle (not only quarter turns) about any axis.
+fn any_stage() -> impl proptest::strategy::Strategy<Value = rotmod::Stage> {
+    use proptest::prelude::*;
+    (
+        prop_oneof![
+            Just(rotmod::Axis::X),
+            Just(rotmod::Axis::Y),
+            Just(rotmod::Axis::Z)
+        ],
+        -540.0f64..540.0,
+        1u32..40,
+        0u32..20,
+        0u32..20,
+    )
+        .prop_map(|(axis, angle, duration, before, after)| rotmod::Stage {
+            axis,
+            angle,
+            duration: f64::from(duration) * 0.5,
+            dwell_before: f64::from(before) * 0.5,
+            dwell_after: f64::from(after) * 0.5,
+        })
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 8, ..Default::default() })]
+
+    #[test]
+    fn random_schedules_converge_to_1e_20_at_the_default_steps(
+        stages in proptest::collection::vec(any_stage(), 1..5),
+        cycles in 0u32..4,
+        fraction in 0.0f64..1.0,
+        latitude in -80.0f64..80.0,
+    ) {
+        // Every error, the loop, the Earth rate and the open vertical; the
+        // default steps against half of them, as for the shipped schemes.
+        let schedule = rotmod::Schedule::new(stages).unwrap();
+        let t = (schedule.cycle() * (f64::from(cycles) + fraction)).max(10.0);
+        let plan = RatePlan::<D>::schedule(&schedule).unwrap();
+        let (p, g) = every_error();
+        let nav = NavigationSettings {
+            latitude: Some(latitude),
+            vertical: Vertical::Open,
+            ..NavigationSettings::default()
+        };
+        let default = run(&p, &g, &nav, &plan, t, OdeSteps::default());
+        let finer = OdeSteps { degrees: 15.0, seconds: 30.0 };
+        let reached = difference(&default, &run(&p, &g, &nav, &plan, t, finer));
+        proptest::prop_assert!(reached < 1e-20, "{reached:e} at T = {t}");
+    }
+}

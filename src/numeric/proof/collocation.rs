@@ -15,11 +15,13 @@
 //!
 //! ```
 //! use rotmod::{Collocation, LinearStep};
-//! // dx/dt = −x from x = 1: one step of h = 0.5 with 4 stages (order 8).
+//! // dx/dt = −x from x = 1: one step of h = 0.25 with 4 stages (order 8),
+//! // the (4, 4) Padé approximant of e^{−h}, off by
+//! // (4!)²/(8!·9!)·h⁹ = 1.5e-13.
 //! let tableau = Collocation::<f64>::new(4);
 //! let f = nalgebra::SMatrix::<f64, 1, 1>::new(-1.0);
-//! let step = LinearStep::new(&tableau, &f, 0.5);
-//! assert!((step.transition[(0, 0)] - (-0.5f64).exp()).abs() < 1e-11);
+//! let step = LinearStep::new(&tableau, &f, 0.25);
+//! assert!((step.transition[(0, 0)] - (-0.25f64).exp()).abs() < 2e-13);
 //! ```
 
 use nalgebra::SMatrix;

@@ -22,7 +22,10 @@
 //! let plan = RatePlan::continuous(0.0, 1000.0);
 //! let e = integrate_navigation(&p, &GyroErrors::zero(), &nav, &plan, 1000.0, OdeSteps::default()).unwrap();
 //! let w = nav.schuler_frequency();
-//! assert!((e.position[0] - 1e-3 * (1.0 - (w * 1000.0).cos()) / (w * w)).abs() < 1e-9);
+//! let want = 1e-3 * (1.0 - (w * 1000.0).cos()) / (w * w);
+//! // In f64 the stage solve's rounding leaves about 5e-12 relative (measured);
+//! // double-double reaches 1e-20 (tests/navigation_proof.rs).
+//! assert!(((e.position[0] - want) / want).abs() < 1e-10);
 //! ```
 
 use nalgebra::Vector3;

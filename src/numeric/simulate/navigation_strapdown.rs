@@ -31,6 +31,21 @@
 //!   local-level axes (north, up, east) at the computed point, north
 //!   toward the pole of the axis (cos L, sin L, 0) (L = 0 without a
 //!   latitude).
+//!
+//! ```
+//! use rotmod::{GyroErrors, NavigationSettings, Parameters, RatePlan, StrapdownSteps, simulate_navigation};
+//! // A static north bias with the loop closed: to first order
+//! // δS_x = b(1 − cos ω_s T)/ω_s².
+//! let mut p = Parameters::<f64>::zero(0.0);
+//! p.acceleration = [0.0, 9.80665, 0.0];
+//! p.bias[0] = 1e-4;
+//! let nav = NavigationSettings::default();
+//! let plan = RatePlan::continuous(0.0, 600.0);
+//! let r = simulate_navigation(&p, &GyroErrors::zero(), &nav, &plan, 600.0, StrapdownSteps::default()).unwrap();
+//! let w = nav.schuler_frequency();
+//! let linear = 1e-4 * (1.0 - (w * 600.0).cos()) / (w * w);
+//! assert!((r.errors.position[0] / linear - 1.0).abs() < 1e-4, "{}", r.errors.position[0] / linear - 1.0);
+//! ```
 
 use nalgebra::{Matrix3, Vector3};
 

@@ -90,7 +90,8 @@ pub use numeric::noise::covariance::{
 };
 pub use numeric::noise::error::{NOISE_ACCURACY, NOISE_ACCURACY_LIMIT, NoiseError};
 pub use numeric::proof::crosscheck::{
-    ANGLE_ERROR, Case, Comparison, RATE, TOLERANCE, cases, compare, tolerance, worst,
+    ANGLE_ERROR, Case, Comparison, MAX_PERIODS, MAX_RELATIVE_TOLERANCE, RATE, TOLERANCE, cases,
+    compare, tolerance, worst,
 };
 pub use numeric::proof::gyro_quadrature::{
     AttitudeErrors, GyroRunError, integrate_gyro, integrate_gyro_schedule,

@@ -249,3 +249,33 @@ fn bounded_bias_terms_do_not_change_over_whole_periods() {
         assert!((s1[i] - s2[i]).abs().to_f64() > 1e-3);
     }
 }
+
+/// A NaN discrepancy is the worst, whatever its sign (−NaN is the least in
+/// total order, and was left out of "worst" while the run passed).
+#[test]
+fn a_nan_discrepancy_is_the_worst() {
+    let mut all = compare(&cases()[..1], 1.0).unwrap();
+    all[3].discrepancy = -f64::NAN;
+    assert!(worst(&all).unwrap().discrepancy.is_nan());
+    all[3].discrepancy = f64::NAN;
+    assert!(worst(&all).unwrap().discrepancy.is_nan());
+}
+
+/// Past 1e10 periods the tolerance is past 1e-6 relative: refused, naming
+/// --periods and the largest N that checks (1e14 periods passed with a
+/// tolerance of 1e2 and an entry off by 111 %; 1e300 with "tolerance inf").
+#[test]
+fn periods_past_the_meaningful_tolerance_are_refused() {
+    // 1e-9 relative: the f64 rounding of (1e10/1e3)² and of the product.
+    let at_limit = rotmod::tolerance(rotmod::MAX_PERIODS);
+    assert!((at_limit / rotmod::MAX_RELATIVE_TOLERANCE - 1.0).abs() < 1e-9);
+    for periods in ["1e14", "1e300", "10000000001"] {
+        let (code, out, err) = crate::cli::rotmod(&["verify", "--numeric", "--periods", periods]);
+        assert_eq!(code, 2, "{periods}: {out}{err}");
+        assert!(
+            err.contains(&format!("--periods {}", periods.parse::<f64>().unwrap()))
+                && err.contains("the largest --periods that still checks is 1e10"),
+            "{err}"
+        );
+    }
+}

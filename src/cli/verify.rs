@@ -56,6 +56,14 @@ pub fn verify_numeric(periods: f64, format: VerifyFormat) -> Result<String, Fail
             "--periods {periods}: must be a positive number"
         )));
     }
+    if periods > rotmod::MAX_PERIODS {
+        return Err(Failure::Input(anyhow::anyhow!(
+            "--periods {periods}: the tolerance there, {:.0e} (it grows as periods² with the double-double rounding), is past {:.0e} relative and no longer tells a right closed form from a wrong one; the largest --periods that still checks is {:.0e}",
+            rotmod::tolerance(periods),
+            rotmod::MAX_RELATIVE_TOLERANCE,
+            rotmod::MAX_PERIODS
+        )));
+    }
     let all = rotmod::compare(&rotmod::cases(), periods)
         .map_err(|e| Failure::Input(anyhow::anyhow!("--periods {periods}: {e}")))?;
     let worst = rotmod::worst(&all).expect("there are cases");
@@ -128,7 +136,8 @@ pub fn verify_numeric(periods: f64, format: VerifyFormat) -> Result<String, Fail
             out
         }
     };
-    if worst.discrepancy > tolerance {
+    // `!(≤)`: a NaN discrepancy fails.
+    if !(worst.discrepancy <= tolerance) {
         Err(Failure::Check(out))
     } else {
         Ok(out)

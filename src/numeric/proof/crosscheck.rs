@@ -39,6 +39,19 @@ pub fn tolerance(periods: f64) -> f64 {
     TOLERANCE * (periods / 1e3).powi(2).max(1.0)
 }
 
+/// The largest tolerance that still checks: 1e-6 relative. Past it the
+/// check no longer tells a right closed form from one wrong in its sixth
+/// digit, and the tolerance soon means nothing (1e2 at 1e14 periods, where
+/// an entry off by 111 % passed). The achieved discrepancy, double-double
+/// rounding amplified by the cancelling terms of size (ωT)², grows as
+/// 1.1e-24·periods² (1.1e-8 at 1e10 periods, measured): 1e-6 keeps the
+/// margin of 100 that [`TOLERANCE`] has.
+pub const MAX_RELATIVE_TOLERANCE: f64 = 1e-6;
+
+/// The most periods the cross-check takes, where [`tolerance`] reaches
+/// [`MAX_RELATIVE_TOLERANCE`]: 1e3·√(1e-6/1e-20) = 1e10.
+pub const MAX_PERIODS: f64 = 1e10;
+
 /// A named parameter set.
 #[derive(Clone, Debug)]
 pub struct Case {
@@ -185,6 +198,10 @@ pub fn compare(cases: &[Case], periods: f64) -> Result<Vec<Comparison>, Schedule
 
 /// The worst comparison.
 pub fn worst(all: &[Comparison]) -> Option<&Comparison> {
-    all.iter()
-        .max_by(|a, b| a.discrepancy.total_cmp(&b.discrepancy))
+    // A NaN discrepancy is the worst of all (it was left out, as −NaN is
+    // the least in total order, and the run passed): it fails the check.
+    all.iter().max_by(|a, b| {
+        (a.discrepancy.is_nan().cmp(&b.discrepancy.is_nan()))
+            .then(a.discrepancy.total_cmp(&b.discrepancy))
+    })
 }

@@ -241,3 +241,43 @@ fn the_readme_states_the_counts() {
         "README.md does not state the counts `{counts}`: update its summary sentence"
     );
 }
+
+/// The fields of `eval`'s row `error` (value at T, maximum, its first time
+/// and its repeat, split on whitespace), on `scenario`.
+fn eval_row(scenario: &str, error: &str) -> Vec<String> {
+    let (code, out, err) = crate::cli::rotmod(&["eval", "--scenario", scenario]);
+    assert_eq!(code, 0, "{err}");
+    let row = out
+        .lines()
+        .find(|l| l.starts_with(&format!("{error} ")))
+        .unwrap_or_else(|| panic!("no row {error} in {out}"));
+    row.split_whitespace().map(str::to_string).collect()
+}
+
+/// The figures the README quotes from `eval` are the program's: the paper's
+/// ΔV_x at T, its maximum over [0, T], the first time it is reached and its
+/// repeat; the 1σ line of slow-rotation.toml. (It said "at t = 2530 s" for
+/// a maximum that `eval` reaches first at 6.66339 s.)
+#[test]
+fn the_readme_quotes_the_eval_figures() {
+    let readme = include_str!("../README.md");
+    let flat: String = readme.split_whitespace().collect::<Vec<_>>().join(" ");
+    let row = eval_row("scenarios/paper-stim300.toml", "dV_x");
+    // dV_x m/s -0.02771 0.06257 6.66339, again every 9.97331
+    let (at_t, maximum, first, period) = (&row[2], &row[3], row[4].trim_end_matches(','), &row[7]);
+    let quoted = format!(
+        "ΔV_x = {} m/s at T, but {maximum} m/s at t = {first} s, and again every {period} s",
+        at_t.replace('-', "−")
+    );
+    assert!(
+        flat.contains(&quoted),
+        "README.md should quote `{quoted}` (rotmod eval --scenario scenarios/paper-stim300.toml)"
+    );
+    let row = eval_row("scenarios/slow-rotation.toml", "dV_x");
+    // README's `dV_x  m/s  -1.974 ± 0.3484`, its spaces collapsed as in `flat`.
+    let quoted = format!("`{} {} {} ± {}`", row[0], row[1], row[2], row[4]);
+    assert!(
+        flat.contains(&quoted),
+        "README.md should quote {quoted} (rotmod eval --scenario scenarios/slow-rotation.toml)"
+    );
+}

@@ -766,6 +766,31 @@ fn a_phase_past_1e21_rad_is_warned_of() {
     }
 }
 
+/// Past a resolution of 0.1 rad (ωT = 1e30 rad) the phase is refused,
+/// naming run.duration and the rate: at T = 1e33 s eval printed
+/// dV = [0, 0, 0] (mpmath: dV_x = −0.0556) with only a warning.
+#[test]
+fn a_phase_resolved_worse_than_a_tenth_of_a_radian_is_refused() {
+    for (duration, refused) in [("1e29", false), ("1e33", true)] {
+        let path = scenario_file(
+            &format!("unresolved{duration}.toml"),
+            ("duration = 5400.0", &format!("duration = {duration}")),
+        );
+        let (code, out, err) = rotmod(&["eval", "--scenario", path.to_str().unwrap()]);
+        assert_eq!(code, if refused { 2 } else { 0 }, "{duration}: {out}{err}");
+        if refused {
+            assert!(out.is_empty(), "{out}");
+            assert!(
+                err.contains(&format!(
+                    "run.duration = {} s at the fastest turn's rate 0.63 rad/s: the phase at T, w*T = 6.300e32 rad, is resolved to about 6.3e1 rad",
+                    duration.parse::<f64>().unwrap()
+                )) && err.contains("shorten run.duration or lower the rate to w*T <= 1e30 rad"),
+                "{err}"
+            );
+        }
+    }
+}
+
 /// `reproduce` simulates the whole run for Fig. 3: a long T is refused at
 /// once, naming the flag that lifts the limit (it was 301 s at 1e6 s, and
 /// killed at 1e9 s), while the paper's run is well within it.

@@ -282,3 +282,63 @@ fn adversarial_arguments_of_cos_sin() {
     let s = D::from(1e17).sin().to_f64();
     assert!((s + 0.464_530_0).abs() < 1e-6, "sin(1e17) = {s}");
 }
+
+/// cos x and sin x of a double x by the oracle, reduced by its own 2π at
+/// 2600 bits (x < 2^1024 needs 1024 bits of turns above the 320 kept), so
+/// that the reference does not rest on astro-float's own reduction.
+fn oracle_cos_sin_far(x: f64, consts: &mut Consts) -> (BigFloat, BigFloat) {
+    const WIDE: usize = 2600;
+    let two_pi = consts
+        .pi(WIDE, RM)
+        .mul(&BigFloat::from_f64(2.0, 64), WIDE, RM);
+    let big_x = BigFloat::from_f64(x, WIDE);
+    let turns = big_x
+        .div(&two_pi, WIDE, RM)
+        .add(&BigFloat::from_f64(0.5, 64), WIDE, RM)
+        .floor();
+    let reduced = big_x.sub(&turns.mul(&two_pi, WIDE, RM), WIDE, RM);
+    (
+        reduced.cos(PRECISION, RM, consts),
+        reduced.sin(PRECISION, RM, consts),
+    )
+}
+
+/// Past 2^20 the reduction is exact: 2^-98 absolute at every finite
+/// argument (2^-100 is the stated envelope, 2^-98 leaves a factor 4 for the
+/// Taylor sum's roundings). The figures of the report: the error was
+/// 4.8e-19 at 1e14, 3e-16 at 1e17, 1.4e-11 at 1e22, about 1 from 1e33, and
+/// NaN at 1e42, 1e48 and from 5e49.
+#[test]
+fn cos_sin_hold_their_accuracy_up_to_the_largest_double() {
+    let mut consts = consts();
+    let tolerance = 2f64.powi(-98);
+    let mut arguments = vec![
+        1e14, 1e17, -1e17, 1e22, 1e33, 1e42, 1e48, 5e49, 1e100, 1e300,
+    ];
+    arguments.extend([f64::MAX, -f64::MAX, 2f64.powi(20), 1.234_567e200]);
+    for x in arguments {
+        let (c, s) = D::from(x).cos_sin();
+        let (cos, sin) = oracle_cos_sin_far(x, &mut consts);
+        assert!(
+            off(&cos, c) <= tolerance,
+            "cos {x:e}: {c:?} vs {}",
+            to_f64(&cos)
+        );
+        assert!(
+            off(&sin, s) <= tolerance,
+            "sin {x:e}: {s:?} vs {}",
+            to_f64(&sin)
+        );
+        // and the turn reduction by the same exact path: cos of it is cos x.
+        let (c, _) = D::from(x).reduced_turn().cos_sin();
+        assert!(off(&cos, c) <= tolerance, "turn {x:e}: {c:?}");
+        assert!(D::from(x).reduced_turn().abs().to_f64() <= std::f64::consts::PI + 1e-15);
+    }
+    // Never NaN for a finite argument: every decade to f64::MAX.
+    for exponent in 0..=308 {
+        let x = 1.7 * 10f64.powi(exponent);
+        let (c, s) = D::from(x).cos_sin();
+        let norm = (c * c + s * s - D::from(1.0)).abs().to_f64();
+        assert!(norm < 1e-30, "{x:e}: {c:?} {s:?}");
+    }
+}

@@ -53,6 +53,14 @@ pub const MAX_SCAN_PERIODS: f64 = 1e4;
 /// so 1e-10 rad here.
 const PHASE_WARNING_FROM: f64 = 1e21;
 
+/// Past this resolution of the phase ωT at T, in rad, the values at T are
+/// refused ([`EvaluationError::PhaseUnresolved`]): each periodic term
+/// a·sin(ωT + φ) is then off by up to 0.1·|a|, its first digit only just
+/// held, and from about 1 rad it holds nothing (at T = 1e33 s eval printed
+/// dV = [0, 0, 0] against mpmath's dV_x = −0.0556). At |ωT|·1e-31 rad this
+/// is ωT = 1e30 rad.
+pub const PHASE_RESOLUTION_LIMIT: f64 = 0.1;
+
 /// Past this phase difference at T, in rad, between the rate used (the
 /// nearest double) and the decimal written, a warning: 1e-9 rad in the
 /// periodic parts (6e-6 rad at 1e12 s at 0.63 rad/s).
@@ -204,6 +212,17 @@ pub enum EvaluationError {
     /// The noise covariance cannot be computed.
     #[error(transparent)]
     Noise(#[from] NoiseError),
+    /// The phase ωT at T is resolved worse than [`PHASE_RESOLUTION_LIMIT`].
+    #[error(
+        "run.duration = {duration} s at the fastest turn's rate {rate} rad/s: the phase at T, w*T = {:.3e} rad, is resolved to about {:.1e} rad (double-double keeps about 1e-31 of it), more than {PHASE_RESOLUTION_LIMIT} rad, so each periodic part of the values at T would be off by more than a tenth of its size; shorten run.duration or lower the rate to w*T <= {:.0e} rad",
+        (rate * duration).abs(), (rate * duration).abs() * 1e-31, PHASE_RESOLUTION_LIMIT / 1e-31
+    )]
+    PhaseUnresolved {
+        /// T, s.
+        duration: f64,
+        /// The fastest turn's rate, rad/s.
+        rate: f64,
+    },
 }
 
 /// A scenario evaluated: see [`evaluate`].
@@ -303,10 +322,10 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
     let mut warnings = Vec::new();
     // The phase of the fastest turn at T is resolved to about |ωT|·1e-31
     // rad (double-double): past 1e21 rad, said.
-    let phase = scheduled
+    let rate = scheduled
         .as_ref()
-        .map_or(scenario.rate, PlatformForms::scan_rate)
-        * scenario.duration;
+        .map_or(scenario.rate, PlatformForms::scan_rate);
+    let phase = rate * scenario.duration;
     if phase > PHASE_WARNING_FROM {
         warnings.push(Warning::Phase { phase });
     }
@@ -387,6 +406,14 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
             m.position_error.map(|m| m.value),
             m.position_error.map(|m| m.time),
         )?;
+    }
+    // After the overflow checks, which name a cause more precisely (the
+    // T² of a bias at 1e160 s); before the noise, which would be wasted.
+    if phase.abs() * 1e-31 > PHASE_RESOLUTION_LIMIT {
+        return Err(EvaluationError::PhaseUnresolved {
+            duration: scenario.duration,
+            rate,
+        });
     }
     let noise = match &scenario.noise {
         None => None,

@@ -87,15 +87,32 @@ impl DoubleDouble {
     }
 
     /// cos and sin together, argument reduced by multiples of π/2.
+    ///
+    /// Accuracy, absolute, against a 320-bit oracle (tests/double_double.rs):
+    /// about |x|·2⁻¹⁰⁴ for |x| < 2²⁰ (the reduction by the double-double
+    /// π/2), and 2⁻¹⁰⁰ or better for every finite |x| ≥ 2²⁰, up to
+    /// f64::MAX: there the reduction is exact, by a 1200-bit π/2 in big
+    /// integers (its error, |k|·2⁻¹²⁰⁰ ≤ 2⁻¹⁷⁶, is below double-double's).
+    /// The answer is that of the double-double `x` given: an angle that
+    /// was rounded before (ω·T in f64) carries its own rounding.
+    /// NaN for an infinite or NaN `x`, never for a finite one.
     pub fn cos_sin(self) -> (DoubleDouble, DoubleDouble) {
-        let k = (self / DoubleDouble::half_pi()).round();
-        let r = self - k * DoubleDouble::half_pi();
+        if !self.hi.is_finite() {
+            let nan = DoubleDouble::from(f64::NAN);
+            return (nan, nan);
+        }
+        let (quadrant, r) = if self.hi.abs() < EXACT_REDUCTION_FROM {
+            let k = (self / DoubleDouble::half_pi()).round();
+            // k < 2^20 is an integer in k.hi alone.
+            (
+                k.hi.rem_euclid(4.0) as i64,
+                self - k * DoubleDouble::half_pi(),
+            )
+        } else {
+            exact_quarter_turns(self)
+        };
         let (c, s) = taylor(r);
-        // k = hi + lo, both integers after rounding; past 2^53 the quotient's
-        // ones digit lives in lo (sin(1e17) took its sign from hi alone), so
-        // the quadrant is k mod 4 of the sum: each rem_euclid is exact.
-        let quadrant = (k.hi.rem_euclid(4.0) + k.lo.rem_euclid(4.0)).rem_euclid(4.0);
-        match quadrant as i64 {
+        match quadrant {
             0 => (c, s),
             1 => (-s, c),
             2 => (-c, -s),
@@ -107,8 +124,21 @@ impl DoubleDouble {
     /// of a long run (ωT = 6e16 rad has an f64 ulp of 8 rad) read exactly
     /// from the product of two doubles.
     pub fn reduced_turn(self) -> DoubleDouble {
-        let k = (self / DoubleDouble::tau()).round();
-        self - k * DoubleDouble::tau()
+        if !self.hi.is_finite() || self.hi.abs() < EXACT_REDUCTION_FROM {
+            let k = (self / DoubleDouble::tau()).round();
+            return self - k * DoubleDouble::tau();
+        }
+        // x = k·π/2 + r exactly: x mod 2π is r plus (k mod 4) quarter turns,
+        // brought into (−π, π].
+        let (quadrant, r) = exact_quarter_turns(self);
+        let quarters = match quadrant {
+            0 => 0.0,
+            1 => 1.0,
+            2 if r.hi > 0.0 => -2.0,
+            2 => 2.0,
+            _ => -1.0,
+        };
+        r + DoubleDouble::half_pi() * DoubleDouble::from(quarters)
     }
 
     /// The leading part, the f64 nearest the value.
@@ -154,6 +184,75 @@ impl DoubleDouble {
         // One Newton step doubles the digits: x + (a − x²)/(2x).
         x + (self - x * x) / (x * DoubleDouble::from(2.0))
     }
+}
+
+/// From this |x| on, [`DoubleDouble::cos_sin`] reduces exactly: below, the
+/// double-double π/2 leaves |x|·2⁻¹⁰⁴ (1e-25 at 2²⁰), and the fast path
+/// keeps the simulation's short angles cheap.
+const EXACT_REDUCTION_FROM: f64 = 1048576.0;
+
+/// Bits of [`HALF_PI_SCALED`]: with x < 2^1024, k = x/(π/2) < 2^1024, and
+/// k·2⁻¹²⁰⁰ < 2⁻¹⁷⁶ is far below double-double's 2⁻¹⁰⁶.
+const HALF_PI_BITS: u32 = 1200;
+
+/// ⌊π/2·2¹²⁰⁰⌋ in hexadecimal (from mpmath at 1400 bits; the test against
+/// astro-float's π checks it).
+const HALF_PI_SCALED: &str = concat!(
+    "1921fb54442d18469898cc51701b839a252049c1114cf98e804177d4c7627364",
+    "4a29410f31c6809bbdf2a33679a748636605614dbe4be286e9fc26adadaa3848",
+    "bc90b6aecc4bcfd8de89885d34c6fdad617feb96de80d6fdbdc70d7f6b5133f4",
+    "b5d3e4822f8963fcc9250cca3d9c8b67b8400f97142c77e0b31b4906c38aba73",
+    "4d22c7f51fa499ebf06caba47b9475b2c38c5e6ac410a",
+);
+
+/// x = k·(π/2) + r, |r| ≤ π/4, for a finite x: (k mod 4, r), in big
+/// integers on the scale 2⁻¹²⁰⁰, where every part of x is an integer
+/// (an f64's least bit is 2⁻¹⁰⁷⁴).
+fn exact_quarter_turns(x: DoubleDouble) -> (i64, DoubleDouble) {
+    use num_bigint::BigInt;
+    use num_integer::Integer;
+    let half_pi = BigInt::parse_bytes(HALF_PI_SCALED.as_bytes(), 16).expect("a hex constant");
+    let scaled = |part: f64| -> BigInt {
+        if part == 0.0 {
+            return BigInt::default();
+        }
+        let bits = part.to_bits();
+        let biased = ((bits >> 52) & 0x7ff) as i64;
+        let fraction = bits & ((1u64 << 52) - 1);
+        let (mantissa, exponent) = if biased == 0 {
+            (fraction, -1074)
+        } else {
+            (fraction | (1u64 << 52), biased - 1075)
+        };
+        let magnitude = BigInt::from(mantissa) << ((exponent + HALF_PI_BITS as i64) as usize);
+        if part < 0.0 { -magnitude } else { magnitude }
+    };
+    let big_x = scaled(x.hi) + scaled(x.lo);
+    // k = ⌊(2x + π/2) / π⌋, the nearest integer to x/(π/2).
+    let two = BigInt::from(2);
+    let k = (&big_x * &two + &half_pi).div_floor(&(&half_pi * &two));
+    let remainder = big_x - &k * &half_pi;
+    let quadrant = k.mod_floor(&BigInt::from(4));
+    let quadrant = i64::try_from(quadrant).expect("k mod 4 is in 0..4");
+    (quadrant, scaled_to_dd(&remainder))
+}
+
+/// `n`·2⁻¹²⁰⁰ in double-double (n of up to about 1200 bits): its leading
+/// 120 bits, split in two doubles, then scaled.
+fn scaled_to_dd(n: &num_bigint::BigInt) -> DoubleDouble {
+    use num_traits::FromPrimitive;
+    let length = n.bits() as i64;
+    let dropped = (length - 120).max(0);
+    let top = n >> (dropped as usize);
+    let hi = top.to_f64().expect("120 bits fit a double");
+    let rest = &top - num_bigint::BigInt::from_f64(hi).expect("an integer-valued double");
+    let lo = rest.to_f64().expect("a remainder fits a double");
+    let (hi, lo) = quick_two_sum(hi, lo);
+    // 2^e in two steps: 2^-1200 alone is below the least double.
+    let exponent = (dropped - HALF_PI_BITS as i64) as i32;
+    let half = exponent / 2;
+    let scale = |v: f64| v * 2f64.powi(half) * 2f64.powi(exponent - half);
+    DoubleDouble::new(scale(hi), scale(lo))
 }
 
 /// cos r, sin r by their Taylor series, |r| ≤ π/4: 27 terms reach 1e-33.

@@ -279,3 +279,58 @@ fn a_rate_read_as_the_nearest_double_is_said_where_it_shows() {
     assert_eq!(code, 0);
     assert!(!err.contains("nearest double"), "{err}");
 }
+
+/// `stages` stages about y alternating +90° and −90° (1 s of turn, 2 s of
+/// dwell each), T = 3600 s.
+fn alternating(stages: usize) -> String {
+    let stage = |angle: &str| {
+        format!(
+            "[[platform.stage]]\naxis = 'y'\nangle = {angle}\nduration = 1.0\ndwell_before = 0.0\ndwell_after = 2.0\n"
+        )
+    };
+    let pair = stage("90.0") + &stage("-90.0");
+    format!(
+        "name = '{stages} stages'\n[platform]\nangle_error = 0.0\n{}{ERRORS}[run]\nduration = 3600.0\n",
+        pair.repeat(stages / 2)
+    )
+}
+
+/// 720 stages, more than the 128 the exact derivation takes: eval gives
+/// the values at T by the quadrature (it refused with exit 2, and no flag
+/// lifted it). The same motion as 2 stages repeated, whose exact forms
+/// are the independent reference. Tolerance 1e-12 of the largest |value|:
+/// the quadrature is stated to 1e-16 of the errors' scale, the exact forms
+/// evaluated in f64 at T carry a few ulps of their sums of 600 cycles.
+#[test]
+fn eval_takes_720_stages_by_the_quadrature() {
+    let values = |path: &str| -> (String, Vec<f64>) {
+        let (code, json, err) = rotmod(&["eval", "--scenario", path, "--format", "json"]);
+        assert_eq!(code, 0, "{path}: {err}");
+        let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+        let all = ["dV", "dS"]
+            .iter()
+            .flat_map(|key| {
+                (0..3)
+                    .map(|i| v[key][i].as_f64().unwrap())
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        (v["values_at_end"]["method"].to_string(), all)
+    };
+    let many = write("stages-720.toml", &alternating(720));
+    let two = write("stages-2.toml", &alternating(2));
+    let (method, by_quadrature) = values(&many);
+    assert_eq!(method, "\"double-double schedule quadrature\"");
+    let (_, exact) = values(&two);
+    let scale = exact.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    for (q, e) in by_quadrature.iter().zip(&exact) {
+        assert!((q - e).abs() <= 1e-12 * scale, "{q} against {e}");
+    }
+    let (code, out, err) = rotmod(&["eval", "--scenario", &many]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("by the double-double schedule quadrature")
+            && out.contains("720 stages, more than the 128 the exact derivation takes"),
+        "{out}"
+    );
+}

@@ -357,13 +357,14 @@ fn simulate_takes_any_number_of_stages_within_its_own_work_limit() {
     let (code, out, err) = simulate(&many, &["--rate", "10", "--points", "3"]);
     assert_eq!(code, 0, "{err}");
     assert_eq!(data(&out).last().map(|row| row[0]), Some(600.0), "{out}");
-    // The exact derivation still refuses them, saying simulate takes them.
-    let (code, _, err) = crate::cli::rotmod(&["eval", "--scenario", many.to_str().unwrap()]);
-    assert_eq!(code, 2, "{err}");
+    // The exact derivation still refuses them; eval gives the values at T
+    // by the quadrature instead (tests/schedule_numeric.rs has 720 stages).
+    let (code, out, err) = crate::cli::rotmod(&["eval", "--scenario", many.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
     assert!(
-        err.contains("129 stages, more than the 128 the exact derivation takes")
-            && err.contains("simulate takes it"),
-        "{err}"
+        out.contains("129 stages, more than the 128 the exact derivation takes")
+            && out.contains("by the double-double schedule quadrature"),
+        "{out}"
     );
     // 12 000 stages (about the most a 1 MiB scenario file holds at this
     // spelling) and 4e8 runs of 7 samples: the samples are nothing, the

@@ -87,14 +87,16 @@ pub enum ScheduleDerivationError {
 impl ScheduleDerivationError {
     /// Whether the exact forms are refused for their size alone (a field
     /// of cos(kπ/M) past the limit, no super-cycle, one too long to
-    /// derive), not for the scenario: the numeric quadrature then gives
-    /// the values at T instead.
+    /// derive, more stages than the derivation's memory takes), not for
+    /// the scenario: the numeric quadrature then gives the values at T
+    /// instead, within its own work limit (`--max-quadrature-work`).
     pub fn is_size_limit(&self) -> bool {
         matches!(
             self,
             ScheduleDerivationError::AngleField { .. }
                 | ScheduleDerivationError::NoReturn { .. }
                 | ScheduleDerivationError::SuperCycleTooLong { .. }
+                | ScheduleDerivationError::TooManyStages { .. }
         )
     }
 }

@@ -155,6 +155,11 @@ fn a_text_without_claims_is_an_error() {
             "``` Claims\nint(D0x) = D0x*T\n```\n",
             "no claims found in t.md (line 1 opens a block with ``` Claims: a mistyped ```claim?)",
         ),
+        // A fence inside an HTML block is HTML to CommonMark: not a typo.
+        (
+            "<div>\n```claim\nint(D0x) = 0\n```\n</div>\n",
+            "no claims found in t.md (line 2, ```claim, is inside an HTML block: CommonMark reads it as HTML, not as a claim block; end the HTML block with a blank line before the fence)",
+        ),
     ] {
         let err = check_text(text, "t.md").unwrap_err();
         assert_eq!(err.to_string(), message, "{text:?}");

@@ -80,14 +80,19 @@ pub enum CheckFailure {
 
 /// A text that states no claim at all.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("no claims found in {file}{}", .near_miss.as_ref().map_or(String::new(), |(line, text)| format!(
-    " (line {line} opens a block with {text}: a mistyped ```claim?)"
-)))]
+#[error("no claims found in {file}{}", .near_miss.as_ref().map_or(String::new(), |(line, text)| if *.near_miss_in_html {
+    format!(" (line {line}, {text}, is inside an HTML block: CommonMark reads it as HTML, not as a claim block; end the HTML block with a blank line before the fence)")
+} else {
+    format!(" (line {line} opens a block with {text}: a mistyped ```claim?)")
+}))]
 pub struct NoClaims {
     /// The file, as given.
     pub file: String,
     /// The first line that looks like a mistyped claim fence, and its text.
     pub near_miss: Option<(usize, String)>,
+    /// True when that line lies inside an HTML block, where CommonMark
+    /// reads a fence as HTML: the hint says so rather than "mistyped".
+    pub near_miss_in_html: bool,
 }
 
 /// The error with its causes, `: `-separated.
@@ -198,6 +203,7 @@ pub fn check_text(text: &str, file: &str) -> Result<Vec<Checked>, NoClaims> {
         return Err(NoClaims {
             file: file.to_string(),
             near_miss: blocks.near_misses.first().map(|m| (m.line, m.text.clone())),
+            near_miss_in_html: blocks.near_misses.first().is_some_and(|m| m.in_html),
         });
     }
     // Near misses: failures of their own once the text has a claim.

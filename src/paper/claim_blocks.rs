@@ -41,6 +41,10 @@ pub(crate) struct NearMiss {
     pub line: usize,
     /// The source line, trimmed.
     pub text: String,
+    /// True when the line lies in an HTML block (a `<div>` on the line
+    /// before): CommonMark reads it as HTML, so the hint says so instead
+    /// of suggesting a misspelling.
+    pub in_html: bool,
 }
 
 /// One claim block: where it opens and its lines.
@@ -166,8 +170,15 @@ pub(crate) fn claim_blocks(text: &str) -> ClaimBlocks {
     // The content of the claim block being read: each character with its
     // source offset, so that every line finds its place in the source.
     let mut content: Option<Vec<(usize, char)>> = None;
+    // Lines inside an HTML block: a fence there is HTML to CommonMark.
+    let mut in_html = vec![false; starts.len() + 1];
     for (event, range) in Parser::new(text).into_offset_iter() {
         match event {
+            Event::Start(Tag::HtmlBlock) => {
+                let first = line_of(&starts, range.start);
+                let last = line_of(&starts, range.end.saturating_sub(1).max(range.start));
+                in_html[first..=last].iter_mut().for_each(|h| *h = true);
+            }
             Event::Start(Tag::CodeBlock(CodeBlockKind::Fenced(info))) => {
                 let first = line_of(&starts, range.start);
                 let last = line_of(&starts, range.end.saturating_sub(1).max(range.start));
@@ -185,6 +196,7 @@ pub(crate) fn claim_blocks(text: &str) -> ClaimBlocks {
                     found.near_misses.push(NearMiss {
                         line: first,
                         text: fence,
+                        in_html: false,
                     });
                 }
             }
@@ -224,6 +236,7 @@ pub(crate) fn claim_blocks(text: &str) -> ClaimBlocks {
             found.near_misses.push(NearMiss {
                 line: index + 1,
                 text: line.trim().to_string(),
+                in_html: in_html[index + 1],
             });
         }
     }
@@ -338,6 +351,12 @@ mod tests {
         assert_eq!(near("``claim\na\n``\n"), [1]);
         assert_eq!(near("text\n\n    ```claim\n    a\n    ```\n"), [3]);
         assert_eq!(near("<!--\n```claim\na\n```\n-->\n"), [2]);
+        // Inside an HTML block (a `<div>` on the line before): HTML to
+        // CommonMark, and marked so, for the hint.
+        let html = claim_blocks("<div>\n```claim\na = b\n```\n</div>\n");
+        assert_eq!(html.near_misses.len(), 1);
+        assert!(html.near_misses[0].in_html);
+        assert!(!claim_blocks("``claim\na\n``\n").near_misses[0].in_html);
         // Not near misses: another language, inline code, a fence's content.
         assert!(near("```rust\nfn main() {}\n```\n").is_empty());
         assert!(near("``claim`` blocks\n").is_empty());

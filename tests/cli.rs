@@ -918,8 +918,9 @@ fn an_overflow_of_the_rotation_is_not_blamed_on_the_noise() {
 
 /// `verify --numeric --periods N` summed the quadrature's weights period
 /// by period: 84 s at 1e6, unbounded at 1e12. The sum is in closed form
-/// now; 1e12 periods must finish well within 60 s (it takes well under
-/// a second), and within the tolerance the command states.
+/// now; 1e10 periods (the most it takes: past them the tolerance is past
+/// 1e-6 relative, tests/numeric.rs) must finish well within 60 s (it takes
+/// well under a second), and within the tolerance the command states.
 #[test]
 fn verify_numeric_is_bounded_in_the_number_of_periods() {
     // stdout to a file: an unread pipe (the JSON is ~150 kB) would block
@@ -931,7 +932,7 @@ fn verify_numeric_is_bounded_in_the_number_of_periods() {
             "verify",
             "--numeric",
             "--periods",
-            "1e12",
+            "1e10",
             "--format",
             "json",
         ])
@@ -944,7 +945,7 @@ fn verify_numeric_is_bounded_in_the_number_of_periods() {
     while child.try_wait().unwrap().is_none() {
         if started.elapsed() > std::time::Duration::from_secs(60) {
             child.kill().unwrap();
-            panic!("verify --numeric --periods 1e12 still running after 60 s");
+            panic!("verify --numeric --periods 1e10 still running after 60 s");
         }
         std::thread::sleep(std::time::Duration::from_millis(50));
     }

@@ -136,8 +136,8 @@ pub fn verify_numeric(periods: f64, format: VerifyFormat) -> Result<String, Fail
             out
         }
     };
-    // `!(≤)`: a NaN discrepancy fails.
-    if !(worst.discrepancy <= tolerance) {
+    // A NaN discrepancy fails.
+    if worst.discrepancy.is_nan() || worst.discrepancy > tolerance {
         Err(Failure::Check(out))
     } else {
         Ok(out)

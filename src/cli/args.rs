@@ -83,7 +83,7 @@ pub enum Command {
         /// Cross-check closed forms against double-double quadrature.
         #[arg(long)]
         numeric: bool,
-        /// Run length in platform periods for --numeric (any positive number).
+        /// Run length in platform periods for --numeric (a positive number up to 1e10, where the tolerance reaches 1e-6 relative).
         #[arg(long, default_value_t = 1000.0, requires = "numeric")]
         periods: f64,
     },

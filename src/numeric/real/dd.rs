@@ -211,7 +211,11 @@ const HALF_PI_SCALED: &str = concat!(
 fn exact_quarter_turns(x: DoubleDouble) -> (i64, DoubleDouble) {
     use num_bigint::BigInt;
     use num_integer::Integer;
-    let half_pi = BigInt::parse_bytes(HALF_PI_SCALED.as_bytes(), 16).expect("a hex constant");
+    // Parsed once: a long simulation past 2^20 rad reduces every sample.
+    static HALF_PI: std::sync::OnceLock<BigInt> = std::sync::OnceLock::new();
+    let half_pi = HALF_PI.get_or_init(|| {
+        BigInt::parse_bytes(HALF_PI_SCALED.as_bytes(), 16).expect("a hex constant")
+    });
     let scaled = |part: f64| -> BigInt {
         if part == 0.0 {
             return BigInt::default();
@@ -230,8 +234,8 @@ fn exact_quarter_turns(x: DoubleDouble) -> (i64, DoubleDouble) {
     let big_x = scaled(x.hi) + scaled(x.lo);
     // k = ⌊(2x + π/2) / π⌋, the nearest integer to x/(π/2).
     let two = BigInt::from(2);
-    let k = (&big_x * &two + &half_pi).div_floor(&(&half_pi * &two));
-    let remainder = big_x - &k * &half_pi;
+    let k = (&big_x * &two + half_pi).div_floor(&(half_pi * &two));
+    let remainder = big_x - &k * half_pi;
     let quadrant = k.mod_floor(&BigInt::from(4));
     let quadrant = i64::try_from(quadrant).expect("k mod 4 is in 0..4");
     (quadrant, scaled_to_dd(&remainder))

@@ -772,6 +772,31 @@ fn a_phase_past_1e21_rad_is_warned_of() {
     }
 }
 
+/// Past a resolution of 0.1 rad (ωT = 1e30 rad) the phase is refused,
+/// naming run.duration and the rate: at T = 1e33 s eval printed
+/// dV = [0, 0, 0] (mpmath: dV_x = −0.0556) with only a warning.
+#[test]
+fn a_phase_resolved_worse_than_a_tenth_of_a_radian_is_refused() {
+    for (duration, refused) in [("1e29", false), ("1e33", true)] {
+        let path = scenario_file(
+            &format!("unresolved{duration}.toml"),
+            ("duration = 5400.0", &format!("duration = {duration}")),
+        );
+        let (code, out, err) = rotmod(&["eval", "--scenario", path.to_str().unwrap()]);
+        assert_eq!(code, if refused { 2 } else { 0 }, "{duration}: {out}{err}");
+        if refused {
+            assert!(out.is_empty(), "{out}");
+            assert!(
+                err.contains(&format!(
+                    "run.duration = {} s at the fastest turn's rate 0.63 rad/s: the phase at T, w*T = 6.300e32 rad, is resolved to about 6.3e1 rad",
+                    duration.parse::<f64>().unwrap()
+                )) && err.contains("shorten run.duration or lower the rate to w*T <= 1e30 rad"),
+                "{err}"
+            );
+        }
+    }
+}
+
 /// `reproduce` simulates the whole run for Fig. 3: a long T is refused at
 /// once, naming the flag that lifts the limit (it was 301 s at 1e6 s, and
 /// killed at 1e9 s), while the paper's run is well within it.
@@ -899,8 +924,9 @@ fn an_overflow_of_the_rotation_is_not_blamed_on_the_noise() {
 
 /// `verify --numeric --periods N` summed the quadrature's weights period
 /// by period: 84 s at 1e6, unbounded at 1e12. The sum is in closed form
-/// now; 1e12 periods must finish well within 60 s (it takes well under
-/// a second), and within the tolerance the command states.
+/// now; 1e10 periods (the most it takes: past them the tolerance is past
+/// 1e-6 relative, tests/numeric.rs) must finish well within 60 s (it takes
+/// well under a second), and within the tolerance the command states.
 #[test]
 fn verify_numeric_is_bounded_in_the_number_of_periods() {
     // stdout to a file: an unread pipe (the JSON is ~150 kB) would block
@@ -912,7 +938,7 @@ fn verify_numeric_is_bounded_in_the_number_of_periods() {
             "verify",
             "--numeric",
             "--periods",
-            "1e12",
+            "1e10",
             "--format",
             "json",
         ])
@@ -925,7 +951,7 @@ fn verify_numeric_is_bounded_in_the_number_of_periods() {
     while child.try_wait().unwrap().is_none() {
         if started.elapsed() > std::time::Duration::from_secs(60) {
             child.kill().unwrap();
-            panic!("verify --numeric --periods 1e12 still running after 60 s");
+            panic!("verify --numeric --periods 1e10 still running after 60 s");
         }
         std::thread::sleep(std::time::Duration::from_millis(50));
     }

@@ -788,8 +788,7 @@ fn a_phase_resolved_worse_than_a_tenth_of_a_radian_is_refused() {
             assert!(out.is_empty(), "{out}");
             assert!(
                 err.contains(&format!(
-                    "run.duration = {} s at the fastest turn's rate 0.63 rad/s: the phase at T, w*T = 6.300e32 rad, is resolved to about 6.3e1 rad",
-                    duration.parse::<f64>().unwrap()
+                    "run.duration = {duration} s at platform.rate = 0.63 rad/s: the phase at T, w*T = 6.300e32 rad, is resolved to about 6.3e1 rad",
                 )) && err.contains("shorten run.duration or lower the rate to w*T <= 1e30 rad"),
                 "{err}"
             );

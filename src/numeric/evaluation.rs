@@ -214,14 +214,17 @@ pub enum EvaluationError {
     Noise(#[from] NoiseError),
     /// The phase ωT at T is resolved worse than [`PHASE_RESOLUTION_LIMIT`].
     #[error(
-        "run.duration = {duration} s at the fastest turn's rate {rate} rad/s: the phase at T, w*T = {:.3e} rad, is resolved to about {:.1e} rad (double-double keeps about 1e-31 of it), more than {PHASE_RESOLUTION_LIMIT} rad, so each periodic part of the values at T would be off by more than a tenth of its size; shorten run.duration or lower the rate to w*T <= {:.0e} rad",
-        (rate * duration).abs(), (rate * duration).abs() * 1e-31, PHASE_RESOLUTION_LIMIT / 1e-31
+        "run.duration = {} s at {rate_key} = {} rad/s: the phase at T, w*T = {:.3e} rad, is resolved to about {:.1e} rad (double-double keeps about 1e-31 of it), more than {PHASE_RESOLUTION_LIMIT} rad, so each periodic part of the values at T would be off by more than a tenth of its size; shorten run.duration or lower the rate to w*T <= {:.0e} rad",
+        plain(*duration, 6), plain(*rate, 6), (rate * duration).abs(), (rate * duration).abs() * 1e-31, PHASE_RESOLUTION_LIMIT / 1e-31
     )]
     PhaseUnresolved {
         /// T, s.
         duration: f64,
         /// The fastest turn's rate, rad/s.
         rate: f64,
+        /// The key it comes from: `platform.rate`, or the schedule's fastest
+        /// stage.
+        rate_key: &'static str,
     },
 }
 
@@ -413,6 +416,11 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         return Err(EvaluationError::PhaseUnresolved {
             duration: scenario.duration,
             rate,
+            rate_key: if scenario.rate().is_some() {
+                "platform.rate"
+            } else {
+                "the fastest [[platform.stage]]'s rate"
+            },
         });
     }
     let noise = match &scenario.noise {

@@ -1,0 +1,231 @@
+//! The figures of docs/navigation-notes.md, measured with the numeric
+//! proof of the navigation loop: the efficiency of rotation at 50.45°,
+//! loop open and closed, and the search for issue 19's "551 m against
+//! 2647 m" case. A measurement, not a check (the checks are in
+//! tests/navigation_proof.rs): `cargo bench --bench navigation_figures`.
+
+use rotmod::{
+    DoubleDouble as D, GyroErrors, NavigationErrors, NavigationSettings, OdeSteps, Parameters,
+    RatePlan, Real, Vertical, integrate_navigation,
+};
+
+/// g of the issue's defaults: the vehicle at rest senses (0, g, 0).
+const GRAVITY: f64 = 9.80665;
+
+fn d(x: f64) -> D {
+    D::from(x)
+}
+
+/// A bias `bias` (m/s², block axes) and nothing else, at rest.
+fn biased(bias: [f64; 3]) -> Parameters<D> {
+    let mut p = Parameters::<D>::zero(0.0);
+    p.bias = bias.map(d);
+    p.acceleration = [d(0.0), d(GRAVITY), d(0.0)];
+    p
+}
+
+fn run(
+    p: &Parameters<D>,
+    g: &GyroErrors<D>,
+    nav: &NavigationSettings,
+    plan: &RatePlan<D>,
+    t: f64,
+    steps: OdeSteps,
+) -> NavigationErrors<D> {
+    integrate_navigation(p, g, nav, plan, d(t), steps).unwrap()
+}
+
+/// 0.05 mg, m/s².
+const HORIZONTAL_BIAS: f64 = 0.05e-3 * GRAVITY;
+
+/// |δS_x, δS_z| at T.
+fn horizontal(e: &NavigationErrors<D>) -> D {
+    (e.position[0] * e.position[0] + e.position[2] * e.position[2]).sqrt()
+}
+
+/// One scenario of the tree, as its TOML file gives it (Δφ set to 0:
+/// the navigation loop has no angle sensor).
+struct Case {
+    file: &'static str,
+    rate: f64,
+    bias: [f64; 3],
+    scale: [f64; 3],
+    /// xy, xz, yx, yz, zx, zy.
+    nonorthogonality: [f64; 6],
+    duration: f64,
+}
+
+const CASES: [Case; 3] = [
+    Case {
+        file: "paper-stim300",
+        rate: 0.63,
+        bias: [0.023, 0.0, 0.013],
+        scale: [0.0; 3],
+        nonorthogonality: [0.0; 6],
+        duration: 5400.0,
+    },
+    Case {
+        file: "tactical-grade",
+        rate: 0.6283185307179586,
+        bias: [9.8e-3, 4.9e-3, -7.4e-3],
+        scale: [3.0e-4, -2.0e-4, 1.5e-4],
+        nonorthogonality: [1.0e-4, -2.0e-4, 1.5e-4, 0.5e-4, -1.0e-4, 2.0e-4],
+        duration: 3600.0,
+    },
+    Case {
+        file: "slow-rotation",
+        rate: 0.01,
+        bias: [0.023, 0.0, 0.013],
+        scale: [0.0; 3],
+        nonorthogonality: [0.0; 6],
+        duration: 7200.0,
+    },
+];
+
+fn measure_the_issues_figures() {
+    // The efficiency at 50.45° (the issue's example latitude), bias along
+    // block x and along block z.
+    let (w, t) = (0.63, 5400.0);
+    for axis in [0, 2] {
+        let mut bias = [0.0; 3];
+        bias[axis] = HORIZONTAL_BIAS;
+        let p = biased(bias);
+        for schuler_loop in [false, true] {
+            let nav = NavigationSettings {
+                schuler: schuler_loop,
+                latitude: Some(50.45),
+                ..NavigationSettings::default()
+            };
+            let none = GyroErrors::zero();
+            let still = run(
+                &p,
+                &none,
+                &nav,
+                &RatePlan::continuous(d(0.0), d(t)),
+                t,
+                OdeSteps::default(),
+            );
+            let turning = run(
+                &p,
+                &none,
+                &nav,
+                &RatePlan::continuous(d(w), d(t)),
+                t,
+                OdeSteps::default(),
+            );
+            eprintln!(
+                "L = 50.45, bias axis {axis}, schuler {schuler_loop}: static {:.4} m rotating {:.6} m efficiency {:.2}",
+                horizontal(&still).to_f64(),
+                horizontal(&turning).to_f64(),
+                (horizontal(&still) / horizontal(&turning)).to_f64()
+            );
+        }
+    }
+    // The open vertical's Coriolis feed of the east channel, case by case.
+    for case in &CASES {
+        let mut p = biased(case.bias);
+        p.scale = case.scale.map(d);
+        let n = case.nonorthogonality;
+        p.nonorthogonality =
+            [[0.0, n[0], n[1]], [n[2], 0.0, n[3]], [n[4], n[5], 0.0]].map(|r| r.map(d));
+        for rate in [case.rate, 0.0] {
+            for t in [case.duration, 5400.0, 3600.0] {
+                for schuler_loop in [true, false] {
+                    let east = |vertical| {
+                        let nav = NavigationSettings {
+                            schuler: schuler_loop,
+                            latitude: Some(50.45),
+                            vertical,
+                            ..NavigationSettings::default()
+                        };
+                        let plan = RatePlan::continuous(d(rate), d(t));
+                        run(&p, &GyroErrors::zero(), &nav, &plan, t, OdeSteps::default()).position
+                            [2]
+                        .to_f64()
+                    };
+                    let (held, open) = (east(Vertical::Held), east(Vertical::Open));
+                    eprintln!(
+                        "{} rate {rate} T {t} schuler {schuler_loop}: east held {held:.1} open {open:.1} feed {:.1}",
+                        case.file,
+                        open - held
+                    );
+                }
+            }
+        }
+    }
+}
+
+fn measure_the_coriolis_case_search() {
+    // The issue: "an open vertical feeds the east channel through the
+    // Coriolis term at first order: 551 m against 2647 m of east position
+    // in one of our cases". Every case of the tree's scenarios, static and
+    // at their rate, at several T and latitudes, the loop open and closed,
+    // with no gyro error, a 1°/h bias on every gyro, or issue 18's
+    // tactical gyro; printed when the feed (open − held, east) or the east
+    // position is within 5 % of 551 m or 2647 m.
+    let degree_per_hour = std::f64::consts::PI / 180.0 / 3600.0;
+    let gyros = [
+        ("no gyro", GyroErrors::<f64>::zero()),
+        (
+            "1 deg/h",
+            GyroErrors {
+                bias: [degree_per_hour; 3],
+                ..GyroErrors::zero()
+            },
+        ),
+        (
+            "tactical gyro",
+            GyroErrors {
+                bias: [degree_per_hour; 3],
+                scale: [1e-4; 3],
+                nonorthogonality: [[0.0, 5e-5, 5e-5], [5e-5, 0.0, 5e-5], [5e-5, 5e-5, 0.0]],
+            },
+        ),
+    ];
+    let near = |x: f64, y: f64| (x.abs() / y - 1.0).abs() < 0.05;
+    for case in &CASES {
+        let mut p = Parameters::<f64>::zero(0.0);
+        p.bias = case.bias;
+        p.scale = case.scale;
+        let n = case.nonorthogonality;
+        p.nonorthogonality = [[0.0, n[0], n[1]], [n[2], 0.0, n[3]], [n[4], n[5], 0.0]];
+        for acceleration in [[0.0, 9.81, 0.0], [0.0, GRAVITY, 0.0]] {
+            p.acceleration = acceleration;
+            for rate in [case.rate, 0.0] {
+                for t in [case.duration, 5400.0, 3600.0] {
+                    for latitude in [0.0, 15.0, 30.0, 45.0, 50.45, 60.0, 75.0] {
+                        for schuler_loop in [true, false] {
+                            for (gyro_name, g) in &gyros {
+                                let east = |vertical| {
+                                    let nav = NavigationSettings {
+                                        schuler: schuler_loop,
+                                        latitude: Some(latitude),
+                                        vertical,
+                                        ..NavigationSettings::default()
+                                    };
+                                    let plan = RatePlan::continuous(rate, t);
+                                    integrate_navigation(&p, g, &nav, &plan, t, OdeSteps::default())
+                                        .unwrap()
+                                        .position[2]
+                                };
+                                let (held, open) = (east(Vertical::Held), east(Vertical::Open));
+                                let feed = open - held;
+                                if near(feed, 551.0) || near(held, 2647.0) || near(open, 2647.0) {
+                                    eprintln!(
+                                        "{} A_y {} rate {rate} T {t} L {latitude} schuler {schuler_loop} {gyro_name}: east held {held:.1} open {open:.1} feed {feed:.1}",
+                                        case.file, acceleration[1]
+                                    );
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn main() {
+    measure_the_issues_figures();
+    measure_the_coriolis_case_search();
+}

@@ -1,6 +1,6 @@
 //! Scenario files: every kind of bad input gets a message naming file, key, value.
 
-use rotmod::Scenario;
+use rotmod::{Scenario, Source};
 
 const GOOD: &str = include_str!("../scenarios/paper-stim300.toml");
 
@@ -19,7 +19,12 @@ fn error(edit: (&str, &str)) -> String {
 fn the_shipped_scenario_parses() {
     let s = Scenario::parse(GOOD, "paper.toml").unwrap();
     assert_eq!(
-        (s.rate(), s.duration, s.bias[0], s.bias[2]),
+        (
+            s.rate(),
+            s.duration,
+            s.error(Source::Bias)[(0, 0)],
+            s.error(Source::Bias)[(2, 2)]
+        ),
         (Some(0.63), 5400.0, 0.023, 0.013)
     );
 }
@@ -351,4 +356,64 @@ fn a_noise_value_of_the_wrong_type_or_a_subnormal_tau_is_named() {
             && err.ends_with("too small: 1/τ is not a finite number"),
         "{err}"
     );
+}
+
+/// The `[accelerometers]` table written from the declaration: every
+/// family of the table with its own values, and those values by symbol.
+fn declared_table() -> (String, Vec<(rotmod::Var, f64)>) {
+    use rotmod::{FAMILIES, Index, Layout};
+    let mut text = "[accelerometers]\n".to_string();
+    let mut values = Vec::new();
+    for family in FAMILIES.iter().filter(|f| f.table == "accelerometers") {
+        let mut items = Vec::new();
+        for v in family.symbols() {
+            // Distinct, and written with `{:?}`, which reads back exactly.
+            let x = (values.len() + 1) as f64 * 1.25e-3;
+            let index = v.symbol().expect("an error symbol").index;
+            items.push(match (family.layout, index) {
+                (Layout::OffDiagonal, Index::Pair(i, j)) => {
+                    format!("{}{} = {x:?}", i.letter(), j.letter())
+                }
+                _ => format!("{x:?}"),
+            });
+            values.push((v, x));
+        }
+        let value = match family.layout {
+            Layout::OffDiagonal => format!("{{ {} }}", items.join(", ")),
+            Layout::Added | Layout::Diagonal => format!("[{}]", items.join(", ")),
+        };
+        text += &format!("{} = {value}\n", family.key);
+    }
+    (text, values)
+}
+
+/// The shipped scenario with its `[accelerometers]` table replaced.
+fn with_accelerometers(table: &str) -> String {
+    let start = GOOD.find("[accelerometers]").expect("the table");
+    let end = GOOD.find("[motion]").expect("the next table");
+    format!("{}{table}{}", &GOOD[..start], &GOOD[end..])
+}
+
+#[test]
+fn every_declared_key_round_trips_through_a_scenario_file() {
+    let (table, values) = declared_table();
+    let s = Scenario::parse(&with_accelerometers(&table), "declared.toml").unwrap();
+    assert_eq!(values.len(), 12, "{table}");
+    for (v, x) in values {
+        assert_eq!(s.value(&v), Some(x), "{v} in\n{table}");
+    }
+}
+
+#[test]
+fn every_declared_key_is_required() {
+    let (table, _) = declared_table();
+    for line in table.lines().skip(1) {
+        let key = line.split(" = ").next().unwrap();
+        let without = table.replace(&format!("{line}\n"), "");
+        let err = Scenario::parse(&with_accelerometers(&without), "declared.toml").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            format!("declared.toml:5:1: missing key `accelerometers.{key}`")
+        );
+    }
 }

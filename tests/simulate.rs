@@ -9,11 +9,12 @@ mod parallel;
 mod schedule;
 mod stats;
 
+use nalgebra::Matrix3;
 use rotmod::ClosedForms;
-use rotmod::Scenario;
 use rotmod::{AngleTreatment, Model, Periods, Variant, derive};
 use rotmod::{Parameters, Schedule, Simulation};
 use rotmod::{Sampling, SeriesRequest, SimulateError, monte_carlo, simulate};
+use rotmod::{Scenario, Source};
 
 /// The errors `p` on `schedule` for `duration` s, noise-free, as a scenario
 /// [`Simulation`] runs (the errors of `p` copied field by field; `p.rate`
@@ -27,15 +28,21 @@ pub(crate) fn schedule_scenario(
         name: "schedule".to_string(),
         platform: rotmod::Platform::Schedule(schedule.clone()),
         angle_error: p.angle_error,
-        bias: p.bias.into(),
-        scale: p.scale.into(),
-        nonorthogonality: nalgebra::Matrix3::from_fn(|i, j| {
-            if i == j {
-                0.0
-            } else {
-                p.nonorthogonality[i][j]
-            }
-        }),
+        errors: [
+            (Source::Bias, Matrix3::from_diagonal(&p.bias.into())),
+            (Source::ScaleFactor, Matrix3::from_diagonal(&p.scale.into())),
+            (
+                Source::NonOrthogonality,
+                Matrix3::from_fn(|i, j| {
+                    if i == j {
+                        0.0
+                    } else {
+                        p.nonorthogonality[i][j]
+                    }
+                }),
+            ),
+        ]
+        .into(),
         acceleration: p.acceleration.into(),
         duration,
         noise: None,

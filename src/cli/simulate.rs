@@ -14,7 +14,7 @@ use std::io::{self, BufWriter, Write};
 
 use anyhow::anyhow;
 
-use rotmod::{Model, MonteCarlo, Platform, Sampling, Scenario, SimulateError, Simulation};
+use rotmod::{Model, MonteCarlo, Platform, Sampling, Scenario, SimulateError, Simulation, Source};
 
 use super::Failure;
 use super::args::{SimulateArgs, SimulateFormat};
@@ -67,8 +67,9 @@ fn coarseness(scenario: &Scenario, sampling: &Sampling) -> Vec<String> {
     );
     let percent =
         |(v, s): (f64, f64)| format!("{:.2}% in dV and {:.2}% in dS", 100.0 * v, 100.0 * s);
-    let second = scenario.scale.iter().any(|x| *x != 0.0)
-        || scenario.nonorthogonality.iter().any(|x| *x != 0.0);
+    let second = [Source::ScaleFactor, Source::NonOrthogonality]
+        .into_iter()
+        .any(|s| scenario.error(s).iter().any(|x| *x != 0.0));
     let twice = |shrink: Option<(f64, f64)>| match (second, shrink) {
         (false, _) => String::new(),
         (true, Some(e)) => format!(

@@ -27,14 +27,17 @@
 //! assert!(err.to_string().starts_with("a.toml:1:1: missing field `platform`"));
 //! ```
 
+use std::collections::BTreeMap;
 use std::path::Path;
 
-use crate::algebra::symbol::Var;
+use crate::algebra::symbol::{Index, Var};
 use crate::model::noise::Noise;
 use crate::model::noise::parameter::NoiseParameter;
-use crate::model::scenario::file::{File, context, schedule, source_line, table_at};
+use crate::model::scenario::file::{
+    File, SourceTable, context, families_of, schedule, source_line, table_at,
+};
 use crate::model::schedule::{Platform, Schedule, ScheduleError};
-use crate::model::sources::Source;
+use crate::model::sources::{FAMILIES, Source};
 use crate::model::symbols::{ANGLE_ERROR, MEASURED_ACCELERATION, is_kind};
 use nalgebra::{Matrix3, Vector3};
 
@@ -124,12 +127,11 @@ pub struct Scenario {
     pub platform: Platform,
     /// Δφ, rad.
     pub angle_error: f64,
-    /// K0, m/s².
-    pub bias: Vector3<f64>,
-    /// diag K1.
-    pub scale: Vector3<f64>,
-    /// K2, rad, zero diagonal.
-    pub nonorthogonality: Matrix3<f64>,
+    /// The values of the error sources, by family ([`FAMILIES`](crate::model::sources::FAMILIES)):
+    /// the value of a family's symbol at its (row, column), (i, i) for a
+    /// symbol of one axis, so K0 (m/s²) and K1 on the diagonal, K2 (rad)
+    /// off it. A family absent from the map is zero ([`Scenario::error`]).
+    pub errors: BTreeMap<Source, Matrix3<f64>>,
     /// A_P, m/s².
     pub acceleration: Vector3<f64>,
     /// T, s, > 0.
@@ -151,6 +153,29 @@ fn line_column(text: &str, offset: usize) -> (usize, usize) {
     let line = before.matches('\n').count() + 1;
     let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
     (line, column)
+}
+
+/// The values of a table of error sources, each named by its dotted key
+/// with its index: `accelerometers.bias[x]`, `accelerometers.nonorthogonality.xy`.
+fn source_values(table: &str, values: &SourceTable) -> Vec<(String, f64)> {
+    let mut named = Vec::new();
+    for family in families_of(table, &FAMILIES) {
+        let matrix = values
+            .0
+            .get(&family.source)
+            .copied()
+            .unwrap_or_else(Matrix3::zeros);
+        for v in family.symbols() {
+            let Some(symbol) = v.symbol() else { continue };
+            let (i, j) = symbol.pair();
+            let key = match symbol.index {
+                Index::Pair(i, j) => format!("{table}.{}.{}{}", family.key, i.letter(), j.letter()),
+                _ => format!("{table}.{}[{}]", family.key, i.letter()),
+            };
+            named.push((key, matrix[(i.index(), j.index())]));
+        }
+    }
+    named
 }
 
 impl Scenario {
@@ -220,7 +245,6 @@ impl Scenario {
                 text: source.to_string(),
             }
         })?;
-        let n = &raw.accelerometers.nonorthogonality.0;
         let xyz = |key: &str, v: [f64; 3]| {
             ["x", "y", "z"]
                 .into_iter()
@@ -236,19 +260,8 @@ impl Scenario {
             ("platform.angle_error".to_string(), raw.platform.angle_error),
             ("run.duration".to_string(), raw.run.duration),
         ];
-        values.extend(xyz("accelerometers.bias", raw.accelerometers.bias));
-        values.extend(xyz("accelerometers.scale", raw.accelerometers.scale));
+        values.extend(source_values("accelerometers", &raw.accelerometers));
         values.extend(xyz("motion.acceleration", raw.motion.acceleration));
-        for (k, v) in [
-            ("xy", n.xy),
-            ("xz", n.xz),
-            ("yx", n.yx),
-            ("yz", n.yz),
-            ("zx", n.zx),
-            ("zy", n.zy),
-        ] {
-            values.push((format!("accelerometers.nonorthogonality.{k}"), v));
-        }
         let invalid = |key: &str, value: f64, reason: &str| ScenarioError::Invalid {
             file: file.to_string(),
             key: key.to_string(),
@@ -337,9 +350,7 @@ impl Scenario {
                 None => Platform::Continuous(rate),
             },
             angle_error: raw.platform.angle_error,
-            bias: raw.accelerometers.bias.into(),
-            scale: raw.accelerometers.scale.into(),
-            nonorthogonality: Matrix3::new(0.0, n.xy, n.xz, n.yx, 0.0, n.yz, n.zx, n.zy, 0.0),
+            errors: raw.accelerometers.0,
             acceleration: raw.motion.acceleration.into(),
             duration: raw.run.duration,
             noise,
@@ -353,14 +364,14 @@ impl Scenario {
             Var::Symbol(s) => {
                 let (i, j) = s.pair();
                 match Source::of(var) {
-                    Some(Source::Bias) => self.bias[i.index()],
-                    Some(Source::ScaleFactor) => self.scale[i.index()],
-                    Some(Source::NonOrthogonality) => self.nonorthogonality[(i.index(), j.index())],
+                    Some(source) => self.error(source)[(i.index(), j.index())],
                     None if is_kind(var, &ANGLE_ERROR) => self.angle_error,
                     None if is_kind(var, &MEASURED_ACCELERATION) => self.acceleration[i.index()],
                     None => {
                         let (p, a) = NoiseParameter::of(var)?;
-                        self.noise.as_ref()?.value(p, a, self.duration, self.rate()?)
+                        self.noise
+                            .as_ref()?
+                            .value(p, a, self.duration, self.rate()?)
                     }
                 }
             }
@@ -369,6 +380,16 @@ impl Scenario {
             Var::Pi => std::f64::consts::PI,
             Var::Unknown(_) => return None,
         })
+    }
+
+    /// The values of a source family's symbols, at their (row, column)
+    /// ([`Scenario::errors`]); zero for a family the scenario does not
+    /// set.
+    pub fn error(&self, source: Source) -> Matrix3<f64> {
+        self.errors
+            .get(&source)
+            .copied()
+            .unwrap_or_else(Matrix3::zeros)
     }
 
     /// The same scenario turning continuously at `rate` (0: static),

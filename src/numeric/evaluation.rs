@@ -30,6 +30,7 @@ use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::scenario::Scenario;
 use crate::model::schedule::exact::ScheduleDerivationError;
+use crate::model::sources::FAMILIES;
 use crate::numeric::forms::evaluate::ClosedForms;
 use crate::numeric::forms::run_maximum::{RunMaximum, RunMaximumError, run_maxima};
 use crate::numeric::forms::schedule::PlatformForms;
@@ -426,22 +427,28 @@ fn not_finite_cause(scenario: &Scenario, quantity: &str, value: f64, position: b
             plain(scenario.duration, 6)
         )
     } else {
-        let large: Vec<String> = [
-            ("accelerometers.bias", scenario.bias.amax()),
-            ("accelerometers.scale", scenario.scale.amax()),
+        let mut sources: Vec<_> = FAMILIES.iter().collect();
+        // K0, K1, K2: the order of the file's keys.
+        sources.sort_by_key(|f| f.symbols.order);
+        let sources = sources.into_iter().map(|f| {
             (
-                "accelerometers.nonorthogonality",
-                scenario.nonorthogonality.amax(),
-            ),
-            ("motion.acceleration", scenario.acceleration.amax()),
-            // A schedule has no rate: nothing to check there.
-            ("platform.rate", scenario.rate().unwrap_or(0.0)),
-            ("run.duration", scenario.duration),
-        ]
-        .into_iter()
-        .filter(|(_, v)| v.abs() > 1e100)
-        .map(|(k, v)| format!("{k} up to {v:e}"))
-        .collect();
+                format!("{}.{}", f.table, f.key),
+                scenario.error(f.source).amax(),
+            )
+        });
+        let large: Vec<String> = sources
+            .chain([
+                (
+                    "motion.acceleration".to_string(),
+                    scenario.acceleration.amax(),
+                ),
+                // A schedule has no rate: nothing to check there.
+                ("platform.rate".to_string(), scenario.rate().unwrap_or(0.0)),
+                ("run.duration".to_string(), scenario.duration),
+            ])
+            .filter(|(_, v)| v.abs() > 1e100)
+            .map(|(k, v)| format!("{k} up to {v:e}"))
+            .collect();
         if large.is_empty() {
             "the scenario's values are too large for f64".to_string()
         } else {

@@ -44,6 +44,7 @@ use nalgebra::{Matrix3, Vector3};
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::scenario::Scenario;
 use crate::model::schedule::Platform;
+use crate::model::sources::Source;
 use crate::numeric::proof::orientation::Turntable;
 use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::sources::block_error_numeric;
@@ -98,10 +99,10 @@ pub struct Series {
 fn parameters(scenario: &Scenario) -> Parameters<f64> {
     // Under a schedule the orientation is the cursor's, and `p.rate` unused.
     let mut p = Parameters::zero(scenario.rate().unwrap_or(0.0));
-    p.bias = scenario.bias.into();
-    p.scale = scenario.scale.into();
-    p.nonorthogonality =
-        std::array::from_fn(|i| std::array::from_fn(|j| scenario.nonorthogonality[(i, j)]));
+    p.bias = scenario.error(Source::Bias).diagonal().into();
+    p.scale = scenario.error(Source::ScaleFactor).diagonal().into();
+    let n = scenario.error(Source::NonOrthogonality);
+    p.nonorthogonality = std::array::from_fn(|i| std::array::from_fn(|j| n[(i, j)]));
     p.angle_error = scenario.angle_error;
     p.acceleration = scenario.acceleration.into();
     p

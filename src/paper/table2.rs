@@ -26,6 +26,7 @@ use crate::algebra::symbol::Var;
 use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::scenario::Scenario;
+use crate::model::sources::Source;
 use crate::model::symbols::acceleration;
 use crate::numeric::forms::evaluate::{ClosedForms, eval_direct};
 use crate::numeric::forms::maximum::maximum_abs;
@@ -142,7 +143,12 @@ fn left_out(scenario: &Scenario, mode: usize) -> String {
     if scenario.angle_error != 0.0 {
         missing.push("dphi");
     }
-    if mode == 2 && scenario.nonorthogonality.iter().any(|&a| a != 0.0) {
+    if mode == 2
+        && scenario
+            .error(Source::NonOrthogonality)
+            .iter()
+            .any(|&a| a != 0.0)
+    {
         missing.push("alpha");
     }
     if missing.is_empty() {

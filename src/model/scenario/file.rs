@@ -2,19 +2,27 @@
 //! [`Scenario::parse`](super::Scenario::parse) validates the
 //! values. Stricter than serde's defaults: a vector is exactly three
 //! numbers, and `nonorthogonality` only the table of its named angles.
+//! The keys of a table of error sources (`[accelerometers]`) are those of
+//! the families [`FAMILIES`] declares for it, each read by its layout.
 
+use std::collections::BTreeMap;
+
+use nalgebra::Matrix3;
 use serde::Deserialize;
+use serde::de::{DeserializeSeed, Error as _, MapAccess, Visitor};
 
-use crate::algebra::symbol::Axis;
+use crate::algebra::symbol::{Axis, Index, Var};
 use crate::model::noise::NoiseFile;
 use crate::model::schedule::{Schedule, ScheduleError, Stage};
+use crate::model::sources::{FAMILIES, Layout, Source, SourceFamily};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct File {
     pub(super) name: String,
     pub(super) platform: Platform,
-    pub(super) accelerometers: Accelerometers,
+    #[serde(deserialize_with = "accelerometers")]
+    pub(super) accelerometers: SourceTable,
     pub(super) motion: Motion,
     pub(super) run: Run,
     pub(super) noise: Option<NoiseFile>,
@@ -41,27 +49,6 @@ pub(super) struct StageFile {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub(super) struct Accelerometers {
-    #[serde(deserialize_with = "bias")]
-    pub(super) bias: [f64; 3],
-    #[serde(deserialize_with = "scale")]
-    pub(super) scale: [f64; 3],
-    pub(super) nonorthogonality: TableOnly<NonOrthogonality>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(super) struct NonOrthogonality {
-    pub(super) xy: f64,
-    pub(super) xz: f64,
-    pub(super) yx: f64,
-    pub(super) yz: f64,
-    pub(super) zx: f64,
-    pub(super) zy: f64,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
 pub(super) struct Motion {
     #[serde(deserialize_with = "acceleration")]
     pub(super) acceleration: [f64; 3],
@@ -69,7 +56,7 @@ pub(super) struct Motion {
 
 /// A vector of the file: exactly three numbers, or an error that names
 /// the key and shows the value (serde's `[f64; 3]` would drop a fourth).
-struct Xyz(&'static str);
+struct Xyz(String);
 
 impl<'de> serde::de::Visitor<'de> for Xyz {
     type Value = [f64; 3];
@@ -108,36 +95,171 @@ impl<'de> serde::de::Visitor<'de> for Xyz {
     }
 }
 
-fn bias<'de, D: serde::Deserializer<'de>>(d: D) -> Result<[f64; 3], D::Error> {
-    d.deserialize_seq(Xyz("accelerometers.bias"))
-}
-
-fn scale<'de, D: serde::Deserializer<'de>>(d: D) -> Result<[f64; 3], D::Error> {
-    d.deserialize_seq(Xyz("accelerometers.scale"))
-}
-
 fn acceleration<'de, D: serde::Deserializer<'de>>(d: D) -> Result<[f64; 3], D::Error> {
-    d.deserialize_seq(Xyz("motion.acceleration"))
+    d.deserialize_seq(Xyz("motion.acceleration".to_string()))
 }
 
-/// A table of named keys, and not the bare array that serde's derived
-/// `Deserialize` of a struct also accepts (in an order the file cannot show).
-pub(super) struct TableOnly<T>(pub(super) T);
+fn accelerometers<'de, D: serde::Deserializer<'de>>(d: D) -> Result<SourceTable, D::Error> {
+    d.deserialize_map(SourceTableVisitor {
+        table: "accelerometers",
+        declared: &FAMILIES,
+    })
+}
 
-impl<'de, T: Deserialize<'de>> Deserialize<'de> for TableOnly<T> {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct Table<T>(std::marker::PhantomData<T>);
-        impl<'de, T: Deserialize<'de>> serde::de::Visitor<'de> for Table<T> {
-            type Value = T;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("a table of named angles { xy = .., xz = .., yx = .., yz = .., zx = .., zy = .. }")
-            }
-            fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<T, A::Error> {
-                T::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+/// The values of a table of error sources, by family: the value of a
+/// family's symbol at its (row, column) ([`Symbol::pair`](crate::algebra::symbol::Symbol::pair):
+/// (i, i) for one axis).
+pub(super) struct SourceTable(pub(super) BTreeMap<Source, Matrix3<f64>>);
+
+/// The families of `declared` ([`FAMILIES`]) for `table`, in the
+/// canonical order of their terms (K0, K1, K2: `bias`, `scale`,
+/// `nonorthogonality`), the order in which messages list their keys.
+pub(super) fn families_of(
+    table: &str,
+    declared: &'static [SourceFamily],
+) -> Vec<&'static SourceFamily> {
+    let mut families: Vec<_> = declared.iter().filter(|f| f.table == table).collect();
+    families.sort_by_key(|f| f.symbols.order);
+    families
+}
+
+/// serde's "unknown field" message, with the expected keys known only at
+/// run time (serde's own wants a `&'static` list).
+fn unknown_key<E: serde::de::Error>(key: &str, expected: &[String]) -> E {
+    let quoted: Vec<String> = expected.iter().map(|k| format!("`{k}`")).collect();
+    E::custom(match quoted.as_slice() {
+        [] => format!("unknown field `{key}`, there are no fields"),
+        [one] => format!("unknown field `{key}`, expected {one}"),
+        [a, b] => format!("unknown field `{key}`, expected {a} or {b}"),
+        all => format!("unknown field `{key}`, expected one of {}", all.join(", ")),
+    })
+}
+
+/// A key of a table, one of `expected`: an unknown key fails while it is
+/// read, so that the message points at the key itself.
+struct KeyOf<'a>(&'a [String]);
+
+impl<'de> DeserializeSeed<'de> for KeyOf<'_> {
+    type Value = usize;
+
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<usize, D::Error> {
+        let key = String::deserialize(d)?;
+        self.0
+            .iter()
+            .position(|k| *k == key)
+            .ok_or_else(|| unknown_key(&key, self.0))
+    }
+}
+
+/// A table of error sources: each key that of a family of `declared`
+/// for it.
+struct SourceTableVisitor {
+    table: &'static str,
+    declared: &'static [SourceFamily],
+}
+
+impl<'de> Visitor<'de> for SourceTableVisitor {
+    type Value = SourceTable;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "the table [{}]", self.table)
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<SourceTable, A::Error> {
+        let families = families_of(self.table, self.declared);
+        let keys: Vec<String> = families.iter().map(|f| f.key.to_string()).collect();
+        let mut values = BTreeMap::new();
+        while let Some(i) = map.next_key_seed(KeyOf(&keys))? {
+            let family = families[i];
+            let name = format!("{}.{}", self.table, family.key);
+            let value = match family.layout {
+                Layout::Added | Layout::Diagonal => {
+                    let v = map.next_value_seed(VectorOf(name))?;
+                    Matrix3::from_diagonal(&v.into())
+                }
+                Layout::OffDiagonal => map.next_value_seed(PairsOf(family))?,
+            };
+            if values.insert(family.source, value).is_some() {
+                return Err(A::Error::duplicate_field(family.key));
             }
         }
-        d.deserialize_map(Table(std::marker::PhantomData))
-            .map(TableOnly)
+        for family in &families {
+            if !values.contains_key(&family.source) {
+                return Err(A::Error::missing_field(family.key));
+            }
+        }
+        Ok(SourceTable(values))
+    }
+}
+
+/// The vector of a family with one symbol per axis.
+struct VectorOf(String);
+
+impl<'de> DeserializeSeed<'de> for VectorOf {
+    type Value = [f64; 3];
+
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<[f64; 3], D::Error> {
+        d.deserialize_seq(Xyz(self.0))
+    }
+}
+
+/// The pair of axes `xy` of an off-diagonal symbol, as the file names it.
+fn pair_name(v: &Var) -> Option<(String, (usize, usize))> {
+    match v.symbol()?.index {
+        Index::Pair(i, j) => Some((
+            format!("{}{}", i.letter(), j.letter()),
+            (i.index(), j.index()),
+        )),
+        _ => None,
+    }
+}
+
+/// The table of named pairs `{ xy = .., .. }` of an off-diagonal family,
+/// and not the bare array that a derived `Deserialize` of a struct also
+/// accepts (in an order the file cannot show).
+struct PairsOf(&'static SourceFamily);
+
+impl PairsOf {
+    fn pairs(&self) -> Vec<(String, (usize, usize))> {
+        self.0.symbols().iter().filter_map(pair_name).collect()
+    }
+}
+
+impl<'de> DeserializeSeed<'de> for PairsOf {
+    type Value = Matrix3<f64>;
+
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<Matrix3<f64>, D::Error> {
+        d.deserialize_map(self)
+    }
+}
+
+impl<'de> Visitor<'de> for PairsOf {
+    type Value = Matrix3<f64>;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        let shown: Vec<String> = self
+            .pairs()
+            .iter()
+            .map(|(k, _)| format!("{k} = .."))
+            .collect();
+        write!(f, "a table of named angles {{ {} }}", shown.join(", "))
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Matrix3<f64>, A::Error> {
+        let pairs = self.pairs();
+        let keys: Vec<String> = pairs.iter().map(|(k, _)| k.clone()).collect();
+        let mut values: Vec<Option<f64>> = vec![None; pairs.len()];
+        while let Some(i) = map.next_key_seed(KeyOf(&keys))? {
+            if values[i].replace(map.next_value()?).is_some() {
+                return Err(A::Error::custom(format!("duplicate field `{}`", keys[i])));
+            }
+        }
+        let mut matrix = Matrix3::zeros();
+        for ((key, at), value) in pairs.iter().zip(values) {
+            matrix[*at] =
+                value.ok_or_else(|| A::Error::custom(format!("missing field `{key}`")))?;
+        }
+        Ok(matrix)
     }
 }
 
@@ -214,4 +336,106 @@ pub(super) fn table_at(text: &str, line: usize) -> Option<String> {
         }
     }
     current
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::symbol::{Dimension, SymbolKind};
+    use crate::model::sources::SensedQuantity;
+
+    /// A table that only this test declares, with a family of each kind of
+    /// layout, in the opposite of their canonical order.
+    const DECLARED: [SourceFamily; 2] = [
+        SourceFamily {
+            source: Source::NonOrthogonality,
+            table: "gyroscopes",
+            key: "misalignment",
+            corrupts: SensedQuantity::SpecificForce,
+            layout: Layout::OffDiagonal,
+            symbols: &SymbolKind {
+                order: 9,
+                text: "m_##",
+                latex: "m_{##}",
+                dimension: Dimension::NONE,
+                angle: false,
+            },
+        },
+        SourceFamily {
+            source: Source::Bias,
+            table: "gyroscopes",
+            key: "drift",
+            corrupts: SensedQuantity::SpecificForce,
+            layout: Layout::Added,
+            symbols: &SymbolKind {
+                order: 8,
+                text: "G#",
+                latex: "G_{#}",
+                dimension: Dimension::NONE,
+                angle: false,
+            },
+        },
+    ];
+
+    #[derive(Debug, Deserialize)]
+    struct Gyroscopes {
+        #[serde(deserialize_with = "gyroscopes")]
+        gyroscopes: SourceTable,
+    }
+
+    impl std::fmt::Debug for SourceTable {
+        fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            self.0.fmt(f)
+        }
+    }
+
+    fn gyroscopes<'de, D: serde::Deserializer<'de>>(d: D) -> Result<SourceTable, D::Error> {
+        d.deserialize_map(SourceTableVisitor {
+            table: "gyroscopes",
+            declared: &DECLARED,
+        })
+    }
+
+    fn read(text: &str) -> Result<BTreeMap<Source, Matrix3<f64>>, String> {
+        toml::from_str::<Gyroscopes>(text)
+            .map(|g| g.gyroscopes.0)
+            .map_err(|e| e.message().to_string())
+    }
+
+    const GOOD: &str = "[gyroscopes]\ndrift = [1, 2, 3]\nmisalignment = { xy = 4, xz = 5, yx = 6, yz = 7, zx = 8, zy = 9 }\n";
+
+    #[test]
+    fn a_family_declared_for_a_table_is_read_from_it() {
+        let read = read(GOOD).unwrap();
+        assert_eq!(
+            read[&Source::Bias],
+            Matrix3::from_diagonal(&[1.0, 2.0, 3.0].into())
+        );
+        assert_eq!(
+            read[&Source::NonOrthogonality],
+            Matrix3::new(0.0, 4.0, 5.0, 6.0, 0.0, 7.0, 8.0, 9.0, 0.0)
+        );
+    }
+
+    #[test]
+    fn a_table_rejects_what_its_families_do_not_declare() {
+        // A key declared for another table.
+        let other = GOOD.replace("drift =", "bias =");
+        assert_eq!(
+            read(&other).unwrap_err(),
+            "unknown field `bias`, expected `drift` or `misalignment`"
+        );
+        let missing = GOOD.replace("drift = [1, 2, 3]\n", "");
+        assert_eq!(read(&missing).unwrap_err(), "missing field `drift`");
+        let pair = GOOD.replace("xy = 4", "xx = 4");
+        assert_eq!(
+            read(&pair).unwrap_err(),
+            "unknown field `xx`, expected one of `xy`, `xz`, `yx`, `yz`, `zx`, `zy`"
+        );
+        let vector = GOOD.replace("[1, 2, 3]", "[1, 2]");
+        assert_eq!(
+            read(&vector).unwrap_err(),
+            "`gyroscopes.drift` = [1, 2]: 2 values, expected exactly 3 numbers [x, y, z]"
+        );
+    }
 }

@@ -28,6 +28,7 @@
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::scenario::Scenario;
 use crate::model::schedule::{Motion, Schedule};
+use crate::model::sources::Source;
 use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::quadrature::NODES;
 use crate::numeric::proof::schedule_orientation::{ScheduleOrientation, ScheduleRunError};
@@ -105,10 +106,10 @@ pub fn quadrature_work(
 fn parameters(s: &Scenario) -> Parameters<DoubleDouble> {
     let d = DoubleDouble::from;
     let mut p = Parameters::zero(0.0);
-    p.bias = s.bias.map(d).into();
-    p.scale = s.scale.map(d).into();
-    p.nonorthogonality =
-        std::array::from_fn(|i| std::array::from_fn(|j| d(s.nonorthogonality[(i, j)])));
+    p.bias = s.error(Source::Bias).diagonal().map(d).into();
+    p.scale = s.error(Source::ScaleFactor).diagonal().map(d).into();
+    let n = s.error(Source::NonOrthogonality);
+    p.nonorthogonality = std::array::from_fn(|i| std::array::from_fn(|j| d(n[(i, j)])));
     p.angle_error = d(s.angle_error);
     p.acceleration = s.acceleration.map(d).into();
     p

@@ -159,9 +159,8 @@ pub fn noise_maxima(
         return Err(SimulateError::NoNoise);
     }
     let mut quiet = scenario.clone();
-    quiet.bias.fill(0.0);
-    quiet.scale.fill(0.0);
-    quiet.nonorthogonality.fill(0.0);
+    // No family of errors: each is zero.
+    quiet.errors.clear();
     quiet.angle_error = 0.0;
     // The paper's model is C̃(f̃ − f): exactly the resolved noise here.
     let runs = each_run(&quiet, Model::Paper, sampling, runs, |simulation| {

@@ -75,13 +75,13 @@ pub use model::symbols::{
 
 // Layer 3: numbers and the numeric proof.
 pub use numeric::evaluation::{
-    ByQuadrature, Evaluation, EvaluationError, MAX_SCAN_PERIODS, Maxima, NotScanned, Options,
-    Warning, evaluate,
+    ByQuadrature, Evaluation, EvaluationError, Maxima, NotScanned, Options, Warning, evaluate,
 };
 pub use numeric::forms::evaluate::{ClosedForms, Compiled, SERIES_ORDER, Stable, eval_direct};
 pub use numeric::forms::maximum::{
     MIN_SAMPLES, Maximum, SAMPLES_PER_PERIOD, maximum_abs, maximum_abs_each,
 };
+pub use numeric::forms::norm_maximum::run_horizontal_maxima;
 pub use numeric::forms::run_maximum::{
     MAX_PERIOD_SAMPLES, MIN_SEGMENT_SAMPLES, REFINE_MARGIN, RunMaximum, RunMaximumError,
     SAMPLES_PER_TURN, TIE, run_maxima,

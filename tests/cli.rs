@@ -585,7 +585,8 @@ fn schedules_are_never_silently_ignored() {
         1,
         "{err}"
     );
-    // A run too long to scan is answered at once, its maxima not searched.
+    // A run past the old scan's 1e4 periods is answered at once, its
+    // maxima found from one period and the growth law (no '-').
     let long = std::fs::read_to_string("scenarios/tactical-grade.toml")
         .unwrap()
         .replacen("duration = 3600.0", "duration = 1.0e7", 1);
@@ -594,7 +595,14 @@ fn schedules_are_never_silently_ignored() {
     let started = std::time::Instant::now();
     let (code, out, err) = rotmod(&["schemes", "--scenario", path.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("'-': max not searched"), "{out}");
+    let table = out.split("errors at T = ").last().unwrap();
+    assert!(
+        !table
+            .lines()
+            .skip(2)
+            .any(|l| l.split_whitespace().any(|w| w == "-")),
+        "{out}"
+    );
     // Generous: the answer is a few seconds of closed forms, the hang was hours.
     assert!(started.elapsed().as_secs() < 120, "{:?}", started.elapsed());
 }

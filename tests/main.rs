@@ -97,6 +97,7 @@ mod noise_exact;
 mod noise_gauss_markov;
 mod noise_precision;
 mod noise_quadrature;
+mod norm_maximum;
 mod numeric;
 mod outputs;
 mod paper;

@@ -40,13 +40,6 @@ use crate::numeric::proof::quadrature_fallback::{
 };
 use crate::numeric::readable::plain;
 
-/// The longest run, in periods of the scan rate, whose maxima over [0, T]
-/// `schemes` searches on a grid over the run (64 samples a period, about
-/// 3 s of one core for this many periods in a release build); past it they
-/// are reported as not computed. [`evaluate`] has no such limit: its maxima
-/// come from one period's forms and the growth law.
-pub const MAX_SCAN_PERIODS: f64 = 1e4;
-
 /// Past this phase ωT of the fastest turn, in rad, the value at T carries a
 /// phase error worth a warning: double-double resolves it to about
 /// |ωT|·1e-31 rad ([`PHASE_EXACT_FROM`](crate::numeric::forms::evaluate::PHASE_EXACT_FROM)),

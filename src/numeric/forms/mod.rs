@@ -4,6 +4,7 @@
 
 pub(crate) mod evaluate;
 pub(crate) mod maximum;
+pub(crate) mod norm_maximum;
 pub(crate) mod run_maximum;
 pub(crate) mod schedule;
 pub(crate) mod shapes;

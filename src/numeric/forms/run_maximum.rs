@@ -82,7 +82,7 @@ pub struct RunMaximum {
 }
 
 /// Why the maximum over the run was not computed.
-#[derive(Clone, Debug, thiserror::Error, PartialEq)]
+#[derive(Clone, Copy, Debug, thiserror::Error, PartialEq)]
 pub enum RunMaximumError {
     /// A value the forms need is missing.
     #[error("a value of the model is missing")]
@@ -104,20 +104,21 @@ pub enum RunMaximumError {
 }
 
 /// One smooth piece of the period: start, length, fastest frequency.
-struct Piece {
-    start: f64,
-    length: f64,
-    frequency: f64,
+pub(crate) struct Piece {
+    pub(crate) start: f64,
+    pub(crate) length: f64,
+    pub(crate) frequency: f64,
 }
 
 /// A run as one period's errors and the drift law.
-struct Periodic<'a> {
+pub(crate) struct Periodic<'a> {
     /// P; `None` for a static platform (no period: one piece, the run).
-    period: Option<DoubleDouble>,
-    drift: ErrorVectors,
-    pieces: Vec<Piece>,
+    pub(crate) period: Option<DoubleDouble>,
+    /// V_P, S_P: the errors at the end of the first period.
+    pub(crate) drift: ErrorVectors,
+    pub(crate) pieces: Vec<Piece>,
     /// The first period's errors, piece j at local time τ.
-    errors: Box<dyn Fn(usize, f64) -> [f64; 6] + 'a>,
+    pub(crate) errors: Box<dyn Fn(usize, f64) -> [f64; 6] + 'a>,
 }
 
 /// max |ΔV_x|, |ΔV_y|, |ΔV_z|, |ΔS_x|, |ΔS_y|, |ΔS_z| over [0, `duration`]
@@ -129,6 +130,16 @@ pub fn run_maxima(
     value: &dyn Fn(&Var) -> Option<f64>,
     duration: f64,
 ) -> Result<[RunMaximum; 6], RunMaximumError> {
+    search(&periodic(forms, value, duration)?, duration)
+}
+
+/// The run of `forms` under `value` as one period's errors and the drift
+/// law (a static platform: one piece, the whole `duration`).
+pub(crate) fn periodic<'a>(
+    forms: &'a PlatformForms,
+    value: &'a dyn Fn(&Var) -> Option<f64>,
+    duration: f64,
+) -> Result<Periodic<'a>, RunMaximumError> {
     let with_pi = |v: &Var| match v {
         Var::Pi => Some(std::f64::consts::PI),
         other => value(other),
@@ -172,7 +183,7 @@ pub fn run_maxima(
                 }],
                 errors: Box::new(move |_, tau| bound.eval(tau)),
             };
-            search(&periodic, duration)
+            Ok(periodic)
         }
         PlatformForms::Schedule(s) => {
             let bound = s.bind(value).ok_or(RunMaximumError::MissingValue)?;
@@ -187,18 +198,18 @@ pub fn run_maxima(
                 pieces: bound.segments().map(piece).collect(),
                 errors: Box::new(move |j, tau| bound.in_first_super_cycle(j, tau)),
             };
-            search(&periodic, duration)
+            Ok(periodic)
         }
     }
 }
 
 /// The samples of one piece (clipped to the range searched).
-struct Sampled {
-    piece: usize,
-    start: f64,
-    length: f64,
-    taus: Vec<f64>,
-    values: Vec<[f64; 6]>,
+pub(crate) struct Sampled {
+    pub(crate) piece: usize,
+    pub(crate) start: f64,
+    pub(crate) length: f64,
+    pub(crate) taus: Vec<f64>,
+    pub(crate) values: Vec<[f64; 6]>,
 }
 
 /// Samples a piece of `length` at `frequency` rad/s takes.
@@ -209,7 +220,7 @@ fn sample_count(length: f64, frequency: f64) -> f64 {
 }
 
 /// The pieces of the first period clipped to [0, `upto`], sampled.
-fn sample(p: &Periodic, upto: f64) -> Vec<Sampled> {
+pub(crate) fn sample(p: &Periodic, upto: f64) -> Vec<Sampled> {
     p.pieces
         .iter()
         .enumerate()
@@ -237,7 +248,7 @@ fn sample(p: &Periodic, upto: f64) -> Vec<Sampled> {
 
 /// Component `c` of the errors in period `n` at r, from the first
 /// period's `g` there (the growth law of the module docs).
-fn in_period(p: &Periodic, c: usize, n: f64, r: f64, g: &[f64; 6]) -> f64 {
+pub(crate) fn in_period(p: &Periodic, c: usize, n: f64, r: f64, g: &[f64; 6]) -> f64 {
     if n == 0.0 {
         return g[c];
     }
@@ -280,17 +291,8 @@ fn period_maximum(p: &Periodic, samples: &[Sampled], c: usize, n: f64) -> (f64, 
                 continue;
             }
             let at = |tau: f64| in_period(p, c, n, s.start + tau, &(p.errors)(s.piece, tau)).abs();
-            let (mut lo, mut hi) = (s.taus[k.saturating_sub(1)], s.taus[(k + 1).min(last)]);
-            let golden = (5f64.sqrt() - 1.0) / 2.0;
-            for _ in 0..REFINEMENTS {
-                let (a, b) = (hi - golden * (hi - lo), lo + golden * (hi - lo));
-                if at(a) > at(b) {
-                    hi = b;
-                } else {
-                    lo = a;
-                }
-            }
-            let middle = (lo + hi) / 2.0;
+            let middle =
+                golden_section(&at, s.taus[k.saturating_sub(1)], s.taus[(k + 1).min(last)]);
             let (value, tau) = if at(middle) > v {
                 (at(middle), middle)
             } else {
@@ -304,6 +306,22 @@ fn period_maximum(p: &Periodic, samples: &[Sampled], c: usize, n: f64) -> (f64, 
     found
 }
 
+/// The middle of the bracket [`lo`, `hi`] around a maximum of `at` after
+/// [`REFINEMENTS`] golden-section steps.
+pub(crate) fn golden_section(at: &dyn Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
+    let (mut lo, mut hi) = (lo, hi);
+    let golden = (5f64.sqrt() - 1.0) / 2.0;
+    for _ in 0..REFINEMENTS {
+        let (a, b) = (hi - golden * (hi - lo), lo + golden * (hi - lo));
+        if at(a) > at(b) {
+            hi = b;
+        } else {
+            lo = a;
+        }
+    }
+    (lo + hi) / 2.0
+}
+
 /// Whole periods in `duration` and the rest, in double-double (16 s at 1e17 s in f64).
 fn whole_periods(duration: f64, period: DoubleDouble) -> (f64, f64) {
     let mut n = (duration / period.leading()).floor();
@@ -315,7 +333,10 @@ fn whole_periods(duration: f64, period: DoubleDouble) -> (f64, f64) {
     (n, r.max(0.0))
 }
 
-fn search(p: &Periodic, duration: f64) -> Result<[RunMaximum; 6], RunMaximumError> {
+/// The whole periods in `duration`, the rest and the period's length (the
+/// run for a static platform); refused when one period needs more than
+/// [`MAX_PERIOD_SAMPLES`] samples.
+pub(crate) fn layout(p: &Periodic, duration: f64) -> Result<(f64, f64, f64), RunMaximumError> {
     let (full, rest) = match p.period {
         Some(period) => whole_periods(duration, period),
         None => (0.0, duration),
@@ -334,6 +355,11 @@ fn search(p: &Periodic, duration: f64) -> Result<[RunMaximum; 6], RunMaximumErro
             limit: MAX_PERIOD_SAMPLES,
         });
     }
+    Ok((full, rest, length))
+}
+
+fn search(p: &Periodic, duration: f64) -> Result<[RunMaximum; 6], RunMaximumError> {
+    let (full, rest, length) = layout(p, duration)?;
     let whole = (full >= 1.0).then(|| sample(p, length));
     let partial = (rest > 0.0 || full == 0.0).then(|| sample(p, rest));
     let (vp, sp) = p.drift;

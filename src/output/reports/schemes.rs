@@ -17,8 +17,8 @@ use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::model::schedule::schemes::Scheme;
 use crate::model::sources::Source;
 use crate::model::symbols::angle_error;
-use crate::numeric::evaluation::MAX_SCAN_PERIODS;
-use crate::numeric::forms::maximum::maximum_abs;
+use crate::numeric::forms::norm_maximum::run_horizontal_maxima;
+use crate::numeric::forms::run_maximum::{RunMaximum, RunMaximumError};
 use crate::numeric::forms::schedule::{ErrorVectors, PlatformForms};
 use crate::numeric::proof::quadrature_fallback::{
     QuadratureError, QuadratureValues, quadrature_at_end,
@@ -157,13 +157,20 @@ pub struct SchemeFigures {
     pub angle_error: f64,
     /// |ΔV_xz(T)|, m/s.
     pub velocity_at_end: f64,
-    /// max over [0, T] of |ΔV_xz|, m/s; NaN when not searched (past
-    /// 1e4 periods, `MAX_SCAN_PERIODS`).
+    /// max over [0, T] of |ΔV_xz|, m/s, for any T from one period's forms
+    /// and the growth law ([`run_horizontal_maxima`]); NaN when not
+    /// computed (`max_refused`, or the own platform by quadrature).
     pub velocity_max: f64,
     /// |ΔS_xz(T)|, m.
     pub position_at_end: f64,
-    /// max over [0, T] of |ΔS_xz|, m.
+    /// max over [0, T] of |ΔS_xz|, m, likewise.
     pub position_max: f64,
+    /// max |ΔV_xz| and max |ΔS_xz| with the first time each is reached
+    /// and whether it is reached again every period (no horizontal drift);
+    /// `None` when not computed.
+    pub maxima: [Option<RunMaximum>; 2],
+    /// Why the maxima were not computed (one period's search refused).
+    pub max_refused: Option<RunMaximumError>,
     /// ΔV_y(T), m/s.
     pub vertical_velocity: f64,
     /// ΔS_y(T), m.
@@ -240,6 +247,8 @@ pub fn own_platform_figures(
                 velocity_max: f64::NAN,
                 position_at_end: horizontal(q.position),
                 position_max: f64::NAN,
+                maxima: [None; 2],
+                max_refused: None,
                 vertical_velocity: q.velocity[1],
                 vertical_position: q.position[1],
             };
@@ -264,21 +273,19 @@ fn figures_from_forms(
     let at = |t: f64| bound(t).expect("every value is given");
     let horizontal = |v: [f64; 3]| v[0].hypot(v[2]);
     let (v, s) = at(scenario.duration);
-    let rate = forms.scan_rate();
-    let scan = rate * scenario.duration / std::f64::consts::TAU <= MAX_SCAN_PERIODS;
-    let max = |pick: fn(ErrorVectors) -> [f64; 3]| {
-        if scan {
-            maximum_abs(&|t| horizontal(pick(at(t))), 0.0, scenario.duration, rate).value
-        } else {
-            f64::NAN
-        }
+    let maxima = run_horizontal_maxima(forms, &value, scenario.duration);
+    let (max, max_refused) = match maxima {
+        Ok(m) => (m.map(Some), None),
+        Err(e) => ([None; 2], Some(e)),
     };
     let figures = SchemeFigures {
         angle_error: dphi,
         velocity_at_end: horizontal(v),
-        velocity_max: max(|(v, _)| v),
+        velocity_max: max[0].map_or(f64::NAN, |m| m.value),
         position_at_end: horizontal(s),
-        position_max: max(|(_, s)| s),
+        position_max: max[1].map_or(f64::NAN, |m| m.value),
+        maxima: max,
+        max_refused,
         vertical_velocity: v[1],
         vertical_position: s[1],
     };
@@ -293,10 +300,11 @@ pub fn comparison_table(
 ) -> Table {
     let mut t = Table::new(
         &format!(
-            "{}: errors at T = {} s under each scheme ({} model; horizontal = |(x, z)|, y = the vertical axis; each scheme's own platform replaces the scenario's; dphi applies only to schemes that turn about y, being the y angle sensor's error; '-': max not searched past 1e4 periods)",
+            "{}: errors at T = {} s under each scheme ({} model; horizontal = |(x, z)|, y = the vertical axis; each scheme's own platform replaces the scenario's; dphi applies only to schemes that turn about y, being the y angle sensor's error; max over [0, T] for any T, from one period's forms and the growth law; '-': max not computed){}",
             scenario.name,
             scenario.duration,
-            model.name()
+            model.name(),
+            maxima_notes(rows)
         ),
         &[
             ("scheme", Align::Left),
@@ -324,4 +332,48 @@ pub fn comparison_table(
         ]);
     }
     t
+}
+
+/// What the table's max columns do not show: the rows whose maximum
+/// repeats every period (as `eval` says), and why a max was not computed.
+fn maxima_notes(rows: &[(String, SchemeFigures)]) -> String {
+    let mut notes = String::new();
+    for (column, which) in [("max dV_xz", 0), ("max dS_xz", 1)] {
+        let repeating: Vec<String> = rows
+            .iter()
+            .filter_map(|(name, f)| {
+                let m = f.maxima[which]?;
+                m.repeats_every.map(|p| {
+                    format!(
+                        "{name} (first at t = {} s, again every {} s)",
+                        six_digits(m.time),
+                        six_digits(p)
+                    )
+                })
+            })
+            .collect();
+        if !repeating.is_empty() {
+            notes += &format!(
+                "; {column} repeats every period under {}",
+                repeating.join(", ")
+            );
+        }
+    }
+    for (name, f) in rows {
+        if let Some(e) = &f.max_refused {
+            notes += &format!("; {name}: max not computed, {e}");
+        }
+    }
+    notes
+}
+
+/// A time in s, to 6 significant digits (as `1.23457e9` past 1e6 s).
+fn six_digits(t: f64) -> String {
+    if t == 0.0 || !(1e-3..1e6).contains(&t.abs()) {
+        return format!("{t:.5e}");
+    }
+    // 1e-3 ≤ |t| < 1e6: 0 to 8 decimals.
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let decimals = (5 - t.abs().log10().floor() as i32).max(0) as usize;
+    format!("{t:.decimals$}")
 }

@@ -39,8 +39,12 @@ fn main() {
         return;
     }
     let start = Instant::now();
-    let all = rotmod::compare(&rotmod::cases(), 1e4).unwrap();
-    let worst = rotmod::worst(&all).expect("entries");
+    let all = rotmod::numeric::proof::crosscheck::compare(
+        &rotmod::numeric::proof::crosscheck::cases(),
+        1e4,
+    )
+    .unwrap();
+    let worst = rotmod::numeric::proof::crosscheck::worst(&all).expect("entries");
     println!(
         "verify --numeric, 1e4 periods: {} entries in {:.3} s (derivations included), worst relative discrepancy {:.2e}",
         all.len(),
@@ -49,11 +53,11 @@ fn main() {
     );
     let scenario = rotmod::Scenario::paper_experiment();
     let start = Instant::now();
-    let series = rotmod::simulate(
+    let series = rotmod::numeric::simulate::simulate(
         &scenario,
-        rotmod::Model::Complete,
-        rotmod::SAMPLE_RATE,
-        rotmod::SeriesRequest {
+        rotmod::model::frames::Model::Complete,
+        rotmod::numeric::simulate::SAMPLE_RATE,
+        rotmod::numeric::simulate::SeriesRequest {
             points: 200,
             run: 0,
         },
@@ -61,8 +65,8 @@ fn main() {
     .expect("the paper's run at the default rate simulates");
     println!(
         "simulate, 90 min at {} Hz ({} samples): {:.3} s",
-        rotmod::SAMPLE_RATE,
-        (scenario.duration * rotmod::SAMPLE_RATE) as u64 + 1,
+        rotmod::numeric::simulate::SAMPLE_RATE,
+        (scenario.duration * rotmod::numeric::simulate::SAMPLE_RATE) as u64 + 1,
         start.elapsed().as_secs_f64()
     );
     assert_eq!(series.time.last(), Some(&scenario.duration));
@@ -77,19 +81,27 @@ fn main() {
 /// cycle of any shipped scheme under 100 ms, `eval` of a 90-minute run of
 /// the 16-position scheme under 20 ms, `schemes` for all six under 1 s.
 fn closed_forms_of_schedules() {
-    use rotmod::{AngleTreatment, Model, Platform, ScheduleForms, Var};
+    use rotmod::Platform;
+    use rotmod::algebra::symbol::Var;
+    use rotmod::model::frames::{AngleTreatment, Model};
+    use rotmod::numeric::forms::schedule::ScheduleForms;
     let scenario = rotmod::Scenario::parse(
         include_str!("../scenarios/schemes/dual-axis-16.toml"),
         "dual-axis-16.toml",
     )
     .expect("a shipped scheme");
-    for scheme in rotmod::shipped_schemes() {
+    for scheme in rotmod::model::schedule::schemes::shipped_schemes() {
         let Platform::Schedule(s) = &scheme.platform else {
             continue;
         };
         let start = Instant::now();
-        let d = rotmod::derive_schedule(s, Model::Complete, AngleTreatment::Exact, 0.0)
-            .expect("an exact schedule");
+        let d = rotmod::model::schedule::derivation::derive_schedule(
+            s,
+            Model::Complete,
+            AngleTreatment::Exact,
+            0.0,
+        )
+        .expect("an exact schedule");
         println!(
             "derive one cycle, {} ({} segments): {:.1} ms",
             scheme.name,
@@ -101,8 +113,13 @@ fn closed_forms_of_schedules() {
         panic!("a schedule")
     };
     let start = Instant::now();
-    let d = rotmod::derive_schedule(schedule, Model::Complete, AngleTreatment::Exact, 0.0)
-        .expect("an exact schedule");
+    let d = rotmod::model::schedule::derivation::derive_schedule(
+        schedule,
+        Model::Complete,
+        AngleTreatment::Exact,
+        0.0,
+    )
+    .expect("an exact schedule");
     let forms = ScheduleForms::new(&d);
     let value = |v: &Var| scenario.value(v);
     let bound = forms.bind(&value).expect("every value");
@@ -123,10 +140,12 @@ fn closed_forms_of_schedules() {
         start.elapsed().as_secs_f64() * 1e6 / n as f64
     );
     let start = Instant::now();
-    for scheme in rotmod::shipped_schemes() {
-        let errors = rotmod::cycle_errors(&scheme.platform).expect("an exact scheme");
-        let _ = rotmod::residual_table(&scheme, &errors);
-        let _ = rotmod::scheme_figures(&scenario, &scheme, Model::Complete).expect("figures");
+    for scheme in rotmod::model::schedule::schemes::shipped_schemes() {
+        let errors = rotmod::output::reports::schemes::cycle_errors(&scheme.platform)
+            .expect("an exact scheme");
+        let _ = rotmod::output::reports::schemes::residual_table(&scheme, &errors);
+        let _ = rotmod::output::reports::schemes::figures(&scenario, &scheme, Model::Complete)
+            .expect("figures");
     }
     println!(
         "schemes, all six (residuals and the comparison at T, maxima included): {:.3} s",
@@ -162,7 +181,9 @@ fn eval_as_the_cli() {
 
 /// One `rotmod eval` of a 90-minute run, timed as the CLI runs it.
 fn eval_case(label: &str, text: &str) {
-    use rotmod::{AngleTreatment, Model, PlatformForms, Var};
+    use rotmod::algebra::symbol::Var;
+    use rotmod::model::frames::{AngleTreatment, Model};
+    use rotmod::numeric::forms::schedule::PlatformForms;
     const RUNS: usize = 20;
     let path = std::env::temp_dir().join(format!("rotmod-bench-eval-{}.toml", std::process::id()));
     std::fs::write(&path, text).expect("a temporary file");
@@ -189,7 +210,7 @@ fn eval_case(label: &str, text: &str) {
             [v[0], v[1], v[2], s[0], s[1], s[2]]
         };
         let _at_end = all(scenario.duration);
-        let maxima = rotmod::maximum_abs_each(
+        let maxima = rotmod::numeric::forms::maximum::maximum_abs_each(
             &all,
             &|c, t| all(t)[c],
             0.0,
@@ -208,7 +229,7 @@ fn eval_case(label: &str, text: &str) {
 
 /// The stages of `scenarios/schemes/dual-axis-16.toml`, read with the `toml`
 /// crate (the scenario parser does not read stages yet).
-fn dual_axis_16() -> rotmod::Schedule {
+fn dual_axis_16() -> rotmod::model::schedule::Schedule {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/scenarios/schemes/dual-axis-16.toml"
@@ -221,11 +242,11 @@ fn dual_axis_16() -> rotmod::Schedule {
     let number = |s: &toml::Value, k: &str| s[k].as_float().expect("a number");
     let stages = stages
         .iter()
-        .map(|s| rotmod::Stage {
+        .map(|s| rotmod::model::schedule::Stage {
             axis: match s["axis"].as_str() {
-                Some("x") => rotmod::Axis::X,
-                Some("y") => rotmod::Axis::Y,
-                _ => rotmod::Axis::Z,
+                Some("x") => rotmod::algebra::symbol::Axis::X,
+                Some("y") => rotmod::algebra::symbol::Axis::Y,
+                _ => rotmod::algebra::symbol::Axis::Z,
             },
             angle: number(s, "angle"),
             duration: number(s, "duration"),
@@ -233,11 +254,15 @@ fn dual_axis_16() -> rotmod::Schedule {
             dwell_after: number(s, "dwell_after"),
         })
         .collect();
-    rotmod::Schedule::new(stages).expect("a valid schedule")
+    rotmod::model::schedule::Schedule::new(stages).expect("a valid schedule")
 }
 
 fn schedule_quadrature() {
-    use rotmod::{AngleTreatment, DoubleDouble, Model, Number, Parameters, integrate_schedule};
+    use rotmod::model::frames::{AngleTreatment, Model};
+    use rotmod::numeric::proof::parameters::Parameters;
+    use rotmod::numeric::proof::schedule_quadrature::integrate_schedule;
+    use rotmod::numeric::real::dd::DoubleDouble;
+    use rotmod::numeric::real::scalar::Number;
     fn errors<R: Number>() -> Parameters<R> {
         let r = R::from_f64;
         let mut p = Parameters::<R>::zero(0.0);
@@ -251,7 +276,7 @@ fn schedule_quadrature() {
         p.acceleration = [r(0.05), r(9.81), r(-0.03)];
         p
     }
-    fn time<R: Number>(label: &str, schedule: &rotmod::Schedule) {
+    fn time<R: Number>(label: &str, schedule: &rotmod::model::schedule::Schedule) {
         let p = errors::<R>();
         let runs = 20;
         let start = Instant::now();
@@ -287,7 +312,7 @@ fn schedule_quadrature() {
 /// checked equal to the bit.
 fn monte_carlo_speedup() {
     const ROUNDS: usize = 5;
-    let text = rotmod::PAPER_EXPERIMENT.to_string()
+    let text = rotmod::model::scenario::PAPER_EXPERIMENT.to_string()
         + "[noise]\nvelocity_random_walk = 0.07\nbias_instability = 4.9e-4\n\
            correlation_time = 600.0\nbias_random_walk = 0.0\nseed = 1\n";
     let scenario = rotmod::Scenario::parse(&text, "paper + noise").expect("a valid scenario");
@@ -307,10 +332,10 @@ fn monte_carlo_speedup() {
         for (k, pool) in pools.iter().enumerate() {
             let (start, cpu_start) = (Instant::now(), cpu_seconds());
             let mc = pool.install(|| {
-                rotmod::monte_carlo(
+                rotmod::numeric::simulate::ensemble::monte_carlo(
                     &scenario,
-                    rotmod::Model::Complete,
-                    rotmod::SAMPLE_RATE,
+                    rotmod::model::frames::Model::Complete,
+                    rotmod::numeric::simulate::SAMPLE_RATE,
                     runs,
                 )
             });
@@ -323,7 +348,7 @@ fn monte_carlo_speedup() {
     let [one, two] = best;
     println!(
         "monte-carlo, 90 min at {} Hz with noise: {:.3} s per run on 1 thread; {runs} runs in {:.3} s on 1 thread, {:.3} s on 2: speed-up {:.2}x (best of {ROUNDS}, alternated, {} cores)",
-        rotmod::SAMPLE_RATE,
+        rotmod::numeric::simulate::SAMPLE_RATE,
         one / runs as f64,
         one,
         two,
@@ -363,7 +388,7 @@ fn cpu_seconds() -> f64 {
 /// the 16-position dual-axis scheme, with every process on.
 fn noise_covariances() {
     use nalgebra::Vector3;
-    let noise = rotmod::Noise {
+    let noise = rotmod::model::noise::Noise {
         velocity_random_walk: Vector3::repeat(0.07),
         bias_instability: Vector3::repeat(4.9e-4),
         correlation_time: Vector3::repeat(600.0),
@@ -379,7 +404,10 @@ fn noise_covariances() {
         let start = Instant::now();
         let mut last = None;
         for _ in 0..runs {
-            last = Some(rotmod::noise_covariance(&platform, &noise, 5400.0).expect("a covariance"));
+            last = Some(
+                rotmod::numeric::noise::covariance::noise_covariance(&platform, &noise, 5400.0)
+                    .expect("a covariance"),
+            );
         }
         let (dv, ds) = last.expect("runs").sigma();
         println!(
@@ -399,7 +427,7 @@ fn noise_covariances() {
 /// and the time scaled by runs, which the runs' independence makes linear
 /// (whole batches of runs share the threads).
 fn closed_form_against_monte_carlo() {
-    let text = rotmod::PAPER_EXPERIMENT.to_string()
+    let text = rotmod::model::scenario::PAPER_EXPERIMENT.to_string()
         + "[noise]\nvelocity_random_walk = 0.07\nbias_instability = 4.9e-4\n\
            correlation_time = 600.0\nbias_random_walk = 0.0\nseed = 1\n";
     let scenario = rotmod::Scenario::parse(&text, "paper + noise").expect("a valid scenario");
@@ -409,8 +437,12 @@ fn closed_form_against_monte_carlo() {
     let mut covariance = None;
     for _ in 0..calls {
         covariance = Some(
-            rotmod::noise_covariance(&scenario.platform, &noise, scenario.duration)
-                .expect("a covariance"),
+            rotmod::numeric::noise::covariance::noise_covariance(
+                &scenario.platform,
+                &noise,
+                scenario.duration,
+            )
+            .expect("a covariance"),
         );
     }
     let closed = start.elapsed().as_secs_f64() / calls as f64;
@@ -418,10 +450,10 @@ fn closed_form_against_monte_carlo() {
     let runs_for_one_percent = 5001u64;
     let timed = 4;
     let start = Instant::now();
-    let mc = rotmod::monte_carlo(
+    let mc = rotmod::numeric::simulate::ensemble::monte_carlo(
         &scenario,
-        rotmod::Model::Complete,
-        rotmod::SAMPLE_RATE,
+        rotmod::model::frames::Model::Complete,
+        rotmod::numeric::simulate::SAMPLE_RATE,
         timed,
     )
     .expect("the runs simulate");
@@ -432,7 +464,7 @@ fn closed_form_against_monte_carlo() {
         closed * 1e3,
         dv.x,
         mc.velocity.sd.map_or(f64::NAN, |sd| sd[0]),
-        rotmod::SAMPLE_RATE,
+        rotmod::numeric::simulate::SAMPLE_RATE,
         monte_carlo,
         rayon::current_num_threads(),
         per_run,
@@ -476,9 +508,13 @@ fn reproduce_twice() {
         let start = Instant::now();
         let cpu = cpu_with_children_seconds();
         let mut steps: Vec<(f64, String)> = Vec::new();
-        let summary = rotmod::reproduce(&rotmod::Scenario::paper_experiment(), &out, &mut |line| {
-            steps.push((start.elapsed().as_secs_f64(), line.to_string()));
-        })
+        let summary = rotmod::output::reports::reproduce::reproduce(
+            &rotmod::Scenario::paper_experiment(),
+            &out,
+            &mut |line| {
+                steps.push((start.elapsed().as_secs_f64(), line.to_string()));
+            },
+        )
         .expect("the paper reproduces");
         let wall = start.elapsed().as_secs_f64();
         let end = cpu_with_children_seconds();

@@ -14,7 +14,8 @@ use std::process::ExitCode;
 use cli::Failure;
 use cli::args::{Cli, Command};
 use cli::output::{Out, WriteError, note};
-use rotmod::{Periods, Scenario, Variant};
+use rotmod::model::frames::Periods;
+use rotmod::{Scenario, Variant};
 
 /// Runs the command; what it returns is printed after anything it wrote
 /// into `out` as it went.
@@ -40,7 +41,7 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
                     "{file}: [[platform.stage]]: reproduce re-derives the paper, whose platform turns continuously (`platform.rate`); for a schedule use `rotmod schemes --scenario` and `rotmod eval`"
                 )));
             }
-            let work = rotmod::ReproduceWork::of(&scenario);
+            let work = rotmod::output::reports::reproduce_work::Work::of(&scenario);
             if let (Some(over), false) = (work.over_limit(), force) {
                 return Err(Failure::Input(anyhow::anyhow!(
                     "{file}: run.duration = {} s: reproduce: {over}; pass --force to run it anyway, or shorten run.duration (`rotmod eval` gives the errors at any T at once)",
@@ -48,7 +49,10 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
                 )));
             }
             let started = std::time::Instant::now();
-            let summary = rotmod::reproduce(&scenario, &out, &mut |line| note(line))
+            let summary =
+                rotmod::output::reports::reproduce::reproduce(&scenario, &out, &mut |line| {
+                    note(line)
+                })
                 .map_err(|e| Failure::Output(e.into()))?;
             Ok(format!(
                 "reproduced into {} in {:.1} s: {} files{}\n{}\nworst closed-form vs quadrature discrepancy: {:.1e}\n",

@@ -2,7 +2,7 @@
 //! `rotmod check` reads folders recursively and says what it read.
 //! Each case below passed a false claim with exit 0 before.
 
-use rotmod::{CheckFailure, check_text};
+use rotmod::paper::check::{CheckFailure, check_text};
 
 use crate::cli::rotmod;
 

@@ -813,12 +813,15 @@ fn reproduce_refuses_a_run_too_long_to_simulate() {
         assert!(!dir.join("out").exists());
     }
     let _ = std::fs::remove_dir_all(&dir);
-    let paper = rotmod::ReproduceWork::of(&rotmod::Scenario::paper_experiment());
+    let paper =
+        rotmod::output::reports::reproduce_work::Work::of(&rotmod::Scenario::paper_experiment());
     assert_eq!(paper.over_limit(), None);
     // The limits are 100 times the paper's run, to 2 %.
-    let ratio = rotmod::MAX_SIMULATED_SAMPLES / paper.simulated_samples;
+    let ratio =
+        rotmod::output::reports::reproduce_work::MAX_SIMULATED_SAMPLES / paper.simulated_samples;
     assert!((ratio / 100.0 - 1.0).abs() < 0.02, "{ratio}");
-    let ratio = rotmod::MAX_CLOSED_EVALUATIONS / paper.closed_evaluations;
+    let ratio =
+        rotmod::output::reports::reproduce_work::MAX_CLOSED_EVALUATIONS / paper.closed_evaluations;
     assert!((ratio / 100.0 - 1.0).abs() < 0.02, "{ratio}");
 }
 

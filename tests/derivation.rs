@@ -2,11 +2,14 @@
 //! variant's matrices for a reader to compare with (20)-(26).
 
 use nalgebra::Vector3;
-use rotmod::Grouping;
-use rotmod::{
-    AngleTreatment, Derivation, Expr, Model, Periods, Signal, Var, Variant, derive, static_errors,
-};
-use rotmod::{ClosedForms, eval_direct};
+use rotmod::algebra::expr::Expr;
+use rotmod::algebra::symbol::Var;
+use rotmod::model::derivation::static_errors;
+use rotmod::model::frames::{AngleTreatment, Model, Periods};
+use rotmod::model::signal::Signal;
+use rotmod::numeric::forms::evaluate::{ClosedForms, eval_direct};
+use rotmod::output::format::render::Grouping;
+use rotmod::{Derivation, Variant, derive};
 
 fn variants() -> Vec<Variant> {
     let mut out = Vec::new();
@@ -48,7 +51,7 @@ fn p(s: &str) -> Expr {
 /// Sets Δφ = 0 everywhere, atoms included.
 fn without_angle_error(e: &Expr) -> Expr {
     e.first_order_in_angle_error()
-        .substitute(&rotmod::angle_error(), &Expr::zero())
+        .substitute(&rotmod::model::symbols::angle_error(), &Expr::zero())
         .unwrap()
 }
 
@@ -70,11 +73,11 @@ fn snapshots_of_every_variant() {
         );
         snapshot!(
             format!("derive-{}", label(v)),
-            rotmod::derivation_text(&d, &title, Grouping::Paper)
+            rotmod::output::format::render::text(&d, &title, Grouping::Paper)
         );
         snapshot!(
             format!("derive-{}-latex", label(v)),
-            rotmod::derivation_latex(&d, &title, Grouping::Paper)
+            rotmod::output::format::render::latex(&d, &title, Grouping::Paper)
         );
     }
     let first_order = derive(Variant {
@@ -83,15 +86,15 @@ fn snapshots_of_every_variant() {
     });
     snapshot!(
         "derive-by-source",
-        rotmod::derivation_text(&first_order, "by source", Grouping::Source)
+        rotmod::output::format::render::text(&first_order, "by source", Grouping::Source)
     );
     snapshot!(
         "derive-by-order",
-        rotmod::derivation_text(&first_order, "by order", Grouping::Order)
+        rotmod::output::format::render::text(&first_order, "by order", Grouping::Order)
     );
     snapshot!(
         "derive-static",
-        rotmod::derivation_text(&static_errors(), "static INS", Grouping::Source)
+        rotmod::output::format::render::text(&static_errors(), "static INS", Grouping::Source)
     );
 }
 
@@ -259,7 +262,7 @@ fn paper_and_complete_models_differ_only_by_misresolution() {
 
 /// Values of a generic parameter set.
 fn generic(v: &Var) -> Option<f64> {
-    use rotmod::Axis::*;
+    use rotmod::algebra::symbol::Axis::*;
     Some(match v {
         symbol!("D0#", X) => 0.023,
         symbol!("D0#", Y) => -0.004,

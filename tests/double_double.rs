@@ -20,8 +20,8 @@
 
 use astro_float::{BigFloat, Consts, RoundingMode, Sign};
 use proptest::prelude::*;
-use rotmod::DoubleDouble as D;
-use rotmod::Real;
+use rotmod::numeric::real::dd::DoubleDouble as D;
+use rotmod::numeric::real::scalar::Real;
 
 const PRECISION: usize = 320;
 const RM: RoundingMode = RoundingMode::ToEven;

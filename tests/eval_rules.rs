@@ -4,10 +4,12 @@
 //! right way.
 
 use nalgebra::Vector3;
-use rotmod::{
-    AngleTreatment, Model, Noise, Platform, PlatformForms, Scenario, noise_covariance,
-    quadrature_at_end,
-};
+use rotmod::model::frames::{AngleTreatment, Model};
+use rotmod::model::noise::Noise;
+use rotmod::numeric::forms::schedule::PlatformForms;
+use rotmod::numeric::noise::covariance::noise_covariance;
+use rotmod::numeric::proof::quadrature_fallback::quadrature_at_end;
+use rotmod::{Platform, Scenario};
 
 use crate::cli::rotmod;
 

@@ -1,8 +1,10 @@
 //! The symbolic core: ring laws, canonical form, syntax, dimensions.
 
 use proptest::prelude::*;
-use rotmod::eval_direct;
-use rotmod::{Expr, Latex, Var};
+use rotmod::algebra::expr::Expr;
+use rotmod::algebra::latex::Latex;
+use rotmod::algebra::symbol::Var;
+use rotmod::numeric::forms::evaluate::eval_direct;
 
 use quickcheck::quickcheck;
 

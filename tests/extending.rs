@@ -10,10 +10,16 @@
 //! only, in tree in its `SourceFamily` of `src/model/sources.rs`.
 
 use nalgebra::{Matrix3, Vector3};
-use rotmod::{
-    AngleTreatment, Axis, Convention, Dimension, Expr, Index, Signal, SymbolKind, Turntable, Var,
-    eval_direct, gauss_legendre, instrument_to_platform, parse_with, platform_to_instrument,
+use rotmod::algebra::expr::Expr;
+use rotmod::algebra::parse::parse_with;
+use rotmod::algebra::symbol::{Axis, Dimension, Index, SymbolKind, Var};
+use rotmod::model::frames::{
+    AngleTreatment, Convention, instrument_to_platform, platform_to_instrument,
 };
+use rotmod::model::signal::Signal;
+use rotmod::numeric::forms::evaluate::eval_direct;
+use rotmod::numeric::proof::orientation::Turntable;
+use rotmod::numeric::proof::quadrature::gauss_legendre;
 
 /// The new source's symbols, as docs/extending.md declares them.
 static QUADRATIC_SCALE: SymbolKind = SymbolKind {
@@ -64,7 +70,9 @@ fn a_new_error_source_goes_through_the_model_and_the_numeric_proof() {
     let c = instrument_to_platform(convention);
     let back = platform_to_instrument(AngleTreatment::Exact, convention);
     let a = Vector3::from_fn(|i, _| {
-        Signal::constant(Expr::var(rotmod::acceleration(rotmod::Axis::ALL[i])))
+        Signal::constant(Expr::var(rotmod::model::symbols::acceleration(
+            rotmod::algebra::symbol::Axis::ALL[i],
+        )))
     });
     let error = &back * quadratic_scale(&(&c * &a));
     let velocity: Vec<Expr> = error.iter().map(|s| s.integral().at_time()).collect();
@@ -73,7 +81,7 @@ fn a_new_error_source_goes_through_the_model_and_the_numeric_proof() {
     assert!(velocity[0].to_string().contains('T'), "{}", velocity[0]);
     // Declared symbols print, parse (with the declaration among the kinds
     // the parser knows) and carry their dimension: s²/m · (m/s²)² · s.
-    let mut kinds = rotmod::vocabulary();
+    let mut kinds = rotmod::model::symbols::vocabulary();
     kinds.push(&QUADRATIC_SCALE);
     let text = velocity[0].to_string();
     assert!(text.contains("D2x"), "{text}");

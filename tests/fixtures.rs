@@ -3,7 +3,9 @@
 
 use std::sync::OnceLock;
 
-use rotmod::{Row, Scenario, Table2Noise, table2, table2_noise};
+use rotmod::Scenario;
+use rotmod::paper::table2::{Row, table2};
+use rotmod::paper::table2_noise::{Table2Noise, table2_noise};
 
 /// The paper's two modes: mode 1 static, mode 2 its experiment.
 pub fn paper_modes() -> (Scenario, Scenario) {

@@ -6,7 +6,8 @@
 use std::time::{Duration, Instant};
 
 use proptest::prelude::*;
-use rotmod::{CheckFailure, Expr, check_text};
+use rotmod::algebra::expr::Expr;
+use rotmod::paper::check::{CheckFailure, check_text};
 
 /// Far above what one case takes, far below a hang: the old parser took
 /// minutes on `dphi^100000000`. Wall time, debug build, loaded machine.
@@ -119,7 +120,9 @@ fn checks(line: &str) -> Result<(), TestCaseError> {
             if let Some(c) = r.column {
                 prop_assert!((1..=text.chars().count() + 1).contains(&c), "{}", r);
             }
-            if let Some(CheckFailure::Claim(rotmod::ClaimError::Formula(_))) = &r.failure {
+            if let Some(CheckFailure::Claim(rotmod::paper::claim::error::ClaimError::Formula(_))) =
+                &r.failure
+            {
                 prop_assert!(
                     r.column.is_some(),
                     "a parse failure without a column: {}",

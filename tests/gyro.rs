@@ -13,11 +13,17 @@
 //! rounding and far below any wrong term, which would be of relative
 //! size 1).
 
-use rotmod::Real as _;
-use rotmod::{
-    AngleTreatment, AttitudeErrors, DoubleDouble as D, GyroErrors, GyroMount, Model, Parameters,
-    Platform, Schedule, integrate_gyro, integrate_gyro_schedule, shipped_scheme,
+use rotmod::Platform;
+use rotmod::model::frames::{AngleTreatment, Model};
+use rotmod::model::schedule::Schedule;
+use rotmod::model::schedule::schemes::shipped_scheme;
+use rotmod::numeric::proof::gyro_quadrature::{
+    AttitudeErrors, integrate_gyro, integrate_gyro_schedule,
 };
+use rotmod::numeric::proof::gyro_rate::{GyroErrors, GyroMount};
+use rotmod::numeric::proof::parameters::Parameters;
+use rotmod::numeric::real::dd::DoubleDouble as D;
+use rotmod::numeric::real::scalar::Real as _;
 
 const A: [f64; 3] = [0.05, 9.81, -0.03];
 

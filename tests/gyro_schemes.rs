@@ -5,11 +5,16 @@
 //! 0); the facts derived by hand in docs/gyro-notes.md
 //! are asserted.
 
-use rotmod::Real as _;
-use rotmod::{
-    AngleTreatment, AttitudeErrors, DoubleDouble as D, GyroErrors, GyroMount, Model, Parameters,
-    Platform, integrate_gyro, integrate_gyro_schedule, shipped_scheme,
+use rotmod::Platform;
+use rotmod::model::frames::{AngleTreatment, Model};
+use rotmod::model::schedule::schemes::shipped_scheme;
+use rotmod::numeric::proof::gyro_quadrature::{
+    AttitudeErrors, integrate_gyro, integrate_gyro_schedule,
 };
+use rotmod::numeric::proof::gyro_rate::{GyroErrors, GyroMount};
+use rotmod::numeric::proof::parameters::Parameters;
+use rotmod::numeric::real::dd::DoubleDouble as D;
+use rotmod::numeric::real::scalar::Real as _;
 
 const SCHEMES: [&str; 6] = [
     "static",

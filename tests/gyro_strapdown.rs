@@ -1,11 +1,17 @@
 //! The nonlinear strapdown simulation against the first-order quadrature
 //! (issue 18): their difference is second order in the errors.
 
-use rotmod::{
-    AngleTreatment, AttitudeErrors, GyroErrors, GyroMount, Model, Parameters, Platform, RatePlan,
-    Schedule, StrapdownSteps, integrate_gyro, integrate_gyro_schedule, shipped_scheme,
-    simulate_strapdown,
+use rotmod::Platform;
+use rotmod::model::frames::{AngleTreatment, Model};
+use rotmod::model::schedule::Schedule;
+use rotmod::model::schedule::schemes::shipped_scheme;
+use rotmod::numeric::proof::gyro_quadrature::{
+    AttitudeErrors, integrate_gyro, integrate_gyro_schedule,
 };
+use rotmod::numeric::proof::gyro_rate::{GyroErrors, GyroMount};
+use rotmod::numeric::proof::parameters::Parameters;
+use rotmod::numeric::proof::rate_plan::RatePlan;
+use rotmod::numeric::simulate::strapdown::{StrapdownSteps, simulate_strapdown};
 
 /// The schemes' accelerometer errors and a tactical gyro (about 0.6-0.8
 /// °/h bias, 100-200 ppm scale, 10-60 µrad non-orthogonality), times s.
@@ -142,26 +148,28 @@ fn the_ratio_rejects_equations_that_are_not_the_blocks() {
 }
 
 /// A stage of any angle (not only quarter turns) about any axis.
-fn any_stage() -> impl proptest::strategy::Strategy<Value = rotmod::Stage> {
+fn any_stage() -> impl proptest::strategy::Strategy<Value = rotmod::model::schedule::Stage> {
     use proptest::prelude::*;
     (
         prop_oneof![
-            Just(rotmod::Axis::X),
-            Just(rotmod::Axis::Y),
-            Just(rotmod::Axis::Z)
+            Just(rotmod::algebra::symbol::Axis::X),
+            Just(rotmod::algebra::symbol::Axis::Y),
+            Just(rotmod::algebra::symbol::Axis::Z)
         ],
         -540.0f64..540.0,
         1u32..40,
         0u32..20,
         0u32..20,
     )
-        .prop_map(|(axis, angle, d, before, after)| rotmod::Stage {
-            axis,
-            angle,
-            duration: f64::from(d) * 0.5,
-            dwell_before: f64::from(before) * 0.5,
-            dwell_after: f64::from(after) * 0.5,
-        })
+        .prop_map(
+            |(axis, angle, d, before, after)| rotmod::model::schedule::Stage {
+                axis,
+                angle,
+                duration: f64::from(d) * 0.5,
+                dwell_before: f64::from(before) * 0.5,
+                dwell_after: f64::from(after) * 0.5,
+            },
+        )
 }
 
 proptest::proptest! {

@@ -3,17 +3,23 @@
 
 use std::time::{Duration, Instant};
 
-use rotmod::{
-    Angle, CheckFailure, ClaimError, ClaimLine, DeriveError, Expr, Func, LimitError,
-    ParseErrorKind, check_text, verdict,
-};
+use rotmod::algebra::expr::Expr;
+use rotmod::algebra::limits::LimitError;
+use rotmod::algebra::parse::ParseErrorKind;
+use rotmod::algebra::symbol::Angle;
+use rotmod::algebra::trig::Func;
+use rotmod::paper::check::{CheckFailure, check_text};
+use rotmod::paper::claim::ClaimLine;
+use rotmod::paper::claim::error::ClaimError;
+use rotmod::paper::claim::eval::DeriveError;
+use rotmod::paper::verdict::verdict;
 
 fn block(line: &str) -> String {
     format!("# t\n```claim\n{line}\n```\n")
 }
 
 /// The one result of a one-claim document.
-fn check_one(line: &str) -> rotmod::Checked {
+fn check_one(line: &str) -> rotmod::paper::check::Checked {
     let mut results = check_text(&block(line), "t.md").unwrap();
     assert_eq!(results.len(), 1);
     results.remove(0)
@@ -63,7 +69,7 @@ fn a_huge_exponent_is_an_error_at_once() {
     insta::assert_snapshot!(r, @"t.md:3:14: FAILED: int(D0x*dphi^100000000) = D0x*dphi^100000000*T: cannot parse `int(D0x*dphi^100000000) = D0x*dphi^100000000*T` at column 14: the power 100000000 of `dphi` is past the limit of 1000000");
     // In the engine, a power of a symbol is computed at once, not by 10^8 products.
     let started = Instant::now();
-    let p = Expr::var(rotmod::angle_error()).pow(100_000_000);
+    let p = Expr::var(rotmod::model::symbols::angle_error()).pow(100_000_000);
     assert!(started.elapsed() < AT_ONCE);
     assert_eq!(p.to_string(), "dphi^100000000");
     // Up to the limit the claim is checked, and true.
@@ -182,7 +188,7 @@ fn a_false_claim_behind_a_mistyped_fence_fails_even_beside_a_valid_block() {
         assert_eq!(results[1].line, 5);
         assert_eq!(
             results[1].failure,
-            Some(rotmod::CheckFailure::Fence),
+            Some(rotmod::paper::check::CheckFailure::Fence),
             "{fence}"
         );
         assert!(
@@ -206,11 +212,11 @@ fn a_fifo_named_md_is_an_error_not_a_hang() {
         eprintln!("mkfifo unavailable: skipped");
         return;
     }
-    let err = rotmod::markdown_files(&dir).unwrap_err();
+    let err = rotmod::paper::markdown_files::markdown_files(&dir).unwrap_err();
     assert!(
         matches!(
             err,
-            rotmod::MarkdownError::NotAFile {
+            rotmod::paper::markdown_files::MarkdownError::NotAFile {
                 kind: "a named pipe",
                 ..
             }

@@ -134,19 +134,79 @@ fn no_source_file_exceeds_the_line_cap() {
     );
 }
 
-#[test]
-fn the_cli_uses_only_the_public_api() {
-    // main.rs and src/cli/ are a separate crate: they reach the library
-    // through `rotmod::`, never through its private modules.
-    for (path, text) in read_all() {
-        if layer_of(&path).is_none() && !path.ends_with("lib.rs") {
-            assert!(
-                !text.contains("rotmod::algebra") && !text.contains("rotmod::model::"),
-                "{} reaches into a private module",
-                path.display()
-            );
+/// The names a user starts from, the only ones lib.rs re-exports at the
+/// root; every other item is reached by the path of the file defining it.
+const ROOT_NAMES: [&str; 10] = [
+    "Derivation",
+    "Evaluation",
+    "EvaluationError",
+    "Options",
+    "Platform",
+    "Scenario",
+    "ScenarioError",
+    "Variant",
+    "derive",
+    "evaluate",
+];
+
+/// What lib.rs's `pub use` lines do beyond re-exporting `ROOT_NAMES`
+/// unchanged: a rename (a second name for an item) or any other name.
+fn root_problems(lib: &str) -> Vec<String> {
+    let mut problems = Vec::new();
+    let uses = lib
+        .split("pub use ")
+        .skip(1)
+        .map(|rest| rest.split(';').next().unwrap());
+    for used in uses {
+        let names = used
+            .rsplit("::")
+            .next()
+            .unwrap()
+            .trim_matches(|c| "{} \n".contains(c));
+        for name in names.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+            if name.contains(" as ") {
+                problems.push(format!("renamed: {name}"));
+            } else if !ROOT_NAMES.contains(&name) {
+                problems.push(format!("not a root type: {name}"));
+            }
         }
     }
+    problems
+}
+
+#[test]
+fn the_root_re_exports_only_the_root_types_unrenamed() {
+    // The layer modules are public (`rotmod::model::signal::Signal`); the
+    // root adds the few starting types, and no item gets a second name.
+    let lib = std::fs::read_to_string(src().join("lib.rs")).unwrap();
+    let problems = root_problems(&lib);
+    assert!(
+        problems.is_empty(),
+        "lib.rs re-exports:\n{}",
+        problems.join("\n")
+    );
+    for layer in LAYERS {
+        assert!(
+            lib.contains(&format!("pub mod {layer};")),
+            "layer `{layer}` is not public"
+        );
+    }
+}
+
+#[test]
+fn the_root_check_rejects_a_rename_and_a_flat_name() {
+    let lib = "pub use model::scenario::{Scenario, ScenarioError};\n\
+               pub use paper::claim::{Part, Source as ClaimSource};\n\
+               pub use numeric::simulate::parallel::PROGRESS_TICK;";
+    let problems = root_problems(lib);
+    assert_eq!(
+        problems,
+        [
+            "not a root type: Part",
+            "renamed: Source as ClaimSource",
+            "not a root type: PROGRESS_TICK"
+        ],
+    );
 }
 
 /// The module path of a library file: `numeric/proof/quadrature.rs` is

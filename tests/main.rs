@@ -20,21 +20,21 @@ macro_rules! snapshot {
 /// symbols that a new source family would have to extend.
 macro_rules! symbol {
     ($text:literal) => {
-        rotmod::Var::Symbol(rotmod::Symbol {
-            kind: rotmod::SymbolKind { text: $text, .. },
-            index: rotmod::Index::None,
+        rotmod::algebra::symbol::Var::Symbol(rotmod::algebra::symbol::Symbol {
+            kind: rotmod::algebra::symbol::SymbolKind { text: $text, .. },
+            index: rotmod::algebra::symbol::Index::None,
         })
     };
     ($text:literal, $i:pat) => {
-        rotmod::Var::Symbol(rotmod::Symbol {
-            kind: rotmod::SymbolKind { text: $text, .. },
-            index: rotmod::Index::One($i),
+        rotmod::algebra::symbol::Var::Symbol(rotmod::algebra::symbol::Symbol {
+            kind: rotmod::algebra::symbol::SymbolKind { text: $text, .. },
+            index: rotmod::algebra::symbol::Index::One($i),
         })
     };
     ($text:literal, $i:pat, $j:pat) => {
-        rotmod::Var::Symbol(rotmod::Symbol {
-            kind: rotmod::SymbolKind { text: $text, .. },
-            index: rotmod::Index::Pair($i, $j),
+        rotmod::algebra::symbol::Var::Symbol(rotmod::algebra::symbol::Symbol {
+            kind: rotmod::algebra::symbol::SymbolKind { text: $text, .. },
+            index: rotmod::algebra::symbol::Index::Pair($i, $j),
         })
     };
 }

@@ -2,10 +2,15 @@
 //! ODE integration of the linear error equations against formulas written
 //! by hand, its convergence under step halving, and the figures.
 
-use rotmod::{
-    DoubleDouble as D, GyroErrors, NavigationErrors, NavigationSettings, OdeSteps, Parameters,
-    Platform, RatePlan, Real, Vertical, integrate_navigation, shipped_scheme,
-};
+use rotmod::Platform;
+use rotmod::model::schedule::schemes::shipped_scheme;
+use rotmod::numeric::proof::gyro_rate::GyroErrors;
+use rotmod::numeric::proof::navigation_model::{NavigationSettings, Vertical};
+use rotmod::numeric::proof::navigation_ode::{NavigationErrors, OdeSteps, integrate_navigation};
+use rotmod::numeric::proof::parameters::Parameters;
+use rotmod::numeric::proof::rate_plan::RatePlan;
+use rotmod::numeric::real::dd::DoubleDouble as D;
+use rotmod::numeric::real::scalar::Real;
 
 fn d(x: f64) -> D {
     D::from(x)
@@ -131,7 +136,7 @@ fn a_rotating_bias_is_a_driven_schuler_oscillator() {
 /// unit Earth axis and θ = 2Ω·σ, e^{−θ[k×]}a = a cos θ − (k × a) sin θ +
 /// k(k·a)(1 − cos θ), integrated once and twice over σ by hand.
 fn coriolis(a: [D; 3], rate: D, latitude: f64, t: f64) -> ([D; 3], [D; 3]) {
-    let (cl, sl) = rotmod::cos_sin_degrees::<D>(latitude);
+    let (cl, sl) = rotmod::numeric::proof::orientation::cos_sin_degrees::<D>(latitude);
     let k = nalgebra::Vector3::new(cl, sl, d(0.0));
     let a = nalgebra::Vector3::from(a);
     let (ka, along) = (k.cross(&a), k.dot(&a));
@@ -524,26 +529,28 @@ fn measure_the_coriolis_case_search() {
 }
 
 /// A stage of any angle (not only quarter turns) about any axis.
-fn any_stage() -> impl proptest::strategy::Strategy<Value = rotmod::Stage> {
+fn any_stage() -> impl proptest::strategy::Strategy<Value = rotmod::model::schedule::Stage> {
     use proptest::prelude::*;
     (
         prop_oneof![
-            Just(rotmod::Axis::X),
-            Just(rotmod::Axis::Y),
-            Just(rotmod::Axis::Z)
+            Just(rotmod::algebra::symbol::Axis::X),
+            Just(rotmod::algebra::symbol::Axis::Y),
+            Just(rotmod::algebra::symbol::Axis::Z)
         ],
         -540.0f64..540.0,
         1u32..40,
         0u32..20,
         0u32..20,
     )
-        .prop_map(|(axis, angle, duration, before, after)| rotmod::Stage {
-            axis,
-            angle,
-            duration: f64::from(duration) * 0.5,
-            dwell_before: f64::from(before) * 0.5,
-            dwell_after: f64::from(after) * 0.5,
-        })
+        .prop_map(
+            |(axis, angle, duration, before, after)| rotmod::model::schedule::Stage {
+                axis,
+                angle,
+                duration: f64::from(duration) * 0.5,
+                dwell_before: f64::from(before) * 0.5,
+                dwell_after: f64::from(after) * 0.5,
+            },
+        )
 }
 
 proptest::proptest! {
@@ -558,7 +565,7 @@ proptest::proptest! {
     ) {
         // Every error, the loop, the Earth rate and the open vertical; the
         // default steps against half of them, as for the shipped schemes.
-        let schedule = rotmod::Schedule::new(stages).unwrap();
+        let schedule = rotmod::model::schedule::Schedule::new(stages).unwrap();
         let t = (schedule.cycle() * (f64::from(cycles) + fraction)).max(10.0);
         let plan = RatePlan::<D>::schedule(&schedule).unwrap();
         let (p, g) = every_error();

@@ -4,10 +4,15 @@
 //! agrees with the linear solution to a relative s², a quarter when s
 //! halves.
 
-use rotmod::{
-    GyroErrors, NavigationErrors, NavigationSettings, OdeSteps, Parameters, Platform, RatePlan,
-    StrapdownSteps, Vertical, integrate_navigation, shipped_scheme, simulate_navigation,
-};
+use rotmod::Platform;
+use rotmod::model::schedule::schemes::shipped_scheme;
+use rotmod::numeric::proof::gyro_rate::GyroErrors;
+use rotmod::numeric::proof::navigation_model::{NavigationSettings, Vertical};
+use rotmod::numeric::proof::navigation_ode::{NavigationErrors, OdeSteps, integrate_navigation};
+use rotmod::numeric::proof::parameters::Parameters;
+use rotmod::numeric::proof::rate_plan::RatePlan;
+use rotmod::numeric::simulate::navigation_strapdown::simulate_navigation;
+use rotmod::numeric::simulate::strapdown::StrapdownSteps;
 
 const GRAVITY: f64 = 9.80665;
 

@@ -4,9 +4,13 @@
 
 use nalgebra::{Matrix6, Vector3};
 use proptest::prelude::*;
-use rotmod::{
-    Axis, Noise, NoiseError, Platform, Schedule, Stage, noise_covariance, shipped_scheme,
-};
+use rotmod::Platform;
+use rotmod::algebra::symbol::Axis;
+use rotmod::model::noise::Noise;
+use rotmod::model::schedule::schemes::shipped_scheme;
+use rotmod::model::schedule::{Schedule, Stage};
+use rotmod::numeric::noise::covariance::noise_covariance;
+use rotmod::numeric::noise::error::NoiseError;
 
 use crate::noise_quadrature::{assert_close, covariance};
 

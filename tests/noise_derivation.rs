@@ -7,10 +7,11 @@
 //! itself (δ, min(t, s), e^{−|t−s|/τ}) integrated over the square [0, T]²,
 //! split along the diagonal where the kernel has a kink.
 
-use rotmod::{
-    CheckFailure, NOISE_LABELS, NoiseParameter, NoisePlatform, NoiseProcess, Stable, Var,
-    check_text, derive_noise, eval_direct,
-};
+use rotmod::algebra::symbol::Var;
+use rotmod::model::noise::derivation::{NOISE_LABELS, NoisePlatform, NoiseProcess, derive_noise};
+use rotmod::model::noise::parameter::NoiseParameter;
+use rotmod::numeric::forms::evaluate::{Stable, eval_direct};
+use rotmod::paper::check::{CheckFailure, check_text};
 
 use crate::cli::rotmod;
 
@@ -146,8 +147,9 @@ fn value(rate: f64, duration: f64) -> impl Fn(&Var) -> Option<f64> {
     move |v: &Var| match v {
         Var::Rate => Some(rate),
         Var::Time => Some(duration),
-        v if rotmod::NoiseParameter::of(v).is_some() => {
-            let (p, a) = rotmod::NoiseParameter::of(v).expect("a noise symbol");
+        v if rotmod::model::noise::parameter::NoiseParameter::of(v).is_some() => {
+            let (p, a) =
+                rotmod::model::noise::parameter::NoiseParameter::of(v).expect("a noise symbol");
             let i = a.index();
             Some(match p {
                 NoiseParameter::White => WHITE[i],

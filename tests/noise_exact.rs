@@ -10,7 +10,11 @@
 //! part) under rotation; the random walk 2K²(ωT − sin ωT)/ω³.
 
 use nalgebra::{Matrix6, Vector3};
-use rotmod::{Noise, NoiseError, Platform, noise_covariance, shipped_scheme};
+use rotmod::Platform;
+use rotmod::model::noise::Noise;
+use rotmod::model::schedule::schemes::shipped_scheme;
+use rotmod::numeric::noise::covariance::noise_covariance;
+use rotmod::numeric::noise::error::NoiseError;
 
 fn noise(vrw: f64, sigma: f64, tau: f64, k: f64) -> Noise {
     Noise {
@@ -341,8 +345,8 @@ fn the_estimate_covers_every_rate_duration_and_correlation_time() {
 fn the_estimate_covers_isotropic_noise_on_schedules() {
     let (vrw, sigma) = (0.06, 5e-4);
     let n2 = (vrw / 60.0) * (vrw / 60.0);
-    let slow = rotmod::Stage {
-        axis: rotmod::Axis::X,
+    let slow = rotmod::model::schedule::Stage {
+        axis: rotmod::algebra::symbol::Axis::X,
         angle: 90.0,
         duration: 1e6,
         dwell_before: 10.0,
@@ -355,7 +359,7 @@ fn the_estimate_covers_isotropic_noise_on_schedules() {
         ),
         (
             "slow stage",
-            Platform::Schedule(rotmod::Schedule::new(vec![slow]).unwrap()),
+            Platform::Schedule(rotmod::model::schedule::Schedule::new(vec![slow]).unwrap()),
         ),
     ];
     for (name, platform) in &platforms {
@@ -388,14 +392,14 @@ fn one_long_stage_is_within_its_estimate() {
     let k = 1e-6;
     let n2 = (0.06f64 / 60.0).powi(2);
     for turns in [1e3, 1e5, 1e6, 1e7] {
-        let stage = rotmod::Stage {
-            axis: rotmod::Axis::Y,
+        let stage = rotmod::model::schedule::Stage {
+            axis: rotmod::algebra::symbol::Axis::Y,
             angle: 360.0 * turns,
             duration: turns,
             dwell_before: 0.0,
             dwell_after: 0.0,
         };
-        let spin = Platform::Schedule(rotmod::Schedule::new(vec![stage]).unwrap());
+        let spin = Platform::Schedule(rotmod::model::schedule::Schedule::new(vec![stage]).unwrap());
         let omega = std::f64::consts::TAU;
         let rw = noise_covariance(&spin, &noise(0.0, 0.0, 0.0, k), turns).unwrap();
         let w = noise_covariance(&spin, &noise(0.06, 0.0, 0.0, 0.0), turns).unwrap();
@@ -427,7 +431,7 @@ fn the_snapshot_sigmas_are_the_reference_s() {
     };
     let p = Platform::Continuous(0.63);
     let fast = noise_covariance(&p, &n, 60.0).unwrap().sigma();
-    let reference = rotmod::noise_covariance_reference(&p, &n, 60.0)
+    let reference = rotmod::numeric::noise::covariance::noise_covariance_reference(&p, &n, 60.0)
         .unwrap()
         .sigma();
     for (f, r) in fast

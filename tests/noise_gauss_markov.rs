@@ -8,10 +8,16 @@
 //! included: in f64 they cancel (see `f64_loses_digits_where_stated`).
 
 use nalgebra::Vector3;
-use rotmod::{
-    CheckFailure, Compiled, DoubleDouble, NOISE_LABELS, Noise, NoiseParameter, NoisePlatform,
-    NoiseProcess, Platform, Real, Var, check_text, derive_noise, noise_covariance,
-};
+use rotmod::Platform;
+use rotmod::algebra::symbol::Var;
+use rotmod::model::noise::Noise;
+use rotmod::model::noise::derivation::{NOISE_LABELS, NoisePlatform, NoiseProcess, derive_noise};
+use rotmod::model::noise::parameter::NoiseParameter;
+use rotmod::numeric::forms::evaluate::Compiled;
+use rotmod::numeric::noise::covariance::noise_covariance;
+use rotmod::numeric::real::dd::DoubleDouble;
+use rotmod::numeric::real::scalar::Real;
+use rotmod::paper::check::{CheckFailure, check_text};
 
 use crate::noise_derivation::{Matrix6, assert_close, integrate, rows, symmetric};
 
@@ -49,8 +55,9 @@ impl Case {
         move |v: &Var| match v {
             Var::Rate => Some(R::from_f64(self.rate)),
             Var::Time => Some(R::from_f64(self.duration)),
-            v if rotmod::NoiseParameter::of(v).is_some() => {
-                let (p, a) = rotmod::NoiseParameter::of(v).expect("a noise symbol");
+            v if rotmod::model::noise::parameter::NoiseParameter::of(v).is_some() => {
+                let (p, a) =
+                    rotmod::model::noise::parameter::NoiseParameter::of(v).expect("a noise symbol");
                 let i = a.index();
                 let tau = R::from_f64(self.tau[i]);
                 Some(match p {

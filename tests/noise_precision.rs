@@ -8,7 +8,10 @@
 //! agrees to the tolerance.
 
 use nalgebra::{Matrix6, Vector3};
-use rotmod::{Noise, Platform, noise_covariance, noise_covariance_reference, shipped_scheme};
+use rotmod::Platform;
+use rotmod::model::noise::Noise;
+use rotmod::model::schedule::schemes::shipped_scheme;
+use rotmod::numeric::noise::covariance::{noise_covariance, noise_covariance_reference};
 
 use crate::noise_quadrature::assert_close;
 
@@ -266,14 +269,14 @@ fn the_warning_and_the_refusal_fire_where_they_must() {
         ),
         "{warning}"
     );
-    let stage = rotmod::Stage {
-        axis: rotmod::Axis::Y,
+    let stage = rotmod::model::schedule::Stage {
+        axis: rotmod::algebra::symbol::Axis::Y,
         angle: 3.6e8,
         duration: 1e6,
         dwell_before: 0.0,
         dwell_after: 0.0,
     };
-    let spin = Platform::Schedule(rotmod::Schedule::new(vec![stage]).unwrap());
+    let spin = Platform::Schedule(rotmod::model::schedule::Schedule::new(vec![stage]).unwrap());
     let one = noise_covariance(&spin, &n, 1e6).unwrap();
     assert!(
         one.relative_error > 1e-9 && one.warning().is_some(),
@@ -282,7 +285,10 @@ fn the_warning_and_the_refusal_fire_where_they_must() {
     );
     let err = noise_covariance(&Platform::Continuous(100.0), &n, 1e25).unwrap_err();
     assert!(
-        matches!(err, rotmod::NoiseError::Inaccurate { .. }),
+        matches!(
+            err,
+            rotmod::numeric::noise::error::NoiseError::Inaccurate { .. }
+        ),
         "{err}"
     );
     assert!(err.to_string().starts_with("run.duration = 10000000000000000000000000 s: the noise covariance would be accurate only to about 1.0e-4"), "{err}");

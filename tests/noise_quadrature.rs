@@ -15,7 +15,12 @@
 //! the pieces.
 
 use nalgebra::{Matrix3, Matrix6, Vector6};
-use rotmod::{AngleTreatment, Noise, Platform, ScheduleOrientation, gauss_legendre, rotation_y};
+use rotmod::Platform;
+use rotmod::model::frames::AngleTreatment;
+use rotmod::model::noise::Noise;
+use rotmod::numeric::proof::orientation::rotation_y;
+use rotmod::numeric::proof::quadrature::gauss_legendre;
+use rotmod::numeric::proof::schedule_orientation::ScheduleOrientation;
 
 /// Gauss–Legendre nodes per piece: with ≤ 1 rad per piece, no longer than τ/2 the
 /// integrands are entire with small derivatives and the 16-point rule's
@@ -48,8 +53,10 @@ fn pieces(platform: &Platform, t: f64, max_piece: f64) -> Vec<(f64, f64)> {
                     }
                     let b = (a + seg.length).min(t);
                     let rate = match seg.motion {
-                        rotmod::Motion::Dwell => 0.0,
-                        rotmod::Motion::Turn { angle, .. } => angle.to_radians() / seg.length,
+                        rotmod::model::schedule::Motion::Dwell => 0.0,
+                        rotmod::model::schedule::Motion::Turn { angle, .. } => {
+                            angle.to_radians() / seg.length
+                        }
                     };
                     split(a, b, rate);
                 }

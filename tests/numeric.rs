@@ -3,16 +3,20 @@
 
 use proptest::prelude::*;
 use quickcheck::quickcheck;
-use rotmod::DoubleDouble as D;
-use rotmod::{AngleTreatment, Model, Periods, Var, Variant, derive};
-use rotmod::{ClosedForms, Real};
-use rotmod::{Parameters, integrate};
-use rotmod::{TOLERANCE, cases, compare, worst};
+use rotmod::algebra::symbol::Var;
+use rotmod::model::frames::{AngleTreatment, Model, Periods};
+use rotmod::numeric::forms::evaluate::ClosedForms;
+use rotmod::numeric::proof::crosscheck::{TOLERANCE, cases, compare, worst};
+use rotmod::numeric::proof::parameters::Parameters;
+use rotmod::numeric::proof::schedule_quadrature::integrate;
+use rotmod::numeric::real::dd::DoubleDouble as D;
+use rotmod::numeric::real::scalar::Real;
+use rotmod::{Variant, derive};
 
 #[test]
 fn closed_forms_match_quadrature_entry_by_entry() {
     // Every case, model and treatment, at whole and non-whole periods.
-    // Tolerance rotmod::TOLERANCE, 1e-20 relative (see rotmod::numeric for
+    // Tolerance rotmod::numeric::proof::crosscheck::TOLERANCE, 1e-20 relative (see rotmod::numeric for
     // the scale and why); the worst achieved is printed for the record.
     let all_cases = cases();
     let mut overall = 0.0f64;

@@ -3,8 +3,12 @@
 //! written here.
 
 use rotmod::Scenario;
-use rotmod::check_text;
-use rotmod::{ClaimLine, Counts, Verdict, paper_claims, table2, verdict, verify_paper};
+use rotmod::paper::check::check_text;
+use rotmod::paper::claim::ClaimLine;
+use rotmod::paper::claims::{paper_claims, verify_paper};
+use rotmod::paper::counts::Counts;
+use rotmod::paper::table2::table2;
+use rotmod::paper::verdict::{Verdict, verdict};
 
 #[test]
 fn every_numbered_equation_has_a_claim() {
@@ -31,8 +35,11 @@ fn every_claim_is_dimensionally_consistent() {
 #[test]
 fn verdicts_text_and_json() {
     let findings = verify_paper();
-    snapshot!("verify-text", rotmod::verdicts_text(&findings));
-    let json = serde_json::to_value(rotmod::verdicts_json(&findings)).unwrap();
+    snapshot!(
+        "verify-text",
+        rotmod::output::reports::verdicts::text(&findings)
+    );
+    let json = serde_json::to_value(rotmod::output::reports::verdicts::json(&findings)).unwrap();
     for record in json.as_array().unwrap() {
         for key in ["equation", "entry", "verdict", "detail", "solved"] {
             assert!(record.get(key).is_some(), "{key} missing in {record}");
@@ -51,7 +58,7 @@ fn verdicts_text_and_json() {
 #[test]
 fn errata_document_is_up_to_date() {
     let (rows, noise) = crate::fixtures::table2_with_noise();
-    let generated = rotmod::errata_markdown(&verify_paper(), rows, Some(noise));
+    let generated = rotmod::output::reports::errata::markdown(&verify_paper(), rows, Some(noise));
     let committed = include_str!("../docs/errata.md");
     assert!(
         committed == generated,
@@ -77,7 +84,10 @@ fn table_2_is_recomputed_to_the_papers_rounding() {
             );
         }
     }
-    snapshot!("table2", rotmod::table2_table(&rows, true).text());
+    snapshot!(
+        "table2",
+        rotmod::output::reports::tables::table2_table(&rows, true).text()
+    );
 }
 
 #[test]
@@ -117,7 +127,8 @@ fn an_unknown_factor_is_solved_from_the_derivation() {
     for target in ["dS.M[xx]", "dS.M[xz]", "dS.b[x]", "dV.M[yy]"] {
         let base = line(&format!("{target} @ whole, first-order = 0"));
         let derived = base.derived(Default::default()).unwrap();
-        let printed = derived.clone() * rotmod::Expr::var(rotmod::Var::Unknown("k".into()));
+        let printed = derived.clone()
+            * rotmod::algebra::expr::Expr::var(rotmod::algebra::symbol::Var::Unknown("k".into()));
         let claim = ClaimLine {
             formula: printed.clone(),
             ..base
@@ -126,7 +137,7 @@ fn an_unknown_factor_is_solved_from_the_derivation() {
             Verdict::Agrees { solved } => {
                 let k = &solved.values["k"];
                 let back = printed
-                    .substitute(&rotmod::Var::Unknown("k".into()), k)
+                    .substitute(&rotmod::algebra::symbol::Var::Unknown("k".into()), k)
                     .unwrap();
                 assert_eq!(back, derived, "{target}");
             }
@@ -150,7 +161,7 @@ fn the_checker_passes_true_claims_and_rejects_false_and_unparsable_ones() {
 
 #[test]
 fn the_derivations_check() {
-    for file in rotmod::markdown_files(std::path::Path::new(concat!(
+    for file in rotmod::paper::markdown_files::markdown_files(std::path::Path::new(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/derivations"
     )))
@@ -190,7 +201,7 @@ fn solved_factors_whose_rest_differs_are_differences() {
             "({eq}) {entry}"
         );
     }
-    let json = serde_json::to_value(rotmod::verdicts_json(&findings)).unwrap();
+    let json = serde_json::to_value(rotmod::output::reports::verdicts::json(&findings)).unwrap();
     let differs = json
         .as_array()
         .unwrap()

@@ -6,9 +6,14 @@ mod schemes_table;
 
 use std::process::Command;
 
-use rotmod::{DETAIL_PERIODS, Role, Scenario, table2};
-use rotmod::{efficiency, fig3};
-use rotmod::{escape, matrices_tex, table1, table2_table};
+use rotmod::Scenario;
+use rotmod::output::figures::curve::Role;
+use rotmod::output::figures::data::DETAIL_PERIODS;
+use rotmod::output::figures::data::{efficiency, fig3};
+use rotmod::output::format::escape::escape;
+use rotmod::output::reports::tables::{table1, table2_table};
+use rotmod::output::reports::tex::matrices_tex;
+use rotmod::paper::table2::table2;
 
 #[test]
 fn tables_and_matrices_in_latex() {
@@ -77,7 +82,11 @@ fn fig3_series() {
 }
 
 /// The curve of `axis` with `role`.
-fn pick(curves: &[rotmod::Curve], axis: char, role: Role) -> &rotmod::Curve {
+fn pick(
+    curves: &[rotmod::output::figures::curve::Curve],
+    axis: char,
+    role: Role,
+) -> &rotmod::output::figures::curve::Curve {
     (curves.iter())
         .find(|c| c.axis == axis && c.role == role)
         .unwrap_or_else(|| panic!("no {axis} {role:?}"))

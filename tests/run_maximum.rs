@@ -1,4 +1,4 @@
-//! `rotmod::run_maxima`, the maximum over [0, T] from one period and the
+//! `rotmod::numeric::forms::run_maximum::run_maxima`, the maximum over [0, T] from one period and the
 //! growth law, against a brute-force dense scan of the whole run (the grid
 //! search of `maximum_abs_each`, 64 samples a period of the fastest turn,
 //! then a golden-section refinement) where that scan is affordable, T up
@@ -11,7 +11,10 @@
 //! 1e-10 rad of f64 rounding at these runs, and in its sums of N periods'
 //! drift an ulp of N·V_P per term. 1e-9 is ten times the larger.
 
-use rotmod::{PlatformForms, RunMaximum, Scenario, maximum_abs_each, run_maxima};
+use rotmod::Scenario;
+use rotmod::numeric::forms::maximum::maximum_abs_each;
+use rotmod::numeric::forms::run_maximum::{RunMaximum, run_maxima};
+use rotmod::numeric::forms::schedule::PlatformForms;
 
 const TOLERANCE: f64 = 1e-9;
 
@@ -39,8 +42,8 @@ fn with_platform(platform: &str, duration: f64) -> Scenario {
 fn forms(s: &Scenario) -> PlatformForms {
     PlatformForms::new(
         &s.platform,
-        rotmod::Model::Complete,
-        rotmod::AngleTreatment::Exact,
+        rotmod::model::frames::Model::Complete,
+        rotmod::model::frames::AngleTreatment::Exact,
         s.angle_error,
     )
     .unwrap()
@@ -53,8 +56,8 @@ fn errors_at(forms: &PlatformForms, s: &Scenario, t: f64) -> [f64; 6] {
 }
 
 /// The brute-force scan of the whole run.
-fn dense(forms: &PlatformForms, s: &Scenario) -> [rotmod::Maximum; 6] {
-    let value = |v: &rotmod::Var| s.value(v);
+fn dense(forms: &PlatformForms, s: &Scenario) -> [rotmod::numeric::forms::maximum::Maximum; 6] {
+    let value = |v: &rotmod::algebra::symbol::Var| s.value(v);
     let errors = forms.with_values(&value).unwrap();
     let all = |t: f64| {
         let (v, p) = errors(t).unwrap();
@@ -209,7 +212,7 @@ fn at_1e9_s_the_maximum_is_the_first_or_last_periods() {
     let forms = forms(&s);
     let m = run_maxima(&forms, &|v| s.value(v), s.duration).unwrap();
     let period = std::f64::consts::TAU / 0.63;
-    let value = |v: &rotmod::Var| s.value(v);
+    let value = |v: &rotmod::algebra::symbol::Var| s.value(v);
     let errors = forms.with_values(&value).unwrap();
     let all = |t: f64| {
         let (v, p) = errors(t).unwrap();

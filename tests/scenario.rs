@@ -80,7 +80,7 @@ fn a_file_over_the_limit_is_refused_unread() {
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("padded.toml");
     // A valid scenario, padded with comments past 1 MiB.
-    let padding = "#".repeat(rotmod::MAX_FILE_SIZE as usize);
+    let padding = "#".repeat(rotmod::model::scenario::MAX_FILE_SIZE as usize);
     std::fs::write(&path, format!("{GOOD}\n{padding}\n")).unwrap();
     let err = Scenario::load(&path).unwrap_err().to_string();
     assert!(err.ends_with("padded.toml: larger than 1048576 bytes, not a scenario file (a scenario is a few hundred bytes)"), "{err}");
@@ -89,14 +89,18 @@ fn a_file_over_the_limit_is_refused_unread() {
         .to_string();
     assert!(err.starts_with("/dev/zero: larger than"), "{err}");
     // At the limit it is read.
-    let fill = rotmod::MAX_FILE_SIZE as usize - GOOD.len() - 2;
+    let fill = rotmod::model::scenario::MAX_FILE_SIZE as usize - GOOD.len() - 2;
     std::fs::write(&path, format!("{GOOD}\n{}\n", "#".repeat(fill))).unwrap();
     assert!(Scenario::load(&path).is_ok());
 }
 
 #[test]
 fn table2_mode1_is_the_model_at_rate_0_and_says_what_the_paper_leaves_out() {
-    use rotmod::{AngleTreatment, ClosedForms, Model, Periods, Var, Variant, derive, table2};
+    use rotmod::algebra::symbol::Var;
+    use rotmod::model::frames::{AngleTreatment, Model, Periods};
+    use rotmod::numeric::forms::evaluate::ClosedForms;
+    use rotmod::paper::table2::table2;
+    use rotmod::{Variant, derive};
     let mode2 =
         Scenario::parse(include_str!("../scenarios/tactical-grade.toml"), "tactical").unwrap();
     let mode1 = mode2.with_rate(0.0);
@@ -188,15 +192,18 @@ fn bad_schedules_name_the_key() {
     // which `simulate` takes with any number of stages.
     let many = GOOD.replacen("rate = 0.63", "", 1).replacen(
         "[accelerometers]",
-        &format!("{}[accelerometers]", STAGE.repeat(rotmod::MAX_STAGES + 1)),
+        &format!(
+            "{}[accelerometers]",
+            STAGE.repeat(rotmod::model::schedule::MAX_STAGES + 1)
+        ),
         1,
     );
     let scenario = Scenario::parse(&many, "s.toml").expect("a schedule of any length");
     let schedule = scenario.schedule().expect("stages");
-    let refused = rotmod::derive_schedule(
+    let refused = rotmod::model::schedule::derivation::derive_schedule(
         schedule,
-        rotmod::Model::Complete,
-        rotmod::AngleTreatment::Exact,
+        rotmod::model::frames::Model::Complete,
+        rotmod::model::frames::AngleTreatment::Exact,
         0.0,
     )
     .unwrap_err()
@@ -227,7 +234,7 @@ fn bad_schedules_name_the_key() {
 
 #[test]
 fn every_shipped_scheme_parses_as_a_schedule_or_a_rate() {
-    let schemes = rotmod::shipped_schemes();
+    let schemes = rotmod::model::schedule::schemes::shipped_schemes();
     assert_eq!(schemes.len(), 6);
     for s in &schemes {
         match (&s.name[..], &s.platform) {
@@ -240,7 +247,10 @@ fn every_shipped_scheme_parses_as_a_schedule_or_a_rate() {
 
 /// The paper's scenario with a `[noise]` table of the given body.
 fn with_noise(body: &str) -> Result<rotmod::Scenario, String> {
-    let text = format!("{}[noise]\n{body}", rotmod::PAPER_EXPERIMENT);
+    let text = format!(
+        "{}[noise]\n{body}",
+        rotmod::model::scenario::PAPER_EXPERIMENT
+    );
     Scenario::parse(&text, "n.toml").map_err(|e| e.to_string())
 }
 
@@ -318,8 +328,12 @@ fn bad_noise_values_name_the_key_and_axis() {
 #[test]
 fn a_name_with_a_control_character_is_refused() {
     // Before: printed raw into every header, escape sequences and all.
-    let text = rotmod::PAPER_EXPERIMENT.replacen("name = \"", "name = \"\\u001b[31mred ", 1);
-    assert_ne!(text, rotmod::PAPER_EXPERIMENT);
+    let text = rotmod::model::scenario::PAPER_EXPERIMENT.replacen(
+        "name = \"",
+        "name = \"\\u001b[31mred ",
+        1,
+    );
+    assert_ne!(text, rotmod::model::scenario::PAPER_EXPERIMENT);
     let err = Scenario::parse(&text, "c.toml").unwrap_err().to_string();
     assert!(
         err.starts_with("c.toml: key `name` = \"\\u{1b}[31mred ")

@@ -2,10 +2,14 @@
 //! numeric/forms/schedule.rs): the mathematical checks of issue 11.
 
 use nalgebra::Vector3;
-use rotmod::{
-    AngleTreatment, Axis, ClosedForms, Expr, Model, Periods, Schedule, ScheduleForms, Stage, Var,
-    Variant, derive, derive_schedule,
-};
+use rotmod::algebra::expr::Expr;
+use rotmod::algebra::symbol::{Axis, Var};
+use rotmod::model::frames::{AngleTreatment, Model, Periods};
+use rotmod::model::schedule::derivation::derive_schedule;
+use rotmod::model::schedule::{Schedule, Stage};
+use rotmod::numeric::forms::evaluate::ClosedForms;
+use rotmod::numeric::forms::schedule::ScheduleForms;
+use rotmod::{Variant, derive};
 
 pub(crate) fn stage(axis: Axis, angle: f64, duration: f64, before: f64, after: f64) -> Stage {
     Stage {
@@ -41,7 +45,7 @@ fn value(v: &Var) -> Option<f64> {
 fn one_turn_of_360_degrees_is_continuous_rotation() {
     // 360° about y in 10 s, no dwells: ω = 2π/10 = π/5.
     let schedule = Schedule::new(vec![stage(Axis::Y, 360.0, 10.0, 0.0, 0.0)]).unwrap();
-    let rate = Expr::constant(rotmod::rational(1, 5)) * Expr::var(Var::Pi);
+    let rate = Expr::constant(rotmod::algebra::rational::rational(1, 5)) * Expr::var(Var::Pi);
     for (model, angle) in VARIANTS {
         let exact = derive_schedule(&schedule, model, angle, 1e-3).unwrap();
         assert_eq!(exact.cycles_to_identity, 1);
@@ -193,13 +197,13 @@ fn the_four_stage_scheme_cancels_a_horizontal_bias_in_velocity() {
         let v: Vector3<Expr> = d
             .cycle_end
             .0
-            .map(|e| bias_only(&e, rotmod::Source::Bias.at(axis)));
+            .map(|e| bias_only(&e, rotmod::model::sources::Source::Bias.at(axis)));
         assert!(v.iter().all(Expr::is_empty), "{axis:?}: {v:?}");
     }
     // A bias along the turning axis is not modulated.
     assert_eq!(
         d.cycle_end.0[1]
-            .filter(|m| m.power(&rotmod::Source::Bias.at(Axis::Y)) == 1)
+            .filter(|m| m.power(&rotmod::model::sources::Source::Bias.at(Axis::Y)) == 1)
             .to_string(),
         "360*D0y",
         "the cycle is 4 × 90 s"
@@ -280,14 +284,15 @@ fn eight_position_indexing_returns_after_eight_cycles_exactly() {
     for i in [0, 2] {
         for b in [Axis::X, Axis::Z] {
             assert!(
-                v[i].coefficient(&rotmod::Source::Bias.at(b), 1).is_empty(),
+                v[i].coefficient(&rotmod::model::sources::Source::Bias.at(b), 1)
+                    .is_empty(),
                 "{i} {b:?}: {}",
                 v[i]
             );
         }
     }
     assert_eq!(
-        v[1].coefficient(&rotmod::Source::Bias.at(Axis::Y), 1),
+        v[1].coefficient(&rotmod::model::sources::Source::Bias.at(Axis::Y), 1),
         Expr::int(300)
     );
 }
@@ -308,15 +313,19 @@ fn a_cycle_that_does_not_return_to_identity_repeats_into_a_super_cycle() {
 
 #[test]
 fn the_per_cycle_matrices_of_every_shipped_scheme() {
-    for scheme in rotmod::shipped_schemes()
+    for scheme in rotmod::model::schedule::schemes::shipped_schemes()
         .into_iter()
-        .chain(rotmod::example_schemes())
+        .chain(rotmod::model::schedule::schemes::example_schemes())
     {
         let rotmod::Platform::Schedule(s) = &scheme.platform else {
             continue;
         };
         let d = derive_schedule(s, Model::Paper, AngleTreatment::Exact, 0.0).unwrap();
-        let text = rotmod::schedule_text(&d, &scheme.name, rotmod::Grouping::Source);
+        let text = rotmod::output::reports::schedule::schedule_text(
+            &d,
+            &scheme.name,
+            rotmod::output::format::render::Grouping::Source,
+        );
         snapshot!(format!("cycle-{}", scheme.name), text);
     }
 }
@@ -324,7 +333,7 @@ fn the_per_cycle_matrices_of_every_shipped_scheme() {
 #[test]
 fn cycle_claims_are_checked_and_a_false_one_fails() {
     let text = "```claim\ncycle(four-stage-180).dV.b[x] = 0\ncycle(four-stage-180).dV.b[x] = D0x\ncycle(nosuch).dV.b[x] = 0\ncycle(four-stage-180).dA[x] = 0\n```\n";
-    let results = rotmod::check_text(text, "t.md").unwrap();
+    let results = rotmod::paper::check::check_text(text, "t.md").unwrap();
     let failed: Vec<String> = results
         .iter()
         .filter(|r| r.failure.is_some())
@@ -383,7 +392,7 @@ fn claims_with_exact_angle_atoms_are_checked_and_a_close_false_one_fails() {
         ),
     ];
     let text = format!("```claim\n{}\n```\n", lines.join("\n"));
-    let results = rotmod::check_text(&text, "t.md").unwrap();
+    let results = rotmod::paper::check::check_text(&text, "t.md").unwrap();
     let failed: Vec<bool> = results.iter().map(|r| r.failure.is_some()).collect();
     assert_eq!(failed, [false, false, true, true], "{results:#?}");
     // The difference is reported exactly, in the common field of M = 8.
@@ -425,7 +434,7 @@ fn a_long_schedule_run_lands_in_the_right_place_of_its_cycle() {
     // of 1e17 is 16 s). With a bias on x alone ΔV_x cancels over each
     // cycle, so ΔV_x(t) = ΔV_x(20) = 20·Δ0x exactly in the model; the two
     // evaluations differ only by rounding (1e-12 relative).
-    let scheme = rotmod::shipped_scheme("indexing-4").unwrap();
+    let scheme = rotmod::model::schedule::schemes::shipped_scheme("indexing-4").unwrap();
     let rotmod::Platform::Schedule(s) = &scheme.platform else {
         panic!("a schedule")
     };

@@ -5,10 +5,17 @@
 //! schedules with T mid-stage.
 
 use proptest::prelude::*;
-use rotmod::{
-    AngleTreatment, Axis, DoubleDouble as D, Model, Parameters, Platform, Real, Schedule,
-    ScheduleForms, Stage, Var, derive_schedule, integrate_schedule, shipped_schemes,
-};
+use rotmod::Platform;
+use rotmod::algebra::symbol::{Axis, Var};
+use rotmod::model::frames::{AngleTreatment, Model};
+use rotmod::model::schedule::derivation::derive_schedule;
+use rotmod::model::schedule::schemes::shipped_schemes;
+use rotmod::model::schedule::{Schedule, Stage};
+use rotmod::numeric::forms::schedule::ScheduleForms;
+use rotmod::numeric::proof::parameters::Parameters;
+use rotmod::numeric::proof::schedule_quadrature::integrate_schedule;
+use rotmod::numeric::real::dd::DoubleDouble as D;
+use rotmod::numeric::real::scalar::Real;
 
 const BIAS: [f64; 3] = [9.8e-3, 4.9e-3, -7.4e-3];
 const SCALE: [f64; 3] = [3.0e-4, -2.0e-4, 1.5e-4];

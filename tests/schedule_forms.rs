@@ -2,10 +2,13 @@
 //! series where |wτ| < 1) against the per-segment forms of the derivation
 //! evaluated one by one with `Stable`, as `eval` did before shapes.
 
-use rotmod::{
-    AngleTreatment, Expr, Model, Scenario, ScheduleDerivation, ScheduleForms, Stable, Var,
-    derive_schedule, eval_direct,
-};
+use rotmod::Scenario;
+use rotmod::algebra::expr::Expr;
+use rotmod::algebra::symbol::Var;
+use rotmod::model::frames::{AngleTreatment, Model};
+use rotmod::model::schedule::derivation::{ScheduleDerivation, derive_schedule};
+use rotmod::numeric::forms::evaluate::{Stable, eval_direct};
+use rotmod::numeric::forms::schedule::ScheduleForms;
 
 fn scheme(name: &str, angle_error: Option<f64>) -> Scenario {
     let path = format!(
@@ -125,16 +128,19 @@ fn continuous_rotation_bound_is_its_stable_closed_forms() {
         for model in [Model::Complete, Model::Paper] {
             for angle in [AngleTreatment::Exact, AngleTreatment::FirstOrder] {
                 let platform = rotmod::Platform::Continuous(rate);
-                let forms = rotmod::PlatformForms::new(&platform, model, angle, 1e-3)
-                    .expect("continuous rotation");
+                let forms = rotmod::numeric::forms::schedule::PlatformForms::new(
+                    &platform, model, angle, 1e-3,
+                )
+                .expect("continuous rotation");
                 let value = |v: &Var| match v {
                     symbol!("dphi") => Some(1e-3),
                     other => s.value(other),
                 };
                 let bound = forms.with_values(&value).expect("every value");
-                let closed = rotmod::ClosedForms::<f64>::new(&rotmod::derive(
-                    rotmod::Variant::new(model, angle, rotmod::Periods::Any),
-                ));
+                let closed =
+                    rotmod::numeric::forms::evaluate::ClosedForms::<f64>::new(&rotmod::derive(
+                        rotmod::Variant::new(model, angle, rotmod::model::frames::Periods::Any),
+                    ));
                 let times = [0.0, 1e-6, 0.5, 1.0, 1.58, 1.6, 10.0, 333.3, 3600.0];
                 let reference: Vec<_> = times
                     .iter()

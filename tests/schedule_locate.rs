@@ -2,7 +2,10 @@
 //! `u64`, so a time of 2⁶³ cycles or more is `None`, never a panic (debug)
 //! or a wrapped count (release), and below that the count is exact.
 
-use rotmod::{AngleTreatment, Axis, MAX_CYCLES, Schedule, ScheduleOrientation, Stage};
+use rotmod::algebra::symbol::Axis;
+use rotmod::model::frames::AngleTreatment;
+use rotmod::model::schedule::{Schedule, Stage};
+use rotmod::numeric::proof::schedule_orientation::{MAX_CYCLES, ScheduleOrientation};
 
 /// One 180° turn about y in 7 s after 3 s of dwell: T_c = 10 s, a cycle
 /// of no exact binary fraction of the times below.

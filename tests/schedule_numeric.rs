@@ -5,10 +5,18 @@
 
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
-use rotmod::DoubleDouble as D;
-use rotmod::integrate_schedule;
-use rotmod::{AngleTreatment, Axis, Model, Number, Parameters, Real, Schedule, Stage};
-use rotmod::{ScheduleOrientation, Turntable, block_error_numeric, gauss_legendre, integrate};
+use rotmod::algebra::symbol::Axis;
+use rotmod::model::frames::{AngleTreatment, Model};
+use rotmod::model::schedule::{Schedule, Stage};
+use rotmod::numeric::proof::orientation::Turntable;
+use rotmod::numeric::proof::parameters::Parameters;
+use rotmod::numeric::proof::quadrature::gauss_legendre;
+use rotmod::numeric::proof::schedule_orientation::ScheduleOrientation;
+use rotmod::numeric::proof::schedule_quadrature::integrate;
+use rotmod::numeric::proof::schedule_quadrature::integrate_schedule;
+use rotmod::numeric::proof::sources::block_error_numeric;
+use rotmod::numeric::real::dd::DoubleDouble as D;
+use rotmod::numeric::real::scalar::{Number, Real};
 
 use crate::simulate::simulated_schedule_end;
 

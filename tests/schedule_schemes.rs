@@ -5,8 +5,12 @@
 //! ([`read`], strict: every key required, no other key accepted). When
 //! `Scenario::load` reads stages, it replaces [`read`].
 
-use rotmod::{AngleTreatment, Axis, Model, Parameters, Schedule, ScheduleOrientation, Stage};
-use rotmod::{integrate, integrate_schedule};
+use rotmod::algebra::symbol::Axis;
+use rotmod::model::frames::{AngleTreatment, Model};
+use rotmod::model::schedule::{Schedule, Stage};
+use rotmod::numeric::proof::parameters::Parameters;
+use rotmod::numeric::proof::schedule_orientation::ScheduleOrientation;
+use rotmod::numeric::proof::schedule_quadrature::{integrate, integrate_schedule};
 
 use crate::simulate::simulated_schedule_end;
 
@@ -265,7 +269,7 @@ fn the_static_scheme_is_the_static_error() {
         s.duration,
     )
     .unwrap();
-    let (k, bias) = rotmod::error_matrices(p);
+    let (k, bias) = rotmod::numeric::proof::integrand::error_matrices(p);
     let rate = k * nalgebra::Vector3::from(p.acceleration) + bias;
     for i in 0..3 {
         let v = rate[i] * s.duration;

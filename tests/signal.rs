@@ -1,7 +1,8 @@
 //! Signals: Table 1 as integration rules, and the laws of ∫ and d/dt.
 
 use proptest::prelude::*;
-use rotmod::{Expr, Signal};
+use rotmod::algebra::expr::Expr;
+use rotmod::model::signal::Signal;
 
 use crate::strategies::signal;
 

@@ -9,11 +9,16 @@ mod parallel;
 mod schedule;
 mod stats;
 
-use rotmod::ClosedForms;
 use rotmod::Scenario;
-use rotmod::{AngleTreatment, Model, Periods, Variant, derive};
-use rotmod::{Parameters, Schedule, Simulation};
-use rotmod::{Sampling, SeriesRequest, SimulateError, monte_carlo, simulate};
+use rotmod::model::frames::{AngleTreatment, Model, Periods};
+use rotmod::model::schedule::Schedule;
+use rotmod::numeric::forms::evaluate::ClosedForms;
+use rotmod::numeric::proof::parameters::Parameters;
+use rotmod::numeric::simulate::Simulation;
+use rotmod::numeric::simulate::ensemble::monte_carlo;
+use rotmod::numeric::simulate::sampling::{Sampling, SimulateError};
+use rotmod::numeric::simulate::{SeriesRequest, simulate};
+use rotmod::{Variant, derive};
 
 /// The errors `p` on `schedule` for `duration` s, noise-free, as a scenario
 /// [`Simulation`] runs (the errors of `p` copied field by field; `p.rate`

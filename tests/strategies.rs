@@ -2,7 +2,11 @@
 //! `Arbitrary` expression for the laws that only need a type.
 
 use proptest::prelude::*;
-use rotmod::{Angle, Axis, Expr, Func, Signal, Var, rational};
+use rotmod::algebra::expr::Expr;
+use rotmod::algebra::rational::rational;
+use rotmod::algebra::symbol::{Angle, Axis, Var};
+use rotmod::algebra::trig::Func;
+use rotmod::model::signal::Signal;
 
 fn atom(func: bool, m: i64, angle: Angle) -> Expr {
     Expr::trig(if func { Func::Cos } else { Func::Sin }, m, angle)
@@ -21,8 +25,8 @@ pub fn term() -> impl Strategy<Value = Expr> {
     )
         .prop_map(|(n, d, powers, w, wt, dphi)| {
             let vars = [
-                rotmod::Source::Bias.at(Axis::X),
-                rotmod::Source::ScaleFactor.at(Axis::Z),
+                rotmod::model::sources::Source::Bias.at(Axis::X),
+                rotmod::model::sources::Source::ScaleFactor.at(Axis::Z),
                 Var::Time,
             ];
             let mut e = Expr::constant(rational(n, d));
@@ -39,7 +43,7 @@ pub fn term() -> impl Strategy<Value = Expr> {
                 e *= atom(f, m, Angle::RateTime);
             }
             if let Some((f, m)) = dphi {
-                e *= atom(f, m, rotmod::angle_error_argument());
+                e *= atom(f, m, rotmod::model::symbols::angle_error_argument());
             }
             e
         })
@@ -69,8 +73,8 @@ impl quickcheck::Arbitrary for AnyExpr {
         for _ in 0..terms {
             let mut e = Expr::constant(rational(pick(-6..=6), pick(1..=4)));
             for v in [
-                rotmod::Source::Bias.at(Axis::X),
-                rotmod::Source::ScaleFactor.at(Axis::Z),
+                rotmod::model::sources::Source::Bias.at(Axis::X),
+                rotmod::model::sources::Source::ScaleFactor.at(Axis::Z),
                 Var::Time,
             ] {
                 e *= Expr::var(v).pow(pick(0..=2) as u32);
@@ -90,8 +94,8 @@ impl quickcheck::Arbitrary for AnyExpr {
             }
             match pick(0..=4) {
                 0 => {}
-                m @ 1..=2 => e *= atom(true, m, rotmod::angle_error_argument()),
-                m => e *= atom(false, m - 2, rotmod::angle_error_argument()),
+                m @ 1..=2 => e *= atom(true, m, rotmod::model::symbols::angle_error_argument()),
+                m => e *= atom(false, m - 2, rotmod::model::symbols::angle_error_argument()),
             }
             sum += e;
         }
@@ -134,8 +138,9 @@ pub fn signal() -> impl Strategy<Value = Signal> {
                 } else {
                     Signal::sin(m)
                 };
-                Signal::constant(Expr::int(c) * Expr::var(rotmod::Source::Bias.at(Axis::Z)))
-                    * Signal::time_power(k)
+                Signal::constant(
+                    Expr::int(c) * Expr::var(rotmod::model::sources::Source::Bias.at(Axis::Z)),
+                ) * Signal::time_power(k)
                     * h
             })
             .fold(Signal::default(), |a, b| a + b)

@@ -8,7 +8,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use rotmod::{DATA_PREFIX, DATA_SUFFIX, script_with_data};
+use rotmod::output::reports::sympy::{DATA_PREFIX, DATA_SUFFIX, script_with_data};
 use serde_json::Value;
 
 use crate::cli::rotmod;
@@ -57,13 +57,19 @@ fn the_readme_quotes_the_scripts_scheme_counts() {
     let fix = "update the README's line on `rotmod export --format sympy`";
     assert_eq!(
         shipped,
-        rotmod::exported_schedules() - rotmod::exported_examples(),
+        rotmod::output::reports::sympy::exported_schedules()
+            - rotmod::output::reports::sympy::exported_examples(),
         "{fix}"
     );
-    assert_eq!(examples, rotmod::exported_examples(), "{fix}");
+    assert_eq!(
+        examples,
+        rotmod::output::reports::sympy::exported_examples(),
+        "{fix}"
+    );
     assert_eq!(
         scheme_checks,
-        rotmod::exported_schedules() * rotmod::EXPORTED_SCHEDULE_CHECKS,
+        rotmod::output::reports::sympy::exported_schedules()
+            * rotmod::output::reports::sympy::EXPORTED_SCHEDULE_CHECKS,
         "{fix}"
     );
 }
@@ -200,7 +206,7 @@ fn exported_script_rejects_a_name_rotmod_does_not_declare() {
     if !sympy_available() {
         return;
     }
-    let mut data = rotmod::sympy_data();
+    let mut data = rotmod::output::reports::sympy::data();
     let symbols = data["symbols"].as_array_mut().expect("a list of names");
     assert!(symbols.iter().any(|s| s == "D0x") && symbols.iter().any(|s| s == "N_x"));
     symbols.retain(|s| s != "alpha_xz");

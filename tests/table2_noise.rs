@@ -3,10 +3,13 @@
 //! excess in σ from the table's own figures, the Monte-Carlo summary as
 //! noise_maxima gives it, and the finding carrying the computed numbers.
 
-use rotmod::{
-    NOISE_RATE, NOISE_RUNS, Peaks, STIM300_CORRELATION_TIMES, Sampling, noise_covariance,
-    noise_finding, noise_maxima, stim300_noise,
-};
+use rotmod::numeric::noise::covariance::noise_covariance;
+use rotmod::numeric::simulate::maxima::{Peaks, noise_maxima};
+use rotmod::numeric::simulate::sampling::Sampling;
+use rotmod::output::reports::table2_noise;
+use rotmod::paper::stim300_noise;
+use rotmod::paper::stim300_noise::stim300_noise;
+use rotmod::paper::table2_noise::{NOISE_RATE, NOISE_RUNS};
 
 use crate::fixtures::{paper_modes as modes, table2_with_noise as figures};
 
@@ -17,7 +20,7 @@ use crate::fixtures::{paper_modes as modes, table2_with_noise as figures};
 fn determinism_the_tables_sigma_is_noise_covariance_bit_for_bit() {
     let (_, noise) = figures();
     let (mode1, mode2) = modes();
-    for (k, tau) in STIM300_CORRELATION_TIMES.into_iter().enumerate() {
+    for (k, tau) in stim300_noise::CORRELATION_TIMES.into_iter().enumerate() {
         for (m, s) in [&mode1, &mode2].into_iter().enumerate() {
             let (dv, ds) = noise_covariance(&s.platform, &stim300_noise(tau), s.duration)
                 .unwrap()
@@ -75,7 +78,7 @@ fn determinism_the_excess_in_sigma_is_the_tables_own_figures() {
 fn determinism_the_monte_carlo_summary_is_noise_maxima_for_the_same_seed() {
     let (rows, noise) = figures();
     let (_, mode2) = modes();
-    let (k, tau) = (1, STIM300_CORRELATION_TIMES[1]);
+    let (k, tau) = (1, stim300_noise::CORRELATION_TIMES[1]);
     let mut noisy = mode2.clone();
     noisy.noise = Some(stim300_noise(tau));
     let sampling = Sampling::new(noisy.duration, NOISE_RATE).unwrap();
@@ -125,7 +128,7 @@ fn the_sampled_maximums_bias_is_small_against_sigma() {
 #[test]
 fn the_finding_carries_the_computed_numbers() {
     let (_, noise) = figures();
-    let text = noise_finding(noise);
+    let text = table2_noise::finding(noise);
     for row in &noise.rows {
         for k in 0..2 {
             let law = row.maximum[k][1];
@@ -153,7 +156,7 @@ fn the_finding_carries_the_computed_numbers() {
     other.rows[0].maximum[1][1].reach = 0.0;
     other.rows[0].maximum[0][1].standard_error = 0.0;
     other.rows[0].maximum[1][1].standard_error = 0.0;
-    let changed = noise_finding(&other);
+    let changed = table2_noise::finding(&other);
     assert_ne!(changed, text);
     assert!(
         changed.contains("it does not explain it alone"),
@@ -166,12 +169,12 @@ fn a_row_without_excess_shows_no_probability() {
     // Before: mode 1's V_z and S_z (the experiment under rotmod's maximum)
     // showed "100.0 ± 0.0 %" reached, which reads as a finding.
     let (rows, noise) = figures();
-    let table = rotmod::table2_maximum_table(noise).markdown();
+    let table = rotmod::output::reports::table2_noise::maximum_table(noise).markdown();
     let mut without = 0;
     for (r, line) in noise
         .rows
         .iter()
-        .flat_map(|r| std::iter::repeat_n(r, 2 * STIM300_CORRELATION_TIMES.len()))
+        .flat_map(|r| std::iter::repeat_n(r, 2 * stim300_noise::CORRELATION_TIMES.len()))
         .zip(
             table
                 .lines()

@@ -18,7 +18,7 @@
 //! which rewrites both in their least common field.
 //!
 //! ```
-//! use rotmod::Expr;
+//! use rotmod::algebra::expr::Expr;
 //! // cos(π/6)² = 3/4, cos(π/3) = 1/2, sin(π/6) = 1/2: exact, no √3.
 //! let e: Expr = "cos(pi/6)^2 + cos(2*pi/6) + sin(pi/6)".parse().unwrap();
 //! assert_eq!(e, "7/4".parse().unwrap());

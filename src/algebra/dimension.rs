@@ -2,7 +2,7 @@
 //! (a claim that adds m/s to m is wrong before it is compared).
 //!
 //! ```
-//! use rotmod::Expr;
+//! use rotmod::algebra::expr::Expr;
 //! let e: Expr = "D0x*T + a_x".parse().unwrap();
 //! assert!(e.dimension().is_err());
 //! ```

@@ -4,7 +4,7 @@
 //! `(Δ1x + Δ1z)·T/2`. Both forms parse back (see `parse.rs`) to the same value.
 //!
 //! ```
-//! use rotmod::Expr;
+//! use rotmod::algebra::expr::Expr;
 //! let e: Expr = "1/2*D1x*T + 1/2*D1z*T - D0x*w^-1".parse().unwrap();
 //! assert_eq!(e.collected().to_string(), "1/2*(D1x + D1z)*T - D0x*w^-1");
 //! ```

@@ -10,7 +10,7 @@
 //! `sin² + cos² = 1` rule is ever needed: {1, cos mx, sin mx} is a basis.
 //!
 //! ```
-//! use rotmod::Expr;
+//! use rotmod::algebra::expr::Expr;
 //! let e: Expr = "cos(w*T)*cos(w*T) + sin(w*T)^2".parse().unwrap();
 //! assert_eq!(e, Expr::one());
 //! ```

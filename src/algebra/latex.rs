@@ -3,7 +3,8 @@
 //! negative powers (`\frac{T}{\omega}`).
 //!
 //! ```
-//! use rotmod::{Expr, Latex};
+//! use rotmod::algebra::expr::Expr;
+//! use rotmod::algebra::latex::Latex;
 //! let e: Expr = "1/2*D1x*T + 1/2*D1z*T - D0x*w^-1".parse().unwrap();
 //! assert_eq!(e.collected().latex(), r"\frac{1}{2}\left(\Delta_{1x} + \Delta_{1z}\right)T - \frac{\Delta_{0x}}{\omega}");
 //! ```

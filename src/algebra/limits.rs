@@ -15,7 +15,7 @@
 //! - parentheses, cos/sin and signs nest at most [`MAX_DEPTH`] deep.
 //!
 //! ```
-//! use rotmod::Expr;
+//! use rotmod::algebra::expr::Expr;
 //! assert!("dphi^1000000".parse::<Expr>().is_ok());
 //! let e = "dphi^100000000".parse::<Expr>().unwrap_err();
 //! assert!(e.to_string().contains("past the limit of 1000000"), "{e}");

@@ -5,17 +5,17 @@
 //! Knows nothing of the model: no rotation, no error source, no time
 //! variable beyond what a symbol names. Imports nothing from the layers above.
 
-pub(crate) mod cyclotomic;
-pub(crate) mod dimension;
-pub(crate) mod display;
-pub(crate) mod expr;
-pub(crate) mod latex;
-pub(crate) mod limits;
+pub mod cyclotomic;
+pub mod dimension;
+pub mod display;
+pub mod expr;
+pub mod latex;
+pub mod limits;
 pub(crate) mod ops;
-pub(crate) mod parse;
+pub mod parse;
 pub(crate) mod parse_trig;
 pub(crate) mod pi_field;
-pub(crate) mod rational;
+pub mod rational;
 pub(crate) mod series;
-pub(crate) mod symbol;
-pub(crate) mod trig;
+pub mod symbol;
+pub mod trig;

@@ -12,7 +12,7 @@
 //! refused past the limits of [`limits`](crate::algebra::limits).
 //!
 //! ```
-//! use rotmod::Expr;
+//! use rotmod::algebra::expr::Expr;
 //! let e: Expr = "(D1x + D1z)*T/2 - ?kappa*T/w".parse().unwrap();
 //! assert_eq!(e.to_string(), "1/2*D1x*T + 1/2*D1z*T - T*w^-1*?kappa");
 //! assert!("D1q*T".parse::<Expr>().is_err());

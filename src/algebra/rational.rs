@@ -5,7 +5,7 @@
 //! [`Expr`]: crate::algebra::expr::Expr
 //!
 //! ```
-//! use rotmod::{Rational, rational};
+//! use rotmod::algebra::rational::{Rational, rational};
 //! assert_eq!(rational(2, 4), Rational::new(1.into(), 2.into()));
 //! ```
 

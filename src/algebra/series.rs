@@ -5,7 +5,7 @@
 //! polynomial in ω whose ω⁰ part is the limit ω → 0.
 //!
 //! ```
-//! use rotmod::Expr;
+//! use rotmod::algebra::expr::Expr;
 //! let e: Expr = "w^-2 - w^-2*cos(w*T)".parse().unwrap();
 //! assert_eq!(e.rate_to_zero().unwrap().to_string(), "1/2*T^2");
 //! ```

@@ -10,7 +10,7 @@
 //! not known here: the layers above declare their kinds.
 //!
 //! ```
-//! use rotmod::{Axis, Dimension, Index, SymbolKind, Var};
+//! use rotmod::algebra::symbol::{Axis, Dimension, Index, SymbolKind, Var};
 //! static KIND: SymbolKind = SymbolKind {
 //!     order: 0,
 //!     text: "b#",

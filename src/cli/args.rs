@@ -1,12 +1,13 @@
 //! The command line's arguments: clap's view of the library's choices.
 //!
-//! The library's enums ([`rotmod::Model`] and the others) know nothing of
+//! The library's enums ([`rotmod::model::frames::Model`] and the others) know nothing of
 //! clap; the mirrors here carry the help text and convert into them.
 
 use std::path::PathBuf;
 
 use clap::{ArgAction, Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
-use rotmod::{AngleTreatment, Grouping, Model, Periods};
+use rotmod::model::frames::{AngleTreatment, Model, Periods};
+use rotmod::output::format::render::Grouping;
 
 /// Exact derivation and verification of rotation-modulation error formulas
 /// for an INS whose accelerometers rotate about the vertical axis.
@@ -43,7 +44,7 @@ pub enum Command {
         /// For a schedule whose exact forms are refused: the most steps
         /// (integrand values and cycles) of the double-double quadrature
         /// that gives its values at T instead.
-        #[arg(long, default_value_t = rotmod::MAX_QUADRATURE_WORK)]
+        #[arg(long, default_value_t = rotmod::numeric::proof::quadrature_fallback::MAX_QUADRATURE_WORK)]
         max_quadrature_work: f64,
     },
     /// Print the derived error matrices; with --scenario of a rotation
@@ -132,7 +133,7 @@ pub enum Command {
         /// For the scenario's own schedule when its exact forms are refused:
         /// the most steps of the quadrature that gives its values at T (as
         /// `eval --max-quadrature-work`).
-        #[arg(long, default_value_t = rotmod::MAX_QUADRATURE_WORK)]
+        #[arg(long, default_value_t = rotmod::numeric::proof::quadrature_fallback::MAX_QUADRATURE_WORK)]
         max_quadrature_work: f64,
     },
     /// Export the derivation and the verdicts for an independent re-check.
@@ -220,7 +221,7 @@ pub struct SimulateArgs {
     /// Sample rate, Hz (default: 1000, a STIM300 output rate). The last
     /// sample is at exactly T: when T is not a whole number of steps, the
     /// last step is shorter.
-    #[arg(long, default_value_t = rotmod::SAMPLE_RATE, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = rotmod::numeric::simulate::SAMPLE_RATE, allow_negative_numbers = true)]
     pub rate: f64,
     #[arg(long, value_enum, default_value_t = ModelArg::Complete)]
     pub model: ModelArg,
@@ -271,7 +272,7 @@ pub enum DeriveFormat {
     Json,
 }
 
-/// Which error of the acceleration is integrated (mirrors [`rotmod::Model`]).
+/// Which error of the acceleration is integrated (mirrors [`rotmod::model::frames::Model`]).
 #[derive(Clone, Copy, ValueEnum)]
 pub enum ModelArg {
     /// Eq. (17): ΔA_P = C̃(K1 + K2)C·A_P + C̃·K0, the accelerometer errors
@@ -282,7 +283,7 @@ pub enum ModelArg {
     Complete,
 }
 
-/// How C̃ treats the angle error Δφ (mirrors [`rotmod::AngleTreatment`]).
+/// How C̃ treats the angle error Δφ (mirrors [`rotmod::model::frames::AngleTreatment`]).
 #[derive(Clone, Copy, ValueEnum)]
 pub enum AngleArg {
     /// Eq. (14), cos(ωt + Δφ) expanded with atoms cos Δφ, sin Δφ.
@@ -291,7 +292,7 @@ pub enum AngleArg {
     FirstOrder,
 }
 
-/// At which operating times T the result is stated (mirrors [`rotmod::Periods`]).
+/// At which operating times T the result is stated (mirrors [`rotmod::model::frames::Periods`]).
 #[derive(Clone, Copy, ValueEnum)]
 pub enum PeriodsArg {
     /// T = n·2π/ω, the paper's simplification for (18)-(26).
@@ -300,7 +301,7 @@ pub enum PeriodsArg {
     Any,
 }
 
-/// How the entries of the result are split (mirrors [`rotmod::Grouping`]).
+/// How the entries of the result are split (mirrors [`rotmod::output::format::render::Grouping`]).
 #[derive(Clone, Copy, ValueEnum)]
 pub enum GroupArg {
     /// As the paper: diagonal (K1^P), off-diagonal (K2^P), bias (K0^P).

@@ -28,12 +28,13 @@ pub fn check(paths: Vec<PathBuf>, verbose: bool) -> Result<String, Failure> {
     // its folder): by canonical path.
     let mut seen = std::collections::HashSet::new();
     for path in &paths {
-        let files = rotmod::markdown_files(path).map_err(|e| Failure::Input(e.into()))?;
+        let files = rotmod::paper::markdown_files::markdown_files(path)
+            .map_err(|e| Failure::Input(e.into()))?;
         if files.is_empty() {
             empty_folders += 1;
             empty.push(format!(
                 "no claims found in {}: it holds no Markdown (.md) file, sub-folders included",
-                rotmod::shown_path(path)
+                rotmod::paper::markdown_files::shown_path(path)
             ));
         }
         for file in files {
@@ -41,9 +42,13 @@ pub fn check(paths: Vec<PathBuf>, verbose: bool) -> Result<String, Failure> {
             if !seen.insert(canonical) {
                 continue;
             }
-            let text = rotmod::read_markdown(&file).map_err(|e| Failure::Input(e.into()))?;
+            let text = rotmod::paper::markdown_files::read_markdown(&file)
+                .map_err(|e| Failure::Input(e.into()))?;
             read += 1;
-            match rotmod::check_text(&text, &rotmod::shown_path(&file)) {
+            match rotmod::paper::check::check_text(
+                &text,
+                &rotmod::paper::markdown_files::shown_path(&file),
+            ) {
                 Ok(checked) => results.extend(checked),
                 Err(none) => empty.push(none.to_string()),
             }

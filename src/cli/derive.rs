@@ -4,7 +4,9 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use rotmod::{AngleTreatment, Grouping, Scenario, Variant};
+use rotmod::model::frames::AngleTreatment;
+use rotmod::output::format::render::Grouping;
+use rotmod::{Scenario, Variant};
 
 use super::Failure;
 use super::args::DeriveFormat;
@@ -92,11 +94,14 @@ pub fn derive(
         variant.periods.name()
     );
     Ok(match format {
-        DeriveFormat::Text => rotmod::derivation_text(&d, &title, group),
-        DeriveFormat::Latex => rotmod::derivation_latex(&d, &title, group),
+        DeriveFormat::Text => rotmod::output::format::render::text(&d, &title, group),
+        DeriveFormat::Latex => rotmod::output::format::render::latex(&d, &title, group),
         DeriveFormat::Json => {
-            serde_json::to_string_pretty(&rotmod::derivation_json(&d, variant_json(variant)))
-                .expect("JSON of strings serialises")
+            serde_json::to_string_pretty(&rotmod::output::format::render::json(
+                &d,
+                variant_json(variant),
+            ))
+            .expect("JSON of strings serialises")
                 + "\n"
         }
     })
@@ -106,13 +111,18 @@ pub fn derive(
 fn derive_schedule(
     path: &Path,
     scenario: &Scenario,
-    schedule: &rotmod::Schedule,
+    schedule: &rotmod::model::schedule::Schedule,
     variant: Variant,
     group: Grouping,
     format: DeriveFormat,
 ) -> Result<String, Failure> {
-    let d = rotmod::derive_schedule(schedule, variant.model, variant.angle, scenario.angle_error)
-        .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
+    let d = rotmod::model::schedule::derivation::derive_schedule(
+        schedule,
+        variant.model,
+        variant.angle,
+        scenario.angle_error,
+    )
+    .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
     let title = format!(
         "{} ({}): model {}, dphi {}{}; pi = π, error parameters symbolic",
         scenario.name,
@@ -126,8 +136,8 @@ fn derive_schedule(
         }
     );
     Ok(match format {
-        DeriveFormat::Text => rotmod::schedule_text(&d, &title, group),
-        DeriveFormat::Latex => rotmod::schedule_latex(&d, &title, group),
+        DeriveFormat::Text => rotmod::output::reports::schedule::schedule_text(&d, &title, group),
+        DeriveFormat::Latex => rotmod::output::reports::schedule::schedule_latex(&d, &title, group),
         DeriveFormat::Json => {
             let info = ScheduleVariantJson {
                 dphi: variant.angle.name(),
@@ -140,8 +150,10 @@ fn derive_schedule(
                     velocity: "m/s",
                 },
             };
-            serde_json::to_string_pretty(&rotmod::schedule_json(&d, info))
-                .expect("JSON of strings serialises")
+            serde_json::to_string_pretty(&rotmod::output::reports::schedule::schedule_json(
+                &d, info,
+            ))
+            .expect("JSON of strings serialises")
                 + "\n"
         }
     })
@@ -159,7 +171,7 @@ fn derive_continuous(
     format: DeriveFormat,
 ) -> String {
     let variant = Variant {
-        periods: rotmod::Periods::Any,
+        periods: rotmod::model::frames::Periods::Any,
         ..variant
     };
     // The caller sends only a scenario without a schedule here.
@@ -168,7 +180,7 @@ fn derive_continuous(
         // ω = 0: the forms in ω divide by it; the static INS's (5)-(8) are
         // its limit.
         (
-            rotmod::static_errors(),
+            rotmod::model::derivation::static_errors(),
             "static platform (rate 0)".to_string(),
         )
     } else {
@@ -191,8 +203,8 @@ fn derive_continuous(
         variant.angle.name(),
     );
     match format {
-        DeriveFormat::Text => rotmod::derivation_text(&d, &title, group),
-        DeriveFormat::Latex => rotmod::derivation_latex(&d, &title, group),
+        DeriveFormat::Text => rotmod::output::format::render::text(&d, &title, group),
+        DeriveFormat::Latex => rotmod::output::format::render::latex(&d, &title, group),
         DeriveFormat::Json => {
             let info = ContinuousVariantJson {
                 angle_error: scenario.angle_error,
@@ -204,7 +216,7 @@ fn derive_continuous(
                 scenario: &scenario.name,
                 scenario_file: path.display().to_string(),
             };
-            serde_json::to_string_pretty(&rotmod::derivation_json(&d, info))
+            serde_json::to_string_pretty(&rotmod::output::format::render::json(&d, info))
                 .expect("JSON of strings serialises")
                 + "\n"
         }

@@ -6,7 +6,9 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use rotmod::{NOISE_LABELS, NoiseForms, NoisePlatform, NoiseProcess, Scenario, escape};
+use rotmod::Scenario;
+use rotmod::model::noise::derivation::{NOISE_LABELS, NoiseForms, NoisePlatform, NoiseProcess};
+use rotmod::output::format::escape::escape;
 
 use super::Failure;
 use super::args::DeriveFormat;
@@ -65,7 +67,7 @@ fn platform_latex(p: NoisePlatform) -> &'static str {
 }
 
 /// The upper triangle's nonzero entries (the matrix is symmetric).
-fn entries(c: &NoiseForms) -> impl Iterator<Item = (usize, usize, &rotmod::Expr)> {
+fn entries(c: &NoiseForms) -> impl Iterator<Item = (usize, usize, &rotmod::algebra::expr::Expr)> {
     (0..6)
         .flat_map(|i| (i..6).map(move |j| (i, j)))
         .map(|(i, j)| (i, j, c.entry(i, j)))
@@ -80,7 +82,7 @@ fn text(platforms: &[NoisePlatform], source: &str) -> String {
         out.push_str(&format!("\n## {}\n", platform_text(platform)));
         for process in NoiseProcess::ALL {
             out.push_str(&format!("\n{}: {}\n", process.name(), process.describe()));
-            match rotmod::derive_noise(process, platform) {
+            match rotmod::model::noise::derivation::derive_noise(process, platform) {
                 Err(e) => out.push_str(&format!("  not available symbolically: {e}\n")),
                 Ok(c) => {
                     if c.hand_derived {
@@ -108,13 +110,13 @@ fn latex(platforms: &[NoisePlatform], source: &str) -> String {
         "% Noise covariance of (dV, dS) at T, exact{}\n% {FRAME}\n% {SYMBOLS}\n\
          % symmetric: the upper triangle is listed; entries not listed are 0\n{}",
         source,
-        rotmod::ALIGN_PREAMBLE
+        rotmod::output::format::render::ALIGN_PREAMBLE
     );
     for &platform in platforms {
         out.push_str(&format!("\n\\paragraph{{{}}}\n", platform_latex(platform)));
         for process in NoiseProcess::ALL {
             out.push_str(&format!("\n\\subparagraph{{{}}}\n", process_latex(process)));
-            match rotmod::derive_noise(process, platform) {
+            match rotmod::model::noise::derivation::derive_noise(process, platform) {
                 Err(e) => out.push_str(&format!(
                     "Not available symbolically: {}.\n",
                     escape(&e.to_string())
@@ -131,7 +133,7 @@ fn latex(platforms: &[NoisePlatform], source: &str) -> String {
                                 label_latex(i),
                                 label_latex(j)
                             );
-                            rotmod::latex_entry_rows(&name, e)
+                            rotmod::output::format::render::latex_entry_rows(&name, e)
                         })
                         .collect();
                     out.push_str(&lines.join(" \\\\\n"));
@@ -140,7 +142,7 @@ fn latex(platforms: &[NoisePlatform], source: &str) -> String {
             }
         }
     }
-    out + rotmod::ALIGN_END
+    out + rotmod::output::format::render::ALIGN_END
 }
 
 /// The JSON of `derive --noise` (fields in sorted order, as every JSON
@@ -183,7 +185,7 @@ fn json(platforms: &[NoisePlatform], source: &str) -> String {
     let mut forms = Vec::new();
     for &platform in platforms {
         for process in NoiseProcess::ALL {
-            let derived = rotmod::derive_noise(process, platform);
+            let derived = rotmod::model::noise::derivation::derive_noise(process, platform);
             let (process, platform) = (process.name(), platform.name());
             forms.push(match derived {
                 Err(e) => NoiseFormJson {

@@ -5,7 +5,9 @@
 use nalgebra::Matrix6;
 use serde::Serialize;
 
-use rotmod::{Noise, NoiseCovariance, plain};
+use rotmod::model::noise::Noise;
+use rotmod::numeric::noise::covariance::NoiseCovariance;
+use rotmod::numeric::readable::plain;
 
 /// The order and units of the covariance, for the JSON's "units".
 pub const COVARIANCE_UNITS: &str = "6x6, rows and columns dV_x dV_y dV_z dS_x dS_y dS_z; m^2/s^2 (dV with dV), m^2/s (dV with dS), m^2 (dS with dS)";

@@ -4,7 +4,11 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use rotmod::{ByQuadrature, Model, Platform, RunMaximum, Scenario, Variant, plain, significant};
+use rotmod::model::frames::Model;
+use rotmod::numeric::evaluation::ByQuadrature;
+use rotmod::numeric::forms::run_maximum::RunMaximum;
+use rotmod::numeric::readable::{plain, significant};
+use rotmod::{Platform, Scenario, Variant};
 
 use super::eval_noise::{
     COVARIANCE_UNITS, NoiseMatrices, NoiseReport, NoiseSigma, NoiseUnits, NoiseValues, SIGMA_UNITS,

@@ -9,7 +9,7 @@ use super::args::ExportFormat;
 /// The script, to stdout or to `out`.
 pub fn export(format: ExportFormat, out: Option<&Path>) -> Result<String, Failure> {
     let script = match format {
-        ExportFormat::Sympy => rotmod::sympy_script(),
+        ExportFormat::Sympy => rotmod::output::reports::sympy::sympy_script(),
     };
     match out {
         None => Ok(script),

@@ -3,7 +3,10 @@
 
 use std::path::Path;
 
-use rotmod::{Model, Scenario, Table, comparison_table, cycle_errors, residual_table};
+use rotmod::Scenario;
+use rotmod::model::frames::Model;
+use rotmod::output::format::table::Table;
+use rotmod::output::reports::schemes::{comparison_table, cycle_errors, residual_table};
 
 use super::Failure;
 use super::args::TableFormat;
@@ -47,7 +50,7 @@ pub fn schemes(
     };
     let mut out = format!(
         "{comment}rotmod schemes: the {} shipped schemes of scenarios/schemes/, their exact residuals per cycle, then the errors of {} ({file}) under each, {} model\n\n",
-        rotmod::SHIPPED_SCHEMES.len(),
+        rotmod::model::schedule::schemes::SHIPPED_SCHEMES.len(),
         scenario.name,
         model.name()
     );
@@ -59,12 +62,12 @@ pub fn schemes(
         );
     }
     let mut rows = Vec::new();
-    for scheme in rotmod::shipped_schemes() {
+    for scheme in rotmod::model::schedule::schemes::shipped_schemes() {
         let errors = cycle_errors(&scheme.platform)
             .map_err(|e| Failure::Input(anyhow::anyhow!("scheme {}: {e}", scheme.name)))?;
         out += &render(&residual_table(&scheme, &errors), format);
         out.push('\n');
-        let figures = rotmod::scheme_figures(&scenario, &scheme, model)
+        let figures = rotmod::output::reports::schemes::figures(&scenario, &scheme, model)
             .map_err(|e| Failure::Input(anyhow::anyhow!("scheme {}: {e}", scheme.name)))?;
         let values = [
             figures.velocity_at_end,
@@ -86,9 +89,12 @@ pub fn schemes(
     // falls back to it.
     let mut by_quadrature = None;
     if own {
-        let (figures, quadrature) =
-            rotmod::own_platform_figures(&scenario, model, max_quadrature_work)
-                .map_err(|e| Failure::Input(anyhow::anyhow!("{file}: its own platform: {e}")))?;
+        let (figures, quadrature) = rotmod::output::reports::schemes::own_platform_figures(
+            &scenario,
+            model,
+            max_quadrature_work,
+        )
+        .map_err(|e| Failure::Input(anyhow::anyhow!("{file}: its own platform: {e}")))?;
         by_quadrature = quadrature;
         let values = [
             figures.velocity_at_end,

@@ -14,7 +14,11 @@ use std::io::{self, BufWriter, Write};
 
 use anyhow::anyhow;
 
-use rotmod::{Model, MonteCarlo, Platform, Sampling, Scenario, SimulateError, Simulation};
+use rotmod::model::frames::Model;
+use rotmod::numeric::simulate::Simulation;
+use rotmod::numeric::simulate::ensemble::MonteCarlo;
+use rotmod::numeric::simulate::sampling::{Sampling, SimulateError};
+use rotmod::{Platform, Scenario};
 
 use super::Failure;
 use super::args::{SimulateArgs, SimulateFormat};
@@ -50,10 +54,12 @@ fn written(result: io::Result<()>) -> Result<String, Failure> {
 fn coarseness(scenario: &Scenario, sampling: &Sampling) -> Vec<String> {
     let (rate, what) = match &scenario.platform {
         &Platform::Continuous(rate) => (rate, "the rotation"),
-        Platform::Schedule(schedule) => match rotmod::fastest_turn(schedule) {
-            Some(rate) => (rate, "the fastest turn of the schedule"),
-            None => return Vec::new(),
-        },
+        Platform::Schedule(schedule) => {
+            match rotmod::numeric::simulate::schedule::fastest_turn(schedule) {
+                Some(rate) => (rate, "the fastest turn of the schedule"),
+                None => return Vec::new(),
+            }
+        }
     };
     let Some(per_period) = sampling.samples_per_period(rate) else {
         return Vec::new();
@@ -223,7 +229,9 @@ fn ensemble(
     runs: u64,
     bar: &indicatif::ProgressBar,
 ) -> Result<MonteCarlo, SimulateError> {
-    rotmod::monte_carlo_with(scenario, model, sampling, runs, &|n| bar.inc(n))
+    rotmod::numeric::simulate::ensemble::monte_carlo_with(scenario, model, sampling, runs, &|n| {
+        bar.inc(n)
+    })
 }
 
 /// Why writing the series stopped: the output, or the simulation.
@@ -238,7 +246,7 @@ fn series(
     scenario: &Scenario,
     model: Model,
     sampling: &Sampling,
-    rows: rotmod::Rows,
+    rows: rotmod::numeric::simulate::sampling::Rows,
     description: &Description,
     format: SimulateFormat,
     bar: &indicatif::ProgressBar,
@@ -310,7 +318,7 @@ fn monte_carlo(
             closed.json(spread).trim_end().trim_end_matches(','),
         ),
         SimulateFormat::Csv => {
-            let line = |name: &str, q: usize, x: &rotmod::Spread| {
+            let line = |name: &str, q: usize, x: &rotmod::numeric::simulate::ensemble::Spread| {
                 let sd =
                     x.sd.map_or([String::new(), String::new(), String::new()], |sd| {
                         sd.map(|v| v.to_string())

@@ -3,27 +3,29 @@
 
 use serde::Serialize;
 
-use rotmod::{Comparison, Real, Scenario};
+use rotmod::Scenario;
+use rotmod::numeric::proof::crosscheck::Comparison;
+use rotmod::numeric::real::scalar::Real;
 
 use super::Failure;
 use super::args::VerifyFormat;
 
 pub fn verify(format: VerifyFormat) -> Result<String, Failure> {
-    let findings = rotmod::verify_paper();
+    let findings = rotmod::paper::claims::verify_paper();
     Ok(match format {
-        VerifyFormat::Text => rotmod::verdicts_text(&findings),
+        VerifyFormat::Text => rotmod::output::reports::verdicts::text(&findings),
         VerifyFormat::Json => {
-            serde_json::to_string_pretty(&rotmod::verdicts_json(&findings))
+            serde_json::to_string_pretty(&rotmod::output::reports::verdicts::json(&findings))
                 .expect("JSON serialises")
                 + "\n"
         }
         VerifyFormat::Markdown => {
             let mode2 = Scenario::paper_experiment();
             let mode1 = mode2.with_rate(0.0);
-            let table2 = rotmod::table2(&mode1, &mode2);
-            let noise = rotmod::table2_noise(&table2, &mode1, &mode2)
+            let table2 = rotmod::paper::table2::table2(&mode1, &mode2);
+            let noise = rotmod::paper::table2_noise::table2_noise(&table2, &mode1, &mode2)
                 .map_err(|e| Failure::Check(format!("{e}\n")))?;
-            rotmod::errata_markdown(&findings, &table2, Some(&noise))
+            rotmod::output::reports::errata::markdown(&findings, &table2, Some(&noise))
         }
     })
 }
@@ -56,10 +58,13 @@ pub fn verify_numeric(periods: f64, format: VerifyFormat) -> Result<String, Fail
             "--periods {periods}: must be a positive number"
         )));
     }
-    let all = rotmod::compare(&rotmod::cases(), periods)
-        .map_err(|e| Failure::Input(anyhow::anyhow!("--periods {periods}: {e}")))?;
-    let worst = rotmod::worst(&all).expect("there are cases");
-    let tolerance = rotmod::tolerance(periods);
+    let all = rotmod::numeric::proof::crosscheck::compare(
+        &rotmod::numeric::proof::crosscheck::cases(),
+        periods,
+    )
+    .map_err(|e| Failure::Input(anyhow::anyhow!("--periods {periods}: {e}")))?;
+    let worst = rotmod::numeric::proof::crosscheck::worst(&all).expect("there are cases");
+    let tolerance = rotmod::numeric::proof::crosscheck::tolerance(periods);
     let out = match format {
         VerifyFormat::Json => {
             let entries = (all.iter())

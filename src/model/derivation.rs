@@ -6,7 +6,8 @@
 //! off-diagonal K2^P).
 //!
 //! ```
-//! use rotmod::{derive, Variant, AngleTreatment, Periods, Model};
+//! use rotmod::{derive, Variant};
+//! use rotmod::model::frames::{AngleTreatment, Periods, Model};
 //! let d = derive(Variant::new(Model::Paper, AngleTreatment::FirstOrder, Periods::Whole));
 //! // Over whole periods the x velocity bias vanishes (errors start at zero)
 //! // and the x position bias grows only linearly in T, as 1/ω.

@@ -4,7 +4,7 @@
 //! either the paper's (17) or the complete one.
 //!
 //! ```
-//! use rotmod::{platform_to_instrument, AngleTreatment, Convention};
+//! use rotmod::model::frames::{platform_to_instrument, AngleTreatment, Convention};
 //! let c = platform_to_instrument(AngleTreatment::FirstOrder, Convention::default());
 //! assert_eq!(c[(0, 0)].to_string(), "cos(w*t) - dphi*sin(w*t)");
 //! ```
@@ -292,7 +292,9 @@ pub fn platform_acceleration_error(convention: Convention) -> Vector3<Signal> {
 ///
 /// ```
 /// use nalgebra::Matrix3;
-/// use rotmod::{Model, Signal, Source, resolved_acceleration_error};
+/// use rotmod::model::frames::{Model, resolved_acceleration_error};
+/// use rotmod::model::signal::Signal;
+/// use rotmod::model::sources::Source;
 /// let still = Matrix3::<Signal>::identity();
 /// let error = resolved_acceleration_error(&still, &still, &[Source::Bias], Model::Paper);
 /// assert_eq!(error[0].to_string(), "D0x");

@@ -4,13 +4,13 @@
 //!
 //! Builds on [`algebra`](crate::algebra) only.
 
-pub(crate) mod derivation;
-pub(crate) mod frames;
-pub(crate) mod noise;
-pub(crate) mod propagation;
-pub(crate) mod scenario;
-pub(crate) mod schedule;
-pub(crate) mod signal;
-pub(crate) mod sources;
-pub(crate) mod symbols;
+pub mod derivation;
+pub mod frames;
+pub mod noise;
+pub mod propagation;
+pub mod scenario;
+pub mod schedule;
+pub mod signal;
+pub mod sources;
+pub mod symbols;
 mod transforms;

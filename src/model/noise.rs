@@ -22,7 +22,7 @@
 //!
 //! ```
 //! use rotmod::Scenario;
-//! let text = rotmod::PAPER_EXPERIMENT.to_string()
+//! let text = rotmod::model::scenario::PAPER_EXPERIMENT.to_string()
 //!     + "[noise]\nvelocity_random_walk = [0.07, 0.07, 0.06]\nbias_instability = 4.9e-4\n\
 //!        correlation_time = 600.0\nbias_random_walk = 0.0\nseed = 1\n";
 //! let noise = Scenario::parse(&text, "n.toml").unwrap().noise.unwrap();
@@ -36,9 +36,9 @@ use crate::algebra::symbol::Axis;
 use crate::model::noise::parameter::NoiseParameter;
 use serde::Deserialize;
 
-pub(crate) mod derivation;
+pub mod derivation;
 pub(crate) mod gauss_markov;
-pub(crate) mod parameter;
+pub mod parameter;
 
 /// The accelerometers' noise, per axis of the block.
 #[derive(Clone, Debug, PartialEq)]

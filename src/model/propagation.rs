@@ -20,7 +20,7 @@
 //! the harmonic one, takes over).
 //!
 //! ```
-//! use rotmod::{ErrorState, ErrorStateSystem};
+//! use rotmod::model::propagation::{ErrorState, ErrorStateSystem};
 //! let system = ErrorStateSystem::ACCELEROMETERS;
 //! assert_eq!(system.integration_order(), Some(vec![ErrorState::Velocity, ErrorState::Position]));
 //! // From ΔV = 2, ΔS = 1 with no input, d = 3 s later: ΔV = 2, ΔS = 1 + 2·3.

@@ -360,7 +360,9 @@ impl Scenario {
                     None if is_kind(var, &MEASURED_ACCELERATION) => self.acceleration[i.index()],
                     None => {
                         let (p, a) = NoiseParameter::of(var)?;
-                        self.noise.as_ref()?.value(p, a, self.duration, self.rate()?)
+                        self.noise
+                            .as_ref()?
+                            .value(p, a, self.duration, self.rate()?)
                     }
                 }
             }

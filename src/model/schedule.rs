@@ -13,7 +13,8 @@
 //! - a run may end anywhere in a cycle.
 //!
 //! ```
-//! use rotmod::{Axis, Schedule, Stage};
+//! use rotmod::algebra::symbol::Axis;
+//! use rotmod::model::schedule::{Schedule, Stage};
 //! let s = Schedule::new(vec![
 //!     Stage { axis: Axis::Y, angle: 180.0, duration: 30.0, dwell_before: 30.0, dwell_after: 30.0 },
 //!     Stage { axis: Axis::Y, angle: -180.0, duration: 30.0, dwell_before: 30.0, dwell_after: 30.0 },
@@ -24,10 +25,10 @@
 
 use crate::algebra::symbol::Axis;
 
-pub(crate) mod derivation;
-pub(crate) mod exact;
-pub(crate) mod schemes;
-pub(crate) mod shapes;
+pub mod derivation;
+pub mod exact;
+pub mod schemes;
+pub mod shapes;
 
 /// How the block moves: the paper's continuous rotation about y, or a
 /// schedule of stages.

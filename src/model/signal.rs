@@ -7,7 +7,8 @@
 //! T = n·2π/ω. Table 1 of the paper is this module's integration rule.
 //!
 //! ```
-//! use rotmod::{Expr, Signal};
+//! use rotmod::algebra::expr::Expr;
+//! use rotmod::model::signal::Signal;
 //! // Table 1, column (2): the integral of sin(ωt) from 0.
 //! let v = Signal::sin(1).integral();
 //! assert_eq!(v.to_string(), "w^-1 - w^-1*cos(w*t)");

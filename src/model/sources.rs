@@ -7,7 +7,7 @@
 //! declaration with `corrupts: SensedQuantity::AngularRate`.
 //!
 //! ```
-//! use rotmod::{FAMILIES, Layout, Source};
+//! use rotmod::model::sources::{FAMILIES, Layout, Source};
 //! assert_eq!(FAMILIES.map(|f| f.key), ["scale", "nonorthogonality", "bias"]);
 //! assert_eq!(Source::Bias.family().layout, Layout::Added);
 //! assert_eq!(Source::Bias.symbols()[0].to_string(), "D0x");

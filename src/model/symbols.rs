@@ -6,7 +6,9 @@
 //! acceleration a_iP, are declared here.
 //!
 //! ```
-//! use rotmod::{Axis, Expr, acceleration, angle_error, var_named};
+//! use rotmod::algebra::symbol::Axis;
+//! use rotmod::algebra::expr::Expr;
+//! use rotmod::model::symbols::{acceleration, angle_error, var_named};
 //! assert_eq!(var_named("a_y"), Some(acceleration(Axis::Y)));
 //! assert_eq!(var_named("dphi"), Some(angle_error()));
 //! assert_eq!(var_named("D0q"), None);

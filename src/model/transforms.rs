@@ -3,7 +3,7 @@
 //! and `Δφ` as the model defines them (eqs. (14)-(16), (18)-(24)).
 //!
 //! ```
-//! use rotmod::Expr;
+//! use rotmod::algebra::expr::Expr;
 //! let e: Expr = "sin(w*T) + T*cos(dphi)".parse().unwrap();
 //! assert_eq!(e.derivative_time().to_string(), "cos(dphi) + w*cos(w*T)");
 //! assert_eq!(e.at_whole_periods().to_string(), "T*cos(dphi)");

@@ -8,11 +8,11 @@
 //! engine: its own matrices of numbers, no `Expr` or `Signal`.
 //! Builds on [`algebra`](crate::algebra) and [`model`](crate::model).
 
-pub(crate) mod evaluation;
-pub(crate) mod forms;
-pub(crate) mod noise;
-pub(crate) mod proof;
-pub(crate) mod readable;
-pub(crate) mod real;
-pub(crate) mod simulate;
-pub(crate) mod stats;
+pub mod evaluation;
+pub mod forms;
+pub mod noise;
+pub mod proof;
+pub mod readable;
+pub mod real;
+pub mod simulate;
+pub mod stats;

@@ -4,7 +4,7 @@
 //! command line write their numbers with these.
 //!
 //! ```
-//! use rotmod::{plain, significant};
+//! use rotmod::numeric::readable::{plain, significant};
 //! assert_eq!(significant(0.153_815, 4), "0.1538");
 //! assert_eq!(plain(5400.0, 6), "5400");
 //! ```

@@ -19,7 +19,9 @@
 //! runs in parallel, the same to the bit on any number of threads.
 //!
 //! ```
-//! use rotmod::{Model, Scenario, SeriesRequest, simulate};
+//! use rotmod::Scenario;
+//! use rotmod::model::frames::Model;
+//! use rotmod::numeric::simulate::{SeriesRequest, simulate};
 //! let s = Scenario::paper_experiment();
 //! let request = SeriesRequest { points: 7, run: 0 };
 //! let series = simulate(&s, Model::Paper, 10.0, request).unwrap();
@@ -30,14 +32,14 @@
 //! samples internally at 2000 Hz and outputs 125-2000 Hz).
 
 pub(crate) mod cursor;
-pub(crate) mod ensemble;
-pub(crate) mod maxima;
-pub(crate) mod navigation_strapdown;
+pub mod ensemble;
+pub mod maxima;
+pub mod navigation_strapdown;
 pub(crate) mod noise;
-pub(crate) mod parallel;
-pub(crate) mod sampling;
-pub(crate) mod schedule;
-pub(crate) mod strapdown;
+pub mod parallel;
+pub mod sampling;
+pub mod schedule;
+pub mod strapdown;
 
 use nalgebra::{Matrix3, Vector3};
 

@@ -3,6 +3,6 @@
 //!
 //! Nothing below imports from here.
 
-pub(crate) mod figures;
-pub(crate) mod format;
-pub(crate) mod reports;
+pub mod figures;
+pub mod format;
+pub mod reports;

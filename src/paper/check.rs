@@ -11,7 +11,7 @@
 //! error ([`NoClaims`]): a mistyped fence must not pass as "0 failed".
 //!
 //! ```
-//! use rotmod::{CheckFailure, check_text};
+//! use rotmod::paper::check::{CheckFailure, check_text};
 //! let doc = "Intro.\n```claim\ndV.b[y] @ whole = D0y*T\ndV.b[y] @ whole = D0y*T^2\n```\n";
 //! let results = check_text(doc, "doc.md").unwrap();
 //! assert!(results[0].failure.is_none());

@@ -24,7 +24,7 @@
 //! of the result written as the x ones).
 //!
 //! ```
-//! use rotmod::ClaimLine;
+//! use rotmod::paper::claim::ClaimLine;
 //! let c: ClaimLine = "dV.b[y] @ whole, first-order = D0y*T".parse().unwrap();
 //! assert_eq!(c.derived(Default::default()).unwrap().to_string(), "D0y*T");
 //! ```
@@ -38,9 +38,9 @@ use crate::model::noise::derivation::{NOISE_LABELS, NoisePlatform, NoiseProcess}
 use crate::paper::claim::assumptions::Assumptions;
 use crate::paper::claim::error::ClaimError;
 
-pub(crate) mod assumptions;
-pub(crate) mod error;
-pub(crate) mod eval;
+pub mod assumptions;
+pub mod error;
+pub mod eval;
 
 /// Which quantity of the model a claim is about.
 #[derive(Clone, Debug, PartialEq)]

@@ -7,7 +7,7 @@
 //! against the engine's ΔA_P with the paper's own C (12), C̃ (14) and K (4).
 //!
 //! ```
-//! let claims = rotmod::paper_claims();
+//! let claims = rotmod::paper::claims::paper_claims();
 //! let a = claims.iter().find(|c| c.equation == "21" && c.entry.ends_with("(A)")).unwrap();
 //! assert!(a.claim.as_ref().unwrap().formula.to_string().contains("?kappa_A"));
 //! ```

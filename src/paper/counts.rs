@@ -2,7 +2,7 @@
 //! Markdown errata, LaTeX report, README), taken by the verdict's type.
 //!
 //! ```
-//! let counts = rotmod::Counts::of(&rotmod::verify_paper());
+//! let counts = rotmod::paper::counts::Counts::of(&rotmod::paper::claims::verify_paper());
 //! assert_eq!(counts.claims, counts.agree.total + counts.differ.total + counts.unsolved + counts.illegible);
 //! assert!(counts.to_string().starts_with(&format!("{} claims: ", counts.claims)));
 //! ```

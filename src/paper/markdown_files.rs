@@ -8,7 +8,7 @@
 //! listed, a file that cannot be read or is not UTF-8.
 //!
 //! ```
-//! use rotmod::markdown_files;
+//! use rotmod::paper::markdown_files::markdown_files;
 //! let files = markdown_files("derivations".as_ref()).unwrap();
 //! assert!(files.iter().all(|f| f.extension().unwrap() == "md"));
 //! assert!(markdown_files("no/such/folder".as_ref()).is_err());
@@ -104,7 +104,7 @@ fn is_markdown(path: &Path) -> bool {
 /// with a newline cannot split a report line or forge one.
 ///
 /// ```
-/// use rotmod::shown_path;
+/// use rotmod::paper::markdown_files::shown_path;
 /// assert_eq!(shown_path("a\nb.md".as_ref()), "a\\nb.md");
 /// assert_eq!(shown_path("dérivé.md".as_ref()), "dérivé.md");
 /// ```

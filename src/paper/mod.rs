@@ -4,14 +4,14 @@
 //! Builds on the layers below; Table 2 needs [`numeric`](crate::numeric) to
 //! evaluate its figures, which is why the paper sits above the numbers.
 
-pub(crate) mod check;
-pub(crate) mod claim;
+pub mod check;
+pub mod claim;
 mod claim_blocks;
-pub(crate) mod claims;
-pub(crate) mod counts;
-pub(crate) mod markdown_files;
-pub(crate) mod solve;
-pub(crate) mod stim300_noise;
-pub(crate) mod table2;
-pub(crate) mod table2_noise;
-pub(crate) mod verdict;
+pub mod claims;
+pub mod counts;
+pub mod markdown_files;
+pub mod solve;
+pub mod stim300_noise;
+pub mod table2;
+pub mod table2_noise;
+pub mod verdict;

@@ -12,8 +12,9 @@
 //! - No bias random walk: the datasheet gives none.
 //!
 //! ```
-//! use rotmod::{stim300_noise, STIM300_CORRELATION_TIMES};
-//! let noise = stim300_noise(STIM300_CORRELATION_TIMES[0]);
+//! use rotmod::paper::stim300_noise::stim300_noise;
+//! use rotmod::paper::stim300_noise;
+//! let noise = stim300_noise(stim300_noise::CORRELATION_TIMES[0]);
 //! assert_eq!(noise.velocity_random_walk.x, 0.06);
 //! assert_eq!(noise.correlation_time.z, 600.0);
 //! ```

@@ -14,7 +14,8 @@
 //! experiment Δφ = 0 and they agree).
 //!
 //! ```
-//! use rotmod::{Scenario, table2};
+//! use rotmod::Scenario;
+//! use rotmod::paper::table2::table2;
 //! let mode2 = Scenario::parse(include_str!("../../scenarios/paper-stim300.toml"), "mode2").unwrap();
 //! let rows = table2(&mode2.with_rate(0.0), &mode2);
 //! assert_eq!(rows[0].quantity, "V_x");

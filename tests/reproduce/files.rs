@@ -9,10 +9,15 @@ use std::sync::OnceLock;
 
 use crate::tools::available;
 
-use rotmod::DoubleDouble as D;
-use rotmod::Real as _;
-use rotmod::{CROSSCHECK_PERIODS, Comparison, TOLERANCE, cases, check_numeric, compare, tolerance};
-use rotmod::{Scenario, Summary, fig3, reproduce, table2, table2_table};
+use rotmod::Scenario;
+use rotmod::numeric::proof::crosscheck::{Comparison, TOLERANCE, cases, compare, tolerance};
+use rotmod::numeric::real::dd::DoubleDouble as D;
+use rotmod::numeric::real::scalar::Real as _;
+use rotmod::output::figures::data::fig3;
+use rotmod::output::reports::reproduce::{CROSSCHECK_PERIODS, check_numeric};
+use rotmod::output::reports::reproduce::{Summary, reproduce};
+use rotmod::output::reports::tables::table2_table;
+use rotmod::paper::table2::table2;
 
 fn texts(svg: &str) -> Vec<String> {
     let doc = roxmltree::Document::parse(svg).expect("the SVG is XML");
@@ -125,9 +130,12 @@ fn reproduce_writes_every_artifact_the_readme_lists() {
     let c = summary.counts;
     assert_eq!(
         c.agree.total + c.differ.total + c.unsolved + c.illegible,
-        rotmod::paper_claims().len()
+        rotmod::paper::claims::paper_claims().len()
     );
-    assert_eq!(c, rotmod::Counts::of(&rotmod::verify_paper()));
+    assert_eq!(
+        c,
+        rotmod::paper::counts::Counts::of(&rotmod::paper::claims::verify_paper())
+    );
     // Each .dat file opens with its columns and their units.
     for name in written.iter().filter(|n| n.ends_with(".dat")) {
         let text = std::fs::read_to_string(dir.join(name)).unwrap();
@@ -440,7 +448,7 @@ fn the_report_compares_the_shipped_schemes() {
     );
     // One legend entry per scheme, each drawn (none is 0 throughout).
     let svg = texts(&read("schemes-growth.svg"));
-    for (name, _) in rotmod::SHIPPED_SCHEMES {
+    for (name, _) in rotmod::model::schedule::schemes::SHIPPED_SCHEMES {
         assert!(svg.iter().any(|t| t == name), "{name} not in the legend");
     }
     assert!(
@@ -449,7 +457,11 @@ fn the_report_compares_the_shipped_schemes() {
     );
     let data = read("schemes-growth.dat");
     let rows_of_data = data.lines().filter(|l| !l.starts_with('#')).count();
-    assert_eq!(rows_of_data, 1 + rotmod::GROWTH_POINTS, "header and points");
+    assert_eq!(
+        rows_of_data,
+        1 + rotmod::output::figures::scheme_growth::GROWTH_POINTS,
+        "header and points"
+    );
 }
 
 /// The README's table of what `reproduce` writes is the list of names
@@ -459,12 +471,21 @@ fn the_files_reproduce_may_replace_are_the_readmes() {
     let mut readme = readme_files();
     readme.extend(["report.log", "report.aux", "report.out"].map(String::from));
     readme.sort();
-    let mut artifacts: Vec<String> = rotmod::ARTIFACTS.iter().map(|s| s.to_string()).collect();
+    let mut artifacts: Vec<String> = rotmod::output::reports::out_folder::ARTIFACTS
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
     artifacts.sort();
     assert_eq!(readme, artifacts);
-    assert!(rotmod::is_artifact("fig3-b-sim.dat"));
-    assert!(!rotmod::is_artifact("notes.txt"));
-    assert!(!rotmod::is_artifact("fig3-.txt"));
+    assert!(rotmod::output::reports::out_folder::is_artifact(
+        "fig3-b-sim.dat"
+    ));
+    assert!(!rotmod::output::reports::out_folder::is_artifact(
+        "notes.txt"
+    ));
+    assert!(!rotmod::output::reports::out_folder::is_artifact(
+        "fig3-.txt"
+    ));
 }
 
 /// The file names `wrote PATH` lines of a run's stderr name, and that

@@ -20,7 +20,11 @@
 use nalgebra::Matrix6;
 use rayon::prelude::*;
 
-use rotmod::{Model, Sampling, Scenario, Simulation, noise_covariance};
+use rotmod::Scenario;
+use rotmod::model::frames::Model;
+use rotmod::numeric::noise::covariance::noise_covariance;
+use rotmod::numeric::simulate::Simulation;
+use rotmod::numeric::simulate::sampling::Sampling;
 
 use super::chi_square::{
     DURATION, Expected, RATE, RUNS, STATIC, passes_and_rejects_20_percent, scenario,

@@ -353,7 +353,11 @@ fn stages_file(name: &str, stages: usize, noise: &str) -> PathBuf {
 /// each run included (a run builds the schedule's segments), with --force.
 #[test]
 fn simulate_takes_any_number_of_stages_within_its_own_work_limit() {
-    let many = stages_file("stages-129.toml", rotmod::MAX_STAGES + 1, "");
+    let many = stages_file(
+        "stages-129.toml",
+        rotmod::model::schedule::MAX_STAGES + 1,
+        "",
+    );
     let (code, out, err) = simulate(&many, &["--rate", "10", "--points", "3"]);
     assert_eq!(code, 0, "{err}");
     assert_eq!(data(&out).last().map(|row| row[0]), Some(600.0), "{out}");

@@ -4,7 +4,10 @@
 
 use std::process::Command;
 
-use rotmod::{Model, Scenario, monte_carlo, noise_covariance, resolved_with_measured_angle};
+use rotmod::Scenario;
+use rotmod::model::frames::Model;
+use rotmod::numeric::noise::covariance::{noise_covariance, resolved_with_measured_angle};
+use rotmod::numeric::simulate::ensemble::monte_carlo;
 
 const NOISE: &str = "[noise]\nvelocity_random_walk = 0.07\nbias_instability = 5e-4\ncorrelation_time = 30.0\nbias_random_walk = 1e-5\nseed = 5\n";
 
@@ -81,7 +84,7 @@ fn the_json_ratios_are_sd_over_sigma_and_lie_in_the_interval() {
     let s = Scenario::parse(&contents, "json.toml").unwrap();
     let cov = noise_covariance(&s.platform, s.noise.as_ref().unwrap(), s.duration).unwrap();
     let (dv, ds) = cov.sigma();
-    let interval = rotmod::sd_ratio_interval(400, 0.999).unwrap();
+    let interval = rotmod::numeric::stats::chi_square::sd_ratio_interval(400, 0.999).unwrap();
     let bound = |j: usize| c["ratio_interval"][j].as_f64().unwrap();
     assert!((bound(0) - interval.0).abs() < 1e-15 && (bound(1) - interval.1).abs() < 1e-15);
     for (q, sigma) in [("dV", dv), ("dS", ds)] {
@@ -153,7 +156,7 @@ fn resolving_with_the_measured_angle_turns_unequal_x_and_z_noise() {
         .unwrap()
         .total();
     let turned = resolved_with_measured_angle(&p, 0.5);
-    let (low, high) = rotmod::sd_ratio_interval(runs, 0.999).unwrap();
+    let (low, high) = rotmod::numeric::stats::chi_square::sd_ratio_interval(runs, 0.999).unwrap();
     let sd = mc.velocity.sd.unwrap();
     let ratio = |m: &nalgebra::Matrix6<f64>, i: usize| sd[i] / m[(i, i)].sqrt();
     for i in 0..3 {

@@ -9,10 +9,12 @@
 //! here: its effect on a tail probability, |P(c) − P(c + β√(h/T))|, is
 //! added to the tolerance, with 4 binomial standard errors of the sample.
 
-use rotmod::{Peaks, Sampling, Scenario, noise_maxima};
+use rotmod::Scenario;
+use rotmod::numeric::simulate::maxima::{Peaks, noise_maxima};
+use rotmod::numeric::simulate::sampling::Sampling;
 
 use super::stats::brownian_abs_max_tail;
-use rotmod::normal_cdf;
+use rotmod::numeric::stats::chi_square::normal_cdf;
 
 const RUNS: u64 = 1000;
 const T: f64 = 20.0;
@@ -107,7 +109,7 @@ fn noise_maxima_needs_noise_and_runs() {
     let sampling = Sampling::new(T, RATE).unwrap();
     assert_eq!(
         noise_maxima(&s, &sampling, 0, &|_| ()).unwrap_err(),
-        rotmod::SimulateError::NoRuns
+        rotmod::numeric::simulate::sampling::SimulateError::NoRuns
     );
     s.noise = None;
     let e = noise_maxima(&s, &sampling, 10, &|_| ()).unwrap_err();

@@ -1,7 +1,12 @@
 //! The Monte-Carlo in parallel gives the same bits on any number of
 //! threads, and is the sequential runs reduced in run order.
 
-use rotmod::{Ensemble, Model, Sampling, Scenario, Simulation, monte_carlo, noise_maxima};
+use rotmod::Scenario;
+use rotmod::model::frames::Model;
+use rotmod::numeric::simulate::Simulation;
+use rotmod::numeric::simulate::ensemble::{Ensemble, monte_carlo};
+use rotmod::numeric::simulate::maxima::noise_maxima;
+use rotmod::numeric::simulate::sampling::Sampling;
 
 fn noisy(platform: &str) -> Scenario {
     let text = format!(
@@ -80,7 +85,10 @@ fn progress_counts_every_sample_of_every_run() {
     let add = |n| {
         counted.fetch_add(n, std::sync::atomic::Ordering::Relaxed);
     };
-    pool(2).install(|| rotmod::monte_carlo_with(&s, Model::Paper, &sampling, 5, &add).unwrap());
+    pool(2).install(|| {
+        rotmod::numeric::simulate::ensemble::monte_carlo_with(&s, Model::Paper, &sampling, 5, &add)
+            .unwrap()
+    });
     assert_eq!(counted.into_inner(), 5 * sampling.samples());
 }
 
@@ -122,7 +130,7 @@ fn a_seed_past_u64_is_refused_before_any_run() {
     let err = monte_carlo(&s, Model::Complete, 50.0, 3).unwrap_err();
     assert_eq!(
         err,
-        rotmod::SimulateError::SeedOverflow {
+        rotmod::numeric::simulate::sampling::SimulateError::SeedOverflow {
             seed: u64::MAX - 1,
             run: 2
         }

@@ -106,7 +106,12 @@ fn an_undersampled_turn_is_warned_of() {
 /// Rotation schedules run through `Simulation` without noise (the tests of
 /// the former `simulate_schedule`, which only tests used).
 mod deterministic {
-    use rotmod::{Axis, Model, Parameters, Sampling, Schedule, Simulation, Stage};
+    use rotmod::algebra::symbol::Axis;
+    use rotmod::model::frames::Model;
+    use rotmod::model::schedule::{Schedule, Stage};
+    use rotmod::numeric::proof::parameters::Parameters;
+    use rotmod::numeric::simulate::Simulation;
+    use rotmod::numeric::simulate::sampling::Sampling;
 
     use crate::simulate::{schedule_scenario, simulated_schedule_end};
 

@@ -1,10 +1,10 @@
 //! The law the Monte-Carlo tests of the maximum compare against, computed
 //! here rather than read from a table: the tail of max |W| over [0, 1] for
 //! a Brownian motion W (Feller's series). The normal and chi-square laws
-//! are the library's (`rotmod::normal_cdf`, `rotmod::chi_square_quantile`),
+//! are the library's (`rotmod::numeric::stats::chi_square::normal_cdf`, `rotmod::numeric::stats::chi_square::chi_square_quantile`),
 //! whose identities are checked in its unit tests.
 
-use rotmod::normal_cdf;
+use rotmod::numeric::stats::chi_square::normal_cdf;
 
 /// P(max over [0, 1] of |W| ≥ c) for a standard Brownian motion W
 /// (Feller): 1 − (4/π) Σ_{k≥0} (−1)^k/(2k+1) · e^{−(2k+1)²π²/(8c²)}; the

@@ -4,7 +4,10 @@
 
 use serde::Serialize;
 
-use rotmod::{MonteCarlo, Noise, Scenario, noise_covariance};
+use rotmod::Scenario;
+use rotmod::model::noise::Noise;
+use rotmod::numeric::noise::covariance::noise_covariance;
+use rotmod::numeric::simulate::ensemble::MonteCarlo;
 
 /// The probability of the ratio's interval.
 const CONFIDENCE: f64 = 0.999;
@@ -101,7 +104,7 @@ impl ClosedForm {
             )
         } else {
             format!(
-                "{head}: dphi = {dphi} rad turns the block-frame noise by R_y(dphi)^T, and the x and z noise differ here, so the true C(t) would give other sigmas: {} (G P G^T, G = diag(R_y(dphi)^T, R_y(dphi)^T), rotmod::resolved_with_measured_angle)",
+                "{head}: dphi = {dphi} rad turns the block-frame noise by R_y(dphi)^T, and the x and z noise differ here, so the true C(t) would give other sigmas: {} (G P G^T, G = diag(R_y(dphi)^T, R_y(dphi)^T), rotmod::numeric::noise::covariance::resolved_with_measured_angle)",
                 true_c_difference(&true_c.total(), &covariance.total())
             )
         };
@@ -139,7 +142,7 @@ impl ClosedForm {
     /// The `#` lines of the CSV that say what the σ and ratio columns are.
     pub fn csv_comments(&self, runs: u64) -> String {
         let mut out = String::from(
-            "# sigma: 1 sigma at T from the noise alone in closed form (rotmod eval's, rotmod::noise_covariance); ratio = sd / sigma\n",
+            "# sigma: 1 sigma at T from the noise alone in closed form (rotmod eval's, rotmod::numeric::noise::covariance::noise_covariance); ratio = sd / sigma\n",
         );
         out.push_str(&format!("# {}\n", interval_text(runs)));
         out.push_str(&format!("# resolution: {}\n", self.resolution));
@@ -163,7 +166,8 @@ impl ClosedForm {
     /// The `"closed_form"` key of the JSON, its line ending with a comma.
     pub fn json(&self, spread: &MonteCarlo) -> String {
         let [rv, rs] = self.ratios(spread);
-        let interval = rotmod::sd_ratio_interval(spread.runs, CONFIDENCE);
+        let interval =
+            rotmod::numeric::stats::chi_square::sd_ratio_interval(spread.runs, CONFIDENCE);
         let value = ClosedFormJson {
             position_ratio: rs,
             position_sigma: self.sigma[1],
@@ -183,7 +187,7 @@ impl ClosedForm {
 
 /// What the interval of the ratio says, for `runs` runs.
 fn interval_text(runs: u64) -> String {
-    match rotmod::sd_ratio_interval(runs, CONFIDENCE) {
+    match rotmod::numeric::stats::chi_square::sd_ratio_interval(runs, CONFIDENCE) {
         None => "ratio interval: none for 1 run (no spread)".to_string(),
         Some((low, high)) => format!(
             "ratio interval: [{low:.4}, {high:.4}] holds each ratio with probability 99.9 % for {runs} runs when the closed form is right ((N - 1) sd^2 / sigma^2 is chi-square with N - 1 = {} degrees of freedom); all six at once with probability >= 99.4 %",

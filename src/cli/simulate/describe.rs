@@ -6,7 +6,9 @@ use std::path::Path;
 use serde::Serialize;
 use serde_json::Value;
 
-use rotmod::{Model, Sampling, Scenario};
+use rotmod::Scenario;
+use rotmod::model::frames::Model;
+use rotmod::numeric::simulate::sampling::Sampling;
 
 /// A field's JSON value, from its typed form.
 fn value(x: impl Serialize) -> Value {

@@ -5,7 +5,10 @@ use std::io::IsTerminal;
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use rotmod::{Model, Sample, Sampling, Scenario, SimulateError, Simulation};
+use rotmod::Scenario;
+use rotmod::model::frames::Model;
+use rotmod::numeric::simulate::sampling::{Sampling, SimulateError};
+use rotmod::numeric::simulate::{Sample, Simulation};
 
 /// Work estimated above this (an hour) is refused without `--force`.
 pub const LIMIT: Duration = Duration::from_secs(3600);
@@ -18,7 +21,7 @@ const BATCH: u64 = 20_000;
 
 /// The progress bar advances every this many samples, as the library's
 /// Monte-Carlo advances it.
-const TICK: u64 = rotmod::PROGRESS_TICK;
+const TICK: u64 = rotmod::numeric::simulate::parallel::PROGRESS_TICK;
 
 /// The work of a simulation: samples × runs and the time it should take.
 pub struct Estimate {

@@ -25,7 +25,7 @@
 //! ([`Signal::integral`]), exactly.
 //!
 //! ```
-//! use rotmod::{NoisePlatform, NoiseProcess, derive_noise};
+//! use rotmod::model::noise::derivation::{NoisePlatform, NoiseProcess, derive_noise};
 //! let c = derive_noise(NoiseProcess::White, NoisePlatform::Static).unwrap();
 //! assert_eq!(c.entry(0, 0).to_string(), "N_x^2*T");
 //! assert_eq!(c.entry(3, 3).to_string(), "1/3*N_x^2*T^3");

@@ -14,11 +14,12 @@
 //! not by the algebra).
 //!
 //! ```
-//! use rotmod::{Axis, NoiseParameter, Var};
+//! use rotmod::algebra::symbol::{Axis, Var};
+//! use rotmod::model::noise::parameter::NoiseParameter;
 //! let n = NoiseParameter::White.var(Axis::X);
 //! assert_eq!(n.to_string(), "N_x");
 //! assert_eq!(n.dimension().to_string(), "m s^(-3/2)");
-//! let tau: Var = rotmod::var_named("tau_z").unwrap();
+//! let tau: Var = rotmod::model::symbols::var_named("tau_z").unwrap();
 //! assert_eq!(NoiseParameter::of(&tau), Some((NoiseParameter::CorrelationTime, Axis::Z)));
 //! ```
 

@@ -10,7 +10,9 @@
 //! platform needs no special case.
 //!
 //! ```
-//! use rotmod::{Stable, Expr, Var};
+//! use rotmod::numeric::forms::evaluate::Stable;
+//! use rotmod::algebra::expr::Expr;
+//! use rotmod::algebra::symbol::Var;
 //! let e: Expr = "w^-2 - w^-2*cos(w*T)".parse().unwrap();
 //! let s: Stable = Stable::new(&e);
 //! let at = |w: f64| s.eval(&|v: &Var| match v { Var::Rate => Some(w), Var::Time => Some(2.0), _ => None });

@@ -4,7 +4,7 @@
 //! navigator sees.
 //!
 //! ```
-//! use rotmod::maximum_abs;
+//! use rotmod::numeric::forms::maximum::maximum_abs;
 //! let m = maximum_abs(&|t: f64| t.sin(), 0.0, 10.0, 1.0);
 //! assert!((m.value - 1.0).abs() < 1e-12);
 //! assert!((m.time.sin().abs() - 1.0).abs() < 1e-12); // at a peak of |sin|
@@ -47,7 +47,7 @@ pub fn maximum_abs(f: &dyn Fn(f64) -> f64, from: f64, to: f64, rate: f64) -> Max
 /// equal `all(t)[c]` bit for bit.
 ///
 /// ```
-/// use rotmod::{maximum_abs, maximum_abs_each};
+/// use rotmod::numeric::forms::maximum::{maximum_abs, maximum_abs_each};
 /// let all = |t: f64| [t.sin(), 2.0 * t.cos()];
 /// let each = maximum_abs_each(&all, &|c, t| all(t)[c], 0.0, 10.0, 1.0);
 /// assert_eq!(each[0], maximum_abs(&|t| t.sin(), 0.0, 10.0, 1.0));

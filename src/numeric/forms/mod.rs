@@ -2,8 +2,8 @@
 //! |ωT| < 1), a schedule's segment shapes bound to a few numbers per
 //! segment, and the maximum of |error| over [0, T].
 
-pub(crate) mod evaluate;
-pub(crate) mod maximum;
-pub(crate) mod run_maximum;
-pub(crate) mod schedule;
+pub mod evaluate;
+pub mod maximum;
+pub mod run_maximum;
+pub mod schedule;
 pub(crate) mod shapes;

@@ -31,8 +31,13 @@
 //! part alone) reaches its maximum again every period, and says so.
 //!
 //! ```
-//! use rotmod::{Model, AngleTreatment, Axis, Platform, PlatformForms, Source, Var};
-//! use rotmod::{acceleration, run_maxima};
+//! use rotmod::Platform;
+//! use rotmod::model::frames::{Model, AngleTreatment};
+//! use rotmod::algebra::symbol::{Axis, Var};
+//! use rotmod::numeric::forms::schedule::PlatformForms;
+//! use rotmod::model::sources::Source;
+//! use rotmod::model::symbols::acceleration;
+//! use rotmod::numeric::forms::run_maximum::run_maxima;
 //! let forms = PlatformForms::new(&Platform::Continuous(0.63), Model::Paper,
 //!     AngleTreatment::Exact, 0.0).unwrap();
 //! let value = |v: &Var| Some(match v {

@@ -35,7 +35,9 @@
 //! cycles map as Fⁿ∘(F⁻¹∘M)ⁿ, F the change of frame by R_c.
 //!
 //! ```
-//! use rotmod::{Noise, Platform, noise_covariance};
+//! use rotmod::Platform;
+//! use rotmod::model::noise::Noise;
+//! use rotmod::numeric::noise::covariance::noise_covariance;
 //! use nalgebra::Vector3;
 //! let noise = Noise {
 //!     velocity_random_walk: Vector3::repeat(0.06),
@@ -117,7 +119,9 @@ impl NoiseCovariance {
     ///
     /// ```
     /// use nalgebra::Vector3;
-    /// use rotmod::{Noise, Platform, noise_covariance};
+    /// use rotmod::Platform;
+    /// use rotmod::model::noise::Noise;
+    /// use rotmod::numeric::noise::covariance::noise_covariance;
     /// // White noise on x only, static, Δφ = 0.5 rad: the z axis sees
     /// // sin Δφ of it, σ(ΔV_z) = 0.2·sin 0.5 m/s over one hour.
     /// let noise = Noise {

@@ -2,8 +2,8 @@
 //! process as a linear system, its exact transition over a segment, and
 //! their composition over a run.
 
-pub(crate) mod covariance;
-pub(crate) mod error;
+pub mod covariance;
+pub mod error;
 pub(crate) mod gain;
 pub(crate) mod process;
 pub(crate) mod propagation;

@@ -14,7 +14,7 @@
 //! (its matrix is 9s × 9s), so a step costs s + 1 matrix-vector products.
 //!
 //! ```
-//! use rotmod::{Collocation, LinearStep};
+//! use rotmod::numeric::proof::collocation::{Collocation, LinearStep};
 //! // dx/dt = −x from x = 1: one step of h = 0.25 with 4 stages (order 8),
 //! // the (4, 4) Padé approximant of e^{−h}, off by
 //! // (4!)²/(8!·9!)·h⁹ = 1.5e-13.

@@ -22,7 +22,10 @@
 //! nodes per piece of at most 360°, as the accelerometers' quadrature.
 //!
 //! ```
-//! use rotmod::{AngleTreatment, GyroErrors, GyroMount, Model, Parameters, integrate_gyro};
+//! use rotmod::model::frames::{AngleTreatment, Model};
+//! use rotmod::numeric::proof::gyro_rate::{GyroErrors, GyroMount};
+//! use rotmod::numeric::proof::parameters::Parameters;
+//! use rotmod::numeric::proof::gyro_quadrature::integrate_gyro;
 //! let mut p = Parameters::<f64>::zero(0.0); // static
 //! p.acceleration = [0.0, 9.81, 0.0];
 //! let mut g = GyroErrors::<f64>::zero();

@@ -13,7 +13,8 @@
 //! diagonal, laid out as the accelerometers' α_ij), G0 the bias in rad/s.
 //!
 //! ```
-//! use rotmod::{Axis, RateSegment};
+//! use rotmod::algebra::symbol::Axis;
+//! use rotmod::numeric::proof::gyro_rate::RateSegment;
 //! // A turn about y at 0.5 rad/s from C = I: ω_rel = (0, −0.5, 0).
 //! let turn = RateSegment::<f64>::turn(0.0, 4.0, Axis::Y, 2.0, nalgebra::Matrix3::identity());
 //! let w = turn.relative_rate(1.3);

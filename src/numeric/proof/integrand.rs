@@ -12,7 +12,9 @@
 //!
 //! ```
 //! use nalgebra::{Matrix3, Vector3};
-//! use rotmod::{IntegrandParts, Model, Parameters, error_matrices};
+//! use rotmod::numeric::proof::integrand::{IntegrandParts, error_matrices};
+//! use rotmod::model::frames::Model;
+//! use rotmod::numeric::proof::parameters::Parameters;
 //! let mut p = Parameters::<f64>::zero(0.0);
 //! p.bias = [0.01, 0.0, 0.0];
 //! let still = Matrix3::identity();

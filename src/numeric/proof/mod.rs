@@ -3,18 +3,18 @@
 //! rotation schedules, and the cross-check against the closed forms. No
 //! `Expr` or `Signal`.
 
-pub(crate) mod collocation;
-pub(crate) mod crosscheck;
-pub(crate) mod gyro_quadrature;
-pub(crate) mod gyro_rate;
-pub(crate) mod integrand;
-pub(crate) mod navigation_model;
-pub(crate) mod navigation_ode;
-pub(crate) mod orientation;
-pub(crate) mod parameters;
-pub(crate) mod quadrature;
-pub(crate) mod quadrature_fallback;
-pub(crate) mod rate_plan;
-pub(crate) mod schedule_orientation;
-pub(crate) mod schedule_quadrature;
-pub(crate) mod sources;
+pub mod collocation;
+pub mod crosscheck;
+pub mod gyro_quadrature;
+pub mod gyro_rate;
+pub mod integrand;
+pub mod navigation_model;
+pub mod navigation_ode;
+pub mod orientation;
+pub mod parameters;
+pub mod quadrature;
+pub mod quadrature_fallback;
+pub mod rate_plan;
+pub mod schedule_orientation;
+pub mod schedule_quadrature;
+pub mod sources;

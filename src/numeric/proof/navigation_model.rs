@@ -16,7 +16,7 @@
 //! rest), [`NavigationSettings::forcing`] is u at one instant.
 //!
 //! ```
-//! use rotmod::NavigationSettings;
+//! use rotmod::numeric::proof::navigation_model::NavigationSettings;
 //! let s = NavigationSettings { latitude: Some(50.45), ..NavigationSettings::default() };
 //! s.check().unwrap();
 //! let w = s.schuler_frequency();

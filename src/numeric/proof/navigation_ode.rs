@@ -12,7 +12,11 @@
 //! [`OdeSteps::seconds`]; the step maps are built once per step length.
 //!
 //! ```
-//! use rotmod::{GyroErrors, NavigationSettings, OdeSteps, Parameters, RatePlan, integrate_navigation};
+//! use rotmod::numeric::proof::gyro_rate::GyroErrors;
+//! use rotmod::numeric::proof::navigation_model::NavigationSettings;
+//! use rotmod::numeric::proof::navigation_ode::{OdeSteps, integrate_navigation};
+//! use rotmod::numeric::proof::parameters::Parameters;
+//! use rotmod::numeric::proof::rate_plan::RatePlan;
 //! // A static north bias b with the loop closed and no Earth rate:
 //! // δS_x = b(1 − cos ω_s T)/ω_s².
 //! let mut p = Parameters::<f64>::zero(0.0);

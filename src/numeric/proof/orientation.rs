@@ -7,7 +7,8 @@
 //! module, not each integrator.
 //!
 //! ```
-//! use rotmod::{AngleTreatment, Turntable};
+//! use rotmod::model::frames::AngleTreatment;
+//! use rotmod::numeric::proof::orientation::Turntable;
 //! let table = Turntable { rate: 1.0, angle_error: 0.0, angle: AngleTreatment::Exact };
 //! let (c, back) = table.at_phase(0.3_f64);
 //! assert!((back * c - nalgebra::Matrix3::identity()).norm() < 1e-15);

@@ -4,7 +4,9 @@
 //! [`DoubleDouble`](crate::numeric::real::dd::DoubleDouble)).
 //!
 //! ```
-//! use rotmod::{Axis, Parameters, Source, Var};
+//! use rotmod::algebra::symbol::{Axis, Var};
+//! use rotmod::numeric::proof::parameters::Parameters;
+//! use rotmod::model::sources::Source;
 //! let mut p = Parameters::<f64>::zero(0.63);
 //! p.bias[2] = 0.01;
 //! assert_eq!(p.value(&Source::Bias.at(Axis::Z)), Some(0.01));

@@ -5,7 +5,7 @@
 //! schedule, is [`integrate`](crate::numeric::proof::schedule_quadrature::integrate).
 //!
 //! ```
-//! use rotmod::{NODES, gauss_legendre};
+//! use rotmod::numeric::proof::quadrature::{NODES, gauss_legendre};
 //! let rule = gauss_legendre::<f64>(NODES);
 //! let total: f64 = rule.iter().map(|&(_, w)| w).sum();
 //! assert!((total - 2.0).abs() < 1e-14); // the weights integrate 1 over [-1, 1]

@@ -17,7 +17,9 @@
 //! waited on.
 //!
 //! ```
-//! use rotmod::{Model, AngleTreatment, Scenario, quadrature_at_end};
+//! use rotmod::Scenario;
+//! use rotmod::model::frames::{Model, AngleTreatment};
+//! use rotmod::numeric::proof::quadrature_fallback::quadrature_at_end;
 //! let text = std::fs::read_to_string("scenarios/schemes/indexing-4.toml").unwrap()
 //!     .replace("angle = 90.0", "angle = 90.5");
 //! let s = Scenario::parse(&text, "x.toml").unwrap();

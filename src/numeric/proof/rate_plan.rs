@@ -6,7 +6,7 @@
 //! depends on dC/dt·Cᵀ = dC₀/dt·C₀ᵀ, is the same in every cycle.
 //!
 //! ```
-//! use rotmod::RatePlan;
+//! use rotmod::numeric::proof::rate_plan::RatePlan;
 //! let plan = RatePlan::<f64>::continuous(0.5, 100.0);
 //! assert_eq!(plan.segments().len(), 1);
 //! assert!((plan.cycle() - std::f64::consts::TAU / 0.5).abs() < 1e-15);

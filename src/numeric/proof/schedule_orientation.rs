@@ -22,7 +22,10 @@
 //! C̃ of cycle k is R_c⁻ᵏ·C̃₀(τ). With a turn about x or z, Δφ must be 0.
 //!
 //! ```
-//! use rotmod::{AngleTreatment, Axis, Schedule, ScheduleOrientation, Stage};
+//! use rotmod::model::frames::AngleTreatment;
+//! use rotmod::algebra::symbol::Axis;
+//! use rotmod::model::schedule::{Schedule, Stage};
+//! use rotmod::numeric::proof::schedule_orientation::ScheduleOrientation;
 //! let quarter = Stage { axis: Axis::Z, angle: 90.0, duration: 10.0, dwell_before: 5.0, dwell_after: 0.0 };
 //! let s = Schedule::new(vec![quarter]).unwrap();
 //! let o = ScheduleOrientation::<f64>::new(&s, 0.0, AngleTreatment::Exact).unwrap();

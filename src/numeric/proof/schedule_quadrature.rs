@@ -36,7 +36,11 @@
 //! [`Parameters::rate`] is not used: the schedule sets the rates.
 //!
 //! ```
-//! use rotmod::{AngleTreatment, Axis, Model, Parameters, Schedule, Stage, integrate_schedule};
+//! use rotmod::model::frames::{AngleTreatment, Model};
+//! use rotmod::algebra::symbol::Axis;
+//! use rotmod::numeric::proof::parameters::Parameters;
+//! use rotmod::model::schedule::{Schedule, Stage};
+//! use rotmod::numeric::proof::schedule_quadrature::integrate_schedule;
 //! let turn = |angle| Stage { axis: Axis::Y, angle, duration: 30.0, dwell_before: 30.0, dwell_after: 30.0 };
 //! let s = Schedule::new(vec![turn(180.0), turn(-180.0), turn(-180.0), turn(180.0)]).unwrap();
 //! let mut p = Parameters::<f64>::zero(0.0);
@@ -183,8 +187,9 @@ fn integrate_cycles<R: Number>(
 /// summed in closed form. An error for a negative or non-finite duration.
 ///
 /// ```
-/// use rotmod::{Parameters, integrate};
-/// use rotmod::{AngleTreatment, Model};
+/// use rotmod::numeric::proof::parameters::Parameters;
+/// use rotmod::numeric::proof::schedule_quadrature::integrate;
+/// use rotmod::model::frames::{AngleTreatment, Model};
 /// let mut p = Parameters::<f64>::zero(0.63);
 /// p.bias[0] = 0.023;
 /// let whole = 10.0 * std::f64::consts::TAU / 0.63;

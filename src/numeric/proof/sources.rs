@@ -6,7 +6,8 @@
 //!
 //! ```
 //! use nalgebra::Vector3;
-//! use rotmod::{Parameters, block_error_numeric};
+//! use rotmod::numeric::proof::parameters::Parameters;
+//! use rotmod::numeric::proof::sources::block_error_numeric;
 //! let mut p = Parameters::<f64>::zero(0.0);
 //! p.scale = [1e-3, 0.0, 0.0];
 //! p.bias = [0.0, 0.0, 0.01];

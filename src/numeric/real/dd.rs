@@ -5,8 +5,8 @@
 //! π/2 in double-double and sum the Taylor series to 1e-32.
 //!
 //! ```
-//! use rotmod::DoubleDouble as D;
-//! use rotmod::Real;
+//! use rotmod::numeric::real::dd::DoubleDouble as D;
+//! use rotmod::numeric::real::scalar::Real;
 //! let third = D::from(1.0) / D::from(3.0);
 //! assert!(((third * D::from(3.0)) - D::from(1.0)).abs().to_f64() < 1e-31);
 //! // sin(1e5·2π + 0.5) = sin(0.5) to ~1e-26 (argument ~6e5 carries 1e-32 relative).

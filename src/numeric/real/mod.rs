@@ -3,7 +3,7 @@
 //! proof are generic over, and the small exact rationals of the series
 //! coefficients.
 
-pub(crate) mod dd;
-pub(crate) mod float;
-pub(crate) mod scalar;
+pub mod dd;
+pub mod float;
+pub mod scalar;
 pub(crate) mod small_rational;

@@ -12,8 +12,10 @@
 //! should make √(h/T) small against the resolution wanted.
 //!
 //! ```
-//! use rotmod::{Peaks, Sampling, Scenario, noise_maxima};
-//! let text = rotmod::PAPER_EXPERIMENT.replace("duration = 5400.0", "duration = 10.0")
+//! use rotmod::Scenario;
+//! use rotmod::numeric::simulate::maxima::{Peaks, noise_maxima};
+//! use rotmod::numeric::simulate::sampling::Sampling;
+//! let text = rotmod::model::scenario::PAPER_EXPERIMENT.replace("duration = 5400.0", "duration = 10.0")
 //!     + "[noise]\nvelocity_random_walk = 0.07\nbias_instability = 0.0\n\
 //!        correlation_time = 0.0\nbias_random_walk = 0.0\nseed = 1\n";
 //! let s = Scenario::parse(&text, "n.toml").unwrap();

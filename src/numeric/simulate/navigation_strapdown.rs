@@ -33,7 +33,12 @@
 //!   latitude).
 //!
 //! ```
-//! use rotmod::{GyroErrors, NavigationSettings, Parameters, RatePlan, StrapdownSteps, simulate_navigation};
+//! use rotmod::numeric::proof::gyro_rate::GyroErrors;
+//! use rotmod::numeric::proof::navigation_model::NavigationSettings;
+//! use rotmod::numeric::proof::parameters::Parameters;
+//! use rotmod::numeric::proof::rate_plan::RatePlan;
+//! use rotmod::numeric::simulate::strapdown::StrapdownSteps;
+//! use rotmod::numeric::simulate::navigation_strapdown::simulate_navigation;
 //! // A static north bias with the loop closed: to first order
 //! // δS_x = b(1 − cos ω_s T)/ω_s².
 //! let mut p = Parameters::<f64>::zero(0.0);

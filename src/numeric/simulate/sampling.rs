@@ -11,7 +11,7 @@
 //! a row is a sample the integrator produced.
 //!
 //! ```
-//! use rotmod::Sampling;
+//! use rotmod::numeric::simulate::sampling::Sampling;
 //! let s = Sampling::new(2.5, 1.0).unwrap();
 //! assert_eq!(s.samples(), 4); // t = 0, 1, 2 and 2.5
 //! assert_eq!(s.time(3), 2.5);

@@ -24,7 +24,10 @@
 //!   differs by |ψ|³/6, which the scaling test sees as third order.)
 //!
 //! ```
-//! use rotmod::{GyroErrors, Parameters, RatePlan, StrapdownSteps, simulate_strapdown};
+//! use rotmod::numeric::proof::gyro_rate::GyroErrors;
+//! use rotmod::numeric::proof::parameters::Parameters;
+//! use rotmod::numeric::proof::rate_plan::RatePlan;
+//! use rotmod::numeric::simulate::strapdown::{StrapdownSteps, simulate_strapdown};
 //! let mut p = Parameters::<f64>::zero(0.0);
 //! p.acceleration = [0.0, 9.81, 0.0];
 //! let mut g = GyroErrors::<f64>::zero();

@@ -12,7 +12,7 @@
 //!
 //! ```
 //! // 400 runs: s/σ within [0.885, 1.118] with probability 99.9 %.
-//! let (low, high) = rotmod::sd_ratio_interval(400, 0.999).unwrap();
+//! let (low, high) = rotmod::numeric::stats::chi_square::sd_ratio_interval(400, 0.999).unwrap();
 //! assert!((low - 0.885).abs() < 1e-3 && (high - 1.118).abs() < 1e-3, "{low} {high}");
 //! ```
 
@@ -116,7 +116,7 @@ fn invert(f: impl Fn(f64) -> f64, p: f64, mut low: f64, mut high: f64) -> f64 {
 ///
 /// ```
 /// // Φ(−9) = 1.1285884059538e-19 (mpmath); 1e-13 relative (see the tests).
-/// let tail = rotmod::normal_cdf(-9.0);
+/// let tail = rotmod::numeric::stats::chi_square::normal_cdf(-9.0);
 /// assert!((tail / 1.128_588_405_953_840_6e-19 - 1.0).abs() < 1e-13);
 /// ```
 pub fn normal_cdf(z: f64) -> f64 {

@@ -1,4 +1,4 @@
 //! The distributions a Monte-Carlo is judged by: the normal CDF and the
 //! chi-square quantiles of a sample σ.
 
-pub(crate) mod chi_square;
+pub mod chi_square;

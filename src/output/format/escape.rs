@@ -4,7 +4,7 @@
 //! without `unicode-math` typesets it.
 //!
 //! ```
-//! use rotmod::escape;
+//! use rotmod::output::format::escape::escape;
 //! assert_eq!(escape("Δφ = 1 mrad"), r"\ensuremath{\Delta}\ensuremath{\varphi} = 1 mrad");
 //! ```
 

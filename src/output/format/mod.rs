@@ -2,7 +2,7 @@
 //! matrices as text, LaTeX and JSON; expressions as inline math; text
 //! escaped for LaTeX.
 
-pub(crate) mod escape;
+pub mod escape;
 pub(crate) mod inline_math;
-pub(crate) mod render;
-pub(crate) mod table;
+pub mod render;
+pub mod table;

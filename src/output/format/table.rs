@@ -4,7 +4,7 @@
 //! once as a `Table`, so the three forms cannot drift apart.
 //!
 //! ```
-//! use rotmod::{Align, Cell, Table};
+//! use rotmod::output::format::table::{Align, Cell, Table};
 //! let mut t = Table::new("errors", &[("quantity", Align::Left), ("value, m/s", Align::Right)]);
 //! t.push(vec![Cell::math("V_x", "V_x"), "0.0626".into()]);
 //! assert_eq!(t.markdown(), "| quantity | value, m/s |\n|---|---:|\n| $V_x$ | 0.0626 |\n");

@@ -22,7 +22,7 @@
 //! prints one line per failure and ends with `N passed, M failed`.
 //!
 //! ```no_run
-//! let script = rotmod::sympy_script();
+//! let script = rotmod::output::reports::sympy::sympy_script();
 //! assert!(script.starts_with("#!/usr/bin/env python3"));
 //! ```
 

@@ -3,7 +3,7 @@
 //! `ideal` (α_ij = 0, Δφ = 0), `isotropic` (the same noise on every axis).
 //!
 //! ```
-//! use rotmod::Assumptions;
+//! use rotmod::paper::claim::assumptions::Assumptions;
 //! let a: Assumptions = "whole, first-order".parse().unwrap();
 //! assert_eq!(a.to_string(), "whole periods, first order in dphi, paper's model (17)");
 //! ```

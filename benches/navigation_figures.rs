@@ -4,10 +4,16 @@
 //! 2647 m" case. A measurement, not a check (the checks are in
 //! tests/navigation_proof.rs): `cargo bench --bench navigation_figures`.
 
-use rotmod::{
-    DoubleDouble as D, GyroErrors, NavigationErrors, NavigationSettings, OdeSteps, Parameters,
-    RatePlan, Real, Vertical, integrate_navigation,
-};
+use rotmod::numeric::proof::gyro_rate::GyroErrors;
+use rotmod::numeric::proof::navigation_model::NavigationSettings;
+use rotmod::numeric::proof::navigation_model::Vertical;
+use rotmod::numeric::proof::navigation_ode::NavigationErrors;
+use rotmod::numeric::proof::navigation_ode::OdeSteps;
+use rotmod::numeric::proof::navigation_ode::integrate_navigation;
+use rotmod::numeric::proof::parameters::Parameters;
+use rotmod::numeric::proof::rate_plan::RatePlan;
+use rotmod::numeric::real::dd::DoubleDouble as D;
+use rotmod::numeric::real::scalar::Real;
 
 /// g of the issue's defaults: the vehicle at rest senses (0, g, 0).
 const GRAVITY: f64 = 9.80665;

@@ -1,4 +1,4 @@
-//! `rotmod::run_horizontal_maxima` (the max of |(ΔV_x, ΔV_z)| and
+//! `rotmod::numeric::forms::norm_maximum::run_horizontal_maxima` (the max of |(ΔV_x, ΔV_z)| and
 //! |(ΔS_x, ΔS_z)| over [0, T] that `schemes` prints) against a dense scan
 //! of the whole run written here: the norm at 64 samples a period of the
 //! fastest turn, refined by golden section (`maximum_abs`), for runs past
@@ -9,7 +9,11 @@
 //! the peak to rounding; the scan evaluates the forms at t itself, whose
 //! phase ωt carries up to about 1e-10 rad of f64 rounding at these runs.
 
-use rotmod::{Model, PlatformForms, Scenario, maximum_abs, run_horizontal_maxima};
+use rotmod::Scenario;
+use rotmod::model::frames::Model;
+use rotmod::numeric::forms::maximum::maximum_abs;
+use rotmod::numeric::forms::norm_maximum::run_horizontal_maxima;
+use rotmod::numeric::forms::schedule::PlatformForms;
 
 const TOLERANCE: f64 = 1e-9;
 
@@ -17,7 +21,7 @@ fn forms(s: &Scenario, dphi: f64) -> PlatformForms {
     PlatformForms::new(
         &s.platform,
         Model::Complete,
-        rotmod::AngleTreatment::Exact,
+        rotmod::model::frames::AngleTreatment::Exact,
         dphi,
     )
     .unwrap()
@@ -25,7 +29,7 @@ fn forms(s: &Scenario, dphi: f64) -> PlatformForms {
 
 /// The dense scan of the two norms over [0, T].
 fn scanned(forms: &PlatformForms, s: &Scenario) -> [f64; 2] {
-    let value = |v: &rotmod::Var| s.value(v);
+    let value = |v: &rotmod::algebra::symbol::Var| s.value(v);
     let errors = forms.with_values(&value).unwrap();
     let errors = &errors;
     let norm = |q: usize| {
@@ -70,13 +74,14 @@ fn schemes_finds_the_maxima_of_a_27_8_hour_run() {
     // printed '-' for both maxima of the paper's scenario at 1e5 s
     // (10 027 periods of 0.63 rad/s, past the scan's 1e4).
     let s = stim300(100_000.0);
-    let own = rotmod::own_platform_figures(&s, Model::Complete, 1e9)
+    let own = rotmod::output::reports::schemes::own_platform_figures(&s, Model::Complete, 1e9)
         .unwrap()
         .0;
     let mut rows = vec![("own".to_string(), own, s.platform.clone())];
-    for scheme in rotmod::shipped_schemes() {
+    for scheme in rotmod::model::schedule::schemes::shipped_schemes() {
         if scheme.name == "continuous" || scheme.name == "reversing" {
-            let f = rotmod::scheme_figures(&s, &scheme, Model::Complete).unwrap();
+            let f =
+                rotmod::output::reports::schemes::figures(&s, &scheme, Model::Complete).unwrap();
             rows.push((scheme.name.clone(), f, scheme.platform.clone()));
         }
     }

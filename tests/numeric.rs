@@ -3,16 +3,21 @@
 
 use proptest::prelude::*;
 use quickcheck::quickcheck;
-use rotmod::DoubleDouble as D;
-use rotmod::{AngleTreatment, Model, Periods, Var, Variant, derive};
-use rotmod::{ClosedForms, Real};
-use rotmod::{Parameters, integrate};
-use rotmod::{TOLERANCE, cases, compare, worst};
+use rotmod::Variant;
+use rotmod::algebra::symbol::Var;
+use rotmod::derive;
+use rotmod::model::frames::{AngleTreatment, Model, Periods};
+use rotmod::numeric::forms::evaluate::ClosedForms;
+use rotmod::numeric::proof::crosscheck::{TOLERANCE, cases, compare, worst};
+use rotmod::numeric::proof::parameters::Parameters;
+use rotmod::numeric::proof::schedule_quadrature::integrate;
+use rotmod::numeric::real::dd::DoubleDouble as D;
+use rotmod::numeric::real::scalar::Real;
 
 #[test]
 fn closed_forms_match_quadrature_entry_by_entry() {
     // Every case, model and treatment, at whole and non-whole periods.
-    // Tolerance rotmod::TOLERANCE, 1e-20 relative (see rotmod::numeric for
+    // Tolerance rotmod::numeric::proof::crosscheck::TOLERANCE, 1e-20 relative (see rotmod::numeric for
     // the scale and why); the worst achieved is printed for the record.
     let all_cases = cases();
     let mut overall = 0.0f64;
@@ -267,8 +272,12 @@ fn a_nan_discrepancy_is_the_worst() {
 #[test]
 fn periods_past_the_meaningful_tolerance_are_refused() {
     // 1e-9 relative: the f64 rounding of (1e10/1e3)² and of the product.
-    let at_limit = rotmod::tolerance(rotmod::MAX_PERIODS);
-    assert!((at_limit / rotmod::MAX_RELATIVE_TOLERANCE - 1.0).abs() < 1e-9);
+    let at_limit = rotmod::numeric::proof::crosscheck::tolerance(
+        rotmod::numeric::proof::crosscheck::MAX_PERIODS,
+    );
+    assert!(
+        (at_limit / rotmod::numeric::proof::crosscheck::MAX_RELATIVE_TOLERANCE - 1.0).abs() < 1e-9
+    );
     for periods in ["1e14", "1e300", "10000000001"] {
         let (code, out, err) = crate::cli::rotmod(&["verify", "--numeric", "--periods", periods]);
         assert_eq!(code, 2, "{periods}: {out}{err}");

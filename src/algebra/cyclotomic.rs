@@ -1,5 +1,5 @@
 //! Exact cos and sin of rational multiples of π: the atoms `cos(k*pi/M)`
-//! of [`Angle::PiOver`](crate::algebra::symbol::Angle::PiOver), kept in a
+//! of [`Angle::PiOver`], kept in a
 //! canonical basis so that equal numbers are structurally equal.
 //!
 //! For an even M, cos(jπ/M) and sin(jπ/M) lie in the real subfield of the
@@ -18,7 +18,7 @@
 //! which rewrites both in their least common field.
 //!
 //! ```
-//! use rotmod::Expr;
+//! use rotmod::algebra::expr::Expr;
 //! // cos(π/6)² = 3/4, cos(π/3) = 1/2, sin(π/6) = 1/2: exact, no √3.
 //! let e: Expr = "cos(pi/6)^2 + cos(2*pi/6) + sin(pi/6)".parse().unwrap();
 //! assert_eq!(e, "7/4".parse().unwrap());

@@ -9,10 +9,10 @@
 //! Spaces and tabs separate tokens; any other character outside the
 //! grammar, a non-ASCII one included, is an error at its column (counted in
 //! characters, from 1). What could overflow or expand without bound is
-//! refused past the limits of [`limits`](crate::algebra::limits).
+//! refused past the limits of [`limits`].
 //!
 //! ```
-//! use rotmod::Expr;
+//! use rotmod::algebra::expr::Expr;
 //! let e: Expr = "(D1x + D1z)*T/2 - ?kappa*T/w".parse().unwrap();
 //! assert_eq!(e.to_string(), "1/2*D1x*T + 1/2*D1z*T - T*w^-1*?kappa");
 //! assert!("D1q*T".parse::<Expr>().is_err());

@@ -6,7 +6,7 @@
 //! rotation or a schedule; for a schedule whose exact forms are refused for
 //! their size, the values at T by the double-double quadrature), finds the
 //! maxima over [0, T] for any T from one period's forms and the growth law
-//! ([`run_maxima`](crate::numeric::forms::run_maximum::run_maxima)), checks
+//! ([`run_maxima`]), checks
 //! that every number is finite, and returns its warnings as data.
 //!
 //! ```

@@ -4,9 +4,9 @@
 //! The difference `derived − printed` must be linear in each unknown. Its
 //! terms are split by their powers of a_x, a_y, a_z, each group holding at
 //! most one unknown. A group `c0 + c1·u` gives `u = −c0/c1` when `c1` divides
-//! `c0` exactly ([`exact_quotient`]); otherwise each monomial of `c1` votes
+//! `c0` exactly (`exact_quotient`); otherwise each monomial of `c1` votes
 //! for the rational that cancels it, and the value with the most votes is
-//! taken ([`best_rational`]): the verdict then reports what it leaves over.
+//! taken (`best_rational`): the verdict then reports what it leaves over.
 
 use std::collections::BTreeMap;
 

@@ -8,9 +8,9 @@
 //! with V_c, S_c the errors within a super-cycle from zero: the start values
 //! of the segment holding r and its own signals at local time τ, evaluated
 //! stably (the series in the segment's rate when |wτ| < 1, as by
-//! [`Stable`](crate::numeric::forms::evaluate::Stable)). Thousands of cycles cost
+//! [`Stable`]). Thousands of cycles cost
 //! one evaluation, not thousands of symbolic steps; and the segments of one
-//! shape share its prepared forms ([`ShapeForms`]), bound once per segment
+//! shape share its prepared forms (`ShapeForms`), bound once per segment
 //! to a few numbers.
 
 use num_traits::ToPrimitive;
@@ -212,7 +212,7 @@ pub type Errors<'a> = Box<dyn Fn(f64) -> Option<ErrorVectors> + 'a>;
 pub enum PlatformForms {
     /// Continuous rotation at `rate` (0: static): the general-T forms.
     Continuous {
-        /// The forms of [`derive`](crate::model::derivation::derive) at any T.
+        /// The forms of [`derive`](fn@crate::model::derivation::derive) at any T.
         forms: Box<ClosedForms>,
         /// The same forms by basis, for binding the values once.
         shape: Box<ShapeForms>,

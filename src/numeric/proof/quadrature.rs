@@ -1,11 +1,11 @@
 //! The Gauss–Legendre rule of the numeric proof, in any
-//! [`Number`](crate::numeric::real::scalar::Number) (`f64` or
+//! [`Number`] (`f64` or
 //! [`DoubleDouble`](crate::numeric::real::dd::DoubleDouble)). The quadrature
 //! itself, piecewise over the segments of continuous rotation or of a
 //! schedule, is [`integrate`](crate::numeric::proof::schedule_quadrature::integrate).
 //!
 //! ```
-//! use rotmod::{NODES, gauss_legendre};
+//! use rotmod::numeric::proof::quadrature::{NODES, gauss_legendre};
 //! let rule = gauss_legendre::<f64>(NODES);
 //! let total: f64 = rule.iter().map(|&(_, w)| w).sum();
 //! assert!((total - 2.0).abs() < 1e-14); // the weights integrate 1 over [-1, 1]

@@ -1,6 +1,6 @@
 //! What limits the samples per turn of a simulated rotation schedule:
 //! [`fastest_turn`]. The walk in time is
-//! [`Cursor`](crate::numeric::simulate::cursor::Cursor); the simulation's
+//! `Cursor`; the simulation's
 //! integrand is its own (simulate.rs), independent of the closed forms and
 //! of the quadrature.
 

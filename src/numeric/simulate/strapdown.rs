@@ -3,7 +3,7 @@
 //! is linearised.
 //!
 //! - True motion: C(t) from a [`RatePlan`], the block's rate ω_rel from
-//!   dC/dt = −[ω_rel ×]·C ([`RateSegment::relative_rate`]).
+//!   dC/dt = −[ω_rel ×]·C (`RateSegment::relative_rate`).
 //! - Measured rate: ω̃ = ω_rel + (G1 + G2)·ω_rel + G0; measured specific
 //!   force: f̃ = f_B + ΔA_B(f_B), f_B = C·A_P ([`block_error_numeric`]).
 //! - Computed attitude: the block-to-P transform Ĉ starts at the true
@@ -24,7 +24,10 @@
 //!   differs by |ψ|³/6, which the scaling test sees as third order.)
 //!
 //! ```
-//! use rotmod::{GyroErrors, Parameters, RatePlan, StrapdownSteps, simulate_strapdown};
+//! use rotmod::numeric::proof::gyro_rate::GyroErrors;
+//! use rotmod::numeric::proof::parameters::Parameters;
+//! use rotmod::numeric::proof::rate_plan::RatePlan;
+//! use rotmod::numeric::simulate::strapdown::{StrapdownSteps, simulate_strapdown};
 //! let mut p = Parameters::<f64>::zero(0.0);
 //! p.acceleration = [0.0, 9.81, 0.0];
 //! let mut g = GyroErrors::<f64>::zero();

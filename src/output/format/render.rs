@@ -291,7 +291,7 @@ const ROW_WIDTH: usize = 48;
 
 /// `name &= …` as `align*` rows: the sum broken between its terms, also
 /// inside parentheses (typeset `\bigl( … \bigr)`, which a row may end
-/// inside, unlike `\left( … \right)`), into rows of at most [`ROW_WIDTH`]
+/// inside, unlike `\left( … \right)`), into rows of at most `ROW_WIDTH`
 /// estimated characters. A single term wider than that stays whole.
 pub fn latex_entry_rows(name: &str, e: &Expr) -> String {
     let text = e.collected().latex_breakable();

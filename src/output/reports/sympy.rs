@@ -22,7 +22,7 @@
 //! prints one line per failure and ends with `N passed, M failed`.
 //!
 //! ```no_run
-//! let script = rotmod::sympy_script();
+//! let script = rotmod::output::reports::sympy::sympy_script();
 //! assert!(script.starts_with("#!/usr/bin/env python3"));
 //! ```
 
@@ -219,7 +219,7 @@ struct AlternativeData {
 }
 
 /// The ASCII name of every symbol the model declares
-/// ([`vocabulary`](crate::model::symbols::vocabulary)), every index
+/// ([`vocabulary`]), every index
 /// spelled out: the names the script may parse. The script builds its
 /// own model from them; a name it uses that is not here is an error.
 pub fn declared_symbols() -> Vec<String> {

@@ -6,36 +6,19 @@
 
 use std::path::{Path, PathBuf};
 
-/// The files of the numeric proof, by name: found wherever they sit under
-/// `src/numeric/` (so moving them into a sub-folder keeps the rule).
-const PROOF_FILES: [&str; 12] = [
-    "orientation.rs",
-    "collocation.rs",
-    "navigation_model.rs",
-    "navigation_ode.rs",
-    "navigation_strapdown.rs",
-    "schedule_orientation.rs",
-    "quadrature.rs",
-    "schedule_quadrature.rs",
-    "integrand.rs",
-    "simulate.rs",
-    "schedule_simulate.rs",
-    "propagation.rs",
+/// The folders of the numeric proof: every file in them is read, so a new
+/// proof file is under the rule without being listed (a list went stale:
+/// it named 11 of some 30 files, and a file that no longer existed).
+const PROOF_FOLDERS: [&str; 2] = ["src/numeric/proof", "src/numeric/simulate"];
+
+/// Proof files outside those folders, each of which must exist.
+const PROOF_FILES: [&str; 2] = [
+    "src/numeric/simulate.rs",
+    "src/numeric/noise/propagation.rs",
 ];
 
 /// What the proof may not name: the symbolic types and their modules.
 const SYMBOLIC: [&str; 4] = ["Expr", "Signal", "expr::", "signal::"];
-
-fn files_named(dir: &Path, name: &str, out: &mut Vec<PathBuf>) {
-    for entry in std::fs::read_dir(dir).unwrap() {
-        let path = entry.unwrap().path();
-        if path.is_dir() {
-            files_named(&path, name, out);
-        } else if path.file_name().is_some_and(|n| n == name) {
-            out.push(path);
-        }
-    }
-}
 
 /// Where `text` (a proof file) names the symbolic engine: its code before
 /// the unit tests (`#[cfg(test)]`, which may compare with the symbolic
@@ -60,25 +43,48 @@ fn symbolic_uses(text: &str) -> Vec<String> {
     out
 }
 
-#[test]
-fn the_numeric_proof_uses_no_expr_or_signal() {
-    let numeric = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/numeric");
-    let mut found = 0;
-    let mut bad = Vec::new();
-    for name in PROOF_FILES {
-        let mut paths = Vec::new();
-        files_named(&numeric, name, &mut paths);
-        assert!(paths.len() <= 1, "{name}: several files {paths:?}");
-        for path in paths {
-            found += 1;
-            let text = std::fs::read_to_string(&path).unwrap();
-            for hit in symbolic_uses(&text) {
-                bad.push(format!("{}: {hit}", path.display()));
-            }
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            rust_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
         }
     }
-    // The list must not go stale: most of the proof is there to be read.
-    assert!(found >= 6, "only {found} of the proof files found");
+}
+
+/// Every file of the proof: the folders' files and the listed ones.
+fn proof_files() -> Vec<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut paths = Vec::new();
+    for folder in PROOF_FOLDERS {
+        rust_files(&root.join(folder), &mut paths);
+    }
+    for file in PROOF_FILES {
+        let path = root.join(file);
+        assert!(
+            path.is_file(),
+            "{file}: listed as a proof file, but not there"
+        );
+        paths.push(path);
+    }
+    paths.sort();
+    paths
+}
+
+#[test]
+fn the_numeric_proof_uses_no_expr_or_signal() {
+    let paths = proof_files();
+    // The folders hold most of the proof: a count this low means they moved.
+    assert!(paths.len() >= 25, "only {} proof files found", paths.len());
+    let mut bad = Vec::new();
+    for path in paths {
+        let text = std::fs::read_to_string(&path).unwrap();
+        for hit in symbolic_uses(&text) {
+            bad.push(format!("{}: {hit}", path.display()));
+        }
+    }
     assert!(
         bad.is_empty(),
         "the numeric proof names the symbolic engine:\n{}",

@@ -17,7 +17,7 @@
 //! let largest = evaluation.maxima.as_ref().expect("the maxima of a one-hour run");
 //! let peak = largest.velocity_error[0]; // max |ΔV_x| over [0, T]
 //! println!("dV_x = {dv_x:.4} m/s at T, {:.4} m/s at t = {:.1} s", peak.value, peak.time);
-//! // `rotmod eval scenarios/tactical-grade.toml` prints the same 0.1538 m/s.
+//! // `rotmod eval --scenario scenarios/tactical-grade.toml` prints the same 0.1538 m/s.
 //! assert_eq!(format!("{dv_x:.4}"), "0.1538");
 //! assert!(evaluation.warnings.is_empty());
 //! # Ok::<(), Box<dyn std::error::Error>>(())

@@ -8,8 +8,10 @@ use std::path::{Path, PathBuf};
 
 /// The files of the numeric proof, by name: found wherever they sit under
 /// `src/numeric/` (so moving them into a sub-folder keeps the rule).
-const PROOF_FILES: [&str; 8] = [
+const PROOF_FILES: [&str; 10] = [
     "orientation.rs",
+    "segment_walk.rs",
+    "cycle_sum.rs",
     "schedule_orientation.rs",
     "quadrature.rs",
     "schedule_quadrature.rs",

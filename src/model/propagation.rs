@@ -192,6 +192,50 @@ impl ErrorStateSystem {
     }
 }
 
+impl ErrorStateSystem {
+    /// Σ_p w_p(F^p·x): the free response with the weight of each power of
+    /// F left to the solver. Φ(d)·x is the case w_p(y) = y·d^p/p!; a sum
+    /// over many cycles Σ_k Φ(d_k)·x takes w_p(y) = y·Σ_k d_k^p/p!, so the
+    /// cycles are summed in closed form from the power sums of their
+    /// levers; and an input whose moments ∫τ^i·u are known takes, per
+    /// power, its own combination of them (the proof's quadrature).
+    /// `apply(gain, y)` is gain·y; `add` sums the weighted terms.
+    ///
+    /// **Panics** if F is not nilpotent ([`integration_order`](Self::integration_order)
+    /// is `None`): the series would not end.
+    pub fn weighted_response<T: Clone, U>(
+        &self,
+        x: &[T],
+        apply: impl Fn(Gain, &T) -> T,
+        weight: impl Fn(&T, u32) -> U,
+        add: impl Fn(&U, &U) -> U,
+    ) -> Vec<U> {
+        assert!(
+            self.integration_order().is_some(),
+            "weighted_response needs a nilpotent coupling"
+        );
+        let mut out: Vec<U> = x.iter().map(|y| weight(y, 0)).collect();
+        // F^p·x kept as its paths through the couplings (a term per path,
+        // not summed: T needs no addition, and the weight is linear).
+        let mut term: Vec<Vec<T>> = x.iter().map(|y| vec![y.clone()]).collect();
+        for p in 1..self.states.len() as u32 {
+            let mut next: Vec<Vec<T>> = vec![Vec::new(); self.states.len()];
+            for c in self.couplings {
+                for y in &term[self.index(c.from)] {
+                    next[self.index(c.to)].push(apply(c.gain, y));
+                }
+            }
+            for (o, paths) in out.iter_mut().zip(&next) {
+                for t in paths {
+                    *o = add(o, &weight(t, p));
+                }
+            }
+            term = next;
+        }
+        out
+    }
+}
+
 /// The symbolic solver: the states as signals in time, for the drive
 /// ΔA_P = `acceleration`, by repeated exact integration in
 /// [`ErrorStateSystem::integration_order`] (`integral` is ∫₀ᵗ, or the
@@ -269,6 +313,25 @@ mod tests {
             ..ErrorStateSystem::ACCELEROMETERS
         };
         assert_eq!(looped.integration_order(), None);
+    }
+
+    #[test]
+    fn the_weighted_response_sums_free_responses() {
+        // Weights d^p/p! give Φ(d)·x; weights Σ_k d_k^p/p! give Σ_k Φ(d_k)·x
+        // (levers 0.5, 2 and 4: Λ = (3, 6.5)). Exact in f64.
+        let add = |a: &f64, b: &f64| a + b;
+        let s = ErrorStateSystem::ACCELEROMETERS;
+        let x = [3.0, -1.0];
+        let one = s.weighted_response(&x, |_, y| *y, |y, p| y * 0.5f64.powi(p as i32), add);
+        assert_eq!(one, vec![3.0, 0.5]);
+        let levers = [3.0, 6.5];
+        let many = s.weighted_response(&x, |_, y| *y, |y, p| y * levers[p as usize], add);
+        let by = |d: f64| move |_: Gain, y: &f64, k: u32| y * d / f64::from(k);
+        let separately: Vec<f64> = [0.5, 2.0, 4.0]
+            .map(|d| s.free_response(&x, add, by(d)))
+            .iter()
+            .fold(vec![0.0, 0.0], |acc, r| vec![acc[0] + r[0], acc[1] + r[1]]);
+        assert_eq!(many, separately);
     }
 
     #[test]

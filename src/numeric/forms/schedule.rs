@@ -18,6 +18,7 @@ use num_traits::ToPrimitive;
 use crate::algebra::symbol::Var;
 use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
+use crate::model::propagation::{ErrorState, ErrorStateSystem, Gain};
 use crate::model::schedule::Platform;
 use crate::model::schedule::derivation::{ScheduleDerivation, derive_schedule};
 use crate::model::schedule::exact::ScheduleDerivationError;
@@ -318,7 +319,10 @@ impl PlatformForms {
 }
 
 /// V and S at NP + r from the super-cycle's end values, the segment's
-/// start values and its own errors at τ (see the module docs).
+/// start values and its own errors at τ (see the module docs), through
+/// the error-state system: the N super-cycles' ends carried by their
+/// free responses, Σ_{i<N} Φ(r + iP)·x_P = Σ_p F^p·x_P·Λ_p/p! with
+/// Λ_p = Σ_i (r + iP)^p, the segment's start carried by Φ(τ).
 fn combine(
     period: f64,
     n: f64,
@@ -328,19 +332,63 @@ fn combine(
     (vp, sp): ErrorVectors,
     local: [f64; 6],
 ) -> ErrorVectors {
-    let mut velocity = [0.0; 3];
-    let mut position = [0.0; 3];
-    for i in 0..3 {
-        let (vs, ss) = (local[i], local[3 + i]);
-        velocity[i] = n * vp[i] + v0[i] + vs;
-        position[i] = n * sp[i]
-            + period * n * (n - 1.0) / 2.0 * vp[i]
-            + n * vp[i] * r
-            + s0[i]
-            + v0[i] * tau
-            + ss;
-    }
+    let system = ErrorStateSystem::ACCELEROMETERS;
+    let (iv, is) = (
+        system.index(ErrorState::Velocity),
+        system.index(ErrorState::Position),
+    );
+    let states = |v: [f64; 3], s: [f64; 3]| {
+        let mut x = vec![v; system.states.len()];
+        x[is] = s;
+        x
+    };
+    let gain = |g: Gain, y: &[f64; 3]| match g {
+        Gain::Identity => *y,
+    };
+    let add = |a: &[f64; 3], b: &[f64; 3]| std::array::from_fn(|i| a[i] + b[i]);
+    let levers = lever_powers(r, period, n, system.states.len());
+    let cycles = system.weighted_response(
+        &states(vp, sp),
+        gain,
+        |y, p| y.map(|x| x * levers[p as usize]),
+        add,
+    );
+    let start = system.free_response(&states(v0, s0), add, |g, y, k| {
+        gain(g, y).map(|x| x * tau / f64::from(k))
+    });
+    let velocity = std::array::from_fn(|i| cycles[iv][i] + start[iv][i] + local[i]);
+    let position = std::array::from_fn(|i| cycles[is][i] + start[is][i] + local[3 + i]);
     (velocity, position)
+}
+
+/// Λ_p/p! for Λ_p = Σ_{i<count} (first + i·step)^p, p < `powers`, in
+/// closed form (Σ i^q by its recurrence from c^{q+1}), O(powers²).
+fn lever_powers(first: f64, step: f64, count: f64, powers: usize) -> Vec<f64> {
+    let mut index_sums: Vec<f64> = Vec::with_capacity(powers);
+    for q in 0..powers {
+        let mut rest = count.powi(q as i32 + 1);
+        let mut binomial = 1.0; // C(q+1, m)
+        for (m, s) in index_sums.iter().enumerate() {
+            rest -= binomial * s;
+            binomial = binomial * (q + 1 - m) as f64 / (m as f64 + 1.0);
+        }
+        index_sums.push(rest / (q as f64 + 1.0));
+    }
+    let mut factorial = 1.0;
+    (0..powers)
+        .map(|p| {
+            if p > 0 {
+                factorial *= p as f64;
+            }
+            let mut sum = 0.0;
+            let mut binomial = 1.0; // C(p, q)
+            for (q, s) in index_sums.iter().enumerate().take(p + 1) {
+                sum += binomial * first.powi((p - q) as i32) * step.powi(q as i32) * s;
+                binomial = binomial * (p - q) as f64 / (q as f64 + 1.0);
+            }
+            sum / factorial
+        })
+        .collect()
 }
 
 /// A schedule's forms with the error values bound ([`ScheduleForms::bind`]).

@@ -18,8 +18,9 @@
 //! quadrature runs once over cycle 0 for m_j = ∫τʲ·C₀ᵀΔω_O (j = 0, 1, 2)
 //! and once over the last, partial cycle; with L = T − kT_c the cycle adds
 //! Pₖᵀm₀ to ψ, Pₖᵀ(L·m₀ − m₁) and Pₖᵀ(L²m₀ − 2L·m₁ + m₂)/2 to the two
-//! levers. A dwell is constant (exact moments); a turn gets [`NODES`]
-//! nodes per piece of at most 360°, as the accelerometers' quadrature.
+//! levers. The moments come from the proof's one segment walk
+//! ([`segment_walk`](crate::numeric::proof::segment_walk)), as the
+//! accelerometers' do.
 //!
 //! ```
 //! use rotmod::{AngleTreatment, GyroErrors, GyroMount, Model, Parameters, integrate_gyro};
@@ -38,11 +39,11 @@ use crate::model::frames::{AngleTreatment, Model};
 use crate::model::schedule::Schedule;
 use crate::numeric::proof::gyro_rate::{GyroErrors, GyroMount};
 use crate::numeric::proof::parameters::Parameters;
-use crate::numeric::proof::quadrature::{NODES, gauss_legendre};
 use crate::numeric::proof::rate_plan::RatePlan;
 use crate::numeric::proof::schedule_orientation::ScheduleRunError;
 use crate::numeric::proof::schedule_quadrature::integrate;
 use crate::numeric::proof::schedule_quadrature::integrate_schedule;
+use crate::numeric::proof::segment_walk::{Span, walk};
 use crate::numeric::real::scalar::Number;
 
 /// ψ(T), ΔV(T), ΔS(T).
@@ -75,51 +76,29 @@ pub enum GyroRunError {
 /// ψ(T), ∫(T − u)ψ̇ du and ∫(T − u)²/2·ψ̇ du.
 type Levers<R> = (Vector3<R>, Vector3<R>, Vector3<R>);
 
-/// m₀, m₁, m₂ of C₀ᵀΔω_O over [0, upto] of cycle 0.
+/// m₀, m₁, m₂ of C₀ᵀΔω_O over [0, upto] of cycle 0, through the proof's
+/// one segment walk.
 fn moments<R: Number>(plan: &RatePlan<R>, gyro: &GyroErrors<R>, upto: R) -> Levers<R> {
-    let rule = gauss_legendre::<R>(NODES);
-    let (half, third) = (R::from_f64(0.5), R::one() / R::from_f64(3.0));
-    let (mut m0, mut m1, mut m2) = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
-    for segment in plan.segments() {
-        if segment.start >= upto {
-            break;
-        }
-        let left = upto - segment.start;
-        let run = if left < segment.length {
-            left
-        } else {
-            segment.length
+    let mut m = [Vector3::zeros(); 3];
+    let segments = plan.segments();
+    let spans = segments.iter().map(|s| Span {
+        start: s.start,
+        length: s.length,
+        turns: s.axis.map(|_| (s.radians.abs() / R::tau()).to_f64()),
+    });
+    walk(spans, upto, 3, |j, local, weights| {
+        let segment = &segments[j];
+        // On a dwell ω_rel = 0: the rate of ψ is C_sᵀ·G0 throughout.
+        let rate = match segment.axis {
+            None => Vector3::from(gyro.bias),
+            Some(_) => gyro.rate_error(&segment.relative_rate(local)),
         };
-        match segment.axis {
-            None => {
-                // ω_rel = 0: the rate of ψ is C_sᵀ·G0 throughout.
-                let value = segment.initial.transpose() * Vector3::from(gyro.bias);
-                let (a, b) = (segment.start, segment.start + run);
-                m0 += value * run;
-                m1 += value * ((b * b - a * a) * half);
-                m2 += value * ((b * b * b - a * a * a) * third);
-            }
-            Some(_) => {
-                let turned = (segment.radians.abs() * (run / segment.length)).to_f64();
-                let pieces = (turned / std::f64::consts::TAU).ceil().max(1.0) as usize;
-                let piece = run / R::from_f64(pieces as f64);
-                for j in 0..pieces {
-                    let from = R::from_f64(j as f64) * piece;
-                    for &(x, w) in &rule {
-                        let local = from + (x + R::one()) * half * piece;
-                        let weight = w * half * piece;
-                        let rate = gyro.rate_error(&segment.relative_rate(local));
-                        let value = segment.orientation(local).transpose() * rate;
-                        let tau = segment.start + local;
-                        m0 += value * weight;
-                        m1 += value * (weight * tau);
-                        m2 += value * (weight * tau * tau);
-                    }
-                }
-            }
+        let value = segment.orientation(local).transpose() * rate;
+        for (mi, &w) in m.iter_mut().zip(weights) {
+            *mi += value * w;
         }
-    }
-    (m0, m1, m2)
+    });
+    (m[0], m[1], m[2])
 }
 
 /// ψ(T) and its two levers for gyros on the block, cycle by cycle.

@@ -4,6 +4,7 @@
 //! `Expr` or `Signal`.
 
 pub(crate) mod crosscheck;
+pub(crate) mod cycle_sum;
 pub(crate) mod gyro_quadrature;
 pub(crate) mod gyro_rate;
 pub(crate) mod integrand;
@@ -14,4 +15,5 @@ pub(crate) mod quadrature_fallback;
 pub(crate) mod rate_plan;
 pub(crate) mod schedule_orientation;
 pub(crate) mod schedule_quadrature;
+pub(crate) mod segment_walk;
 pub(crate) mod sources;

@@ -9,21 +9,20 @@
 //! [`ScheduleOrientation`]. ΔV(T) = ∫₀ᵀ ΔA_P dt and
 //! ΔS(T) = ∫₀ᵀ (T − t)·ΔA_P dt.
 //!
-//! **Nodes per segment.** The integrand has kinks at segment boundaries,
-//! so each segment gets its own rule: a dwell is constant (its integral is
-//! exact from one value), a turn is a trigonometric polynomial of degree 2
-//! in θ and gets [`NODES`] = 24 nodes per piece of at most 360°, the bound
-//! [`NODES`] states for a period (below double-double's rounding). A
-//! run that ends mid-segment integrates the part of it that was run.
+//! **Nodes per segment.** The proof's one segment walk
+//! ([`segment_walk`](crate::numeric::proof::segment_walk)): a dwell exact
+//! from one value, a turn 24 nodes per piece of at most 360°.
 //!
 //! **Any number of cycles.** Cycle k has C = C₀(τ)·Pₖ and C̃ = Pₖᵀ·C̃₀(τ),
 //! Pₖ = R_cᵏ, so ΔA_P = Pₖᵀ·(M(τ)·Pₖ·A_P + g(τ)) with M = C̃₀KC₀ (paper) or
 //! C̃₀(I + K)C₀ − I (complete) and g = C̃₀K0. The quadrature therefore runs
-//! once over cycle 0 for the moments ∫M, ∫τM, ∫g, ∫τg (and once over the
-//! last, partial cycle), and the cycles are summed with 3×3 algebra:
+//! once over cycle 0 for the moments ∫τ^i·M, ∫τ^i·g (and once over the
+//! last, partial cycle), and the cycles are summed with 3×3 algebra through
+//! the error-state system ([`cycle_sum`](crate::numeric::proof::cycle_sum):
+//! its free response, with the power sums of the levers T − kT_c):
 //! - R_c = I (exactly, every turn a multiple of 90°): all cycles alike,
-//!   their weights summed in closed form (Σ(T − kT_c), continuous rotation
-//!   among them, a period being its cycle): O(1);
+//!   their levers' power sums in closed form (continuous rotation among
+//!   them, a period being its cycle): O(1);
 //! - R_c of exact order n ≤ 4 (quarter turns): the cycles grouped by
 //!   k mod n, the super-cycle: O(n);
 //! - otherwise (R_c of unknown or infinite order): cycle by cycle, at a
@@ -48,88 +47,55 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::model::frames::{AngleTreatment, Model};
+use crate::model::propagation::{Drive, ErrorState, ErrorStateSystem, Gain};
 use crate::model::schedule::{Motion, Schedule};
+use crate::numeric::proof::cycle_sum::{progression_powers, states_from_cycles};
 use crate::numeric::proof::integrand::{IntegrandParts, error_matrices};
 use crate::numeric::proof::parameters::Parameters;
-use crate::numeric::proof::quadrature::{NODES, gauss_legendre};
-use crate::numeric::proof::schedule_orientation::{
-    ScheduleOrientation, ScheduleRunError, SegmentOrientation,
-};
+use crate::numeric::proof::schedule_orientation::{ScheduleOrientation, ScheduleRunError};
+use crate::numeric::proof::segment_walk::{Span, walk};
 use crate::numeric::real::scalar::Number;
 
-/// ∫M, ∫τM, ∫g, ∫τg over part of cycle 0 (τ from the cycle's start).
-#[derive(Clone, Copy, Debug)]
+/// ∫τ^i·M and ∫τ^i·g over part of cycle 0 (τ from the cycle's start), i
+/// below the number of states of the system.
+#[derive(Clone, Debug)]
 struct Moments<R: Number> {
-    m0: Matrix3<R>,
-    m1: Matrix3<R>,
-    g0: Vector3<R>,
-    g1: Vector3<R>,
+    m: Vec<Matrix3<R>>,
+    g: Vec<Vector3<R>>,
 }
 
-/// The integrand over cycle 0: the sources as (K, K0), the model, the rule.
-struct Integrand<'a, R: Number> {
+/// The integrand over cycle 0: the sources as (K, K0), the model.
+struct Integrand<R: Number> {
     errors: (Matrix3<R>, Vector3<R>),
     model: Model,
-    rule: &'a [(R, R)],
 }
 
-impl<R: Number> Integrand<'_, R> {
-    /// (M, g) of ΔA_P = M·A_P + g at local time `local` of `segment`.
-    fn parts(&self, segment: &SegmentOrientation<R>, local: R) -> (Matrix3<R>, Vector3<R>) {
-        let (c, back) = segment.at(local);
-        let parts = IntegrandParts::new(&c, &back, &self.errors, self.model);
-        (parts.m, parts.g)
-    }
-
-    /// The moments over [0, upto] of cycle 0 (upto ≤ T_c).
-    fn moments(&self, orientation: &ScheduleOrientation<R>, upto: R) -> Moments<R> {
-        let half = R::from_f64(0.5);
+impl<R: Number> Integrand<R> {
+    /// The moments over [0, upto] of cycle 0 (upto ≤ T_c), through the
+    /// proof's one segment walk.
+    fn moments(&self, orientation: &ScheduleOrientation<R>, upto: R, powers: usize) -> Moments<R> {
         let mut out = Moments {
-            m0: Matrix3::zeros(),
-            m1: Matrix3::zeros(),
-            g0: Vector3::zeros(),
-            g1: Vector3::zeros(),
+            m: vec![Matrix3::zeros(); powers],
+            g: vec![Vector3::zeros(); powers],
         };
-        for segment in orientation.segments() {
-            if segment.start >= upto {
-                break;
+        let segments = orientation.segments();
+        let spans = segments.iter().map(|s| Span {
+            start: s.start,
+            length: s.length,
+            turns: match s.motion {
+                Motion::Dwell => None,
+                Motion::Turn { angle, .. } => Some(angle.abs() / 360.0),
+            },
+        });
+        walk(spans, upto, powers, |j, local, weights| {
+            // (M, g) of ΔA_P = M·A_P + g at this time.
+            let (c, back) = segments[j].at(local);
+            let parts = IntegrandParts::new(&c, &back, &self.errors, self.model);
+            for (i, &w) in weights.iter().enumerate() {
+                out.m[i] += parts.m * w;
+                out.g[i] += parts.g * w;
             }
-            let left = upto - segment.start;
-            let run = if left < segment.length {
-                left
-            } else {
-                segment.length
-            };
-            match segment.motion {
-                Motion::Dwell => {
-                    // Constant: ∫1 = L, ∫τ = start·L + L²/2, exactly.
-                    let (m, g) = self.parts(segment, R::zero());
-                    let lever = segment.start * run + half * run * run;
-                    out.m0 += m * run;
-                    out.m1 += m * lever;
-                    out.g0 += g * run;
-                    out.g1 += g * lever;
-                }
-                Motion::Turn { angle, .. } => {
-                    let turned = angle.abs() * (run / segment.length).to_f64();
-                    let pieces = (turned / 360.0).ceil().max(1.0) as usize;
-                    let piece = run / R::from_f64(pieces as f64);
-                    for j in 0..pieces {
-                        let from = R::from_f64(j as f64) * piece;
-                        for &(x, w) in self.rule {
-                            let local = from + (x + R::one()) * half * piece;
-                            let weight = w * half * piece;
-                            let (m, g) = self.parts(segment, local);
-                            let tau = segment.start + local;
-                            out.m0 += m * weight;
-                            out.m1 += m * (weight * tau);
-                            out.g0 += g * weight;
-                            out.g1 += g * (weight * tau);
-                        }
-                    }
-                }
-            }
-        }
+        });
         out
     }
 }
@@ -178,7 +144,7 @@ fn integrate_cycles<R: Number>(
 /// block), T = `duration` s: the one-segment case of the schedule's
 /// quadrature, a turn of 360° about y per period 2π/|ω| (or one dwell of T
 /// for ω = 0), C̃ of (14) exact or to first order (15)-(16). Each whole
-/// period gets the same [`NODES`] nodes in local time, so ωt is reduced
+/// period gets the same [`NODES`](crate::numeric::proof::quadrature::NODES) nodes in local time, so ωt is reduced
 /// exactly and no large trigonometric argument appears; the periods are
 /// summed in closed form. An error for a negative or non-finite duration.
 ///
@@ -217,7 +183,8 @@ pub fn integrate<R: Number>(
 }
 
 /// The quadrature over the cycles of `orientation` up to T = `duration`
-/// (finite, ≥ 0), grouped by the order of R_c when `grouped`.
+/// (finite, ≥ 0), grouped by the order of R_c when `grouped`; the cycles
+/// summed through the error-state system ([`states_from_cycles`]).
 fn integrate_orientation<R: Number>(
     p: &Parameters<R>,
     orientation: &ScheduleOrientation<R>,
@@ -225,11 +192,11 @@ fn integrate_orientation<R: Number>(
     duration: R,
     grouped: bool,
 ) -> ([R; 3], [R; 3]) {
-    let rule = gauss_legendre::<R>(NODES);
+    let system = ErrorStateSystem::ACCELEROMETERS;
+    let powers = system.states.len();
     let integrand = Integrand {
         errors: error_matrices(p),
         model,
-        rule: &rule,
     };
     let zero = R::zero();
     let cycle = orientation.cycle();
@@ -244,34 +211,47 @@ fn integrate_orientation<R: Number>(
         rest -= cycle;
     }
     let a = Vector3::from(p.acceleration);
-    let (mut velocity, mut position) = (Vector3::zeros(), Vector3::zeros());
-    // Cycles with start matrix P: `count` of them, Σ(T − t_k) = `lever`.
-    let mut add = |m: &Moments<R>, p: &Matrix3<R>, count: R, lever: R| {
+    let mut states = vec![Vector3::zeros(); powers];
+    // Cycles with start matrix P and levers' power sums `levers`: on each
+    // ΔA_P = Pᵀ·(M(τ)·P·A_P + g(τ)), so its moments are Pᵀ(M_i·P·A_P + g_i).
+    let mut add = |m: &Moments<R>, p: &Matrix3<R>, levers: &[R]| {
         let b = p * a;
-        let u = m.m0 * b + m.g0;
-        let v = m.m1 * b + m.g1;
-        velocity += p.transpose() * (u * count);
-        position += p.transpose() * (u * lever - v * count);
+        let pt = p.transpose();
+        let input: Vec<Vector3<R>> =
+            m.m.iter()
+                .zip(&m.g)
+                .map(|(mi, gi)| pt * (mi * b + gi))
+                .collect();
+        let out = states_from_cycles(
+            &system,
+            |drive| match drive {
+                Drive::Acceleration => Some(input.clone()),
+            },
+            levers,
+            |gain, y| match gain {
+                Gain::Identity => *y,
+            },
+        );
+        for (s, o) in states.iter_mut().zip(out) {
+            *s += o;
+        }
     };
     if whole > 0 {
-        let full = integrand.moments(orientation, cycle);
+        let full = integrand.moments(orientation, cycle, powers);
         let order = if grouped { orientation.order() } else { None };
         match order {
-            // Residue classes k = j + n·i, i < c_j: Σ(T − kT_c) =
-            // c_j·T − T_c·(c_j·j + n·c_j(c_j − 1)/2), in closed form, so
-            // the cost is the same for any number of cycles (continuous
-            // rotation is order 1: n(T − τ) − P·n(n−1)/2 over its periods).
-            // n·c(c−1)/2 is computed in `R`, not in u64, which overflowed
-            // past 4e9 cycles (verify --numeric --periods 1e12); c(c−1) is
-            // exact in double-double below 2^53 cycles.
+            // Residue classes k = j + n·i, i < c_j: levers T − jT_c − i·nT_c,
+            // their power sums in closed form, so the cost is the same for
+            // any number of cycles (continuous rotation is order 1). The
+            // counts are carried in `R`, not in u64 products, which
+            // overflowed past 4e9 cycles (verify --numeric --periods 1e12).
             Some(order) => {
-                let half = R::from_f64(0.5);
                 for j in 0..(order as u64).min(whole) {
                     let c = (whole - j - 1) / order as u64 + 1;
-                    let (cr, jr) = (R::from_f64(c as f64), R::from_f64(j as f64));
-                    let pairs = R::from_f64(order as f64) * (cr * (cr - R::one()) * half);
-                    let lever = cr * duration - cycle * (cr * jr + pairs);
-                    add(&full, &orientation.cycle_start(j), cr, lever);
+                    let first = duration - cycle * R::from_f64(j as f64);
+                    let step = cycle * R::from_f64(order as f64);
+                    let levers = progression_powers(first, step, R::from_f64(c as f64), powers);
+                    add(&full, &orientation.cycle_start(j), &levers);
                 }
             }
             None => {
@@ -279,18 +259,26 @@ fn integrate_orientation<R: Number>(
                 let mut start = Matrix3::identity();
                 for c in 0..whole {
                     let lever = duration - R::from_f64(c as f64) * cycle;
-                    add(&full, &start, R::one(), lever);
+                    add(
+                        &full,
+                        &start,
+                        &progression_powers(lever, zero, R::one(), powers),
+                    );
                     start *= net;
                 }
             }
         }
     }
     if rest > zero {
-        let partial = integrand.moments(orientation, rest);
-        add(&partial, &orientation.cycle_start(whole), R::one(), rest);
+        let partial = integrand.moments(orientation, rest, powers);
+        let levers = progression_powers(rest, zero, R::one(), powers);
+        add(&partial, &orientation.cycle_start(whole), &levers);
     }
     let arr = |v: Vector3<R>| [v[0], v[1], v[2]];
-    (arr(velocity), arr(position))
+    (
+        arr(states[system.index(ErrorState::Velocity)]),
+        arr(states[system.index(ErrorState::Position)]),
+    )
 }
 
 #[cfg(test)]

@@ -52,11 +52,15 @@ pub use model::frames::{
     platform_acceleration_error, platform_to_instrument, resolved_acceleration_error,
     scale_factor_matrix, static_acceleration_error,
 };
+pub use model::gyro::{GyroDerivation, Mount, angular_rate_error, relative_rate};
 pub use model::noise::Noise;
 pub use model::noise::derivation::{
     NOISE_LABELS, NoiseDerivationError, NoiseForms, NoisePlatform, NoiseProcess, derive_noise,
 };
-pub use model::propagation::{Drive, ErrorState, ErrorStateSystem, Gain, Term, integrate_signals};
+pub use model::propagation::{
+    Drive, ErrorState, ErrorStateSystem, Gain, Term, integrate_drives, integrate_signals,
+    signal_gain,
+};
 pub use model::scenario::{MAX_FILE_SIZE, PAPER_EXPERIMENT, Scenario, ScenarioError};
 pub use model::schedule::derivation::{ExactSegment, ScheduleDerivation, derive_schedule};
 pub use model::schedule::exact::{

@@ -276,6 +276,7 @@ fn generic(v: &Var) -> Option<f64> {
         Var::Time => 100.0 * std::f64::consts::TAU / 0.63,
         Var::Pi => std::f64::consts::PI,
         Var::Noise(..) | Var::Unknown(_) => return None,
+        Var::GyroBias(_) | Var::GyroScale(_) | Var::GyroNonOrthogonality(..) => return None,
     })
 }
 

@@ -58,6 +58,7 @@ mod fuzz;
 mod gyro;
 mod gyro_schemes;
 mod gyro_strapdown;
+mod gyro_symbolic;
 mod hostile;
 mod independence;
 mod json_schema;

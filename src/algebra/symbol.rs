@@ -56,6 +56,12 @@ pub enum Source {
     NonOrthogonality,
     /// Additive errors (biases), K0.
     Bias,
+    /// Gyro scale-factor errors, G1 (issue 18).
+    GyroScale,
+    /// Gyro non-orthogonalities, G2 (zero diagonal, row = output axis).
+    GyroNonOrthogonality,
+    /// Gyro biases, G0, rad/s.
+    GyroBias,
 }
 
 /// A polynomial variable of the model.
@@ -82,6 +88,13 @@ pub enum Var {
     Pi,
     /// An explicit unknown of a claim (an illegible factor), dimensionless.
     Unknown(String),
+    /// G0i, bias of gyro i, rad/s. (Declared after the accelerometers'
+    /// symbols so that their canonical order is unchanged.)
+    GyroBias(Axis),
+    /// G1i, scale-factor error of gyro i, dimensionless.
+    GyroScale(Axis),
+    /// γ_ij, non-orthogonality of gyro i towards axis j, rad.
+    GyroNonOrthogonality(Axis, Axis),
 }
 
 impl Var {
@@ -91,10 +104,12 @@ impl Var {
             Var::Bias(_) | Var::Acceleration(_) => Dimension::ACCELERATION,
             Var::Scale(_)
             | Var::NonOrthogonality(..)
+            | Var::GyroScale(_)
+            | Var::GyroNonOrthogonality(..)
             | Var::AngleError
             | Var::Pi
             | Var::Unknown(_) => Dimension::NONE,
-            Var::Rate => Dimension::new(0, -1),
+            Var::Rate | Var::GyroBias(_) => Dimension::new(0, -1),
             Var::Time => Dimension::new(0, 1),
             Var::Noise(p, _) => p.dimension(),
         }
@@ -106,6 +121,9 @@ impl Var {
             Var::Bias(_) => Some(Source::Bias),
             Var::Scale(_) => Some(Source::ScaleFactor),
             Var::NonOrthogonality(..) => Some(Source::NonOrthogonality),
+            Var::GyroBias(_) => Some(Source::GyroBias),
+            Var::GyroScale(_) => Some(Source::GyroScale),
+            Var::GyroNonOrthogonality(..) => Some(Source::GyroNonOrthogonality),
             _ => None,
         }
     }
@@ -141,6 +159,22 @@ impl Var {
         if let Some(rest) = name.strip_prefix("D1") {
             return axis(rest).map(Var::Scale);
         }
+        if let Some(rest) = name.strip_prefix("G0") {
+            return axis(rest).map(Var::GyroBias);
+        }
+        if let Some(rest) = name.strip_prefix("G1") {
+            return axis(rest).map(Var::GyroScale);
+        }
+        if let Some(rest) = name.strip_prefix("gamma_") {
+            let mut chars = rest.chars();
+            if let (Some(i), Some(j), None) = (chars.next(), chars.next(), chars.next()) {
+                let (i, j) = (Axis::from_letter(i)?, Axis::from_letter(j)?);
+                if i != j {
+                    return Some(Var::GyroNonOrthogonality(i, j));
+                }
+            }
+            return None;
+        }
         if let Some(rest) = name.strip_prefix("a_") {
             return axis(rest).map(Var::Acceleration);
         }
@@ -163,6 +197,9 @@ impl Var {
             Var::Scale(a) => format!("\\Delta_{{1{}}}", a.letter()),
             Var::NonOrthogonality(i, j) => format!("\\alpha_{{{}{}}}", i.letter(), j.letter()),
             Var::AngleError => "\\Delta\\varphi".to_string(),
+            Var::GyroBias(a) => format!("G_{{0{}}}", a.letter()),
+            Var::GyroScale(a) => format!("G_{{1{}}}", a.letter()),
+            Var::GyroNonOrthogonality(i, j) => format!("\\gamma_{{{}{}}}", i.letter(), j.letter()),
             Var::Acceleration(a) => format!("a_{{{}P}}", a.letter()),
             Var::Rate => "\\omega".to_string(),
             Var::Time => "T".to_string(),
@@ -192,6 +229,9 @@ impl fmt::Display for Var {
             Var::Scale(a) => write!(f, "D1{}", a.letter()),
             Var::NonOrthogonality(i, j) => write!(f, "alpha_{}{}", i.letter(), j.letter()),
             Var::AngleError => f.write_str("dphi"),
+            Var::GyroBias(a) => write!(f, "G0{}", a.letter()),
+            Var::GyroScale(a) => write!(f, "G1{}", a.letter()),
+            Var::GyroNonOrthogonality(i, j) => write!(f, "gamma_{}{}", i.letter(), j.letter()),
             Var::Acceleration(a) => write!(f, "a_{}", a.letter()),
             Var::Rate => f.write_str("w"),
             Var::Time => f.write_str("T"),

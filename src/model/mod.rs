@@ -6,6 +6,7 @@
 
 pub(crate) mod derivation;
 pub(crate) mod frames;
+pub(crate) mod gyro;
 pub(crate) mod noise;
 pub(crate) mod propagation;
 pub(crate) mod scenario;

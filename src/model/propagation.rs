@@ -40,6 +40,9 @@ pub enum ErrorState {
     Velocity,
     /// ΔS, m.
     Position,
+    /// ψ, rad: the attitude error, the small rotation in P for which the
+    /// computed block-to-P transform is (I + [ψ×])·Cᵀ (issue 18).
+    Attitude,
 }
 
 /// What drives a state from outside: the error of a sensed quantity,
@@ -49,14 +52,20 @@ pub enum Drive {
     /// ΔA_P, the error of the specific force (17), from the sources that
     /// corrupt it.
     Acceleration,
+    /// The rate of the attitude error, the gyro errors resolved into P:
+    /// C(t)ᵀ·Δω_O with the gyros on the block, G0 with them on the platform.
+    AngularRate,
 }
 
 /// The 3×3 block of F (or B) a term carries. Each solver maps it to its
-/// own numbers (a matrix of signals, or of `f64`): today only the identity.
+/// own numbers (a matrix of signals, or of `f64`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Gain {
     /// I: the state is the integral of what drives it.
     Identity,
+    /// y ↦ y × A_P (= −[A_P×]·y): an attitude error misresolves the
+    /// specific force A_P into a velocity error (issue 18).
+    CrossAcceleration,
 }
 
 /// One term of the system: d(`to`)/dt gains `gain`·`from`.
@@ -96,6 +105,42 @@ impl ErrorStateSystem {
             from: ErrorState::Velocity,
             gain: Gain::Identity,
         }],
+    };
+
+    /// The gyro errors with the accelerometers', as issue 18 states them:
+    /// ψ̇ = ω_ψ (the drive [`Drive::AngularRate`]),
+    /// ΔV̇ = ΔA_P + ψ × A_P, ΔṠ = ΔV. The mount ("block" or "platform")
+    /// changes the drives, not the system.
+    pub const GYROSCOPES: ErrorStateSystem = ErrorStateSystem {
+        states: &[
+            ErrorState::Attitude,
+            ErrorState::Velocity,
+            ErrorState::Position,
+        ],
+        inputs: &[
+            Term {
+                to: ErrorState::Attitude,
+                from: Drive::AngularRate,
+                gain: Gain::Identity,
+            },
+            Term {
+                to: ErrorState::Velocity,
+                from: Drive::Acceleration,
+                gain: Gain::Identity,
+            },
+        ],
+        couplings: &[
+            Term {
+                to: ErrorState::Velocity,
+                from: ErrorState::Attitude,
+                gain: Gain::CrossAcceleration,
+            },
+            Term {
+                to: ErrorState::Position,
+                from: ErrorState::Velocity,
+                gain: Gain::Identity,
+            },
+        ],
     };
 
     /// The position of `state` in [`states`](Self::states).
@@ -237,19 +282,35 @@ impl ErrorStateSystem {
 }
 
 /// The symbolic solver: the states as signals in time, for the drive
-/// ΔA_P = `acceleration`, by repeated exact integration in
-/// [`ErrorStateSystem::integration_order`] (`integral` is ∫₀ᵗ, or the
-/// antiderivative of a convention without constants). `None` when F is
-/// not nilpotent.
+/// ΔA_P = `acceleration` alone ([`integrate_drives`]).
 pub fn integrate_signals(
     system: &ErrorStateSystem,
     acceleration: &Vector3<Signal>,
     integral: impl Fn(&Signal) -> Signal,
 ) -> Option<Vec<Vector3<Signal>>> {
+    integrate_drives(
+        system,
+        |d| match d {
+            Drive::Acceleration => Some(acceleration.clone()),
+            Drive::AngularRate => None,
+        },
+        integral,
+    )
+}
+
+/// The symbolic solver: the states as signals in time, for the drives
+/// `drive(d)` (ΔA_P, the attitude's rate; `None` for a drive absent,
+/// which enters as zero), by repeated exact integration in
+/// [`ErrorStateSystem::integration_order`] (`integral` is ∫₀ᵗ, or the
+/// antiderivative of a convention without constants). `None` when F is
+/// not nilpotent.
+pub fn integrate_drives(
+    system: &ErrorStateSystem,
+    drive: impl Fn(Drive) -> Option<Vector3<Signal>>,
+    integral: impl Fn(&Signal) -> Signal,
+) -> Option<Vec<Vector3<Signal>>> {
     let add = |a: &Vector3<Signal>, b: &Vector3<Signal>| Vector3::from_fn(|i, _| &a[i] + &b[i]);
-    let gain = |g: Gain, x: &Vector3<Signal>| match g {
-        Gain::Identity => x.clone(),
-    };
+    let gain = |g: Gain, x: &Vector3<Signal>| signal_gain(g, x);
     let mut solved: Vec<Option<Vector3<Signal>>> = vec![None; system.states.len()];
     for state in system.integration_order()? {
         let mut rate: Option<Vector3<Signal>> = None;
@@ -260,8 +321,8 @@ pub fn integrate_signals(
             });
         };
         for input in system.inputs.iter().filter(|t| t.to == state) {
-            match input.from {
-                Drive::Acceleration => enter(gain(input.gain, acceleration)),
+            if let Some(u) = drive(input.from) {
+                enter(gain(input.gain, &u));
             }
         }
         for c in system.couplings.iter().filter(|t| t.to == state) {
@@ -272,6 +333,21 @@ pub fn integrate_signals(
         solved[system.index(state)] = Some(rate.map(|x| integral(&x)));
     }
     solved.into_iter().collect()
+}
+
+/// A gain applied to a vector of signals: A_P is the symbols a_x, a_y, a_z.
+pub fn signal_gain(g: Gain, x: &Vector3<Signal>) -> Vector3<Signal> {
+    match g {
+        Gain::Identity => x.clone(),
+        Gain::CrossAcceleration => {
+            let a = crate::model::frames::acceleration_vector().map(Signal::constant);
+            Vector3::new(
+                &(&x[1] * &a[2]) - &(&x[2] * &a[1]),
+                &(&x[2] * &a[0]) - &(&x[0] * &a[2]),
+                &(&x[0] * &a[1]) - &(&x[1] * &a[0]),
+            )
+        }
+    }
 }
 
 #[cfg(test)]

@@ -335,6 +335,8 @@ impl Scenario {
             Var::Pi => std::f64::consts::PI,
             Var::Noise(p, a) => self.noise.as_ref()?.value(*p, *a, self.duration, self.rate),
             Var::Unknown(_) => return None,
+            // A scenario has no [gyroscopes] table yet (issue 18 item 3).
+            Var::GyroBias(_) | Var::GyroScale(_) | Var::GyroNonOrthogonality(..) => return None,
         })
     }
 

@@ -3,12 +3,13 @@
 //! its scenario table and key, the quantity it corrupts and the layout of
 //! its term (added, diagonal, off-diagonal), which each side of the proof
 //! turns into its own term: [`Source::block_error`] here with signals,
-//! `numeric::sources` with numbers. A family for the gyros is one more
-//! declaration with `corrupts: SensedQuantity::AngularRate`.
+//! `numeric::sources` with numbers. The gyros' families (issue 18) are
+//! three more declarations, with `corrupts: SensedQuantity::AngularRate`.
 //!
 //! ```
 //! use rotmod::{FAMILIES, Layout, Source};
-//! assert_eq!(FAMILIES.map(|f| f.key), ["scale", "nonorthogonality", "bias"]);
+//! assert_eq!(FAMILIES.map(|f| f.key), ["scale", "nonorthogonality", "bias", "scale", "nonorthogonality", "bias"]);
+//! assert_eq!(Source::GyroBias.symbols()[0].to_string(), "G0x");
 //! assert_eq!(Source::Bias.family().layout, Layout::Added);
 //! assert_eq!(Source::Bias.symbols()[0].to_string(), "D0x");
 //! assert_eq!(Source::Bias.dimension().to_string(), "m s^-2");
@@ -25,6 +26,9 @@ use crate::model::signal::Signal;
 pub enum SensedQuantity {
     /// The specific force f_B (accelerometers), in the block frame.
     SpecificForce,
+    /// The block's angular rate relative to the instrument frame ω_rel
+    /// (gyros), in block coordinates: dC/dt = −[ω_rel×]·C (issue 18).
+    AngularRate,
 }
 
 /// How a family's symbols s act on the sensed quantity q (block frame),
@@ -61,8 +65,9 @@ pub struct SourceFamily {
     pub symbol: fn(Axis, Axis) -> Var,
 }
 
-/// Every source family, in the order of (4): K1, K2, K0.
-pub const FAMILIES: [SourceFamily; 3] = [
+/// Every source family: the accelerometers' in the order of (4) (K1, K2,
+/// K0), then the gyros' (G1, G2, G0; issue 18).
+pub const FAMILIES: [SourceFamily; 6] = [
     SourceFamily {
         source: Source::ScaleFactor,
         table: "accelerometers",
@@ -90,6 +95,34 @@ pub const FAMILIES: [SourceFamily; 3] = [
         dimension: Dimension::ACCELERATION,
         symbol: bias_symbol,
     },
+    SourceFamily {
+        source: Source::GyroScale,
+        table: "gyroscopes",
+        key: "scale",
+        corrupts: SensedQuantity::AngularRate,
+        layout: Layout::Diagonal,
+        dimension: Dimension::NONE,
+        symbol: gyro_scale_symbol,
+    },
+    SourceFamily {
+        source: Source::GyroNonOrthogonality,
+        table: "gyroscopes",
+        key: "nonorthogonality",
+        corrupts: SensedQuantity::AngularRate,
+        layout: Layout::OffDiagonal,
+        dimension: Dimension::NONE,
+        symbol: Var::GyroNonOrthogonality,
+    },
+    SourceFamily {
+        source: Source::GyroBias,
+        table: "gyroscopes",
+        key: "bias",
+        corrupts: SensedQuantity::AngularRate,
+        layout: Layout::Added,
+        // rad/s: radians count as dimensionless.
+        dimension: Dimension::new(0, -1),
+        symbol: gyro_bias_symbol,
+    },
 ];
 
 fn scale_symbol(i: Axis, _: Axis) -> Var {
@@ -98,6 +131,14 @@ fn scale_symbol(i: Axis, _: Axis) -> Var {
 
 fn bias_symbol(i: Axis, _: Axis) -> Var {
     Var::Bias(i)
+}
+
+fn gyro_scale_symbol(i: Axis, _: Axis) -> Var {
+    Var::GyroScale(i)
+}
+
+fn gyro_bias_symbol(i: Axis, _: Axis) -> Var {
+    Var::GyroBias(i)
 }
 
 impl SourceFamily {
@@ -116,8 +157,15 @@ impl SourceFamily {
 }
 
 impl Source {
-    /// Every source, in the order of (4): K1, K2, K0 (the tags of [`FAMILIES`]).
+    /// Every accelerometer source, in the order of (4): K1, K2, K0 (the
+    /// tags of the families of [`FAMILIES`] that corrupt the specific
+    /// force): the sources of ΔA_P, the paper's whole model.
     pub const ALL: [Source; 3] = [FAMILIES[0].source, FAMILIES[1].source, FAMILIES[2].source];
+
+    /// Every gyro source: G1, G2, G0 (the families that corrupt the
+    /// angular rate).
+    pub const GYROSCOPES: [Source; 3] =
+        [FAMILIES[3].source, FAMILIES[4].source, FAMILIES[5].source];
 
     /// Its declaration.
     pub fn family(self) -> &'static SourceFamily {
@@ -142,8 +190,9 @@ impl Source {
         self.family().key
     }
 
-    /// Its term of ΔA_B (4) for the specific force `force` in the block
-    /// frame, by its layout: K0, K1·f_B or K2·f_B.
+    /// Its term of the error of its sensed quantity `force` in the block
+    /// frame, by its layout: ΔA_B (4), K0, K1·f_B or K2·f_B, for an
+    /// accelerometer family; Δω_O, G0, G1·ω_rel or G2·ω_rel, for a gyro's.
     pub fn block_error(self, force: &Vector3<Signal>) -> Vector3<Signal> {
         let family = self.family();
         let symbol = |i: usize, j: usize| {
@@ -223,7 +272,19 @@ mod tests {
         for family in &FAMILIES {
             assert_eq!(declaration_errors(family), Vec::<String>::new());
         }
-        assert_eq!(Source::ALL.map(|s| s.family().key), FAMILIES.map(|f| f.key));
+        let keys = |sources: [Source; 3]| sources.map(|s| s.family().key);
+        assert_eq!(keys(Source::ALL), keys(Source::GYROSCOPES));
+        for (sources, quantity) in [
+            (Source::ALL, SensedQuantity::SpecificForce),
+            (Source::GYROSCOPES, SensedQuantity::AngularRate),
+        ] {
+            let declared: Vec<Source> = FAMILIES
+                .iter()
+                .filter(|f| f.corrupts == quantity)
+                .map(|f| f.source)
+                .collect();
+            assert_eq!(declared, sources.to_vec());
+        }
     }
 
     #[test]

@@ -169,6 +169,10 @@ fn carry(
             let d = Expr::constant(length / Rational::from_integer(k.into()));
             match gain {
                 Gain::Identity => y.map(|x| x * &d),
+                Gain::CrossAcceleration => {
+                    let a = crate::model::frames::acceleration_vector();
+                    y.cross(&a).map(|x| x * &d)
+                }
             }
         },
     );

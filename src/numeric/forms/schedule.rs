@@ -344,6 +344,8 @@ fn combine(
     };
     let gain = |g: Gain, y: &[f64; 3]| match g {
         Gain::Identity => *y,
+        // ACCELEROMETERS has no attitude state, so no ψ × A_P.
+        Gain::CrossAcceleration => unreachable!("the accelerometer system has no ψ × A_P"),
     };
     let add = |a: &[f64; 3], b: &[f64; 3]| std::array::from_fn(|i| a[i] + b[i]);
     let levers = lever_powers(r, period, n, system.states.len());

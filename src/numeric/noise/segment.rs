@@ -69,6 +69,8 @@ pub(crate) fn drift<R: Number>(decay: &Vector3<R>, axis: Axis, rate: R) -> M9<R>
     let row = |state: ErrorState| 3 + 3 * system.index(state);
     let block = |gain: Gain| match gain {
         Gain::Identity => Matrix3::<R>::identity(),
+        // The noise reads ACCELEROMETERS: no attitude state, no ψ × A_P.
+        Gain::CrossAcceleration => unreachable!("the accelerometer system has no ψ × A_P"),
     };
     let mut a = M9::<R>::zeros();
     for i in 0..3 {
@@ -79,6 +81,7 @@ pub(crate) fn drift<R: Number>(decay: &Vector3<R>, axis: Axis, rate: R) -> M9<R>
             Drive::Acceleration => a
                 .fixed_view_mut::<3, 3>(row(input.to), 0)
                 .copy_from(&block(input.gain)),
+            Drive::AngularRate => unreachable!("the accelerometer system has no gyro drive"),
         }
     }
     for c in system.couplings {

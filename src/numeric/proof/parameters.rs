@@ -56,6 +56,8 @@ impl<R: Number> Parameters<R> {
             Var::Rate => self.rate,
             Var::Pi => R::tau() * R::from_f64(0.5),
             Var::Time | Var::Noise(..) | Var::Unknown(_) => return None,
+            // The gyros' values are the proof's `GyroErrors`, not these.
+            Var::GyroBias(_) | Var::GyroScale(_) | Var::GyroNonOrthogonality(..) => return None,
         })
     }
 }

@@ -226,10 +226,12 @@ fn integrate_orientation<R: Number>(
             &system,
             |drive| match drive {
                 Drive::Acceleration => Some(input.clone()),
+                Drive::AngularRate => None,
             },
             levers,
             |gain, y| match gain {
                 Gain::Identity => *y,
+                Gain::CrossAcceleration => y.cross(&a),
             },
         );
         for (s, o) in states.iter_mut().zip(out) {

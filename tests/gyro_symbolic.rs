@@ -1,0 +1,193 @@
+//! The symbolic gyro channel (issue 18) against the numeric proof's
+//! double-double gyro quadrature: the per-parameter forms of
+//! `GyroDerivation`, evaluated in double-double with random parameters,
+//! against `integrate_gyro` with the same numbers, for both mounts under
+//! continuous rotation (any T and whole periods).
+//!
+//! Tolerance: both sides run in double-double. The quadrature's rule error
+//! is below 1e-30 relative and the closed forms' evaluation loses a few
+//! digits to the cancellation of terms of size up to ωT times the result
+//! (T up to ~60 periods here), so 1e-24 relative to the size of the terms
+//! (a wrong term would be of relative size 1).
+
+use proptest::prelude::*;
+use rotmod::Real as _;
+use rotmod::{
+    AngleTreatment, DoubleDouble as D, GyroDerivation, GyroErrors, GyroMount, Model, Mount,
+    Parameters, Periods, Var, eval_direct, integrate_gyro,
+};
+
+const TIGHT: f64 = 1e-24;
+
+fn d(x: f64) -> D {
+    D::from(x)
+}
+
+/// ψ, ΔV, ΔS at T from the symbolic forms, per parameter summed.
+fn symbolic(
+    mount: Mount,
+    periods: Periods,
+    gyro: &GyroErrors<D>,
+    rate: f64,
+    a: [f64; 3],
+    t: D,
+) -> [[D; 3]; 3] {
+    let derivation = GyroDerivation::continuous(mount, periods);
+    let value = |v: &Var| -> Option<D> {
+        Some(match v {
+            Var::Time => t,
+            Var::Rate => d(rate),
+            Var::Pi => D::tau() * d(0.5),
+            Var::Acceleration(i) => d(a[i.index()]),
+            _ => return None,
+        })
+    };
+    let gyro_value = |v: &Var| match v {
+        Var::GyroBias(i) => gyro.bias[i.index()],
+        Var::GyroScale(i) => gyro.scale[i.index()],
+        Var::GyroNonOrthogonality(i, j) => gyro.nonorthogonality[i.index()][j.index()],
+        other => panic!("{other} is not a gyro parameter"),
+    };
+    let mut out = [[d(0.0); 3]; 3];
+    for (v, forms) in derivation.per_parameter() {
+        let g = gyro_value(&v);
+        for (q, form) in forms.iter().enumerate() {
+            for i in 0..3 {
+                let c = eval_direct(&form[i], &value).expect("every value given");
+                out[q][i] += c * g;
+            }
+        }
+    }
+    out
+}
+
+fn check(mount: Mount, periods: Periods, gyro: &GyroErrors<D>, rate: f64, t: D) {
+    let a = [0.05, 9.81, -0.03];
+    let closed = symbolic(mount, periods, gyro, rate, a, t);
+    let mut p = Parameters::<D>::zero(rate);
+    p.acceleration = a.map(d);
+    let numeric_mount = match mount {
+        Mount::Block => GyroMount::Block,
+        Mount::Platform => GyroMount::Platform,
+    };
+    let q = integrate_gyro(
+        &p,
+        gyro,
+        numeric_mount,
+        Model::Complete,
+        AngleTreatment::Exact,
+        t,
+    )
+    .unwrap();
+    // The size of the terms: the largest error times ωT (the most a
+    // closed form's terms cancel), at least 1.
+    let largest = gyro
+        .bias
+        .iter()
+        .chain(&gyro.scale)
+        .chain(gyro.nonorthogonality.iter().flatten())
+        .map(|x| x.to_f64().abs())
+        .fold(0.0, f64::max);
+    let tf = t.to_f64();
+    let w = rate.abs().max(1.0);
+    for (name, c, n, scale) in [
+        ("psi", closed[0], q.attitude, largest * tf * w),
+        ("dV", closed[1], q.velocity, largest * tf * tf * 10.0 * w),
+        (
+            "dS",
+            closed[2],
+            q.position,
+            largest * tf * tf * tf * 10.0 * w,
+        ),
+    ] {
+        for i in 0..3 {
+            let diff = (c[i] - n[i]).abs().to_f64();
+            assert!(
+                diff <= TIGHT * scale,
+                "{mount:?} {periods:?} w = {rate} T = {tf}: {name}[{i}] closed {} vs quadrature {} (diff {diff:e}, scale {scale:e})",
+                c[i].to_f64(),
+                n[i].to_f64(),
+            );
+        }
+    }
+}
+
+fn gyro_errors(values: &[f64; 12]) -> GyroErrors<D> {
+    let mut g = GyroErrors::<D>::zero();
+    for i in 0..3 {
+        g.bias[i] = d(values[i] * 1e-5);
+        g.scale[i] = d(values[3 + i] * 1e-4);
+    }
+    let mut k = 6;
+    for i in 0..3 {
+        for j in 0..3 {
+            if i != j {
+                g.nonorthogonality[i][j] = d(values[k] * 5e-5);
+                k += 1;
+            }
+        }
+    }
+    g
+}
+
+#[test]
+fn one_parameter_at_a_time_agrees_with_the_quadrature() {
+    // Each of the 12 parameters alone, so a wrong form is not hidden by
+    // another's larger term.
+    for k in 0..12 {
+        let mut values = [0.0; 12];
+        values[k] = 1.0;
+        let g = gyro_errors(&values);
+        for mount in [Mount::Block, Mount::Platform] {
+            let rate = 0.63;
+            check(mount, Periods::Any, &g, rate, d(37.3) * D::tau() / d(rate));
+            let whole = d(20.0) * D::tau() / d(rate);
+            check(mount, Periods::Whole, &g, rate, whole);
+        }
+    }
+}
+
+#[test]
+fn a_wrong_sign_of_the_rate_is_caught() {
+    // The check must be able to fail: the forms evaluated at −ω (the
+    // other sense of rotation) against the quadrature at +ω.
+    let mut values = [0.0; 12];
+    values[3 + 1] = 1.0; // G1y: ψ_y = −G1y·ω·T, odd in ω
+    let g = gyro_errors(&values);
+    let t = d(12.5) * D::tau() / d(0.63);
+    let closed = symbolic(
+        Mount::Block,
+        Periods::Any,
+        &g,
+        -0.63,
+        [0.05, 9.81, -0.03],
+        t,
+    );
+    let mut p = Parameters::<D>::zero(0.63);
+    p.acceleration = [0.05, 9.81, -0.03].map(d);
+    let q = integrate_gyro(
+        &p,
+        &g,
+        GyroMount::Block,
+        Model::Complete,
+        AngleTreatment::Exact,
+        t,
+    )
+    .unwrap();
+    assert!((closed[0][1] - q.attitude[1]).abs().to_f64() > 1e-6);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(12))]
+    #[test]
+    fn random_gyro_errors_agree_with_the_quadrature(
+        values in proptest::array::uniform12(-1.0f64..1.0),
+        rate in prop_oneof![0.05f64..2.0, -2.0f64..-0.05],
+        periods in 0.3f64..60.0,
+    ) {
+        let g = gyro_errors(&values);
+        let t = d(periods) * D::tau() / d(rate.abs());
+        check(Mount::Block, Periods::Any, &g, rate, t);
+        check(Mount::Platform, Periods::Any, &g, rate, t);
+    }
+}

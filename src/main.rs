@@ -87,11 +87,19 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
         Command::Derive {
             scenario,
             periods,
+            format,
+            gyro: true,
+            ..
+        } => cli::derive_gyro(scenario.as_deref(), periods.into(), format),
+        Command::Derive {
+            scenario,
+            periods,
             dphi,
             model,
             group,
             format,
             noise: false,
+            gyro: false,
         } => cli::derive(
             scenario.as_deref(),
             Variant::new(model.into(), dphi.into(), periods.into()),

@@ -191,3 +191,37 @@ proptest! {
         check(Mount::Platform, Periods::Any, &g, rate, t);
     }
 }
+
+#[test]
+fn derive_gyro_prints_the_per_parameter_forms() {
+    // Exact forms (rationals and symbols): no float to round.
+    for periods in ["whole", "any"] {
+        let (code, out, err) = crate::cli::rotmod(&["derive", "--gyro", "--periods", periods]);
+        assert_eq!(code, 0, "{err}");
+        snapshot!(format!("derive_gyro_{periods}"), out);
+    }
+    let (code, out, err) = crate::cli::rotmod(&["derive", "--gyro", "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let block = &doc["mounts"][0];
+    assert_eq!(block["mount"], "block");
+    assert_eq!(block["parameters"].as_array().unwrap().len(), 12);
+    let g1y = &block["parameters"][1];
+    assert_eq!(g1y["symbol"], "G1y");
+    assert_eq!(g1y["psi"][1], "-T*w");
+}
+
+#[test]
+fn derive_gyro_refuses_a_schedule() {
+    let (code, _, err) = crate::cli::rotmod(&[
+        "derive",
+        "--gyro",
+        "--scenario",
+        "scenarios/schemes/four-stage-180.toml",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("four-stage-180.toml: derive --gyro derives continuous rotation only"),
+        "{err}"
+    );
+}

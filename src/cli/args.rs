@@ -74,6 +74,14 @@ pub enum Command {
         /// only (a schedule has no symbolic form: an error).
         #[arg(long, conflicts_with_all = ["periods", "dphi", "model", "group"])]
         noise: bool,
+        /// psi(T), dV(T), dS(T) per gyro parameter (G0, G1, gamma), exact,
+        /// with w, T and A_P symbolic, for continuous rotation and both
+        /// mounts (block: the gyros turn with the block; platform: fixed
+        /// in P); --periods as for the matrices. With --scenario, a
+        /// continuous one (a schedule's per-cycle forms: an error, not yet
+        /// derived).
+        #[arg(long, conflicts_with_all = ["noise", "dphi", "model", "group"])]
+        gyro: bool,
     },
     /// Give a verdict on every printed formula of the paper; with
     /// --numeric, check every closed form against quadrature instead.

@@ -3,6 +3,7 @@
 pub mod args;
 mod check;
 mod derive;
+mod derive_gyro;
 mod derive_noise;
 mod eval;
 mod eval_noise;
@@ -15,6 +16,7 @@ mod verify;
 
 pub use check::check;
 pub use derive::derive;
+pub use derive_gyro::derive_gyro;
 pub use derive_noise::derive_noise;
 pub use eval::eval;
 pub use export::export;

@@ -18,7 +18,10 @@
 //! quadrature runs once over cycle 0 for m_j = ∫τʲ·C₀ᵀΔω_O (j = 0, 1, 2)
 //! and once over the last, partial cycle; with L = T − kT_c the cycle adds
 //! Pₖᵀm₀ to ψ, Pₖᵀ(L·m₀ − m₁) and Pₖᵀ(L²m₀ − 2L·m₁ + m₂)/2 to the two
-//! levers. The moments come from the proof's one segment walk
+//! levers: the powers of F of [`ErrorStateSystem::GYROSCOPES`], read from
+//! it by the proof's one cycle sum
+//! ([`cycle_sum`](crate::numeric::proof::cycle_sum)), cycles alike
+//! (k equal modulo the order of R_c) summed in closed form. The moments come from the proof's one segment walk
 //! ([`segment_walk`](crate::numeric::proof::segment_walk)), as the
 //! accelerometers' do.
 //!
@@ -36,7 +39,9 @@
 use nalgebra::Vector3;
 
 use crate::model::frames::{AngleTreatment, Model};
+use crate::model::propagation::{Drive, ErrorState, ErrorStateSystem, Gain};
 use crate::model::schedule::Schedule;
+use crate::numeric::proof::cycle_sum::{progression_powers, states_from_cycles};
 use crate::numeric::proof::gyro_rate::{GyroErrors, GyroMount};
 use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::rate_plan::RatePlan;
@@ -73,12 +78,12 @@ pub enum GyroRunError {
     Schedule(#[from] ScheduleRunError),
 }
 
-/// ψ(T), ∫(T − u)ψ̇ du and ∫(T − u)²/2·ψ̇ du.
+/// ψ(T) and the gyro-induced ΔV(T), ΔS(T).
 type Levers<R> = (Vector3<R>, Vector3<R>, Vector3<R>);
 
 /// m₀, m₁, m₂ of C₀ᵀΔω_O over [0, upto] of cycle 0, through the proof's
 /// one segment walk.
-fn moments<R: Number>(plan: &RatePlan<R>, gyro: &GyroErrors<R>, upto: R) -> Levers<R> {
+fn moments<R: Number>(plan: &RatePlan<R>, gyro: &GyroErrors<R>, upto: R) -> [Vector3<R>; 3] {
     let mut m = [Vector3::zeros(); 3];
     let segments = plan.segments();
     let spans = segments.iter().map(|s| Span {
@@ -98,54 +103,102 @@ fn moments<R: Number>(plan: &RatePlan<R>, gyro: &GyroErrors<R>, upto: R) -> Leve
             *mi += value * w;
         }
     });
-    (m[0], m[1], m[2])
+    m
 }
 
-/// ψ(T) and its two levers for gyros on the block, cycle by cycle.
-fn block_levers<R: Number>(plan: &RatePlan<R>, gyro: &GyroErrors<R>, duration: R) -> Levers<R> {
-    let (whole, rest) = plan.split(duration);
-    let half = R::from_f64(0.5);
-    let two = R::from_f64(2.0);
-    let (mut psi, mut first, mut second) = (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
-    let mut add = |m: &Levers<R>, k: u64| {
-        let p = plan.cycle_start(k).transpose();
-        let lever = duration - R::from_f64(k as f64) * plan.cycle();
-        psi += p * m.0;
-        first += p * (m.0 * lever - m.1);
-        second += p * ((m.0 * (lever * lever) - m.1 * (two * lever) + m.2) * half);
-    };
-    if whole > 0 {
-        let full = moments(plan, gyro, plan.cycle());
-        for k in 0..whole {
-            add(&full, k);
-        }
-    }
-    if rest > R::zero() {
-        add(&moments(plan, gyro, rest), whole);
-    }
-    (psi, first, second)
-}
-
-/// ψ = G0·T and its levers G0·T²/2, G0·T³/6 for gyros fixed in P.
-fn platform_levers<R: Number>(gyro: &GyroErrors<R>, duration: R) -> Levers<R> {
-    let g0 = Vector3::from(gyro.bias);
-    let t = duration;
+/// ψ(T) and the gyro-induced ΔV(T), ΔS(T), from cycles whose drive ψ̇
+/// has the moments `moments` and whose levers' power sums are `levers`,
+/// through [`ErrorStateSystem::GYROSCOPES`] (ψ × A_P its coupling).
+fn through_system<R: Number>(moments: Vec<Vector3<R>>, levers: &[R], a: &Vector3<R>) -> Levers<R> {
+    let system = ErrorStateSystem::GYROSCOPES;
+    let states = states_from_cycles(
+        &system,
+        |drive| match drive {
+            Drive::AngularRate => Some(moments.clone()),
+            // The accelerometers' part is integrate's (linearity).
+            Drive::Acceleration => None,
+        },
+        levers,
+        |gain, y| match gain {
+            Gain::Identity => *y,
+            Gain::CrossAcceleration => y.cross(a),
+        },
+    );
+    let state = |s: ErrorState| states[system.index(s)];
     (
-        g0 * t,
-        g0 * (t * t / R::from_f64(2.0)),
-        g0 * (t * t * t / R::from_f64(6.0)),
+        state(ErrorState::Attitude),
+        state(ErrorState::Velocity),
+        state(ErrorState::Position),
     )
 }
 
-/// Adds ψ × A_P's levers to the accelerometers' ΔV, ΔS.
+fn sum<R: Number>(a: Levers<R>, b: Levers<R>) -> Levers<R> {
+    (a.0 + b.0, a.1 + b.1, a.2 + b.2)
+}
+
+/// ψ(T) and the gyro-induced ΔV, ΔS for gyros on the block: cycle k
+/// drives ψ by Pₖᵀ·C₀ᵀΔω_O, and cycles with the same Pₖ (k alike modulo
+/// the order of R_c, when it is known) are summed in closed form.
+fn block_states<R: Number>(
+    plan: &RatePlan<R>,
+    gyro: &GyroErrors<R>,
+    a: &Vector3<R>,
+    duration: R,
+) -> Levers<R> {
+    let (whole, rest) = plan.split(duration);
+    let zero = Vector3::zeros();
+    let mut out = (zero, zero, zero);
+    let rotated = |m: &[Vector3<R>; 3], k: u64| {
+        let p = plan.cycle_start(k).transpose();
+        m.iter().map(|x| p * x).collect::<Vec<_>>()
+    };
+    if whole > 0 {
+        let full = moments(plan, gyro, plan.cycle());
+        match plan.order() {
+            Some(order) => {
+                for j in 0..(order as u64).min(whole) {
+                    let c = (whole - j - 1) / order as u64 + 1;
+                    let first = duration - plan.cycle() * R::from_f64(j as f64);
+                    let step = plan.cycle() * R::from_f64(order as f64);
+                    let levers = progression_powers(first, step, R::from_f64(c as f64), 3);
+                    out = sum(out, through_system(rotated(&full, j), &levers, a));
+                }
+            }
+            None => {
+                for k in 0..whole {
+                    let lever = duration - R::from_f64(k as f64) * plan.cycle();
+                    let levers = progression_powers(lever, R::zero(), R::one(), 3);
+                    out = sum(out, through_system(rotated(&full, k), &levers, a));
+                }
+            }
+        }
+    }
+    if rest > R::zero() {
+        let partial = moments(plan, gyro, rest);
+        let levers = progression_powers(rest, R::zero(), R::one(), 3);
+        out = sum(out, through_system(rotated(&partial, whole), &levers, a));
+    }
+    out
+}
+
+/// ψ = G0·T and the gyro-induced ΔV, ΔS for gyros fixed in P: the whole
+/// run one stretch of constant drive G0 (moments G0·T^{i+1}/(i+1)).
+fn platform_states<R: Number>(gyro: &GyroErrors<R>, a: &Vector3<R>, duration: R) -> Levers<R> {
+    let g0 = Vector3::from(gyro.bias);
+    let t = duration;
+    let moments = (0..3)
+        .map(|i| g0 * (t.powi(i + 1) / R::from_f64(f64::from(i + 1))))
+        .collect();
+    through_system(moments, &progression_powers(t, R::zero(), R::one(), 3), a)
+}
+
+/// Adds the gyro-induced ΔV, ΔS to the accelerometers'.
 fn assemble<R: Number>(
-    accel: &Parameters<R>,
     (velocity, position): ([R; 3], [R; 3]),
-    (psi, first, second): Levers<R>,
+    (psi, v_gyro, s_gyro): Levers<R>,
 ) -> AttitudeErrors<R> {
-    let a = Vector3::from(accel.acceleration);
-    let v = Vector3::from(velocity) + first.cross(&a);
-    let s = Vector3::from(position) + second.cross(&a);
+    let v = Vector3::from(velocity) + v_gyro;
+    let s = Vector3::from(position) + s_gyro;
     AttitudeErrors {
         attitude: [psi[0], psi[1], psi[2]],
         velocity: [v[0], v[1], v[2]],
@@ -183,14 +236,18 @@ pub fn integrate_gyro<R: Number>(
     duration: R,
 ) -> Result<AttitudeErrors<R>, GyroRunError> {
     check(accel, mount, duration)?;
+    let a = Vector3::from(accel.acceleration);
     let levers = match mount {
-        GyroMount::Block => {
-            block_levers(&RatePlan::continuous(accel.rate, duration), gyro, duration)
-        }
-        GyroMount::Platform => platform_levers(gyro, duration),
+        GyroMount::Block => block_states(
+            &RatePlan::continuous(accel.rate, duration),
+            gyro,
+            &a,
+            duration,
+        ),
+        GyroMount::Platform => platform_states(gyro, &a, duration),
     };
     let acc = integrate(accel, model, angle, duration)?;
-    Ok(assemble(accel, acc, levers))
+    Ok(assemble(acc, levers))
 }
 
 /// [`integrate_gyro`] for a rotation schedule (`accel.rate` unused).
@@ -204,10 +261,11 @@ pub fn integrate_gyro_schedule<R: Number>(
     duration: R,
 ) -> Result<AttitudeErrors<R>, GyroRunError> {
     check(accel, mount, duration)?;
+    let a = Vector3::from(accel.acceleration);
     let levers = match mount {
-        GyroMount::Block => block_levers(&RatePlan::schedule(schedule)?, gyro, duration),
-        GyroMount::Platform => platform_levers(gyro, duration),
+        GyroMount::Block => block_states(&RatePlan::schedule(schedule)?, gyro, &a, duration),
+        GyroMount::Platform => platform_states(gyro, &a, duration),
     };
     let acc = integrate_schedule(accel, schedule, model, angle, duration)?;
-    Ok(assemble(accel, acc, levers))
+    Ok(assemble(acc, levers))
 }

@@ -119,6 +119,15 @@ impl<R: Number> RatePlan<R> {
         }
     }
 
+    /// The order of the net rotation R_c (Pₖ depends on k modulo it):
+    /// 1 for continuous rotation, `None` when unknown or infinite.
+    pub fn order(&self) -> Option<usize> {
+        match &self.starts {
+            CycleStarts::Identity => Some(1),
+            CycleStarts::Schedule(o) => o.order(),
+        }
+    }
+
     /// Whole cycles in `duration` s and the rest, 0 ≤ rest < cycle despite
     /// the division's rounding.
     pub fn split(&self, duration: R) -> (u64, R) {

@@ -210,6 +210,43 @@ mod tests {
         assert_eq!(relative_rate(&m), None);
     }
 
+    /// Where the signals of `d` break ψ̇ = drive, ΔV̇ = ψ × A_P, ΔṠ = ΔV or
+    /// do not start from zero.
+    fn equation_errors(d: &GyroDerivation) -> Vec<String> {
+        let mut bad = Vec::new();
+        let cross = crate::model::propagation::signal_gain(
+            crate::model::propagation::Gain::CrossAcceleration,
+            &d.attitude,
+        );
+        for i in 0..3 {
+            for (name, state, rate) in [
+                ("psi", &d.attitude[i], &d.attitude_rate[i]),
+                ("dV", &d.velocity[i], &cross[i]),
+                ("dS", &d.position[i], &d.velocity[i]),
+            ] {
+                if !(&state.derivative() - rate).is_empty() {
+                    bad.push(format!("d{name}/dt {i}"));
+                }
+                if !state.at_zero().is_empty() {
+                    bad.push(format!("{name}(0) {i}"));
+                }
+            }
+        }
+        bad
+    }
+
+    #[test]
+    fn the_signals_solve_the_system_from_zero() {
+        for mount in [Mount::Block, Mount::Platform] {
+            let d = GyroDerivation::continuous(mount, Periods::Any);
+            assert_eq!(equation_errors(&d), Vec::<String>::new(), "{mount:?}");
+        }
+        // The check rejects a velocity that misses ψ × A_P's sign.
+        let mut wrong = GyroDerivation::continuous(Mount::Block, Periods::Any);
+        wrong.velocity = wrong.velocity.map(|x| -&x);
+        assert!(equation_errors(&wrong).contains(&"ddV/dt 0".to_string()));
+    }
+
     #[test]
     fn the_platform_mount_sees_the_bias_alone() {
         let d = GyroDerivation::continuous(Mount::Platform, Periods::Any);

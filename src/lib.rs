@@ -66,6 +66,7 @@ pub use model::schedule::derivation::{ExactSegment, ScheduleDerivation, derive_s
 pub use model::schedule::exact::{
     MAX_SUPER_CYCLE, MAX_SUPER_CYCLE_SEGMENTS, ScheduleDerivationError, exact_decimal,
 };
+pub use model::schedule::gyro::{GyroScheduleDerivation, GyroStates};
 pub use model::schedule::shapes::{
     Reorientation, SegmentShape, reoriented_exprs, reoriented_signals,
 };

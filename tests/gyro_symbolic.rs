@@ -212,16 +212,119 @@ fn derive_gyro_prints_the_per_parameter_forms() {
 }
 
 #[test]
-fn derive_gyro_refuses_a_schedule() {
-    let (code, _, err) = crate::cli::rotmod(&[
+fn derive_gyro_gives_a_schedule_per_cycle() {
+    let (code, out, err) = crate::cli::rotmod(&[
         "derive",
         "--gyro",
         "--scenario",
         "scenarios/schemes/four-stage-180.toml",
     ]);
+    assert_eq!(code, 0, "{err}");
+    snapshot!("derive_gyro_four_stage_180", out);
+    // A file that is not there is bad input, named.
+    let (code, _, err) = crate::cli::rotmod(&["derive", "--gyro", "--scenario", "no-such.toml"]);
     assert_eq!(code, 2, "{err}");
-    assert!(
-        err.contains("four-stage-180.toml: derive --gyro derives continuous rotation only"),
-        "{err}"
-    );
+    assert!(err.contains("no-such.toml"), "{err}");
+}
+
+/// ψ, ΔV, ΔS of `states` evaluated with the gyro errors `gyro`.
+fn evaluate_states(states: &rotmod::GyroStates, gyro: &GyroErrors<D>, a: [f64; 3]) -> [[D; 3]; 3] {
+    let value = |v: &Var| -> Option<D> {
+        Some(match v {
+            Var::Pi => D::tau() * d(0.5),
+            Var::Acceleration(i) => d(a[i.index()]),
+            Var::GyroBias(i) => gyro.bias[i.index()],
+            Var::GyroScale(i) => gyro.scale[i.index()],
+            Var::GyroNonOrthogonality(i, j) => gyro.nonorthogonality[i.index()][j.index()],
+            _ => return None,
+        })
+    };
+    [0, 1, 2]
+        .map(|q| [0, 1, 2].map(|i| eval_direct(&states[q][i], &value).expect("every value given")))
+}
+
+fn check_schedule(name: &str, schedule: &rotmod::Schedule, gyro: &GyroErrors<D>) {
+    use num_traits::ToPrimitive;
+    let a = [0.05, 9.81, -0.03];
+    let derivation = rotmod::GyroScheduleDerivation::new(schedule).unwrap();
+    let cycle = derivation.cycle.to_f64().unwrap();
+    let p_len = derivation.super_cycle().to_f64().unwrap();
+    let mut p = Parameters::<D>::zero(0.0);
+    p.acceleration = a.map(d);
+    let largest = 1e-4;
+    // One cycle, one super-cycle, and 7 super-cycles by the growth law.
+    for (what, states, t) in [
+        ("cycle", derivation.cycle_end.clone(), cycle),
+        ("super-cycle", derivation.super_cycle_end.clone(), p_len),
+        (
+            "7 super-cycles",
+            derivation.after_super_cycles(7),
+            7.0 * p_len,
+        ),
+    ] {
+        let closed = evaluate_states(&states, gyro, a);
+        let q = rotmod::integrate_gyro_schedule(
+            &p,
+            gyro,
+            schedule,
+            GyroMount::Block,
+            Model::Complete,
+            AngleTreatment::Exact,
+            d(t),
+        )
+        .unwrap();
+        for (quantity, c, n, scale) in [
+            ("psi", closed[0], q.attitude, largest * t),
+            ("dV", closed[1], q.velocity, largest * t * t * 10.0),
+            ("dS", closed[2], q.position, largest * t * t * t * 10.0),
+        ] {
+            for i in 0..3 {
+                let diff = (c[i] - n[i]).abs().to_f64();
+                assert!(
+                    diff <= TIGHT * scale,
+                    "{name} {what}: {quantity}[{i}] closed {} vs quadrature {} (diff {diff:e})",
+                    c[i].to_f64(),
+                    n[i].to_f64()
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn every_shipped_schedule_agrees_with_the_quadrature() {
+    let values = [
+        0.3, -0.7, 0.5, 0.9, -0.2, 0.4, 0.1, -0.6, 0.8, -0.3, 0.2, 0.7,
+    ];
+    let g = gyro_errors(&values);
+    let mut checked = 0;
+    for scheme in rotmod::shipped_schemes() {
+        if let rotmod::Platform::Schedule(s) = &scheme.platform {
+            check_schedule(&scheme.name, s, &g);
+            checked += 1;
+        }
+    }
+    assert!(checked >= 4, "{checked} schedules");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(8))]
+    #[test]
+    fn random_schedules_agree_with_the_quadrature(
+        stages in proptest::collection::vec((0usize..3, -4i32..=4, 1u32..40, 0u32..20, 0u32..20), 1..4),
+        values in proptest::array::uniform12(-1.0f64..1.0),
+    ) {
+        let stages: Vec<rotmod::Stage> = stages
+            .into_iter()
+            .map(|(axis, quarters, turn, before, after)| rotmod::Stage {
+                axis: rotmod::Axis::ALL[axis],
+                angle: 90.0 * f64::from(quarters),
+                duration: f64::from(turn),
+                dwell_before: f64::from(before),
+                dwell_after: f64::from(after),
+            })
+            .collect();
+        let s = rotmod::Schedule::new(stages).unwrap();
+        check_schedule("random", &s, &gyro_errors(&values));
+    }
 }

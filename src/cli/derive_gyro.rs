@@ -1,7 +1,7 @@
 //! `rotmod derive --gyro`: ψ(T), ΔV(T), ΔS(T) per gyro parameter (issue
 //! 18), exactly, with ω, T and A_P symbolic, for continuous rotation and
-//! both mounts. A schedule's per-cycle forms are not derived yet: asking
-//! for them is an error, not a continuous answer.
+//! both mounts; with `--scenario` of a schedule, per cycle and per
+//! super-cycle (mount "block"), with the growth law.
 
 use std::path::Path;
 
@@ -74,11 +74,15 @@ pub fn derive_gyro(
     let mut source = String::new();
     if let Some(path) = scenario {
         let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
-        if s.schedule.is_some() {
-            return Err(Failure::Input(anyhow::anyhow!(
-                "{}: derive --gyro derives continuous rotation only so far: the per-cycle forms of a schedule (`[[platform.stage]]`) with the gyro growth law are not implemented",
+        if let Some(schedule) = &s.schedule {
+            let d = rotmod::GyroScheduleDerivation::new(schedule)
+                .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
+            let title = format!(
+                "{} ({}): mount block (the platform mount's psi = G0*t whatever the motion: see derive --gyro without --scenario)",
+                s.name,
                 path.display()
-            )));
+            );
+            return Ok(schedule_output(&d, &title, format));
         }
         source = format!(
             "{} ({}): platform.rate = {}, the forms hold with w = {}\n",
@@ -122,6 +126,118 @@ pub fn derive_gyro(
             serde_json::to_string_pretty(&doc).expect("JSON of strings serialises") + "\n"
         }
     })
+}
+
+const GROWTH: &str = "over N super-cycles of P s (after which C = I): psi(NP) = N*psi_P; \
+dV(NP) = N*dV_P + P*N(N-1)/2*psi_P x A_P; dS(NP) = N*dS_P + P*N(N-1)/2*dV_P + P^2*N(N-1)(2N-1)/12*psi_P x A_P \
+(the free response of the gyro error-state system summed over the super-cycles)";
+
+/// One stretch's per-parameter forms.
+#[derive(Serialize)]
+struct StretchForms {
+    after: &'static str,
+    seconds: String,
+    parameters: Vec<ParameterForms>,
+}
+
+/// The JSON document of a schedule.
+#[derive(Serialize)]
+struct GyroScheduleDocument {
+    title: String,
+    mount: &'static str,
+    growth_law: &'static str,
+    units: Units,
+    stretches: Vec<StretchForms>,
+}
+
+fn schedule_output(
+    d: &rotmod::GyroScheduleDerivation,
+    title: &str,
+    format: DeriveFormat,
+) -> String {
+    let stretches = [
+        ("one cycle", d.cycle.to_string(), &d.cycle_end),
+        (
+            "the super-cycle",
+            d.super_cycle().to_string(),
+            &d.super_cycle_end,
+        ),
+    ];
+    let forms = |states| rotmod::GyroScheduleDerivation::per_parameter(states);
+    match format {
+        DeriveFormat::Json => {
+            let doc = GyroScheduleDocument {
+                title: title.to_string(),
+                mount: "block",
+                growth_law: GROWTH,
+                units: Units {
+                    psi: "rad",
+                    velocity: "m/s",
+                    position: "m",
+                },
+                stretches: stretches
+                    .iter()
+                    .map(|(after, seconds, states)| StretchForms {
+                        after,
+                        seconds: seconds.clone(),
+                        parameters: forms(states)
+                            .into_iter()
+                            .map(|(v, [psi, dv, ds])| ParameterForms {
+                                symbol: v.to_string(),
+                                psi: strings(&psi),
+                                velocity: strings(&dv),
+                                position: strings(&ds),
+                            })
+                            .collect(),
+                    })
+                    .collect(),
+            };
+            serde_json::to_string_pretty(&doc).expect("JSON of strings serialises") + "\n"
+        }
+        DeriveFormat::Text | DeriveFormat::Latex => {
+            let latex = matches!(format, DeriveFormat::Latex);
+            let mut out = if latex {
+                format!("% {title}\n% growth law: {GROWTH}\n")
+            } else {
+                format!("{title}\n{GROWTH}\n")
+            };
+            for (after, seconds, states) in &stretches {
+                if latex {
+                    out.push_str(&format!(
+                        "% after {after} ({seconds} s)\n\\begin{{align*}}\n"
+                    ));
+                } else {
+                    out.push_str(&format!("\nafter {after} ({seconds} s)\n"));
+                }
+                for (v, [psi, dv, ds]) in forms(states) {
+                    if latex {
+                        for (name, f) in [("\\psi", psi), ("\\Delta V", dv), ("\\Delta S", ds)] {
+                            let column = f
+                                .iter()
+                                .map(|e| e.latex())
+                                .collect::<Vec<_>>()
+                                .join(" \\\\ ");
+                            out.push_str(&format!(
+                                "\\frac{{\\partial {name}}}{{\\partial {}}} &= \\begin{{pmatrix}} {column} \\end{{pmatrix}} \\\\\n",
+                                v.latex()
+                            ));
+                        }
+                    } else {
+                        out.push_str(&format!("{v}:\n"));
+                        for (name, f) in [("psi", psi), ("dV", dv), ("dS", ds)] {
+                            for (axis, e) in ["x", "y", "z"].iter().zip(f.iter()) {
+                                out.push_str(&format!("  {name} {axis} = {e}\n"));
+                            }
+                        }
+                    }
+                }
+                if latex {
+                    out.push_str("\\end{align*}\n");
+                }
+            }
+            out
+        }
+    }
 }
 
 fn text(derived: &[(Mount, GyroDerivation)], periods: Periods) -> String {

@@ -26,6 +26,7 @@ use crate::algebra::symbol::Axis;
 
 pub(crate) mod derivation;
 pub(crate) mod exact;
+pub(crate) mod gyro;
 pub(crate) mod schemes;
 pub(crate) mod shapes;
 

@@ -100,7 +100,7 @@ fn int(n: i64) -> Expr {
 
 /// The value at τ = d of a segment's signal: T^k → d^k, w → the rate,
 /// cos(m·w·T) → cos(m·k·π/M) exactly, for a turn of k·π/M.
-fn at_end(s: &Signal, length: &Rational, rate: Option<&Expr>, turn: (i64, u32)) -> Expr {
+pub(crate) fn at_end(s: &Signal, length: &Rational, rate: Option<&Expr>, turn: (i64, u32)) -> Expr {
     let mut out = Expr::zero();
     for (k, h, c) in s.terms() {
         let c = match rate {

@@ -8,8 +8,12 @@ use std::path::{Path, PathBuf};
 
 /// The files of the numeric proof, by name: found wherever they sit under
 /// `src/numeric/` (so moving them into a sub-folder keeps the rule).
-const PROOF_FILES: [&str; 10] = [
+const PROOF_FILES: [&str; 14] = [
+    "strapdown.rs",
     "orientation.rs",
+    "gyro_rate.rs",
+    "rate_plan.rs",
+    "gyro_quadrature.rs",
     "segment_walk.rs",
     "cycle_sum.rs",
     "schedule_orientation.rs",

@@ -40,6 +40,9 @@ pub enum ErrorState {
     Velocity,
     /// ΔS, m.
     Position,
+    /// ψ, rad: the attitude error, the small rotation in P for which the
+    /// computed block-to-P transform is (I + [ψ×])·Cᵀ (issue 18).
+    Attitude,
 }
 
 /// What drives a state from outside: the error of a sensed quantity,
@@ -49,14 +52,20 @@ pub enum Drive {
     /// ΔA_P, the error of the specific force (17), from the sources that
     /// corrupt it.
     Acceleration,
+    /// The rate of the attitude error, the gyro errors resolved into P:
+    /// C(t)ᵀ·Δω_O with the gyros on the block, G0 with them on the platform.
+    AngularRate,
 }
 
 /// The 3×3 block of F (or B) a term carries. Each solver maps it to its
-/// own numbers (a matrix of signals, or of `f64`): today only the identity.
+/// own numbers (a matrix of signals, or of `f64`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Gain {
     /// I: the state is the integral of what drives it.
     Identity,
+    /// y ↦ y × A_P (= −[A_P×]·y): an attitude error misresolves the
+    /// specific force A_P into a velocity error (issue 18).
+    CrossAcceleration,
 }
 
 /// One term of the system: d(`to`)/dt gains `gain`·`from`.
@@ -96,6 +105,42 @@ impl ErrorStateSystem {
             from: ErrorState::Velocity,
             gain: Gain::Identity,
         }],
+    };
+
+    /// The gyro errors with the accelerometers', as issue 18 states them:
+    /// ψ̇ = ω_ψ (the drive [`Drive::AngularRate`]),
+    /// ΔV̇ = ΔA_P + ψ × A_P, ΔṠ = ΔV. The mount ("block" or "platform")
+    /// changes the drives, not the system.
+    pub const GYROSCOPES: ErrorStateSystem = ErrorStateSystem {
+        states: &[
+            ErrorState::Attitude,
+            ErrorState::Velocity,
+            ErrorState::Position,
+        ],
+        inputs: &[
+            Term {
+                to: ErrorState::Attitude,
+                from: Drive::AngularRate,
+                gain: Gain::Identity,
+            },
+            Term {
+                to: ErrorState::Velocity,
+                from: Drive::Acceleration,
+                gain: Gain::Identity,
+            },
+        ],
+        couplings: &[
+            Term {
+                to: ErrorState::Velocity,
+                from: ErrorState::Attitude,
+                gain: Gain::CrossAcceleration,
+            },
+            Term {
+                to: ErrorState::Position,
+                from: ErrorState::Velocity,
+                gain: Gain::Identity,
+            },
+        ],
     };
 
     /// The position of `state` in [`states`](Self::states).
@@ -192,20 +237,80 @@ impl ErrorStateSystem {
     }
 }
 
+impl ErrorStateSystem {
+    /// Σ_p w_p(F^p·x): the free response with the weight of each power of
+    /// F left to the solver. Φ(d)·x is the case w_p(y) = y·d^p/p!; a sum
+    /// over many cycles Σ_k Φ(d_k)·x takes w_p(y) = y·Σ_k d_k^p/p!, so the
+    /// cycles are summed in closed form from the power sums of their
+    /// levers; and an input whose moments ∫τ^i·u are known takes, per
+    /// power, its own combination of them (the proof's quadrature).
+    /// `apply(gain, y)` is gain·y; `add` sums the weighted terms.
+    ///
+    /// **Panics** if F is not nilpotent ([`integration_order`](Self::integration_order)
+    /// is `None`): the series would not end.
+    pub fn weighted_response<T: Clone, U>(
+        &self,
+        x: &[T],
+        apply: impl Fn(Gain, &T) -> T,
+        weight: impl Fn(&T, u32) -> U,
+        add: impl Fn(&U, &U) -> U,
+    ) -> Vec<U> {
+        assert!(
+            self.integration_order().is_some(),
+            "weighted_response needs a nilpotent coupling"
+        );
+        let mut out: Vec<U> = x.iter().map(|y| weight(y, 0)).collect();
+        // F^p·x kept as its paths through the couplings (a term per path,
+        // not summed: T needs no addition, and the weight is linear).
+        let mut term: Vec<Vec<T>> = x.iter().map(|y| vec![y.clone()]).collect();
+        for p in 1..self.states.len() as u32 {
+            let mut next: Vec<Vec<T>> = vec![Vec::new(); self.states.len()];
+            for c in self.couplings {
+                for y in &term[self.index(c.from)] {
+                    next[self.index(c.to)].push(apply(c.gain, y));
+                }
+            }
+            for (o, paths) in out.iter_mut().zip(&next) {
+                for t in paths {
+                    *o = add(o, &weight(t, p));
+                }
+            }
+            term = next;
+        }
+        out
+    }
+}
+
 /// The symbolic solver: the states as signals in time, for the drive
-/// ΔA_P = `acceleration`, by repeated exact integration in
-/// [`ErrorStateSystem::integration_order`] (`integral` is ∫₀ᵗ, or the
-/// antiderivative of a convention without constants). `None` when F is
-/// not nilpotent.
+/// ΔA_P = `acceleration` alone ([`integrate_drives`]).
 pub fn integrate_signals(
     system: &ErrorStateSystem,
     acceleration: &Vector3<Signal>,
     integral: impl Fn(&Signal) -> Signal,
 ) -> Option<Vec<Vector3<Signal>>> {
+    integrate_drives(
+        system,
+        |d| match d {
+            Drive::Acceleration => Some(acceleration.clone()),
+            Drive::AngularRate => None,
+        },
+        integral,
+    )
+}
+
+/// The symbolic solver: the states as signals in time, for the drives
+/// `drive(d)` (ΔA_P, the attitude's rate; `None` for a drive absent,
+/// which enters as zero), by repeated exact integration in
+/// [`ErrorStateSystem::integration_order`] (`integral` is ∫₀ᵗ, or the
+/// antiderivative of a convention without constants). `None` when F is
+/// not nilpotent.
+pub fn integrate_drives(
+    system: &ErrorStateSystem,
+    drive: impl Fn(Drive) -> Option<Vector3<Signal>>,
+    integral: impl Fn(&Signal) -> Signal,
+) -> Option<Vec<Vector3<Signal>>> {
     let add = |a: &Vector3<Signal>, b: &Vector3<Signal>| Vector3::from_fn(|i, _| &a[i] + &b[i]);
-    let gain = |g: Gain, x: &Vector3<Signal>| match g {
-        Gain::Identity => x.clone(),
-    };
+    let gain = |g: Gain, x: &Vector3<Signal>| signal_gain(g, x);
     let mut solved: Vec<Option<Vector3<Signal>>> = vec![None; system.states.len()];
     for state in system.integration_order()? {
         let mut rate: Option<Vector3<Signal>> = None;
@@ -216,8 +321,8 @@ pub fn integrate_signals(
             });
         };
         for input in system.inputs.iter().filter(|t| t.to == state) {
-            match input.from {
-                Drive::Acceleration => enter(gain(input.gain, acceleration)),
+            if let Some(u) = drive(input.from) {
+                enter(gain(input.gain, &u));
             }
         }
         for c in system.couplings.iter().filter(|t| t.to == state) {
@@ -228,6 +333,21 @@ pub fn integrate_signals(
         solved[system.index(state)] = Some(rate.map(|x| integral(&x)));
     }
     solved.into_iter().collect()
+}
+
+/// A gain applied to a vector of signals: A_P is the symbols a_x, a_y, a_z.
+pub fn signal_gain(g: Gain, x: &Vector3<Signal>) -> Vector3<Signal> {
+    match g {
+        Gain::Identity => x.clone(),
+        Gain::CrossAcceleration => {
+            let a = crate::model::frames::acceleration_vector().map(Signal::constant);
+            Vector3::new(
+                &(&x[1] * &a[2]) - &(&x[2] * &a[1]),
+                &(&x[2] * &a[0]) - &(&x[0] * &a[2]),
+                &(&x[0] * &a[1]) - &(&x[1] * &a[0]),
+            )
+        }
+    }
 }
 
 #[cfg(test)]
@@ -269,6 +389,25 @@ mod tests {
             ..ErrorStateSystem::ACCELEROMETERS
         };
         assert_eq!(looped.integration_order(), None);
+    }
+
+    #[test]
+    fn the_weighted_response_sums_free_responses() {
+        // Weights d^p/p! give Φ(d)·x; weights Σ_k d_k^p/p! give Σ_k Φ(d_k)·x
+        // (levers 0.5, 2 and 4: Λ = (3, 6.5)). Exact in f64.
+        let add = |a: &f64, b: &f64| a + b;
+        let s = ErrorStateSystem::ACCELEROMETERS;
+        let x = [3.0, -1.0];
+        let one = s.weighted_response(&x, |_, y| *y, |y, p| y * 0.5f64.powi(p as i32), add);
+        assert_eq!(one, vec![3.0, 0.5]);
+        let levers = [3.0, 6.5];
+        let many = s.weighted_response(&x, |_, y| *y, |y, p| y * levers[p as usize], add);
+        let by = |d: f64| move |_: Gain, y: &f64, k: u32| y * d / f64::from(k);
+        let separately: Vec<f64> = [0.5, 2.0, 4.0]
+            .map(|d| s.free_response(&x, add, by(d)))
+            .iter()
+            .fold(vec![0.0, 0.0], |acc, r| vec![acc[0] + r[0], acc[1] + r[1]]);
+        assert_eq!(many, separately);
     }
 
     #[test]

@@ -356,6 +356,10 @@ impl Scenario {
                     Some(Source::Bias) => self.bias[i.index()],
                     Some(Source::ScaleFactor) => self.scale[i.index()],
                     Some(Source::NonOrthogonality) => self.nonorthogonality[(i.index(), j.index())],
+                    // A scenario has no [gyroscopes] table yet (issue 18 item 3).
+                    Some(Source::GyroBias | Source::GyroScale | Source::GyroNonOrthogonality) => {
+                        return None;
+                    }
                     None if is_kind(var, &ANGLE_ERROR) => self.angle_error,
                     None if is_kind(var, &MEASURED_ACCELERATION) => self.acceleration[i.index()],
                     None => {

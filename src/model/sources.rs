@@ -3,12 +3,13 @@
 //! its scenario table and key, the quantity it corrupts and the layout of
 //! its term (added, diagonal, off-diagonal), which each side of the proof
 //! turns into its own term: [`Source::block_error`] here with signals,
-//! `numeric::sources` with numbers. A family for the gyros is one more
-//! declaration with `corrupts: SensedQuantity::AngularRate`.
+//! `numeric::sources` with numbers. The gyros' families (issue 18) are
+//! three more declarations, with `corrupts: SensedQuantity::AngularRate`.
 //!
 //! ```
 //! use rotmod::{FAMILIES, Layout, Source};
-//! assert_eq!(FAMILIES.map(|f| f.key), ["scale", "nonorthogonality", "bias"]);
+//! assert_eq!(FAMILIES.map(|f| f.key), ["scale", "nonorthogonality", "bias", "scale", "nonorthogonality", "bias"]);
+//! assert_eq!(Source::GyroBias.symbols()[0].to_string(), "G0x");
 //! assert_eq!(Source::Bias.family().layout, Layout::Added);
 //! assert_eq!(Source::Bias.symbols()[0].to_string(), "D0x");
 //! assert_eq!(Source::Bias.dimension().to_string(), "m s^-2");
@@ -30,6 +31,12 @@ pub enum Source {
     NonOrthogonality,
     /// Additive errors (biases), K0.
     Bias,
+    /// Gyro scale-factor errors, G1 (issue 18).
+    GyroScale,
+    /// Gyro non-orthogonalities, G2 (zero diagonal, row = output axis).
+    GyroNonOrthogonality,
+    /// Gyro biases, G0, rad/s.
+    GyroBias,
 }
 
 /// The quantity a source family corrupts: what its sensor measures.
@@ -37,6 +44,9 @@ pub enum Source {
 pub enum SensedQuantity {
     /// The specific force f_B (accelerometers), in the block frame.
     SpecificForce,
+    /// The block's angular rate relative to the instrument frame ω_rel
+    /// (gyros), in block coordinates: dC/dt = −[ω_rel×]·C (issue 18).
+    AngularRate,
 }
 
 /// How a family's symbols s act on the sensed quantity q (block frame),
@@ -71,8 +81,9 @@ pub struct SourceFamily {
     pub symbols: &'static SymbolKind,
 }
 
-/// Every source family, in the order of (4): K1, K2, K0.
-pub const FAMILIES: [SourceFamily; 3] = [
+/// Every source family: the accelerometers' in the order of (4) (K1, K2,
+/// K0), then the gyros' (G1, G2, G0; issue 18).
+pub const FAMILIES: [SourceFamily; 6] = [
     SourceFamily {
         source: Source::ScaleFactor,
         table: "accelerometers",
@@ -115,6 +126,52 @@ pub const FAMILIES: [SourceFamily; 3] = [
             angle: false,
         },
     },
+    SourceFamily {
+        source: Source::GyroScale,
+        table: "gyroscopes",
+        key: "scale",
+        corrupts: SensedQuantity::AngularRate,
+        layout: Layout::Diagonal,
+        // Orders 11 to 13 (G0, G1, gamma, as the accelerometers' D0, D1,
+        // alpha): after every accelerometer and noise symbol, so that the
+        // canonical order of every accelerometer form is unchanged.
+        symbols: &SymbolKind {
+            order: 12,
+            text: "G1#",
+            latex: "G_{1#}",
+            dimension: Dimension::NONE,
+            angle: false,
+        },
+    },
+    SourceFamily {
+        source: Source::GyroNonOrthogonality,
+        table: "gyroscopes",
+        key: "nonorthogonality",
+        corrupts: SensedQuantity::AngularRate,
+        layout: Layout::OffDiagonal,
+        symbols: &SymbolKind {
+            order: 13,
+            text: "gamma_##",
+            latex: "\\gamma_{##}",
+            dimension: Dimension::NONE,
+            angle: false,
+        },
+    },
+    SourceFamily {
+        source: Source::GyroBias,
+        table: "gyroscopes",
+        key: "bias",
+        corrupts: SensedQuantity::AngularRate,
+        layout: Layout::Added,
+        symbols: &SymbolKind {
+            order: 11,
+            text: "G0#",
+            latex: "G_{0#}",
+            // rad/s: radians count as dimensionless.
+            dimension: Dimension::new(0, -1),
+            angle: false,
+        },
+    },
 ];
 
 impl SourceFamily {
@@ -149,8 +206,15 @@ impl SourceFamily {
 }
 
 impl Source {
-    /// Every source, in the order of (4): K1, K2, K0 (the tags of [`FAMILIES`]).
+    /// Every accelerometer source, in the order of (4): K1, K2, K0 (the
+    /// tags of the families of [`FAMILIES`] that corrupt the specific
+    /// force): the sources of ΔA_P, the paper's whole model.
     pub const ALL: [Source; 3] = [FAMILIES[0].source, FAMILIES[1].source, FAMILIES[2].source];
+
+    /// Every gyro source: G1, G2, G0 (the families that corrupt the
+    /// angular rate).
+    pub const GYROSCOPES: [Source; 3] =
+        [FAMILIES[3].source, FAMILIES[4].source, FAMILIES[5].source];
 
     /// Its declaration.
     pub fn family(self) -> &'static SourceFamily {
@@ -194,8 +258,9 @@ impl Source {
         self.family().key
     }
 
-    /// Its term of ΔA_B (4) for the specific force `force` in the block
-    /// frame, by its layout: K0, K1·f_B or K2·f_B.
+    /// Its term of the error of its sensed quantity `force` in the block
+    /// frame, by its layout: ΔA_B (4), K0, K1·f_B or K2·f_B, for an
+    /// accelerometer family; Δω_O, G0, G1·ω_rel or G2·ω_rel, for a gyro's.
     pub fn block_error(self, force: &Vector3<Signal>) -> Vector3<Signal> {
         let family = self.family();
         let symbol = |i: usize, j: usize| {
@@ -276,7 +341,19 @@ mod tests {
         for family in &FAMILIES {
             assert_eq!(declaration_errors(family), Vec::<String>::new());
         }
-        assert_eq!(Source::ALL.map(|s| s.family().key), FAMILIES.map(|f| f.key));
+        let keys = |sources: [Source; 3]| sources.map(|s| s.family().key);
+        assert_eq!(keys(Source::ALL), keys(Source::GYROSCOPES));
+        for (sources, quantity) in [
+            (Source::ALL, SensedQuantity::SpecificForce),
+            (Source::GYROSCOPES, SensedQuantity::AngularRate),
+        ] {
+            let declared: Vec<Source> = FAMILIES
+                .iter()
+                .filter(|f| f.corrupts == quantity)
+                .map(|f| f.source)
+                .collect();
+            assert_eq!(declared, sources.to_vec());
+        }
     }
 
     #[test]

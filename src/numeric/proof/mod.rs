@@ -5,6 +5,7 @@
 
 pub(crate) mod collocation;
 pub(crate) mod crosscheck;
+pub(crate) mod cycle_sum;
 pub(crate) mod gyro_quadrature;
 pub(crate) mod gyro_rate;
 pub(crate) mod integrand;
@@ -17,4 +18,5 @@ pub(crate) mod quadrature_fallback;
 pub(crate) mod rate_plan;
 pub(crate) mod schedule_orientation;
 pub(crate) mod schedule_quadrature;
+pub(crate) mod segment_walk;
 pub(crate) mod sources;

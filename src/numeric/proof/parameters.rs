@@ -56,6 +56,10 @@ impl<R: Number> Parameters<R> {
                     Some(Source::Bias) => self.bias[i.index()],
                     Some(Source::ScaleFactor) => self.scale[i.index()],
                     Some(Source::NonOrthogonality) => self.nonorthogonality[i.index()][j.index()],
+                    // The gyros' values are the proof's `GyroErrors`, not these.
+                    Some(Source::GyroBias | Source::GyroScale | Source::GyroNonOrthogonality) => {
+                        return None;
+                    }
                     None if is_kind(v, &ANGLE_ERROR) => self.angle_error,
                     None if is_kind(v, &MEASURED_ACCELERATION) => self.acceleration[i.index()],
                     // The noise parameters are the noise forms'.

@@ -83,6 +83,8 @@ mod tests {
                 Source::Bias => Some(p.bias[i.index()]),
                 Source::ScaleFactor => Some(p.scale[i.index()]),
                 Source::NonOrthogonality => Some(p.nonorthogonality[i.index()][j.index()]),
+                // The accelerometers' terms alone are compared here.
+                _ => None,
             }
         };
         for source in Source::ALL {

@@ -14,8 +14,9 @@ use std::process::ExitCode;
 use cli::Failure;
 use cli::args::{Cli, Command};
 use cli::output::{Out, WriteError, note};
+use rotmod::Scenario;
+use rotmod::Variant;
 use rotmod::model::frames::Periods;
-use rotmod::{Scenario, Variant};
 
 /// Runs the command; what it returns is printed after anything it wrote
 /// into `out` as it went.
@@ -91,11 +92,19 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
         Command::Derive {
             scenario,
             periods,
+            format,
+            gyro: true,
+            ..
+        } => cli::derive_gyro(scenario.as_deref(), periods.into(), format),
+        Command::Derive {
+            scenario,
+            periods,
             dphi,
             model,
             group,
             format,
             noise: false,
+            gyro: false,
         } => cli::derive(
             scenario.as_deref(),
             Variant::new(model.into(), dphi.into(), periods.into()),

@@ -6,6 +6,7 @@
 
 pub mod derivation;
 pub mod frames;
+pub mod gyro;
 pub mod noise;
 pub mod propagation;
 pub mod scenario;

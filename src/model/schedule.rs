@@ -27,6 +27,7 @@ use crate::algebra::symbol::Axis;
 
 pub mod derivation;
 pub mod exact;
+pub mod gyro;
 pub mod schemes;
 pub mod shapes;
 

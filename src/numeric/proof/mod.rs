@@ -5,6 +5,7 @@
 
 pub mod collocation;
 pub mod crosscheck;
+pub mod cycle_sum;
 pub mod gyro_quadrature;
 pub mod gyro_rate;
 pub mod integrand;
@@ -17,4 +18,5 @@ pub mod quadrature_fallback;
 pub mod rate_plan;
 pub mod schedule_orientation;
 pub mod schedule_quadrature;
+pub mod segment_walk;
 pub mod sources;

@@ -435,3 +435,35 @@ fn every_declared_key_is_required() {
         );
     }
 }
+
+/// `rotmod::evaluate` on a scenario built in code holds it to the file's
+/// rules: a rate of −1 gave dV_x = 0.15081, T = 0 and T = −5 gave values,
+/// and a non-orthogonality diagonal was used as given, all with Ok.
+#[test]
+fn evaluate_refuses_a_scenario_built_in_code_that_a_file_could_not_hold() {
+    use rotmod::model::sources::Source;
+    use rotmod::{EvaluationError, Options, Platform, evaluate};
+    let base = Scenario::paper_experiment();
+    assert!(evaluate(&base, &Options::default()).is_ok());
+    let key_of = |s: &Scenario| match evaluate(s, &Options::default()) {
+        Err(EvaluationError::Invalid(e)) => e.key,
+        other => panic!("not refused: {other:?}"),
+    };
+    let mut s = base.clone();
+    s.platform = Platform::Continuous(-1.0);
+    assert_eq!(key_of(&s), "platform.rate");
+    for duration in [0.0, -5.0, f64::NAN] {
+        let mut s = base.clone();
+        s.duration = duration;
+        assert_eq!(key_of(&s), "run.duration", "{duration}");
+    }
+    let mut s = base.clone();
+    s.errors.entry(Source::NonOrthogonality).or_default()[(0, 0)] = 1e-3;
+    assert_eq!(key_of(&s), "accelerometers.nonorthogonality.xx");
+    let mut s = base.clone();
+    s.errors.entry(Source::Bias).or_default()[(0, 0)] = f64::NAN;
+    assert_eq!(key_of(&s), "accelerometers.bias[x]");
+    let mut s = base;
+    s.acceleration[1] = f64::INFINITY;
+    assert_eq!(key_of(&s), "motion.acceleration[y]");
+}

@@ -30,7 +30,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use crate::algebra::symbol::{Index, Var};
+use crate::algebra::symbol::{Axis, Index, Var};
 use crate::model::noise::Noise;
 use crate::model::noise::parameter::NoiseParameter;
 use crate::model::scenario::file::{
@@ -42,6 +42,19 @@ use crate::model::symbols::{ANGLE_ERROR, MEASURED_ACCELERATION, is_kind};
 use nalgebra::{Matrix3, Vector3};
 
 mod file;
+
+/// A value of a scenario built in code that a scenario file could not
+/// hold ([`Scenario::validate`]).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("key `{key}` = {value}: {reason}")]
+pub struct InvalidValue {
+    /// Dotted key of the value, as a scenario file names it.
+    pub key: String,
+    /// The offending value.
+    pub value: String,
+    /// The rule it breaks.
+    pub reason: String,
+}
 
 /// A scenario that could not be read, with where and why.
 #[derive(Debug, thiserror::Error)]
@@ -380,6 +393,95 @@ impl Scenario {
             Var::Pi => std::f64::consts::PI,
             Var::Unknown(_) => return None,
         })
+    }
+
+    /// Checks the values a scenario file is held to (finite numbers, a
+    /// rate >= 0, T > 0, each family's matrix zero where it declares no
+    /// symbol, Δφ = 0 for a schedule that turns about x or z), for a
+    /// scenario built in code: its fields are public, and
+    /// [`evaluate`](crate::numeric::evaluation::evaluate) must not answer
+    /// for one the file reader would refuse (a rate of −1 gave dV_x =
+    /// 0.15081 in silence). The first broken rule, by key.
+    pub fn validate(&self) -> Result<(), InvalidValue> {
+        let invalid = |key: String, value: f64, reason: &str| InvalidValue {
+            key,
+            value: crate::model::schedule::exact::short(value),
+            reason: reason.to_string(),
+        };
+        let mut values = vec![
+            ("platform.angle_error".to_string(), self.angle_error),
+            ("run.duration".to_string(), self.duration),
+        ];
+        if let Platform::Continuous(rate) = self.platform {
+            values.insert(0, ("platform.rate".to_string(), rate));
+        }
+        for family in FAMILIES {
+            let matrix = self.error(family.source);
+            for i in Axis::ALL {
+                for j in Axis::ALL {
+                    let declared = family
+                        .symbols()
+                        .iter()
+                        .any(|v| v.symbol().is_some_and(|s| s.pair() == (i, j)));
+                    // As the file names it: `bias[x]`, `nonorthogonality.xy`.
+                    let key = if declared && i == j {
+                        format!("{}.{}[{}]", family.table, family.key, i.letter())
+                    } else {
+                        format!(
+                            "{}.{}.{}{}",
+                            family.table,
+                            family.key,
+                            i.letter(),
+                            j.letter()
+                        )
+                    };
+                    let value = matrix[(i.index(), j.index())];
+                    if !declared && value != 0.0 {
+                        return Err(invalid(
+                            key,
+                            value,
+                            "must be 0: the family declares no symbol there (a non-orthogonality has a zero diagonal, a bias or scale factor one entry per axis)",
+                        ));
+                    }
+                    values.push((key, value));
+                }
+            }
+        }
+        for (a, x) in Axis::ALL.into_iter().zip(self.acceleration.iter()) {
+            values.push((format!("motion.acceleration[{}]", a.letter()), *x));
+        }
+        for (key, value) in values {
+            if !value.is_finite() {
+                return Err(invalid(key, value, "must be a finite number"));
+            }
+        }
+        if let Platform::Continuous(rate) = self.platform
+            && rate < 0.0
+        {
+            return Err(invalid(
+                "platform.rate".to_string(),
+                rate,
+                "must be >= 0 (reverse the axis to rotate the other way)",
+            ));
+        }
+        if self.duration <= 0.0 {
+            return Err(invalid(
+                "run.duration".to_string(),
+                self.duration,
+                "must be > 0 s",
+            ));
+        }
+        if let Platform::Schedule(schedule) = &self.platform
+            && self.angle_error != 0.0
+            && !schedule.about_y_only()
+        {
+            return Err(invalid(
+                "platform.angle_error".to_string(),
+                self.angle_error,
+                "must be 0 when a stage turns about x or z: the angle error is defined for rotation about y only",
+            ));
+        }
+        Ok(())
     }
 
     /// The values of a source family's symbols, at their (row, column)

@@ -28,7 +28,7 @@ use std::fmt;
 use crate::algebra::symbol::Var;
 use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
-use crate::model::scenario::Scenario;
+use crate::model::scenario::{InvalidValue, Scenario};
 use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::model::sources::FAMILIES;
 use crate::numeric::forms::evaluate::ClosedForms;
@@ -172,6 +172,10 @@ impl fmt::Display for Warning {
 /// A scenario that cannot be evaluated.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum EvaluationError {
+    /// The scenario holds a value a scenario file could not (it was built
+    /// in code: its fields are public).
+    #[error("the scenario: {0}")]
+    Invalid(#[from] InvalidValue),
     /// The schedule's exact forms cannot be derived.
     #[error(transparent)]
     Forms(#[from] ScheduleDerivationError),
@@ -257,6 +261,7 @@ const AXES: [char; 3] = ['x', 'y', 'z'];
 /// finite (ΔV at T is checked before the maxima), or noise whose covariance
 /// cannot be computed.
 pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, EvaluationError> {
+    scenario.validate()?;
     let variant = Variant::new(options.model, options.angle, Periods::Any);
     let value_of = |v: &Var| scenario.value(v);
     let at = |t: f64| {

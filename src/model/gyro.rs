@@ -9,7 +9,7 @@
 //! - Mount "block": ψ̇ = C(t)ᵀ·Δω_O; mount "platform": ψ̇ = G0 (the gyros
 //!   fixed in P see no rate). Then ΔV̇ = ΔA_P + ψ × A_P, ΔṠ = ΔV.
 //!
-//! [`derive_gyro`] gives the gyro-induced part alone (the accelerometer
+//! `derive_gyro` gives the gyro-induced part alone (the accelerometer
 //! drive left out): ψ, ΔV and ΔS are linear in the sources, so the whole
 //! error is this plus the accelerometers' [`derive`](crate::model::derivation::derive)
 //! (with Δφ = 0 for the block mount, which has no angle sensor).

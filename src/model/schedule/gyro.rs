@@ -30,7 +30,7 @@ use crate::model::schedule::shapes::rotation;
 use crate::model::signal::Signal;
 use crate::model::sources::Source;
 
-/// ψ, ΔV, ΔS (in the order of the system's states: see [`Self::state`]).
+/// ψ, ΔV, ΔS (in the order of the system's states: see `state`).
 pub type GyroStates = Vec<Vector3<Expr>>;
 
 /// The gyro-induced errors of a schedule, mount "block".

@@ -10,7 +10,7 @@
 //! Σ_k ∫(L_k − τ)^j·u = Σ_i C(j, i)·(−1)^i·Λ_{j−i}·μ_i,  Λ_p = Σ_k L_k^p,
 //!
 //! so cycles alike are summed in closed form from the power sums Λ_p of
-//! their levers ([`progression_powers`]), and the powers of F from the
+//! their levers (`progression_powers`), and the powers of F from the
 //! system ([`ErrorStateSystem::weighted_response`]): a new state or
 //! coupling is a change to the system, not to this sum.
 

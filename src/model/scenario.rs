@@ -399,7 +399,7 @@ impl Scenario {
     /// rate >= 0, T > 0, each family's matrix zero where it declares no
     /// symbol, Δφ = 0 for a schedule that turns about x or z), for a
     /// scenario built in code: its fields are public, and
-    /// [`evaluate`](crate::numeric::evaluation::evaluate) must not answer
+    /// `rotmod::evaluate` must not answer
     /// for one the file reader would refuse (a rate of −1 gave dV_x =
     /// 0.15081 in silence). The first broken rule, by key.
     pub fn validate(&self) -> Result<(), InvalidValue> {

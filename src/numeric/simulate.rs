@@ -49,7 +49,7 @@ use crate::model::schedule::Platform;
 use crate::model::sources::Source;
 use crate::numeric::proof::orientation::Turntable;
 use crate::numeric::proof::parameters::Parameters;
-use crate::numeric::proof::sources::block_error_numeric;
+use crate::numeric::proof::sources::BoundSources;
 use crate::numeric::simulate::cursor::Cursor;
 use crate::numeric::simulate::sampling::{Sampling, SimulateError};
 use noise::NoiseSource;
@@ -132,7 +132,7 @@ impl Orientation {
 pub struct Simulation {
     sampling: Sampling,
     model: Model,
-    errors: Parameters<f64>,
+    errors: BoundSources<f64>,
     orientation: Orientation,
     truth: Vector3<f64>,
     noise: Option<NoiseSource>,
@@ -177,7 +177,7 @@ impl Simulation {
         Ok(Simulation {
             sampling: *sampling,
             model,
-            errors: parameters(scenario),
+            errors: BoundSources::new(&parameters(scenario)),
             orientation,
             truth: scenario.acceleration,
             noise: scenario
@@ -197,7 +197,7 @@ impl Simulation {
     fn error_at(&mut self, t: f64, dt: Option<f64>) -> Vector3<f64> {
         let (to_block, back) = self.orientation.at(t);
         let ideal = to_block * self.truth;
-        let mut measured = ideal + block_error_numeric(&self.errors, &ideal);
+        let mut measured = ideal + self.errors.error(&ideal);
         if let Some(n) = self.noise.as_mut() {
             measured += n.sample(dt);
         }

@@ -171,6 +171,50 @@ fn reproduce_writes_every_artifact_the_readme_lists() {
             "panel {letter} of the PDF has no simulated points"
         );
     }
+    // Every column the PDF plots is in the file it reads, and every filled
+    // band is a closed polygon: forward in time along its upper edge, back
+    // over the same times along its lower edge, never crossing.
+    for line in report.lines().filter(|l| l.contains("table[x=")) {
+        let keys = line.split("table[").nth(1).unwrap();
+        let (keys, rest) = keys.split_once("] {").unwrap();
+        let file = rest.split('}').next().unwrap();
+        let text = std::fs::read_to_string(dir.join(file)).unwrap();
+        let header: Vec<&str> = (text.lines())
+            .find(|l| !l.starts_with('#'))
+            .unwrap()
+            .split(' ')
+            .collect();
+        for key in keys.split(", ") {
+            let column = key.split('=').nth(1).unwrap();
+            assert!(
+                header.contains(&column),
+                "{file} has no column {column}: {line}"
+            );
+        }
+        if line.ends_with("-- cycle;") {
+            let rows: Vec<Vec<f64>> = (text.lines())
+                .filter(|l| !l.starts_with('#'))
+                .skip(1)
+                .map(|l| l.split(' ').map(|v| v.parse().unwrap()).collect())
+                .collect();
+            let n = rows.len() / 2;
+            assert_eq!(rows.len(), 2 * n, "{file}");
+            for k in 0..n {
+                let (upper, lower) = (&rows[k], &rows[2 * n - 1 - k]);
+                assert_eq!(upper[0], lower[0], "{file}: row {k} and its return");
+                assert!(
+                    k == 0 || rows[k - 1][0] < upper[0],
+                    "{file}: row {k} goes back in time"
+                );
+                for c in 1..upper.len() {
+                    assert!(
+                        upper[c] >= lower[c],
+                        "{file}: column {c} crosses at row {k}"
+                    );
+                }
+            }
+        }
+    }
     // The errata in out/ are the committed ones.
     assert_eq!(
         std::fs::read_to_string(dir.join("errata.md")).unwrap(),

@@ -31,30 +31,87 @@ pub fn source_error<R: Number>(
     p: &Parameters<R>,
     force: &Vector3<R>,
 ) -> Vector3<R> {
-    let value = |i: usize, j: usize| {
-        p.value(&family.symbol(Axis::ALL[i], Axis::ALL[j]))
-            .expect("Parameters::value gives every error symbol")
-    };
-    match family.layout {
-        Layout::Added => Vector3::from_fn(|i, _| value(i, i)),
-        Layout::Diagonal => Vector3::from_fn(|i, _| value(i, i) * force[i]),
-        Layout::OffDiagonal => {
-            Matrix3::from_fn(|i, j| if i == j { R::zero() } else { value(i, j) }) * force
+    BoundFamily::new(family, p).error(force)
+}
+
+/// One family with its symbols' values looked up once: a simulation asks
+/// for ΔA_B at every sample, and a lookup reads the declarations (names,
+/// kinds), which cost 6× the whole Monte-Carlo of `reproduce` when done
+/// per sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct BoundFamily<R> {
+    layout: Layout,
+    /// The value of the family's symbol at (i, j); the diagonal for the
+    /// added and diagonal layouts.
+    values: [[R; 3]; 3],
+}
+
+impl<R: Number> BoundFamily<R> {
+    fn new(family: &SourceFamily, p: &Parameters<R>) -> BoundFamily<R> {
+        let value = |i: usize, j: usize| {
+            let wanted = match family.layout {
+                Layout::Added | Layout::Diagonal => i == j,
+                Layout::OffDiagonal => i != j,
+            };
+            if !wanted {
+                return R::zero();
+            }
+            p.value(&family.symbol(Axis::ALL[i], Axis::ALL[j]))
+                .expect("Parameters::value gives every error symbol")
+        };
+        BoundFamily {
+            layout: family.layout,
+            values: std::array::from_fn(|i| std::array::from_fn(|j| value(i, j))),
+        }
+    }
+
+    fn error(&self, force: &Vector3<R>) -> Vector3<R> {
+        let v = &self.values;
+        match self.layout {
+            Layout::Added => Vector3::from_fn(|i, _| v[i][i]),
+            Layout::Diagonal => Vector3::from_fn(|i, _| v[i][i] * force[i]),
+            Layout::OffDiagonal => {
+                Matrix3::from_fn(|i, j| if i == j { R::zero() } else { v[i][j] }) * force
+            }
         }
     }
 }
 
-/// ΔA_B (4): the sum of the terms of every family that corrupts the
-/// specific force.
-pub fn block_error_numeric<R: Number>(p: &Parameters<R>, force: &Vector3<R>) -> Vector3<R> {
-    let mut sum = Vector3::zeros();
-    for family in FAMILIES
-        .iter()
-        .filter(|f| f.corrupts == SensedQuantity::SpecificForce)
-    {
-        sum += source_error(family, p, force);
+/// ΔA_B (4) with the values bound once ([`BoundSources::new`]), to apply at
+/// many forces: the sum of the terms of every family that corrupts the
+/// specific force, in [`FAMILIES`]' order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BoundSources<R> {
+    families: Vec<BoundFamily<R>>,
+}
+
+impl<R: Number> BoundSources<R> {
+    /// The specific-force families of [`FAMILIES`] with `p`'s values.
+    pub fn new(p: &Parameters<R>) -> BoundSources<R> {
+        BoundSources {
+            families: FAMILIES
+                .iter()
+                .filter(|f| f.corrupts == SensedQuantity::SpecificForce)
+                .map(|f| BoundFamily::new(f, p))
+                .collect(),
+        }
     }
-    sum
+
+    /// ΔA_B (4) for the specific force `force`.
+    pub fn error(&self, force: &Vector3<R>) -> Vector3<R> {
+        let mut sum = Vector3::zeros();
+        for family in &self.families {
+            sum += family.error(force);
+        }
+        sum
+    }
+}
+
+/// ΔA_B (4): the sum of the terms of every family that corrupts the
+/// specific force. To apply it at many forces, bind the values once with
+/// [`BoundSources`].
+pub fn block_error_numeric<R: Number>(p: &Parameters<R>, force: &Vector3<R>) -> Vector3<R> {
+    BoundSources::new(p).error(force)
 }
 
 #[cfg(test)]

@@ -94,54 +94,120 @@ pub(crate) fn fig3_data(fig: &Fig3) -> Vec<(String, String)> {
                 data_file(p, &p.simulated, simulated),
             ));
         }
-        if !p.noise.is_empty() {
-            out.push((fig3_noise_file(i), noise_file(p, &fig.noise)));
+        let (noise, envelope) = filled_bands(p);
+        if !noise.is_empty() {
+            let source = format!("the error from noise alone: {}", fig.noise);
+            out.push((fig3_noise_file(i), polygon_file(p, &noise, &source)));
+        }
+        if !envelope.is_empty() {
+            let source = "closed form: the paper's model (17), exact in dphi";
+            out.push((fig3_envelope_file(i), polygon_file(p, &envelope, source)));
         }
     }
     out
 }
 
-/// The noise bands' file of panel `i`.
+/// The noise bands' file of panel `i`: `fig3-a-noise.dat`, …
 pub fn fig3_noise_file(i: usize) -> String {
     format!("fig3-{}-noise.dat", panel_letter(i))
 }
 
-/// The noise bands of a panel as data: per axis, lower and upper edge of
-/// ±3σ and ±1σ.
-fn noise_file(panel: &Panel, noise: &str) -> String {
-    let mut text = String::from("# t: time (minutes)");
+/// The closed form's envelope band of panel `i`: `fig3-b-envelope.dat`, …
+pub fn fig3_envelope_file(i: usize) -> String {
+    format!("fig3-{}-envelope.dat", panel_letter(i))
+}
+
+/// A region the PDF fills: its column in its file, what it is, its
+/// colour, its opacity, and its edges as (time, upper, lower) in time
+/// order.
+struct FilledBand {
+    column: String,
+    label: String,
+    colour: &'static str,
+    opacity: &'static str,
+    edges: Vec<(f64, f64, f64)>,
+}
+
+/// The regions a panel fills, in drawing order, as (noise bands, the
+/// closed form's envelopes): per axis the noise's ±3σ, then ±1σ
+/// (translucent, so that two overlap visibly), around the closed form
+/// (its envelope); and the band between the closed form's envelopes of
+/// each enveloped axis.
+fn filled_bands(panel: &Panel) -> (Vec<FilledBand>, Vec<FilledBand>) {
+    let mut noise = Vec::new();
     for b in &panel.noise {
-        let a = b.axis;
-        let _ = write!(
-            text,
-            "; {a}lo3, {a}lo1, {a}hi1, {a}hi3: the closed form of {a} (its envelope) -3, -1, +1, +3 sigma ({})",
-            panel.unit
-        );
+        for (k, opacity) in [(3.0, "0.08"), (1.0, "0.16")] {
+            noise.push(FilledBand {
+                column: format!("{}{k}", b.axis),
+                label: format!(
+                    "the closed form of {} (its envelope) -{k} sigma (lower edge), +{k} sigma (upper edge)",
+                    b.axis
+                ),
+                colour: colour(b.axis),
+                opacity,
+                edges: (b.points.iter())
+                    .map(|p| (p.time, p.upper + k * p.sigma, p.lower - k * p.sigma))
+                    .collect(),
+            });
+        }
     }
-    let _ = write!(text, "\n# Fig. 3 {}; {noise}\nt", panel.title);
-    for b in &panel.noise {
-        let a = b.axis;
-        let _ = write!(text, " {a}lo3 {a}lo1 {a}hi1 {a}hi3");
+    let envelope = (enveloped(panel).into_iter())
+        .map(|(upper, lower)| FilledBand {
+            column: format!("{}env", upper.axis),
+            label: format!(
+                "the closed form of {}: lower envelope (lower edge), upper envelope (upper edge)",
+                upper.axis
+            ),
+            colour: colour(upper.axis),
+            opacity: "0.3",
+            edges: (upper.points.iter().zip(&lower.points))
+                .map(|(&(t, hi), &(_, lo))| (t, hi, lo))
+                .collect(),
+        })
+        .collect();
+    (noise, envelope)
+}
+
+/// The closed form's (upper, lower) envelopes of each enveloped axis.
+fn enveloped(panel: &Panel) -> Vec<(&Curve, &Curve)> {
+    let of =
+        |axis: char, role: Role| (panel.closed.iter()).find(|c| c.axis == axis && c.role == role);
+    let mut axes: Vec<char> = panel.closed.iter().map(|c| c.axis).collect();
+    axes.dedup();
+    (axes.into_iter())
+        .filter_map(|a| of(a, Role::Upper).zip(of(a, Role::Lower)))
+        .collect()
+}
+
+/// Bands of one time grid as closed polygons, a column each: the rows go
+/// forward in time along the upper edges, then back along the lower
+/// edges. pgfplots fills a polygon at once; its `fill between` of two
+/// curves cost a third of the report's typesetting time.
+fn polygon_file(panel: &Panel, bands: &[FilledBand], source: &str) -> String {
+    let mut text = String::from("# t: time (minutes)");
+    for b in bands {
+        let _ = write!(text, "; {}: {} ({})", b.column, b.label, panel.unit);
+    }
+    let _ = write!(
+        text,
+        "\n# closed polygons: the rows go forward in time along the upper edges, then back along the lower edges\n# Fig. 3 {}; {source}\nt",
+        panel.title
+    );
+    for b in bands {
+        let _ = write!(text, " {}", b.column);
     }
     text.push('\n');
-    let len = panel
-        .noise
-        .iter()
-        .map(|b| b.points.len())
-        .min()
-        .unwrap_or(0);
-    for k in 0..len {
-        let _ = write!(text, "{:.6e}", panel.noise[0].points[k].time);
-        for b in &panel.noise {
-            let p = b.points[k];
-            let _ = write!(
-                text,
-                " {:.6e} {:.6e} {:.6e} {:.6e}",
-                p.lower - 3.0 * p.sigma,
-                p.lower - p.sigma,
-                p.upper + p.sigma,
-                p.upper + 3.0 * p.sigma
-            );
+    // The bands of a file share their times (those of the noise, or of
+    // the closed forms).
+    let len = bands.iter().map(|b| b.edges.len()).min().unwrap_or(0);
+    let rows = (0..len)
+        .map(|k| (k, true))
+        .chain((0..len).rev().map(|k| (k, false)));
+    for (k, upper) in rows {
+        let _ = write!(text, "{:.6e}", bands[0].edges[k].0);
+        for b in bands {
+            let (_, hi, lo) = b.edges[k];
+            let _ = write!(text, " {:.6e}", if upper { hi } else { lo });
         }
         text.push('\n');
     }
@@ -154,8 +220,8 @@ fn colour(axis: char) -> &'static str {
 }
 
 /// The colour definitions and libraries Fig. 3 needs, for the preamble.
-pub(crate) const PREAMBLE: &str = "\\usepgfplotslibrary{fillbetween}\n\
-\\definecolor{xcurve}{RGB}{31,119,180}\n\\definecolor{zcurve}{RGB}{214,39,40}\n";
+pub(crate) const PREAMBLE: &str =
+    "\\definecolor{xcurve}{RGB}{31,119,180}\n\\definecolor{zcurve}{RGB}{214,39,40}\n";
 
 /// The plots of one panel: bands first (translucent, so that two overlap
 /// visibly), then lines, then markers.
@@ -166,27 +232,18 @@ fn plots(i: usize, panel: &Panel) -> String {
     axes.dedup();
     let banded =
         |axis: char| (panel.closed.iter()).any(|k| k.axis == axis && k.role == Role::Upper);
-    let noise = fig3_noise_file(i);
-    for b in &panel.noise {
-        let (c, a) = (colour(b.axis), b.axis);
-        for (k, opacity) in [(3, "0.08"), (1, "0.16")] {
-            let _ = write!(
+    let (noise, envelope) = filled_bands(panel);
+    for (file, bands, edge) in [
+        (fig3_noise_file(i), noise, "draw=none"),
+        (fig3_envelope_file(i), envelope, "very thin"),
+    ] {
+        for b in bands {
+            let _ = writeln!(
                 out,
-                "\\addplot[draw=none, name path=n{a}lo{k}, forget plot] table[x=t, y={a}lo{k}] {{{noise}}};\n\
-                 \\addplot[draw=none, name path=n{a}hi{k}, forget plot] table[x=t, y={a}hi{k}] {{{noise}}};\n\
-                 \\addplot[{c}, fill opacity={opacity}, draw=none, forget plot] fill between[of=n{a}hi{k} and n{a}lo{k}];\n"
+                "\\addplot[{0}, fill={0}, fill opacity={1}, {edge}, forget plot] table[x=t, y={2}] {{{file}}} -- cycle;",
+                b.colour, b.opacity, b.column
             );
         }
-    }
-    for &axis in axes.iter().filter(|a| banded(**a)) {
-        let c = colour(axis);
-        let (upper, lower) = (Role::Upper.column(axis), Role::Lower.column(axis));
-        let _ = write!(
-            out,
-            "\\addplot[{c}, very thin, name path={upper}, forget plot] table[x=t, y={upper}] {{{data}}};\n\
-             \\addplot[{c}, very thin, name path={lower}, forget plot] table[x=t, y={lower}] {{{data}}};\n\
-             \\addplot[{c}, fill opacity=0.3, draw=none, forget plot] fill between[of={upper} and {lower}];\n"
-        );
     }
     for &axis in &axes {
         let c = colour(axis);

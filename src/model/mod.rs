@@ -7,6 +7,7 @@
 pub mod derivation;
 pub mod frames;
 pub mod gyro;
+pub mod navigation;
 pub mod noise;
 pub mod propagation;
 pub mod scenario;

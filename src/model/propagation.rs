@@ -14,10 +14,11 @@
 //!
 //! A new capability is a change to this description: the gyro errors add
 //! an attitude state ψ driven by the angular-rate sources and the coupling
-//! ψ × A_P into ΔV̇ (a new [`Gain`]); the navigation loop adds the Schuler
-//! and Earth-rate couplings, which make F not nilpotent (the symbolic
-//! solver then reports `None` from `integration_order` and another solver,
-//! the harmonic one, takes over).
+//! ψ × A_P into ΔV̇ (a new [`Gain`]); the navigation loop
+//! ([`model::navigation`](crate::model::navigation)) adds the Schuler and
+//! Earth-rate couplings, which make F not nilpotent: they are terms of
+//! their own gain type, so that no nilpotent solver can be handed one,
+//! and the navigation's solver (`numeric::navigation`) reads them.
 //!
 //! ```
 //! use rotmod::model::propagation::{ErrorState, ErrorStateSystem};
@@ -68,15 +69,18 @@ pub enum Gain {
     CrossAcceleration,
 }
 
-/// One term of the system: d(`to`)/dt gains `gain`·`from`.
+/// One term of the system: d(`to`)/dt gains `gain`·`from`. The gain's
+/// type is [`Gain`] for the couplings every solver reads; the navigation
+/// loop's couplings carry their own
+/// ([`LoopGain`](crate::model::navigation::LoopGain)).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct Term<From> {
+pub struct Term<From, G = Gain> {
     /// The state whose derivative the term enters.
     pub to: ErrorState,
     /// What it is proportional to: another state (a coupling) or a drive.
     pub from: From,
     /// The block it is multiplied by.
-    pub gain: Gain,
+    pub gain: G,
 }
 
 /// The linear error-state system ẋ = F·x + B·u.

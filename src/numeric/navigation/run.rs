@@ -1,0 +1,346 @@
+//! ψ, δV, δS of the navigation loop at T in closed form (issue 19): each
+//! segment's map from its shape's responses and its harmonics, a cycle's
+//! map their composition, and many cycles one map raised to a power.
+//!
+//! Cycle k of a schedule starts at R_cᵏ (R_c the orientation after one
+//! cycle), so its forcing differs from cycle 0's unless R_cᵏ = I. When
+//! every stage angle is a multiple of 90°, R_c is a signed permutation and
+//! has an order n ≤ 4: the n cycles' composed map is raised to the power
+//! ⌊N/n⌋. Otherwise cycles are composed one by one, which grows with T and
+//! is refused past [`MAX_CYCLES_WALKED`]. Continuous rotation is the
+//! schedule of one turn by 2π per period.
+//!
+//! ```
+//! use nalgebra::{Matrix3, Vector3};
+//! use rotmod::Scenario;
+//! use rotmod::model::navigation::Navigation;
+//! use rotmod::model::schedule::Platform;
+//! use rotmod::model::sources::Source;
+//! use rotmod::numeric::navigation::run::navigation_errors;
+//! // A static north bias b with the loop closed: δS_x = b(1 − cos ω_s T)/ω_s².
+//! let mut scenario = Scenario::paper_experiment();
+//! scenario.platform = Platform::Continuous(0.0);
+//! scenario.duration = 1000.0;
+//! scenario.errors.clear();
+//! scenario.errors.insert(Source::Bias, Matrix3::from_diagonal(&Vector3::new(1e-3, 0.0, 0.0)));
+//! let nav = Navigation::default();
+//! let e = navigation_errors::<f64>(&scenario, &nav).unwrap();
+//! let w = nav.schuler_frequency();
+//! let want = 1e-3 * (1.0 - (w * 1000.0).cos()) / (w * w);
+//! assert!(((e.position[0] - want) / want).abs() < 1e-12);
+//! ```
+
+use nalgebra::{Matrix3, SVector, Vector3};
+
+use crate::algebra::symbol::Axis;
+use crate::model::navigation::{Navigation, NavigationError};
+use crate::model::scenario::Scenario;
+use crate::model::schedule::shapes::rotation;
+use crate::model::schedule::{Motion, Platform, Schedule};
+use crate::model::sources::SensedQuantity;
+use crate::numeric::navigation::forcing::segment_forcing;
+use crate::numeric::navigation::segment::{AffineMap, ShapeResponse};
+use crate::numeric::navigation::system::{
+    Matrix9, SensorErrors, cos_sin_degrees, earth_rate_vector, held_rows, sensor_errors,
+    state_matrix,
+};
+use crate::numeric::real::scalar::Number;
+
+/// The most cycles composed one by one (a schedule whose orientation does
+/// not return to I after a few cycles): about a second of work in f64.
+pub const MAX_CYCLES_WALKED: u64 = 100_000;
+
+/// ψ, δV, δS at T, P frame (x north, y up, z east).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NavigationErrors<R> {
+    /// ψ, rad: the attitude error relative to the computed navigation
+    /// frame, issue 18's sign (computed = (I + [ψ×])·true).
+    pub attitude: [R; 3],
+    /// δV, m/s.
+    pub velocity: [R; 3],
+    /// δS, m.
+    pub position: [R; 3],
+}
+
+impl<R: Number> NavigationErrors<R> {
+    /// φ = ψ − δθ, the attitude error relative to the true frame, with
+    /// δθ = (δS_z/R, δS_z·tan L/R, −δS_x/R); without a latitude tan L = 0.
+    /// At |L| = 90° tan L is infinite: δθ_y is then ±∞ (or NaN at δS_z = 0).
+    pub fn true_frame_attitude(&self, nav: &Navigation) -> [R; 3] {
+        let radius = R::from_f64(nav.earth_radius);
+        let (c, s) = cos_sin_degrees::<R>(nav.latitude.unwrap_or(0.0));
+        let p = self.position;
+        let turn = [p[2] / radius, p[2] * s / (c * radius), -(p[0] / radius)];
+        std::array::from_fn(|i| self.attitude[i] - turn[i])
+    }
+}
+
+/// A navigation run that cannot be evaluated.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum NavigationRunError {
+    /// Δφ ≠ 0.
+    #[error(
+        "platform.angle_error = {value}: must be 0 with [navigation]; the navigation loop is modelled for the gyros on the block, whose attitude comes from the gyros, not an angle sensor"
+    )]
+    AngleError {
+        /// Δφ, rad.
+        value: f64,
+    },
+    /// Too many cycles to compose one by one.
+    #[error(
+        "duration = {duration}: {cycles} cycles of a schedule whose orientation does not return to the start after 4 cycles, above the {limit} composed one by one"
+    )]
+    TooManyCycles {
+        /// T, s.
+        duration: f64,
+        /// Whole cycles in T.
+        cycles: u64,
+        /// [`MAX_CYCLES_WALKED`].
+        limit: u64,
+    },
+    /// A `[navigation]` value out of range.
+    #[error(transparent)]
+    Settings(#[from] NavigationError),
+}
+
+/// One segment of a cycle, in the working type.
+struct Piece<R: Number> {
+    axis: Option<Axis>,
+    /// rad/s.
+    rate: R,
+    /// s.
+    length: R,
+    /// C at its start in cycle 0.
+    start: Matrix3<R>,
+}
+
+/// The pieces of one cycle and the orientation after it.
+fn cycle_pieces<R: Number>(platform: &Platform) -> (Vec<Piece<R>>, Matrix3<R>, R, Option<u64>) {
+    match platform {
+        Platform::Continuous(w) => {
+            let w = *w;
+            let rate = R::from_f64(w);
+            let period = R::tau() / rate.abs();
+            let piece = Piece {
+                axis: Some(Axis::Y),
+                rate,
+                length: period,
+                start: Matrix3::identity(),
+            };
+            (vec![piece], Matrix3::identity(), period, Some(1))
+        }
+        Platform::Schedule(s) => schedule_pieces(s),
+    }
+}
+
+fn schedule_pieces<R: Number>(s: &Schedule) -> (Vec<Piece<R>>, Matrix3<R>, R, Option<u64>) {
+    let mut c = Matrix3::<R>::identity();
+    let mut pieces = Vec::new();
+    let mut quarter_turns = true;
+    let mut cycle = R::zero();
+    for seg in s.segments() {
+        let length = R::from_f64(seg.length);
+        cycle += length;
+        match seg.motion {
+            Motion::Dwell => pieces.push(Piece {
+                axis: None,
+                rate: R::zero(),
+                length,
+                start: c,
+            }),
+            Motion::Turn { axis, angle } => {
+                let radians = R::from_f64(angle) * R::tau() / R::from_f64(360.0);
+                pieces.push(Piece {
+                    axis: Some(axis),
+                    rate: radians / length,
+                    length,
+                    start: c,
+                });
+                quarter_turns &= angle % 90.0 == 0.0;
+                let (cs, sn) = cos_sin_degrees::<R>(angle);
+                c = rotation(axis, cs, sn) * c;
+            }
+        }
+    }
+    // Quarter turns compose a rotation of the cube, of order 1, 2, 3 or 4,
+    // found exactly (its entries are 0 and ±1).
+    let order = quarter_turns.then(|| {
+        let mut p = c;
+        let mut k = 1;
+        while p != Matrix3::identity() && k < 12 {
+            p *= c;
+            k += 1;
+        }
+        k
+    });
+    (pieces, c, cycle, order)
+}
+
+/// The inputs a run needs besides its pieces.
+struct Inputs<R: Number> {
+    f: Matrix9<R>,
+    accelerometers: SensorErrors<R>,
+    gyros: SensorErrors<R>,
+    specific_force: Vector3<R>,
+    earth_rate: Vector3<R>,
+    held: Vec<usize>,
+    shapes: Vec<ShapeResponse<R>>,
+}
+
+impl<R: Number> Inputs<R> {
+    /// The map of `piece` over its first `length` s, from C_s·`shift`.
+    fn piece_map(&mut self, piece: &Piece<R>, length: R, shift: &Matrix3<R>) -> AffineMap<R> {
+        let start = piece.start * shift;
+        let mut h = segment_forcing(
+            piece.axis,
+            piece.rate,
+            &start,
+            &self.accelerometers,
+            &self.gyros,
+            &self.specific_force,
+            &self.earth_rate,
+        );
+        for k in h.iter_mut() {
+            for &row in &self.held {
+                k[row] = R::zero();
+            }
+        }
+        let found = self
+            .shapes
+            .iter()
+            .position(|s| s.rate == piece.rate && s.length == length);
+        let index = match found {
+            Some(i) => i,
+            None => {
+                self.shapes
+                    .push(ShapeResponse::new(&self.f, piece.rate, length));
+                self.shapes.len() - 1
+            }
+        };
+        self.shapes[index].map(&h)
+    }
+
+    /// The map of a whole cycle starting at `shift`.
+    fn cycle_map(&mut self, pieces: &[Piece<R>], shift: &Matrix3<R>) -> AffineMap<R> {
+        let mut map = AffineMap::identity();
+        for p in pieces {
+            map = map.then(&self.piece_map(p, p.length, shift));
+        }
+        map
+    }
+}
+
+/// ψ(T), δV(T), δS(T) of `scenario` (its platform, errors, A_P and T)
+/// under the navigation loop `nav`, the gyros on the block.
+pub fn navigation_errors<R: Number>(
+    scenario: &Scenario,
+    nav: &Navigation,
+) -> Result<NavigationErrors<R>, NavigationRunError> {
+    nav.check()?;
+    if scenario.angle_error != 0.0 {
+        return Err(NavigationRunError::AngleError {
+            value: scenario.angle_error,
+        });
+    }
+    let a = scenario.acceleration.map(R::from_f64);
+    let mut inputs = Inputs {
+        f: state_matrix(nav, &a),
+        accelerometers: sensor_errors(scenario, SensedQuantity::SpecificForce),
+        gyros: sensor_errors(scenario, SensedQuantity::AngularRate),
+        specific_force: a,
+        earth_rate: earth_rate_vector(nav),
+        held: held_rows(nav),
+        shapes: Vec::new(),
+    };
+    let duration = R::from_f64(scenario.duration);
+    let x = if let Platform::Continuous(w) = scenario.platform
+        && w == 0.0
+    {
+        let dwell = Piece {
+            axis: None,
+            rate: R::zero(),
+            length: duration,
+            start: Matrix3::identity(),
+        };
+        inputs
+            .piece_map(&dwell, duration, &Matrix3::identity())
+            .apply(&SVector::zeros())
+    } else {
+        walk(&mut inputs, &scenario.platform, duration, scenario.duration)?
+    };
+    let part = |i: usize| [x[i], x[i + 1], x[i + 2]];
+    Ok(NavigationErrors {
+        attitude: part(0),
+        velocity: part(3),
+        position: part(6),
+    })
+}
+
+/// The state at T of a moving platform.
+fn walk<R: Number>(
+    inputs: &mut Inputs<R>,
+    platform: &Platform,
+    duration: R,
+    seconds: f64,
+) -> Result<SVector<R, 9>, NavigationRunError> {
+    let (pieces, turn, cycle, order) = cycle_pieces::<R>(platform);
+    let mut whole = (duration / cycle).to_f64().floor().max(0.0) as u64;
+    let mut rest = duration - cycle * R::from_f64(whole as f64);
+    // The quotient's rounding can leave a rest just below 0 or a cycle.
+    if rest < R::zero() && whole > 0 {
+        whole -= 1;
+        rest += cycle;
+    }
+    if rest >= cycle {
+        whole += 1;
+        rest -= cycle;
+    }
+    let mut x = SVector::<R, 9>::zeros();
+    let mut shift = Matrix3::<R>::identity();
+    match order {
+        Some(n) => {
+            if whole >= n {
+                let mut group = AffineMap::identity();
+                for _ in 0..n {
+                    group = group.then(&inputs.cycle_map(&pieces, &shift));
+                    shift = next_cycle(&shift, &turn);
+                }
+                // R_cⁿ = I: every group of n cycles has the same map.
+                x = group.power(whole / n).apply(&x);
+            }
+            for _ in 0..whole % n {
+                x = inputs.cycle_map(&pieces, &shift).apply(&x);
+                shift = next_cycle(&shift, &turn);
+            }
+        }
+        None => {
+            if whole > MAX_CYCLES_WALKED {
+                return Err(NavigationRunError::TooManyCycles {
+                    duration: seconds,
+                    cycles: whole,
+                    limit: MAX_CYCLES_WALKED,
+                });
+            }
+            for _ in 0..whole {
+                x = inputs.cycle_map(&pieces, &shift).apply(&x);
+                shift = next_cycle(&shift, &turn);
+            }
+        }
+    }
+    // The part cycle, from R_c^N.
+    let mut left = rest;
+    for p in &pieces {
+        if left <= R::zero() {
+            break;
+        }
+        let run = if left < p.length { left } else { p.length };
+        x = inputs.piece_map(p, run, &shift).apply(&x);
+        left -= run;
+    }
+    Ok(x)
+}
+
+/// The start of the next cycle: C(t) = C₀(τ)·R_cᵏ, so R_c^{k+1}.
+fn next_cycle<R: Number>(shift: &Matrix3<R>, turn: &Matrix3<R>) -> Matrix3<R> {
+    shift * turn
+}

@@ -29,7 +29,7 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
         } => {
             let (scenario, file) = match &scenario {
                 Some(path) => (
-                    Scenario::load(path).map_err(|e| Failure::Input(e.into()))?,
+                    cli::navigation::load_open_loop(path, "reproduce")?,
                     path.display().to_string(),
                 ),
                 None => (

@@ -91,6 +91,7 @@ mod json_schema;
 mod layers;
 mod navigation_forms;
 mod navigation_proof;
+mod navigation_scenario;
 mod navigation_strapdown;
 mod noise;
 mod noise_cli;

@@ -80,7 +80,7 @@ pub fn derive(
         )));
     }
     if let Some(path) = scenario {
-        let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+        let s = super::navigation::load_open_loop(path, "derive")?;
         return match s.schedule() {
             Some(schedule) => derive_schedule(path, &s, schedule, variant, group, format),
             None => Ok(derive_continuous(path, &s, variant, group, format)),

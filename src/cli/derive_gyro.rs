@@ -8,7 +8,6 @@ use std::path::Path;
 use serde::Serialize;
 
 use rotmod::Platform;
-use rotmod::Scenario;
 use rotmod::algebra::expr::Expr;
 use rotmod::algebra::latex::Latex;
 use rotmod::model::frames::Periods;
@@ -79,7 +78,7 @@ pub fn derive_gyro(
 ) -> Result<String, Failure> {
     let mut source = String::new();
     if let Some(path) = scenario {
-        let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+        let s = super::navigation::load_open_loop(path, "derive --gyro")?;
         let rate = match &s.platform {
             Platform::Continuous(rate) => *rate,
             Platform::Schedule(schedule) => {

@@ -6,7 +6,6 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use rotmod::Scenario;
 use rotmod::model::noise::derivation::{NOISE_LABELS, NoiseForms, NoisePlatform, NoiseProcess};
 use rotmod::output::format::escape::escape;
 
@@ -22,7 +21,7 @@ dV = int_0^T C^T n dt, dS = int_0^T (T - t) C^T n dt; order dVx dVy dVz dSx dSy 
 const HAND_DERIVED: &str = "not derived by the engine (the algebra has no exponential atom): the static form by hand, the rotating one by SymPy, in one canonical form (no term with L_i holds w to a power other than 0 or 1); checked against the numeric closed form and quadrature in the tests";
 
 fn platform_of(path: &Path) -> Result<(NoisePlatform, String), Failure> {
-    let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+    let s = super::navigation::load_open_loop(path, "derive --noise")?;
     let Some(rate) = s.rate() else {
         return Err(Failure::Input(anyhow::anyhow!(
             "{}: derive --noise has no symbolic form for a schedule (`[[platform.stage]]`): \

@@ -19,6 +19,9 @@ pub fn eval(
     max_quadrature_work: f64,
 ) -> Result<String, Failure> {
     let scenario = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+    if let Some(nav) = &scenario.navigation {
+        return super::navigation::eval_navigation(path, &scenario, nav, format);
+    }
     let options = Options {
         model: variant.model,
         angle: variant.angle,

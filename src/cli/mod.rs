@@ -9,6 +9,7 @@ mod eval;
 mod eval_noise;
 mod eval_output;
 mod export;
+pub mod navigation;
 pub mod output;
 mod schemes;
 mod simulate;

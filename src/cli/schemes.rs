@@ -32,7 +32,7 @@ pub fn schemes(
     let own = scenario.is_some();
     let (scenario, file) = match scenario {
         Some(path) => (
-            Scenario::load(path).map_err(|e| Failure::Input(e.into()))?,
+            super::navigation::load_open_loop(path, "schemes")?,
             path.display().to_string(),
         ),
         None => {

@@ -123,7 +123,7 @@ fn explain(e: SimulateError, args: &SimulateArgs) -> Failure {
 /// computed, so the returned text is empty.
 pub fn simulate(args: &SimulateArgs) -> Result<String, Failure> {
     let path = args.scenario.as_path();
-    let scenario = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+    let scenario = super::navigation::load_open_loop(path, "simulate")?;
     let model: Model = args.model.into();
     let sampling = Sampling::new(scenario.duration, args.rate).map_err(|e| explain(e, args))?;
     let runs = match args.runs {

@@ -31,6 +31,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use crate::algebra::symbol::{Axis, Index, Var};
+use crate::model::navigation::Navigation;
 use crate::model::noise::Noise;
 use crate::model::noise::parameter::NoiseParameter;
 use crate::model::scenario::file::{
@@ -42,6 +43,7 @@ use crate::model::symbols::{ANGLE_ERROR, MEASURED_ACCELERATION, is_kind};
 use nalgebra::{Matrix3, Vector3};
 
 mod file;
+mod navigation;
 
 /// A value of a scenario built in code that a scenario file could not
 /// hold ([`Scenario::validate`]).
@@ -151,6 +153,9 @@ pub struct Scenario {
     pub duration: f64,
     /// Sensor noise ([`Noise`]); `None` when the file has no `[noise]`.
     pub noise: Option<Noise>,
+    /// The navigation loop (issue 19); `None` without a `[navigation]`
+    /// table: the paper's open-loop integration, every output as before.
+    pub navigation: Option<Navigation>,
 }
 
 /// The key of serde's "missing field `key`" message.
@@ -159,6 +164,27 @@ fn missing_field(message: &str) -> Option<&str> {
         .strip_prefix("missing field `")?
         .strip_suffix('`')
         .filter(|key| !key.contains('`'))
+}
+
+/// A value error at byte `offset` of the file, reported as the syntax
+/// errors are: file:line:column, the table and the line.
+fn syntax_at(text: &str, file: &str, offset: usize, message: String) -> ScenarioError {
+    let (line, column) = line_column(text, offset);
+    let source = text.lines().nth(line - 1).unwrap_or("");
+    let source = source.split('#').next().unwrap_or("").trim();
+    let header = source.starts_with('[');
+    ScenarioError::Syntax {
+        file: file.to_string(),
+        line,
+        column,
+        message,
+        table: if header { None } else { table_at(text, line) },
+        text: if header {
+            String::new()
+        } else {
+            source.to_string()
+        },
+    }
 }
 
 fn line_column(text: &str, offset: usize) -> (usize, usize) {
@@ -295,6 +321,13 @@ impl Scenario {
                 reason: e.reason.to_string(),
             })?),
         };
+        let navigation = match &raw.navigation {
+            None => None,
+            Some(table) => Some(
+                navigation::settings(table, raw.platform.angle_error)
+                    .map_err(|e| syntax_at(text, file, e.offset, e.to_string()))?,
+            ),
+        };
         let rate = raw.platform.rate.unwrap_or(0.0);
         if rate < 0.0 {
             return Err(invalid(
@@ -367,6 +400,7 @@ impl Scenario {
             acceleration: raw.motion.acceleration.into(),
             duration: raw.run.duration,
             noise,
+            navigation,
         })
     }
 
@@ -470,6 +504,10 @@ impl Scenario {
                 self.duration,
                 "must be > 0 s",
             ));
+        }
+        if let Some(nav) = &self.navigation {
+            navigation::check_built(nav, self.angle_error)
+                .map_err(|(key, value, reason)| invalid(key, value, &reason))?;
         }
         if let Platform::Schedule(schedule) = &self.platform
             && self.angle_error != 0.0

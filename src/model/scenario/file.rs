@@ -13,6 +13,7 @@ use serde::de::{DeserializeSeed, Error as _, MapAccess, Visitor};
 
 use crate::algebra::symbol::{Axis, Index, Var};
 use crate::model::noise::NoiseFile;
+use crate::model::scenario::navigation::NavigationFile;
 use crate::model::schedule::{Schedule, ScheduleError, Stage};
 use crate::model::sources::{FAMILIES, Layout, Source, SourceFamily};
 
@@ -26,6 +27,7 @@ pub(super) struct File {
     pub(super) motion: Motion,
     pub(super) run: Run,
     pub(super) noise: Option<NoiseFile>,
+    pub(super) navigation: Option<toml::Spanned<NavigationFile>>,
 }
 
 #[derive(Deserialize)]

@@ -288,3 +288,32 @@ fn noise_errors_name_the_key() {
     let err = Scenario::parse(&text, "n.toml").unwrap_err();
     insta::assert_snapshot!(err, @"n.toml: key `noise.velocity_random_walk` = -1: must be >= 0");
 }
+
+/// The simulation holds a scenario built in code to the file's rules, as
+/// `rotmod::evaluate` does: a rate of −1 was simulated with Ok, and T = 0
+/// was named as the sample rate's fault.
+#[test]
+fn simulate_refuses_a_scenario_built_in_code_that_a_file_could_not_hold() {
+    use rotmod::Platform;
+    let mut s = Scenario::paper_experiment();
+    s.platform = Platform::Continuous(-1.0);
+    let request = SeriesRequest { points: 2, run: 0 };
+    let key_of = |e: SimulateError| match e {
+        SimulateError::Invalid(e) => e.key,
+        other => panic!("not refused as invalid: {other:?}"),
+    };
+    let err = simulate(&s, Model::Complete, 10.0, request).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "scenario key `platform.rate` = -1: must be >= 0 (reverse the axis to rotate the other way)"
+    );
+    let sampling = Sampling::new(s.duration, 10.0).unwrap();
+    let simulation = Simulation::new(&s, Model::Complete, &sampling, 0).err();
+    assert_eq!(simulation.map(key_of).as_deref(), Some("platform.rate"));
+    let runs = monte_carlo(&s, Model::Complete, 10.0, 2).unwrap_err();
+    assert_eq!(key_of(runs), "platform.rate");
+    let mut s = Scenario::paper_experiment();
+    s.duration = 0.0;
+    let err = simulate(&s, Model::Complete, 10.0, request).unwrap_err();
+    assert_eq!(key_of(err), "run.duration");
+}

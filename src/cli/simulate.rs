@@ -112,9 +112,10 @@ fn explain(e: SimulateError, args: &SimulateArgs) -> Failure {
             format!("--points {points} with {path}: {e}; lower --points or raise --rate")
         }
         SimulateError::NoRuns => format!("--runs 0: {e}"),
-        SimulateError::NotFinite { .. } | SimulateError::NoNoise | SimulateError::Schedule(_) => {
-            format!("{path}: {e}")
-        }
+        SimulateError::NotFinite { .. }
+        | SimulateError::NoNoise
+        | SimulateError::Schedule(_)
+        | SimulateError::Invalid(_) => format!("{path}: {e}"),
         SimulateError::SeedOverflow { .. } => format!("{path}: {e}; or lower --runs"),
     })
 }

@@ -147,12 +147,15 @@ impl Simulation {
     /// continuous rotation or its schedule. An error for a schedule with
     /// Δφ ≠ 0 and a turn off y (which [`Scenario::parse`] already refuses),
     /// and for a seed + `run` past u64 ([`SimulateError::SeedOverflow`]).
+    /// A scenario built in code is held to the rules of a scenario file
+    /// ([`Scenario::validate`], [`SimulateError::Invalid`]).
     pub fn new(
         scenario: &Scenario,
         model: Model,
         sampling: &Sampling,
         run: u64,
     ) -> Result<Simulation, SimulateError> {
+        scenario.validate()?;
         let seed = match &scenario.noise {
             Some(n) => Some(
                 n.seed
@@ -269,7 +272,9 @@ pub struct SeriesRequest {
 /// Simulates run `request.run` of `scenario` at `sample_rate` Hz and keeps
 /// `request.points` rows, t = 0 and t = T included (see [`Sampling::rows`]).
 ///
-/// An error when no step fits, when `points` is below 2 or above the
+/// An error when the scenario breaks a rule of a scenario file
+/// ([`Scenario::validate`]: checked first, so that T ≤ 0 is named as the
+/// scenario's), when no step fits, when `points` is below 2 or above the
 /// sample count, or when the result is not finite.
 pub fn simulate(
     scenario: &Scenario,
@@ -277,6 +282,7 @@ pub fn simulate(
     sample_rate: f64,
     request: SeriesRequest,
 ) -> Result<Series, SimulateError> {
+    scenario.validate()?;
     let SeriesRequest { points, run } = request;
     let sampling = Sampling::new(scenario.duration, sample_rate)?;
     let mut rows = sampling.rows(points)?.peekable();

@@ -21,6 +21,7 @@
 
 use thiserror::Error;
 
+use crate::model::scenario::InvalidValue;
 use crate::numeric::proof::schedule_orientation::ScheduleRunError;
 
 /// Why a run cannot be simulated as asked.
@@ -97,6 +98,11 @@ pub enum SimulateError {
     /// A schedule that cannot be run (Δφ ≠ 0 with a turn off y).
     #[error(transparent)]
     Schedule(ScheduleRunError),
+    /// A scenario built in code with a value that a scenario file could
+    /// not hold ([`Scenario::validate`](crate::model::scenario::Scenario::validate)):
+    /// a rate of −1 was simulated in silence.
+    #[error("scenario {0}")]
+    Invalid(#[from] InvalidValue),
     /// The simulated error overflowed.
     #[error("the simulated error is not finite at t = {time} s (an overflow of the inputs)")]
     NotFinite {

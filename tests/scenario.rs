@@ -467,3 +467,102 @@ fn evaluate_refuses_a_scenario_built_in_code_that_a_file_could_not_hold() {
     s.acceleration[1] = f64::INFINITY;
     assert_eq!(key_of(&s), "motion.acceleration[y]");
 }
+
+/// A number past f64 (`rate = 1e999`) is refused where it is written: the
+/// line and the column of the value, in each kind of table (a hostile try
+/// reported column 1).
+#[test]
+fn an_overflowing_number_is_pointed_at_where_it_is_written() {
+    let at = |edit: (&str, &str)| {
+        let message = error(edit);
+        let place = message.split(": ").next().unwrap().to_string();
+        assert!(
+            message.contains("floating-point number overflowed"),
+            "{message}"
+        );
+        place
+    };
+    // The column is 1-based: after `rate = ` (7 characters) the value is at 8.
+    assert_eq!(at(("rate = 0.63", "rate = 1e999")), "paper.toml:3:8");
+    assert_eq!(at(("rate = 0.63", "rate = -1E+999")), "paper.toml:3:8");
+    assert_eq!(
+        at(("duration = 5400.0", "duration = 1e999")),
+        "paper.toml:12:12"
+    );
+    assert_eq!(at(("[0.023,", "[1e999,")), "paper.toml:6:9");
+    assert_eq!(at(("xy = 0.0", "xy = 1e999")), "paper.toml:8:27");
+    // A value on a line of its own inside a multi-line array.
+    assert_eq!(at(("[0.023,", "[\n  1e999,")), "paper.toml:7:3");
+}
+
+/// One set of rules for a file and a scenario built in code: the file's
+/// name rules and its full angle-error message were the reader's alone, so
+/// `rotmod::evaluate` took a name holding an escape sequence, and a blank
+/// one, with Ok.
+#[test]
+fn a_scenario_built_in_code_meets_the_files_name_and_angle_rules() {
+    use rotmod::{EvaluationError, Options, evaluate};
+    let refusal = |s: &Scenario| match evaluate(s, &Options::default()) {
+        Err(EvaluationError::Invalid(e)) => e.to_string(),
+        other => panic!("not refused: {other:?}"),
+    };
+    let mut s = Scenario::paper_experiment();
+    s.name = "a\u{1b}[2J".to_string();
+    assert_eq!(
+        refusal(&s),
+        r#"key `name` = "a\u{1b}[2J": holds the control character U+001B: a name is printed in every output"#
+    );
+    s.name = "  ".to_string();
+    assert_eq!(
+        refusal(&s),
+        r#"key `name` = "  ": must not be empty: a name titles every output"#
+    );
+    // A schedule that turns about x with an angle error: the same message
+    // as the file's (less its file name).
+    let text = GOOD.replacen("rate = 0.63", "", 1).replacen(
+        "angle_error = 0.0",
+        &format!("angle_error = 1e-3\n{}", STAGE.replace("\"y\"", "\"x\"")),
+        1,
+    );
+    let from_file = Scenario::parse(&text, "s.toml").unwrap_err().to_string();
+    let mut s = Scenario::parse(
+        &text.replace("angle_error = 1e-3", "angle_error = 0.0"),
+        "s.toml",
+    )
+    .unwrap();
+    s.angle_error = 1e-3;
+    assert_eq!(from_file, format!("s.toml: {}", refusal(&s)));
+}
+
+/// A file with several bad values is refused for one, in the order of the
+/// rules (`Scenario::validate`): the first non-finite number, then the
+/// rate, the name, the duration; mending each in turn shows the next.
+#[test]
+fn a_file_with_several_errors_names_them_in_the_order_of_the_rules() {
+    let mut text = GOOD
+        .replacen("[0.023,", "[nan,", 1)
+        .replacen("rate = 0.63", "rate = -1.0", 1)
+        .replacen("duration = 5400.0", "duration = 0.0", 1);
+    text = text.replacen(&text[..text.find('\n').unwrap()], "name = \"\"", 1);
+    let mut seen = Vec::new();
+    let mends = [
+        ("[nan,", "[0.023,"),
+        ("rate = -1.0", "rate = 0.63"),
+        ("name = \"\"", "name = \"x\""),
+        ("duration = 0.0", "duration = 5400.0"),
+    ];
+    for (bad, good) in mends {
+        seen.push(Scenario::parse(&text, "p.toml").unwrap_err().to_string());
+        text = text.replacen(bad, good, 1);
+    }
+    assert!(Scenario::parse(&text, "p.toml").is_ok());
+    assert_eq!(
+        seen,
+        [
+            "p.toml: key `accelerometers.bias[x]` = NaN: must be a finite number",
+            "p.toml: key `platform.rate` = -1: must be >= 0 (reverse the axis to rotate the other way)",
+            "p.toml: key `name` = \"\": must not be empty: a name titles every output",
+            "p.toml: key `run.duration` = 0: must be > 0 s",
+        ]
+    );
+}

@@ -30,12 +30,10 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use crate::algebra::symbol::{Axis, Index, Var};
+use crate::algebra::symbol::{Axis, Var};
 use crate::model::noise::Noise;
 use crate::model::noise::parameter::NoiseParameter;
-use crate::model::scenario::file::{
-    File, SourceTable, context, families_of, schedule, source_line, table_at,
-};
+use crate::model::scenario::file::{File, context, source_line, table_at};
 use crate::model::schedule::{Platform, Schedule, ScheduleError};
 use crate::model::sources::{FAMILIES, Source};
 use crate::model::symbols::{ANGLE_ERROR, MEASURED_ACCELERATION, is_kind};
@@ -168,27 +166,30 @@ fn line_column(text: &str, offset: usize) -> (usize, usize) {
     (line, column)
 }
 
-/// The values of a table of error sources, each named by its dotted key
-/// with its index: `accelerometers.bias[x]`, `accelerometers.nonorthogonality.xy`.
-fn source_values(table: &str, values: &SourceTable) -> Vec<(String, f64)> {
-    let mut named = Vec::new();
-    for family in families_of(table, &FAMILIES) {
-        let matrix = values
-            .0
-            .get(&family.source)
-            .copied()
-            .unwrap_or_else(Matrix3::zeros);
-        for v in family.symbols() {
-            let Some(symbol) = v.symbol() else { continue };
-            let (i, j) = symbol.pair();
-            let key = match symbol.index {
-                Index::Pair(i, j) => format!("{table}.{}.{}{}", family.key, i.letter(), j.letter()),
-                _ => format!("{table}.{}[{}]", family.key, i.letter()),
-            };
-            named.push((key, matrix[(i.index(), j.index())]));
-        }
+/// The platform of a file: a rate (continuous rotation about y) or the
+/// schedule of its stages, one or the other.
+fn platform(
+    rate: Option<f64>,
+    stages: Option<Vec<file::StageFile>>,
+    file: &str,
+) -> Result<Platform, ScenarioError> {
+    let schedule = |error| ScenarioError::Schedule {
+        file: file.to_string(),
+        error,
+    };
+    match (rate, stages) {
+        (Some(rate), Some(_)) => Err(ScenarioError::Invalid {
+            file: file.to_string(),
+            key: "platform.rate".to_string(),
+            value: crate::model::schedule::exact::short(rate),
+            reason: "give either `rate` (continuous rotation about y) or `[[platform.stage]]` tables, not both".to_string(),
+        }),
+        (None, None) => Err(schedule(ScheduleError::Missing)),
+        (Some(rate), None) => Ok(Platform::Continuous(rate)),
+        (None, Some(stages)) => Ok(Platform::Schedule(
+            file::schedule(stages).map_err(schedule)?,
+        )),
     }
-    named
 }
 
 impl Scenario {
@@ -258,116 +259,36 @@ impl Scenario {
                 text: source.to_string(),
             }
         })?;
-        let xyz = |key: &str, v: [f64; 3]| {
-            ["x", "y", "z"]
-                .into_iter()
-                .zip(v)
-                .map(|(a, x)| (format!("{key}[{a}]"), x))
-                .collect::<Vec<_>>()
-        };
-        let mut values = vec![
-            (
-                "platform.rate".to_string(),
-                raw.platform.rate.unwrap_or(0.0),
-            ),
-            ("platform.angle_error".to_string(), raw.platform.angle_error),
-            ("run.duration".to_string(), raw.run.duration),
-        ];
-        values.extend(source_values("accelerometers", &raw.accelerometers));
-        values.extend(xyz("motion.acceleration", raw.motion.acceleration));
-        let invalid = |key: &str, value: f64, reason: &str| ScenarioError::Invalid {
-            file: file.to_string(),
-            key: key.to_string(),
-            value: crate::model::schedule::exact::short(value),
-            reason: reason.to_string(),
-        };
-        for (key, value) in &values {
-            if !value.is_finite() {
-                return Err(invalid(key, *value, "must be a finite number"));
-            }
-        }
-        let noise = match &raw.noise {
-            None => None,
-            Some(noise) => Some(noise.validate().map_err(|e| ScenarioError::Invalid {
-                file: file.to_string(),
-                key: e.key,
-                value: e.value,
-                reason: e.reason.to_string(),
-            })?),
-        };
-        let rate = raw.platform.rate.unwrap_or(0.0);
-        if rate < 0.0 {
-            return Err(invalid(
-                "platform.rate",
-                rate,
-                "must be >= 0 (reverse the axis to rotate the other way)",
-            ));
-        }
-        let schedule = match (raw.platform.rate, raw.platform.stage) {
-            (Some(_), Some(_)) => {
-                return Err(invalid(
-                    "platform.rate",
-                    rate,
-                    "give either `rate` (continuous rotation about y) or `[[platform.stage]]` tables, not both",
-                ));
-            }
-            (None, None) => {
-                return Err(ScenarioError::Schedule {
-                    file: file.to_string(),
-                    error: ScheduleError::Missing,
-                });
-            }
-            (Some(_), None) => None,
-            (None, Some(stages)) => {
-                let schedule = schedule(stages).map_err(|error| ScenarioError::Schedule {
-                    file: file.to_string(),
-                    error,
-                })?;
-                if raw.platform.angle_error != 0.0 && !schedule.about_y_only() {
-                    return Err(invalid(
-                        "platform.angle_error",
-                        raw.platform.angle_error,
-                        "must be 0 when a stage turns about x or z: the angle error is defined for rotation about y only (measured angle = true angle + dphi)",
-                    ));
-                }
-                Some(schedule)
-            }
-        };
-        if let Some(c) = raw.name.chars().find(|c| c.is_control()) {
-            return Err(ScenarioError::Invalid {
-                file: file.to_string(),
-                key: "name".to_string(),
-                value: format!("{:?}", raw.name),
-                reason: format!(
-                    "holds the control character U+{:04X}: a name is printed in every output",
-                    u32::from(c)
-                ),
-            });
-        }
-        // An empty name would print as a blank first line of every output.
-        if raw.name.trim().is_empty() {
-            return Err(ScenarioError::Invalid {
-                file: file.to_string(),
-                key: "name".to_string(),
-                value: format!("{:?}", raw.name),
-                reason: "must not be empty: a name titles every output".to_string(),
-            });
-        }
-        if raw.run.duration <= 0.0 {
-            return Err(invalid("run.duration", raw.run.duration, "must be > 0 s"));
-        }
-        Ok(Scenario {
+        // The file's own rules: the platform's shape (a rate or stages, and
+        // the schedule's rules) and the noise, whose keys are those of its
+        // file form (a scalar or per axis). Every rule on the values is
+        // `validate`'s, so that a file and a scenario built in code are held
+        // to one set.
+        let platform = platform(raw.platform.rate, raw.platform.stage, file)?;
+        let mut scenario = Scenario {
             name: raw.name,
-            platform: match schedule {
-                Some(schedule) => Platform::Schedule(schedule),
-                None => Platform::Continuous(rate),
-            },
+            platform,
             angle_error: raw.platform.angle_error,
             errors: raw.accelerometers.0,
             acceleration: raw.motion.acceleration.into(),
             duration: raw.run.duration,
-            noise,
-        })
+            noise: None,
+        };
+        scenario.validate().map_err(|e| ScenarioError::Invalid {
+            file: file.to_string(),
+            key: e.key,
+            value: e.value,
+            reason: e.reason,
+        })?;
+        if let Some(noise) = &raw.noise {
+            scenario.noise = Some(noise.validate().map_err(|e| ScenarioError::Invalid {
+                file: file.to_string(),
+                key: e.key,
+                value: e.value,
+                reason: e.reason.to_string(),
+            })?);
+        }
+        Ok(scenario)
     }
 
     /// The value of a model variable in this scenario (`None` for unknowns,
@@ -395,13 +316,18 @@ impl Scenario {
         })
     }
 
-    /// Checks the values a scenario file is held to (finite numbers, a
-    /// rate >= 0, T > 0, each family's matrix zero where it declares no
-    /// symbol, Δφ = 0 for a schedule that turns about x or z), for a
-    /// scenario built in code: its fields are public, and
-    /// `rotmod::evaluate` must not answer
-    /// for one the file reader would refuse (a rate of −1 gave dV_x =
-    /// 0.15081 in silence). The first broken rule, by key.
+    /// Checks the values a scenario file is held to, for a file
+    /// ([`Scenario::parse`] reads the syntax, then calls this) and for a
+    /// scenario built in code alike: its fields are public, and
+    /// `rotmod::evaluate` must not answer for one the file reader would
+    /// refuse (a rate of −1 gave dV_x = 0.15081 in silence). The rules, in
+    /// the order they are checked (the first broken one is the error):
+    /// every number finite (by key: `platform.rate`, `platform.angle_error`,
+    /// `run.duration`, the error sources family by family in the canonical
+    /// order of their terms, `motion.acceleration`), each family's matrix
+    /// zero where it declares no symbol, a rate >= 0, Δφ = 0 for a schedule
+    /// that turns about x or z, a name without control characters and not
+    /// blank, T > 0.
     pub fn validate(&self) -> Result<(), InvalidValue> {
         let invalid = |key: String, value: f64, reason: &str| InvalidValue {
             key,
@@ -415,7 +341,12 @@ impl Scenario {
         if let Platform::Continuous(rate) = self.platform {
             values.insert(0, ("platform.rate".to_string(), rate));
         }
-        for family in FAMILIES {
+        // In the canonical order of the terms (K0, K1, K2: `bias`, `scale`,
+        // `nonorthogonality`), the order in which a file's messages list
+        // its keys.
+        let mut families: Vec<_> = FAMILIES.iter().collect();
+        families.sort_by_key(|f| f.symbols.order);
+        for family in families {
             let matrix = self.error(family.source);
             for i in Axis::ALL {
                 for j in Axis::ALL {
@@ -464,13 +395,6 @@ impl Scenario {
                 "must be >= 0 (reverse the axis to rotate the other way)",
             ));
         }
-        if self.duration <= 0.0 {
-            return Err(invalid(
-                "run.duration".to_string(),
-                self.duration,
-                "must be > 0 s",
-            ));
-        }
         if let Platform::Schedule(schedule) = &self.platform
             && self.angle_error != 0.0
             && !schedule.about_y_only()
@@ -478,7 +402,31 @@ impl Scenario {
             return Err(invalid(
                 "platform.angle_error".to_string(),
                 self.angle_error,
-                "must be 0 when a stage turns about x or z: the angle error is defined for rotation about y only",
+                "must be 0 when a stage turns about x or z: the angle error is defined for rotation about y only (measured angle = true angle + dphi)",
+            ));
+        }
+        let name = |reason: String| InvalidValue {
+            key: "name".to_string(),
+            value: format!("{:?}", self.name),
+            reason,
+        };
+        if let Some(c) = self.name.chars().find(|c| c.is_control()) {
+            return Err(name(format!(
+                "holds the control character U+{:04X}: a name is printed in every output",
+                u32::from(c)
+            )));
+        }
+        // An empty name would print as a blank first line of every output.
+        if self.name.trim().is_empty() {
+            return Err(name(
+                "must not be empty: a name titles every output".to_string(),
+            ));
+        }
+        if self.duration <= 0.0 {
+            return Err(invalid(
+                "run.duration".to_string(),
+                self.duration,
+                "must be > 0 s",
             ));
         }
         Ok(())

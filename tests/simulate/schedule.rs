@@ -154,9 +154,13 @@ mod deterministic {
         };
         assert!(run(&p).is_none(), "Δφ = 0 runs");
         p.angle_error = 1e-3;
+        // Refused as the scenario file's rule (`Scenario::validate`), before
+        // the cursor's own check is reached.
         let message = run(&p).expect("Δφ ≠ 0 with a turn about x").to_string();
         assert!(
-            message.starts_with("platform.angle_error = 0.001"),
+            message.starts_with(
+                "scenario key `platform.angle_error` = 0.001: must be 0 when a stage turns about x or z"
+            ),
             "{message}"
         );
     }

@@ -46,8 +46,8 @@ impl Expected {
 pub(super) fn bounds(runs: u64) -> (f64, f64) {
     let k = (runs - 1) as f64;
     (
-        rotmod::numeric::stats::chi_square::chi_square_quantile(0.0005, k) / k,
-        rotmod::numeric::stats::chi_square::chi_square_quantile(0.9995, k) / k,
+        rotmod::numeric::stats::chi_square::chi_square_quantile(0.0005, k).unwrap() / k,
+        rotmod::numeric::stats::chi_square::chi_square_quantile(0.9995, k).unwrap() / k,
     )
 }
 
@@ -208,7 +208,7 @@ fn the_normal_tail_is_right_to_1e_13() {
         (-20.0, 2.753_624_118_606_233_7e-89),
         (-37.0, 5.725_571_222_524_577e-300),
     ] {
-        let got = rotmod::numeric::stats::chi_square::normal_cdf(z);
+        let got = rotmod::numeric::stats::chi_square::normal_cdf(z).unwrap();
         let tolerance = 1e-14 + 4e-16 * z * z;
         assert!(
             (got / want - 1.0).abs() < tolerance,
@@ -218,7 +218,7 @@ fn the_normal_tail_is_right_to_1e_13() {
     for k in 0..=70 {
         let z = -0.5 * k as f64;
         let statrs = 0.5 * statrs::function::erf::erfc(-z / std::f64::consts::SQRT_2);
-        let got = rotmod::numeric::stats::chi_square::normal_cdf(z);
+        let got = rotmod::numeric::stats::chi_square::normal_cdf(z).unwrap();
         assert!(
             (got / statrs - 1.0).abs() < 1e-9,
             "Φ({z}) = {got:e}, statrs {statrs:e}"

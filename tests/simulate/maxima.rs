@@ -77,7 +77,7 @@ fn the_maximum_of_white_noise_follows_the_brownian_law() {
         assert!(ok, "c = {c}: {f} vs {p} ± {tol}");
         // A wrong law must be rejected: the one-sided reflection law
         // P(max W ≥ c) = 2(1 − Φ(c)), half the two-sided one and more.
-        let one_sided = |c: f64| 2.0 * (1.0 - normal_cdf(c));
+        let one_sided = |c: f64| 2.0 * (1.0 - normal_cdf(c).unwrap());
         assert!(!agrees(fraction, c, one_sided).0, "c = {c}");
         // And so must a noise 20 % stronger than the one simulated.
         assert!(

@@ -29,6 +29,6 @@ fn the_brownian_maximum_law_meets_its_limits() {
     // twice the one-sided reflection law 2·2(1 − Φ(c)) far out (the two
     // sides are nearly exclusive): 1e-3 relative at c = 4.
     assert!((brownian_abs_max_tail(1e-3) - 1.0).abs() < 1e-15);
-    let one_sided = 2.0 * (1.0 - normal_cdf(4.0));
+    let one_sided = 2.0 * (1.0 - normal_cdf(4.0).unwrap());
     assert!((brownian_abs_max_tail(4.0) / (2.0 * one_sided) - 1.0).abs() < 1e-3);
 }

@@ -16,6 +16,20 @@
 //! assert!((low - 0.885).abs() < 1e-3 && (high - 1.118).abs() < 1e-3, "{low} {high}");
 //! ```
 
+/// An argument outside the domain of a distribution function.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum StatsError {
+    /// Φ(NaN): `normal_cdf` answered 1/2.
+    #[error("normal_cdf: z = NaN is not a number")]
+    NotANumber,
+    /// A probability outside (0, 1).
+    #[error("chi_square_quantile: p = {0} must be in (0, 1)")]
+    Probability(f64),
+    /// Degrees of freedom that are not a finite number > 0.
+    #[error("chi_square_quantile: dof = {0} must be a finite number > 0")]
+    DegreesOfFreedom(f64),
+}
+
 /// Degrees of freedom up to which the quantile is P's inverse; above,
 /// Wilson–Hilferty (the series would need more terms than it sums).
 const EXACT_DOF: f64 = 1e5;
@@ -114,12 +128,25 @@ fn invert(f: impl Fn(f64) -> f64, p: f64, mut low: f64, mut high: f64) -> f64 {
 /// Φ(−9) as 0). statrs' `erfc` was tried and is off by 8.6e-11 at z = −1;
 /// the tests check this one against mpmath and against statrs.
 ///
+/// An error for z = NaN, which had answered 1/2; Φ(±∞) is 1 or 0.
+///
 /// ```
 /// // Φ(−9) = 1.1285884059538e-19 (mpmath); 1e-13 relative (see the tests).
-/// let tail = rotmod::numeric::stats::chi_square::normal_cdf(-9.0);
+/// let tail = rotmod::numeric::stats::chi_square::normal_cdf(-9.0).unwrap();
 /// assert!((tail / 1.128_588_405_953_840_6e-19 - 1.0).abs() < 1e-13);
 /// ```
-pub fn normal_cdf(z: f64) -> f64 {
+pub fn normal_cdf(z: f64) -> Result<f64, StatsError> {
+    if z.is_nan() {
+        return Err(StatsError::NotANumber);
+    }
+    Ok(phi(z))
+}
+
+/// Φ(z) for a z that is a number (±∞ give 0 and 1 exactly).
+fn phi(z: f64) -> f64 {
+    if z.is_infinite() {
+        return if z > 0.0 { 1.0 } else { 0.0 };
+    }
     let x = z * z / 2.0;
     if z < 0.0 && x >= 1.5 {
         return upper_gamma_fraction(0.5, x) / 2.0;
@@ -130,11 +157,34 @@ pub fn normal_cdf(z: f64) -> f64 {
 
 /// The quantile p of the standard normal law.
 fn normal_quantile(p: f64) -> f64 {
-    invert(normal_cdf, p, -40.0, 40.0)
+    invert(phi, p, -40.0, 40.0)
 }
 
 /// The quantile p ∈ (0, 1) of the χ² law with `dof` > 0 degrees of freedom.
-pub fn chi_square_quantile(p: f64, dof: f64) -> f64 {
+///
+/// An error for p outside the open interval (0, 1), where the quantile is
+/// 0 or ∞ or none (p = 2 gave 100 at dof = 0), and for `dof` not a finite
+/// number > 0, where there is no χ² law.
+///
+/// ```
+/// use rotmod::numeric::stats::chi_square::{StatsError, chi_square_quantile};
+/// // χ² with 2 degrees of freedom is exponential: the median is 2 ln 2.
+/// let median = chi_square_quantile(0.5, 2.0).unwrap();
+/// assert!((median - 2.0 * 2f64.ln()).abs() < 1e-12);
+/// assert_eq!(chi_square_quantile(2.0, 0.0), Err(StatsError::Probability(2.0)));
+/// ```
+pub fn chi_square_quantile(p: f64, dof: f64) -> Result<f64, StatsError> {
+    if !(p > 0.0 && p < 1.0) {
+        return Err(StatsError::Probability(p));
+    }
+    if !(dof > 0.0 && dof.is_finite()) {
+        return Err(StatsError::DegreesOfFreedom(dof));
+    }
+    Ok(quantile(p, dof))
+}
+
+/// The χ² quantile for p ∈ (0, 1) and a finite `dof` > 0.
+fn quantile(p: f64, dof: f64) -> f64 {
     if dof > EXACT_DOF {
         let v = 2.0 / (9.0 * dof);
         return dof * (1.0 - v + normal_quantile(p) * v.sqrt()).powi(3);
@@ -158,8 +208,8 @@ pub fn sd_ratio_interval(runs: u64, confidence: f64) -> Option<(f64, f64)> {
     let k = (runs - 1) as f64;
     let tail = (1.0 - confidence) / 2.0;
     Some((
-        (chi_square_quantile(tail, k) / k).sqrt(),
-        (chi_square_quantile(1.0 - tail, k) / k).sqrt(),
+        (quantile(tail, k) / k).sqrt(),
+        (quantile(1.0 - tail, k) / k).sqrt(),
     ))
 }
 
@@ -182,8 +232,8 @@ mod tests {
             assert!((gamma_p(1.0, x) - (1.0 - (-x).exp())).abs() < 1e-14, "{x}");
         }
         // Φ(0) = 1/2, Φ(−z) = 1 − Φ(z), and the 97.5% point ~1.95996.
-        assert_eq!(normal_cdf(0.0), 0.5);
-        assert!((normal_cdf(-1.3) + normal_cdf(1.3) - 1.0).abs() < 1e-15);
+        assert_eq!(phi(0.0), 0.5);
+        assert!((phi(-1.3) + phi(1.3) - 1.0).abs() < 1e-15);
         assert!((normal_quantile(0.975) - 1.959_964).abs() < 1e-6);
         // The lower tail, where 1/2 − P(1/2, z²/2)/2 cancelled: mpmath's
         // Φ(z) at 30 digits. Tolerance 1e-14 + 4e-16·z² relative: ln Γ and
@@ -198,7 +248,7 @@ mod tests {
             (-20.0, 2.753_624_118_606_233_7e-89),
             (-37.0, 5.725_571_222_524_577e-300),
         ] {
-            let got = normal_cdf(z);
+            let got = phi(z);
             assert!(
                 (got / want - 1.0).abs() < 1e-14 + 4e-16 * z * z,
                 "Φ({z}) = {got:e}, want {want:e}"
@@ -210,7 +260,7 @@ mod tests {
             let k: f64 = 1999.0;
             let v = 2.0 / (9.0 * k);
             let wh = k * (1.0 - v + normal_quantile(p) * v.sqrt()).powi(3);
-            let exact = chi_square_quantile(p, k);
+            let exact = quantile(p, k);
             assert!((wh / exact - 1.0).abs() < 1e-4, "{p}: {exact} vs {wh}");
         }
     }
@@ -222,15 +272,15 @@ mod tests {
         // the rounding).
         for p in [0.0005f64, 0.5, 0.9995] {
             let exact = -2.0 * (1.0 - p).ln();
-            assert!((chi_square_quantile(p, 2.0) / exact - 1.0).abs() < 1e-12);
+            assert!((quantile(p, 2.0) / exact - 1.0).abs() < 1e-12);
         }
         // χ² with 1 degree of freedom is Z²: its 99.9 % point is
         // 3.290527² = 10.8276 (table value, 6 digits).
-        assert!((chi_square_quantile(0.999, 1.0) - 10.8276).abs() < 1e-4);
+        assert!((quantile(0.999, 1.0) - 10.8276).abs() < 1e-4);
         // Exact and Wilson–Hilferty on either side of the switch agree to
         // 1e-6 relative (its O(1/k) error, k = 1e5).
         for p in [0.0005, 0.9995] {
-            let exact = chi_square_quantile(p, EXACT_DOF);
+            let exact = quantile(p, EXACT_DOF);
             let v = 2.0 / (9.0 * EXACT_DOF);
             let wh = EXACT_DOF * (1.0 - v + normal_quantile(p) * v.sqrt()).powi(3);
             assert!((wh / exact - 1.0).abs() < 1e-6, "{p}: {exact} vs {wh}");
@@ -246,5 +296,40 @@ mod tests {
         assert_eq!(sd_ratio_interval(1, 0.999), None);
         assert_eq!(sd_ratio_interval(10, 1.0), None);
         assert_eq!(sd_ratio_interval(10, f64::NAN), None);
+    }
+
+    /// Out of the domain is an error, not a number: `chi_square_quantile(2,
+    /// 0)` gave 100 and `normal_cdf(NaN)` 1/2.
+    #[test]
+    fn arguments_outside_the_domain_are_refused() {
+        for p in [2.0, 0.0, 1.0, -0.5] {
+            assert_eq!(chi_square_quantile(p, 3.0), Err(StatsError::Probability(p)));
+        }
+        assert!(matches!(
+            chi_square_quantile(f64::NAN, 3.0),
+            Err(StatsError::Probability(p)) if p.is_nan()
+        ));
+        assert_eq!(
+            chi_square_quantile(2.0, 0.0),
+            Err(StatsError::Probability(2.0))
+        );
+        for dof in [0.0, -1.0, f64::INFINITY] {
+            assert_eq!(
+                chi_square_quantile(0.5, dof),
+                Err(StatsError::DegreesOfFreedom(dof))
+            );
+        }
+        assert!(matches!(
+            chi_square_quantile(0.5, f64::NAN),
+            Err(StatsError::DegreesOfFreedom(d)) if d.is_nan()
+        ));
+        assert_eq!(normal_cdf(f64::NAN), Err(StatsError::NotANumber));
+        assert_eq!(
+            StatsError::Probability(2.0).to_string(),
+            "chi_square_quantile: p = 2 must be in (0, 1)"
+        );
+        // The infinities are in the domain: Φ(−∞) = 0, Φ(∞) = 1.
+        assert_eq!(normal_cdf(f64::NEG_INFINITY), Ok(0.0));
+        assert_eq!(normal_cdf(f64::INFINITY), Ok(1.0));
     }
 }

@@ -272,6 +272,32 @@ fn refused_forms() -> String {
     path.to_string_lossy().into_owned()
 }
 
+/// Every shipped scenario (`scenarios/`, its sub-folders included), as
+/// (path, whether it is a schedule): a section run on every one of a kind
+/// sees each optional key a shipped file produces. (`derive --scenario`
+/// was run on one schedule, which has no super-cycle, and on no continuous
+/// scenario: 14 `super_cycle` keys and the continuous output went
+/// undocumented.)
+fn shipped_scenarios() -> Vec<(String, bool)> {
+    let mut found = Vec::new();
+    let mut folders = vec![std::path::PathBuf::from("scenarios")];
+    while let Some(folder) = folders.pop() {
+        for entry in std::fs::read_dir(&folder).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                folders.push(path);
+            } else if path.extension().is_some_and(|e| e == "toml") {
+                let text = std::fs::read_to_string(&path).unwrap();
+                let schedule = text.contains("[[platform.stage]]");
+                found.push((path.to_string_lossy().into_owned(), schedule));
+            }
+        }
+    }
+    found.sort();
+    assert!(found.len() >= 11, "the shipped scenarios: {found:?}");
+    found
+}
+
 /// Each section of docs/json.md and the runs that produce all its keys.
 fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
     let json = ["--format", "json"];
@@ -282,6 +308,12 @@ fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
     };
     let long = long_run();
     let refused = refused_forms();
+    let derive_scenario = |schedule: bool| -> Vec<Vec<String>> {
+        (shipped_scenarios().into_iter())
+            .filter(|(_, s)| *s == schedule)
+            .map(|(path, _)| with(&["derive", "--scenario", &path]))
+            .collect()
+    };
     vec![
         (
             "eval",
@@ -299,13 +331,10 @@ fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
             ],
         ),
         ("derive", vec![with(&["derive"])]),
+        ("derive --scenario", derive_scenario(true)),
         (
-            "derive --scenario",
-            vec![with(&[
-                "derive",
-                "--scenario",
-                "scenarios/schemes/four-stage-180.toml",
-            ])],
+            "derive --scenario, continuous rotation",
+            derive_scenario(false),
         ),
         ("derive --noise", vec![with(&["derive", "--noise"])]),
         ("verify", vec![with(&["verify"])]),

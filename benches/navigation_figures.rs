@@ -7,47 +7,17 @@
 use rotmod::numeric::proof::gyro_rate::GyroErrors;
 use rotmod::numeric::proof::navigation_model::NavigationSettings;
 use rotmod::numeric::proof::navigation_model::Vertical;
-use rotmod::numeric::proof::navigation_ode::NavigationErrors;
 use rotmod::numeric::proof::navigation_ode::OdeSteps;
 use rotmod::numeric::proof::navigation_ode::integrate_navigation;
 use rotmod::numeric::proof::parameters::Parameters;
 use rotmod::numeric::proof::rate_plan::RatePlan;
-use rotmod::numeric::real::dd::DoubleDouble as D;
 use rotmod::numeric::real::scalar::Real;
 
-/// g of the issue's defaults: the vehicle at rest senses (0, g, 0).
-const GRAVITY: f64 = 9.80665;
-
-fn d(x: f64) -> D {
-    D::from(x)
-}
-
-/// A bias `bias` (m/s², block axes) and nothing else, at rest.
-fn biased(bias: [f64; 3]) -> Parameters<D> {
-    let mut p = Parameters::<D>::zero(0.0);
-    p.bias = bias.map(d);
-    p.acceleration = [d(0.0), d(GRAVITY), d(0.0)];
-    p
-}
-
-fn run(
-    p: &Parameters<D>,
-    g: &GyroErrors<D>,
-    nav: &NavigationSettings,
-    plan: &RatePlan<D>,
-    t: f64,
-    steps: OdeSteps,
-) -> NavigationErrors<D> {
-    integrate_navigation(p, g, nav, plan, d(t), steps).unwrap()
-}
-
-/// 0.05 mg, m/s².
-const HORIZONTAL_BIAS: f64 = 0.05e-3 * GRAVITY;
-
-/// |δS_x, δS_z| at T.
-fn horizontal(e: &NavigationErrors<D>) -> D {
-    (e.position[0] * e.position[0] + e.position[2] * e.position[2]).sqrt()
-}
+#[path = "../tests/navigation_efficiency.rs"]
+mod navigation_efficiency;
+use navigation_efficiency::{
+    GRAVITY, HORIZONTAL_BIAS, biased, d, horizontal, run, still_and_turning,
+};
 
 /// One scenario of the tree, as its TOML file gives it (Δφ set to 0:
 /// the navigation loop has no angle sensor).
@@ -102,23 +72,7 @@ fn measure_the_issues_figures() {
                 latitude: Some(50.45),
                 ..NavigationSettings::default()
             };
-            let none = GyroErrors::zero();
-            let still = run(
-                &p,
-                &none,
-                &nav,
-                &RatePlan::continuous(d(0.0), d(t)),
-                t,
-                OdeSteps::default(),
-            );
-            let turning = run(
-                &p,
-                &none,
-                &nav,
-                &RatePlan::continuous(d(w), d(t)),
-                t,
-                OdeSteps::default(),
-            );
+            let (still, turning) = still_and_turning(&p, &nav, w, t);
             eprintln!(
                 "L = 50.45, bias axis {axis}, schuler {schuler_loop}: static {:.4} m rotating {:.6} m efficiency {:.2}",
                 horizontal(&still).to_f64(),

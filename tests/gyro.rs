@@ -252,6 +252,24 @@ fn a_non_orthogonality_is_seen_through_the_table_rate() {
     assert_close(&block(&p, &unseen, 777.0), zero3(), [1.0; 3], "unseen");
 }
 
+/// The errors at `t` s of the shipped scheme `scheme` under a rotation
+/// axis (y) gyro scale error `g1y` alone, the block mount, the complete
+/// model: the case the schemes cancel or leave.
+fn rotation_axis_scale(scheme: &str, g1y: f64, p: &Parameters<D>, t: f64) -> AttitudeErrors<D> {
+    let mut g = GyroErrors::<D>::zero();
+    g.scale[1] = d(g1y);
+    integrate_gyro_schedule(
+        p,
+        &g,
+        &schedule(scheme),
+        GyroMount::Block,
+        Model::Complete,
+        AngleTreatment::Exact,
+        d(t),
+    )
+    .unwrap()
+}
+
 #[test]
 fn reversing_returns_the_rotation_axis_scale_error_but_leaves_its_mean_tilt() {
     // reversing.toml: +360° then −360° about y, 10 s each. ψ_y = −G1y·θ(t),
@@ -261,20 +279,8 @@ fn reversing_returns_the_rotation_axis_scale_error_but_leaves_its_mean_tilt() {
     // ΔS_c = −200π·G1y·e_y × A_P; over N cycles (ΔV grows by ΔV_c per
     // cycle) ΔV = N·ΔV_c and ΔS = N·ΔS_c + T_c·N(N − 1)/2·ΔV_c.
     let g1y = 1e-4;
-    let mut g = GyroErrors::<D>::zero();
-    g.scale[1] = d(g1y);
-    let s = schedule("reversing");
     let n = 3.0;
-    let e = integrate_gyro_schedule(
-        &accelerometers(0.0),
-        &g,
-        &s,
-        GyroMount::Block,
-        Model::Complete,
-        AngleTreatment::Exact,
-        d(n * 20.0),
-    )
-    .unwrap();
+    let e = rotation_axis_scale("reversing", g1y, &accelerometers(0.0), n * 20.0);
     let pi = std::f64::consts::PI;
     let dv_cycle = -20.0 * pi * g1y;
     let ds_cycle = -200.0 * pi * g1y;
@@ -305,16 +311,7 @@ fn reversing_returns_the_rotation_axis_scale_error_but_leaves_its_mean_tilt() {
     // ΔV and ΔS too.
     let mut vertical = accelerometers(0.0);
     vertical.acceleration = [d(0.0), d(9.81), d(0.0)];
-    let e = integrate_gyro_schedule(
-        &vertical,
-        &g,
-        &s,
-        GyroMount::Block,
-        Model::Complete,
-        AngleTreatment::Exact,
-        d(n * 20.0),
-    )
-    .unwrap();
+    let e = rotation_axis_scale("reversing", g1y, &vertical, n * 20.0);
     assert_close(&e, zero3(), [1.0; 3], "vertical A_P");
 }
 
@@ -328,20 +325,8 @@ fn the_four_stage_scheme_cancels_the_rotation_axis_scale_error_in_velocity() {
     // ∫(T_c − t)ψ_y = −G1y(T_c·0 + 16200π) and ΔS_c = −16200π·G1y·e_y × A_P,
     // growing by ΔS_c per cycle (ΔV_c = 0): a residual ∝ T in position.
     let g1y = 1e-4;
-    let mut g = GyroErrors::<D>::zero();
-    g.scale[1] = d(g1y);
-    let s = schedule("four-stage-180");
     let n = 2.0;
-    let e = integrate_gyro_schedule(
-        &accelerometers(0.0),
-        &g,
-        &s,
-        GyroMount::Block,
-        Model::Complete,
-        AngleTreatment::Exact,
-        d(n * 360.0),
-    )
-    .unwrap();
+    let e = rotation_axis_scale("four-stage-180", g1y, &accelerometers(0.0), n * 360.0);
     let ds = -d(16200.0) * D::pi() * d(g1y) * d(n);
     let o = d(0.0);
     let expected = [[o; 3], [o; 3], cross([o, ds, o], acceleration())];

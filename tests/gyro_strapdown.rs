@@ -147,37 +147,12 @@ fn the_ratio_rejects_equations_that_are_not_the_blocks() {
     assert!(r.iter().all(|x| (1.8..=2.2).contains(x)), "{r:?}");
 }
 
-/// A stage of any angle (not only quarter turns) about any axis.
-fn any_stage() -> impl proptest::strategy::Strategy<Value = rotmod::model::schedule::Stage> {
-    use proptest::prelude::*;
-    (
-        prop_oneof![
-            Just(rotmod::algebra::symbol::Axis::X),
-            Just(rotmod::algebra::symbol::Axis::Y),
-            Just(rotmod::algebra::symbol::Axis::Z)
-        ],
-        -540.0f64..540.0,
-        1u32..40,
-        0u32..20,
-        0u32..20,
-    )
-        .prop_map(
-            |(axis, angle, d, before, after)| rotmod::model::schedule::Stage {
-                axis,
-                angle,
-                duration: f64::from(d) * 0.5,
-                dwell_before: f64::from(before) * 0.5,
-                dwell_after: f64::from(after) * 0.5,
-            },
-        )
-}
-
 proptest::proptest! {
     #![proptest_config(proptest::prelude::ProptestConfig { cases: 16, ..Default::default() })]
 
     #[test]
     fn random_schedules_differ_from_first_order_at_second_order(
-        stages in proptest::collection::vec(any_stage(), 1..5),
+        stages in proptest::collection::vec(crate::strategies::any_stage(), 1..5),
         cycles in 0u32..4,
         fraction in 0.0f64..1.0,
     ) {

@@ -89,6 +89,7 @@ mod hostile;
 mod independence;
 mod json_schema;
 mod layers;
+mod navigation_efficiency;
 mod navigation_proof;
 mod navigation_strapdown;
 mod noise;

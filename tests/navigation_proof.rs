@@ -6,37 +6,15 @@ use rotmod::Platform;
 use rotmod::model::schedule::schemes::shipped_scheme;
 use rotmod::numeric::proof::gyro_rate::GyroErrors;
 use rotmod::numeric::proof::navigation_model::{NavigationSettings, Vertical};
-use rotmod::numeric::proof::navigation_ode::{NavigationErrors, OdeSteps, integrate_navigation};
+use rotmod::numeric::proof::navigation_ode::{NavigationErrors, OdeSteps};
 use rotmod::numeric::proof::parameters::Parameters;
 use rotmod::numeric::proof::rate_plan::RatePlan;
 use rotmod::numeric::real::dd::DoubleDouble as D;
 use rotmod::numeric::real::scalar::Real;
 
-fn d(x: f64) -> D {
-    D::from(x)
-}
-
-/// g of the issue's defaults: the vehicle at rest senses (0, g, 0).
-const GRAVITY: f64 = 9.80665;
-
-/// A bias `bias` (m/s², block axes) and nothing else, at rest.
-fn biased(bias: [f64; 3]) -> Parameters<D> {
-    let mut p = Parameters::<D>::zero(0.0);
-    p.bias = bias.map(d);
-    p.acceleration = [d(0.0), d(GRAVITY), d(0.0)];
-    p
-}
-
-fn run(
-    p: &Parameters<D>,
-    g: &GyroErrors<D>,
-    nav: &NavigationSettings,
-    plan: &RatePlan<D>,
-    t: f64,
-    steps: OdeSteps,
-) -> NavigationErrors<D> {
-    integrate_navigation(p, g, nav, plan, d(t), steps).unwrap()
-}
+use crate::navigation_efficiency::{
+    GRAVITY, HORIZONTAL_BIAS, biased, d, horizontal, run, still_and_turning,
+};
 
 fn plan_of(name: &str, t: f64) -> RatePlan<D> {
     match shipped_scheme(name).expect("shipped").platform {
@@ -268,14 +246,6 @@ fn halving_the_step_shows_order_16_and_reaches_1e_20() {
     }
 }
 
-/// 0.05 mg, m/s².
-const HORIZONTAL_BIAS: f64 = 0.05e-3 * GRAVITY;
-
-/// |δS_x, δS_z| at T.
-fn horizontal(e: &NavigationErrors<D>) -> D {
-    (e.position[0] * e.position[0] + e.position[2] * e.position[2]).sqrt()
-}
-
 #[test]
 fn the_efficiency_of_rotation_open_and_closed_loop() {
     // The issue: "for a horizontal bias of 0.05 mg, the efficiency of
@@ -294,23 +264,7 @@ fn the_efficiency_of_rotation_open_and_closed_loop() {
             schuler: schuler_loop,
             ..NavigationSettings::default()
         };
-        let none = GyroErrors::zero();
-        let still = run(
-            &p,
-            &none,
-            &nav,
-            &RatePlan::continuous(d(0.0), d(t)),
-            t,
-            OdeSteps::default(),
-        );
-        let turning = run(
-            &p,
-            &none,
-            &nav,
-            &RatePlan::continuous(d(w), d(t)),
-            t,
-            OdeSteps::default(),
-        );
+        let (still, turning) = still_and_turning(&p, &nav, w, t);
         let (still_formula, turning_formula) = if schuler_loop {
             let (c, _) = (ws * d(t)).cos_sin();
             let (position, _) = driven(d(b), d(w), t);
@@ -342,37 +296,12 @@ fn the_efficiency_of_rotation_open_and_closed_loop() {
     );
 }
 
-/// A stage of any angle (not only quarter turns) about any axis.
-fn any_stage() -> impl proptest::strategy::Strategy<Value = rotmod::model::schedule::Stage> {
-    use proptest::prelude::*;
-    (
-        prop_oneof![
-            Just(rotmod::algebra::symbol::Axis::X),
-            Just(rotmod::algebra::symbol::Axis::Y),
-            Just(rotmod::algebra::symbol::Axis::Z)
-        ],
-        -540.0f64..540.0,
-        1u32..40,
-        0u32..20,
-        0u32..20,
-    )
-        .prop_map(
-            |(axis, angle, duration, before, after)| rotmod::model::schedule::Stage {
-                axis,
-                angle,
-                duration: f64::from(duration) * 0.5,
-                dwell_before: f64::from(before) * 0.5,
-                dwell_after: f64::from(after) * 0.5,
-            },
-        )
-}
-
 proptest::proptest! {
     #![proptest_config(proptest::prelude::ProptestConfig { cases: 8, ..Default::default() })]
 
     #[test]
     fn random_schedules_converge_to_1e_20_at_the_default_steps(
-        stages in proptest::collection::vec(any_stage(), 1..5),
+        stages in proptest::collection::vec(crate::strategies::any_stage(), 1..5),
         cycles in 0u32..4,
         fraction in 0.0f64..1.0,
         latitude in -80.0f64..80.0,

@@ -39,6 +39,18 @@ fn with_platform(platform: &str, duration: f64) -> Scenario {
     ))
 }
 
+/// The `[platform]` table of a schedule about y, a stage a row:
+/// (angle in degrees, duration, dwell before, dwell after in s).
+fn about_y(stages: &[(f64, f64, f64, f64)]) -> String {
+    let mut text = "[platform]\nangle_error = 0.0".to_string();
+    for (angle, duration, before, after) in stages {
+        text += &format!(
+            "\n[[platform.stage]]\naxis = 'y'\nangle = {angle:?}\nduration = {duration:?}\ndwell_before = {before:?}\ndwell_after = {after:?}"
+        );
+    }
+    text
+}
+
 fn forms(s: &Scenario) -> PlatformForms {
     PlatformForms::new(
         &s.platform,
@@ -99,35 +111,17 @@ fn continuous_rotation_past_the_old_scan_limit() {
 
 #[test]
 fn reversing_past_three_and_a_half_hours() {
-    let platform = "[platform]\nangle_error = 0.0
-[[platform.stage]]
-axis = 'y'
-angle = 360.0
-duration = 10.0
-dwell_before = 0.0
-dwell_after = 0.0
-[[platform.stage]]
-axis = 'y'
-angle = -360.0
-duration = 10.0
-dwell_before = 0.0
-dwell_after = 0.0";
+    let platform = about_y(&[(360.0, 10.0, 0.0, 0.0), (-360.0, 10.0, 0.0, 0.0)]);
     // 10 h and a part of a cycle.
-    agrees(&with_platform(platform, 36_007.5));
+    agrees(&with_platform(&platform, 36_007.5));
 }
 
 #[test]
 fn a_fast_flip_between_long_dwells() {
     // A half turn in 1 s between dwells of an hour: the search of the whole
     // run must resolve the 1 s turn; 6 cycles.
-    let platform = "[platform]\nangle_error = 0.0
-[[platform.stage]]
-axis = 'y'
-angle = 180.0
-duration = 1.0
-dwell_before = 0.0
-dwell_after = 3600.0";
-    agrees(&with_platform(platform, 21_700.0));
+    let platform = about_y(&[(180.0, 1.0, 0.0, 3600.0)]);
+    agrees(&with_platform(&platform, 21_700.0));
 }
 
 #[test]
@@ -135,14 +129,8 @@ fn slow_schedules_and_rotation_to_1e9_s() {
     // Turns slow enough for a dense scan of 1e9 s: 90° in 2e4 s between
     // dwells of 2e4 s (6250 cycles, about 1.6e6 samples), and rotation at
     // 1e-4 rad/s (15 915 periods).
-    let platform = "[platform]\nangle_error = 0.0
-[[platform.stage]]
-axis = 'y'
-angle = 90.0
-duration = 2e4
-dwell_before = 0.0
-dwell_after = 2e4";
-    agrees(&with_platform(platform, 1e9));
+    let platform = about_y(&[(90.0, 2e4, 0.0, 2e4)]);
+    agrees(&with_platform(&platform, 1e9));
     agrees(&with_platform(
         "[platform]\nrate = 1e-4\nangle_error = 0.0",
         1e9,

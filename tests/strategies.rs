@@ -1,5 +1,6 @@
-//! Random expressions and signals: proptest strategies, and a quickcheck
-//! `Arbitrary` expression for the laws that only need a type.
+//! Random expressions, signals and rotation stages: proptest strategies,
+//! and a quickcheck `Arbitrary` expression for the laws that only need a
+//! type.
 
 use proptest::prelude::*;
 use rotmod::algebra::expr::Expr;
@@ -145,4 +146,26 @@ pub fn signal() -> impl Strategy<Value = Signal> {
             })
             .fold(Signal::default(), |a, b| a + b)
     })
+}
+
+/// A stage of any angle (not only quarter turns) about any axis, with
+/// durations and dwells in half seconds (0.5 to 19.5 s turns, 0 to 9.5 s
+/// dwells): the random schedules of the strapdown and navigation proofs.
+pub fn any_stage() -> impl Strategy<Value = rotmod::model::schedule::Stage> {
+    (
+        prop_oneof![Just(Axis::X), Just(Axis::Y), Just(Axis::Z)],
+        -540.0f64..540.0,
+        1u32..40,
+        0u32..20,
+        0u32..20,
+    )
+        .prop_map(
+            |(axis, angle, duration, before, after)| rotmod::model::schedule::Stage {
+                axis,
+                angle,
+                duration: f64::from(duration) * 0.5,
+                dwell_before: f64::from(before) * 0.5,
+                dwell_after: f64::from(after) * 0.5,
+            },
+        )
 }

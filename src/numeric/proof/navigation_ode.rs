@@ -40,7 +40,7 @@ use crate::numeric::proof::navigation_model::{
     NavigationError, NavigationSettings, NavigationState,
 };
 use crate::numeric::proof::parameters::Parameters;
-use crate::numeric::proof::rate_plan::RatePlan;
+use crate::numeric::proof::rate_plan::{Piece, RatePlan};
 use crate::numeric::proof::schedule_orientation::ScheduleRunError;
 use crate::numeric::real::scalar::Number;
 
@@ -167,46 +167,37 @@ pub fn integrate_navigation<R: Number>(
     let f = settings.state_matrix(&Vector3::from(accel.acceleration));
     let mut maps: Vec<LinearStep<R, 9>> = Vec::new();
     let mut x = NavigationState::<R>::zeros();
-    let (whole, rest) = plan.split(duration);
-    for k in 0..=whole {
-        let upto = if k < whole { plan.cycle() } else { rest };
-        let start = plan.cycle_start(k);
-        for segment in plan.segments() {
-            if segment.start >= upto {
-                break;
-            }
-            let left = upto - segment.start;
-            let run = if left < segment.length {
-                left
-            } else {
-                segment.length
-            };
-            let count = step_count(run.to_f64(), segment.angular_rate().to_f64(), steps);
-            let h = run / R::from_f64(count as f64);
-            let map = match maps.iter().position(|m| m.length == h) {
-                Some(i) => i,
-                None => {
-                    // A schedule has few distinct step lengths; the cap
-                    // only bounds memory for an unusual one.
-                    if maps.len() > 64 {
-                        maps.clear();
-                    }
-                    maps.push(LinearStep::new(&tableau, &f, h));
-                    maps.len() - 1
+    for Piece {
+        start,
+        segment,
+        run,
+    } in plan.pieces(duration)
+    {
+        let count = step_count(run.to_f64(), segment.angular_rate().to_f64(), steps);
+        let h = run / R::from_f64(count as f64);
+        let map = match maps.iter().position(|m| m.length == h) {
+            Some(i) => i,
+            None => {
+                // A schedule has few distinct step lengths; the cap
+                // only bounds memory for an unusual one.
+                if maps.len() > 64 {
+                    maps.clear();
                 }
-            };
-            let map = &maps[map];
-            for j in 0..count {
-                let from = R::from_f64(j as f64) * h;
-                let mut next = map.transition * x;
-                for (c, gamma) in tableau.nodes.iter().zip(&map.inputs) {
-                    let tau = from + *c * h;
-                    let orientation = segment.orientation(tau) * start;
-                    let rate = segment.relative_rate(tau);
-                    next += gamma * settings.forcing(accel, gyro, &orientation, &rate);
-                }
-                x = next;
+                maps.push(LinearStep::new(&tableau, &f, h));
+                maps.len() - 1
             }
+        };
+        let map = &maps[map];
+        for j in 0..count {
+            let from = R::from_f64(j as f64) * h;
+            let mut next = map.transition * x;
+            for (c, gamma) in tableau.nodes.iter().zip(&map.inputs) {
+                let tau = from + *c * h;
+                let orientation = segment.orientation(tau) * start;
+                let rate = segment.relative_rate(tau);
+                next += gamma * settings.forcing(accel, gyro, &orientation, &rate);
+            }
+            x = next;
         }
     }
     let part = |i: usize| [x[i], x[i + 1], x[i + 2]];

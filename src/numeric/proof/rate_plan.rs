@@ -29,6 +29,18 @@ enum CycleStarts<R> {
     Schedule(ScheduleOrientation<R>),
 }
 
+/// A stretch of one segment in a run ([`RatePlan::pieces`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Piece<'a, R> {
+    /// Pₖ, C at the start of the segment's cycle: C(τ) = C₀(τ)·Pₖ.
+    pub start: Matrix3<R>,
+    /// The segment, in its cycle's local time.
+    pub segment: &'a RateSegment<R>,
+    /// The time the run spends in it, s: its length, or less in the last,
+    /// partial cycle.
+    pub run: R,
+}
+
 /// The segments of one cycle and the cycles' starts.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RatePlan<R> {
@@ -126,6 +138,42 @@ impl<R: Number> RatePlan<R> {
             CycleStarts::Identity => Some(1),
             CycleStarts::Schedule(o) => o.order(),
         }
+    }
+
+    /// The walk of a run of `duration` s, in order: every segment of every
+    /// whole cycle, then the segments the partial last cycle reaches, each
+    /// with its cycle's start and the time spent in it. Every integration
+    /// of the plan over a run (the navigation proof, the strapdown
+    /// simulations) reads it, so that none walks the cycles its own way.
+    /// Lazy: a run of many cycles takes no memory per cycle.
+    ///
+    /// ```
+    /// use rotmod::numeric::proof::rate_plan::RatePlan;
+    /// let plan = RatePlan::<f64>::continuous(std::f64::consts::TAU, 2.5);
+    /// let runs: Vec<f64> = plan.pieces(2.5).map(|p| p.run).collect();
+    /// assert_eq!(runs.len(), 3); // two whole periods of 1 s, then half of one
+    /// assert!((runs[2] - 0.5).abs() < 1e-15);
+    /// ```
+    pub fn pieces(&self, duration: R) -> impl Iterator<Item = Piece<'_, R>> + '_ {
+        let (whole, rest) = self.split(duration);
+        (0..=whole).flat_map(move |k| {
+            let upto = if k < whole { self.cycle } else { rest };
+            let start = self.cycle_start(k);
+            (self.segments.iter())
+                .take_while(move |segment| segment.start < upto)
+                .map(move |segment| {
+                    let left = upto - segment.start;
+                    Piece {
+                        start,
+                        segment,
+                        run: if left < segment.length {
+                            left
+                        } else {
+                            segment.length
+                        },
+                    }
+                })
+        })
     }
 
     /// Whole cycles in `duration` s and the rest, 0 ≤ rest < cycle despite

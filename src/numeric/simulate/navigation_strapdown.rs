@@ -61,7 +61,7 @@ use crate::numeric::proof::navigation_ode::{
     NavigationErrors, NavigationRunError, OdeSteps, check_run, step_count,
 };
 use crate::numeric::proof::parameters::Parameters;
-use crate::numeric::proof::rate_plan::RatePlan;
+use crate::numeric::proof::rate_plan::{Piece, RatePlan};
 use crate::numeric::proof::sources::block_error_numeric;
 use crate::numeric::real::scalar::Number;
 use crate::numeric::simulate::strapdown::{StrapdownSteps, rotation_vector};
@@ -242,42 +242,33 @@ pub fn simulate_navigation<R: Number>(
         attitude: truth.transpose(),
         ..State::zero()
     };
-    let (whole, rest) = plan.split(duration);
-    for k in 0..=whole {
-        let upto = if k < whole { plan.cycle() } else { rest };
-        let start = plan.cycle_start(k);
-        for segment in plan.segments() {
-            if segment.start >= upto {
-                break;
-            }
-            let left = upto - segment.start;
-            let run = if left < segment.length {
-                left
-            } else {
-                segment.length
-            };
-            let count = step_count(run.to_f64(), segment.angular_rate().to_f64(), within);
-            let h = run / R::from_f64(count as f64);
-            for j in 0..count {
-                let from = R::from_f64(j as f64) * h;
-                let sensed: Vec<Sensed<R>> = tableau
-                    .nodes
-                    .iter()
-                    .map(|&c| {
-                        let tau = from + c * h;
-                        let orientation = segment.orientation(tau) * start;
-                        let inertial = segment.relative_rate(tau) + orientation * mech.earth_rate;
-                        let force = orientation * at_rest;
-                        Sensed {
-                            rate: inertial + gyro.rate_error(&inertial),
-                            force: force + block_error_numeric(accel, &force),
-                        }
-                    })
-                    .collect();
-                y = step(&tableau, &mech, &y, &sensed, h);
-            }
-            truth = segment.orientation(run) * start;
+    for Piece {
+        start,
+        segment,
+        run,
+    } in plan.pieces(duration)
+    {
+        let count = step_count(run.to_f64(), segment.angular_rate().to_f64(), within);
+        let h = run / R::from_f64(count as f64);
+        for j in 0..count {
+            let from = R::from_f64(j as f64) * h;
+            let sensed: Vec<Sensed<R>> = tableau
+                .nodes
+                .iter()
+                .map(|&c| {
+                    let tau = from + c * h;
+                    let orientation = segment.orientation(tau) * start;
+                    let inertial = segment.relative_rate(tau) + orientation * mech.earth_rate;
+                    let force = orientation * at_rest;
+                    Sensed {
+                        rate: inertial + gyro.rate_error(&inertial),
+                        force: force + block_error_numeric(accel, &force),
+                    }
+                })
+                .collect();
+            y = step(&tableau, &mech, &y, &sensed, h);
         }
+        truth = segment.orientation(run) * start;
     }
     let psi = rotation_vector(&(y.attitude * truth));
     let computed_frame = local_level(settings, &(mech.centre_to_truth + y.displacement));

@@ -43,7 +43,7 @@ use crate::numeric::proof::gyro_quadrature::{AttitudeErrors, GyroRunError};
 use crate::numeric::proof::gyro_rate::{GyroErrors, vee};
 use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::quadrature::gauss_legendre;
-use crate::numeric::proof::rate_plan::RatePlan;
+use crate::numeric::proof::rate_plan::{Piece, RatePlan};
 use crate::numeric::proof::schedule_orientation::ScheduleRunError;
 use crate::numeric::proof::sources::block_error_numeric;
 use crate::numeric::real::scalar::Number;
@@ -150,47 +150,38 @@ pub fn simulate_strapdown<R: Number>(
     let mut truth = plan.segments()[0].orientation(R::zero());
     let mut computed = truth.transpose();
     let (mut velocity, mut position) = (Vector3::<R>::zeros(), Vector3::<R>::zeros());
-    let (whole, rest) = plan.split(duration);
-    for k in 0..=whole {
-        let upto = if k < whole { plan.cycle() } else { rest };
-        let start = plan.cycle_start(k);
-        for segment in plan.segments() {
-            if segment.start >= upto {
-                break;
+    for Piece {
+        start,
+        segment,
+        run,
+    } in plan.pieces(duration)
+    {
+        let turned = (segment.angular_rate().abs() * run).to_f64().to_degrees();
+        let count = (turned / steps.degrees)
+            .ceil()
+            .max((run.to_f64() / steps.seconds).ceil())
+            .max(1.0);
+        let h = run / R::from_f64(count);
+        for j in 0..count as usize {
+            let from = R::from_f64(j as f64) * h;
+            let true_rate = segment.relative_rate(from + h * half);
+            let measured = true_rate + gyro.rate_error(&true_rate);
+            let (mut dv, mut ds) = (Vector3::zeros(), Vector3::zeros());
+            for &(x, w) in &rule {
+                let tau = (x + R::one()) * half * h;
+                let weight = w * half * h;
+                let force = segment.orientation(from + tau) * start * a;
+                let sensed = force + block_error_numeric(accel, &force);
+                let resolved = computed * rodrigues(&(measured * tau)) * sensed;
+                let error = resolved - a;
+                dv += error * weight;
+                ds += error * (weight * (h - tau));
             }
-            let left = upto - segment.start;
-            let run = if left < segment.length {
-                left
-            } else {
-                segment.length
-            };
-            let turned = (segment.angular_rate().abs() * run).to_f64().to_degrees();
-            let count = (turned / steps.degrees)
-                .ceil()
-                .max((run.to_f64() / steps.seconds).ceil())
-                .max(1.0);
-            let h = run / R::from_f64(count);
-            for j in 0..count as usize {
-                let from = R::from_f64(j as f64) * h;
-                let true_rate = segment.relative_rate(from + h * half);
-                let measured = true_rate + gyro.rate_error(&true_rate);
-                let (mut dv, mut ds) = (Vector3::zeros(), Vector3::zeros());
-                for &(x, w) in &rule {
-                    let tau = (x + R::one()) * half * h;
-                    let weight = w * half * h;
-                    let force = segment.orientation(from + tau) * start * a;
-                    let sensed = force + block_error_numeric(accel, &force);
-                    let resolved = computed * rodrigues(&(measured * tau)) * sensed;
-                    let error = resolved - a;
-                    dv += error * weight;
-                    ds += error * (weight * (h - tau));
-                }
-                position += velocity * h + ds;
-                velocity += dv;
-                computed *= rodrigues(&(measured * h));
-            }
-            truth = segment.orientation(run) * start;
+            position += velocity * h + ds;
+            velocity += dv;
+            computed *= rodrigues(&(measured * h));
         }
+        truth = segment.orientation(run) * start;
     }
     let psi = rotation_vector(&(computed * truth));
     let arr = |v: Vector3<R>| [v[0], v[1], v[2]];

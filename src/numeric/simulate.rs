@@ -46,7 +46,6 @@ use nalgebra::{Matrix3, Vector3};
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::scenario::Scenario;
 use crate::model::schedule::Platform;
-use crate::model::sources::Source;
 use crate::numeric::proof::orientation::Turntable;
 use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::sources::block_error_numeric;
@@ -95,19 +94,6 @@ pub struct Series {
     pub velocity: Vec<[f64; 3]>,
     /// ΔS(t), m.
     pub position: Vec<[f64; 3]>,
-}
-
-/// The scenario's errors as the numeric sources read them.
-fn parameters(scenario: &Scenario) -> Parameters<f64> {
-    // Under a schedule the orientation is the cursor's, and `p.rate` unused.
-    let mut p = Parameters::zero(scenario.rate().unwrap_or(0.0));
-    p.bias = scenario.error(Source::Bias).diagonal().into();
-    p.scale = scenario.error(Source::ScaleFactor).diagonal().into();
-    let n = scenario.error(Source::NonOrthogonality);
-    p.nonorthogonality = std::array::from_fn(|i| std::array::from_fn(|j| n[(i, j)]));
-    p.angle_error = scenario.angle_error;
-    p.acceleration = scenario.acceleration.into();
-    p
 }
 
 /// How the block moves: (C, C̃) at t.
@@ -180,7 +166,8 @@ impl Simulation {
         Ok(Simulation {
             sampling: *sampling,
             model,
-            errors: parameters(scenario),
+            // Under a schedule the orientation is the cursor's, and `rate` unused.
+            errors: Parameters::of_scenario(scenario),
             orientation,
             truth: scenario.acceleration,
             noise: scenario

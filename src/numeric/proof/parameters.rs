@@ -14,6 +14,7 @@
 //! ```
 
 use crate::algebra::symbol::Var;
+use crate::model::scenario::Scenario;
 use crate::model::sources::Source;
 use crate::model::symbols::{ANGLE_ERROR, MEASURED_ACCELERATION, is_kind};
 use crate::numeric::real::scalar::Number;
@@ -47,6 +48,24 @@ impl<R: Number> Parameters<R> {
             rate: R::from_f64(rate),
             acceleration: [z; 3],
         }
+    }
+
+    /// A scenario's numbers: its errors, angle error, acceleration and
+    /// rate (0 for a schedule, whose orientation is the caller's). The one
+    /// copy of a scenario's families into these fields, which the
+    /// simulation and the schedule quadrature both read.
+    pub fn of_scenario(scenario: &Scenario) -> Parameters<R> {
+        let mut p = Parameters::zero(scenario.rate().unwrap_or(0.0));
+        let number = |x: f64| R::from_f64(x);
+        p.bias = scenario.error(Source::Bias).diagonal().map(number).into();
+        p.scale = (scenario.error(Source::ScaleFactor).diagonal())
+            .map(number)
+            .into();
+        let n = scenario.error(Source::NonOrthogonality);
+        p.nonorthogonality = std::array::from_fn(|i| std::array::from_fn(|j| number(n[(i, j)])));
+        p.angle_error = number(scenario.angle_error);
+        p.acceleration = scenario.acceleration.map(number).into();
+        p
     }
 
     /// The value of a model variable, for the closed forms (T excluded).

@@ -30,7 +30,6 @@
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::scenario::Scenario;
 use crate::model::schedule::{Motion, Schedule};
-use crate::model::sources::Source;
 use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::quadrature::NODES;
 use crate::numeric::proof::schedule_orientation::{ScheduleOrientation, ScheduleRunError};
@@ -103,20 +102,6 @@ pub fn quadrature_work(
     Ok(2.0 * nodes + steps)
 }
 
-/// The errors' parameters as the numeric sources read them, in
-/// double-double.
-fn parameters(s: &Scenario) -> Parameters<DoubleDouble> {
-    let d = DoubleDouble::from;
-    let mut p = Parameters::zero(0.0);
-    p.bias = s.error(Source::Bias).diagonal().map(d).into();
-    p.scale = s.error(Source::ScaleFactor).diagonal().map(d).into();
-    let n = s.error(Source::NonOrthogonality);
-    p.nonorthogonality = std::array::from_fn(|i| std::array::from_fn(|j| d(n[(i, j)])));
-    p.angle_error = d(s.angle_error);
-    p.acceleration = s.acceleration.map(d).into();
-    p
-}
-
 /// ΔV(T), ΔS(T) of the scenario's schedule by double-double quadrature,
 /// refused past `work_limit` ([`quadrature_work`]).
 pub fn quadrature_at_end(
@@ -135,7 +120,7 @@ pub fn quadrature_at_end(
         });
     }
     let (v, s) = integrate_schedule(
-        &parameters(scenario),
+        &Parameters::<DoubleDouble>::of_scenario(scenario),
         schedule,
         model,
         angle,

@@ -63,36 +63,44 @@ mod tests {
 
     use super::*;
     use crate::algebra::symbol::Var;
+    use crate::model::scenario::Scenario;
     use crate::model::signal::Signal;
     use crate::model::sources::Source;
     use crate::numeric::forms::evaluate::eval_direct;
 
+    /// The numeric term of every family, its values read as the proof
+    /// reads them (a scenario's errors through [`Parameters::of_scenario`]
+    /// and [`Parameters::value`]), against the symbolic term with the
+    /// scenario's own values ([`Scenario::value`]): a family that either
+    /// drops, or that reads at the wrong place, fails here. Each symbol of
+    /// each family is set, to a value of its own.
     #[test]
     fn each_numeric_source_is_its_symbolic_term() {
-        let mut p = Parameters::<f64>::zero(0.0);
-        p.bias = [0.1, -0.2, 0.3];
-        p.scale = [1e-3, 2e-3, -3e-3];
-        p.nonorthogonality = [[0.0, 1e-4, 2e-4], [3e-4, 0.0, -4e-4], [5e-4, -6e-4, 0.0]];
+        let mut scenario = Scenario::paper_experiment();
+        let mut next = 0.0;
+        for source in Source::ALL {
+            let mut matrix = nalgebra::Matrix3::zeros();
+            for v in source.symbols() {
+                let (i, j) = v.symbol().expect("a symbol").pair();
+                next += 1.0;
+                matrix[(i.index(), j.index())] = next * 1e-4;
+            }
+            scenario.errors.insert(source, matrix);
+        }
+        scenario.validate().expect("a scenario a file could hold");
+        let p = Parameters::<f64>::of_scenario(&scenario);
         let force = Vector3::new(0.7, -9.8, 1.3);
         let symbolic_force = force.map(|f: f64| {
             let text = format!("{f}");
             Signal::constant(text.parse().expect("a decimal"))
         });
-        let values = |v: &Var| {
-            let (i, j) = v.symbol()?.pair();
-            match Source::of(v)? {
-                Source::Bias => Some(p.bias[i.index()]),
-                Source::ScaleFactor => Some(p.scale[i.index()]),
-                Source::NonOrthogonality => Some(p.nonorthogonality[i.index()][j.index()]),
-                // The accelerometers' terms alone are compared here.
-                _ => None,
-            }
-        };
+        let values = |v: &Var| Source::of(v).and_then(|_| scenario.value(v));
         for source in Source::ALL {
             let numeric = source_error(source.family(), &p, &force);
             let symbolic = source.block_error(&symbolic_force);
             for i in 0..3 {
                 let value = eval_direct(&symbolic[i].at_time(), &values).expect("all values");
+                assert_ne!(value, 0.0, "{source:?}[{i}]: every symbol is set");
                 // Both are a few products of f64s: they agree to rounding.
                 approx::assert_relative_eq!(
                     numeric[i],

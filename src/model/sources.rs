@@ -341,11 +341,19 @@ mod tests {
         for family in &FAMILIES {
             assert_eq!(declaration_errors(family), Vec::<String>::new());
         }
-        let keys = |sources: [Source; 3]| sources.map(|s| s.family().key);
-        assert_eq!(keys(Source::ALL), keys(Source::GYROSCOPES));
+        // A gyro family is read under the key of the accelerometer family
+        // it mirrors (`[gyroscopes] bias` as `[accelerometers] bias`); an
+        // accelerometer family need not have a gyro twin.
+        let keys = |sources: &[Source]| -> Vec<&str> {
+            sources.iter().map(|s| s.family().key).collect()
+        };
+        let accelerometer_keys = keys(&Source::ALL);
+        for key in keys(&Source::GYROSCOPES) {
+            assert!(accelerometer_keys.contains(&key), "{key}");
+        }
         for (sources, quantity) in [
-            (Source::ALL, SensedQuantity::SpecificForce),
-            (Source::GYROSCOPES, SensedQuantity::AngularRate),
+            (&Source::ALL[..], SensedQuantity::SpecificForce),
+            (&Source::GYROSCOPES[..], SensedQuantity::AngularRate),
         ] {
             let declared: Vec<Source> = FAMILIES
                 .iter()

@@ -90,6 +90,7 @@ mod independence;
 mod json_schema;
 mod layers;
 mod navigation_forms;
+mod navigation_efficiency;
 mod navigation_proof;
 mod navigation_scenario;
 mod navigation_strapdown;

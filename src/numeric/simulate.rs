@@ -46,7 +46,6 @@ use nalgebra::{Matrix3, Vector3};
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::scenario::Scenario;
 use crate::model::schedule::Platform;
-use crate::model::sources::Source;
 use crate::numeric::proof::orientation::Turntable;
 use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::sources::BoundSources;
@@ -97,19 +96,6 @@ pub struct Series {
     pub position: Vec<[f64; 3]>,
 }
 
-/// The scenario's errors as the numeric sources read them.
-fn parameters(scenario: &Scenario) -> Parameters<f64> {
-    // Under a schedule the orientation is the cursor's, and `p.rate` unused.
-    let mut p = Parameters::zero(scenario.rate().unwrap_or(0.0));
-    p.bias = scenario.error(Source::Bias).diagonal().into();
-    p.scale = scenario.error(Source::ScaleFactor).diagonal().into();
-    let n = scenario.error(Source::NonOrthogonality);
-    p.nonorthogonality = std::array::from_fn(|i| std::array::from_fn(|j| n[(i, j)]));
-    p.angle_error = scenario.angle_error;
-    p.acceleration = scenario.acceleration.into();
-    p
-}
-
 /// How the block moves: (C, C̃) at t.
 enum Orientation {
     /// Continuous rotation at ω about y.
@@ -147,12 +133,15 @@ impl Simulation {
     /// continuous rotation or its schedule. An error for a schedule with
     /// Δφ ≠ 0 and a turn off y (which [`Scenario::parse`] already refuses),
     /// and for a seed + `run` past u64 ([`SimulateError::SeedOverflow`]).
+    /// A scenario built in code is held to the rules of a scenario file
+    /// ([`Scenario::validate`], [`SimulateError::Invalid`]).
     pub fn new(
         scenario: &Scenario,
         model: Model,
         sampling: &Sampling,
         run: u64,
     ) -> Result<Simulation, SimulateError> {
+        scenario.validate()?;
         let seed = match &scenario.noise {
             Some(n) => Some(
                 n.seed
@@ -177,7 +166,8 @@ impl Simulation {
         Ok(Simulation {
             sampling: *sampling,
             model,
-            errors: BoundSources::new(&parameters(scenario)),
+            // Under a schedule the orientation is the cursor's, and `rate` unused.
+            errors: BoundSources::new(&Parameters::of_scenario(scenario)),
             orientation,
             truth: scenario.acceleration,
             noise: scenario
@@ -269,7 +259,9 @@ pub struct SeriesRequest {
 /// Simulates run `request.run` of `scenario` at `sample_rate` Hz and keeps
 /// `request.points` rows, t = 0 and t = T included (see [`Sampling::rows`]).
 ///
-/// An error when no step fits, when `points` is below 2 or above the
+/// An error when the scenario breaks a rule of a scenario file
+/// ([`Scenario::validate`]: checked first, so that T ≤ 0 is named as the
+/// scenario's), when no step fits, when `points` is below 2 or above the
 /// sample count, or when the result is not finite.
 pub fn simulate(
     scenario: &Scenario,
@@ -277,6 +269,7 @@ pub fn simulate(
     sample_rate: f64,
     request: SeriesRequest,
 ) -> Result<Series, SimulateError> {
+    scenario.validate()?;
     let SeriesRequest { points, run } = request;
     let sampling = Sampling::new(scenario.duration, sample_rate)?;
     let mut rows = sampling.rows(points)?.peekable();

@@ -28,10 +28,16 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
             force,
         } => {
             let (scenario, file) = match &scenario {
-                Some(path) => (
-                    Scenario::load(path).map_err(|e| Failure::Input(e.into()))?,
-                    path.display().to_string(),
-                ),
+                Some(path) => {
+                    let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+                    cli::refuse_gyroscopes(
+                        &s,
+                        path,
+                        "reproduce",
+                        "`rotmod eval` gives psi and the whole error for this scenario",
+                    )?;
+                    (s, path.display().to_string())
+                }
                 None => (
                     Scenario::paper_experiment(),
                     "the paper's scenario".to_string(),

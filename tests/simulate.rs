@@ -53,6 +53,7 @@ pub(crate) fn schedule_scenario(
         acceleration: p.acceleration.into(),
         duration,
         noise: None,
+        gyro_mount: None,
     }
 }
 

@@ -81,6 +81,12 @@ pub fn derive(
     }
     if let Some(path) = scenario {
         let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+        super::refuse_gyroscopes(
+            &s,
+            path,
+            "derive",
+            "`rotmod derive --gyro --scenario` gives the gyro channel's forms, `rotmod eval` the whole error",
+        )?;
         return match s.schedule() {
             Some(schedule) => derive_schedule(path, &s, schedule, variant, group, format),
             None => Ok(derive_continuous(path, &s, variant, group, format)),

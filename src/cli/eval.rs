@@ -19,6 +19,7 @@ pub fn eval(
     max_quadrature_work: f64,
 ) -> Result<String, Failure> {
     let scenario = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+    super::refuse_gyroscopes(&scenario, path, "eval", "not yet taken")?;
     let options = Options {
         model: variant.model,
         angle: variant.angle,

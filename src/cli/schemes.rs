@@ -31,10 +31,16 @@ pub fn schemes(
 ) -> Result<String, Failure> {
     let own = scenario.is_some();
     let (scenario, file) = match scenario {
-        Some(path) => (
-            Scenario::load(path).map_err(|e| Failure::Input(e.into()))?,
-            path.display().to_string(),
-        ),
+        Some(path) => {
+            let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+            super::refuse_gyroscopes(
+                &s,
+                path,
+                "schemes --scenario",
+                "`rotmod eval` gives psi and the whole error for this scenario",
+            )?;
+            (s, path.display().to_string())
+        }
         None => {
             let file = "scenarios/tactical-grade.toml (embedded)".to_string();
             let s =

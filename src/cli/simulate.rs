@@ -124,6 +124,12 @@ fn explain(e: SimulateError, args: &SimulateArgs) -> Failure {
 pub fn simulate(args: &SimulateArgs) -> Result<String, Failure> {
     let path = args.scenario.as_path();
     let scenario = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+    super::refuse_gyroscopes(
+        &scenario,
+        path,
+        "simulate",
+        "`rotmod eval` gives psi and the whole error for this scenario",
+    )?;
     let model: Model = args.model.into();
     let sampling = Sampling::new(scenario.duration, args.rate).map_err(|e| explain(e, args))?;
     let runs = match args.runs {

@@ -15,6 +15,17 @@
 //! duration = 5400.0      # T, s
 //! ```
 //!
+//! An optional `[gyroscopes]` table (issue 18) gives the gyro errors, read
+//! as the accelerometers' are, with where the gyros sit:
+//!
+//! ```toml
+//! [gyroscopes]
+//! mount = "block"        # or "platform" (fixed in P); "block" wants angle_error = 0
+//! bias = [4.8e-6, 0.0, 0.0]      # G0x, G0y, G0z in rad/s (1 deg/h = 4.848e-6 rad/s)
+//! scale = [1.0e-4, 0.0, 0.0]     # G1x, G1y, G1z
+//! nonorthogonality = { xy = 5.0e-5, xz = 0.0, yx = 0.0, yz = 0.0, zx = 0.0, zy = 0.0 }  # rad
+//! ```
+//!
 //! Every key is required and unknown keys are rejected; a value that is not
 //! finite, a negative rate or a non-positive duration is an error that names
 //! the file, the key and the value. A vector is exactly three numbers
@@ -31,17 +42,19 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use crate::algebra::symbol::{Axis, Index, Var};
+use crate::model::gyro::Mount;
 use crate::model::noise::Noise;
 use crate::model::noise::parameter::NoiseParameter;
 use crate::model::scenario::file::{
     File, SourceTable, context, families_of, schedule, source_line, table_at,
 };
 use crate::model::schedule::{Platform, Schedule, ScheduleError};
-use crate::model::sources::{FAMILIES, Source};
+use crate::model::sources::{FAMILIES, SensedQuantity, Source};
 use crate::model::symbols::{ANGLE_ERROR, MEASURED_ACCELERATION, is_kind};
 use nalgebra::{Matrix3, Vector3};
 
 mod file;
+mod mount;
 
 /// A value of a scenario built in code that a scenario file could not
 /// hold ([`Scenario::validate`]).
@@ -107,6 +120,23 @@ pub enum ScenarioError {
         /// that a chain would print a second time).
         error: ScheduleError,
     },
+    /// A value that breaks a rule of another table, at its place in the
+    /// file (Δφ ≠ 0 with the gyros on the block).
+    #[error("{file}:{line}:{column}: key `{key}` = {value}: {reason}")]
+    InvalidAt {
+        /// Name of the file, as given to [`Scenario::parse`].
+        file: String,
+        /// 1-based line of the value.
+        line: usize,
+        /// 1-based column of the value.
+        column: usize,
+        /// Dotted key of the value.
+        key: String,
+        /// The offending value.
+        value: String,
+        /// The rule it breaks.
+        reason: String,
+    },
     /// A value is out of range (not finite, negative rate, non-positive duration, ...).
     #[error("{file}: key `{key}` = {value}: {reason}")]
     Invalid {
@@ -151,7 +181,14 @@ pub struct Scenario {
     pub duration: f64,
     /// Sensor noise ([`Noise`]); `None` when the file has no `[noise]`.
     pub noise: Option<Noise>,
+    /// Where the gyros sit, the `[gyroscopes]` table's `mount` (issue 18);
+    /// `None` without one, and then the gyro families are zero. Their
+    /// values are in [`Scenario::errors`] with the accelerometers'.
+    pub gyro_mount: Option<Mount>,
 }
+
+/// Why Δφ must be 0 with the gyros on the block.
+const BLOCK_MOUNT_ANGLE: &str = "must be 0 with [gyroscopes] mount = \"block\": a strapdown block has no angle sensor, its attitude comes from the gyros";
 
 /// The key of serde's "missing field `key`" message.
 fn missing_field(message: &str) -> Option<&str> {
@@ -258,6 +295,7 @@ impl Scenario {
                 text: source.to_string(),
             }
         })?;
+        let angle_error = *raw.platform.angle_error.get_ref();
         let xyz = |key: &str, v: [f64; 3]| {
             ["x", "y", "z"]
                 .into_iter()
@@ -270,7 +308,7 @@ impl Scenario {
                 "platform.rate".to_string(),
                 raw.platform.rate.unwrap_or(0.0),
             ),
-            ("platform.angle_error".to_string(), raw.platform.angle_error),
+            ("platform.angle_error".to_string(), angle_error),
             ("run.duration".to_string(), raw.run.duration),
         ];
         values.extend(source_values("accelerometers", &raw.accelerometers));
@@ -323,10 +361,10 @@ impl Scenario {
                     file: file.to_string(),
                     error,
                 })?;
-                if raw.platform.angle_error != 0.0 && !schedule.about_y_only() {
+                if angle_error != 0.0 && !schedule.about_y_only() {
                     return Err(invalid(
                         "platform.angle_error",
-                        raw.platform.angle_error,
+                        angle_error,
                         "must be 0 when a stage turns about x or z: the angle error is defined for rotation about y only (measured angle = true angle + dphi)",
                     ));
                 }
@@ -356,17 +394,32 @@ impl Scenario {
         if raw.run.duration <= 0.0 {
             return Err(invalid("run.duration", raw.run.duration, "must be > 0 s"));
         }
+        let gyro_mount = raw.gyroscopes.as_ref().and_then(|g| g.1);
+        if gyro_mount == Some(Mount::Block) && angle_error != 0.0 {
+            let (line, column) = line_column(text, raw.platform.angle_error.span().start);
+            return Err(ScenarioError::InvalidAt {
+                file: file.to_string(),
+                line,
+                column,
+                key: "platform.angle_error".to_string(),
+                value: crate::model::schedule::exact::short(angle_error),
+                reason: BLOCK_MOUNT_ANGLE.to_string(),
+            });
+        }
+        let mut errors = raw.accelerometers.0;
+        errors.extend(raw.gyroscopes.map(|g| g.0).unwrap_or_default());
         Ok(Scenario {
             name: raw.name,
             platform: match schedule {
                 Some(schedule) => Platform::Schedule(schedule),
                 None => Platform::Continuous(rate),
             },
-            angle_error: raw.platform.angle_error,
-            errors: raw.accelerometers.0,
+            angle_error,
+            errors,
             acceleration: raw.motion.acceleration.into(),
             duration: raw.run.duration,
             noise,
+            gyro_mount,
         })
     }
 
@@ -436,6 +489,18 @@ impl Scenario {
                         )
                     };
                     let value = matrix[(i.index(), j.index())];
+                    // A file sets the gyros only in a [gyroscopes] table,
+                    // which names their mount.
+                    if self.gyro_mount.is_none()
+                        && family.corrupts == SensedQuantity::AngularRate
+                        && value != 0.0
+                    {
+                        return Err(invalid(
+                            key,
+                            value,
+                            "must be 0 without a gyro mount (gyro_mount = None, a file without [gyroscopes]): the mount decides what the gyros see",
+                        ));
+                    }
                     if !declared && value != 0.0 {
                         return Err(invalid(
                             key,
@@ -479,6 +544,13 @@ impl Scenario {
                 "platform.angle_error".to_string(),
                 self.angle_error,
                 "must be 0 when a stage turns about x or z: the angle error is defined for rotation about y only",
+            ));
+        }
+        if self.gyro_mount == Some(Mount::Block) && self.angle_error != 0.0 {
+            return Err(invalid(
+                "platform.angle_error".to_string(),
+                self.angle_error,
+                BLOCK_MOUNT_ANGLE,
             ));
         }
         Ok(())

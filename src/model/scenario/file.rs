@@ -12,7 +12,9 @@ use serde::Deserialize;
 use serde::de::{DeserializeSeed, Error as _, MapAccess, Visitor};
 
 use crate::algebra::symbol::{Axis, Index, Var};
+use crate::model::gyro::Mount;
 use crate::model::noise::NoiseFile;
+use crate::model::scenario::mount::MountOf;
 use crate::model::schedule::{Schedule, ScheduleError, Stage};
 use crate::model::sources::{FAMILIES, Layout, Source, SourceFamily};
 
@@ -26,13 +28,17 @@ pub(super) struct File {
     pub(super) motion: Motion,
     pub(super) run: Run,
     pub(super) noise: Option<NoiseFile>,
+    #[serde(default, deserialize_with = "gyroscopes")]
+    pub(super) gyroscopes: Option<SourceTable>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct Platform {
     pub(super) rate: Option<f64>,
-    pub(super) angle_error: f64,
+    // Spanned: a block mount's rule on it is checked after the file is
+    // read, and its message still points at the key.
+    pub(super) angle_error: toml::Spanned<f64>,
     pub(super) stage: Option<Vec<StageFile>>,
 }
 
@@ -103,13 +109,27 @@ fn accelerometers<'de, D: serde::Deserializer<'de>>(d: D) -> Result<SourceTable,
     d.deserialize_map(SourceTableVisitor {
         table: "accelerometers",
         declared: &FAMILIES,
+        mount: false,
     })
+}
+
+fn gyroscopes<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<SourceTable>, D::Error> {
+    d.deserialize_map(SourceTableVisitor {
+        table: "gyroscopes",
+        declared: &FAMILIES,
+        mount: true,
+    })
+    .map(Some)
 }
 
 /// The values of a table of error sources, by family: the value of a
 /// family's symbol at its (row, column) ([`Symbol::pair`](crate::algebra::symbol::Symbol::pair):
-/// (i, i) for one axis).
-pub(super) struct SourceTable(pub(super) BTreeMap<Source, Matrix3<f64>>);
+/// (i, i) for one axis), and the table's `mount` where it has one (the
+/// gyros').
+pub(super) struct SourceTable(
+    pub(super) BTreeMap<Source, Matrix3<f64>>,
+    pub(super) Option<Mount>,
+);
 
 /// The families of `declared` ([`FAMILIES`]) for `table`, in the
 /// canonical order of their terms (K0, K1, K2: `bias`, `scale`,
@@ -156,6 +176,11 @@ impl<'de> DeserializeSeed<'de> for KeyOf<'_> {
 struct SourceTableVisitor {
     table: &'static str,
     declared: &'static [SourceFamily],
+    /// The table also holds a required `mount` (the gyros', issue 18),
+    /// and its numbers are checked finite as they are read, so that the
+    /// message points at them (the accelerometers' are checked by
+    /// `Scenario::parse` after reading, with the messages they always had).
+    mount: bool,
 }
 
 impl<'de> Visitor<'de> for SourceTableVisitor {
@@ -167,39 +192,74 @@ impl<'de> Visitor<'de> for SourceTableVisitor {
 
     fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<SourceTable, A::Error> {
         let families = families_of(self.table, self.declared);
-        let keys: Vec<String> = families.iter().map(|f| f.key.to_string()).collect();
+        let mut keys: Vec<String> = families.iter().map(|f| f.key.to_string()).collect();
+        if self.mount {
+            keys.insert(0, "mount".to_string());
+        }
+        let first_family = usize::from(self.mount);
         let mut values = BTreeMap::new();
+        let mut mount = None;
         while let Some(i) = map.next_key_seed(KeyOf(&keys))? {
-            let family = families[i];
+            if i < first_family {
+                let name = format!("{}.mount", self.table);
+                if mount.replace(map.next_value_seed(MountOf(name))?).is_some() {
+                    return Err(A::Error::duplicate_field("mount"));
+                }
+                continue;
+            }
+            let family = families[i - first_family];
             let name = format!("{}.{}", self.table, family.key);
             let value = match family.layout {
                 Layout::Added | Layout::Diagonal => {
-                    let v = map.next_value_seed(VectorOf(name))?;
+                    let v = map.next_value_seed(VectorOf(name, self.mount))?;
                     Matrix3::from_diagonal(&v.into())
                 }
-                Layout::OffDiagonal => map.next_value_seed(PairsOf(family))?,
+                Layout::OffDiagonal => map.next_value_seed(PairsOf(family, self.mount))?,
             };
             if values.insert(family.source, value).is_some() {
                 return Err(A::Error::duplicate_field(family.key));
             }
+        }
+        if self.mount && mount.is_none() {
+            return Err(A::Error::missing_field("mount"));
         }
         for family in &families {
             if !values.contains_key(&family.source) {
                 return Err(A::Error::missing_field(family.key));
             }
         }
-        Ok(SourceTable(values))
+        Ok(SourceTable(values, mount))
     }
 }
 
-/// The vector of a family with one symbol per axis.
-struct VectorOf(String);
+/// A number of a table that checks its own: finite, or an error naming
+/// `key` (with its index) and the value.
+fn finite<E: serde::de::Error>(key: &str, value: f64) -> Result<(), E> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(E::custom(format!(
+            "`{key}` = {}: must be a finite number",
+            crate::model::schedule::exact::short(value)
+        )))
+    }
+}
+
+/// The vector of a family with one symbol per axis; with `true`, each
+/// number checked finite where it is read ([`SourceTableVisitor::mount`]).
+struct VectorOf(String, bool);
 
 impl<'de> DeserializeSeed<'de> for VectorOf {
     type Value = [f64; 3];
 
     fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<[f64; 3], D::Error> {
-        d.deserialize_seq(Xyz(self.0))
+        let v = d.deserialize_seq(Xyz(self.0.clone()))?;
+        if self.1 {
+            for (a, x) in Axis::ALL.into_iter().zip(v) {
+                finite(&format!("{}[{}]", self.0, a.letter()), x)?;
+            }
+        }
+        Ok(v)
     }
 }
 
@@ -216,8 +276,9 @@ fn pair_name(v: &Var) -> Option<(String, (usize, usize))> {
 
 /// The table of named pairs `{ xy = .., .. }` of an off-diagonal family,
 /// and not the bare array that a derived `Deserialize` of a struct also
-/// accepts (in an order the file cannot show).
-struct PairsOf(&'static SourceFamily);
+/// accepts (in an order the file cannot show); with `true`, each angle
+/// checked finite as it is read ([`SourceTableVisitor::mount`]).
+struct PairsOf(&'static SourceFamily, bool);
 
 impl PairsOf {
     fn pairs(&self) -> Vec<(String, (usize, usize))> {
@@ -250,7 +311,12 @@ impl<'de> Visitor<'de> for PairsOf {
         let keys: Vec<String> = pairs.iter().map(|(k, _)| k.clone()).collect();
         let mut values: Vec<Option<f64>> = vec![None; pairs.len()];
         while let Some(i) = map.next_key_seed(KeyOf(&keys))? {
-            if values[i].replace(map.next_value()?).is_some() {
+            let value: f64 = map.next_value()?;
+            if self.1 {
+                let key = format!("{}.{}.{}", self.0.table, self.0.key, keys[i]);
+                finite(&key, value)?;
+            }
+            if values[i].replace(value).is_some() {
                 return Err(A::Error::custom(format!("duplicate field `{}`", keys[i])));
             }
         }
@@ -393,6 +459,7 @@ mod tests {
         d.deserialize_map(SourceTableVisitor {
             table: "gyroscopes",
             declared: &DECLARED,
+            mount: false,
         })
     }
 

@@ -85,7 +85,7 @@ fn a_gyro_key_outside_the_table_is_unknown() {
 #[test]
 fn the_block_mount_has_no_angle_sensor() {
     let text = with(TABLE).replace("angle_error = 0.0 ", "angle_error = 1e-3");
-    insta::assert_snapshot!(error(&text), @r#"g.toml:4:15: key `platform.angle_error` = 0.001: must be 0 with [gyroscopes] mount = "block": a strapdown block has no angle sensor, its attitude comes from the gyros"#);
+    insta::assert_snapshot!(error(&text), @r#"g.toml:4:15: key `platform.angle_error` = 0.001: must be 0 with [gyroscopes] mount = "block": a strapdown block has no angle sensor, its attitude comes from the gyros in [platform]: `angle_error = 1e-3`"#);
     // The platform mount keeps its angle sensor.
     let platform = text.replace("\"block\"", "\"platform\"");
     assert_eq!(
@@ -126,4 +126,33 @@ fn the_command_line_exits_2_on_a_bad_gyro_table() {
         err.contains("g.toml:14:9: `gyroscopes.mount` = \"gimbal\": unknown mount"),
         "{err}"
     );
+}
+
+/// The commands that leave the gyros out refuse a `[gyroscopes]` table
+/// rather than answer without it.
+#[test]
+fn commands_that_leave_the_gyros_out_refuse_the_table() {
+    let file = "scenarios/rins-tactical.toml";
+    for args in [
+        vec!["simulate", "--scenario", file],
+        vec!["schemes", "--scenario", file],
+        vec!["derive", "--scenario", file],
+        vec![
+            "reproduce",
+            "--scenario",
+            file,
+            "--out",
+            "/nonexistent/rotmod-g18",
+        ],
+    ] {
+        let (code, out, err) = crate::cli::rotmod(&args);
+        assert_eq!((code, out.as_str()), (2, ""), "{args:?}: {err}");
+        assert!(
+            err.contains(&format!(
+                "{file}: [gyroscopes] mount = \"block\": `rotmod {}",
+                args[0]
+            )),
+            "{args:?}: {err}"
+        );
+    }
 }

@@ -256,6 +256,20 @@ fn long_run() -> String {
     path.to_string_lossy().into_owned()
 }
 
+/// rins-tactical.toml with a horizontal gyro bias alone: ψ_x periodic
+/// under the rotation about y, so its maximum's `repeats_every` is a number.
+fn periodic_psi() -> String {
+    let dir = std::env::temp_dir().join(format!("rotmod-json-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = include_str!("../scenarios/rins-tactical.toml");
+    let start = text.find("[gyroscopes]").unwrap();
+    let end = text.find("[motion]").unwrap();
+    let gyros = "[gyroscopes]\nmount = \"block\"\nbias = [4.8e-6, 0, 0]\nscale = [0, 0, 0]\nnonorthogonality = { xy = 0, xz = 0, yx = 0, yz = 0, zx = 0, zy = 0 }\n";
+    let path = dir.join("periodic-psi.toml");
+    std::fs::write(&path, format!("{}{gyros}{}", &text[..start], &text[end..])).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
 /// A schedule whose exact forms are refused (a quarter turn about x, then
 /// 45° steps about y: no return to I): its values at T by the quadrature
 /// (`values_at_end`), its maxima not computed (`max_abs` null).
@@ -282,6 +296,7 @@ fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
     };
     let long = long_run();
     let refused = refused_forms();
+    let periodic = periodic_psi();
     vec![
         (
             "eval",
@@ -294,6 +309,8 @@ fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
                     "scenarios/schemes/four-stage-180.toml",
                 ]),
                 with(&["eval", "--scenario", "scenarios/tactical-grade.toml"]),
+                with(&["eval", "--scenario", "scenarios/rins-tactical.toml"]),
+                with(&["eval", "--scenario", &periodic]),
                 with(&["eval", "--scenario", &long]),
                 with(&["eval", "--scenario", &refused]),
             ],

@@ -82,6 +82,7 @@ mod extending;
 mod fixtures;
 mod fuzz;
 mod gyro;
+mod gyro_eval;
 mod gyro_scenario;
 mod gyro_schemes;
 mod gyro_strapdown;

@@ -28,6 +28,11 @@ pub enum Command {
     /// ΔS(T)), which the JSON gives in full ("sigma", "covariance",
     /// "covariance_by_process"): white noise, Gauss–Markov bias and bias
     /// random walk, on any platform or schedule.
+    ///
+    /// With a `[gyroscopes]` table (mount "block" or "platform"), also the
+    /// attitude error psi at T in rad and arcsec and max |psi| over [0, T]
+    /// with its time; ΔV and ΔS then include the gyro terms (psi × A_P),
+    /// and their maxima over [0, T] are not searched.
     Eval {
         /// Scenario file (TOML).
         #[arg(long)]

@@ -10,7 +10,7 @@ use rotmod::{Options, Scenario, Variant, evaluate};
 use super::Failure;
 use super::args::EvalFormat;
 use super::eval_noise::NoiseReport;
-use super::eval_output::{Quantity, json_output, text_output};
+use super::eval_output::{Extras, Quantity, json_output, text_output};
 
 pub fn eval(
     path: &Path,
@@ -19,7 +19,6 @@ pub fn eval(
     max_quadrature_work: f64,
 ) -> Result<String, Failure> {
     let scenario = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
-    super::refuse_gyroscopes(&scenario, path, "eval", "not yet taken")?;
     let options = Options {
         model: variant.model,
         angle: variant.angle,
@@ -52,24 +51,14 @@ pub fn eval(
         .zip(evaluation.noise)
         .map(|(noise, covariance)| NoiseReport { noise, covariance });
     let noise = noise.as_ref();
+    let extras = Extras {
+        note,
+        noise,
+        quadrature: evaluation.quadrature.as_ref(),
+        gyro: evaluation.gyro.as_ref(),
+    };
     Ok(match format {
-        EvalFormat::Json => json_output(
-            path,
-            &scenario,
-            variant,
-            &quantities,
-            note,
-            noise,
-            evaluation.quadrature.as_ref(),
-        ),
-        EvalFormat::Text => text_output(
-            path,
-            &scenario,
-            variant,
-            &quantities,
-            note,
-            noise,
-            evaluation.quadrature.as_ref(),
-        ),
+        EvalFormat::Json => json_output(path, &scenario, variant, &quantities, extras),
+        EvalFormat::Text => text_output(path, &scenario, variant, &quantities, extras),
     })
 }

@@ -7,6 +7,7 @@ use serde::Serialize;
 use rotmod::model::frames::Model;
 use rotmod::numeric::evaluation::ByQuadrature;
 use rotmod::numeric::forms::run_maximum::RunMaximum;
+use rotmod::numeric::gyro_evaluation::GyroEvaluation;
 use rotmod::numeric::readable::{plain, significant};
 use rotmod::{Platform, Scenario, Variant};
 
@@ -16,6 +17,9 @@ use super::eval_noise::{
 
 /// The frame of ΔV and ΔS, in words.
 const FRAME: &str = "instrument frame P: x and z horizontal, y the rotation axis";
+
+/// Arcseconds in a radian: 180·3600/π.
+const ARCSEC_PER_RAD: f64 = 180.0 * 3600.0 / std::f64::consts::PI;
 
 /// Significant digits of the text output (JSON has every digit).
 const DIGITS: usize = 4;
@@ -54,12 +58,18 @@ struct EvalJson<'a> {
     dphi: &'static str,
     duration: f64,
     frame: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    gyroscopes: Option<GyroJson>,
     max_abs: Option<MaximaJson>,
     max_abs_note: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    max_abs_psi: Option<Vec<MaximumJson>>,
     model: &'static str,
     #[serde(flatten)]
     noise: Option<NoiseValues>,
     periods: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    psi: Option<[f64; 3]>,
     rate: Option<f64>,
     scenario: &'a str,
     scenario_file: String,
@@ -69,6 +79,17 @@ struct EvalJson<'a> {
     units: EvalUnits,
     #[serde(skip_serializing_if = "Option::is_none")]
     values_at_end: Option<ValuesAtEndJson>,
+}
+
+/// The gyros of a scenario with a `[gyroscopes]` table: the mount and the
+/// gyro-induced part of dV and dS (included in them).
+#[derive(Serialize)]
+struct GyroJson {
+    #[serde(rename = "dS")]
+    position_error: [f64; 3],
+    #[serde(rename = "dV")]
+    velocity_error: [f64; 3],
+    mount: &'static str,
 }
 
 /// max |error| over [0, T] per axis, x y z.
@@ -118,10 +139,29 @@ struct EvalUnits {
     duration: &'static str,
     #[serde(skip_serializing_if = "Option::is_none")]
     noise: Option<NoiseUnits>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    psi: Option<&'static str>,
     rate: &'static str,
     #[serde(skip_serializing_if = "Option::is_none")]
     sigma: Option<&'static str>,
     time: &'static str,
+}
+
+/// What a report adds to the errors at T: the note on the maxima, the
+/// noise, the quadrature that gave the values, the gyros.
+pub(super) struct Extras<'a> {
+    pub(super) note: Option<String>,
+    pub(super) noise: Option<&'a NoiseReport>,
+    pub(super) quadrature: Option<&'a ByQuadrature>,
+    pub(super) gyro: Option<&'a GyroEvaluation>,
+}
+
+fn maximum_json(m: &RunMaximum) -> MaximumJson {
+    MaximumJson {
+        repeats_every: m.repeats_every,
+        time: m.time,
+        value: m.value,
+    }
 }
 
 pub(super) fn json_output(
@@ -129,18 +169,25 @@ pub(super) fn json_output(
     scenario: &Scenario,
     variant: Variant,
     quantities: &[Quantity],
-    note: Option<String>,
-    noise: Option<&NoiseReport>,
-    quadrature: Option<&ByQuadrature>,
+    extras: Extras,
 ) -> String {
-    let maxima = |q: &Quantity| {
-        q.maxima.map(|m| {
-            Vec::from(m.map(|m| MaximumJson {
-                repeats_every: m.repeats_every,
-                time: m.time,
-                value: m.value,
-            }))
-        })
+    let Extras {
+        note,
+        noise,
+        quadrature,
+        gyro,
+    } = extras;
+    let maxima = |q: &Quantity| q.maxima.map(|m| Vec::from(m.map(|m| maximum_json(&m))));
+    // Where max |psi| is not computed either, the note says so too.
+    let psi_note = gyro.and_then(|g| {
+        g.attitude_maxima
+            .as_ref()
+            .err()
+            .map(|e| format!("max |psi| over [0, T] not computed: {e}"))
+    });
+    let note = match (note, psi_note) {
+        (Some(n), Some(p)) => Some(format!("{n}; {p}")),
+        (n, p) => n.or(p),
     };
     let (dv, ds) = (&quantities[0], &quantities[1]);
     let max_abs = match (note.is_none(), maxima(dv), maxima(ds)) {
@@ -158,11 +205,23 @@ pub(super) fn json_output(
         dphi: variant.angle.name(),
         duration: scenario.duration,
         frame: FRAME,
+        gyroscopes: gyro.map(|g| GyroJson {
+            position_error: g.position_error,
+            velocity_error: g.velocity_error,
+            mount: g.mount.name(),
+        }),
         max_abs,
         max_abs_note: note,
+        max_abs_psi: gyro.and_then(|g| {
+            g.attitude_maxima
+                .as_ref()
+                .ok()
+                .map(|m| m.iter().map(maximum_json).collect())
+        }),
         model: variant.model.name(),
         noise: noise.map(NoiseReport::values),
         periods: scenario.periods(),
+        psi: gyro.map(|g| g.attitude_error),
         rate: scenario.rate(),
         scenario: &scenario.name,
         scenario_file: path.display().to_string(),
@@ -179,6 +238,7 @@ pub(super) fn json_output(
             velocity_error: "m/s",
             duration: "s",
             noise: noise.map(|_| NoiseUnits::default()),
+            psi: gyro.map(|_| "rad"),
             rate: "rad/s",
             sigma: noise.map(|_| SIGMA_UNITS),
             time: "s",
@@ -199,10 +259,14 @@ pub(super) fn text_output(
     scenario: &Scenario,
     variant: Variant,
     quantities: &[Quantity],
-    note: Option<String>,
-    noise: Option<&NoiseReport>,
-    quadrature: Option<&ByQuadrature>,
+    extras: Extras,
 ) -> String {
+    let Extras {
+        note,
+        noise,
+        quadrature,
+        gyro,
+    } = extras;
     let duration = scenario.duration;
     let mut out = format!(
         "{}\n  scenario file  {}\n  model          {}: {}\n  dphi           {} (dphi = {} rad)\n  platform       {}\n  frame          {FRAME}\n\n",
@@ -214,6 +278,14 @@ pub(super) fn text_output(
         plain(scenario.angle_error, 6),
         platform_line(scenario),
     );
+    if let Some(g) = gyro {
+        // Before the blank line that ends the header.
+        out.pop();
+        out.push_str(&format!(
+            "  gyroscopes     mount {}: psi the attitude error (computed = (I + [psi x]) C^T), dV and dS include the gyro terms\n\n",
+            g.mount.name()
+        ));
+    }
     if let Some(q) = quadrature {
         // Before the blank line that ends the header.
         out.pop();
@@ -232,6 +304,30 @@ pub(super) fn text_output(
         "max |error| over [0, T]".to_string(),
         "reached at t, s".to_string(),
     ]];
+    if let Some(g) = gyro {
+        // rad, with arcseconds beside: the unit of a gyro datasheet's angles.
+        let both = |x: f64| {
+            format!(
+                "{} ({} arcsec)",
+                significant(x, DIGITS),
+                significant(x * ARCSEC_PER_RAD, DIGITS)
+            )
+        };
+        for axis in 0..3 {
+            let (max, time) = match &g.attitude_maxima {
+                Ok(m) if m[axis].value == 0.0 => ("0".to_string(), "-".to_string()),
+                Ok(m) => (both(m[axis].value), time_of(&m[axis])),
+                Err(_) => ("-".to_string(), "-".to_string()),
+            };
+            rows.push([
+                format!("psi_{}", AXES[axis]),
+                "rad".to_string(),
+                both(g.attitude_error[axis]),
+                max,
+                time,
+            ]);
+        }
+    }
     for q in quantities {
         for axis in 0..3 {
             let (max, time) = match q.maxima {
@@ -293,7 +389,18 @@ pub(super) fn text_output(
     if let Some(note) = note {
         out.push_str(&format!("note: {note}\n"));
     }
+    if let Some(Err(e)) = gyro.map(|g| &g.attitude_maxima) {
+        out.push_str(&format!("note: max |psi| over [0, T] not computed: {e}\n"));
+    }
     out
+}
+
+/// When a maximum is first reached, and its period if it comes back.
+fn time_of(m: &RunMaximum) -> String {
+    match m.repeats_every {
+        Some(period) => format!("{}, again every {}", plain(m.time, 6), plain(period, 6)),
+        None => plain(m.time, 6),
+    }
 }
 
 /// The platform in a line: the rate and periods, or the schedule's cycle.

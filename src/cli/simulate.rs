@@ -128,7 +128,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, Failure> {
         &scenario,
         path,
         "simulate",
-        "`rotmod eval` gives psi and the whole error for this scenario",
+        "the nonlinear strapdown run (rotmod::numeric::simulate::strapdown) is not on the command line yet; `rotmod eval` gives psi and the whole error for this scenario",
     )?;
     let model: Model = args.model.into();
     let sampling = Sampling::new(scenario.duration, args.rate).map_err(|e| explain(e, args))?;

@@ -16,15 +16,7 @@
 //! ```
 //!
 //! An optional `[gyroscopes]` table (issue 18) gives the gyro errors, read
-//! as the accelerometers' are, with where the gyros sit:
-//!
-//! ```toml
-//! [gyroscopes]
-//! mount = "block"        # or "platform" (fixed in P); "block" wants angle_error = 0
-//! bias = [4.8e-6, 0.0, 0.0]      # G0x, G0y, G0z in rad/s (1 deg/h = 4.848e-6 rad/s)
-//! scale = [1.0e-4, 0.0, 0.0]     # G1x, G1y, G1z
-//! nonorthogonality = { xy = 5.0e-5, xz = 0.0, yx = 0.0, yz = 0.0, zx = 0.0, zy = 0.0 }  # rad
-//! ```
+//! as the accelerometers' are, with a `mount` (see `scenario/mount.rs`).
 //!
 //! Every key is required and unknown keys are rejected; a value that is not
 //! finite, a negative rate or a non-positive duration is an error that names
@@ -119,23 +111,6 @@ pub enum ScenarioError {
         /// What is wrong with it (shown in the message, so not a `source`
         /// that a chain would print a second time).
         error: ScheduleError,
-    },
-    /// A value that breaks a rule of another table, at its place in the
-    /// file (Δφ ≠ 0 with the gyros on the block).
-    #[error("{file}:{line}:{column}: key `{key}` = {value}: {reason}")]
-    InvalidAt {
-        /// Name of the file, as given to [`Scenario::parse`].
-        file: String,
-        /// 1-based line of the value.
-        line: usize,
-        /// 1-based column of the value.
-        column: usize,
-        /// Dotted key of the value.
-        key: String,
-        /// The offending value.
-        value: String,
-        /// The rule it breaks.
-        reason: String,
     },
     /// A value is out of range (not finite, negative rate, non-positive duration, ...).
     #[error("{file}: key `{key}` = {value}: {reason}")]
@@ -396,14 +371,19 @@ impl Scenario {
         }
         let gyro_mount = raw.gyroscopes.as_ref().and_then(|g| g.1);
         if gyro_mount == Some(Mount::Block) && angle_error != 0.0 {
+            // A rule across two tables, said at the value's place.
             let (line, column) = line_column(text, raw.platform.angle_error.span().start);
-            return Err(ScenarioError::InvalidAt {
+            let source = text.lines().nth(line - 1).unwrap_or("");
+            return Err(ScenarioError::Syntax {
                 file: file.to_string(),
                 line,
                 column,
-                key: "platform.angle_error".to_string(),
-                value: crate::model::schedule::exact::short(angle_error),
-                reason: BLOCK_MOUNT_ANGLE.to_string(),
+                message: format!(
+                    "key `platform.angle_error` = {}: {BLOCK_MOUNT_ANGLE}",
+                    crate::model::schedule::exact::short(angle_error)
+                ),
+                table: Some("platform".to_string()),
+                text: source.split('#').next().unwrap_or("").trim().to_string(),
             });
         }
         let mut errors = raw.accelerometers.0;

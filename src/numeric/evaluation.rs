@@ -34,6 +34,7 @@ use crate::model::sources::FAMILIES;
 use crate::numeric::forms::evaluate::ClosedForms;
 use crate::numeric::forms::run_maximum::{RunMaximum, RunMaximumError, run_maxima};
 use crate::numeric::forms::schedule::PlatformForms;
+use crate::numeric::gyro_evaluation::{GyroEvaluation, GyroEvaluationError, evaluate_gyro};
 use crate::numeric::noise::covariance::{NoiseCovariance, noise_covariance};
 use crate::numeric::noise::error::NoiseError;
 use crate::numeric::proof::quadrature_fallback::{
@@ -103,6 +104,10 @@ pub enum NotScanned {
     /// The schedule's exact forms are refused, and the quadrature gives the
     /// values at T only ([`Evaluation::quadrature`]).
     Quadrature,
+    /// With the gyros, ΔV and ΔS grow by n² and n³ per period (ψ × A_P),
+    /// past the search's growth law (affine and quadratic in n); max |ψ|
+    /// is given ([`GyroEvaluation::attitude_maxima`]).
+    Gyroscopes,
 }
 
 impl fmt::Display for NotScanned {
@@ -111,6 +116,9 @@ impl fmt::Display for NotScanned {
             NotScanned::Search(e) => write!(f, "max |error| over [0, T] not computed: {e}"),
             NotScanned::Quadrature => f.write_str(
                 "max |error| over [0, T] not computed: the schedule's exact forms are refused, and the quadrature gives the values at T only",
+            ),
+            NotScanned::Gyroscopes => f.write_str(
+                "max |dV|, |dS| over [0, T] not computed with [gyroscopes]: the gyro terms grow as n^2 and n^3 in the periods, past the search's growth law (max |psi| is given)",
             ),
         }
     }
@@ -196,7 +204,7 @@ pub enum EvaluationError {
         plain(*time, 6)
     )]
     NotFinite {
-        /// `dV` or `dS`.
+        /// `psi`, `dV` or `dS`.
         quantity: &'static str,
         /// `x`, `y` or `z`.
         axis: char,
@@ -244,6 +252,9 @@ pub struct Evaluation {
     pub noise: Option<NoiseCovariance>,
     /// What the caller should know (the command line prints them on stderr).
     pub warnings: Vec<Warning>,
+    /// ψ and the gyros' part of ΔV, ΔS (included above) for a scenario
+    /// with a `[gyroscopes]` table; `None` without one.
+    pub gyro: Option<GyroEvaluation>,
 }
 
 const AXES: [char; 3] = ['x', 'y', 'z'];
@@ -347,8 +358,16 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         }
         None => all(scenario.duration),
     };
-    let velocity_error = [at_end[0], at_end[1], at_end[2]];
-    let position_error = [at_end[3], at_end[4], at_end[5]];
+    let gyro = evaluate_gyro(scenario).map_err(|e| match e {
+        GyroEvaluationError::Forms(e) => EvaluationError::Forms(e),
+        GyroEvaluationError::MissingValue => EvaluationError::MissingValue,
+    })?;
+    // The errors are linear in the sources: the gyros' part is added.
+    let (dv, ds) = gyro.as_ref().map_or(([0.0; 3], [0.0; 3]), |g| {
+        (g.velocity_error, g.position_error)
+    });
+    let velocity_error = [0, 1, 2].map(|i| at_end[i] + dv[i]);
+    let position_error = [0, 1, 2].map(|i| at_end[3 + i] + ds[i]);
     let finite = |quantity: &'static str, position: bool, values: [f64; 3], times: [f64; 3]| {
         for ((axis, value), time) in AXES.into_iter().zip(values).zip(times) {
             if !value.is_finite() {
@@ -365,6 +384,9 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         Ok(())
     };
     let end = [scenario.duration; 3];
+    if let Some(g) = &gyro {
+        finite("psi", false, g.attitude_error, end)?;
+    }
     // ΔV at T is checked before the maxima, which would only repeat its overflow.
     finite("dV", false, velocity_error, end)?;
     // The six maxima over [0, T] from one period's forms and the growth
@@ -384,6 +406,7 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         }
     };
     let maxima = match platform_forms {
+        _ if gyro.is_some() => Err(NotScanned::Gyroscopes),
         Some(forms) => run_maxima(forms, &value_of, scenario.duration)
             .map(|m| Maxima {
                 velocity_error: [m[0], m[1], m[2]],
@@ -441,6 +464,7 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         quadrature,
         noise,
         warnings,
+        gyro,
     })
 }
 

@@ -10,6 +10,7 @@
 
 pub mod evaluation;
 pub mod forms;
+pub mod gyro_evaluation;
 pub mod noise;
 pub mod proof;
 pub mod readable;

@@ -3,6 +3,14 @@
 //! strapdown INS) or `"platform"` (fixed in P), read as a
 //! [`Mount`](crate::model::gyro::Mount) with a message that names the key
 //! and the value otherwise.
+//!
+//! ```toml
+//! [gyroscopes]
+//! mount = "block"        # or "platform" (fixed in P); "block" wants angle_error = 0
+//! bias = [4.8e-6, 0.0, 0.0]      # G0x, G0y, G0z in rad/s (1 deg/h = 4.848e-6 rad/s)
+//! scale = [1.0e-4, 0.0, 0.0]     # G1x, G1y, G1z
+//! nonorthogonality = { xy = 5.0e-5, xz = 0.0, yx = 0.0, yz = 0.0, zx = 0.0, zy = 0.0 }  # rad
+//! ```
 
 use serde::de::{DeserializeSeed, Visitor};
 

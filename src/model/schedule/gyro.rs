@@ -47,7 +47,7 @@ pub struct GyroScheduleDerivation {
 }
 
 /// ψ_shape, Ψ₁, Ψ₂ of a shape from C = I, in its local time.
-fn shape_signals(axis: Option<Axis>) -> [Vector3<Signal>; 3] {
+pub fn shape_signals(axis: Option<Axis>) -> [Vector3<Signal>; 3] {
     let turn = match axis {
         None => Matrix3::identity(),
         Some(a) => rotation(a, Signal::cos(1), Signal::sin(1)),

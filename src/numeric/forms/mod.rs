@@ -3,6 +3,7 @@
 //! segment, and the maximum of |error| over [0, T].
 
 pub mod evaluate;
+pub mod gyro;
 pub mod maximum;
 pub mod norm_maximum;
 pub mod run_maximum;

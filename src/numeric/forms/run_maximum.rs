@@ -363,7 +363,7 @@ pub(crate) fn layout(p: &Periodic, duration: f64) -> Result<(f64, f64, f64), Run
     Ok((full, rest, length))
 }
 
-fn search(p: &Periodic, duration: f64) -> Result<[RunMaximum; 6], RunMaximumError> {
+pub(crate) fn search(p: &Periodic, duration: f64) -> Result<[RunMaximum; 6], RunMaximumError> {
     let (full, rest, length) = layout(p, duration)?;
     let whole = (full >= 1.0).then(|| sample(p, length));
     let partial = (rest > 0.0 || full == 0.0).then(|| sample(p, rest));

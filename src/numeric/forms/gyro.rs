@@ -1,0 +1,360 @@
+//! The gyro channel's closed forms as numbers at any t (issue 18): ψ(t)
+//! and the gyro-induced ΔV(t), ΔS(t), in O(1) per call, and max |ψ_i|
+//! over [0, T] for any T.
+//!
+//! - Continuous rotation (ω ≥ 0, static included) and the platform mount
+//!   under any motion: the forms of [`GyroDerivation::continuous`] in t
+//!   and ω, evaluated stably ([`Stable`]: the exact series where |ωt| < 1).
+//!   The platform mount's ψ̇ = G0 does not see the motion, so its forms
+//!   hold for a schedule too.
+//! - A schedule, mount "block": each segment's own errors from its shape's
+//!   ψ_shape, Ψ₁, Ψ₂ ([`shape_signals`]) reoriented by C_sᵀ, the start of
+//!   each segment carried by the system's free response Φ(d)
+//!   ([`ErrorStateSystem::GYROSCOPES`]); at t = NP + r (P the
+//!   super-cycle, after which C = I and the drive repeats)
+//!   x(t) = Φ(r)·x(NP) + x_c(r), with x(NP) = Σ_{k<N} Φ(kP)·x_P the
+//!   system's weighted response (weights Σ_k (kP)^p/p!, summed in closed
+//!   form) and x_c(r) the walk within the first super-cycle.
+//!
+//! ψ over a period is affine in the period's count n, ψ(nP + r) =
+//! ψ_c(r) + n·ψ_P, the law of ΔV that the run's maximum search
+//! ([`run_maximum`](crate::numeric::forms::run_maximum)) takes, so max |ψ|
+//! over [0, T] comes from one period for any T.
+
+use nalgebra::{Matrix3, Vector3};
+use num_traits::ToPrimitive;
+
+use crate::algebra::symbol::{Axis, Var};
+use crate::model::frames::{AngleTreatment, Model, Periods};
+use crate::model::gyro::{GyroDerivation, Mount};
+use crate::model::propagation::{ErrorState, ErrorStateSystem, Gain};
+use crate::model::schedule::Platform;
+use crate::model::schedule::derivation::derive_schedule;
+use crate::model::schedule::exact::ScheduleDerivationError;
+use crate::model::schedule::gyro::shape_signals;
+use crate::model::signal::Signal;
+use crate::model::symbols::acceleration;
+use crate::numeric::forms::evaluate::eval_direct;
+use crate::numeric::forms::run_maximum::{Periodic, Piece, RunMaximum, RunMaximumError, search};
+use crate::numeric::forms::shapes::{BoundShape, ShapeForms};
+use crate::numeric::real::dd::DoubleDouble;
+
+/// ψ, ΔV, ΔS (rad, m/s, m), the gyros' part, in the system's order.
+pub type GyroState = [Vector3<f64>; 3];
+
+/// ψ and its first and second integrals (or ψ, ΔV, ΔS) as the prepared
+/// forms of a segment shape, two at a time: (ψ, Ψ₁) and (Ψ₂, 0).
+type Triple = [ShapeForms; 2];
+
+fn prepared([psi, first, second]: &[Vector3<Signal>; 3]) -> Triple {
+    let zero = Vector3::from_element(Signal::default());
+    [
+        ShapeForms::from_signals(psi, first),
+        ShapeForms::from_signals(second, &zero),
+    ]
+}
+
+/// A [`Triple`] bound to a segment: C_sᵀ·(ψ, Ψ₁, Ψ₂)(τ) from numbers.
+type BoundTriple = [BoundShape; 2];
+
+fn eval_triple(b: &BoundTriple, tau: f64) -> [Vector3<f64>; 3] {
+    let (p, q) = (b[0].eval(tau), b[1].eval(tau));
+    [
+        Vector3::new(p[0], p[1], p[2]),
+        Vector3::new(p[3], p[4], p[5]),
+        Vector3::new(q[0], q[1], q[2]),
+    ]
+}
+
+/// One segment of a schedule, as numbers.
+#[derive(Clone, Debug)]
+struct GyroSegment {
+    start: f64,
+    length: f64,
+    rate: f64,
+    shape: usize,
+    orientation: Matrix3<f64>,
+}
+
+/// The gyro channel's forms of a platform and mount.
+#[derive(Clone, Debug)]
+pub struct GyroForms(Kind);
+
+#[derive(Clone, Debug)]
+enum Kind {
+    /// ψ, ΔV, ΔS in t (and ω = `rate`).
+    Closed { forms: Box<Triple>, rate: f64 },
+    /// A schedule with the gyros on the block: per shape ψ_shape, Ψ₁, Ψ₂
+    /// in the local time and the rate; the segments of one super-cycle;
+    /// the super-cycle P, s.
+    Schedule {
+        shapes: Vec<Triple>,
+        segments: Vec<GyroSegment>,
+        period: f64,
+    },
+}
+
+fn pi_or(value: &dyn Fn(&Var) -> Option<f64>, v: &Var) -> Option<f64> {
+    match v {
+        Var::Pi => Some(std::f64::consts::PI),
+        other => value(other),
+    }
+}
+
+fn apply(gain: Gain, y: &Vector3<f64>, a: &Vector3<f64>) -> Vector3<f64> {
+    match gain {
+        Gain::Identity => *y,
+        Gain::CrossAcceleration => y.cross(a),
+    }
+}
+
+/// Φ(d)·x for the gyro system, in numbers.
+fn carry(x: &GyroState, d: f64, a: &Vector3<f64>) -> GyroState {
+    let out = ErrorStateSystem::GYROSCOPES.free_response(
+        x,
+        |p, q| p + q,
+        |gain, y, k| apply(gain, y, a) * (d / f64::from(k)),
+    );
+    [out[0], out[1], out[2]]
+}
+
+fn add(p: &GyroState, q: &GyroState) -> GyroState {
+    [p[0] + q[0], p[1] + q[1], p[2] + q[2]]
+}
+
+impl GyroForms {
+    /// The forms of `platform` with the gyros at `mount`.
+    pub fn new(platform: &Platform, mount: Mount) -> Result<GyroForms, ScheduleDerivationError> {
+        let closed = |rate: f64| {
+            let d = GyroDerivation::continuous(mount, Periods::Any);
+            GyroForms(Kind::Closed {
+                forms: Box::new(prepared(&[d.attitude, d.velocity, d.position])),
+                rate,
+            })
+        };
+        let schedule = match (platform, mount) {
+            (Platform::Continuous(rate), _) => return Ok(closed(*rate)),
+            // ψ̇ = G0 whatever the motion.
+            (Platform::Schedule(_), Mount::Platform) => return Ok(closed(0.0)),
+            (Platform::Schedule(s), Mount::Block) => s,
+        };
+        // The block mount has no angle sensor (Δφ = 0); the accelerometers'
+        // model does not enter the segments' geometry used here.
+        let d = derive_schedule(schedule, Model::Complete, AngleTreatment::Exact, 0.0)?;
+        let number = |e: &crate::algebra::expr::Expr| {
+            eval_direct(e, &|v: &Var| pi_or(&|_| None, v)).unwrap_or(f64::NAN)
+        };
+        let segments = d
+            .segments
+            .iter()
+            .map(|s| GyroSegment {
+                start: s.start.to_f64().unwrap_or(f64::NAN),
+                length: s.length.to_f64().unwrap_or(f64::NAN),
+                rate: s.rate.as_ref().map_or(0.0, number),
+                shape: s.shape,
+                orientation: s.orientation.map(|e| number(&e)),
+            })
+            .collect();
+        let shapes = d
+            .shapes
+            .iter()
+            .map(|s| prepared(&shape_signals(s.axis)))
+            .collect();
+        #[allow(clippy::cast_precision_loss)] // a few cycles
+        let period = d.cycle.to_f64().unwrap_or(f64::NAN) * d.cycles_to_identity as f64;
+        Ok(GyroForms(Kind::Schedule {
+            shapes,
+            segments,
+            period,
+        }))
+    }
+
+    /// The forms bound to the scenario's values (`value`: the error symbols
+    /// and A_P), each segment's to a few numbers. `None` when one is
+    /// missing.
+    pub fn bind(&self, value: &dyn Fn(&Var) -> Option<f64>) -> Option<BoundGyro<'_>> {
+        let with_pi = |v: &Var| pi_or(value, v);
+        let a = Vector3::new(
+            value(&acceleration(Axis::X))?,
+            value(&acceleration(Axis::Y))?,
+            value(&acceleration(Axis::Z))?,
+        );
+        let bind = |t: &Triple, c: &Matrix3<f64>, w: f64| -> Option<BoundTriple> {
+            Some([t[0].bind(c, w, &with_pi)?, t[1].bind(c, w, &with_pi)?])
+        };
+        let segments = match &self.0 {
+            Kind::Closed { forms, rate } => vec![bind(forms, &Matrix3::identity(), *rate)?],
+            Kind::Schedule {
+                shapes, segments, ..
+            } => segments
+                .iter()
+                .map(|s| bind(&shapes[s.shape], &s.orientation, s.rate))
+                .collect::<Option<Vec<_>>>()?,
+        };
+        let mut bound = BoundGyro {
+            forms: self,
+            segments,
+            acceleration: a,
+            starts: Vec::new(),
+            end: [Vector3::zeros(); 3],
+        };
+        if let Kind::Schedule { segments, .. } = &self.0 {
+            let mut x: GyroState = [Vector3::zeros(); 3];
+            for (j, s) in segments.iter().enumerate() {
+                bound.starts.push(x);
+                x = add(&carry(&x, s.length, &a), &bound.own(j, s.length));
+            }
+            bound.end = x;
+        }
+        Some(bound)
+    }
+}
+
+/// [`GyroForms`] bound to a scenario's values.
+pub struct BoundGyro<'a> {
+    forms: &'a GyroForms,
+    /// Per segment (one for closed forms), its forms bound to the values.
+    segments: Vec<BoundTriple>,
+    acceleration: Vector3<f64>,
+    /// A schedule's states at each segment's start, from zero.
+    starts: Vec<GyroState>,
+    /// A schedule's states at the super-cycle's end, x_P.
+    end: GyroState,
+}
+
+impl BoundGyro<'_> {
+    /// Segment `j`'s own errors (from zero at its start) at local time τ:
+    /// C_sᵀψ_shape, (C_sᵀΨ₁) × A_P, (C_sᵀΨ₂) × A_P.
+    fn own(&self, j: usize, tau: f64) -> GyroState {
+        // Bound with C_s: already C_sᵀ·(ψ, Ψ₁, Ψ₂).
+        let [psi, first, second] = eval_triple(&self.segments[j], tau);
+        let a = &self.acceleration;
+        let system = ErrorStateSystem::GYROSCOPES;
+        let mut x: GyroState = [Vector3::zeros(); 3];
+        x[system.index(ErrorState::Attitude)] = psi;
+        x[system.index(ErrorState::Velocity)] = first.cross(a);
+        x[system.index(ErrorState::Position)] = second.cross(a);
+        x
+    }
+
+    /// The states at local time τ of segment `j` of the first super-cycle.
+    fn in_first_super_cycle(&self, j: usize, tau: f64) -> GyroState {
+        add(
+            &carry(&self.starts[j], tau, &self.acceleration),
+            &self.own(j, tau),
+        )
+    }
+
+    /// ψ alone at local time τ of segment `j` of the first super-cycle:
+    /// ψ is coupled from no state (ψ̇ is the drive alone), so the free
+    /// response carries its start unchanged; the search for max |ψ| takes
+    /// thousands of these.
+    fn attitude_in_first_super_cycle(&self, j: usize, tau: f64) -> Vector3<f64> {
+        let attitude = ErrorStateSystem::GYROSCOPES.index(ErrorState::Attitude);
+        let own = self.segments[j][0].eval(tau);
+        self.starts[j][attitude] + Vector3::new(own[0], own[1], own[2])
+    }
+
+    /// ψ(t), ΔV(t), ΔS(t) of the gyros, rad, m/s, m.
+    pub fn eval(&self, t: f64) -> [Vector3<f64>; 3] {
+        let x = match &self.forms.0 {
+            // ψ, ΔV, ΔS themselves.
+            Kind::Closed { .. } => return eval_triple(&self.segments[0], t),
+            Kind::Schedule {
+                segments, period, ..
+            } => {
+                let n = (t / period).floor().max(0.0);
+                let r = (t - n * period).clamp(0.0, *period);
+                let j = segments.iter().rposition(|s| s.start <= r).unwrap_or(0);
+                let within = self.in_first_super_cycle(j, r - segments[j].start);
+                let whole = self.after_super_cycles(n, *period);
+                add(&carry(&whole, r, &self.acceleration), &within)
+            }
+        };
+        let state = |s: ErrorState| x[ErrorStateSystem::GYROSCOPES.index(s)];
+        [
+            state(ErrorState::Attitude),
+            state(ErrorState::Velocity),
+            state(ErrorState::Position),
+        ]
+    }
+
+    /// x(nP) = Σ_{k<n} Φ(kP)·x_P: the powers of F weighted by
+    /// Σ_k (kP)^p/p!, in closed form.
+    fn after_super_cycles(&self, n: f64, period: f64) -> GyroState {
+        let sums = [
+            n,
+            n * (n - 1.0) / 2.0 * period,
+            n * (n - 1.0) * (2.0 * n - 1.0) / 6.0 * period * period / 2.0,
+        ];
+        let a = &self.acceleration;
+        let out = ErrorStateSystem::GYROSCOPES.weighted_response(
+            &self.end,
+            |gain, y| apply(gain, y, a),
+            |y, p| y * sums[p as usize],
+            |u, v| u + v,
+        );
+        [out[0], out[1], out[2]]
+    }
+
+    /// max |ψ_i| over [0, `duration`] with its first time, x y z.
+    pub fn attitude_maxima(&self, duration: f64) -> Result<[RunMaximum; 3], RunMaximumError> {
+        let system = ErrorStateSystem::GYROSCOPES;
+        let attitude = system.index(ErrorState::Attitude);
+        assert!(
+            system
+                .couplings
+                .iter()
+                .all(|c| c.to != ErrorState::Attitude),
+            "the search reads psi alone: no state may drive it"
+        );
+        // ψ in the slots of ΔV (its law, affine in the period's count); the
+        // slots of ΔS are zero and their maxima unused.
+        let widen = |psi: Vector3<f64>| [psi[0], psi[1], psi[2], 0.0, 0.0, 0.0];
+        let periodic = match &self.forms.0 {
+            Kind::Closed { rate, .. } => {
+                let rate = rate.abs();
+                let turn = DoubleDouble::tau() / DoubleDouble::from(rate);
+                let period = (rate > 0.0 && turn.leading().is_finite()).then_some(turn);
+                let length = period.map_or(duration, DoubleDouble::leading);
+                let psi_p = period.map_or(Vector3::zeros(), |p| self.eval(p.leading())[0]);
+                Periodic {
+                    period,
+                    drift: ([psi_p[0], psi_p[1], psi_p[2]], [0.0; 3]),
+                    pieces: vec![Piece {
+                        start: 0.0,
+                        length,
+                        frequency: self.segments[0][0].fastest_frequency(),
+                    }],
+                    errors: Box::new(move |_, tau| {
+                        let own = self.segments[0][0].eval(tau);
+                        [own[0], own[1], own[2], 0.0, 0.0, 0.0]
+                    }),
+                }
+            }
+            Kind::Schedule {
+                segments, period, ..
+            } => {
+                let psi_p = self.end[attitude];
+                Periodic {
+                    period: Some(DoubleDouble::from(*period)),
+                    drift: ([psi_p[0], psi_p[1], psi_p[2]], [0.0; 3]),
+                    pieces: segments
+                        .iter()
+                        .zip(&self.segments)
+                        .map(|(s, b)| Piece {
+                            start: s.start,
+                            length: s.length,
+                            frequency: b[0].fastest_frequency(),
+                        })
+                        .collect(),
+                    errors: Box::new(move |j, tau| {
+                        widen(self.attitude_in_first_super_cycle(j, tau))
+                    }),
+                }
+            }
+        };
+        let m = search(&periodic, duration)?;
+        Ok([m[0], m[1], m[2]])
+    }
+}

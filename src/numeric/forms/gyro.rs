@@ -35,7 +35,9 @@ use crate::model::schedule::gyro::shape_signals;
 use crate::model::signal::Signal;
 use crate::model::symbols::acceleration;
 use crate::numeric::forms::evaluate::eval_direct;
-use crate::numeric::forms::run_maximum::{Periodic, Piece, RunMaximum, RunMaximumError, search};
+use crate::numeric::forms::run_maximum::{
+    Periodic, Piece, RunMaximum, RunMaximumError, search_first,
+};
 use crate::numeric::forms::shapes::{BoundShape, ShapeForms};
 use crate::numeric::real::dd::DoubleDouble;
 
@@ -309,7 +311,7 @@ impl BoundGyro<'_> {
             "the search reads psi alone: no state may drive it"
         );
         // ψ in the slots of ΔV (its law, affine in the period's count); the
-        // slots of ΔS are zero and their maxima unused.
+        // slots of ΔS are zero and not searched.
         let widen = |psi: Vector3<f64>| [psi[0], psi[1], psi[2], 0.0, 0.0, 0.0];
         let periodic = match &self.forms.0 {
             Kind::Closed { rate, .. } => {
@@ -354,7 +356,6 @@ impl BoundGyro<'_> {
                 }
             }
         };
-        let m = search(&periodic, duration)?;
-        Ok([m[0], m[1], m[2]])
+        search_first::<3>(&periodic, duration)
     }
 }

@@ -364,6 +364,16 @@ pub(crate) fn layout(p: &Periodic, duration: f64) -> Result<(f64, f64, f64), Run
 }
 
 pub(crate) fn search(p: &Periodic, duration: f64) -> Result<[RunMaximum; 6], RunMaximumError> {
+    search_first::<6>(p, duration)
+}
+
+/// [`search`] of the first `N` components alone: the ΔV slots (`N` = 3)
+/// for a quantity with ΔV's growth law (the gyros' ψ), whose ΔS slots
+/// would only cost a refinement of every sample of a zero.
+pub(crate) fn search_first<const N: usize>(
+    p: &Periodic,
+    duration: f64,
+) -> Result<[RunMaximum; N], RunMaximumError> {
     let (full, rest, length) = layout(p, duration)?;
     let whole = (full >= 1.0).then(|| sample(p, length));
     let partial = (rest > 0.0 || full == 0.0).then(|| sample(p, rest));

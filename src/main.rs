@@ -28,10 +28,16 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
             force,
         } => {
             let (scenario, file) = match &scenario {
-                Some(path) => (
-                    cli::navigation::load_open_loop(path, "reproduce")?,
-                    path.display().to_string(),
-                ),
+                Some(path) => {
+                    let s = cli::navigation::load_open_loop(path, "reproduce")?;
+                    cli::refuse_gyroscopes(
+                        &s,
+                        path,
+                        "reproduce",
+                        "`rotmod eval` gives psi and the whole error for this scenario",
+                    )?;
+                    (s, path.display().to_string())
+                }
                 None => (
                     Scenario::paper_experiment(),
                     "the paper's scenario".to_string(),

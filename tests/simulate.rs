@@ -54,6 +54,7 @@ pub(crate) fn schedule_scenario(
         duration,
         noise: None,
         navigation: None,
+        gyro_mount: None,
     }
 }
 

@@ -10,7 +10,7 @@ use rotmod::{Options, Scenario, Variant, evaluate};
 use super::Failure;
 use super::args::EvalFormat;
 use super::eval_noise::NoiseReport;
-use super::eval_output::{Quantity, json_output, text_output};
+use super::eval_output::{Extras, Quantity, json_output, text_output};
 
 pub fn eval(
     path: &Path,
@@ -54,24 +54,14 @@ pub fn eval(
         .zip(evaluation.noise)
         .map(|(noise, covariance)| NoiseReport { noise, covariance });
     let noise = noise.as_ref();
+    let extras = Extras {
+        note,
+        noise,
+        quadrature: evaluation.quadrature.as_ref(),
+        gyro: evaluation.gyro.as_ref(),
+    };
     Ok(match format {
-        EvalFormat::Json => json_output(
-            path,
-            &scenario,
-            variant,
-            &quantities,
-            note,
-            noise,
-            evaluation.quadrature.as_ref(),
-        ),
-        EvalFormat::Text => text_output(
-            path,
-            &scenario,
-            variant,
-            &quantities,
-            note,
-            noise,
-            evaluation.quadrature.as_ref(),
-        ),
+        EvalFormat::Json => json_output(path, &scenario, variant, &quantities, extras),
+        EvalFormat::Text => text_output(path, &scenario, variant, &quantities, extras),
     })
 }

@@ -31,10 +31,16 @@ pub fn schemes(
 ) -> Result<String, Failure> {
     let own = scenario.is_some();
     let (scenario, file) = match scenario {
-        Some(path) => (
-            super::navigation::load_open_loop(path, "schemes")?,
-            path.display().to_string(),
-        ),
+        Some(path) => {
+            let s = super::navigation::load_open_loop(path, "schemes")?;
+            super::refuse_gyroscopes(
+                &s,
+                path,
+                "schemes --scenario",
+                "`rotmod eval` gives psi and the whole error for this scenario",
+            )?;
+            (s, path.display().to_string())
+        }
         None => {
             let file = "scenarios/tactical-grade.toml (embedded)".to_string();
             let s =

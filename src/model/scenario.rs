@@ -15,6 +15,9 @@
 //! duration = 5400.0      # T, s
 //! ```
 //!
+//! An optional `[gyroscopes]` table (issue 18) gives the gyro errors, read
+//! as the accelerometers' are, with a `mount` (see `scenario/mount.rs`).
+//!
 //! Every key is required and unknown keys are rejected; a value that is not
 //! finite, a negative rate or a non-positive duration is an error that names
 //! the file, the key and the value. A vector is exactly three numbers
@@ -31,17 +34,19 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use crate::algebra::symbol::{Axis, Var};
+use crate::model::gyro::Mount;
 use crate::model::navigation::Navigation;
 use crate::model::noise::Noise;
 use crate::model::noise::parameter::NoiseParameter;
 use crate::model::scenario::file::{File, context, source_line, table_at};
 use crate::model::schedule::{Platform, Schedule, ScheduleError};
-use crate::model::sources::{FAMILIES, Source};
+use crate::model::sources::{FAMILIES, SensedQuantity, Source};
 use crate::model::symbols::{ANGLE_ERROR, MEASURED_ACCELERATION, is_kind};
 use nalgebra::{Matrix3, Vector3};
 
 mod file;
 mod navigation;
+mod mount;
 
 /// A value of a scenario built in code that a scenario file could not
 /// hold ([`Scenario::validate`]).
@@ -154,7 +159,14 @@ pub struct Scenario {
     /// The navigation loop (issue 19); `None` without a `[navigation]`
     /// table: the paper's open-loop integration, every output as before.
     pub navigation: Option<Navigation>,
+    /// Where the gyros sit, the `[gyroscopes]` table's `mount` (issue 18);
+    /// `None` without one, and then the gyro families are zero. Their
+    /// values are in [`Scenario::errors`] with the accelerometers'.
+    pub gyro_mount: Option<Mount>,
 }
+
+/// Why Δφ must be 0 with the gyros on the block.
+const BLOCK_MOUNT_ANGLE: &str = "must be 0 with [gyroscopes] mount = \"block\": a strapdown block has no angle sensor, its attitude comes from the gyros";
 
 /// The key of serde's "missing field `key`" message.
 fn missing_field(message: &str) -> Option<&str> {
@@ -285,6 +297,7 @@ impl Scenario {
                 text: source.to_string(),
             }
         })?;
+        let angle_error = *raw.platform.angle_error.get_ref();
         // The file's own rules: the platform's shape (a rate or stages, and
         // the schedule's rules) and the noise, whose keys are those of its
         // file form (a scalar or per axis). Every rule on the values is
@@ -293,20 +306,40 @@ impl Scenario {
         let navigation = match &raw.navigation {
             None => None,
             Some(table) => Some(
-                navigation::settings(table, raw.platform.angle_error)
+                navigation::settings(table, angle_error)
                     .map_err(|e| syntax_at(text, file, e.offset, e.to_string()))?,
             ),
         };
         let platform = platform(raw.platform.rate, raw.platform.stage, file)?;
+        let gyro_mount = raw.gyroscopes.as_ref().and_then(|g| g.1);
+        if gyro_mount == Some(Mount::Block) && angle_error != 0.0 {
+            // A rule across two tables, said at the value's place.
+            let (line, column) = line_column(text, raw.platform.angle_error.span().start);
+            let source = text.lines().nth(line - 1).unwrap_or("");
+            return Err(ScenarioError::Syntax {
+                file: file.to_string(),
+                line,
+                column,
+                message: format!(
+                    "key `platform.angle_error` = {}: {BLOCK_MOUNT_ANGLE}",
+                    crate::model::schedule::exact::short(angle_error)
+                ),
+                table: Some("platform".to_string()),
+                text: source.split('#').next().unwrap_or("").trim().to_string(),
+            });
+        }
+        let mut errors = raw.accelerometers.0;
+        errors.extend(raw.gyroscopes.map(|g| g.0).unwrap_or_default());
         let mut scenario = Scenario {
             name: raw.name,
             platform,
-            angle_error: raw.platform.angle_error,
-            errors: raw.accelerometers.0,
+            angle_error,
+            errors,
             acceleration: raw.motion.acceleration.into(),
             duration: raw.run.duration,
             noise: None,
             navigation,
+            gyro_mount,
         };
         scenario.validate().map_err(|e| ScenarioError::Invalid {
             file: file.to_string(),
@@ -401,6 +434,18 @@ impl Scenario {
                         )
                     };
                     let value = matrix[(i.index(), j.index())];
+                    // A file sets the gyros only in a [gyroscopes] table,
+                    // which names their mount.
+                    if self.gyro_mount.is_none()
+                        && family.corrupts == SensedQuantity::AngularRate
+                        && value != 0.0
+                    {
+                        return Err(invalid(
+                            key,
+                            value,
+                            "must be 0 without a gyro mount (gyro_mount = None, a file without [gyroscopes]): the mount decides what the gyros see",
+                        ));
+                    }
                     if !declared && value != 0.0 {
                         return Err(invalid(
                             key,
@@ -465,6 +510,13 @@ impl Scenario {
                 "run.duration".to_string(),
                 self.duration,
                 "must be > 0 s",
+            ));
+        }
+        if self.gyro_mount == Some(Mount::Block) && self.angle_error != 0.0 {
+            return Err(invalid(
+                "platform.angle_error".to_string(),
+                self.angle_error,
+                BLOCK_MOUNT_ANGLE,
             ));
         }
         Ok(())

@@ -11,6 +11,7 @@
 pub mod evaluation;
 pub mod forms;
 pub mod navigation;
+pub mod gyro_evaluation;
 pub mod noise;
 pub mod proof;
 pub mod readable;

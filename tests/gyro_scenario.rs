@@ -112,7 +112,7 @@ fn validate_holds_a_scenario_built_in_code_to_the_gyro_rules() {
     // Gyro errors without a mount: no file could say what they see.
     let mut s = good;
     s.gyro_mount = None;
-    insta::assert_snapshot!(key(&s), @"key `gyroscopes.scale[x]` = 0.0001: must be 0 without a gyro mount (gyro_mount = None, a file without [gyroscopes]): the mount decides what the gyros see");
+    insta::assert_snapshot!(key(&s), @"key `gyroscopes.bias[x]` = 0.0000048: must be 0 without a gyro mount (gyro_mount = None, a file without [gyroscopes]): the mount decides what the gyros see");
 }
 
 #[test]

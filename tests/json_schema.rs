@@ -327,7 +327,11 @@ fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
             .filter(|(_, s)| *s == schedule)
             // derive --scenario refuses a [gyroscopes] table (exit 2, tested
             // in gyro_scenario.rs): the gyros' forms are derive --gyro's.
-            .filter(|(path, _)| !std::fs::read_to_string(path).unwrap().contains("[gyroscopes]"))
+            .filter(|(path, _)| {
+                !std::fs::read_to_string(path)
+                    .unwrap()
+                    .contains("[gyroscopes]")
+            })
             .map(|(path, _)| with(&["derive", "--scenario", &path]))
             .collect()
     };

@@ -45,8 +45,8 @@ use crate::model::symbols::{ANGLE_ERROR, MEASURED_ACCELERATION, is_kind};
 use nalgebra::{Matrix3, Vector3};
 
 mod file;
-mod navigation;
 mod mount;
+mod navigation;
 
 /// A value of a scenario built in code that a scenario file could not
 /// hold ([`Scenario::validate`]).

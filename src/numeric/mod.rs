@@ -10,8 +10,8 @@
 
 pub mod evaluation;
 pub mod forms;
-pub mod navigation;
 pub mod gyro_evaluation;
+pub mod navigation;
 pub mod noise;
 pub mod proof;
 pub mod readable;

@@ -14,8 +14,8 @@ use serde::de::{DeserializeSeed, Error as _, MapAccess, Visitor};
 use crate::algebra::symbol::{Axis, Index, Var};
 use crate::model::gyro::Mount;
 use crate::model::noise::NoiseFile;
-use crate::model::scenario::navigation::NavigationFile;
 use crate::model::scenario::mount::MountOf;
+use crate::model::scenario::navigation::NavigationFile;
 use crate::model::schedule::{Schedule, ScheduleError, Stage};
 use crate::model::sources::{FAMILIES, Layout, Source, SourceFamily};
 

@@ -4,7 +4,7 @@
 //!
 //! - Continuous rotation (ω ≥ 0, static included) and the platform mount
 //!   under any motion: the forms of [`GyroDerivation::continuous`] in t
-//!   and ω, evaluated stably ([`Stable`]: the exact series where |ωt| < 1).
+//!   and ω, evaluated stably ([`Stable`](crate::numeric::forms::evaluate::Stable): the exact series where |ωt| < 1).
 //!   The platform mount's ψ̇ = G0 does not see the motion, so its forms
 //!   hold for a schedule too.
 //! - A schedule, mount "block": each segment's own errors from its shape's

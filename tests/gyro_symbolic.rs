@@ -69,19 +69,22 @@ fn symbolic(
     out
 }
 
+fn numeric_mount(mount: Mount) -> GyroMount {
+    match mount {
+        Mount::Block => GyroMount::Block,
+        Mount::Platform => GyroMount::Platform,
+    }
+}
+
 fn check(mount: Mount, periods: Periods, gyro: &GyroErrors<D>, rate: f64, t: D) {
     let a = [0.05, 9.81, -0.03];
     let closed = symbolic(mount, periods, gyro, rate, a, t);
     let mut p = Parameters::<D>::zero(rate);
     p.acceleration = a.map(d);
-    let numeric_mount = match mount {
-        Mount::Block => GyroMount::Block,
-        Mount::Platform => GyroMount::Platform,
-    };
     let q = integrate_gyro(
         &p,
         gyro,
-        numeric_mount,
+        numeric_mount(mount),
         Model::Complete,
         AngleTreatment::Exact,
         t,
@@ -255,10 +258,16 @@ fn evaluate_states(
         .map(|q| [0, 1, 2].map(|i| eval_direct(&states[q][i], &value).expect("every value given")))
 }
 
-fn check_schedule(name: &str, schedule: &rotmod::model::schedule::Schedule, gyro: &GyroErrors<D>) {
+fn check_schedule(
+    name: &str,
+    schedule: &rotmod::model::schedule::Schedule,
+    gyro: &GyroErrors<D>,
+    mount: Mount,
+) {
     use num_traits::ToPrimitive;
     let a = [0.05, 9.81, -0.03];
-    let derivation = rotmod::model::schedule::gyro::GyroScheduleDerivation::new(schedule).unwrap();
+    let derivation =
+        rotmod::model::schedule::gyro::GyroScheduleDerivation::with_mount(schedule, mount).unwrap();
     let cycle = derivation.cycle.to_f64().unwrap();
     let p_len = derivation.super_cycle().to_f64().unwrap();
     let mut p = Parameters::<D>::zero(0.0);
@@ -279,7 +288,7 @@ fn check_schedule(name: &str, schedule: &rotmod::model::schedule::Schedule, gyro
             &p,
             gyro,
             schedule,
-            GyroMount::Block,
+            numeric_mount(mount),
             Model::Complete,
             AngleTreatment::Exact,
             d(t),
@@ -294,7 +303,7 @@ fn check_schedule(name: &str, schedule: &rotmod::model::schedule::Schedule, gyro
                 let diff = (c[i] - n[i]).abs().to_f64();
                 assert!(
                     diff <= TIGHT * scale,
-                    "{name} {what}: {quantity}[{i}] closed {} vs quadrature {} (diff {diff:e})",
+                    "{name} {mount:?} {what}: {quantity}[{i}] closed {} vs quadrature {} (diff {diff:e})",
                     c[i].to_f64(),
                     n[i].to_f64()
                 );
@@ -312,7 +321,9 @@ fn every_shipped_schedule_agrees_with_the_quadrature() {
     let mut checked = 0;
     for scheme in rotmod::model::schedule::schemes::shipped_schemes() {
         if let rotmod::Platform::Schedule(s) = &scheme.platform {
-            check_schedule(&scheme.name, s, &g);
+            for mount in [Mount::Block, Mount::Platform] {
+                check_schedule(&scheme.name, s, &g, mount);
+            }
             checked += 1;
         }
     }
@@ -337,6 +348,8 @@ proptest! {
             })
             .collect();
         let s = rotmod::model::schedule::Schedule::new(stages).unwrap();
-        check_schedule("random", &s, &gyro_errors(&values));
+        for mount in [Mount::Block, Mount::Platform] {
+            check_schedule("random", &s, &gyro_errors(&values), mount);
+        }
     }
 }

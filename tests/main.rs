@@ -83,6 +83,7 @@ mod fixtures;
 mod fuzz;
 mod gyro;
 mod gyro_schemes;
+mod gyro_static;
 mod gyro_strapdown;
 mod gyro_symbolic;
 mod hostile;

@@ -79,9 +79,10 @@ pub enum Command {
         /// psi(T), dV(T), dS(T) per gyro parameter (G0, G1, gamma), exact,
         /// with w, T and A_P symbolic, for continuous rotation and both
         /// mounts (block: the gyros turn with the block; platform: fixed
-        /// in P); --periods as for the matrices. With --scenario of a
-        /// schedule, per cycle and per super-cycle (mount block), with the
-        /// growth law over super-cycles.
+        /// in P); --periods as for the matrices. With --scenario: of a
+        /// turning platform, any T; of a static one (rate 0), the forms of
+        /// C = I (the exact limit w -> 0); of a schedule, per cycle and per
+        /// super-cycle (both mounts), with the growth law over super-cycles.
         #[arg(long, conflicts_with_all = ["noise", "dphi", "model", "group"])]
         gyro: bool,
     },

@@ -1,19 +1,26 @@
 //! `rotmod derive --gyro`: ψ(T), ΔV(T), ΔS(T) per gyro parameter (issue
 //! 18), exactly, with ω, T and A_P symbolic, for continuous rotation and
-//! both mounts; with `--scenario` of a schedule, per cycle and per
-//! super-cycle (mount "block"), with the growth law.
+//! both mounts; with `--scenario` of a static platform (rate 0), the forms
+//! of C = I (the exact limit ω → 0, nothing divided by ω); of a schedule,
+//! per cycle and per super-cycle for both mounts, with the growth law.
+//!
+//! Every output is one list of [`Part`]s (a mount's or a stretch's
+//! per-parameter forms) rendered once per format.
 
 use std::path::Path;
 
+use nalgebra::Vector3;
 use serde::Serialize;
 
 use rotmod::Platform;
 use rotmod::Scenario;
 use rotmod::algebra::expr::Expr;
 use rotmod::algebra::latex::Latex;
+use rotmod::algebra::symbol::Var;
 use rotmod::model::frames::Periods;
 use rotmod::model::gyro::GyroDerivation;
 use rotmod::model::gyro::Mount;
+use rotmod::model::schedule::gyro::GyroScheduleDerivation;
 
 use super::Failure;
 use super::args::DeriveFormat;
@@ -21,6 +28,34 @@ use super::args::DeriveFormat;
 const MODEL: &str = "C(t) = R_y(w*t) (12); w_rel = -vee(dC/dt*C^T) = (0, -w, 0) (derived); \
 dw_O = (G1 + G2)*w_rel + G0; mount block: dpsi/dt = C^T*dw_O; mount platform: dpsi/dt = G0; \
 dV/dt = psi x A_P (the gyro-induced part; the accelerometers' is `rotmod derive`'s), dS/dt = dV, all from 0";
+
+const STATIC_MODEL: &str = "C(t) = I (static platform, rate 0); w_rel = 0; dw_O = G0; \
+both mounts: dpsi/dt = G0; dV/dt = psi x A_P (the gyro-induced part; the accelerometers' is \
+`rotmod derive`'s), dS/dt = dV, all from 0: the exact limit w -> 0 of the rotating forms";
+
+const GROWTH: &str = "over N super-cycles of P s (after which C = I): psi(NP) = N*psi_P; \
+dV(NP) = N*dV_P + P*N(N-1)/2*psi_P x A_P; dS(NP) = N*dS_P + P*N(N-1)/2*dV_P + P^2*N(N-1)(2N-1)/12*psi_P x A_P \
+(the free response of the gyro error-state system summed over the super-cycles)";
+
+/// One block of the output: a mount's forms at T, or a stretch's of a
+/// schedule (`after`: "one cycle" or "the super-cycle", with its seconds).
+struct Part {
+    mount: Mount,
+    after: Option<(&'static str, String)>,
+    parameters: Vec<(Var, [Vector3<Expr>; 3])>,
+}
+
+impl Part {
+    /// Its heading in the text and LaTeX outputs.
+    fn heading(&self) -> String {
+        match &self.after {
+            None => format!("mount {}", self.mount.name()),
+            Some((after, seconds)) => {
+                format!("after {after} ({seconds} s), mount {}", self.mount.name())
+            }
+        }
+    }
+}
 
 /// One parameter's forms.
 #[derive(Serialize)]
@@ -33,21 +68,34 @@ struct ParameterForms {
     position: [String; 3],
 }
 
-/// One mount's forms.
+/// One part in JSON.
 #[derive(Serialize)]
-struct MountForms {
+struct PartForms {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    after: Option<&'static str>,
     mount: &'static str,
     parameters: Vec<ParameterForms>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    seconds: Option<String>,
 }
 
-/// The JSON document.
+/// The JSON document of continuous rotation or of the static platform.
 #[derive(Serialize)]
 struct GyroDocument {
-    platform: &'static str,
-    periods: &'static str,
     model: &'static str,
+    mounts: Vec<PartForms>,
+    periods: &'static str,
+    platform: &'static str,
     units: Units,
-    mounts: Vec<MountForms>,
+}
+
+/// The JSON document of a schedule.
+#[derive(Serialize)]
+struct GyroScheduleDocument {
+    growth_law: &'static str,
+    stretches: Vec<PartForms>,
+    title: String,
+    units: Units,
 }
 
 #[derive(Serialize)]
@@ -59,237 +107,217 @@ struct Units {
     position: &'static str,
 }
 
-fn strings(v: &nalgebra::Vector3<Expr>) -> [String; 3] {
+const UNITS: Units = Units {
+    psi: "rad",
+    velocity: "m/s",
+    position: "m",
+};
+
+const MOUNTS: [Mount; 2] = [Mount::Block, Mount::Platform];
+
+fn strings(v: &Vector3<Expr>) -> [String; 3] {
     [0, 1, 2].map(|i| v[i].to_string())
 }
 
-fn mounts(periods: Periods) -> Vec<(Mount, GyroDerivation)> {
-    [Mount::Block, Mount::Platform]
-        .into_iter()
-        .map(|m| (m, GyroDerivation::continuous(m, periods)))
+fn json_parts(parts: &[Part]) -> Vec<PartForms> {
+    parts
+        .iter()
+        .map(|p| PartForms {
+            after: p.after.as_ref().map(|(a, _)| *a),
+            mount: p.mount.name(),
+            parameters: (p.parameters.iter())
+                .map(|(v, [psi, dv, ds])| ParameterForms {
+                    symbol: v.to_string(),
+                    psi: strings(psi),
+                    velocity: strings(dv),
+                    position: strings(ds),
+                })
+                .collect(),
+            seconds: p.after.as_ref().map(|(_, s)| s.clone()),
+        })
         .collect()
 }
 
-/// The per-parameter forms in `format`; with `scenario`, its platform must
-/// turn continuously (a schedule is refused, naming the file).
+/// The parts as text (`latex` false) or LaTeX, each after `header`'s
+/// lines (commented out in LaTeX); `at` names the time of the forms in
+/// LaTeX ("(T)" at the end of the run, "" per stretch).
+fn render(header: &[&str], parts: &[Part], latex: bool, at: &str) -> String {
+    let mut out = String::new();
+    for line in header {
+        out.push_str(&format!("{}{line}\n", if latex { "% " } else { "" }));
+    }
+    for part in parts {
+        if latex {
+            out.push_str(&format!("% {}\n\\begin{{align*}}\n", part.heading()));
+        } else {
+            out.push_str(&format!("\n{}\n", part.heading()));
+        }
+        for (v, [psi, dv, ds]) in &part.parameters {
+            if latex {
+                for (name, f) in [("\\psi", psi), ("\\Delta V", dv), ("\\Delta S", ds)] {
+                    let column = f.iter().map(|e| e.latex()).collect::<Vec<_>>();
+                    out.push_str(&format!(
+                        "\\frac{{\\partial {name}{at}}}{{\\partial {}}} &= \\begin{{pmatrix}} {} \\end{{pmatrix}} \\\\\n",
+                        v.latex(),
+                        column.join(" \\\\ ")
+                    ));
+                }
+            } else {
+                out.push_str(&format!("{v}:\n"));
+                for (name, f) in [("psi", psi), ("dV", dv), ("dS", ds)] {
+                    for (axis, e) in ["x", "y", "z"].iter().zip(f.iter()) {
+                        out.push_str(&format!("  {name} {axis} = {e}\n"));
+                    }
+                }
+            }
+        }
+        if latex {
+            out.push_str("\\end{align*}\n");
+        }
+    }
+    out
+}
+
+/// The per-parameter forms in `format`; with `scenario`, of its platform:
+/// continuous rotation at any T (its T need not be whole periods), the
+/// static platform from C = I, a schedule per cycle.
 pub fn derive_gyro(
     scenario: Option<&Path>,
     periods: Periods,
     format: DeriveFormat,
 ) -> Result<String, Failure> {
-    let mut source = String::new();
-    if let Some(path) = scenario {
-        let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
-        let rate = match &s.platform {
-            Platform::Continuous(rate) => *rate,
-            Platform::Schedule(schedule) => {
-                let d = rotmod::model::schedule::gyro::GyroScheduleDerivation::new(schedule)
-                    .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
-                let title = format!(
-                    "{} ({}): mount block (the platform mount's psi = G0*t whatever the motion: see derive --gyro without --scenario)",
-                    s.name,
-                    path.display()
-                );
-                return Ok(schedule_output(&d, &title, format));
-            }
-        };
-        source = format!(
-            "{} ({}): platform.rate = {}, the forms hold with w = {}\n",
-            s.name,
-            path.display(),
-            rate,
-            rate
-        );
+    let Some(path) = scenario else {
+        return Ok(continuous(None, periods, format));
+    };
+    let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+    match &s.platform {
+        Platform::Continuous(rate) => {
+            let source = format!(
+                "{} ({}): platform.rate = {rate}, T = {} s",
+                s.name,
+                path.display(),
+                s.duration
+            );
+            Ok(if *rate == 0.0 {
+                still(&source, format)
+            } else {
+                let source = format!("{source}: the forms hold with w = {rate}, any T");
+                continuous(Some(&source), Periods::Any, format)
+            })
+        }
+        Platform::Schedule(schedule) => {
+            let derived = MOUNTS
+                .iter()
+                .map(|&m| GyroScheduleDerivation::with_mount(schedule, m))
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
+            let title = format!("{} ({}): both mounts", s.name, path.display());
+            Ok(schedule_output(&derived, &title, format))
+        }
     }
-    let derived = mounts(periods);
-    Ok(match format {
-        DeriveFormat::Text => source + &text(&derived, periods),
-        DeriveFormat::Latex => latex(&derived, periods),
+}
+
+/// Continuous rotation's forms at T, both mounts.
+fn continuous(source: Option<&str>, periods: Periods, format: DeriveFormat) -> String {
+    let parts: Vec<Part> = MOUNTS
+        .iter()
+        .map(|&mount| Part {
+            mount,
+            after: None,
+            parameters: GyroDerivation::continuous(mount, periods).per_parameter(),
+        })
+        .collect();
+    let title = format!(
+        "Gyro errors per parameter at T, continuous rotation, {} periods",
+        periods.name()
+    );
+    at_end(source, &title, MODEL, "continuous", periods, &parts, format)
+}
+
+/// The static platform's forms at T (from C = I), both mounts.
+fn still(source: &str, format: DeriveFormat) -> String {
+    let parts: Vec<Part> = MOUNTS
+        .iter()
+        .map(|&mount| Part {
+            mount,
+            after: None,
+            parameters: GyroDerivation::static_platform(mount).per_parameter(),
+        })
+        .collect();
+    let title = "Gyro errors per parameter at T, static platform (rate 0), any T";
+    let (model, periods) = (STATIC_MODEL, Periods::Any);
+    at_end(
+        Some(source),
+        title,
+        model,
+        "static",
+        periods,
+        &parts,
+        format,
+    )
+}
+
+fn at_end(
+    source: Option<&str>,
+    title: &str,
+    model: &'static str,
+    platform: &'static str,
+    periods: Periods,
+    parts: &[Part],
+    format: DeriveFormat,
+) -> String {
+    match format {
         DeriveFormat::Json => {
             let doc = GyroDocument {
-                platform: "continuous",
+                model,
+                mounts: json_parts(parts),
                 periods: periods.name(),
-                model: MODEL,
-                units: Units {
-                    psi: "rad",
-                    velocity: "m/s",
-                    position: "m",
-                },
-                mounts: derived
-                    .iter()
-                    .map(|(m, d)| MountForms {
-                        mount: m.name(),
-                        parameters: d
-                            .per_parameter()
-                            .into_iter()
-                            .map(|(v, [psi, dv, ds])| ParameterForms {
-                                symbol: v.to_string(),
-                                psi: strings(&psi),
-                                velocity: strings(&dv),
-                                position: strings(&ds),
-                            })
-                            .collect(),
-                    })
-                    .collect(),
+                platform,
+                units: UNITS,
             };
             serde_json::to_string_pretty(&doc).expect("JSON of strings serialises") + "\n"
         }
-    })
-}
-
-const GROWTH: &str = "over N super-cycles of P s (after which C = I): psi(NP) = N*psi_P; \
-dV(NP) = N*dV_P + P*N(N-1)/2*psi_P x A_P; dS(NP) = N*dS_P + P*N(N-1)/2*dV_P + P^2*N(N-1)(2N-1)/12*psi_P x A_P \
-(the free response of the gyro error-state system summed over the super-cycles)";
-
-/// One stretch's per-parameter forms.
-#[derive(Serialize)]
-struct StretchForms {
-    after: &'static str,
-    seconds: String,
-    parameters: Vec<ParameterForms>,
-}
-
-/// The JSON document of a schedule.
-#[derive(Serialize)]
-struct GyroScheduleDocument {
-    title: String,
-    mount: &'static str,
-    growth_law: &'static str,
-    units: Units,
-    stretches: Vec<StretchForms>,
+        DeriveFormat::Text => {
+            let header: Vec<&str> = source.into_iter().chain([title, model]).collect();
+            render(&header, parts, false, "(T)")
+        }
+        DeriveFormat::Latex => render(&[title], parts, true, "(T)"),
+    }
 }
 
 fn schedule_output(
-    d: &rotmod::model::schedule::gyro::GyroScheduleDerivation,
+    derived: &[GyroScheduleDerivation],
     title: &str,
     format: DeriveFormat,
 ) -> String {
-    let stretches = [
-        ("one cycle", d.cycle.to_string(), &d.cycle_end),
-        (
-            "the super-cycle",
-            d.super_cycle().to_string(),
-            &d.super_cycle_end,
-        ),
-    ];
-    let forms =
-        |states| rotmod::model::schedule::gyro::GyroScheduleDerivation::per_parameter(states);
+    let mut parts = Vec::new();
+    for d in derived {
+        for (after, seconds, states) in [
+            ("one cycle", d.cycle.to_string(), &d.cycle_end),
+            (
+                "the super-cycle",
+                d.super_cycle().to_string(),
+                &d.super_cycle_end,
+            ),
+        ] {
+            parts.push(Part {
+                mount: d.mount,
+                after: Some((after, seconds)),
+                parameters: GyroScheduleDerivation::per_parameter(states),
+            });
+        }
+    }
     match format {
         DeriveFormat::Json => {
             let doc = GyroScheduleDocument {
-                title: title.to_string(),
-                mount: "block",
                 growth_law: GROWTH,
-                units: Units {
-                    psi: "rad",
-                    velocity: "m/s",
-                    position: "m",
-                },
-                stretches: stretches
-                    .iter()
-                    .map(|(after, seconds, states)| StretchForms {
-                        after,
-                        seconds: seconds.clone(),
-                        parameters: forms(states)
-                            .into_iter()
-                            .map(|(v, [psi, dv, ds])| ParameterForms {
-                                symbol: v.to_string(),
-                                psi: strings(&psi),
-                                velocity: strings(&dv),
-                                position: strings(&ds),
-                            })
-                            .collect(),
-                    })
-                    .collect(),
+                stretches: json_parts(&parts),
+                title: title.to_string(),
+                units: UNITS,
             };
             serde_json::to_string_pretty(&doc).expect("JSON of strings serialises") + "\n"
         }
-        DeriveFormat::Text | DeriveFormat::Latex => {
-            let latex = matches!(format, DeriveFormat::Latex);
-            let mut out = if latex {
-                format!("% {title}\n% growth law: {GROWTH}\n")
-            } else {
-                format!("{title}\n{GROWTH}\n")
-            };
-            for (after, seconds, states) in &stretches {
-                if latex {
-                    out.push_str(&format!(
-                        "% after {after} ({seconds} s)\n\\begin{{align*}}\n"
-                    ));
-                } else {
-                    out.push_str(&format!("\nafter {after} ({seconds} s)\n"));
-                }
-                for (v, [psi, dv, ds]) in forms(states) {
-                    if latex {
-                        for (name, f) in [("\\psi", psi), ("\\Delta V", dv), ("\\Delta S", ds)] {
-                            let column = f
-                                .iter()
-                                .map(|e| e.latex())
-                                .collect::<Vec<_>>()
-                                .join(" \\\\ ");
-                            out.push_str(&format!(
-                                "\\frac{{\\partial {name}}}{{\\partial {}}} &= \\begin{{pmatrix}} {column} \\end{{pmatrix}} \\\\\n",
-                                v.latex()
-                            ));
-                        }
-                    } else {
-                        out.push_str(&format!("{v}:\n"));
-                        for (name, f) in [("psi", psi), ("dV", dv), ("dS", ds)] {
-                            for (axis, e) in ["x", "y", "z"].iter().zip(f.iter()) {
-                                out.push_str(&format!("  {name} {axis} = {e}\n"));
-                            }
-                        }
-                    }
-                }
-                if latex {
-                    out.push_str("\\end{align*}\n");
-                }
-            }
-            out
-        }
+        DeriveFormat::Text => render(&[title, GROWTH], &parts, false, ""),
+        DeriveFormat::Latex => render(&[title, &format!("growth law: {GROWTH}")], &parts, true, ""),
     }
-}
-
-fn text(derived: &[(Mount, GyroDerivation)], periods: Periods) -> String {
-    let mut out = format!(
-        "Gyro errors per parameter at T, continuous rotation, {} periods\n{MODEL}\n",
-        periods.name()
-    );
-    for (mount, d) in derived {
-        out.push_str(&format!("\nmount {}\n", mount.name()));
-        for (v, [psi, dv, ds]) in d.per_parameter() {
-            out.push_str(&format!("{v}:\n"));
-            for (name, forms) in [("psi", psi), ("dV", dv), ("dS", ds)] {
-                for (axis, f) in ["x", "y", "z"].iter().zip(forms.iter()) {
-                    out.push_str(&format!("  {name} {axis} = {f}\n"));
-                }
-            }
-        }
-    }
-    out
-}
-
-fn latex(derived: &[(Mount, GyroDerivation)], periods: Periods) -> String {
-    let mut out = format!(
-        "% Gyro errors per parameter at T, continuous rotation, {} periods\n",
-        periods.name()
-    );
-    for (mount, d) in derived {
-        out.push_str(&format!("% mount {}\n\\begin{{align*}}\n", mount.name()));
-        for (v, [psi, dv, ds]) in d.per_parameter() {
-            for (name, forms) in [("\\psi", psi), ("\\Delta V", dv), ("\\Delta S", ds)] {
-                let column = forms
-                    .iter()
-                    .map(|f| f.latex())
-                    .collect::<Vec<_>>()
-                    .join(" \\\\ ");
-                out.push_str(&format!(
-                    "\\frac{{\\partial {name}(T)}}{{\\partial {}}} &= \\begin{{pmatrix}} {column} \\end{{pmatrix}} \\\\\n",
-                    v.latex()
-                ));
-            }
-        }
-        out.push_str("\\end{align*}\n");
-    }
-    out
 }

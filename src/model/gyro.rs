@@ -103,10 +103,29 @@ impl GyroDerivation {
     /// **Panics** if the system is not nilpotent or (12) not a rotation,
     /// neither of which a change of input can cause.
     pub fn continuous(mount: Mount, periods: Periods) -> GyroDerivation {
-        let c = instrument_to_platform(Convention::default());
+        Self::from_orientation(
+            mount,
+            periods,
+            &instrument_to_platform(Convention::default()),
+        )
+    }
+
+    /// On a static platform (ω = 0, C = I): the forms have no ω to divide
+    /// by. They are derived from C = I, not by setting ω = 0 in
+    /// [`continuous`](Self::continuous)'s forms, which divide by ω; the
+    /// tests hold them equal to those forms' exact limit ω → 0. At any T
+    /// (a static platform has no period).
+    pub fn static_platform(mount: Mount) -> GyroDerivation {
+        let one = || Signal::constant(Expr::one());
+        let o = Signal::default;
+        let identity = Matrix3::new(one(), o(), o(), o(), one(), o(), o(), o(), one());
+        Self::from_orientation(mount, Periods::Any, &identity)
+    }
+
+    fn from_orientation(mount: Mount, periods: Periods, c: &Matrix3<Signal>) -> GyroDerivation {
         let attitude_rate = match mount {
             Mount::Block => {
-                let rate = relative_rate(&c).expect("(12) is a rotation");
+                let rate = relative_rate(c).expect("(12) and I are rotations");
                 c.transpose() * angular_rate_error(&rate)
             }
             Mount::Platform => block_error(
@@ -249,6 +268,29 @@ mod tests {
         let mut wrong = GyroDerivation::continuous(Mount::Block, Periods::Any);
         wrong.velocity = wrong.velocity.map(|x| -&x);
         assert!(equation_errors(&wrong).contains(&"ddV/dt 0".to_string()));
+    }
+
+    #[test]
+    fn the_static_forms_are_the_limit_of_the_rotating_ones() {
+        // ω → 0 of the continuous forms (their exact series), term by
+        // term, equals the forms derived from C = I: finite, no ω left.
+        for mount in [Mount::Block, Mount::Platform] {
+            let still = GyroDerivation::static_platform(mount).per_parameter();
+            let turning = GyroDerivation::continuous(mount, Periods::Any).per_parameter();
+            for ((v, s), (_, t)) in still.iter().zip(&turning) {
+                for q in 0..3 {
+                    for i in 0..3 {
+                        let limit = t[q][i].rate_to_zero().expect("no pole at w = 0");
+                        assert_eq!(s[q][i], limit, "{mount:?} {v} [{q}][{i}]");
+                        assert!(!s[q][i].contains(&Var::Rate), "{mount:?} {v}");
+                    }
+                }
+            }
+        }
+        // A static block keeps each bias: ψ = G0·T, and a rate error sees
+        // no rate.
+        let still = GyroDerivation::static_platform(Mount::Block);
+        assert_eq!(still.attitude_at_end()[1].to_string(), "G0y*T");
     }
 
     #[test]

@@ -1,7 +1,12 @@
-//! The gyro channel of a rotation schedule, exactly (issue 18), mount
-//! "block": ψ, ΔV and ΔS from the gyros alone at the end of one cycle and
+//! The gyro channel of a rotation schedule, exactly (issue 18), for both
+//! mounts: ψ, ΔV and ΔS from the gyros alone at the end of one cycle and
 //! of the super-cycle (after which C = I), and the growth law over N
 //! super-cycles, all read from [`ErrorStateSystem::GYROSCOPES`].
+//!
+//! The platform mount's gyros are fixed in P and see no rate: ψ̇ = G0 on
+//! every segment whatever the schedule does, so its shape is one and the
+//! same and its ψ is not resolved through C_s. The accelerometers of that
+//! mount (through C̃ with Δφ, [`derive_schedule`]) add by linearity.
 //!
 //! On a segment from C_s turning about a at rate w, C(τ) = R_a(wτ)·C_s,
 //! ω_rel = −w·e_a ([`relative_rate`], the same for every C_s), Δω_O is
@@ -21,7 +26,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Axis, Var};
 use crate::model::frames::{AngleTreatment, Model, acceleration_vector};
-use crate::model::gyro::{angular_rate_error, relative_rate};
+use crate::model::gyro::{Mount, angular_rate_error, relative_rate};
 use crate::model::propagation::{ErrorState, ErrorStateSystem, Gain};
 use crate::model::schedule::Schedule;
 use crate::model::schedule::derivation::{at_end, derive_schedule};
@@ -33,9 +38,11 @@ use crate::model::sources::Source;
 /// ψ, ΔV, ΔS (in the order of the system's states: see `state`).
 pub type GyroStates = Vec<Vector3<Expr>>;
 
-/// The gyro-induced errors of a schedule, mount "block".
+/// The gyro-induced errors of a schedule.
 #[derive(Clone, Debug, PartialEq)]
 pub struct GyroScheduleDerivation {
+    /// Where the gyros sit.
+    pub mount: Mount,
     /// Seconds in one cycle.
     pub cycle: Rational,
     /// n: the cycles after which C = I again.
@@ -46,14 +53,20 @@ pub struct GyroScheduleDerivation {
     pub super_cycle_end: GyroStates,
 }
 
-/// ψ_shape, Ψ₁, Ψ₂ of a shape from C = I, in its local time.
-fn shape_signals(axis: Option<Axis>) -> [Vector3<Signal>; 3] {
+/// ψ_shape, Ψ₁, Ψ₂ of a shape from C = I, in its local time (the
+/// platform mount's: of G0 alone, whatever the shape).
+fn shape_signals(axis: Option<Axis>, mount: Mount) -> [Vector3<Signal>; 3] {
     let turn = match axis {
         None => Matrix3::identity(),
         Some(a) => rotation(a, Signal::cos(1), Signal::sin(1)),
     };
-    let rate = relative_rate(&turn).expect("a turn is a rotation");
-    let drive = turn.transpose() * angular_rate_error(&rate);
+    let drive = match mount {
+        Mount::Block => {
+            let rate = relative_rate(&turn).expect("a turn is a rotation");
+            turn.transpose() * angular_rate_error(&rate)
+        }
+        Mount::Platform => angular_rate_error(&Vector3::from_element(Signal::default())),
+    };
     let psi = drive.map(|x| x.integral());
     let first = psi.map(|x| x.integral());
     let second = first.map(|x| x.integral());
@@ -96,14 +109,27 @@ fn turn_of(rate: &Expr, length: &Rational) -> (i64, u32) {
 }
 
 impl GyroScheduleDerivation {
-    /// Derives the gyro channel of `schedule` (mount "block": no angle
+    /// Derives the gyro channel of `schedule`, mount "block" (no angle
     /// sensor, so Δφ = 0).
     pub fn new(schedule: &Schedule) -> Result<GyroScheduleDerivation, ScheduleDerivationError> {
+        Self::with_mount(schedule, Mount::Block)
+    }
+
+    /// Derives the gyro channel of `schedule` with the gyros on `mount`.
+    pub fn with_mount(
+        schedule: &Schedule,
+        mount: Mount,
+    ) -> Result<GyroScheduleDerivation, ScheduleDerivationError> {
+        // The segments and shapes alone are read: the accelerometer errors
+        // of this call are not the gyros' (Δφ does not enter them).
         let d = derive_schedule(schedule, Model::Complete, AngleTreatment::Exact, 0.0)?;
         let system = ErrorStateSystem::GYROSCOPES;
         let a = acceleration_vector();
-        let shapes: Vec<[Vector3<Signal>; 3]> =
-            d.shapes.iter().map(|s| shape_signals(s.axis)).collect();
+        let shapes: Vec<[Vector3<Signal>; 3]> = d
+            .shapes
+            .iter()
+            .map(|s| shape_signals(s.axis, mount))
+            .collect();
         let per_cycle = d.segments.len() / d.cycles_to_identity;
         let mut x: GyroStates = vec![Vector3::from_element(Expr::zero()); system.states.len()];
         let mut cycle_end = None;
@@ -116,11 +142,17 @@ impl GyroScheduleDerivation {
                 v.map(|s| at_end(&s, &segment.length, segment.rate.as_ref(), turn))
             };
             let [psi, first, second] = &shapes[segment.shape];
+            // The block's gyros turned by C_s from the shape's C = I; the
+            // platform's are in P already.
             let back = segment.orientation.transpose();
+            let in_p = |v: Vector3<Expr>| match mount {
+                Mount::Block => &back * v,
+                Mount::Platform => v,
+            };
             let mut own: GyroStates = vec![Vector3::from_element(Expr::zero()); 3];
-            own[system.index(ErrorState::Attitude)] = &back * at(psi);
-            own[system.index(ErrorState::Velocity)] = (&back * at(first)).cross(&a);
-            own[system.index(ErrorState::Position)] = (&back * at(second)).cross(&a);
+            own[system.index(ErrorState::Attitude)] = in_p(at(psi));
+            own[system.index(ErrorState::Velocity)] = in_p(at(first)).cross(&a);
+            own[system.index(ErrorState::Position)] = in_p(at(second)).cross(&a);
             let carried = carry(&x, &segment.length);
             x = carried.iter().zip(&own).map(|(c, o)| c + o).collect();
             if j + 1 == per_cycle {
@@ -128,6 +160,7 @@ impl GyroScheduleDerivation {
             }
         }
         Ok(GyroScheduleDerivation {
+            mount,
             cycle: d.cycle.clone(),
             cycles_to_identity: d.cycles_to_identity,
             cycle_end: cycle_end.expect("a cycle has segments"),
@@ -222,6 +255,20 @@ mod tests {
         }
         assert_eq!(d.after_super_cycles(3), x);
         assert_ne!(d.after_super_cycles(2), x);
+    }
+
+    #[test]
+    fn the_platform_mount_integrates_the_bias_alone() {
+        // ψ̇ = G0 in P: ψ(T_c) = G0·T_c, ΔV = G0×A_P·T_c²/2, whatever the
+        // turns, and no scale or non-orthogonality term.
+        let d = GyroScheduleDerivation::with_mount(&four_stage(), Mount::Platform).unwrap();
+        let psi = GyroScheduleDerivation::state(&d.cycle_end, ErrorState::Attitude);
+        assert_eq!(
+            psi.map(|e| e.to_string()),
+            Vector3::new("360*G0x", "360*G0y", "360*G0z").map(String::from)
+        );
+        let dv = GyroScheduleDerivation::state(&d.cycle_end, ErrorState::Velocity);
+        assert_eq!(dv[0].to_string(), "-64800*a_y*G0z + 64800*a_z*G0y");
     }
 
     #[test]

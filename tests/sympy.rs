@@ -1,8 +1,9 @@
 //! `rotmod export --format sympy`: the exported script re-checks the
-//! derivation, the verdicts and the per-cycle forms of the shipped schemes
-//! in SymPy, and catches a wrong derived entry, a wrong difference and a
-//! wrong per-cycle entry planted in its data, all else passing (one run of
-//! the script, about 20 s of CPU). Skipped, with a notice, when `python3` cannot
+//! derivation, the verdicts, the per-cycle forms of the shipped schemes and
+//! the gyro channel's per-parameter forms in SymPy, and catches a wrong
+//! derived entry, a wrong difference, a wrong per-cycle entry and two gyro
+//! forms of flipped sign planted in its data, all else passing (one run of
+//! the script, about 60 s of CPU). Skipped, with a notice, when `python3` cannot
 //! import sympy, and failed under `CI=true`.
 
 use std::path::{Path, PathBuf};
@@ -37,8 +38,8 @@ fn number_after(text: &str, before: &str) -> usize {
 }
 
 /// What the README says of the script: (shipped schemes with a schedule,
-/// examples, checks, checks of the schemes).
-fn readme_script_counts() -> [usize; 4] {
+/// examples, checks, checks of the schemes, checks of the gyro channel).
+fn readme_script_counts() -> [usize; 5] {
     let readme = include_str!("../README.md");
     let line = (readme.lines())
         .find(|l| l.starts_with("- `rotmod export --format sympy"))
@@ -48,12 +49,13 @@ fn readme_script_counts() -> [usize; 4] {
         number_after(line, " shipped schemes with a schedule and the "),
         number_after(line, "compared ("),
         number_after(line, " checks, "),
+        number_after(line, " of them the schemes', "),
     ]
 }
 
 #[test]
 fn the_readme_quotes_the_scripts_scheme_counts() {
-    let [shipped, examples, _, scheme_checks] = readme_script_counts();
+    let [shipped, examples, _, scheme_checks, gyro_checks] = readme_script_counts();
     let fix = "update the README's line on `rotmod export --format sympy`";
     assert_eq!(
         shipped,
@@ -70,6 +72,13 @@ fn the_readme_quotes_the_scripts_scheme_counts() {
         scheme_checks,
         rotmod::output::reports::sympy::exported_schedules()
             * rotmod::output::reports::sympy::EXPORTED_SCHEDULE_CHECKS,
+        "{fix}"
+    );
+    assert_eq!(
+        gyro_checks,
+        rotmod::output::reports::sympy_gyro::exported_gyro_checks(
+            rotmod::output::reports::sympy::exported_schedules()
+        ),
         "{fix}"
     );
 }
@@ -163,11 +172,39 @@ fn exported_script_catches_planted_errors() {
         .expect("four-stage-180 is exported");
     let entry = &mut scheme["dS"]["bias"][0];
     *entry = format!("{} + 3*D0y*pi^-1", entry.as_str().unwrap()).into();
+    // A flipped sign in two exported gyro forms: G1y's psi_y under
+    // continuous rotation (block, whole periods), and G1y's dS_x after a
+    // cycle of four-stage-180 (block).
+    let flip = |form: &mut Value| *form = format!("-({})", form.as_str().unwrap()).into();
+    let continuous = (data["gyro"]["continuous"].as_array_mut().unwrap())
+        .iter_mut()
+        .find(|r| r["mount"] == "block" && r["periods"] == "whole")
+        .unwrap();
+    let parameter = |record: &Value, symbol: &str| -> usize {
+        (record["parameters"].as_array().unwrap())
+            .iter()
+            .position(|p| p["symbol"] == symbol)
+            .unwrap()
+    };
+    let k = parameter(continuous, "G1y");
+    flip(&mut continuous["parameters"][k]["psi"][1]);
+    let cycle = (data["gyro"]["schedules"].as_array_mut().unwrap())
+        .iter_mut()
+        .find(|s| s["scheme"] == "four-stage-180")
+        .expect("four-stage-180's gyro forms are exported");
+    let block = &mut cycle["mounts"][0];
+    assert_eq!(block["mount"], "block");
+    let k = parameter(block, "G1y");
+    assert_ne!(
+        block["parameters"][k]["dS"][0], "0",
+        "a form that a flip changes"
+    );
+    flip(&mut block["parameters"][k]["dS"][0]);
     std::fs::write(&path, script_with_data(&data)).unwrap();
 
     let (code, failures, (passed, failed)) = run(&path);
     assert_eq!(code, 1);
-    assert!(failed >= 3, "{failures:#?}");
+    assert!(failed >= 5, "{failures:#?}");
     assert!(passed > 1000, "only {passed} checks passed");
     // A planted error fails a check; it does not add or remove one.
     let checks = readme_script_counts()[2];
@@ -181,6 +218,10 @@ fn exported_script_catches_planted_errors() {
         l.contains("M[yy]")
             || l.contains("claim (24) K0^P[x]:")
             || l.starts_with("FAIL schedule four-stage-180: one cycle, dS(T_c).b[x]: ")
+            || l.starts_with("FAIL gyro (continuous, mount block, whole periods) dpsi/dG1y: [y]")
+            || l.starts_with(
+                "FAIL gyro schedule four-stage-180: one cycle, mount block, ddS/dG1y: [x]",
+            )
     };
     assert!(failures.iter().all(planted), "{failures:#?}");
     let named = |parts: &[&str]| failures.iter().any(|l| parts.iter().all(|p| l.contains(p)));
@@ -189,6 +230,14 @@ fn exported_script_catches_planted_errors() {
         "{failures:#?}"
     );
     assert!(named(&["claim (24) K0^P[x]: difference"]), "{failures:#?}");
+    assert!(
+        named(&["gyro (continuous, mount block, whole periods) dpsi/dG1y"]),
+        "{failures:#?}"
+    );
+    assert!(
+        named(&["gyro schedule four-stage-180: one cycle, mount block, ddS/dG1y"]),
+        "{failures:#?}"
+    );
     assert!(
         named(&[
             "schedule four-stage-180: one cycle, dS(T_c).b[x]",

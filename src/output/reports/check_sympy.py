@@ -816,6 +816,147 @@ def check_schedule(record):
             )
 
 
+# ---------------------------------------------------------------- gyros
+#
+# The gyro channel (issue 18), rebuilt here from its definitions: the
+# block's rate relative to P, w_rel, from dC/dt = -[w_rel x] C (derived from
+# C, not assumed); the gyro error dw_O = (G1 + G2) w_rel + G0 (G2 with a zero
+# diagonal, row = output axis); mount "block": dpsi/dt = C^T dw_O; mount
+# "platform": dpsi/dt = G0; then dV/dt = psi x A_P, dS/dt = dV, all from 0
+# (the accelerometers' part is checked above: the errors are linear).
+# psi, dV, dS are integrated exactly, and each per-parameter form rotmod
+# exports (DATA["gyro"]) is compared with the coefficient of its parameter:
+# continuous rotation C = R_y(w*t) (12) at any T and at T = 2*pi*n/w, the
+# static platform C = I, and one cycle of each exported schedule.
+
+G0 = [declared("G0" + a) for a in AXES]
+G1 = [declared("G1" + a) for a in AXES]
+GAMMA = {
+    (i, j): declared(f"gamma_{AXES[i]}{AXES[j]}")
+    for i in range(3)
+    for j in range(3)
+    if i != j
+}
+GYRO_PARAMETERS = G1 + [GAMMA[k] for k in sorted(GAMMA)] + G0
+G_RATE = sp.diag(*G1) + sp.Matrix(3, 3, lambda i, j: GAMMA.get((i, j), 0))
+G_BIAS = sp.Matrix(G0)
+_u = sp.Symbol("u", nonnegative=True)
+
+
+def relative_rate(c, var):
+    """w_rel = -vee(dC/dt C^T), after checking that dC/dt C^T is skew."""
+    m = (sp.diff(c, var) * c.T).applyfunc(lambda x: sp.simplify(sp.expand(x)))
+    if (m + m.T).applyfunc(sp.simplify) != sp.zeros(3, 3):
+        raise ValueError(f"dC/dt C^T is not skew for C = {c}")
+    return -sp.Matrix([m[2, 1], m[0, 2], m[1, 0]])
+
+
+def gyro_drive(mount, c, var):
+    """dpsi/dt for the orientation c(var)."""
+    if mount == "platform":
+        return G_BIAS
+    if mount != "block":
+        raise ValueError(f"unknown mount {mount!r}")
+    return (c.T * (G_RATE * relative_rate(c, var) + G_BIAS)).applyfunc(sp.expand)
+
+
+def from_zero(vector, var, upper):
+    """int_0^upper of each entry of vector(var)."""
+    return vector.applyfunc(lambda x: sp.expand(sp.integrate(sp.expand(x), (var, 0, upper))))
+
+
+def gyro_at_end(mount, c):
+    """psi(T), dV(T), dS(T) for the orientation c(t) from zero."""
+    psi = from_zero(gyro_drive(mount, c, t), t, T)
+    dv = from_zero(psi.subs(T, t).cross(A_P), t, T)
+    ds = from_zero(dv.subs(T, t), t, T)
+    return psi, dv, ds
+
+
+def gyro_schedule_cycle(stages, mount):
+    """psi, dV, dS after one cycle of the stages, segment by segment in the
+    local time tau: psi(tau) = psi_s + int_0^tau drive, dV_e = dV_s +
+    int_0^L psi x A_P, dS_e = dS_s + L dV_s + int_0^L (L - tau) psi x A_P."""
+    state = {"C": sp.eye(3), "psi": sp.zeros(3, 1), "v": sp.zeros(3, 1), "s": sp.zeros(3, 1)}
+
+    def segment(c, length):
+        if length == 0:
+            return
+        drive = gyro_drive(mount, c, tau)
+        psi = state["psi"] + from_zero(drive.subs(tau, _u), _u, tau)
+        force = psi.cross(A_P).applyfunc(sp.expand)
+        state["s"] = (
+            state["s"] + length * state["v"] + from_zero((length - tau) * force, tau, length)
+        )
+        state["v"] = state["v"] + from_zero(force, tau, length)
+        state["psi"] = psi.subs(tau, length).applyfunc(sp.expand)
+
+    for stage in stages:
+        axis = stage["axis"]
+        angle = sp.Rational(stage["angle"])
+        duration = sp.Rational(stage["duration"])
+        segment(state["C"], sp.Rational(stage["dwell_before"]))
+        if duration > 0:
+            theta = angle * sp.pi / 180 * tau / duration
+            segment(axis_rotation(axis, sp.cos(theta), sp.sin(theta)) * state["C"], duration)
+        state["C"] = (exact_angle_rotation(axis, angle) * state["C"]).applyfunc(sp.expand)
+        segment(state["C"], sp.Rational(stage["dwell_after"]))
+    return state["psi"], state["v"], state["s"]
+
+
+def check_gyro_forms(subject, mine, record, compare):
+    """One check per parameter and quantity: the coefficient of the
+    parameter in SymPy's psi, dV, dS against rotmod's three entries."""
+    listed = {p["symbol"]: p for p in record["parameters"]}
+    for parameter in GYRO_PARAMETERS:
+        for q, vector in zip(("psi", "dV", "dS"), mine):
+
+            def check(parameter=parameter, q=q, vector=vector):
+                stated = listed.get(parameter.name)
+                if stated is None:
+                    return f"rotmod exports no forms of {parameter.name}"
+                for i in range(3):
+                    x = sp.diff(vector[i], parameter)
+                    if not compare(x, parse(stated[q][i])):
+                        return f"[{AXES[i]}]: SymPy gives {show(x)}, rotmod {stated[q][i]}"
+                return None
+
+            CHECKS.run(f"{subject} d{q}/d{parameter.name}", check)
+
+
+def equal_at(periods):
+    def compare(a, b):
+        if periods == "whole":
+            a, b = at_whole_periods(a), at_whole_periods(b)
+        return equal(a, b) is None
+
+    return compare
+
+
+def check_gyro():
+    data = DATA["gyro"]
+    c = axis_rotation("y", sp.cos(w * t), sp.sin(w * t))  # (12)
+    cache = {}
+    for record in data["continuous"]:
+        mount, periods = record["mount"], record["periods"]
+        if mount not in cache:
+            cache[mount] = gyro_at_end(mount, c)
+        label = "any T" if periods == "any" else "whole periods"
+        subject = f"gyro (continuous, mount {mount}, {label})"
+        check_gyro_forms(subject, cache[mount], record, equal_at(periods))
+    for record in data["static"]:
+        mount = record["mount"]
+        subject = f"gyro (static, mount {mount})"
+        check_gyro_forms(subject, gyro_at_end(mount, sp.eye(3)), record, equal_at("any"))
+    stages = {r["scheme"]: r["stages"] for r in DATA["schedules"]}
+    for scheme in data["schedules"]:
+        for record in scheme["mounts"]:
+            mount = record["mount"]
+            subject = f"gyro schedule {scheme['scheme']}: one cycle, mount {mount},"
+            mine = gyro_schedule_cycle(stages[scheme["scheme"]], mount)
+            check_gyro_forms(subject, mine, record, structurally_equal)
+
+
 # ---------------------------------------------------------------- run
 
 
@@ -835,6 +976,7 @@ def main():
         CHECKS.guard(subject, lambda record=record: check_claim(record, tables))
     for record in DATA.get("schedules", []):
         CHECKS.guard(f"schedule {record.get('scheme')}", lambda record=record: check_schedule(record))
+    CHECKS.guard("gyro", check_gyro)
     for text in CHECKS.notes:
         print(f"note: {text}")
     print(

@@ -13,6 +13,7 @@ pub mod schedule;
 pub mod schemes;
 pub mod schemes_section;
 pub mod sympy;
+pub mod sympy_gyro;
 pub mod table2_noise;
 pub mod tables;
 pub mod tex;

@@ -19,7 +19,12 @@
 //! composed about the block's own axis), integrates the error of (17)
 //! exactly over each segment in its local time, and compares T_c and every
 //! entry of M and b ([`EXPORTED_SCHEDULE_CHECKS`] checks a scheme). It
-//! prints one line per failure and ends with `N passed, M failed`.
+//! rebuilds the gyro channel too (`DATA["gyro"]`,
+//! [`sympy_gyro`](crate::output::reports::sympy_gyro)): ω_rel from C, ψ
+//! integrated, ψ × A_P, both mounts, and compares every per-parameter form
+//! of ψ, ΔV, ΔS under continuous rotation, on the static platform and over
+//! one cycle of each scheme. It prints one line per failure and ends with
+//! `N passed, M failed`.
 //!
 //! ```no_run
 //! let script = rotmod::output::reports::sympy::sympy_script();
@@ -125,6 +130,7 @@ pub fn data() -> Value {
     let data = Data {
         claims: claims(&findings, &records),
         derivations,
+        gyro: crate::output::reports::sympy_gyro::gyro_data(),
         rotmod: env!("CARGO_PKG_VERSION"),
         schedules: schedules(),
         symbols: declared_symbols(),
@@ -139,6 +145,7 @@ pub fn data() -> Value {
 struct Data {
     claims: Vec<ClaimData>,
     derivations: Vec<DerivationData>,
+    gyro: crate::output::reports::sympy_gyro::GyroData,
     rotmod: &'static str,
     schedules: Vec<ScheduleData>,
     symbols: Vec<String>,

@@ -15,7 +15,9 @@
 //! `K1[ij]`, `K2[ij]`, `K0[i]`, `A[i]` (4), (11); and `int(f)`, `int2(f)`,
 //! the first and second integrals from 0 of a signal f written in T;
 //! `noise(walk, rotating)[dVx, dSz]`, an entry of the covariance of (ΔV, ΔS)
-//! at T under sensor noise ([`Target::Noise`]).
+//! at T under sensor noise ([`Target::Noise`]); `gyro(block).psi[y]`,
+//! `gyro(platform, four-stage-180).dS[x]`, the gyro-induced ψ, ΔV, ΔS
+//! ([`gyro_target`]).
 //!
 //! Assumptions: `whole` or `any` periods (default `any`), `exact` or
 //! `first-order` in Δφ (default `exact`), `paper` or `complete` model
@@ -41,6 +43,7 @@ use crate::paper::claim::error::ClaimError;
 pub mod assumptions;
 pub mod error;
 pub mod eval;
+pub mod gyro_target;
 
 /// Which quantity of the model a claim is about.
 #[derive(Clone, Debug, PartialEq)]
@@ -92,6 +95,9 @@ pub enum Target {
         /// Column, likewise.
         column: usize,
     },
+    /// `gyro(MOUNT).psi[i]`, `gyro(MOUNT, SCHEME).dV[i]`, …: the
+    /// gyro-induced ψ, ΔV or ΔS (issue 18).
+    Gyro(gyro_target::GyroTarget),
 }
 
 /// Which error a [`Target::Error`] is about.
@@ -258,6 +264,9 @@ impl FromStr for Target {
         }
         if let Some(rest) = s.strip_prefix("noise") {
             return noise_target(rest).ok_or_else(bad);
+        }
+        if let Some(rest) = s.strip_prefix("gyro(") {
+            return gyro_target::parse(rest).map(Target::Gyro).ok_or_else(bad);
         }
         if let Some(rest) = s.strip_prefix("cycle(") {
             let (scheme, rest) = rest.split_once(").").ok_or_else(bad)?;

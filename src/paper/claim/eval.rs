@@ -207,6 +207,12 @@ impl ClaimLine {
             } => derive_noise(*process, *platform)?
                 .entry(*row, *column)
                 .clone(),
+            Target::Gyro(g) => g
+                .value(variant.periods)
+                .map_err(|reason| DeriveError::Scheme {
+                    scheme: g.scheme.clone().unwrap_or_else(|| "continuous".into()),
+                    reason,
+                })?,
             Target::Integral(f, times) => {
                 let mut s = integrand(f)?;
                 for _ in 0..*times {
@@ -256,6 +262,7 @@ impl ClaimLine {
             Target::Noise { row, column, .. } => Dimension::NONE
                 .times(Dimension::VELOCITY, 2)
                 .times(second, i32::from(*row >= 3) + i32::from(*column >= 3)),
+            Target::Gyro(g) => g.dimension(),
             Target::PlatformError(_) | Target::ErrorVector(..) => acc,
             Target::Transform(..) | Target::ErrorMatrix(..) => Dimension::NONE,
             Target::Integral(f, times) => {
@@ -271,7 +278,13 @@ impl ClaimLine {
         // A cycle's times are numbers (T_c = 360, not the symbol T): its
         // terms carry their seconds implicitly, so only their consistency
         // with each other is checked.
-        let consistent_only = matches!(self.target, Target::Cycle { .. });
+        let consistent_only = match &self.target {
+            Target::Cycle { .. } => true,
+            // Per cycle, times are numbers; a parameter's coefficient has
+            // the entry's dimension over the parameter's.
+            Target::Gyro(g) => g.scheme.is_some() || g.parameter.is_some(),
+            _ => false,
+        };
         let legible = self
             .formula
             .filter(|m| m.powers().all(|(v, _)| !matches!(v, Var::Unknown(_))));

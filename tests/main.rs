@@ -82,6 +82,7 @@ mod extending;
 mod fixtures;
 mod fuzz;
 mod gyro;
+mod gyro_cancels;
 mod gyro_claims;
 mod gyro_schemes;
 mod gyro_static;

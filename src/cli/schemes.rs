@@ -67,6 +67,13 @@ pub fn schemes(
             .map_err(|e| Failure::Input(anyhow::anyhow!("scheme {}: {e}", scheme.name)))?;
         out += &render(&residual_table(&scheme, &errors), format);
         out.push('\n');
+        let gyro = rotmod::output::reports::schemes_gyro::gyro_cycle(&scheme.platform)
+            .map_err(|e| Failure::Input(anyhow::anyhow!("scheme {}: {e}", scheme.name)))?;
+        out += &render(
+            &rotmod::output::reports::schemes_gyro::gyro_residual_table(&scheme, &gyro),
+            format,
+        );
+        out.push('\n');
         let figures = rotmod::output::reports::schemes::figures(&scenario, &scheme, model)
             .map_err(|e| Failure::Input(anyhow::anyhow!("scheme {}: {e}", scheme.name)))?;
         let values = [
@@ -110,6 +117,11 @@ pub fn schemes(
         }
         rows.push(("(this scenario's own platform)".to_string(), figures));
     }
+    let schemes = rotmod::model::schedule::schemes::shipped_schemes();
+    let cancels = rotmod::output::reports::schemes_gyro::cancels_table(&schemes)
+        .map_err(|e| Failure::Input(anyhow::anyhow!("the shipped schemes: {e}")))?;
+    out += &render(&cancels, format);
+    out.push('\n');
     let mut table = comparison_table(&scenario, &rows, model);
     table.caption = format!("{} (errors from {file})", table.caption);
     if let Some(q) = by_quadrature {

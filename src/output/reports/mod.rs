@@ -11,6 +11,7 @@ pub mod reproduce_error;
 pub mod reproduce_work;
 pub mod schedule;
 pub mod schemes;
+pub mod schemes_gyro;
 pub mod schemes_section;
 pub mod sympy;
 pub mod sympy_gyro;

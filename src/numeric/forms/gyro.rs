@@ -160,7 +160,7 @@ impl GyroForms {
         let shapes = d
             .shapes
             .iter()
-            .map(|s| prepared(&shape_signals(s.axis)))
+            .map(|s| prepared(&shape_signals(s.axis, Mount::Block)))
             .collect();
         #[allow(clippy::cast_precision_loss)] // a few cycles
         let period = d.cycle.to_f64().unwrap_or(f64::NAN) * d.cycles_to_identity as f64;

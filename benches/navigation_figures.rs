@@ -4,6 +4,7 @@
 //! 2647 m" case. A measurement, not a check (the checks are in
 //! tests/navigation_proof.rs): `cargo bench --bench navigation_figures`.
 
+use rotmod::model::sources::Source;
 use rotmod::numeric::proof::gyro_rate::GyroErrors;
 use rotmod::numeric::proof::navigation_model::NavigationSettings;
 use rotmod::numeric::proof::navigation_model::Vertical;
@@ -84,10 +85,12 @@ fn measure_the_issues_figures() {
     // The open vertical's Coriolis feed of the east channel, case by case.
     for case in &CASES {
         let mut p = biased(case.bias);
-        p.scale = case.scale.map(d);
+        p.set_axes(Source::ScaleFactor, case.scale.map(d));
         let n = case.nonorthogonality;
-        p.nonorthogonality =
-            [[0.0, n[0], n[1]], [n[2], 0.0, n[3]], [n[4], n[5], 0.0]].map(|r| r.map(d));
+        p.set_matrix(
+            Source::NonOrthogonality,
+            [[0.0, n[0], n[1]], [n[2], 0.0, n[3]], [n[4], n[5], 0.0]].map(|r| r.map(d)),
+        );
         for rate in [case.rate, 0.0] {
             for t in [case.duration, 5400.0, 3600.0] {
                 for schuler_loop in [true, false] {
@@ -145,10 +148,13 @@ fn measure_the_coriolis_case_search() {
     let near = |x: f64, y: f64| (x.abs() / y - 1.0).abs() < 0.05;
     for case in &CASES {
         let mut p = Parameters::<f64>::zero(0.0);
-        p.bias = case.bias;
-        p.scale = case.scale;
+        p.set_axes(Source::Bias, case.bias);
+        p.set_axes(Source::ScaleFactor, case.scale);
         let n = case.nonorthogonality;
-        p.nonorthogonality = [[0.0, n[0], n[1]], [n[2], 0.0, n[3]], [n[4], n[5], 0.0]];
+        p.set_matrix(
+            Source::NonOrthogonality,
+            [[0.0, n[0], n[1]], [n[2], 0.0, n[3]], [n[4], n[5], 0.0]],
+        );
         for acceleration in [[0.0, 9.81, 0.0], [0.0, GRAVITY, 0.0]] {
             p.acceleration = acceleration;
             for rate in [case.rate, 0.0] {

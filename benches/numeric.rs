@@ -259,6 +259,7 @@ fn dual_axis_16() -> rotmod::model::schedule::Schedule {
 
 fn schedule_quadrature() {
     use rotmod::model::frames::{AngleTreatment, Model};
+    use rotmod::model::sources::Source;
     use rotmod::numeric::proof::parameters::Parameters;
     use rotmod::numeric::proof::schedule_quadrature::integrate_schedule;
     use rotmod::numeric::real::dd::DoubleDouble;
@@ -266,13 +267,16 @@ fn schedule_quadrature() {
     fn errors<R: Number>() -> Parameters<R> {
         let r = R::from_f64;
         let mut p = Parameters::<R>::zero(0.0);
-        p.bias = [r(9.8e-3), r(4.9e-3), r(-7.4e-3)];
-        p.scale = [r(3.0e-4), r(-2.0e-4), r(1.5e-4)];
-        p.nonorthogonality = [
-            [r(0.0), r(1.0e-4), r(-2.0e-4)],
-            [r(1.5e-4), r(0.0), r(0.5e-4)],
-            [r(-1.0e-4), r(2.0e-4), r(0.0)],
-        ];
+        p.set_axes(Source::Bias, [r(9.8e-3), r(4.9e-3), r(-7.4e-3)]);
+        p.set_axes(Source::ScaleFactor, [r(3.0e-4), r(-2.0e-4), r(1.5e-4)]);
+        p.set_matrix(
+            Source::NonOrthogonality,
+            [
+                [r(0.0), r(1.0e-4), r(-2.0e-4)],
+                [r(1.5e-4), r(0.0), r(0.5e-4)],
+                [r(-1.0e-4), r(2.0e-4), r(0.0)],
+            ],
+        );
         p.acceleration = [r(0.05), r(9.81), r(-0.03)];
         p
     }

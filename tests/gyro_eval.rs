@@ -44,9 +44,9 @@ fn proof_inputs(s: &Scenario) -> (Parameters<D>, GyroErrors<D>) {
         [0, 1, 2].map(|i| [0, 1, 2].map(|j| d(m[(i, j)])))
     };
     let mut p = Parameters::<D>::zero(s.rate().unwrap_or(0.0));
-    p.bias = diagonal(Source::Bias);
-    p.scale = diagonal(Source::ScaleFactor);
-    p.nonorthogonality = full(Source::NonOrthogonality);
+    p.set_axes(Source::Bias, diagonal(Source::Bias));
+    p.set_axes(Source::ScaleFactor, diagonal(Source::ScaleFactor));
+    p.set_matrix(Source::NonOrthogonality, full(Source::NonOrthogonality));
     p.angle_error = d(s.angle_error);
     p.acceleration = [0, 1, 2].map(|i| d(s.acceleration[i]));
     let g = GyroErrors {

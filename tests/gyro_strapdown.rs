@@ -5,6 +5,7 @@ use rotmod::Platform;
 use rotmod::model::frames::{AngleTreatment, Model};
 use rotmod::model::schedule::Schedule;
 use rotmod::model::schedule::schemes::shipped_scheme;
+use rotmod::model::sources::Source;
 use rotmod::numeric::proof::gyro_quadrature::{
     AttitudeErrors, integrate_gyro, integrate_gyro_schedule,
 };
@@ -17,14 +18,20 @@ use rotmod::numeric::simulate::strapdown::{StrapdownSteps, simulate_strapdown};
 /// °/h bias, 100-200 ppm scale, 10-60 µrad non-orthogonality), times s.
 fn errors(s: f64) -> (Parameters<f64>, GyroErrors<f64>) {
     let mut p = Parameters::<f64>::zero(0.0);
-    p.bias = [9.8e-3, 4.9e-3, -7.4e-3].map(|x| x * s);
-    p.scale = [3.0e-4, -2.0e-4, 1.5e-4].map(|x| x * s);
-    p.nonorthogonality = [
-        [0.0, 1.0e-4, -2.0e-4],
-        [1.5e-4, 0.0, 0.5e-4],
-        [-1.0e-4, 2.0e-4, 0.0],
-    ]
-    .map(|row| row.map(|x| x * s));
+    p.set_axes(Source::Bias, [9.8e-3, 4.9e-3, -7.4e-3].map(|x| x * s));
+    p.set_axes(
+        Source::ScaleFactor,
+        [3.0e-4, -2.0e-4, 1.5e-4].map(|x| x * s),
+    );
+    p.set_matrix(
+        Source::NonOrthogonality,
+        [
+            [0.0, 1.0e-4, -2.0e-4],
+            [1.5e-4, 0.0, 0.5e-4],
+            [-1.0e-4, 2.0e-4, 0.0],
+        ]
+        .map(|row| row.map(|x| x * s)),
+    );
     p.acceleration = [0.05, 9.81, -0.03];
     let g = GyroErrors {
         bias: [3e-6, -2e-6, 4e-6],

@@ -6,6 +6,7 @@
 //! Written once, so that the figures the notes quote are those the tests
 //! check.
 
+use rotmod::model::sources::Source;
 use rotmod::numeric::proof::gyro_rate::GyroErrors;
 use rotmod::numeric::proof::navigation_model::NavigationSettings;
 use rotmod::numeric::proof::navigation_ode::{NavigationErrors, OdeSteps, integrate_navigation};
@@ -26,7 +27,7 @@ pub const HORIZONTAL_BIAS: f64 = 0.05e-3 * GRAVITY;
 /// A bias `bias` (m/s², block axes) and nothing else, at rest.
 pub fn biased(bias: [f64; 3]) -> Parameters<D> {
     let mut p = Parameters::<D>::zero(0.0);
-    p.bias = bias.map(d);
+    p.set_axes(Source::Bias, bias.map(d));
     p.acceleration = [d(0.0), d(GRAVITY), d(0.0)];
     p
 }

@@ -91,9 +91,12 @@ fn proof_inputs(s: &Scenario) -> (Parameters<D>, GyroErrors<D>, RatePlan<D>) {
         e(Source::GyroScale),
         e(Source::GyroNonOrthogonality),
     );
-    p.bias = std::array::from_fn(|i| k0[(i, i)]);
-    p.scale = std::array::from_fn(|i| k1[(i, i)]);
-    p.nonorthogonality = std::array::from_fn(|i| std::array::from_fn(|j| k2[(i, j)]));
+    p.set_axes(Source::Bias, std::array::from_fn(|i| k0[(i, i)]));
+    p.set_axes(Source::ScaleFactor, std::array::from_fn(|i| k1[(i, i)]));
+    p.set_matrix(
+        Source::NonOrthogonality,
+        std::array::from_fn(|i| std::array::from_fn(|j| k2[(i, j)])),
+    );
     p.acceleration = std::array::from_fn(|i| D::from(s.acceleration[i]));
     let g = GyroErrors {
         bias: std::array::from_fn(|i| g0[(i, i)]),

@@ -4,6 +4,7 @@
 
 use rotmod::Platform;
 use rotmod::model::schedule::schemes::shipped_scheme;
+use rotmod::model::sources::Source;
 use rotmod::numeric::proof::gyro_rate::GyroErrors;
 use rotmod::numeric::proof::navigation_model::{NavigationSettings, Vertical};
 use rotmod::numeric::proof::navigation_ode::{NavigationErrors, OdeSteps};
@@ -172,13 +173,16 @@ fn the_open_vertical_feeds_the_east_channel_through_coriolis() {
 /// Every error of the tests of issue 18 (a tactical IMU), at rest.
 fn every_error() -> (Parameters<D>, GyroErrors<D>) {
     let mut p = biased([9.8e-3, 4.9e-3, -7.4e-3]);
-    p.scale = [3.0e-4, -2.0e-4, 1.5e-4].map(d);
-    p.nonorthogonality = [
-        [0.0, 1.0e-4, -2.0e-4],
-        [1.5e-4, 0.0, 0.5e-4],
-        [-1.0e-4, 2.0e-4, 0.0],
-    ]
-    .map(|row| row.map(d));
+    p.set_axes(Source::ScaleFactor, [3.0e-4, -2.0e-4, 1.5e-4].map(d));
+    p.set_matrix(
+        Source::NonOrthogonality,
+        [
+            [0.0, 1.0e-4, -2.0e-4],
+            [1.5e-4, 0.0, 0.5e-4],
+            [-1.0e-4, 2.0e-4, 0.0],
+        ]
+        .map(|row| row.map(d)),
+    );
     let g = GyroErrors {
         bias: [3e-6, -2e-6, 4e-6].map(d),
         scale: [1e-4, -2e-4, 1.5e-4].map(d),

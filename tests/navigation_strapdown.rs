@@ -6,6 +6,7 @@
 
 use rotmod::Platform;
 use rotmod::model::schedule::schemes::shipped_scheme;
+use rotmod::model::sources::Source;
 use rotmod::numeric::proof::gyro_rate::GyroErrors;
 use rotmod::numeric::proof::navigation_model::{NavigationSettings, Vertical};
 use rotmod::numeric::proof::navigation_ode::{NavigationErrors, OdeSteps, integrate_navigation};
@@ -19,14 +20,20 @@ const GRAVITY: f64 = 9.80665;
 /// A tactical IMU (the gyro strapdown test's errors) times s, at rest.
 fn errors(s: f64) -> (Parameters<f64>, GyroErrors<f64>) {
     let mut p = Parameters::<f64>::zero(0.0);
-    p.bias = [9.8e-3, 4.9e-3, -7.4e-3].map(|x| x * s);
-    p.scale = [3.0e-4, -2.0e-4, 1.5e-4].map(|x| x * s);
-    p.nonorthogonality = [
-        [0.0, 1.0e-4, -2.0e-4],
-        [1.5e-4, 0.0, 0.5e-4],
-        [-1.0e-4, 2.0e-4, 0.0],
-    ]
-    .map(|row| row.map(|x| x * s));
+    p.set_axes(Source::Bias, [9.8e-3, 4.9e-3, -7.4e-3].map(|x| x * s));
+    p.set_axes(
+        Source::ScaleFactor,
+        [3.0e-4, -2.0e-4, 1.5e-4].map(|x| x * s),
+    );
+    p.set_matrix(
+        Source::NonOrthogonality,
+        [
+            [0.0, 1.0e-4, -2.0e-4],
+            [1.5e-4, 0.0, 0.5e-4],
+            [-1.0e-4, 2.0e-4, 0.0],
+        ]
+        .map(|row| row.map(|x| x * s)),
+    );
     p.acceleration = [0.0, GRAVITY, 0.0];
     let g = GyroErrors {
         bias: [3e-6, -2e-6, 4e-6],

@@ -7,6 +7,7 @@ use rotmod::Variant;
 use rotmod::algebra::symbol::Var;
 use rotmod::derive;
 use rotmod::model::frames::{AngleTreatment, Model, Periods};
+use rotmod::model::sources::Source;
 use rotmod::numeric::forms::evaluate::ClosedForms;
 use rotmod::numeric::proof::crosscheck::{TOLERANCE, cases, compare, worst};
 use rotmod::numeric::proof::parameters::Parameters;
@@ -140,20 +141,20 @@ proptest! {
 fn scaled(p: &Parameters<D>, k: f64) -> Parameters<D> {
     let k = D::from(k);
     let mut q = p.clone();
-    q.bias = p.bias.map(|x| x * k);
-    q.scale = p.scale.map(|x| x * k);
-    q.nonorthogonality = p.nonorthogonality.map(|r| r.map(|x| x * k));
+    for m in q.errors.values_mut() {
+        *m = m.map(|r| r.map(|x| x * k));
+    }
     q
 }
 
 fn sum(a: &Parameters<D>, b: &Parameters<D>) -> Parameters<D> {
     let mut q = a.clone();
-    for i in 0..3 {
-        q.bias[i] = a.bias[i] + b.bias[i];
-        q.scale[i] = a.scale[i] + b.scale[i];
-        for j in 0..3 {
-            q.nonorthogonality[i][j] = a.nonorthogonality[i][j] + b.nonorthogonality[i][j];
-        }
+    for source in Source::ALL {
+        let (a, b) = (a.matrix(source), b.matrix(source));
+        q.set_matrix(
+            source,
+            std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] + b[i][j])),
+        );
     }
     q
 }
@@ -190,12 +191,14 @@ fn swapping_x_and_z_with_the_sense_of_rotation_is_a_symmetry() {
     let swap = |i: usize| [2, 1, 0][i];
     let mut q = p.clone();
     for i in 0..3 {
-        q.bias[swap(i)] = p.bias[i];
-        q.scale[swap(i)] = p.scale[i];
         q.acceleration[swap(i)] = p.acceleration[i];
-        for j in 0..3 {
-            q.nonorthogonality[swap(i)][swap(j)] = p.nonorthogonality[i][j];
-        }
+    }
+    for source in Source::ALL {
+        let m = p.matrix(source);
+        q.set_matrix(
+            source,
+            std::array::from_fn(|i| std::array::from_fn(|j| m[swap(i)][swap(j)])),
+        );
     }
     q.rate = -p.rate;
     q.angle_error = -p.angle_error;
@@ -224,7 +227,7 @@ fn bounded_bias_terms_do_not_change_over_whole_periods() {
     // periods leaves it unchanged (1e-24 absolute, m/s), by quadrature and
     // by the closed forms; the position error does change (it grows as T/ω).
     let mut p = Parameters::<D>::zero(0.63);
-    p.bias = [D::from(0.023), D::from(0.0), D::from(0.013)];
+    p.set_axes(Source::Bias, [D::from(0.023), D::from(0.0), D::from(0.013)]);
     p.angle_error = D::from(1e-3);
     let period = D::tau() / p.rate;
     let t = D::from(1000.3);

@@ -11,6 +11,7 @@ use rotmod::model::frames::{AngleTreatment, Model};
 use rotmod::model::schedule::derivation::derive_schedule;
 use rotmod::model::schedule::schemes::shipped_schemes;
 use rotmod::model::schedule::{Schedule, Stage};
+use rotmod::model::sources::Source;
 use rotmod::numeric::forms::schedule::ScheduleForms;
 use rotmod::numeric::proof::parameters::Parameters;
 use rotmod::numeric::proof::schedule_quadrature::integrate_schedule;
@@ -42,9 +43,12 @@ fn value(v: &Var) -> Option<f64> {
 
 fn parameters() -> Parameters<D> {
     let mut p = Parameters::<D>::zero(0.0);
-    p.bias = BIAS.map(D::from_f64);
-    p.scale = SCALE.map(D::from_f64);
-    p.nonorthogonality = std::array::from_fn(|i| std::array::from_fn(|j| D::from_f64(alpha(i, j))));
+    p.set_axes(Source::Bias, BIAS.map(D::from_f64));
+    p.set_axes(Source::ScaleFactor, SCALE.map(D::from_f64));
+    p.set_matrix(
+        Source::NonOrthogonality,
+        std::array::from_fn(|i| std::array::from_fn(|j| D::from_f64(alpha(i, j)))),
+    );
     p.acceleration = ACCELERATION.map(D::from_f64);
     p
 }

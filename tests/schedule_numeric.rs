@@ -8,6 +8,7 @@ use proptest::prelude::*;
 use rotmod::algebra::symbol::Axis;
 use rotmod::model::frames::{AngleTreatment, Model};
 use rotmod::model::schedule::{Schedule, Stage};
+use rotmod::model::sources::Source;
 use rotmod::numeric::proof::orientation::Turntable;
 use rotmod::numeric::proof::parameters::Parameters;
 use rotmod::numeric::proof::quadrature::gauss_legendre;
@@ -34,13 +35,16 @@ fn stage(axis: Axis, angle: f64, duration: f64, before: f64, after: f64) -> Stag
 fn tactical<R: Number>(angle_error: f64) -> Parameters<R> {
     let mut p = Parameters::<R>::zero(0.0);
     let r = R::from_f64;
-    p.bias = [r(9.8e-3), r(4.9e-3), r(-7.4e-3)];
-    p.scale = [r(3.0e-4), r(-2.0e-4), r(1.5e-4)];
-    p.nonorthogonality = [
-        [r(0.0), r(1.0e-4), r(-2.0e-4)],
-        [r(1.5e-4), r(0.0), r(0.5e-4)],
-        [r(-1.0e-4), r(2.0e-4), r(0.0)],
-    ];
+    p.set_axes(Source::Bias, [r(9.8e-3), r(4.9e-3), r(-7.4e-3)]);
+    p.set_axes(Source::ScaleFactor, [r(3.0e-4), r(-2.0e-4), r(1.5e-4)]);
+    p.set_matrix(
+        Source::NonOrthogonality,
+        [
+            [r(0.0), r(1.0e-4), r(-2.0e-4)],
+            [r(1.5e-4), r(0.0), r(0.5e-4)],
+            [r(-1.0e-4), r(2.0e-4), r(0.0)],
+        ],
+    );
     p.angle_error = r(angle_error);
     p.acceleration = [r(0.05), r(9.81), r(-0.03)];
     p
@@ -174,7 +178,7 @@ fn the_four_stage_scheme_cancels_a_horizontal_bias_in_velocity() {
         (2, [-residual, D::from(0.0), D::from(0.0)]),
     ] {
         let mut p = Parameters::<D>::zero(0.0);
-        p.bias[axis] = D::from(b);
+        p.set_axis(Source::Bias, axis, D::from(b));
         for cycles in [1.0, 10.0] {
             let t = D::from(360.0 * cycles);
             for model in MODELS {

@@ -8,6 +8,7 @@
 use rotmod::algebra::symbol::Axis;
 use rotmod::model::frames::{AngleTreatment, Model};
 use rotmod::model::schedule::{Schedule, Stage};
+use rotmod::model::sources::Source;
 use rotmod::numeric::proof::parameters::Parameters;
 use rotmod::numeric::proof::schedule_orientation::ScheduleOrientation;
 use rotmod::numeric::proof::schedule_quadrature::{integrate, integrate_schedule};
@@ -122,8 +123,11 @@ fn read(name: &str) -> Scheme {
         f,
         "accelerometers.",
     );
-    p.bias = triple(get(acc, "bias", f), f, "bias");
-    p.scale = triple(get(acc, "scale", f), f, "scale");
+    p.set_axes(Source::Bias, triple(get(acc, "bias", f), f, "bias"));
+    p.set_axes(
+        Source::ScaleFactor,
+        triple(get(acc, "scale", f), f, "scale"),
+    );
     let non = get(acc, "nonorthogonality", f).as_table().unwrap();
     only(
         non,
@@ -135,7 +139,12 @@ fn read(name: &str) -> Scheme {
         for (j, col) in ["x", "y", "z"].iter().enumerate() {
             if i != j {
                 let key = format!("{row}{col}");
-                p.nonorthogonality[i][j] = number(get(non, &key, f), f, &key);
+                p.set(
+                    Source::NonOrthogonality,
+                    i,
+                    j,
+                    number(get(non, &key, f), f, &key),
+                );
             }
         }
     }
@@ -230,7 +239,7 @@ fn each_rotating_scheme_cancels_the_biases_it_should_over_a_cycle() {
         assert_eq!(o.order(), Some(1), "{name}: the cycle must return to C = I");
         for axis in 0..3 {
             let mut p = Parameters::<f64>::zero(0.0);
-            p.bias[axis] = 0.01;
+            p.set_axis(Source::Bias, axis, 0.01);
             let (dv, ds) = integrate_schedule(
                 &p,
                 &schedule,

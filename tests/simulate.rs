@@ -36,15 +36,21 @@ pub(crate) fn schedule_scenario(
         platform: rotmod::Platform::Schedule(schedule.clone()),
         angle_error: p.angle_error,
         errors: [
-            (Source::Bias, Matrix3::from_diagonal(&p.bias.into())),
-            (Source::ScaleFactor, Matrix3::from_diagonal(&p.scale.into())),
+            (
+                Source::Bias,
+                Matrix3::from_diagonal(&p.axes(Source::Bias).into()),
+            ),
+            (
+                Source::ScaleFactor,
+                Matrix3::from_diagonal(&p.axes(Source::ScaleFactor).into()),
+            ),
             (
                 Source::NonOrthogonality,
                 Matrix3::from_fn(|i, j| {
                     if i == j {
                         0.0
                     } else {
-                        p.nonorthogonality[i][j]
+                        p.matrix(Source::NonOrthogonality)[i][j]
                     }
                 }),
             ),

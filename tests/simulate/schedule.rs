@@ -109,6 +109,7 @@ mod deterministic {
     use rotmod::algebra::symbol::Axis;
     use rotmod::model::frames::Model;
     use rotmod::model::schedule::{Schedule, Stage};
+    use rotmod::model::sources::Source;
     use rotmod::numeric::proof::parameters::Parameters;
     use rotmod::numeric::simulate::Simulation;
     use rotmod::numeric::simulate::sampling::Sampling;
@@ -129,11 +130,17 @@ mod deterministic {
         }])
         .unwrap();
         let mut p = Parameters::<f64>::zero(0.0);
-        p.bias = [0.01, -0.02, 0.03];
+        p.set_axes(Source::Bias, [0.01, -0.02, 0.03]);
         let (v, x) = simulated_schedule_end(&p, &s, Model::Paper, 10.0, 100.0).unwrap();
         for i in 0..3 {
-            assert!((v[i] - p.bias[i] * 10.0).abs() < 1e-12 * 0.3, "{v:?}");
-            assert!((x[i] - p.bias[i] * 50.0).abs() < 1e-12 * 1.5, "{x:?}");
+            assert!(
+                (v[i] - p.axes(Source::Bias)[i] * 10.0).abs() < 1e-12 * 0.3,
+                "{v:?}"
+            );
+            assert!(
+                (x[i] - p.axes(Source::Bias)[i] * 50.0).abs() < 1e-12 * 1.5,
+                "{x:?}"
+            );
         }
     }
 

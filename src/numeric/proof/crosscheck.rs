@@ -13,6 +13,7 @@
 use crate::algebra::symbol::{Axis, Var};
 use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
+use crate::model::sources::Source;
 use crate::numeric::forms::evaluate::ClosedForms;
 use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::schedule_orientation::ScheduleRunError;
@@ -76,7 +77,7 @@ pub fn cases() -> Vec<Case> {
     let mut out = Vec::new();
     for (i, b) in [0.023, 0.004, 0.013].into_iter().enumerate() {
         let mut p = base();
-        p.bias[i] = d(b);
+        p.set_axis(Source::Bias, i, d(b));
         out.push(Case {
             name: format!("D0{}", Axis::ALL[i].letter()),
             parameters: p,
@@ -87,7 +88,7 @@ pub fn cases() -> Vec<Case> {
         for i in 0..3 {
             let mut p = base();
             p.acceleration[j] = d(g);
-            p.scale[i] = d(3e-4 * (i as f64 + 1.0));
+            p.set_axis(Source::ScaleFactor, i, d(3e-4 * (i as f64 + 1.0)));
             out.push(Case {
                 name: format!("D1{}, A = a_{axis}", Axis::ALL[i].letter()),
                 parameters: p,
@@ -95,7 +96,12 @@ pub fn cases() -> Vec<Case> {
             for k in (0..3).filter(|k| *k != i) {
                 let mut p = base();
                 p.acceleration[j] = d(g);
-                p.nonorthogonality[i][k] = d(1e-4 * (1.0 + i as f64 + 2.0 * k as f64));
+                p.set(
+                    Source::NonOrthogonality,
+                    i,
+                    k,
+                    d(1e-4 * (1.0 + i as f64 + 2.0 * k as f64)),
+                );
                 out.push(Case {
                     name: format!(
                         "alpha_{}{}, A = a_{axis}",
@@ -108,12 +114,17 @@ pub fn cases() -> Vec<Case> {
         }
     }
     let mut all = base();
-    all.bias = [d(0.023), d(-0.004), d(0.013)];
-    all.scale = [d(3e-4), d(-2e-4), d(5e-4)];
+    all.set_axes(Source::Bias, [d(0.023), d(-0.004), d(0.013)]);
+    all.set_axes(Source::ScaleFactor, [d(3e-4), d(-2e-4), d(5e-4)]);
     for i in 0..3 {
         for k in (0..3).filter(|k| *k != i) {
             let sign = if (i + k) % 2 == 0 { 1.0 } else { -1.0 };
-            all.nonorthogonality[i][k] = d(sign * 1e-4 * (1.0 + i as f64 + 2.0 * k as f64));
+            all.set(
+                Source::NonOrthogonality,
+                i,
+                k,
+                d(sign * 1e-4 * (1.0 + i as f64 + 2.0 * k as f64)),
+            );
         }
     }
     all.acceleration = [d(0.3), d(9.81), d(-0.2)];
@@ -149,8 +160,10 @@ pub struct Comparison {
 
 fn magnitude(p: &Parameters<D>) -> f64 {
     let sum = |xs: &[D]| xs.iter().map(|x| x.to_f64().abs()).sum::<f64>();
-    let k: f64 = sum(&p.scale) + p.nonorthogonality.iter().map(|r| sum(r)).sum::<f64>();
-    sum(&p.bias) + (k + p.angle_error.to_f64().abs()) * sum(&p.acceleration)
+    let non_orthogonality = p.matrix(Source::NonOrthogonality);
+    let k: f64 =
+        sum(&p.axes(Source::ScaleFactor)) + non_orthogonality.iter().map(|r| sum(r)).sum::<f64>();
+    sum(&p.axes(Source::Bias)) + (k + p.angle_error.to_f64().abs()) * sum(&p.acceleration)
 }
 
 /// Compares every case, model and treatment at T = `periods`·2π/ω. An

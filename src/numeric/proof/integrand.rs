@@ -15,8 +15,9 @@
 //! use rotmod::numeric::proof::integrand::{IntegrandParts, error_matrices};
 //! use rotmod::model::frames::Model;
 //! use rotmod::numeric::proof::parameters::Parameters;
+//! use rotmod::model::sources::Source;
 //! let mut p = Parameters::<f64>::zero(0.0);
-//! p.bias = [0.01, 0.0, 0.0];
+//! p.set_axes(Source::Bias, [0.01, 0.0, 0.0]);
 //! let still = Matrix3::identity();
 //! let parts = IntegrandParts::new(&still, &still, &error_matrices(&p), Model::Paper);
 //! assert_eq!(parts.at(&Vector3::new(0.0, 9.8, 0.0)), Vector3::new(0.01, 0.0, 0.0));
@@ -81,6 +82,7 @@ impl<R: Number> IntegrandParts<R> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::sources::Source;
 
     #[test]
     fn the_sources_are_affine_in_the_force() {
@@ -89,9 +91,12 @@ mod tests {
         // that is not (quadratic scale, say) fails here. 1e-15 relative: a
         // few f64 roundings.
         let mut p = Parameters::<f64>::zero(0.0);
-        p.bias = [0.1, -0.2, 0.3];
-        p.scale = [1e-3, 2e-3, -3e-3];
-        p.nonorthogonality = [[0.0, 1e-4, 2e-4], [3e-4, 0.0, -4e-4], [5e-4, -6e-4, 0.0]];
+        p.set_axes(Source::Bias, [0.1, -0.2, 0.3]);
+        p.set_axes(Source::ScaleFactor, [1e-3, 2e-3, -3e-3]);
+        p.set_matrix(
+            Source::NonOrthogonality,
+            [[0.0, 1e-4, 2e-4], [3e-4, 0.0, -4e-4], [5e-4, -6e-4, 0.0]],
+        );
         let (k, bias) = error_matrices(&p);
         for f in [Vector3::new(0.7, -9.8, 1.3), Vector3::new(-30.0, 2.0, 55.0)] {
             let direct = block_error_numeric(&p, &f);
@@ -106,13 +111,16 @@ mod tests {
         // Cᵀ. 1e-14 absolute: a few dozen f64 roundings of terms ~10
         // (the complete model's C̃·C·A − A cancels to ~1e-2).
         let mut p = Parameters::<f64>::zero(0.0);
-        p.bias = [0.01, -0.02, 0.03];
-        p.scale = [3e-4, -2e-4, 1.5e-4];
-        p.nonorthogonality = [
-            [0.0, 1e-4, -2e-4],
-            [1.5e-4, 0.0, 0.5e-4],
-            [-1e-4, 2e-4, 0.0],
-        ];
+        p.set_axes(Source::Bias, [0.01, -0.02, 0.03]);
+        p.set_axes(Source::ScaleFactor, [3e-4, -2e-4, 1.5e-4]);
+        p.set_matrix(
+            Source::NonOrthogonality,
+            [
+                [0.0, 1e-4, -2e-4],
+                [1.5e-4, 0.0, 0.5e-4],
+                [-1e-4, 2e-4, 0.0],
+            ],
+        );
         let (c, s) = (0.3_f64.cos(), 0.3_f64.sin());
         let turn = Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c);
         let (cd, sd) = (0.301_f64.cos(), 0.301_f64.sin());

@@ -16,11 +16,12 @@
 //! use rotmod::numeric::proof::navigation_model::NavigationSettings;
 //! use rotmod::numeric::proof::navigation_ode::{OdeSteps, integrate_navigation};
 //! use rotmod::numeric::proof::parameters::Parameters;
+//! use rotmod::model::sources::Source;
 //! use rotmod::numeric::proof::rate_plan::RatePlan;
 //! // A static north bias b with the loop closed and no Earth rate:
 //! // δS_x = b(1 − cos ω_s T)/ω_s².
 //! let mut p = Parameters::<f64>::zero(0.0);
-//! p.bias[0] = 1e-3;
+//! p.set_axis(Source::Bias, 0, 1e-3);
 //! p.acceleration = [0.0, 9.80665, 0.0];
 //! let nav = NavigationSettings::default();
 //! let plan = RatePlan::continuous(0.0, 1000.0);

@@ -38,12 +38,13 @@
 //! use rotmod::model::frames::{AngleTreatment, Model};
 //! use rotmod::algebra::symbol::Axis;
 //! use rotmod::numeric::proof::parameters::Parameters;
+//! use rotmod::model::sources::Source;
 //! use rotmod::model::schedule::{Schedule, Stage};
 //! use rotmod::numeric::proof::schedule_quadrature::integrate_schedule;
 //! let turn = |angle| Stage { axis: Axis::Y, angle, duration: 30.0, dwell_before: 30.0, dwell_after: 30.0 };
 //! let s = Schedule::new(vec![turn(180.0), turn(-180.0), turn(-180.0), turn(180.0)]).unwrap();
 //! let mut p = Parameters::<f64>::zero(0.0);
-//! p.bias[0] = 0.01;
+//! p.set_axis(Source::Bias, 0, 0.01);
 //! let (dv, _) = integrate_schedule(&p, &s, Model::Paper, AngleTreatment::Exact, 360.0).unwrap();
 //! assert!(dv[0].abs() < 1e-15); // a horizontal bias leaves no velocity error over a cycle
 //! ```
@@ -154,10 +155,11 @@ fn integrate_cycles<R: Number>(
 ///
 /// ```
 /// use rotmod::numeric::proof::parameters::Parameters;
+/// use rotmod::model::sources::Source;
 /// use rotmod::numeric::proof::schedule_quadrature::integrate;
 /// use rotmod::model::frames::{AngleTreatment, Model};
 /// let mut p = Parameters::<f64>::zero(0.63);
-/// p.bias[0] = 0.023;
+/// p.set_axis(Source::Bias, 0, 0.023);
 /// let whole = 10.0 * std::f64::consts::TAU / 0.63;
 /// let (dv, _) = integrate(&p, Model::Paper, AngleTreatment::Exact, whole).unwrap();
 /// assert!(dv[0].abs() < 1e-14); // a bias in the plane leaves no velocity error over whole periods
@@ -293,6 +295,7 @@ mod tests {
     use super::*;
     use crate::algebra::symbol::Axis;
     use crate::model::schedule::Stage;
+    use crate::model::sources::Source;
 
     #[test]
     fn the_super_cycle_equals_cycle_by_cycle() {
@@ -308,8 +311,8 @@ mod tests {
         }])
         .unwrap();
         let mut p = Parameters::<f64>::zero(0.0);
-        p.bias = [0.01, 0.002, -0.003];
-        p.scale = [3e-4, -2e-4, 1.5e-4];
+        p.set_axes(Source::Bias, [0.01, 0.002, -0.003]);
+        p.set_axes(Source::ScaleFactor, [3e-4, -2e-4, 1.5e-4]);
         p.acceleration = [0.05, 9.81, -0.03];
         let t = 300.0 * 15.0 + 7.5;
         for model in [Model::Paper, Model::Complete] {

@@ -7,10 +7,11 @@
 //! ```
 //! use nalgebra::Vector3;
 //! use rotmod::numeric::proof::parameters::Parameters;
+//! use rotmod::model::sources::Source;
 //! use rotmod::numeric::proof::sources::block_error_numeric;
 //! let mut p = Parameters::<f64>::zero(0.0);
-//! p.scale = [1e-3, 0.0, 0.0];
-//! p.bias = [0.0, 0.0, 0.01];
+//! p.set_axes(Source::ScaleFactor, [1e-3, 0.0, 0.0]);
+//! p.set_axes(Source::Bias, [0.0, 0.0, 0.01]);
 //! assert_eq!(block_error_numeric(&p, &Vector3::new(2.0, 9.8, 0.0)), Vector3::new(2e-3, 0.0, 0.01));
 //! ```
 

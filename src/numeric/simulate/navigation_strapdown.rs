@@ -36,6 +36,7 @@
 //! use rotmod::numeric::proof::gyro_rate::GyroErrors;
 //! use rotmod::numeric::proof::navigation_model::NavigationSettings;
 //! use rotmod::numeric::proof::parameters::Parameters;
+//! use rotmod::model::sources::Source;
 //! use rotmod::numeric::proof::rate_plan::RatePlan;
 //! use rotmod::numeric::simulate::strapdown::StrapdownSteps;
 //! use rotmod::numeric::simulate::navigation_strapdown::simulate_navigation;
@@ -43,7 +44,7 @@
 //! // δS_x = b(1 − cos ω_s T)/ω_s².
 //! let mut p = Parameters::<f64>::zero(0.0);
 //! p.acceleration = [0.0, 9.80665, 0.0];
-//! p.bias[0] = 1e-4;
+//! p.set_axis(Source::Bias, 0, 1e-4);
 //! let nav = NavigationSettings::default();
 //! let plan = RatePlan::continuous(0.0, 600.0);
 //! let r = simulate_navigation(&p, &GyroErrors::zero(), &nav, &plan, 600.0, StrapdownSteps::default()).unwrap();

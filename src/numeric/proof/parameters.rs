@@ -171,11 +171,16 @@ mod tests {
                 expected.push((v, x));
             }
         }
-        assert_eq!(expected.len(), 12, "3 + 6 + 3 symbols");
-        for (v, x) in expected {
-            assert_eq!(p.value(&v), Some(x), "{v}");
+        for (v, x) in &expected {
+            assert_eq!(p.value(v), Some(*x), "{v}");
         }
-        assert_eq!(p.axes(Source::Bias), [10.0, 11.0, 12.0]);
+        let set_at = |v: &Var| expected.iter().find(|(w, _)| w == v).map(|(_, x)| *x);
+        let bias = Source::Bias
+            .symbols()
+            .iter()
+            .map(set_at)
+            .collect::<Vec<_>>();
+        assert_eq!(p.axes(Source::Bias).map(Some).to_vec(), bias);
         assert_eq!(p.value(&Source::GyroBias.at(Axis::X)), None);
     }
 

@@ -195,3 +195,53 @@ fn the_readme_quotes_the_gyro_eval_figures() {
     );
     assert!(flat.contains(&quoted), "README.md should quote {quoted}");
 }
+
+/// A stage whose angle the exact forms refuse (25.1° in 10 s, no dwells)
+/// is answered by the gyro quadrature, as the accelerometers' part is; the
+/// same motion written as continuous rotation at 2.51°/s has exact forms,
+/// an independent path. Before, eval refused the block mount's schedule
+/// (hostile-18, item 2). 1e-9 of each vector's size: the quadrature is
+/// double-double, the continuous forms f64 at ωT ≈ 158 rad.
+#[test]
+fn a_refused_schedule_is_answered_by_the_gyro_quadrature() {
+    let body = |platform: &str| {
+        format!(
+            "name = \"one stage\"\n{platform}\n[accelerometers]\nbias = [1e-3, -2e-3, 3e-3]\nscale = [1e-4, 2e-4, -1e-4]\nnonorthogonality = {{ xy = 1e-4, xz = 0.0, yx = 0.0, yz = 2e-4, zx = 0.0, zy = 0.0 }}\n[gyroscopes]\nmount = \"block\"\nbias = [4.8e-6, -4.8e-6, 2.4e-6]\nscale = [1e-4, -1e-4, 2e-4]\nnonorthogonality = {{ xy = 5e-5, xz = -5e-5, yx = 5e-5, yz = 5e-5, zx = -5e-5, zy = 5e-5 }}\n[motion]\nacceleration = [0.05, 9.81, -0.03]\n[run]\nduration = 3600.0\n"
+        )
+    };
+    let stage = "[platform]\nangle_error = 0.0\n[[platform.stage]]\naxis = \"y\"\nangle = 25.1\nduration = 10.0\ndwell_before = 0.0\ndwell_after = 0.0";
+    let rate = format!(
+        "[platform]\nrate = {}\nangle_error = 0.0",
+        25.1_f64.to_radians() / 10.0
+    );
+    let scheduled = evaluate(
+        &Scenario::parse(&body(stage), "stage.toml").unwrap(),
+        &Options::default(),
+    )
+    .unwrap();
+    let continuous = evaluate(
+        &Scenario::parse(&body(&rate), "rate.toml").unwrap(),
+        &Options::default(),
+    )
+    .unwrap();
+    let (gs, gc) = (scheduled.gyro.unwrap(), continuous.gyro.unwrap());
+    assert!(
+        gs.attitude_maxima.is_err(),
+        "the quadrature gives no maximum"
+    );
+    for (name, a, b) in [
+        ("psi", gs.attitude_error, gc.attitude_error),
+        ("dV", scheduled.velocity_error, continuous.velocity_error),
+        ("dS", scheduled.position_error, continuous.position_error),
+    ] {
+        let size = b.iter().map(|x| x * x).sum::<f64>().sqrt();
+        for i in 0..3 {
+            assert!(
+                (a[i] - b[i]).abs() <= 1e-9 * size,
+                "{name}[{i}]: {} against {}",
+                a[i],
+                b[i]
+            );
+        }
+    }
+}

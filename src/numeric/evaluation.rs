@@ -180,6 +180,10 @@ impl fmt::Display for Warning {
 /// A scenario that cannot be evaluated.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum EvaluationError {
+    /// The gyro channel's exact forms are refused for their size, and its
+    /// double-double quadrature could not be run either.
+    #[error("the gyro channel's forms are refused for their size, and its quadrature too: {0}")]
+    GyroQuadrature(crate::numeric::proof::gyro_quadrature::GyroRunError),
     /// The scenario holds a value a scenario file could not (it was built
     /// in code: its fields are public).
     #[error("the scenario: {0}")]
@@ -361,6 +365,7 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
     let gyro = evaluate_gyro(scenario).map_err(|e| match e {
         GyroEvaluationError::Forms(e) => EvaluationError::Forms(e),
         GyroEvaluationError::MissingValue => EvaluationError::MissingValue,
+        GyroEvaluationError::Quadrature(e) => EvaluationError::GyroQuadrature(e),
     })?;
     // The errors are linear in the sources: the gyros' part is added.
     let (dv, ds) = gyro.as_ref().map_or(([0.0; 3], [0.0; 3]), |g| {

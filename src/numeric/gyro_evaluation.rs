@@ -2,14 +2,24 @@
 //! (issue 18): for a scenario with a `[gyroscopes]` table, ψ(T), the
 //! gyro-induced ΔV(T), ΔS(T) that the evaluation adds to the
 //! accelerometers', and max |ψ_i| over [0, T] with its time, from the
-//! gyro channel's closed forms ([`GyroForms`]).
+//! gyro channel's closed forms ([`GyroForms`]); for a schedule whose exact
+//! forms are refused for their size, the values at T by the double-double
+//! gyro quadrature, as the accelerometers' evaluation does.
 
 use crate::algebra::symbol::Var;
+use crate::model::frames::{AngleTreatment, Model};
 use crate::model::gyro::Mount;
 use crate::model::scenario::Scenario;
+use crate::model::schedule::Platform;
 use crate::model::schedule::exact::ScheduleDerivationError;
+use crate::model::sources::Source;
 use crate::numeric::forms::gyro::GyroForms;
 use crate::numeric::forms::run_maximum::{RunMaximum, RunMaximumError};
+use crate::numeric::proof::gyro_quadrature::{GyroRunError, integrate_gyro_schedule};
+use crate::numeric::proof::gyro_rate::{GyroErrors, GyroMount};
+use crate::numeric::proof::parameters::Parameters;
+use crate::numeric::real::dd::DoubleDouble;
+use crate::numeric::real::scalar::Real;
 
 /// The gyros' part of an evaluation.
 #[derive(Clone, Debug, PartialEq)]
@@ -36,6 +46,9 @@ pub enum GyroEvaluationError {
     Forms(ScheduleDerivationError),
     /// A value of the forms is missing from the scenario.
     MissingValue,
+    /// The exact forms are refused for their size, and the quadrature
+    /// cannot be run either.
+    Quadrature(GyroRunError),
 }
 
 /// The gyro part of `scenario`'s evaluation at its T; `None` without a
@@ -44,7 +57,19 @@ pub fn evaluate_gyro(scenario: &Scenario) -> Result<Option<GyroEvaluation>, Gyro
     let Some(mount) = scenario.gyro_mount else {
         return Ok(None);
     };
-    let forms = GyroForms::new(&scenario.platform, mount).map_err(GyroEvaluationError::Forms)?;
+    let forms = match GyroForms::new(&scenario.platform, mount) {
+        Ok(forms) => forms,
+        // Refused for their size, not for the scenario (a stage of 25.1°):
+        // the values at T by the double-double quadrature. Its work is that
+        // of the accelerometers' fallback over the same segments, which
+        // `evaluate` has bounded before it comes here.
+        Err(refused) if refused.is_size_limit() => {
+            return by_quadrature(scenario, mount)
+                .map(Some)
+                .map_err(|e| e.unwrap_or(GyroEvaluationError::Forms(refused)));
+        }
+        Err(e) => return Err(GyroEvaluationError::Forms(e)),
+    };
     let value = |v: &Var| scenario.value(v);
     let bound = forms
         .bind(&value)
@@ -57,4 +82,51 @@ pub fn evaluate_gyro(scenario: &Scenario) -> Result<Option<GyroEvaluation>, Gyro
         velocity_error: v.into(),
         position_error: s.into(),
     }))
+}
+
+/// The gyro part at T by the double-double gyro quadrature of a schedule,
+/// the accelerometers' errors left out (they are the evaluation's own):
+/// `Err(None)` for a platform that is not a schedule.
+fn by_quadrature(
+    scenario: &Scenario,
+    mount: Mount,
+) -> Result<GyroEvaluation, Option<GyroEvaluationError>> {
+    let Platform::Schedule(schedule) = &scenario.platform else {
+        return Err(None);
+    };
+    type D = DoubleDouble;
+    let mut accel = Parameters::<D>::zero(0.0);
+    accel.acceleration = [0, 1, 2].map(|i| D::from_f64(scenario.acceleration[i]));
+    let m = |source| scenario.error(source).map(D::from_f64);
+    let (bias, scale) = (m(Source::GyroBias), m(Source::GyroScale));
+    let nonorthogonality = m(Source::GyroNonOrthogonality);
+    let gyro = GyroErrors {
+        bias: [0, 1, 2].map(|i| bias[(i, i)]),
+        scale: [0, 1, 2].map(|i| scale[(i, i)]),
+        nonorthogonality: [0, 1, 2].map(|i| [0, 1, 2].map(|j| nonorthogonality[(i, j)])),
+    };
+    let proof_mount = match mount {
+        Mount::Block => GyroMount::Block,
+        Mount::Platform => GyroMount::Platform,
+    };
+    // With the accelerometers' errors zero, the model and the angle
+    // treatment change nothing.
+    let e = integrate_gyro_schedule(
+        &accel,
+        &gyro,
+        schedule,
+        proof_mount,
+        Model::Complete,
+        AngleTreatment::Exact,
+        D::from_f64(scenario.duration),
+    )
+    .map_err(|e| Some(GyroEvaluationError::Quadrature(e)))?;
+    let f = |v: [D; 3]| v.map(|x| x.to_f64());
+    Ok(GyroEvaluation {
+        mount,
+        attitude_error: f(e.attitude),
+        attitude_maxima: Err(RunMaximumError::ByQuadrature),
+        velocity_error: f(e.velocity),
+        position_error: f(e.position),
+    })
 }

@@ -92,6 +92,12 @@ pub enum RunMaximumError {
     /// A value the forms need is missing.
     #[error("a value of the model is missing")]
     MissingValue,
+    /// The schedule's exact forms are refused for their size, and the
+    /// double-double quadrature gives the values at T only.
+    #[error(
+        "the schedule's exact forms are refused, and the quadrature gives the values at T only"
+    )]
+    ByQuadrature,
     /// One period needs more samples than [`MAX_PERIOD_SAMPLES`].
     #[error(
         "one period of {period:.6e} s would take {samples:.3e} samples (its turns at {frequency:.3e} rad/s), more than the {limit:e} the search takes"

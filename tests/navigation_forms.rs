@@ -239,32 +239,14 @@ fn the_angle_error_is_refused() {
     );
 }
 
-/// A stage of any angle about any axis.
+/// A stage of any angle about any axis, quarter turns among them (whose
+/// cycles the closed form groups and raises to a power).
 fn any_stage() -> impl proptest::strategy::Strategy<Value = rotmod::model::schedule::Stage> {
     use proptest::prelude::*;
-    (
-        prop_oneof![
-            Just(rotmod::algebra::symbol::Axis::X),
-            Just(rotmod::algebra::symbol::Axis::Y),
-            Just(rotmod::algebra::symbol::Axis::Z)
-        ],
-        prop_oneof![
-            -540.0f64..540.0,
-            (-4i32..=4).prop_map(|k| f64::from(k) * 90.0)
-        ],
-        1u32..40,
-        0u32..20,
-        0u32..20,
-    )
-        .prop_map(
-            |(axis, angle, duration, before, after)| rotmod::model::schedule::Stage {
-                axis,
-                angle,
-                duration: f64::from(duration) * 0.5,
-                dwell_before: f64::from(before) * 0.5,
-                dwell_after: f64::from(after) * 0.5,
-            },
-        )
+    crate::strategies::stage_turning_by(prop_oneof![
+        -540.0f64..540.0,
+        (-4i32..=4).prop_map(|k| f64::from(k) * 90.0)
+    ])
 }
 
 proptest::proptest! {

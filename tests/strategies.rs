@@ -152,9 +152,17 @@ pub fn signal() -> impl Strategy<Value = Signal> {
 /// durations and dwells in half seconds (0.5 to 19.5 s turns, 0 to 9.5 s
 /// dwells): the random schedules of the strapdown and navigation proofs.
 pub fn any_stage() -> impl Strategy<Value = rotmod::model::schedule::Stage> {
+    stage_turning_by(-540.0f64..540.0)
+}
+
+/// A stage about any axis turning by an `angle` drawn from its strategy,
+/// with [`any_stage`]'s durations and dwells.
+pub fn stage_turning_by(
+    angle: impl Strategy<Value = f64>,
+) -> impl Strategy<Value = rotmod::model::schedule::Stage> {
     (
         prop_oneof![Just(Axis::X), Just(Axis::Y), Just(Axis::Z)],
-        -540.0f64..540.0,
+        angle,
         1u32..40,
         0u32..20,
         0u32..20,

@@ -124,5 +124,6 @@ mod simulate;
 mod strategies;
 mod sympy;
 mod table2_noise;
+mod tactical_imu;
 mod tools;
 mod vocabulary;

@@ -6,7 +6,6 @@
 
 use rotmod::Platform;
 use rotmod::model::schedule::schemes::shipped_scheme;
-use rotmod::model::sources::Source;
 use rotmod::numeric::proof::gyro_rate::GyroErrors;
 use rotmod::numeric::proof::navigation_model::{NavigationSettings, Vertical};
 use rotmod::numeric::proof::navigation_ode::{NavigationErrors, OdeSteps, integrate_navigation};
@@ -17,30 +16,9 @@ use rotmod::numeric::simulate::strapdown::StrapdownSteps;
 
 const GRAVITY: f64 = 9.80665;
 
-/// A tactical IMU (the gyro strapdown test's errors) times s, at rest.
+/// The tactical IMU times s, at rest.
 fn errors(s: f64) -> (Parameters<f64>, GyroErrors<f64>) {
-    let mut p = Parameters::<f64>::zero(0.0);
-    p.set_axes(Source::Bias, [9.8e-3, 4.9e-3, -7.4e-3].map(|x| x * s));
-    p.set_axes(
-        Source::ScaleFactor,
-        [3.0e-4, -2.0e-4, 1.5e-4].map(|x| x * s),
-    );
-    p.set_matrix(
-        Source::NonOrthogonality,
-        [
-            [0.0, 1.0e-4, -2.0e-4],
-            [1.5e-4, 0.0, 0.5e-4],
-            [-1.0e-4, 2.0e-4, 0.0],
-        ]
-        .map(|row| row.map(|x| x * s)),
-    );
-    p.acceleration = [0.0, GRAVITY, 0.0];
-    let g = GyroErrors {
-        bias: [3e-6, -2e-6, 4e-6],
-        scale: [1e-4, -2e-4, 1.5e-4],
-        nonorthogonality: [[0.0, 5e-5, -3e-5], [4e-5, 0.0, 2e-5], [-6e-5, 1e-5, 0.0]],
-    };
-    (p, g.scaled(s))
+    crate::tactical_imu::tactical_errors(s, [0.0, GRAVITY, 0.0])
 }
 
 fn plan_of(name: &str, t: f64) -> RatePlan<f64> {

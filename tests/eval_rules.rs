@@ -127,6 +127,12 @@ fn eval_falls_back_to_the_quadrature_for_fine_steps() {
             ),
             "{out}"
         );
+        // And where warnings go: a dropped maximum is not an exit 0 in
+        // silence on stderr (before: nothing there).
+        assert!(
+            err.contains("warning: ") && err.contains("max |error| over [0, T] not computed"),
+            "{angle}: {err}"
+        );
         let (code, json, _) = rotmod(&["eval", "--scenario", &path, "--format", "json"]);
         assert_eq!(code, 0);
         let v: serde_json::Value = serde_json::from_str(&json).unwrap();

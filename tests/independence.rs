@@ -107,3 +107,142 @@ fn the_independence_check_rejects_a_symbolic_shortcut() {
         #[cfg(test)]\nmod tests { use crate::model::signal::Signal; }\n";
     assert_eq!(symbolic_uses(allowed), Vec::<String>::new());
 }
+
+/// The symbolic side's modules, which the proof may not reach by any name:
+/// a name check alone let `ClosedForms::new(&derive(v))` through (hostile
+/// try of issue 17), the whole symbolic engine under two other names.
+const SYMBOLIC_MODULES: [&str; 23] = [
+    "algebra::cyclotomic",
+    "algebra::expr",
+    "algebra::limits",
+    "algebra::ops",
+    "algebra::parse",
+    "algebra::parse_trig",
+    "algebra::pi_field",
+    "algebra::series",
+    "algebra::trig",
+    "model::derivation",
+    "model::gyro",
+    "model::noise::derivation",
+    "model::schedule::derivation",
+    "model::schedule::exact",
+    "model::schedule::gyro",
+    "model::schedule::shapes",
+    "model::signal",
+    "model::transforms",
+    "numeric::evaluation",
+    "numeric::forms",
+    "numeric::gyro_evaluation",
+    "numeric::navigation",
+    "paper",
+];
+
+/// `model::frames` holds eq. (17) symbolically beside the model's settings:
+/// the proof may take the settings, not the matrices of signals.
+const FRAMES_SETTINGS: [&str; 5] = [
+    "AngleTreatment",
+    "Convention",
+    "Model",
+    "Periods",
+    "Variant",
+];
+
+/// The one proof file that is the comparison itself: it evaluates the
+/// symbolic forms to hold the proof's numbers against them.
+const COMPARISONS: [&str; 1] = ["crosscheck.rs"];
+
+/// Every `crate::` path in `code` (comments left out), with `use` groups
+/// `crate::a::{b, c::d}` expanded to `a::b` and `a::c::d`.
+fn crate_paths(code: &str) -> Vec<(usize, String)> {
+    let mut out = Vec::new();
+    let lines: Vec<&str> = code
+        .lines()
+        .map(|l| l.split("//").next().unwrap_or(""))
+        .collect();
+    let text = lines.join("\n");
+    for (at, _) in text.match_indices("crate::") {
+        let line = text[..at].matches('\n').count() + 1;
+        let rest = &text[at + "crate::".len()..];
+        let end = rest
+            .find(|c: char| !(c.is_alphanumeric() || c == '_' || c == ':'))
+            .unwrap_or(rest.len());
+        let head = rest[..end].trim_end_matches(':').to_string();
+        if rest[end..].starts_with('{') && rest[..end].ends_with("::") {
+            let close = rest[end..].find('}').map_or(rest.len(), |c| end + c);
+            for item in rest[end + 1..close].split(',') {
+                let item = item.trim().split(" as ").next().unwrap_or("").trim();
+                if !item.is_empty() {
+                    out.push((line, format!("{head}::{item}")));
+                }
+            }
+        } else {
+            out.push((line, head));
+        }
+    }
+    out
+}
+
+/// Where a proof file's code reaches the symbolic side by a path.
+fn symbolic_paths(text: &str) -> Vec<String> {
+    let code = text.split("#[cfg(test)]").next().unwrap_or("");
+    let mut out = Vec::new();
+    for (line, path) in crate_paths(code) {
+        let inside = |module: &str| path == module || path.starts_with(&format!("{module}::"));
+        let symbolic = SYMBOLIC_MODULES.iter().any(|m| inside(m))
+            || (inside("model::frames")
+                && !FRAMES_SETTINGS
+                    .iter()
+                    .any(|s| path == format!("model::frames::{s}")));
+        if symbolic {
+            out.push(format!("line {line}: `crate::{path}`"));
+        }
+    }
+    out
+}
+
+#[test]
+fn the_numeric_proof_reaches_no_symbolic_module() {
+    let mut bad = Vec::new();
+    for path in proof_files() {
+        let name = path.file_name().unwrap().to_string_lossy().to_string();
+        if COMPARISONS.contains(&name.as_str()) {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        for hit in symbolic_paths(&text) {
+            bad.push(format!("{}: {hit}", path.display()));
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "the numeric proof reaches the symbolic side:\n{}",
+        bad.join("\n")
+    );
+}
+
+#[test]
+fn the_path_check_rejects_the_symbolic_engine_under_other_names() {
+    // The hostile try's shortcut, in the two spellings a file can use.
+    let planted = "use crate::model::derivation::derive;\n\
+        use crate::numeric::forms::{evaluate::ClosedForms, maximum};\n\
+        use crate::model::frames::{Model, resolved_acceleration_error};\n\
+        fn f() { crate::numeric::evaluation::evaluate(); }\n";
+    let hits = symbolic_paths(planted);
+    assert_eq!(
+        hits,
+        [
+            "line 1: `crate::model::derivation::derive`",
+            "line 2: `crate::numeric::forms::evaluate::ClosedForms`",
+            "line 2: `crate::numeric::forms::maximum`",
+            "line 3: `crate::model::frames::resolved_acceleration_error`",
+            "line 4: `crate::numeric::evaluation::evaluate`",
+        ],
+    );
+    // What it must let through: the model's settings, the proof's own
+    // modules, the declarations, and the unit tests' comparisons.
+    let allowed = "use crate::model::frames::{AngleTreatment, Model};\n\
+        use crate::numeric::proof::orientation::rotation_about;\n\
+        use crate::model::sources::Source; // crate::numeric::forms in a comment\n\
+        #[cfg(test)]\nmod tests { use crate::model::derivation::derive; }\n";
+    assert_eq!(symbolic_paths(allowed), Vec::<String>::new());
+}

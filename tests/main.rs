@@ -71,6 +71,7 @@ fn rounded_floats_rounds_decimal_fields_only() {
     );
 }
 
+mod cancellation;
 mod check;
 mod cli;
 mod derivation;

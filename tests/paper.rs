@@ -292,3 +292,65 @@ fn the_readme_quotes_the_eval_figures() {
         "README.md should quote {quoted} (rotmod eval --scenario scenarios/slow-rotation.toml)"
     );
 }
+
+/// The other figures the docs quote from a command (hostile try of issue
+/// 17: "8e-23 at 1000 periods" where reproduce prints 1.1e-22): the worst
+/// closed-form vs quadrature discrepancy at 1000 periods (`verify
+/// --numeric`, the same computation as reproduce's line), the chi-square
+/// interval simulate prints for 400 runs, and the complete model's share of
+/// tactical-grade's dV_x that `eval --help` and docs/cli.md quote.
+#[test]
+fn the_docs_quote_the_commands_other_figures() {
+    let flat = |text: &str| text.split_whitespace().collect::<Vec<_>>().join(" ");
+    let readme = flat(include_str!("../README.md"));
+    let (code, out, err) = crate::cli::rotmod(&["verify", "--numeric"]);
+    assert_eq!(code, 0, "{err}");
+    // "744 entries at 1000 periods; worst relative discrepancy 1.11e-22 (…"
+    let worst: f64 = out
+        .split("worst relative discrepancy ")
+        .nth(1)
+        .and_then(|rest| rest.split_whitespace().next())
+        .and_then(|w| w.parse().ok())
+        .unwrap_or_else(|| panic!("no worst discrepancy in {out}"));
+    let quoted = format!("discrepancy ({worst:.1e} at 1000 periods");
+    assert!(
+        readme.contains(&quoted),
+        "README.md should quote `{quoted}`"
+    );
+
+    let (low, high) = rotmod::numeric::stats::chi_square::sd_ratio_interval(400, 0.999).unwrap();
+    let quoted = format!("[{low:.4}, {high:.4}] for 400 runs");
+    assert!(
+        readme.contains(&quoted),
+        "README.md should quote `{quoted}`"
+    );
+
+    let dv_x = |model: &str| -> f64 {
+        let (code, out, err) = crate::cli::rotmod(&[
+            "eval",
+            "--scenario",
+            "scenarios/tactical-grade.toml",
+            "--model",
+            model,
+            "--format",
+            "json",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        v["dV"][0]
+            .as_f64()
+            .unwrap_or_else(|| panic!("no dV[0] in {out}"))
+    };
+    let (complete, paper) = (dv_x("complete"), dv_x("paper"));
+    let quoted = format!(
+        "it is {:.3} m/s of the {complete:.3} m/s of dV_x at T",
+        complete - paper
+    );
+    let cli = flat(include_str!("../docs/cli.md"));
+    let help = flat(include_str!("../src/cli/args.rs"));
+    assert!(cli.contains(&quoted), "docs/cli.md should quote `{quoted}`");
+    assert!(
+        help.contains(&quoted),
+        "eval --help should quote `{quoted}`"
+    );
+}

@@ -32,6 +32,11 @@ pub fn eval(
     for warning in &evaluation.warnings {
         super::output::note(&format!("warning: {}: {warning}", path.display()));
     }
+    // A maximum not computed is said where warnings go, not only in the
+    // output's note: the user asked for it (a dropped maximum, exit 0).
+    if let Err(why) = &evaluation.maxima {
+        super::output::note(&format!("warning: {}: {why}", path.display()));
+    }
     let maxima = evaluation.maxima.as_ref().ok();
     let quantities = [
         Quantity {

@@ -32,6 +32,7 @@ use crate::model::scenario::{InvalidValue, Scenario};
 use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::model::sources::FAMILIES;
 use crate::numeric::forms::evaluate::ClosedForms;
+use crate::numeric::forms::resolved::{Rounding, resolve, resolve_maxima};
 use crate::numeric::forms::run_maximum::{RunMaximum, RunMaximumError, run_maxima};
 use crate::numeric::forms::schedule::PlatformForms;
 use crate::numeric::gyro_evaluation::{GyroEvaluation, GyroEvaluationError, evaluate_gyro};
@@ -158,6 +159,9 @@ pub enum Warning {
     /// [`NOISE_ACCURACY`](crate::numeric::noise::error::NOISE_ACCURACY)
     /// ([`NoiseCovariance::warning`]).
     NoiseAccuracy(String),
+    /// A value at T whose rounding bound passes
+    /// [`WARN_FROM`](crate::numeric::forms::resolved::WARN_FROM) of its scale.
+    Rounding(Rounding),
 }
 
 impl fmt::Display for Warning {
@@ -173,6 +177,7 @@ impl fmt::Display for Warning {
                 "platform.rate = {rate} is used as the nearest double, {rate:.25}, not the exact decimal: at T the phase differs from the decimal's by {rounding:.2e} rad, which the periodic parts of the values carry"
             ),
             Warning::NoiseAccuracy(why) => f.write_str(why),
+            Warning::Rounding(r) => write!(f, "{r}"),
         }
     }
 }
@@ -222,6 +227,9 @@ pub enum EvaluationError {
     /// The noise covariance cannot be computed.
     #[error(transparent)]
     Noise(#[from] NoiseError),
+    /// A value at T lost its digits to cancellation, in double-double too.
+    #[error("refused: {0}")]
+    Unresolved(#[from] Rounding),
     /// The phase ωT at T is resolved worse than [`PHASE_RESOLUTION_LIMIT`].
     #[error(
         "run.duration = {} s at {rate_key} = {} rad/s: the phase at T, w*T = {:.3e} rad, is resolved to about {:.1e} rad (double-double keeps about 1e-31 of it), more than {PHASE_RESOLUTION_LIMIT} rad, so each periodic part of the values at T would be off by more than a tenth of its size; shorten run.duration or lower the rate to w*T <= {:.0e} rad",
@@ -288,9 +296,10 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
     let mut quadrature = None;
     // Continuous rotation: each form alone; a schedule: its piecewise
     // forms, all six at a time.
-    let (continuous, scheduled) = match scenario.schedule() {
-        None => (Some(ClosedForms::new(&derive(variant))), None),
-        Some(_) => match PlatformForms::new(
+    let derivation = scenario.schedule().is_none().then(|| derive(variant));
+    let (continuous, scheduled) = match &derivation {
+        Some(d) => (Some(ClosedForms::new(d)), None),
+        None => match PlatformForms::new(
             &scenario.platform,
             variant.model,
             variant.angle,
@@ -355,12 +364,21 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
     {
         warnings.push(Warning::RateRounding { rate, rounding });
     }
-    let at_end = match &quadrature {
-        Some(q) => {
+    // Continuous rotation's forms at T with their rounding bounded, in
+    // double-double where f64 has lost digits to cancellation.
+    let resolved = match (&continuous, &derivation) {
+        (Some(forms), Some(d)) => {
+            Some(resolve(forms, d, &at(scenario.duration)).ok_or(EvaluationError::MissingValue)?)
+        }
+        _ => None,
+    };
+    let at_end = match (&quadrature, &resolved) {
+        (Some(q), _) => {
             let (v, s) = (q.values.velocity, q.values.position);
             [v[0], v[1], v[2], s[0], s[1], s[2]]
         }
-        None => all(scenario.duration),
+        (None, Some(r)) => r.values,
+        (None, None) => all(scenario.duration),
     };
     let gyro = evaluate_gyro(scenario).map_err(|e| match e {
         GyroEvaluationError::Forms(e) => EvaluationError::Forms(e),
@@ -413,6 +431,14 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
     let maxima = match platform_forms {
         _ if gyro.is_some() => Err(NotScanned::Gyroscopes),
         Some(forms) => run_maxima(forms, &value_of, scenario.duration)
+            .map(|mut m| {
+                // Each maximum's value resolved at its time as the values
+                // at T are (its time, from the f64 search, is kept).
+                if let (Some(forms), Some(d)) = (&continuous, &derivation) {
+                    resolve_maxima(&mut m, forms, d, &at);
+                }
+                m
+            })
             .map(|m| Maxima {
                 velocity_error: [m[0], m[1], m[2]],
                 position_error: [m[3], m[4], m[5]],
@@ -436,6 +462,9 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
             m.position_error.map(|m| m.value),
             m.position_error.map(|m| m.time),
         )?;
+    }
+    if let Some(r) = &resolved {
+        warnings.extend(r.check()?.into_iter().map(Warning::Rounding));
     }
     // After the overflow checks, which name a cause more precisely (the
     // T² of a bias at 1e160 s); before the noise, which would be wasted.

@@ -144,12 +144,47 @@ impl<R: Real> Compiled<R> {
 
     /// The value; `None` when a variable it needs has no value.
     pub fn eval(&self, value: &dyn Fn(&Var) -> Option<R>) -> Option<R> {
+        self.sum(value, false).map(|(sum, _)| sum)
+    }
+
+    /// The value and a bound of its rounding error: the terms' magnitudes
+    /// summed, times the unit roundoff, times the operations a term takes
+    /// (its factors and its place in the sum). A form whose terms cancel
+    /// (A_P's terms of the complete model at large T) has a bound many
+    /// times its value, where the value has lost its digits.
+    pub fn eval_with_rounding(&self, value: &dyn Fn(&Var) -> Option<R>) -> Option<(R, R)> {
+        let (sum, magnitude) = self.sum(value, true)?;
+        // A term's rounding: its coefficient, a multiplication per unit of
+        // each power (`powi` multiplies), and an argument and a cos or sin
+        // per atom; the sum's: one per term.
+        let factors = self
+            .terms
+            .iter()
+            .map(|t| {
+                1 + t
+                    .powers
+                    .iter()
+                    .map(|&(_, p)| p.unsigned_abs() as usize)
+                    .sum::<usize>()
+                    + 2 * t.trig.len()
+            })
+            .max()
+            .unwrap_or(0);
+        let operations = self.terms.len() + factors;
+        #[allow(clippy::cast_precision_loss)] // a count of terms, far below 2^53
+        let operations = operations as f64;
+        Some((sum, magnitude * R::from_f64(operations * R::UNIT_ROUNDOFF)))
+    }
+
+    /// The sum of the terms and, when asked, of their magnitudes.
+    fn sum(&self, value: &dyn Fn(&Var) -> Option<R>, magnitude: bool) -> Option<(R, R)> {
         let values: Vec<Option<R>> = self.vars.iter().map(value).collect();
         let rate_time = match (values[0], values[1]) {
             (Some(w), Some(t)) => Some(w * t),
             _ => None,
         };
         let mut sum = R::from_f64(0.0);
+        let mut size = R::from_f64(0.0);
         'terms: for term in &self.terms {
             let mut t = term.coefficient;
             for &(i, p) in &term.powers {
@@ -177,8 +212,11 @@ impl<R: Real> Compiled<R> {
                 };
             }
             sum = sum + t;
+            if magnitude {
+                size = size + t.abs();
+            }
         }
-        Some(sum)
+        Some((sum, size))
     }
 }
 
@@ -210,6 +248,19 @@ impl<R: Real> Stable<R> {
                 Some((series, compiled))
             })
             .as_ref()
+    }
+
+    /// The value as [`Stable::eval`] gives it, and the bound of its
+    /// rounding error ([`Compiled::eval_with_rounding`]).
+    pub fn eval_with_rounding(&self, value: &dyn Fn(&Var) -> Option<R>) -> Option<(R, R)> {
+        let small = match (value(&Var::Rate), value(&Var::Time)) {
+            (Some(w), Some(t)) => (w * t).abs() < R::from_f64(1.0),
+            _ => false,
+        };
+        match small.then(|| self.series_forms()).flatten() {
+            Some((_, series)) => series.eval_with_rounding(value),
+            None => self.closed_compiled.eval_with_rounding(value),
+        }
     }
 
     /// The closed form.

@@ -6,6 +6,7 @@ pub mod evaluate;
 pub mod gyro;
 pub mod maximum;
 pub mod norm_maximum;
+pub mod resolved;
 pub mod run_maximum;
 pub mod schedule;
 pub(crate) mod shapes;

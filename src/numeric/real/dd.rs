@@ -363,6 +363,10 @@ impl num_traits::One for DoubleDouble {
 }
 
 impl Real for DoubleDouble {
+    /// 2^-100: the pair's operations are accurate to about 2^-104 of the
+    /// result, not correctly rounded; a factor 16 covers the ones (division,
+    /// cos and sin) that lose a few bits more.
+    const UNIT_ROUNDOFF: f64 = 7.888609052210118e-31;
     fn pi() -> DoubleDouble {
         DoubleDouble::pi()
     }

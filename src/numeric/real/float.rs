@@ -12,6 +12,8 @@ use crate::numeric::real::scalar::{Number, Real};
 pub const PHASE_EXACT_FROM: f64 = 1_048_576.0;
 
 impl Real for f64 {
+    /// 2^-53, rounding to nearest.
+    const UNIT_ROUNDOFF: f64 = f64::EPSILON / 2.0;
     fn from_f64(x: f64) -> f64 {
         x
     }

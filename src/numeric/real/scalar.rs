@@ -22,6 +22,10 @@ pub trait Real:
     + Div<Output = Self>
     + Neg<Output = Self>
 {
+    /// The relative rounding error of one operation: a bound on the
+    /// error of a sum is this times the number of operations times the sum
+    /// of the magnitudes of its terms.
+    const UNIT_ROUNDOFF: f64;
     /// The value of an `f64`.
     fn from_f64(x: f64) -> Self;
     /// An exact rational coefficient, rounded to this type.

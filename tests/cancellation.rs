@@ -1,0 +1,85 @@
+//! Values whose closed-form terms cancel: A_P's terms of the complete model
+//! at large |A_P| or T, which left `eval` 301 000 km off in dS_x with exit 0
+//! (hostile try of issue 17). The reference is the paper's model: with
+//! Δφ = 0 the complete model equals it exactly, and a bias-only run of the
+//! paper's model has no A_P term to cancel.
+
+use rotmod::model::frames::Model;
+use rotmod::numeric::evaluation::Warning;
+use rotmod::{EvaluationError, Options, Scenario, evaluate};
+
+/// slow-rotation.toml (a bias, Δφ = 0), its noise left out, with a_x and T.
+fn bias_run(a_x: f64, duration: f64) -> Scenario {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/slow-rotation.toml");
+    let mut scenario = Scenario::load(std::path::Path::new(path)).unwrap();
+    scenario.noise = None;
+    scenario.acceleration.x = a_x;
+    scenario.duration = duration;
+    scenario
+}
+
+fn with(model: Model) -> Options {
+    Options {
+        model,
+        ..Options::default()
+    }
+}
+
+/// |a − b| within `rel` of the larger.
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * a.abs().max(b.abs())
+}
+
+#[test]
+fn cancelling_accelerations_give_the_paper_models_values_and_maxima() {
+    // Before: dV_x −1.96875 for −1.97363 (A = 1e10 m/s², 7200 s) and dS_x
+    // −1300301348864 for −1300000000034 (A = 10 m/s², 1e12 s).
+    for (a_x, duration) in [(10.0, 1e12), (10.0, 1e9), (1e10, 7200.0)] {
+        let scenario = bias_run(a_x, duration);
+        let paper = evaluate(&scenario, &with(Model::Paper)).unwrap();
+        let complete = evaluate(&scenario, &with(Model::Complete)).unwrap();
+        let case = format!("a_x = {a_x}, T = {duration}");
+        // 1e-11: each side is resolved to 1e-12 of its scale (RESOLVED_TO),
+        // the paper's f64 forms to about 1e-14; the phase of 1e12 s at
+        // 0.01 rad/s carries its rounding warning, the same on both sides.
+        for i in 0..3 {
+            let (p, c) = (paper.velocity_error[i], complete.velocity_error[i]);
+            assert!(close(p, c, 1e-11), "{case}: dV[{i}] {c} vs {p}");
+            let (p, c) = (paper.position_error[i], complete.position_error[i]);
+            assert!(close(p, c, 1e-11), "{case}: dS[{i}] {c} vs {p}");
+        }
+        let (p, c) = (paper.maxima.unwrap(), complete.maxima.unwrap());
+        for i in 0..3 {
+            // The maxima's values at the f64 search's times: 1e-9, the
+            // search's own refinement of the time.
+            let (pv, cv) = (p.velocity_error[i].value, c.velocity_error[i].value);
+            assert!(close(pv, cv, 1e-9), "{case}: max |dV[{i}]| {cv} vs {pv}");
+            let (ps, cs) = (p.position_error[i].value, c.position_error[i].value);
+            assert!(close(ps, cs, 1e-9), "{case}: max |dS[{i}]| {cs} vs {ps}");
+        }
+        assert!(
+            !complete
+                .warnings
+                .iter()
+                .any(|w| matches!(w, Warning::Rounding(_))),
+            "{case}: resolved, so nothing to say: {:?}",
+            complete.warnings
+        );
+    }
+}
+
+#[test]
+fn an_acceleration_that_cancels_past_double_double_is_refused() {
+    // Before: dV_x = 0.0 at T with exit 0 (and max |dV_x| 3.942).
+    let refused = evaluate(&bias_run(1e100, 7200.0), &with(Model::Complete)).unwrap_err();
+    let EvaluationError::Unresolved(rounding) = &refused else {
+        panic!("{refused}")
+    };
+    assert_eq!((rounding.quantity, rounding.axis), ("dV", 'x'));
+    assert!(
+        refused.to_string().contains("may be off by up to"),
+        "{refused}"
+    );
+    // The paper's model has no A_P term: the same run is answered.
+    assert!(evaluate(&bias_run(1e100, 7200.0), &with(Model::Paper)).is_ok());
+}

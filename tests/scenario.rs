@@ -566,3 +566,11 @@ fn a_file_with_several_errors_names_them_in_the_order_of_the_rules() {
         ]
     );
 }
+
+/// Of several unknown keys, the first in the file is named (it was the
+/// first in alphabetical order, a line below: hostile try of issue 17).
+#[test]
+fn the_first_unknown_key_in_the_file_is_named() {
+    let err = error(("duration = 5400.0", "duration = 5400.0\nzeta = 1.0\nalpha = 2.0"));
+    assert!(err.contains("unknown field `zeta`"), "{err}");
+}

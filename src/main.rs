@@ -30,12 +30,15 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
             let (scenario, file) = match &scenario {
                 Some(path) => {
                     let s = cli::navigation::load_open_loop(path, "reproduce")?;
-                    cli::refuse_gyroscopes(
-                        &s,
-                        path,
-                        "reproduce",
-                        "`rotmod eval` gives psi and the whole error for this scenario",
-                    )?;
+                    if let Some(mount) = s.gyro_mount {
+                        // Said, not dropped: the paper's sections are its
+                        // accelerometer model, the gyros have their own.
+                        note(&format!(
+                            "{}: [gyroscopes] mount = \"{}\": its gyro errors are those of the report's section \"Gyro errors under each scheme\"; the paper's sections (Tables 1 and 2, Fig. 3, the schemes compared) model the accelerometers alone and leave them out",
+                            path.display(),
+                            mount.name()
+                        ));
+                    }
                     (s, path.display().to_string())
                 }
                 None => (

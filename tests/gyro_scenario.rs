@@ -129,21 +129,14 @@ fn the_command_line_exits_2_on_a_bad_gyro_table() {
 }
 
 /// The commands that leave the gyros out refuse a `[gyroscopes]` table
-/// rather than answer without it.
+/// rather than answer without it (`schemes` and `reproduce` take it:
+/// tests/schemes_gyro_comparison.rs, tests/reproduce/gyro.rs).
 #[test]
 fn commands_that_leave_the_gyros_out_refuse_the_table() {
     let file = "scenarios/rins-tactical.toml";
     for args in [
         vec!["simulate", "--scenario", file],
-        vec!["schemes", "--scenario", file],
         vec!["derive", "--scenario", file],
-        vec![
-            "reproduce",
-            "--scenario",
-            file,
-            "--out",
-            "/nonexistent/rotmod-g18",
-        ],
     ] {
         let (code, out, err) = crate::cli::rotmod(&args);
         assert_eq!((code, out.as_str()), (2, ""), "{args:?}: {err}");

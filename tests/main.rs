@@ -119,6 +119,7 @@ mod schedule_forms;
 mod schedule_locate;
 mod schedule_numeric;
 mod schedule_schemes;
+mod schemes_gyro_comparison;
 mod signal;
 mod simulate;
 mod strategies;

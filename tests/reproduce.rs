@@ -2,6 +2,7 @@
 //! the files a run writes in [`files`].
 
 mod files;
+mod gyro;
 mod schemes_table;
 
 use std::process::Command;

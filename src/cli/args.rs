@@ -119,7 +119,10 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// Reproduce the paper: tables, matrices, errata, figures, report.
     Reproduce {
-        /// Scenario file (default: the embedded paper experiment).
+        /// Scenario file (default: the embedded paper experiment); its
+        /// `[gyroscopes]` table, if any, gives the errors of the report's
+        /// gyro section (else those of scenarios/rins-tactical.toml), which
+        /// the paper's sections leave out.
         #[arg(long)]
         scenario: Option<PathBuf>,
         /// Output folder: replaced as a whole when the run succeeds, so it
@@ -137,7 +140,9 @@ pub enum Command {
     /// at T of a scenario (default: scenarios/tactical-grade.toml) under
     /// each scheme, at T and at their maximum over [0, T].
     Schemes {
-        /// The errors, motion and duration to compare the schemes on.
+        /// The errors, motion and duration to compare the schemes on; with a
+        /// `[gyroscopes]` table, also the gyros' part at T under each scheme
+        /// (psi and the dV, dS the gyros add, as `rotmod eval` gives them).
         #[arg(long)]
         scenario: Option<PathBuf>,
         #[arg(long, value_enum, default_value_t = ModelArg::Complete)]

@@ -33,12 +33,6 @@ pub fn schemes(
     let (scenario, file) = match scenario {
         Some(path) => {
             let s = super::navigation::load_open_loop(path, "schemes")?;
-            super::refuse_gyroscopes(
-                &s,
-                path,
-                "schemes --scenario",
-                "`rotmod eval` gives psi and the whole error for this scenario",
-            )?;
             (s, path.display().to_string())
         }
         None => {
@@ -68,6 +62,13 @@ pub fn schemes(
         );
     }
     let mut rows = Vec::new();
+    // With a [gyroscopes] table, the gyros' part at T under each scheme,
+    // as `rotmod eval` gives it.
+    let mut gyro_rows = Vec::new();
+    let gyro_at_end = |platform: &rotmod::Platform, row: &str| {
+        rotmod::output::reports::schemes_gyro_comparison::gyro_at_end(&scenario, platform)
+            .map_err(|e| Failure::Input(anyhow::anyhow!("{file}: {row}: the gyros: {e}")))
+    };
     for scheme in rotmod::model::schedule::schemes::shipped_schemes() {
         let errors = cycle_errors(&scheme.platform)
             .map_err(|e| Failure::Input(anyhow::anyhow!("scheme {}: {e}", scheme.name)))?;
@@ -96,6 +97,10 @@ pub fn schemes(
             )));
         }
         rows.push((scheme.name.clone(), figures));
+        if scenario.gyro_mount.is_some() {
+            let row = format!("scheme {}", scheme.name);
+            gyro_rows.push((scheme.name.clone(), gyro_at_end(&scheme.platform, &row)?));
+        }
     }
     // The scenario's own platform as a row, under eval's rules: an error
     // where eval refuses it, the quadrature's values at T where eval
@@ -121,7 +126,14 @@ pub fn schemes(
                 scenario.duration
             )));
         }
-        rows.push(("(this scenario's own platform)".to_string(), figures));
+        let own_row = "(this scenario's own platform)";
+        if scenario.gyro_mount.is_some() {
+            // After the accelerometers' row: their quadrature has bounded
+            // the work of the gyros' over the same segments.
+            let part = gyro_at_end(&scenario.platform, "its own platform")?;
+            gyro_rows.push((own_row.to_string(), part));
+        }
+        rows.push((own_row.to_string(), figures));
     }
     let schemes = rotmod::model::schedule::schemes::shipped_schemes();
     let cancels = rotmod::output::reports::schemes_gyro::cancels_table(&schemes)
@@ -136,6 +148,17 @@ pub fn schemes(
             table.caption, q.accuracy
         );
     }
+    if !gyro_rows.is_empty() {
+        table.caption += "; the accelerometers' errors alone: the gyros' part is the next table";
+    }
     out += &render(&table, format);
+    if !gyro_rows.is_empty() {
+        let mut gyro = rotmod::output::reports::schemes_gyro_comparison::gyro_comparison_table(
+            &scenario, &gyro_rows,
+        );
+        gyro.caption = format!("{} (errors from {file})", gyro.caption);
+        out.push('\n');
+        out += &render(&gyro, format);
+    }
     Ok(out)
 }

@@ -142,7 +142,9 @@ fn reproduce_writes_every_artifact_the_readme_lists() {
         let first = text.lines().next().unwrap();
         assert!(
             first.starts_with("# t: time (minutes); ")
-                && (first.contains("(m/s)") || first.contains("(km)")),
+                && ["(m/s)", "(km)", "(arcsec)"]
+                    .iter()
+                    .any(|u| first.contains(u)),
             "{name}: {first}"
         );
     }

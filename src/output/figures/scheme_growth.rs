@@ -30,13 +30,44 @@ pub const GROWTH_DECADES: i32 = 7;
 /// The data file of the figure, for pgfplots.
 pub const GROWTH_DATA_FILE: &str = "schemes-growth.dat";
 
+/// What a growth figure draws: its axis label as text and LaTeX, and the
+/// unit of its values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GrowthQuantity {
+    /// The axis label before the symbol: `horizontal position error`.
+    pub name: String,
+    /// The symbol as text: `|dS_xz|`.
+    pub symbol: String,
+    /// The symbol as LaTeX: `$|\Delta S_{xz}|$`.
+    pub symbol_tex: String,
+    /// The unit of the values: `km`.
+    pub unit: String,
+}
+
+impl GrowthQuantity {
+    /// The horizontal position error |ΔS_xz|, km.
+    pub fn horizontal_position() -> GrowthQuantity {
+        GrowthQuantity {
+            name: "horizontal position error".into(),
+            symbol: "|dS_xz|".into(),
+            symbol_tex: "$|\\Delta S_{xz}|$".into(),
+            unit: "km".into(),
+        }
+    }
+
+    /// The axis label: name, `symbol` and unit.
+    fn label(&self, symbol: &str) -> String {
+        format!("{} {symbol}, {}", self.name, self.unit)
+    }
+}
+
 /// One scheme's curve.
 #[derive(Clone, Debug, PartialEq)]
 pub struct GrowthCurve {
     /// The scheme's name.
     pub scheme: String,
-    /// The maximum of |ΔS_xz| over the bin ending at each time of the
-    /// figure, km.
+    /// The maximum of the quantity over the bin ending at each time of
+    /// the figure, in its unit.
     pub values: Vec<f64>,
 }
 
@@ -65,6 +96,11 @@ pub struct SchemeGrowth {
     pub times: Vec<f64>,
     /// One curve per scheme, in the order of the comparison table.
     pub curves: Vec<GrowthCurve>,
+    /// What the curves are.
+    pub quantity: GrowthQuantity,
+    /// The name of its pgfplots data file ([`GROWTH_DATA_FILE`] for the
+    /// schemes' position error).
+    pub data_file: String,
 }
 
 /// The sample times, s: [`GROWTH_SAMPLES`] evenly spaced in (0, T].
@@ -116,7 +152,10 @@ impl SchemeGrowth {
             curve.scheme.clone()
         } else {
             let top = curve.values.iter().copied().fold(0.0, f64::max);
-            format!("{}: not drawn, max {top:.1e} km", curve.scheme)
+            format!(
+                "{}: not drawn, max {top:.1e} {}",
+                curve.scheme, self.quantity.unit
+            )
         }
     }
 
@@ -124,7 +163,9 @@ impl SchemeGrowth {
     pub fn note(&self) -> String {
         match self.floor() {
             Some(f) => format!(
-                "each line: the maximum of |dS_xz| over each 1/{GROWTH_POINTS} of the run, from {GROWTH_SAMPLES} samples; values under {f:.0e} km drawn at {f:.0e} km"
+                "each line: the maximum of {} over each 1/{GROWTH_POINTS} of the run, from {GROWTH_SAMPLES} samples; values under {f:.0e} {unit} drawn at {f:.0e} {unit}",
+                self.quantity.symbol,
+                unit = self.quantity.unit
             ),
             None => "every value is 0: nothing to draw on a log axis".into(),
         }
@@ -166,7 +207,7 @@ pub fn growth_svg(g: &SchemeGrowth) -> Result<String, Box<dyn std::error::Error>
         chart
             .configure_mesh()
             .x_desc("time, min")
-            .y_desc("horizontal position error |dS_xz|, km")
+            .y_desc(g.quantity.label(&g.quantity.symbol))
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .label_style(("sans-serif", 13))
             .draw()?;
@@ -217,9 +258,11 @@ pub fn growth_data(g: &SchemeGrowth) -> String {
     for c in &g.curves {
         let _ = write!(
             text,
-            "; {}: |dS_xz| under scheme {} (km)",
+            "; {}: {} under scheme {} ({})",
             column(&c.scheme),
-            c.scheme
+            g.quantity.symbol,
+            c.scheme,
+            g.quantity.unit
         );
     }
     let _ = write!(text, "\n# {}; {}; {}\nt", g.title, g.errors, g.note());
@@ -261,8 +304,9 @@ pub(crate) fn growth_tex(g: &SchemeGrowth) -> String {
         if g.drawn(c) {
             let _ = writeln!(
                 plots,
-                "\\addplot[{colour}, thick, no marks] table[x=t, y={}] {{{GROWTH_DATA_FILE}}};",
-                column(&c.scheme)
+                "\\addplot[{colour}, thick, no marks] table[x=t, y={}] {{{}}};",
+                column(&c.scheme),
+                g.data_file
             );
         } else {
             // An entry with no line: the curve is not drawn.
@@ -271,8 +315,9 @@ pub(crate) fn growth_tex(g: &SchemeGrowth) -> String {
         let _ = writeln!(plots, "\\addlegendentry{{{}}}", escape(&g.label(c)));
     }
     format!(
-        "\\noindent\\begin{{minipage}}{{\\textwidth}}\\centering\n\\begin{{tikzpicture}}\n\\begin{{semilogyaxis}}[scale only axis, width=\\linewidth-2.8cm, height=6cm, title={{{}}}, title style={{font=\\small, text width=\\linewidth-2.8cm, align=center}}, xlabel={{time, min}}, ylabel={{horizontal position error $|\\Delta S_{{xz}}|$, km}}, xmin=0, xmax={}, ymin={y0:e}, ymax={y1:e}, enlarge x limits=false, label style={{font=\\footnotesize}}, tick label style={{font=\\tiny}}, legend style={{font=\\tiny, draw=none, at={{(0.5,0)}}, anchor=north, yshift=-1.0cm}}, legend columns=3, legend cell align=left]\n{plots}\\end{{semilogyaxis}}\n\\end{{tikzpicture}}\n\\\\[-0.5ex]{{\\tiny {}; {}\\par}}\n\\end{{minipage}}\n",
+        "\\noindent\\begin{{minipage}}{{\\textwidth}}\\centering\n\\begin{{tikzpicture}}\n\\begin{{semilogyaxis}}[scale only axis, width=\\linewidth-2.8cm, height=6cm, title={{{}}}, title style={{font=\\small, text width=\\linewidth-2.8cm, align=center}}, xlabel={{time, min}}, ylabel={{{}}}, xmin=0, xmax={}, ymin={y0:e}, ymax={y1:e}, enlarge x limits=false, label style={{font=\\footnotesize}}, tick label style={{font=\\tiny}}, legend style={{font=\\tiny, draw=none, at={{(0.5,0)}}, anchor=north, yshift=-1.0cm}}, legend columns=3, legend cell align=left]\n{plots}\\end{{semilogyaxis}}\n\\end{{tikzpicture}}\n\\\\[-0.5ex]{{\\tiny {}; {}\\par}}\n\\end{{minipage}}\n",
         escape(&g.title),
+        g.quantity.label(&g.quantity.symbol_tex),
         g.times.last().copied().unwrap_or(1.0),
         escape(&g.errors),
         escape(&g.note())
@@ -294,6 +339,8 @@ mod tests {
                     values: v.clone(),
                 })
                 .collect(),
+            quantity: GrowthQuantity::horizontal_position(),
+            data_file: GROWTH_DATA_FILE.into(),
         }
     }
 

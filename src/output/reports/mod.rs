@@ -12,6 +12,8 @@ pub mod reproduce_work;
 pub mod schedule;
 pub mod schemes;
 pub mod schemes_gyro;
+pub mod schemes_gyro_comparison;
+pub mod schemes_gyro_section;
 pub mod schemes_section;
 pub mod sympy;
 pub mod sympy_gyro;

@@ -21,7 +21,7 @@ pub struct FolderError {
 /// The names of the files a run may leave in `--out`: those of the
 /// README's table "What `reproduce` writes", and pdflatex's log (kept when
 /// a box runs off the page or the compile fails). `*` stands for any text.
-pub const ARTIFACTS: [&str; 23] = [
+pub const ARTIFACTS: [&str; 29] = [
     "table1.tex",
     "table1.md",
     "table2.tex",
@@ -39,6 +39,12 @@ pub const ARTIFACTS: [&str; 23] = [
     "schemes.md",
     "schemes-growth.svg",
     "schemes-growth.dat",
+    "gyro-schemes.tex",
+    "gyro-schemes.md",
+    "gyro-psi.svg",
+    "gyro-psi.dat",
+    "gyro-position.svg",
+    "gyro-position.dat",
     "check_sympy.py",
     "report.tex",
     "report.pdf",

@@ -25,6 +25,7 @@ use crate::output::reports::errata;
 use crate::output::reports::out_folder::{check_out, fresh_folder, install};
 use crate::output::reports::pdf::compile_pdf;
 use crate::output::reports::reproduce_error::ReproduceError;
+use crate::output::reports::schemes_gyro_section::gyro_section;
 use crate::output::reports::schemes_section::schemes_comparison;
 use crate::output::reports::sympy::{
     EXPORTED_SCHEDULE_CHECKS, exported_examples, exported_schedules, sympy_script,
@@ -248,6 +249,35 @@ fn write_all(
         &mut summary,
         progress,
     )?;
+    let gyro = gyro_section(scenario)?;
+    write(
+        out,
+        "gyro-schemes.tex",
+        &gyro.table.latex(),
+        &mut summary,
+        progress,
+    )?;
+    write(
+        out,
+        "gyro-schemes.md",
+        &format!("{}\n\n{}", gyro.table.caption, gyro.table.markdown()),
+        &mut summary,
+        progress,
+    )?;
+    for (growth, svg_name) in [
+        (&gyro.attitude, "gyro-psi.svg"),
+        (&gyro.position, "gyro-position.svg"),
+    ] {
+        let svg = draw(svg_name, growth_svg(growth))?;
+        write(out, svg_name, &svg, &mut summary, progress)?;
+        write(
+            out,
+            &growth.data_file,
+            &growth_data(growth),
+            &mut summary,
+            progress,
+        )?;
+    }
     let line = format!(
         "Paper: Mathematical model of the method of auto-compensation of instrumental errors of accelerometers in inertial navigation systems of a cruising moving object (in Ukrainian, with an English abstract; the scan shows no authors or journal). Scenario: {}. {}. Worst closed-form vs quadrature discrepancy: {:.1e}. Every derived entry and every verdict, and the per-cycle errors of the {} shipped schemes with a schedule and of the {} examples ({} checks, from C(t) rebuilt segment by segment), can be re-checked in SymPy, independently of rotmod: run python3 check_sympy.py in this folder (it needs only sympy; it ends with N passed, M failed).",
         scenario.name,
@@ -266,6 +296,7 @@ fn write_all(
             &SchemesSection {
                 text: &schemes_text,
                 growth: &growth,
+                gyro: &gyro,
             },
             noise.as_ref().map_or("", |n| &n.section),
         ),

@@ -5,7 +5,7 @@
 use crate::model::frames::Model;
 use crate::model::scenario::Scenario;
 use crate::output::figures::scheme_growth::{
-    GrowthCurve, SchemeGrowth, growth_point_times, growth_times,
+    GROWTH_DATA_FILE, GrowthCurve, GrowthQuantity, SchemeGrowth, growth_point_times, growth_times,
 };
 use crate::output::format::escape::escape;
 use crate::output::format::table::Table;
@@ -71,6 +71,8 @@ pub fn schemes_comparison(
         ),
         times: growth_point_times(scenario.duration),
         curves,
+        quantity: GrowthQuantity::horizontal_position(),
+        data_file: GROWTH_DATA_FILE.into(),
     };
     let text = format!(
         "{} Table: {}.",

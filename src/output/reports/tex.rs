@@ -16,6 +16,7 @@ use crate::output::figures::scheme_growth::{SchemeGrowth, growth_preamble, growt
 use crate::output::format::escape::escape;
 use crate::output::format::inline_math::{self, Breaks, ConventionWording};
 use crate::output::reports::entry_tex::entry_tex;
+use crate::output::reports::schemes_gyro_section::GyroSection;
 use crate::output::reports::verdicts;
 use crate::paper::claim::eval::ideal_case;
 use crate::paper::claims::Finding;
@@ -214,6 +215,8 @@ pub(crate) struct SchemesSection<'a> {
     pub text: &'a str,
     /// The figure of error growth per scheme.
     pub growth: &'a SchemeGrowth,
+    /// The gyros' part under each scheme (its table is `gyro-schemes.tex`).
+    pub gyro: &'a GyroSection,
 }
 
 /// A figure that a first pdflatex run may leave out: with
@@ -251,7 +254,7 @@ pub(crate) fn report_tex(
          \\usepackage{{pgfplots}}\n\\pgfplotsset{{compat=1.16}}\n{}{}\
          \\title{{Auto-compensation of accelerometer errors: the paper re-derived by rotmod}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n\
          \\noindent {}\n\n\\section*{{Table 1}}\n{}\n\n\\section*{{Table 2}}\n{{\\small {}}}\n\n{}\
-         \\clearpage\n\\section*{{Fig. 3}}\n{}\n\\clearpage\n\\section*{{Rotation schemes compared}}\n\\noindent {}\n\n\\noindent{{\\small {}}}\n\n\\medskip\n{}\n\\clearpage\n\\section*{{Derived matrices}}\n\\input{{matrices.tex}}\n\n\\section*{{Verdicts that differ or needed solving}}\n\\input{{verdicts.tex}}\n\\end{{document}}\n",
+         \\clearpage\n\\section*{{Fig. 3}}\n{}\n\\clearpage\n\\section*{{Rotation schemes compared}}\n\\noindent {}\n\n\\noindent{{\\small {}}}\n\n\\medskip\n{}\n\\clearpage\n\\section*{{Gyro errors under each scheme}}\n\\noindent {}\n\n\\noindent{{\\small {}}}\n\n\\medskip\n{}\n\\medskip\n{}\n\\clearpage\n\\section*{{Derived matrices}}\n\\input{{matrices.tex}}\n\n\\section*{{Verdicts that differ or needed solving}}\n\\input{{verdicts.tex}}\n\\end{{document}}\n",
         pgfplots::PREAMBLE,
         growth_preamble(),
         escape(summary),
@@ -261,7 +264,11 @@ pub(crate) fn report_tex(
         figure(&fig3_tex(fig)),
         schemes.text,
         fit("schemes.tex"),
-        figure(&growth_tex(schemes.growth))
+        figure(&growth_tex(schemes.growth)),
+        schemes.gyro.text,
+        fit("gyro-schemes.tex"),
+        figure(&growth_tex(&schemes.gyro.attitude)),
+        figure(&growth_tex(&schemes.gyro.position))
     )
 }
 

@@ -3,7 +3,9 @@
 //! scenario on that scheme's platform, and its table as a snapshot.
 
 use rotmod::Scenario;
-use rotmod::output::reports::schemes_gyro_comparison::{GyroComparisonError, gyro_at_end};
+use rotmod::output::reports::schemes_gyro_comparison::{
+    GyroComparisonError, gyro_at_end, gyro_comparison_table,
+};
 
 const RINS: &str = include_str!("../scenarios/rins-tactical.toml");
 const REVERSING: &str = include_str!("../scenarios/schemes/reversing.toml");
@@ -170,5 +172,26 @@ fn the_gyros_part_is_refused_where_it_is_not_a_number_or_absent() {
             "run.duration = 3600 s: the gyro errors are not finite numbers there (dV_"
         ),
         "{e}"
+    );
+}
+
+/// A platform whose exact gyro forms are refused for their size (a stage
+/// of 25.1°): its row is the gyro quadrature's, as in `eval`, and the
+/// caption says so.
+#[test]
+fn a_row_by_the_gyro_quadrature_is_said_to_be() {
+    let stage = "[platform]\nangle_error = 0.0\n[[platform.stage]]\naxis = \"y\"\nangle = 25.1\nduration = 10.0\ndwell_before = 0.0\ndwell_after = 0.0\n";
+    let (a, b) = (
+        RINS.find("[platform]").unwrap(),
+        RINS.find("[accelerometers]").unwrap(),
+    );
+    let text = format!("{}{stage}{}", &RINS[..a], &RINS[b..]);
+    let s = Scenario::parse(&text, "stage.toml").unwrap();
+    let g = gyro_at_end(&s, &s.platform).unwrap();
+    let table = gyro_comparison_table(&s, &[("one stage".into(), g)]);
+    assert!(
+        table.caption.ends_with("; one stage: its exact forms are refused for their size, its values at T are by the double-double gyro quadrature"),
+        "{}",
+        table.caption
     );
 }

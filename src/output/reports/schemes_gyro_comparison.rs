@@ -22,6 +22,7 @@ use crate::model::gyro::Mount;
 use crate::model::scenario::Scenario;
 use crate::model::schedule::Platform;
 use crate::numeric::evaluation::EvaluationError;
+use crate::numeric::forms::run_maximum::RunMaximumError;
 use crate::numeric::gyro_evaluation::{GyroEvaluation, GyroEvaluationError, evaluate_gyro};
 use crate::output::format::table::{Align, Cell, Table};
 
@@ -97,9 +98,14 @@ pub fn gyro_comparison_table(scenario: &Scenario, rows: &[(String, GyroEvaluatio
             "gyros on the block (mount = \"block\"): they turn with the accelerometers, and psi is integrated from the measured rate"
         }
     };
+    // The rows whose values are the quadrature's, as eval says of them.
+    let by_quadrature: String = (rows.iter())
+        .filter(|(_, g)| matches!(g.attitude_maxima, Err(RunMaximumError::ByQuadrature)))
+        .map(|(name, _)| format!("; {name}: its exact forms are refused for their size, its values at T are by the double-double gyro quadrature"))
+        .collect();
     let mut t = Table::new(
         &format!(
-            "{}: the gyros' part of the errors at T = {} s under each scheme ({where_}; psi: the attitude error, the small rotation in P for which the computed block-to-P transform is (I + [psi x])C(T)^T, rad (1 arcsec = 4.8481e-6 rad); dV, dS: what the gyros add, through psi x A_P, to the accelerometers' errors of the comparison, horizontal = |(x, z)|, y = the vertical axis; the values of `rotmod eval` of the scenario on each scheme's platform)",
+            "{}: the gyros' part of the errors at T = {} s under each scheme ({where_}; psi: the attitude error, the small rotation in P for which the computed block-to-P transform is (I + [psi x])C(T)^T, rad (1 arcsec = 4.8481e-6 rad); dV, dS: what the gyros add, through psi x A_P, to the accelerometers' errors of the comparison, horizontal = |(x, z)|, y = the vertical axis; the values of `rotmod eval` of the scenario on each scheme's platform){by_quadrature}",
             scenario.name, scenario.duration
         ),
         &[

@@ -121,6 +121,7 @@ mod schedule_numeric;
 mod schedule_schemes;
 mod signal;
 mod simulate;
+mod simulate_gyro;
 mod strategies;
 mod sympy;
 mod table2_noise;

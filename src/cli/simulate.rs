@@ -8,6 +8,7 @@
 
 mod closed_form;
 mod describe;
+mod gyro;
 mod work;
 
 use std::io::{self, BufWriter, Write};
@@ -125,12 +126,9 @@ fn explain(e: SimulateError, args: &SimulateArgs) -> Failure {
 pub fn simulate(args: &SimulateArgs) -> Result<String, Failure> {
     let path = args.scenario.as_path();
     let scenario = super::navigation::load_open_loop(path, "simulate")?;
-    super::refuse_gyroscopes(
-        &scenario,
-        path,
-        "simulate",
-        "the nonlinear strapdown run (rotmod::numeric::simulate::strapdown) is not on the command line yet; `rotmod eval` gives psi and the whole error for this scenario",
-    )?;
+    if scenario.gyro_mount.is_some() {
+        return gyro::simulate_gyros(&scenario, path, args);
+    }
     let model: Model = args.model.into();
     let sampling = Sampling::new(scenario.duration, args.rate).map_err(|e| explain(e, args))?;
     let runs = match args.runs {

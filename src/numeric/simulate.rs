@@ -33,6 +33,7 @@
 
 pub(crate) mod cursor;
 pub mod ensemble;
+pub mod gyro_run;
 pub mod maxima;
 pub mod navigation_strapdown;
 pub(crate) mod noise;
@@ -126,6 +127,10 @@ pub struct Simulation {
     velocity: Vector3<f64>,
     position: Vector3<f64>,
     acceleration: Vector3<f64>,
+    /// d, rad/s: the true specific force seen from P is exp([d·t ×])·A_P,
+    /// P drifting as gyros with errors hold it ([`gyro_run`]); `None`: P
+    /// is inertial.
+    drift: Option<Vector3<f64>>,
 }
 
 impl Simulation {
@@ -179,21 +184,38 @@ impl Simulation {
             velocity: Vector3::zeros(),
             position: Vector3::zeros(),
             acceleration: Vector3::zeros(),
+            drift: None,
         })
+    }
+
+    /// The same run with P turned by gyros on the platform: the true
+    /// specific force in P is exp([`drift`·t ×])·A_P, exactly (Rodrigues),
+    /// and the error is measured against A_P. The paper's model then adds
+    /// (exp([d·t ×]) − I)·A_P, the complete one takes it as sensed.
+    pub fn with_platform_drift(mut self, drift: Vector3<f64>) -> Simulation {
+        self.drift = Some(drift);
+        self
     }
 
     /// The error of the acceleration at `t`, the sample `dt` s after the
     /// previous one (`None`: a whole step).
     fn error_at(&mut self, t: f64, dt: Option<f64>) -> Vector3<f64> {
         let (to_block, back) = self.orientation.at(t);
-        let ideal = to_block * self.truth;
+        let sensed = match self.drift {
+            Some(d) => strapdown::rodrigues(&(d * t)) * self.truth,
+            None => self.truth,
+        };
+        let ideal = to_block * sensed;
         let mut measured = ideal + self.errors.error(&ideal);
         if let Some(n) = self.noise.as_mut() {
             measured += n.sample(dt);
         }
         match self.model {
             Model::Complete => back * measured - self.truth,
-            Model::Paper => back * (measured - ideal),
+            Model::Paper => match self.drift {
+                Some(_) => back * (measured - ideal) + (sensed - self.truth),
+                None => back * (measured - ideal),
+            },
         }
     }
 

@@ -40,7 +40,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::numeric::proof::gyro_quadrature::{AttitudeErrors, GyroRunError};
-use crate::numeric::proof::gyro_rate::{GyroErrors, vee};
+use crate::numeric::proof::gyro_rate::{GyroErrors, RateSegment, vee};
 use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::quadrature::gauss_legendre;
 use crate::numeric::proof::rate_plan::{Piece, RatePlan};
@@ -124,6 +124,40 @@ pub fn rotation_vector<R: Number>(rotation: &Matrix3<R>) -> Vector3<R> {
     axial * (angle / sine)
 }
 
+/// The steps of a piece of `run` s on `segment`: each turns at most
+/// `steps.degrees` and lasts at most `steps.seconds`, at least one. The
+/// turn is the larger of the block's and of the gyro rate error's, since
+/// the resolved force turns at both: an error of the gyros beyond the
+/// table's rate (absurd, but given) shortens the steps rather than
+/// aliasing them.
+fn steps_in<R: Number>(
+    segment: &RateSegment<R>,
+    gyro: &GyroErrors<R>,
+    run: R,
+    steps: StrapdownSteps,
+) -> f64 {
+    let rate = segment.relative_rate(R::zero());
+    let error = gyro.rate_error(&rate).map(|x| x.to_f64()).norm();
+    let turned = (segment.angular_rate().abs().to_f64().max(error) * run.to_f64()).to_degrees();
+    (turned / steps.degrees)
+        .ceil()
+        .max((run.to_f64() / steps.seconds).ceil())
+        .max(1.0)
+}
+
+/// The steps [`simulate_strapdown`] takes over `duration` s of `plan` with
+/// the gyro errors `gyro`: its work, known before it runs.
+pub fn step_count<R: Number>(
+    plan: &RatePlan<R>,
+    gyro: &GyroErrors<R>,
+    duration: R,
+    steps: StrapdownSteps,
+) -> f64 {
+    plan.pieces(duration)
+        .map(|piece| steps_in(piece.segment, gyro, piece.run, steps))
+        .sum()
+}
+
 /// ψ(T), ΔV(T), ΔS(T) of the nonlinear strapdown run of `plan` for
 /// `duration` s with the accelerometer errors of `accel` (`accel.rate`
 /// unused: the plan sets the motion) and the gyro errors `gyro`, the gyros
@@ -156,11 +190,7 @@ pub fn simulate_strapdown<R: Number>(
         run,
     } in plan.pieces(duration)
     {
-        let turned = (segment.angular_rate().abs() * run).to_f64().to_degrees();
-        let count = (turned / steps.degrees)
-            .ceil()
-            .max((run.to_f64() / steps.seconds).ceil())
-            .max(1.0);
+        let count = steps_in(segment, gyro, run, steps);
         let h = run / R::from_f64(count);
         for j in 0..count as usize {
             let from = R::from_f64(j as f64) * h;

@@ -186,12 +186,15 @@ fn the_readme_quotes_the_gyro_eval_figures() {
     let at_t: Vec<&str> = psi_y.split(' ').take(5).collect();
     let quoted = format!("`{}`", at_t.join(" "));
     assert!(flat.contains(&quoted), "README.md should quote {quoted}");
-    // psi_x rad <at T> (<> arcsec) 1.021e-4 (21.06 arcsec) 6.25
+    // psi_x rad <at T> (<> arcsec) 1.021e-4 (21.06 arcsec) 6.25, again every 10
     let psi_x = row("psi_x");
     let fields: Vec<&str> = psi_x.split(' ').collect();
     let quoted = format!(
         "`{} {} {}`, reached at t = {} s",
-        fields[5], fields[6], fields[7], fields[8]
+        fields[5],
+        fields[6],
+        fields[7],
+        fields[8..].join(" ")
     );
     assert!(flat.contains(&quoted), "README.md should quote {quoted}");
 }

@@ -134,7 +134,6 @@ fn the_command_line_exits_2_on_a_bad_gyro_table() {
 fn commands_that_leave_the_gyros_out_refuse_the_table() {
     let file = "scenarios/rins-tactical.toml";
     for args in [
-        vec!["simulate", "--scenario", file],
         vec!["schemes", "--scenario", file],
         vec!["derive", "--scenario", file],
         vec![

@@ -180,3 +180,78 @@ fn simulate_with_gyros_states_what_it_refuses() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("past any run that ends"), "{err}");
 }
+
+/// `max_abs_psi[i].repeats_every` of `eval --format json` on `text`.
+fn repeats_every(name: &str, text: &str) -> [Option<f64>; 3] {
+    let path = write(name, text);
+    let (code, out, err) = rotmod(&[
+        "eval",
+        "--scenario",
+        path.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    std::array::from_fn(|i| v["max_abs_psi"][i]["repeats_every"].as_f64())
+}
+
+#[test]
+fn an_exactly_periodic_psi_repeats_every_period() {
+    // rins-tactical: psi_x, psi_z have no drift per 10 s turn (derive:
+    // psi[x] @ whole = 0); psi_y drifts by (G0y - w*G1y)*10 s per turn.
+    let rins = std::fs::read_to_string("scenarios/rins-tactical.toml").unwrap();
+    assert_eq!(
+        repeats_every("rins.toml", &rins),
+        [Some(10.0), None, Some(10.0)]
+    );
+    // Reversing (+360, -360 deg in 10 s each): the super-cycle is 20 s.
+    let reversing = std::fs::read_to_string("scenarios/schemes/reversing.toml")
+        .unwrap()
+        .replace(
+            "[motion]",
+            "[gyroscopes]\nmount = \"block\"\nbias = [4.8e-6, -4.8e-6, 4.8e-6]\nscale = [1e-4, -1e-4, 1e-4]\n\
+             nonorthogonality = { xy = 5e-5, xz = -5e-5, yx = 5e-5, yz = 5e-5, zx = -5e-5, zy = 5e-5 }\n[motion]",
+        );
+    assert_eq!(
+        repeats_every("reversing.toml", &reversing),
+        [Some(20.0), None, Some(20.0)]
+    );
+}
+
+#[test]
+fn the_readme_quotes_the_gyro_simulate_figures() {
+    let (code, out, err) = rotmod(&[
+        "simulate",
+        "--scenario",
+        "scenarios/rins-tactical.toml",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let largest = |q: &str, key: &str| {
+        v[q][key]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap().abs())
+            .fold(0.0, f64::max)
+    };
+    let flat: String = include_str!("../README.md")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
+    // Two significant digits for the difference, three for the first order
+    // (44487 m: all five, as quoted).
+    let quoted = format!(
+        "{:.1e} rad in ψ (of {:.3}), {:.1e} m/s in ΔV (of {:.1}) and {:.1} m in ΔS (of {:.0})",
+        largest("psi", "difference"),
+        largest("psi", "first_order"),
+        largest("dV", "difference"),
+        largest("dV", "first_order"),
+        largest("dS", "difference"),
+        largest("dS", "first_order"),
+    );
+    assert!(flat.contains(&quoted), "README.md should quote {quoted}");
+}

@@ -29,7 +29,7 @@ use crate::model::frames::{AngleTreatment, Model, acceleration_vector};
 use crate::model::gyro::{Mount, angular_rate_error, relative_rate};
 use crate::model::propagation::{ErrorState, ErrorStateSystem, Gain};
 use crate::model::schedule::Schedule;
-use crate::model::schedule::derivation::{at_end, derive_schedule};
+use crate::model::schedule::derivation::{ExactSegment, at_end, derive_schedule};
 use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::model::schedule::shapes::rotation;
 use crate::model::signal::Signal;
@@ -108,6 +108,25 @@ fn turn_of(rate: &Expr, length: &Rational) -> (i64, u32) {
     )
 }
 
+/// A shape's signal `v` (ψ_shape, Ψ₁ or Ψ₂ of [`shape_signals`]) at the
+/// end of `segment`, in P, exact: the block's gyros are turned by C_s from
+/// the shape's C = I, the platform's are in P already.
+pub fn segment_end_in_p(
+    segment: &ExactSegment,
+    v: &Vector3<Signal>,
+    mount: Mount,
+) -> Vector3<Expr> {
+    let turn = segment
+        .rate
+        .as_ref()
+        .map_or((0, 2), |w| turn_of(w, &segment.length));
+    let end = v.map(|s| at_end(&s, &segment.length, segment.rate.as_ref(), turn));
+    match mount {
+        Mount::Block => segment.orientation.transpose() * end,
+        Mount::Platform => end,
+    }
+}
+
 impl GyroScheduleDerivation {
     /// Derives the gyro channel of `schedule`, mount "block" (no angle
     /// sensor, so Δφ = 0).
@@ -134,25 +153,12 @@ impl GyroScheduleDerivation {
         let mut x: GyroStates = vec![Vector3::from_element(Expr::zero()); system.states.len()];
         let mut cycle_end = None;
         for (j, segment) in d.segments.iter().enumerate() {
-            let turn = segment
-                .rate
-                .as_ref()
-                .map_or((0, 2), |w| turn_of(w, &segment.length));
-            let at = |v: &Vector3<Signal>| {
-                v.map(|s| at_end(&s, &segment.length, segment.rate.as_ref(), turn))
-            };
             let [psi, first, second] = &shapes[segment.shape];
-            // The block's gyros turned by C_s from the shape's C = I; the
-            // platform's are in P already.
-            let back = segment.orientation.transpose();
-            let in_p = |v: Vector3<Expr>| match mount {
-                Mount::Block => &back * v,
-                Mount::Platform => v,
-            };
+            let at = |v| segment_end_in_p(segment, v, mount);
             let mut own: GyroStates = vec![Vector3::from_element(Expr::zero()); 3];
-            own[system.index(ErrorState::Attitude)] = in_p(at(psi));
-            own[system.index(ErrorState::Velocity)] = in_p(at(first)).cross(&a);
-            own[system.index(ErrorState::Position)] = in_p(at(second)).cross(&a);
+            own[system.index(ErrorState::Attitude)] = at(psi);
+            own[system.index(ErrorState::Velocity)] = at(first).cross(&a);
+            own[system.index(ErrorState::Position)] = at(second).cross(&a);
             let carried = carry(&x, &segment.length);
             x = carried.iter().zip(&own).map(|(c, o)| c + o).collect();
             if j + 1 == per_cycle {

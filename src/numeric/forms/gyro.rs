@@ -24,6 +24,7 @@
 use nalgebra::{Matrix3, Vector3};
 use num_traits::ToPrimitive;
 
+use crate::algebra::expr::Expr;
 use crate::algebra::symbol::{Axis, Var};
 use crate::model::frames::{AngleTreatment, Model, Periods};
 use crate::model::gyro::{GyroDerivation, Mount};
@@ -31,7 +32,7 @@ use crate::model::propagation::{ErrorState, ErrorStateSystem, Gain};
 use crate::model::schedule::Platform;
 use crate::model::schedule::derivation::derive_schedule;
 use crate::model::schedule::exact::ScheduleDerivationError;
-use crate::model::schedule::gyro::shape_signals;
+use crate::model::schedule::gyro::{segment_end_in_p, shape_signals};
 use crate::model::signal::Signal;
 use crate::model::symbols::acceleration;
 use crate::numeric::forms::evaluate::eval_direct;
@@ -84,8 +85,13 @@ pub struct GyroForms(Kind);
 
 #[derive(Clone, Debug)]
 enum Kind {
-    /// ψ, ΔV, ΔS in t (and ω = `rate`).
-    Closed { forms: Box<Triple>, rate: f64 },
+    /// ψ, ΔV, ΔS in t (and ω = `rate`); ψ at whole periods, exact in T
+    /// and ω, whose value at T = one period is ψ's exact drift per period.
+    Closed {
+        forms: Box<Triple>,
+        rate: f64,
+        whole: Box<Vector3<Expr>>,
+    },
     /// A schedule with the gyros on the block: per shape ψ_shape, Ψ₁, Ψ₂
     /// in the local time and the rate; the segments of one super-cycle;
     /// the super-cycle P, s.
@@ -93,6 +99,7 @@ enum Kind {
         shapes: Vec<Triple>,
         segments: Vec<GyroSegment>,
         period: f64,
+        drift: Box<Vector3<Expr>>,
     },
 }
 
@@ -129,9 +136,11 @@ impl GyroForms {
     pub fn new(platform: &Platform, mount: Mount) -> Result<GyroForms, ScheduleDerivationError> {
         let closed = |rate: f64| {
             let d = GyroDerivation::continuous(mount, Periods::Any);
+            let whole = Box::new(d.attitude.map(|s| s.at_whole_periods()));
             GyroForms(Kind::Closed {
                 forms: Box::new(prepared(&[d.attitude, d.velocity, d.position])),
                 rate,
+                whole,
             })
         };
         let schedule = match (platform, mount) {
@@ -157,17 +166,27 @@ impl GyroForms {
                 orientation: s.orientation.map(|e| number(&e)),
             })
             .collect();
-        let shapes = d
+        let signals: Vec<_> = d
             .shapes
             .iter()
-            .map(|s| prepared(&shape_signals(s.axis, Mount::Block)))
+            .map(|s| shape_signals(s.axis, Mount::Block))
             .collect();
+        // ψ over the super-cycle, exact: ψ is driven by no state, so it is
+        // the sum of the segments' own ψ at their ends.
+        let drift = d
+            .segments
+            .iter()
+            .fold(Vector3::from_element(Expr::zero()), |sum, s| {
+                sum + segment_end_in_p(s, &signals[s.shape][0], Mount::Block)
+            });
+        let shapes = signals.iter().map(prepared).collect();
         #[allow(clippy::cast_precision_loss)] // a few cycles
         let period = d.cycle.to_f64().unwrap_or(f64::NAN) * d.cycles_to_identity as f64;
         Ok(GyroForms(Kind::Schedule {
             shapes,
             segments,
             period,
+            drift: Box::new(drift),
         }))
     }
 
@@ -185,7 +204,7 @@ impl GyroForms {
             Some([t[0].bind(c, w, &with_pi)?, t[1].bind(c, w, &with_pi)?])
         };
         let segments = match &self.0 {
-            Kind::Closed { forms, rate } => vec![bind(forms, &Matrix3::identity(), *rate)?],
+            Kind::Closed { forms, rate, .. } => vec![bind(forms, &Matrix3::identity(), *rate)?],
             Kind::Schedule {
                 shapes, segments, ..
             } => segments
@@ -193,9 +212,29 @@ impl GyroForms {
                 .map(|s| bind(&shapes[s.shape], &s.orientation, s.rate))
                 .collect::<Option<Vec<_>>>()?,
         };
+        // ψ's drift per period from its exact form: exactly 0 where every
+        // term has a zero factor, whatever the roundings of the walk.
+        let drift = match &self.0 {
+            Kind::Closed { rate, whole, .. } if *rate != 0.0 => {
+                let period = std::f64::consts::TAU / rate.abs();
+                let at_period = |v: &Var| match v {
+                    Var::Time => Some(period),
+                    Var::Rate => Some(*rate),
+                    other => with_pi(other),
+                };
+                let d = whole.map(|e| eval_direct(&e, &at_period));
+                Some(Vector3::new(d[0]?, d[1]?, d[2]?))
+            }
+            Kind::Closed { .. } => None,
+            Kind::Schedule { drift, .. } => {
+                let d = drift.map(|e| eval_direct(&e, &with_pi));
+                Some(Vector3::new(d[0]?, d[1]?, d[2]?))
+            }
+        };
         let mut bound = BoundGyro {
             forms: self,
             segments,
+            drift,
             acceleration: a,
             starts: Vec::new(),
             end: [Vector3::zeros(); 3],
@@ -217,6 +256,9 @@ pub struct BoundGyro<'a> {
     forms: &'a GyroForms,
     /// Per segment (one for closed forms), its forms bound to the values.
     segments: Vec<BoundTriple>,
+    /// ψ over one period (a schedule's super-cycle) from the exact form;
+    /// `None` on a static platform.
+    drift: Option<Vector3<f64>>,
     acceleration: Vector3<f64>,
     /// A schedule's states at each segment's start, from zero.
     starts: Vec<GyroState>,
@@ -319,7 +361,7 @@ impl BoundGyro<'_> {
                 let turn = DoubleDouble::tau() / DoubleDouble::from(rate);
                 let period = (rate > 0.0 && turn.leading().is_finite()).then_some(turn);
                 let length = period.map_or(duration, DoubleDouble::leading);
-                let psi_p = period.map_or(Vector3::zeros(), |p| self.eval(p.leading())[0]);
+                let psi_p = self.drift.filter(|_| period.is_some()).unwrap_or_default();
                 Periodic {
                     period,
                     drift: ([psi_p[0], psi_p[1], psi_p[2]], [0.0; 3]),
@@ -337,7 +379,7 @@ impl BoundGyro<'_> {
             Kind::Schedule {
                 segments, period, ..
             } => {
-                let psi_p = self.end[attitude];
+                let psi_p = self.drift.unwrap_or(self.end[attitude]);
                 Periodic {
                     period: Some(DoubleDouble::from(*period)),
                     drift: ([psi_p[0], psi_p[1], psi_p[2]], [0.0; 3]),

@@ -255,3 +255,40 @@ fn the_readme_quotes_the_gyro_simulate_figures() {
     );
     assert!(flat.contains(&quoted), "README.md should quote {quoted}");
 }
+
+#[test]
+fn eval_warns_past_the_small_attitude_bound_and_refuses_an_overflow() {
+    let rins = std::fs::read_to_string("scenarios/rins-tactical.toml").unwrap();
+    let run = |name: &str, text: &str| {
+        let path = write(name, text);
+        rotmod(&["eval", "--scenario", path.to_str().unwrap()])
+    };
+    // A gyro bias of 1e300 rad/s: psi of 1.6e300 rad, stated, not silent.
+    let (code, _, err) = run(
+        "huge.toml",
+        &rins.replace("bias = [4.8481368e-6,", "bias = [1e300,"),
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("warning:") && err.contains("|psi| reaches 3.1831e300 rad"),
+        "{err}"
+    );
+    // Past the largest f64: exit 2.
+    let (code, _, err) = run(
+        "overflow.toml",
+        &rins.replace("bias = [4.8481368e-6,", "bias = [1e307,"),
+    );
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("not a finite number"), "{err}");
+    // Within the bound: no warning (max |psi| 0.0173 rad of 1 deg/h over an
+    // hour, the rins IMU without its scale errors, G1y*w*T being 0.23 rad).
+    let (code, _, err) = run(
+        "small.toml",
+        &rins.replace(
+            "scale = [1.0e-4, -1.0e-4, 1.0e-4]",
+            "scale = [0.0, 0.0, 0.0]",
+        ),
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(!err.contains("|psi| reaches"), "{err}");
+}

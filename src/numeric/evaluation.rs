@@ -96,6 +96,13 @@ pub struct Maxima {
     pub position_error: [RunMaximum; 3],
 }
 
+/// The largest |ψ_i| over [0, T] past which `evaluate` warns, rad (5.7°):
+/// the first-order model replaces the attitude's rotation exp([ψ×]) by
+/// I + [ψ×], and the term it drops, [ψ×]²/2, is up to |ψ|/2 of the one it
+/// keeps; past 0.1 rad that is 5%, more than the model's other neglected
+/// terms (products of the errors, 1e-4 relative for a tactical IMU).
+pub const ATTITUDE_BOUND: f64 = 0.1;
+
 /// Why the maxima over [0, T] were not computed.
 #[derive(Clone, Debug, PartialEq)]
 pub enum NotScanned {
@@ -154,6 +161,15 @@ pub enum Warning {
         /// (ω_f64 − ω_decimal)·T, rad.
         rounding: f64,
     },
+    /// max |ψ_i| over [0, T] (or |ψ_i(T)| where the maximum is not
+    /// computed) exceeds [`ATTITUDE_BOUND`]: the first-order model's
+    /// I + [ψ×] is off by about |ψ|/2 relative, at worst.
+    LargeAttitude {
+        /// The largest |ψ_i|, rad.
+        value: f64,
+        /// Its time, s.
+        time: f64,
+    },
     /// The noise covariance is less accurate than
     /// [`NOISE_ACCURACY`](crate::numeric::noise::error::NOISE_ACCURACY)
     /// ([`NoiseCovariance::warning`]).
@@ -171,6 +187,12 @@ impl fmt::Display for Warning {
             Warning::RateRounding { rate, rounding } => write!(
                 f,
                 "platform.rate = {rate} is used as the nearest double, {rate:.25}, not the exact decimal: at T the phase differs from the decimal's by {rounding:.2e} rad, which the periodic parts of the values carry"
+            ),
+            Warning::LargeAttitude { value, time } => write!(
+                f,
+                "|psi| reaches {value:.4e} rad ({:.3} deg) at t = {time} s, over {ATTITUDE_BOUND} rad: the first-order model takes exp([psi x]) as I + [psi x], whose neglected [psi x]^2/2 is up to |psi|/2 = {:.0}% of the attitude's effect on dV and dS (less when psi is about A_P); `rotmod simulate` gives the nonlinear run beside it",
+                value.to_degrees(),
+                50.0 * value
             ),
             Warning::NoiseAccuracy(why) => f.write_str(why),
         }
@@ -391,6 +413,22 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
     let end = [scenario.duration; 3];
     if let Some(g) = &gyro {
         finite("psi", false, g.attitude_error, end)?;
+        let largest = match &g.attitude_maxima {
+            Ok(m) => {
+                finite("psi", false, m.map(|m| m.value), m.map(|m| m.time))?;
+                m.iter().map(|m| (m.value, m.time)).collect::<Vec<_>>()
+            }
+            Err(_) => g
+                .attitude_error
+                .map(|x| (x.abs(), scenario.duration))
+                .to_vec(),
+        };
+        let (value, time) = largest
+            .into_iter()
+            .fold((0.0, 0.0), |best, x| if x.0 > best.0 { x } else { best });
+        if value > ATTITUDE_BOUND {
+            warnings.push(Warning::LargeAttitude { value, time });
+        }
     }
     // ΔV at T is checked before the maxima, which would only repeat its overflow.
     finite("dV", false, velocity_error, end)?;

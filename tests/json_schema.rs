@@ -270,6 +270,21 @@ fn periodic_psi() -> String {
     path.to_string_lossy().into_owned()
 }
 
+/// The reversing scheme with the gyros of rins-tactical.toml on `mount`:
+/// a schedule for `derive --gyro --scenario`.
+fn gyro_schedule(mount: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("rotmod-json-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let rins = include_str!("../scenarios/rins-tactical.toml");
+    let gyros = &rins[rins.find("[gyroscopes]").unwrap()..rins.find("[motion]").unwrap()];
+    let gyros = gyros.replace("mount = \"block\"", &format!("mount = \"{mount}\""));
+    let text = include_str!("../scenarios/schemes/reversing.toml")
+        .replace("[motion]", &format!("{gyros}[motion]"));
+    let path = dir.join(format!("reversing-gyros-{mount}.toml"));
+    std::fs::write(&path, text).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
 /// A schedule whose exact forms are refused (a quarter turn about x, then
 /// 45° steps about y: no return to I): its values at T by the quadrature
 /// (`values_at_end`), its maxima not computed (`max_abs` null).
@@ -361,6 +376,38 @@ fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
             derive_scenario(false),
         ),
         ("derive --noise", vec![with(&["derive", "--noise"])]),
+        (
+            "derive --gyro",
+            vec![
+                with(&["derive", "--gyro"]),
+                with(&["derive", "--gyro", "--periods", "whole"]),
+                with(&[
+                    "derive",
+                    "--gyro",
+                    "--scenario",
+                    "scenarios/rins-tactical.toml",
+                ]),
+            ],
+        ),
+        (
+            "derive --gyro --scenario, a schedule",
+            ["block", "platform"]
+                .map(|m| with(&["derive", "--gyro", "--scenario", &gyro_schedule(m)]))
+                .to_vec(),
+        ),
+        (
+            "simulate, with [gyroscopes]",
+            vec![
+                with(&["simulate", "--scenario", "scenarios/rins-tactical.toml"]),
+                with(&[
+                    "simulate",
+                    "--scenario",
+                    &gyro_schedule("platform"),
+                    "--rate",
+                    "100",
+                ]),
+            ],
+        ),
         ("verify", vec![with(&["verify"])]),
         (
             "verify --numeric",

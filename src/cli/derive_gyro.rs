@@ -56,15 +56,15 @@ impl Part {
     }
 }
 
-/// One parameter's forms.
+/// One parameter's forms (keys sorted, as every rotmod JSON object).
 #[derive(Serialize)]
 struct ParameterForms {
-    symbol: String,
-    psi: [String; 3],
-    #[serde(rename = "dV")]
-    velocity: [String; 3],
     #[serde(rename = "dS")]
     position: [String; 3],
+    #[serde(rename = "dV")]
+    velocity: [String; 3],
+    psi: [String; 3],
+    symbol: String,
 }
 
 /// One part in JSON.
@@ -99,11 +99,11 @@ struct GyroScheduleDocument {
 
 #[derive(Serialize)]
 struct Units {
-    psi: &'static str,
-    #[serde(rename = "dV")]
-    velocity: &'static str,
     #[serde(rename = "dS")]
     position: &'static str,
+    #[serde(rename = "dV")]
+    velocity: &'static str,
+    psi: &'static str,
 }
 
 const UNITS: Units = Units {

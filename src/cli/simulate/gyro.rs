@@ -33,17 +33,17 @@ fn input(message: String) -> Failure {
 /// One quantity: the run, the first order, run minus first order.
 #[derive(Serialize)]
 struct Compared {
-    simulated: [f64; 3],
-    first_order: [f64; 3],
     difference: [f64; 3],
+    first_order: [f64; 3],
+    simulated: [f64; 3],
 }
 
 impl Compared {
     fn new(simulated: [f64; 3], first_order: [f64; 3]) -> Compared {
         Compared {
-            simulated,
-            first_order,
             difference: std::array::from_fn(|i| simulated[i] - first_order[i]),
+            first_order,
+            simulated,
         }
     }
 }

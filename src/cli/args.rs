@@ -116,6 +116,15 @@ pub enum Command {
     /// a terminal. Sampling coarser than 20 samples per period of the
     /// rotation (of the fastest turn, for a schedule) draws a warning that
     /// says how far off it makes the result.
+    ///
+    /// With a `[gyroscopes]` table it runs the nonlinear INS instead (mount
+    /// "block": the attitude integrated from the measured rate by exact
+    /// rotation increments, steps of at most 2° and 5 s, --rate unused;
+    /// mount "platform": P held by its gyros, sampled at --rate) and prints
+    /// ψ, ΔV, ΔS at T, computed minus true, beside eval's first-order
+    /// values and their difference (second order in the errors); --runs,
+    /// --points and a [noise] table are refused with it (exit 2), and over
+    /// 1e8 strapdown steps needs --force.
     Simulate(SimulateArgs),
     /// Reproduce the paper: tables, matrices, errata, figures, report.
     Reproduce {

@@ -20,15 +20,12 @@
 //! use rotmod::model::frames::Model;
 //! use rotmod::numeric::simulate::gyro_run::run_gyros;
 //! use rotmod::numeric::simulate::sampling::Sampling;
-//! let s = Scenario::parse(
-//!     "[platform]\nrate = 0.5\n[gyroscopes]\nmount = \"block\"\nbias = [0.0, 0.0, 1e-6]\n\
-//!      [motion]\nacceleration = [0.0, 9.81, 0.0]\n[run]\nduration = 100.0\n",
-//!     "example.toml",
-//! ).unwrap();
+//! let s = Scenario::load(std::path::Path::new("scenarios/rins-tactical.toml")).unwrap();
 //! let sampling = Sampling::new(s.duration, 100.0).unwrap();
 //! let run = run_gyros(&s, Model::Complete, &sampling).unwrap();
-//! // The rotation-axis-free z bias: ψ_z = G0z·T to second order.
-//! assert!((run.attitude[2] - 1e-4).abs() < 1e-9);
+//! // The rotation-axis gyro's heading error, (G0y - w*G1y)*T = 0.2087 rad
+//! // to first order; the nonlinear run differs at 1e-5.
+//! assert!((run.attitude[1] - 0.2087).abs() < 1e-4);
 //! ```
 
 use nalgebra::{Matrix3, Vector3};

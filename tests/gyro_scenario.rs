@@ -134,10 +134,7 @@ fn the_command_line_exits_2_on_a_bad_gyro_table() {
 #[test]
 fn commands_that_leave_the_gyros_out_refuse_the_table() {
     let file = "scenarios/rins-tactical.toml";
-    for args in [
-        vec!["simulate", "--scenario", file],
-        vec!["derive", "--scenario", file],
-    ] {
+    for args in [vec!["derive", "--scenario", file]] {
         let (code, out, err) = crate::cli::rotmod(&args);
         assert_eq!((code, out.as_str()), (2, ""), "{args:?}: {err}");
         assert!(

@@ -123,6 +123,7 @@ mod schedule_schemes;
 mod schemes_gyro_comparison;
 mod signal;
 mod simulate;
+mod simulate_gyro;
 mod strategies;
 mod sympy;
 mod table2_noise;

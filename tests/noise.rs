@@ -340,3 +340,52 @@ proptest! {
         }
     }
 }
+
+/// A `Noise` built in code is held to the rules of a file's `[noise]`
+/// (`rotmod::evaluate` of a scenario built by hand): before, a negative,
+/// infinite or NaN value, or a bias instability without its correlation
+/// time, was evaluated (a NaN σ, or a covariance of a negative density)
+/// with Ok.
+#[test]
+fn evaluate_refuses_a_noise_built_in_code_that_a_file_could_not_hold() {
+    use rotmod::{EvaluationError, Options, Scenario, evaluate};
+    let with = |noise: Noise| Scenario {
+        noise: Some(noise),
+        ..Scenario::paper_experiment()
+    };
+    assert!(evaluate(&with(mixed()), &Options::default()).is_ok());
+    let refused = |noise: Noise| match evaluate(&with(noise), &Options::default()) {
+        Err(EvaluationError::Invalid(e)) => e.to_string(),
+        other => panic!("not refused: {other:?}"),
+    };
+    let z = [0.0; 3];
+    let cases = [
+        (
+            noise([0.07, -0.01, 0.07], z, z, z),
+            "key `noise.velocity_random_walk[y]` = -0.01: must be >= 0",
+        ),
+        (
+            noise(z, z, z, [0.0, 0.0, f64::NAN]),
+            "key `noise.bias_random_walk[z]` = NaN: must be a finite number",
+        ),
+        (
+            noise(z, [f64::INFINITY, 0.0, 0.0], [600.0; 3], z),
+            "key `noise.bias_instability[x]` = inf: must be a finite number",
+        ),
+        (
+            noise(z, [0.0, 4.9e-4, 0.0], [600.0, 0.0, 600.0], z),
+            "key `noise.correlation_time[y]` = 0: must be > 0 when noise.bias_instability is set",
+        ),
+        (
+            noise(z, z, [0.0, 0.0, -1.0], z),
+            "key `noise.correlation_time[z]` = -1: must be >= 0 (it is unused while noise.bias_instability is 0)",
+        ),
+        (
+            noise(z, [4.9e-4; 3], [1e-310; 3], z),
+            "key `noise.correlation_time[x]` = 1e-310: too small: 1/τ is not a finite number",
+        ),
+    ];
+    for (noise, message) in cases {
+        assert_eq!(refused(noise), message);
+    }
+}

@@ -147,35 +147,13 @@ impl PerAxis {
                 numbers
             }
         };
-        let name = |i: usize| match self {
-            PerAxis::Scalar(_) => format!("noise.{key}"),
-            PerAxis::Xyz(_) => format!("noise.{key}[{}]", ["x", "y", "z"][i]),
-        };
-        for (i, &x) in numbers.iter().enumerate() {
-            if !x.is_finite() {
-                return Err(Invalid {
-                    key: name(i),
-                    value: crate::model::schedule::exact::short(x),
-                    reason: "must be a finite number",
-                });
-            }
-            // A correlation time's bound depends on the bias instability
-            // of its axis (> 0 where it is set, >= 0 elsewhere): checked in
-            // `validate`, which knows both, so that −1 and 0 hear one bound.
-            if x < 0.0 && key != "correlation_time" {
-                return Err(Invalid {
-                    key: name(i),
-                    value: crate::model::schedule::exact::short(x),
-                    reason: "must be >= 0",
-                });
-            }
-        }
         Ok(Vector3::new(numbers[0], numbers[1], numbers[2]))
     }
 }
 
 impl NoiseFile {
-    /// The validated noise.
+    /// The validated noise, each bad value named as the file writes it
+    /// (`noise.KEY` for a scalar, `noise.KEY[x]` per axis).
     pub(super) fn validate(&self) -> Result<Noise, Invalid> {
         let noise = Noise {
             velocity_random_walk: self.velocity_random_walk.values("velocity_random_walk")?,
@@ -184,41 +162,95 @@ impl NoiseFile {
             bias_random_walk: self.bias_random_walk.values("bias_random_walk")?,
             seed: self.seed,
         };
-        for i in 0..3 {
-            // A subnormal τ makes 1/τ infinite: the covariance would then
-            // overflow and blame the bias instability.
-            let tau = noise.correlation_time[i];
-            if noise.bias_instability[i] > 0.0 && tau > 0.0 && !(1.0 / tau).is_finite() {
-                return Err(Invalid {
-                    key: match self.correlation_time {
-                        PerAxis::Scalar(_) => "noise.correlation_time".to_string(),
-                        PerAxis::Xyz(_) => {
-                            format!("noise.correlation_time[{}]", ["x", "y", "z"][i])
-                        }
-                    },
-                    value: crate::model::schedule::exact::short(tau),
-                    reason: "too small: 1/τ is not a finite number",
-                });
-            }
-            let key = || match self.correlation_time {
-                PerAxis::Scalar(_) => "noise.correlation_time".to_string(),
-                PerAxis::Xyz(_) => format!("noise.correlation_time[{}]", ["x", "y", "z"][i]),
+        noise.check().map_err(|bad| {
+            let written = match bad.key {
+                "velocity_random_walk" => &self.velocity_random_walk,
+                "bias_instability" => &self.bias_instability,
+                "correlation_time" => &self.correlation_time,
+                _ => &self.bias_random_walk,
             };
-            if noise.bias_instability[i] > 0.0 && tau <= 0.0 {
-                return Err(Invalid {
-                    key: key(),
-                    value: crate::model::schedule::exact::short(tau),
-                    reason: "must be > 0 when noise.bias_instability is set",
-                });
+            Invalid {
+                key: match written {
+                    PerAxis::Scalar(_) => format!("noise.{}", bad.key),
+                    PerAxis::Xyz(_) => format!("noise.{}[{}]", bad.key, bad.axis.letter()),
+                },
+                value: crate::model::schedule::exact::short(bad.value),
+                reason: bad.reason,
             }
-            if tau < 0.0 {
-                return Err(Invalid {
-                    key: key(),
-                    value: crate::model::schedule::exact::short(tau),
-                    reason: "must be >= 0 (it is unused while noise.bias_instability is 0)",
-                });
+        })?;
+        Ok(noise)
+    }
+}
+
+/// A value of a [`Noise`] its rules refuse: the key of `[noise]`, the axis,
+/// the value and why.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct BadNoiseValue {
+    pub(crate) key: &'static str,
+    pub(crate) axis: Axis,
+    pub(crate) value: f64,
+    pub(crate) reason: &'static str,
+}
+
+impl Noise {
+    /// The rules on the values, written once for a file's `[noise]` and a
+    /// `Noise` built in code (which `Scenario::validate` checks): finite,
+    /// >= 0, and a correlation time > 0 (with a finite 1/τ) where the bias
+    /// instability is set. The first value refused, key by key, then axis by
+    /// axis.
+    pub(crate) fn check(&self) -> Result<(), BadNoiseValue> {
+        let keys = [
+            ("velocity_random_walk", self.velocity_random_walk),
+            ("bias_instability", self.bias_instability),
+            ("correlation_time", self.correlation_time),
+            ("bias_random_walk", self.bias_random_walk),
+        ];
+        for (key, values) in keys {
+            for axis in Axis::ALL {
+                let value = values[axis.index()];
+                let bad = |reason| {
+                    Err(BadNoiseValue {
+                        key,
+                        axis,
+                        value,
+                        reason,
+                    })
+                };
+                if !value.is_finite() {
+                    return bad("must be a finite number");
+                }
+                // A correlation time's bound depends on the bias
+                // instability of its axis (> 0 where it is set, >= 0
+                // elsewhere): checked below, so that −1 and 0 hear one
+                // bound.
+                if value < 0.0 && key != "correlation_time" {
+                    return bad("must be >= 0");
+                }
             }
         }
-        Ok(noise)
+        for axis in Axis::ALL {
+            let i = axis.index();
+            let tau = self.correlation_time[i];
+            let bad = |reason| {
+                Err(BadNoiseValue {
+                    key: "correlation_time",
+                    axis,
+                    value: tau,
+                    reason,
+                })
+            };
+            // A subnormal τ makes 1/τ infinite: the covariance would then
+            // overflow and blame the bias instability.
+            if self.bias_instability[i] > 0.0 && tau > 0.0 && !(1.0 / tau).is_finite() {
+                return bad("too small: 1/τ is not a finite number");
+            }
+            if self.bias_instability[i] > 0.0 && tau <= 0.0 {
+                return bad("must be > 0 when noise.bias_instability is set");
+            }
+            if tau < 0.0 {
+                return bad("must be >= 0 (it is unused while noise.bias_instability is 0)");
+            }
+        }
+        Ok(())
     }
 }

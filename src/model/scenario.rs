@@ -394,7 +394,8 @@ impl Scenario {
     /// order of their terms, `motion.acceleration`), each family's matrix
     /// zero where it declares no symbol, a rate >= 0, Δφ = 0 for a schedule
     /// that turns about x or z, a name without control characters and not
-    /// blank, T > 0.
+    /// blank, T > 0, and the noise's values as `[noise]` is held to (finite,
+    /// >= 0, a correlation time > 0 where the bias instability is set).
     pub fn validate(&self) -> Result<(), InvalidValue> {
         let invalid = |key: String, value: f64, reason: &str| InvalidValue {
             key,
@@ -518,6 +519,17 @@ impl Scenario {
                 self.angle_error,
                 BLOCK_MOUNT_ANGLE,
             ));
+        }
+        // A file's `[noise]` is checked as it is read, by these same rules;
+        // a `Noise` built in code is checked here.
+        if let Some(noise) = &self.noise {
+            noise.check().map_err(|bad| {
+                invalid(
+                    format!("noise.{}[{}]", bad.key, bad.axis.letter()),
+                    bad.value,
+                    bad.reason,
+                )
+            })?;
         }
         Ok(())
     }

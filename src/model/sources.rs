@@ -8,7 +8,8 @@
 //!
 //! ```
 //! use rotmod::model::sources::{FAMILIES, Layout, Source};
-//! assert_eq!(FAMILIES.map(|f| f.key), ["scale", "nonorthogonality", "bias", "scale", "nonorthogonality", "bias"]);
+//! let keys: Vec<&str> = FAMILIES.iter().map(|f| f.key).collect();
+//! assert_eq!(keys, ["scale", "nonorthogonality", "bias", "scale", "nonorthogonality", "bias"]);
 //! assert_eq!(Source::GyroBias.symbols()[0].to_string(), "G0x");
 //! assert_eq!(Source::Bias.family().layout, Layout::Added);
 //! assert_eq!(Source::Bias.symbols()[0].to_string(), "D0x");
@@ -72,6 +73,9 @@ pub struct SourceFamily {
     pub table: &'static str,
     /// Its key in that table.
     pub key: &'static str,
+    /// What its terms are called where a derivation is grouped by source
+    /// (`derive --group source`).
+    pub title: &'static str,
     /// The quantity it corrupts.
     pub corrupts: SensedQuantity,
     /// How its symbols act on that quantity.
@@ -82,12 +86,15 @@ pub struct SourceFamily {
 }
 
 /// Every source family: the accelerometers' in the order of (4) (K1, K2,
-/// K0), then the gyros' (G1, G2, G0; issue 18).
-pub const FAMILIES: [SourceFamily; 6] = [
+/// K0), then the gyros' (G1, G2, G0; issue 18). A slice, so that a new
+/// family is this declaration and nothing else here ([`Source::ALL`] and
+/// [`Source::GYROSCOPES`] are read from it).
+pub const FAMILIES: &[SourceFamily] = &[
     SourceFamily {
         source: Source::ScaleFactor,
         table: "accelerometers",
         key: "scale",
+        title: "scale-factor terms",
         corrupts: SensedQuantity::SpecificForce,
         layout: Layout::Diagonal,
         symbols: &SymbolKind {
@@ -102,6 +109,7 @@ pub const FAMILIES: [SourceFamily; 6] = [
         source: Source::NonOrthogonality,
         table: "accelerometers",
         key: "nonorthogonality",
+        title: "non-orthogonality terms",
         corrupts: SensedQuantity::SpecificForce,
         layout: Layout::OffDiagonal,
         symbols: &SymbolKind {
@@ -116,6 +124,7 @@ pub const FAMILIES: [SourceFamily; 6] = [
         source: Source::Bias,
         table: "accelerometers",
         key: "bias",
+        title: "bias terms",
         corrupts: SensedQuantity::SpecificForce,
         layout: Layout::Added,
         symbols: &SymbolKind {
@@ -130,6 +139,7 @@ pub const FAMILIES: [SourceFamily; 6] = [
         source: Source::GyroScale,
         table: "gyroscopes",
         key: "scale",
+        title: "gyro scale-factor terms",
         corrupts: SensedQuantity::AngularRate,
         layout: Layout::Diagonal,
         // Orders 11 to 13 (G0, G1, gamma, as the accelerometers' D0, D1,
@@ -147,6 +157,7 @@ pub const FAMILIES: [SourceFamily; 6] = [
         source: Source::GyroNonOrthogonality,
         table: "gyroscopes",
         key: "nonorthogonality",
+        title: "gyro non-orthogonality terms",
         corrupts: SensedQuantity::AngularRate,
         layout: Layout::OffDiagonal,
         symbols: &SymbolKind {
@@ -161,6 +172,7 @@ pub const FAMILIES: [SourceFamily; 6] = [
         source: Source::GyroBias,
         table: "gyroscopes",
         key: "bias",
+        title: "gyro bias terms",
         corrupts: SensedQuantity::AngularRate,
         layout: Layout::Added,
         symbols: &SymbolKind {
@@ -208,13 +220,15 @@ impl SourceFamily {
 impl Source {
     /// Every accelerometer source, in the order of (4): K1, K2, K0 (the
     /// tags of the families of [`FAMILIES`] that corrupt the specific
-    /// force): the sources of ΔA_P, the paper's whole model.
-    pub const ALL: [Source; 3] = [FAMILIES[0].source, FAMILIES[1].source, FAMILIES[2].source];
+    /// force, in their order there): the sources of ΔA_P, the paper's
+    /// whole model.
+    pub const ALL: [Source; count(SensedQuantity::SpecificForce)] =
+        tags(SensedQuantity::SpecificForce);
 
     /// Every gyro source: G1, G2, G0 (the families that corrupt the
-    /// angular rate).
-    pub const GYROSCOPES: [Source; 3] =
-        [FAMILIES[3].source, FAMILIES[4].source, FAMILIES[5].source];
+    /// angular rate, in their order in [`FAMILIES`]).
+    pub const GYROSCOPES: [Source; count(SensedQuantity::AngularRate)] =
+        tags(SensedQuantity::AngularRate);
 
     /// Its declaration.
     pub fn family(self) -> &'static SourceFamily {
@@ -278,6 +292,39 @@ impl Source {
             }),
         }
     }
+}
+
+/// How many families of [`FAMILIES`] corrupt `quantity` (the length of
+/// [`Source::ALL`] and [`Source::GYROSCOPES`], so that neither is a hand
+/// list to keep in step with the declarations).
+const fn count(quantity: SensedQuantity) -> usize {
+    let mut n = 0;
+    let mut i = 0;
+    while i < FAMILIES.len() {
+        // `==` is not callable in a const fn; the tags of a fieldless enum
+        // compare as integers.
+        if FAMILIES[i].corrupts as u8 == quantity as u8 {
+            n += 1;
+        }
+        i += 1;
+    }
+    n
+}
+
+/// The tags of the families that corrupt `quantity`, in declaration order.
+const fn tags<const N: usize>(quantity: SensedQuantity) -> [Source; N] {
+    let mut out = [Source::Bias; N];
+    let mut n = 0;
+    let mut i = 0;
+    while i < FAMILIES.len() {
+        if FAMILIES[i].corrupts as u8 == quantity as u8 {
+            out[n] = FAMILIES[i].source;
+            n += 1;
+        }
+        i += 1;
+    }
+    assert!(n == N, "N is count(quantity)");
+    out
 }
 
 /// ΔA_B (4) for the specific force `force` in the block frame: the sum of

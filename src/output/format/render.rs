@@ -56,21 +56,17 @@ fn parts(m: &ErrorMatrices, grouping: Grouping, velocity: bool, paper: bool) -> 
             },
         ],
         Grouping::Source => {
-            let mut parts: Vec<Part> = [
-                ("scale-factor terms", Source::ScaleFactor),
-                ("non-orthogonality terms", Source::NonOrthogonality),
-                ("bias terms", Source::Bias),
-            ]
-            .into_iter()
-            .map(|(title, s)| {
-                let g = m.by_source(s);
-                Part {
-                    title: title.to_string(),
-                    matrix: Some(g.multiplicative),
-                    bias: Some(g.bias),
-                }
-            })
-            .collect();
+            let mut parts: Vec<Part> = Source::ALL
+                .into_iter()
+                .map(|s| {
+                    let g = m.by_source(s);
+                    Part {
+                        title: s.family().title.to_string(),
+                        matrix: Some(g.multiplicative),
+                        bias: Some(g.bias),
+                    }
+                })
+                .collect();
             // The complete model's misresolution of A_P by Δφ has no error
             // parameter: without this part the groups would not add up.
             let free = |e: &Expr| e.filter(|t| t.powers().all(|(v, _)| Source::of(v).is_none()));

@@ -155,10 +155,20 @@ K0 = sp.Matrix(D0)
 A_P = sp.Matrix(ACC)
 
 
+def sensor_error(force):
+    """dA_B (4): the accelerometers' error for the specific force `force` in
+    the block frame, K1 f + K2 f + K0. The one place the sensor's model is
+    written: the five dA_P below (the platform's, the paper's and the
+    complete resolved ones, the static one, a schedule's segment) all take
+    it from here, so a family of the specific force is its matrix and its
+    term here."""
+    return (K1 + K2) * force + K0
+
+
 def platform_error(conv):
     """dA_O (13)."""
     c = rotations(conv)[0]
-    return (K1 + K2) * c * A_P + K0
+    return sensor_error(c * A_P)
 
 
 _ACCEL = {}
@@ -171,9 +181,10 @@ def acceleration_error(model, angle, conv):
         c = rotations(conv)[0]
         ct = c_tilde(angle, conv)
         if model == "paper":
-            da = ct * (K1 + K2) * c * A_P + ct * K0
+            da = ct * sensor_error(c * A_P)
         elif model == "complete":
-            da = ct * (sp.eye(3) + K1 + K2) * c * A_P + ct * K0 - A_P
+            # The measured force is the true one plus the sensor's error.
+            da = ct * (c * A_P + sensor_error(c * A_P)) - A_P
         else:
             raise ValueError(f"unknown model {model!r}")
         _ACCEL[key] = [sp.expand(x) for x in da]
@@ -182,7 +193,7 @@ def acceleration_error(model, angle, conv):
 
 def static_error():
     """dA_B (4) of the static INS."""
-    return [sp.expand(x) for x in (K1 + K2) * A_P + K0]
+    return [sp.expand(x) for x in sensor_error(A_P)]
 
 
 def split(vector):
@@ -716,7 +727,7 @@ def exact_angle_rotation(axis, degrees):
 
 def schedule_error(orientation):
     """dA_P (17), dphi = 0, for the orientation C."""
-    return orientation.T * (K1 + K2) * orientation * A_P + orientation.T * K0
+    return orientation.T * sensor_error(orientation * A_P)
 
 
 def integrate_segment(vector, theta, length):

@@ -95,12 +95,13 @@ pub fn cycle_errors(platform: &Platform) -> Result<CycleErrors, ScheduleDerivati
     })
 }
 
-/// Every error parameter, in the order of (4): Δ0x … α_zy.
+/// Every error parameter of the specific force, family by family in the
+/// canonical order of their terms (their symbols' declared `order`): Δ0x
+/// … α_zy.
 pub fn parameters() -> Vec<Var> {
-    [Source::Bias, Source::ScaleFactor, Source::NonOrthogonality]
-        .iter()
-        .flat_map(|s| s.symbols())
-        .collect()
+    let mut families = Source::ALL.map(|s| s.family());
+    families.sort_by_key(|f| f.symbols.order);
+    families.iter().flat_map(|f| f.symbols()).collect()
 }
 
 /// The part of `e` that parameter `p` alone leaves (its terms of degree 1).

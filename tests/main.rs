@@ -122,7 +122,13 @@ mod schedule_schemes;
 mod signal;
 mod simulate;
 mod strategies;
-mod sympy;
+// libtest starts the tests in the order of their names, two at a time on
+// this machine's two cores. The SymPy re-check is one python process of
+// about a minute, the longest test by far: under its own name it started
+// last but a few and ran on alone at the end; named to sort first (`_` is
+// before every letter), it runs beside the rest.
+#[path = "sympy.rs"]
+mod _sympy_first;
 mod table2_noise;
 mod tactical_imu;
 mod tools;

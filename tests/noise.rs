@@ -342,10 +342,10 @@ proptest! {
 }
 
 /// A `Noise` built in code is held to the rules of a file's `[noise]`
-/// (`rotmod::evaluate` of a scenario built by hand): before, a negative,
-/// infinite or NaN value, or a bias instability without its correlation
-/// time, was evaluated (a NaN σ, or a covariance of a negative density)
-/// with Ok.
+/// (`rotmod::evaluate` of a scenario built by hand), with the file's key,
+/// value and rule: before, `Scenario::validate` did not look at the noise,
+/// and a negative velocity random walk was refused only deep in the
+/// covariance (`NoiseError::Value`: no `noise.` key, no rule).
 #[test]
 fn evaluate_refuses_a_noise_built_in_code_that_a_file_could_not_hold() {
     use rotmod::{EvaluationError, Options, Scenario, evaluate};

@@ -385,7 +385,7 @@ mod tests {
 
     #[test]
     fn every_family_is_declared_consistently() {
-        for family in &FAMILIES {
+        for family in FAMILIES {
             assert_eq!(declaration_errors(family), Vec::<String>::new());
         }
         // A gyro family is read under the key of the accelerometer family

@@ -1,7 +1,8 @@
 //! The files `reproduce` writes: the paper's scenario is reproduced once,
 //! into a temporary directory, and shared by the tests that read its
-//! files; others run it again (twice for the same bytes, the shipped
-//! scenarios, a failing compile).
+//! files; so is the tactical-grade scenario, whose files the command line's
+//! two concurrent runs must write byte for byte (the determinism test);
+//! others run it again (the slow-rotation scenario, a failing compile).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -291,40 +292,24 @@ fn report_pdf_has_every_entry_and_nothing_off_the_page() {
     assert!(entries > 80, "{entries} entries");
 }
 
-#[test]
-fn two_runs_write_the_same_bytes() {
-    let first = paper_run();
-    let dir = temp_dir("reproduce-again");
-    let second = reproduce(&Scenario::paper_experiment(), &dir, &mut |_| {}).unwrap();
-    let names = |s: &Summary| {
-        let mut n: Vec<String> = s.written.iter().map(|p| file_name(p)).collect();
-        n.extend(s.pdf.as_ref().map(|_| "report.pdf".to_string()));
-        n
-    };
-    assert_eq!(names(&first.summary), names(&second));
-    for name in names(&second) {
-        let (a, b) = (
-            std::fs::read(first.dir.join(&name)).unwrap(),
-            std::fs::read(dir.join(&name)).unwrap(),
-        );
-        assert!(a == b, "{name} differs between two runs");
-    }
-    let _ = std::fs::remove_dir_all(&dir);
-}
-
-/// Reproduces the shipped scenario `name`, with Unicode added to its name,
-/// and checks what it wrote.
-fn reproduce_shipped(name: &str) {
+/// The shipped scenario `name`, with Unicode added to its name, as a user
+/// writes it: it must typeset.
+fn with_unicode_name(name: &str) -> Scenario {
     let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"))
         .join(format!("{name}.toml"));
     let mut s = Scenario::load(&path).unwrap();
-    // A name in Unicode, as a user writes it, must typeset.
     s.name = format!(
         "{} (Δφ = {} rad, ω = {} rad/s, Ω ± 1°)",
         s.name,
         s.angle_error,
         s.rate().unwrap()
     );
+    s
+}
+
+/// Reproduces `s` (the shipped scenario `name`) by the library into a
+/// folder that an earlier run of the paper's scenario left files in.
+fn reproduce_over_stale_files(name: &str, s: &Scenario) -> Run {
     let dir = temp_dir(&format!("reproduce-{name}"));
     // An earlier run of the paper's scenario left files this one does not
     // write (its noise tables, a panel E of Fig. 3, a PDF): none may stay.
@@ -337,7 +322,26 @@ fn reproduce_shipped(name: &str) {
     ] {
         std::fs::write(dir.join(stale), "stale").unwrap();
     }
-    let summary = reproduce(&s, &dir, &mut |_| {}).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let summary = reproduce(s, &dir, &mut |_| {}).unwrap_or_else(|e| panic!("{name}: {e}"));
+    Run { dir, summary }
+}
+
+/// The tactical-grade scenario with its Unicode name, reproduced once: its
+/// folder is checked as a shipped scenario's, and is what the command
+/// line's runs of the same scenario must write byte for byte. One run
+/// where there were two (a second run of the paper's scenario served only
+/// the comparison of bytes).
+fn tactical_run() -> &'static (Scenario, Run) {
+    static RUN: OnceLock<(Scenario, Run)> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let s = with_unicode_name("tactical-grade");
+        let run = reproduce_over_stale_files("tactical-grade", &s);
+        (s, run)
+    })
+}
+
+/// Checks what the run of the shipped scenario `name` (as `s`) wrote.
+fn check_shipped(name: &str, s: &Scenario, Run { dir, summary }: &Run) {
     let mut present: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| file_name(&e.unwrap().path()))
@@ -363,7 +367,7 @@ fn reproduce_shipped(name: &str) {
     }
     // Table 2 of this scenario, not of the paper's: each of its maxima over
     // [0, T] (4 decimals in the table) is in the file written.
-    let rows = table2(&s.with_rate(0.0), &s);
+    let rows = table2(&s.with_rate(0.0), s);
     let t2 = table2_table(&rows, false);
     assert_eq!(t2.rows.len(), 2 * rows.len(), "two modes per quantity");
     let written = std::fs::read_to_string(dir.join("table2.tex")).unwrap();
@@ -376,23 +380,26 @@ fn reproduce_shipped(name: &str) {
             );
         }
     }
-    let fig = fig3(&s, 200);
+    let fig = fig3(s, 200);
     assert!(fig.panels.iter().all(|p| {
         (p.closed.iter().chain(&p.simulated)).all(|c| {
             !c.points.is_empty() && c.points.iter().all(|(t, v)| t.is_finite() && v.is_finite())
         })
     }));
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn reproduce_works_with_the_tactical_grade_scenario() {
-    reproduce_shipped("tactical-grade");
+    let (s, run) = tactical_run();
+    check_shipped("tactical-grade", s, run);
 }
 
 #[test]
 fn reproduce_works_with_the_slow_rotation_scenario() {
-    reproduce_shipped("slow-rotation");
+    let s = with_unicode_name("slow-rotation");
+    let run = reproduce_over_stale_files("slow-rotation", &s);
+    check_shipped("slow-rotation", &s, &run);
+    let _ = std::fs::remove_dir_all(&run.dir);
 }
 
 #[test]
@@ -543,15 +550,29 @@ fn reported(stderr: &str) -> Vec<String> {
     names
 }
 
+/// Two runs of the command line into one folder at once leave one run's
+/// folder, whole; and it is, byte for byte, what the library wrote for the
+/// same scenario in this process (the determinism test: every file,
+/// report.pdf included, the same in another process).
 #[test]
 fn two_concurrent_runs_leave_one_complete_folder() {
+    let (reference, first) = tactical_run();
     let dir = temp_dir("reproduce-concurrent");
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("out");
-    let scenario = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/tactical-grade.toml");
+    // The tactical-grade file under the reference's Unicode name.
+    let shipped = include_str!("../../scenarios/tactical-grade.toml");
+    let (head, tail) = shipped.split_once("\nname = ").unwrap();
+    let tail = &tail[tail.find('\n').unwrap()..];
+    let name = toml::Value::String(reference.name.clone());
+    let scenario = dir.join("tactical-grade.toml");
+    std::fs::write(&scenario, format!("{head}\nname = {name}{tail}")).unwrap();
+    assert_eq!(&Scenario::load(&scenario).unwrap(), reference);
     let start = || {
         Command::new(env!("CARGO_BIN_EXE_rotmod"))
-            .args(["reproduce", "--scenario", scenario, "--out"])
+            .args(["reproduce", "--scenario"])
+            .arg(&scenario)
+            .arg("--out")
             .arg(&out)
             .stdout(std::process::Stdio::piped())
             .stderr(std::process::Stdio::piped())
@@ -583,10 +604,23 @@ fn two_concurrent_runs_leave_one_complete_folder() {
         assert_eq!(&present, list);
     }
     // No fresh or moved-aside folder is left beside it.
-    let beside: Vec<String> = std::fs::read_dir(&dir)
+    let mut beside: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| file_name(&e.unwrap().path()))
         .collect();
-    assert_eq!(beside, ["out"]);
+    beside.sort();
+    assert_eq!(beside, ["out", "tactical-grade.toml"]);
+    // The same files as the library's run, with the same bytes.
+    let mut names: Vec<String> = first.summary.written.iter().map(|p| file_name(p)).collect();
+    names.extend(first.summary.pdf.as_ref().map(|_| "report.pdf".to_string()));
+    names.sort();
+    assert_eq!(present, names);
+    for name in &names {
+        let (a, b) = (
+            std::fs::read(first.dir.join(name)).unwrap(),
+            std::fs::read(out.join(name)).unwrap(),
+        );
+        assert!(a == b, "{name} differs between two runs");
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -419,6 +419,7 @@ mod tests {
             source: Source::NonOrthogonality,
             table: "gyroscopes",
             key: "misalignment",
+            title: "misalignment terms",
             corrupts: SensedQuantity::SpecificForce,
             layout: Layout::OffDiagonal,
             symbols: &SymbolKind {
@@ -433,6 +434,7 @@ mod tests {
             source: Source::Bias,
             table: "gyroscopes",
             key: "drift",
+            title: "drift terms",
             corrupts: SensedQuantity::SpecificForce,
             layout: Layout::Added,
             symbols: &SymbolKind {

@@ -194,10 +194,10 @@ pub(crate) struct BadNoiseValue {
 
 impl Noise {
     /// The rules on the values, written once for a file's `[noise]` and a
-    /// `Noise` built in code (which `Scenario::validate` checks): finite,
-    /// >= 0, and a correlation time > 0 (with a finite 1/τ) where the bias
-    /// instability is set. The first value refused, key by key, then axis by
-    /// axis.
+    /// `Noise` built in code (which `Scenario::validate` checks): every
+    /// value finite and not negative, and a correlation time above 0 (with
+    /// a finite 1/τ) where the bias instability is set. The first value
+    /// refused, key by key, then axis by axis.
     pub(crate) fn check(&self) -> Result<(), BadNoiseValue> {
         let keys = [
             ("velocity_random_walk", self.velocity_random_walk),

@@ -342,7 +342,7 @@ fn tactical_run() -> &'static (Scenario, Run) {
 
 /// Checks what the run of the shipped scenario `name` (as `s`) wrote.
 fn check_shipped(name: &str, s: &Scenario, Run { dir, summary }: &Run) {
-    let mut present: Vec<String> = std::fs::read_dir(&dir)
+    let mut present: Vec<String> = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| file_name(&e.unwrap().path()))
         .collect();

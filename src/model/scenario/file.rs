@@ -110,7 +110,7 @@ fn acceleration<'de, D: serde::Deserializer<'de>>(d: D) -> Result<[f64; 3], D::E
 fn accelerometers<'de, D: serde::Deserializer<'de>>(d: D) -> Result<SourceTable, D::Error> {
     d.deserialize_map(SourceTableVisitor {
         table: "accelerometers",
-        declared: &FAMILIES,
+        declared: FAMILIES,
         mount: false,
     })
 }
@@ -118,7 +118,7 @@ fn accelerometers<'de, D: serde::Deserializer<'de>>(d: D) -> Result<SourceTable,
 fn gyroscopes<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<SourceTable>, D::Error> {
     d.deserialize_map(SourceTableVisitor {
         table: "gyroscopes",
-        declared: &FAMILIES,
+        declared: FAMILIES,
         mount: true,
     })
     .map(Some)

@@ -389,3 +389,42 @@ fn evaluate_refuses_a_noise_built_in_code_that_a_file_could_not_hold() {
         assert_eq!(refused(noise), message);
     }
 }
+
+/// The library's `simulate` is held to the same rules (it calls
+/// `Scenario::validate` first): before, a negative velocity random walk, a
+/// negative σ or τ, and σ with τ = 0 were simulated with Ok (hostile-17,
+/// item 2), and a NaN was "not finite at t = T (an overflow of the
+/// inputs)", naming no key.
+#[test]
+fn simulate_refuses_a_noise_built_in_code_that_a_file_could_not_hold() {
+    use rotmod::Scenario;
+    use rotmod::model::frames::Model;
+    use rotmod::numeric::simulate::{SeriesRequest, simulate};
+    let z = [0.0; 3];
+    let cases = [
+        (
+            noise([-0.07, 0.0, 0.0], z, z, z),
+            "key `noise.velocity_random_walk[x]` = -0.07: must be >= 0",
+        ),
+        (
+            noise([f64::NAN, 0.0, 0.0], z, z, z),
+            "key `noise.velocity_random_walk[x]` = NaN: must be a finite number",
+        ),
+        (
+            noise(z, [4.9e-4, 0.0, 0.0], z, z),
+            "key `noise.correlation_time[x]` = 0: must be > 0 when noise.bias_instability is set",
+        ),
+    ];
+    for (noise, message) in cases {
+        let s = Scenario {
+            noise: Some(noise),
+            duration: 20.0,
+            ..Scenario::paper_experiment()
+        };
+        let request = SeriesRequest { points: 2, run: 0 };
+        match simulate(&s, Model::Complete, 100.0, request) {
+            Err(e) => assert!(e.to_string().contains(message), "{e}"),
+            Ok(_) => panic!("not refused: {message}"),
+        }
+    }
+}

@@ -8,8 +8,10 @@
 //!
 //! ```
 //! use rotmod::model::sources::{FAMILIES, Layout, Source};
-//! let keys: Vec<&str> = FAMILIES.iter().map(|f| f.key).collect();
-//! assert_eq!(keys, ["scale", "nonorthogonality", "bias", "scale", "nonorthogonality", "bias"]);
+//! // The accelerometers' first, in the order of (4): a family declared
+//! // later does not move them.
+//! let keys: Vec<&str> = FAMILIES.iter().map(|f| f.key).take(3).collect();
+//! assert_eq!(keys, ["scale", "nonorthogonality", "bias"]);
 //! assert_eq!(Source::GyroBias.symbols()[0].to_string(), "G0x");
 //! assert_eq!(Source::Bias.family().layout, Layout::Added);
 //! assert_eq!(Source::Bias.symbols()[0].to_string(), "D0x");

@@ -13,7 +13,7 @@ use crate::model::schedule::Platform;
 use crate::model::schedule::derivation::derive_schedule;
 use crate::model::schedule::schemes::{EXAMPLE_SCHEMES, SHIPPED_SCHEMES, shipped_scheme};
 use crate::model::signal::Signal;
-use crate::model::sources::Source as ErrorSource;
+use crate::model::sources;
 use crate::model::symbols::angle_error;
 use crate::paper::claim::error::ClaimError;
 use crate::paper::claim::{ClaimLine, Part, Quantity, Source, Target, Transform, VectorKind};
@@ -85,7 +85,7 @@ fn integrand(f: &Expr) -> Result<Signal, DeriveError> {
 pub fn ideal_case(e: &Expr) -> Expr {
     e.first_order_in_angle_error().filter(|m| {
         m.powers().all(|(v, _)| {
-            ErrorSource::of(v) != Some(ErrorSource::NonOrthogonality) && *v != angle_error()
+            sources::Source::of(v) != Some(sources::Source::NonOrthogonality) && *v != angle_error()
         })
     })
 }

@@ -340,3 +340,91 @@ proptest! {
         }
     }
 }
+
+/// A `Noise` built in code is held to the rules of a file's `[noise]`
+/// (`rotmod::evaluate` of a scenario built by hand), with the file's key,
+/// value and rule: before, `Scenario::validate` did not look at the noise,
+/// and a negative velocity random walk was refused only deep in the
+/// covariance (`NoiseError::Value`: no `noise.` key, no rule).
+#[test]
+fn evaluate_refuses_a_noise_built_in_code_that_a_file_could_not_hold() {
+    use rotmod::{EvaluationError, Options, Scenario, evaluate};
+    let with = |noise: Noise| Scenario {
+        noise: Some(noise),
+        ..Scenario::paper_experiment()
+    };
+    assert!(evaluate(&with(mixed()), &Options::default()).is_ok());
+    let refused = |noise: Noise| match evaluate(&with(noise), &Options::default()) {
+        Err(EvaluationError::Invalid(e)) => e.to_string(),
+        other => panic!("not refused: {other:?}"),
+    };
+    let z = [0.0; 3];
+    let cases = [
+        (
+            noise([0.07, -0.01, 0.07], z, z, z),
+            "key `noise.velocity_random_walk[y]` = -0.01: must be >= 0",
+        ),
+        (
+            noise(z, z, z, [0.0, 0.0, f64::NAN]),
+            "key `noise.bias_random_walk[z]` = NaN: must be a finite number",
+        ),
+        (
+            noise(z, [f64::INFINITY, 0.0, 0.0], [600.0; 3], z),
+            "key `noise.bias_instability[x]` = inf: must be a finite number",
+        ),
+        (
+            noise(z, [0.0, 4.9e-4, 0.0], [600.0, 0.0, 600.0], z),
+            "key `noise.correlation_time[y]` = 0: must be > 0 when noise.bias_instability is set",
+        ),
+        (
+            noise(z, z, [0.0, 0.0, -1.0], z),
+            "key `noise.correlation_time[z]` = -1: must be >= 0 (it is unused while noise.bias_instability is 0)",
+        ),
+        (
+            noise(z, [4.9e-4; 3], [1e-310; 3], z),
+            "key `noise.correlation_time[x]` = 1e-310: too small: 1/τ is not a finite number",
+        ),
+    ];
+    for (noise, message) in cases {
+        assert_eq!(refused(noise), message);
+    }
+}
+
+/// The library's `simulate` is held to the same rules (it calls
+/// `Scenario::validate` first): before, a negative velocity random walk, a
+/// negative σ or τ, and σ with τ = 0 were simulated with Ok (hostile-17,
+/// item 2), and a NaN was "not finite at t = T (an overflow of the
+/// inputs)", naming no key.
+#[test]
+fn simulate_refuses_a_noise_built_in_code_that_a_file_could_not_hold() {
+    use rotmod::Scenario;
+    use rotmod::model::frames::Model;
+    use rotmod::numeric::simulate::{SeriesRequest, simulate};
+    let z = [0.0; 3];
+    let cases = [
+        (
+            noise([-0.07, 0.0, 0.0], z, z, z),
+            "key `noise.velocity_random_walk[x]` = -0.07: must be >= 0",
+        ),
+        (
+            noise([f64::NAN, 0.0, 0.0], z, z, z),
+            "key `noise.velocity_random_walk[x]` = NaN: must be a finite number",
+        ),
+        (
+            noise(z, [4.9e-4, 0.0, 0.0], z, z),
+            "key `noise.correlation_time[x]` = 0: must be > 0 when noise.bias_instability is set",
+        ),
+    ];
+    for (noise, message) in cases {
+        let s = Scenario {
+            noise: Some(noise),
+            duration: 20.0,
+            ..Scenario::paper_experiment()
+        };
+        let request = SeriesRequest { points: 2, run: 0 };
+        match simulate(&s, Model::Complete, 100.0, request) {
+            Err(e) => assert!(e.to_string().contains(message), "{e}"),
+            Ok(_) => panic!("not refused: {message}"),
+        }
+    }
+}

@@ -137,14 +137,16 @@ const SYMBOLIC_MODULES: [&str; 23] = [
     "paper",
 ];
 
-/// `model::frames` holds eq. (17) symbolically beside the model's settings:
-/// the proof may take the settings, not the matrices of signals.
-const FRAMES_SETTINGS: [&str; 5] = [
-    "AngleTreatment",
-    "Convention",
-    "Model",
-    "Periods",
-    "Variant",
+/// `model::frames` holds eq. (17) symbolically beside the model's settings,
+/// and `model::gyro` the gyro channel beside the mount: the proof may take
+/// the settings, not the matrices of signals.
+const SETTINGS: [&str; 6] = [
+    "model::frames::AngleTreatment",
+    "model::frames::Convention",
+    "model::frames::Model",
+    "model::frames::Periods",
+    "model::frames::Variant",
+    "model::gyro::Mount",
 ];
 
 /// The one proof file that is the comparison itself: it evaluates the
@@ -188,11 +190,8 @@ fn symbolic_paths(text: &str) -> Vec<String> {
     let mut out = Vec::new();
     for (line, path) in crate_paths(code) {
         let inside = |module: &str| path == module || path.starts_with(&format!("{module}::"));
-        let symbolic = SYMBOLIC_MODULES.iter().any(|m| inside(m))
-            || (inside("model::frames")
-                && !FRAMES_SETTINGS
-                    .iter()
-                    .any(|s| path == format!("model::frames::{s}")));
+        let symbolic = (SYMBOLIC_MODULES.iter().any(|m| inside(m)) || inside("model::frames"))
+            && !SETTINGS.contains(&path.as_str());
         if symbolic {
             out.push(format!("line {line}: `crate::{path}`"));
         }
@@ -226,7 +225,8 @@ fn the_path_check_rejects_the_symbolic_engine_under_other_names() {
     let planted = "use crate::model::derivation::derive;\n\
         use crate::numeric::forms::{evaluate::ClosedForms, maximum};\n\
         use crate::model::frames::{Model, resolved_acceleration_error};\n\
-        fn f() { crate::numeric::evaluation::evaluate(); }\n";
+        fn f() { crate::numeric::evaluation::evaluate(); }\n\
+        use crate::model::gyro::{Mount, derive_gyro};\n";
     let hits = symbolic_paths(planted);
     assert_eq!(
         hits,
@@ -236,6 +236,7 @@ fn the_path_check_rejects_the_symbolic_engine_under_other_names() {
             "line 2: `crate::numeric::forms::maximum`",
             "line 3: `crate::model::frames::resolved_acceleration_error`",
             "line 4: `crate::numeric::evaluation::evaluate`",
+            "line 5: `crate::model::gyro::derive_gyro`",
         ],
     );
     // What it must let through: the model's settings, the proof's own

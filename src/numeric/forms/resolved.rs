@@ -131,7 +131,11 @@ pub fn resolve(
     for (c, form) in forms.forms().enumerate() {
         (single.values[c], single.bounds[c]) = form.eval_with_rounding(value)?;
     }
-    if (0..6).all(|c| single.relative_bound(c) <= RESOLVED_TO) {
+    // An overflow is left to the caller's finiteness check, which names
+    // its cause (double-double would only turn inf into NaN).
+    if single.values.iter().any(|v| !v.is_finite())
+        || (0..6).all(|c| single.relative_bound(c) <= RESOLVED_TO)
+    {
         return Some(single);
     }
     let wide = ClosedForms::<DoubleDouble>::new(derivation);

@@ -96,6 +96,7 @@ mod json_schema;
 mod layers;
 mod navigation_efficiency;
 mod navigation_forms;
+mod navigation_noise;
 mod navigation_proof;
 mod navigation_scenario;
 mod navigation_strapdown;

@@ -61,6 +61,7 @@ pub(crate) fn schedule_scenario(
         noise: None,
         navigation: None,
         gyro_mount: None,
+        gyro_noise: None,
     }
 }
 

@@ -11,6 +11,7 @@ mod eval_output;
 mod export;
 mod gyro_refusal;
 pub mod navigation;
+mod navigation_json;
 pub mod output;
 mod schemes;
 mod simulate;

@@ -1,18 +1,23 @@
 //! The navigation loop on the command line (issue 19): `rotmod eval` of a
 //! scenario with a `[navigation]` table gives ψ, φ = ψ − δθ, δV and δS at
-//! T from the closed form (`rotmod::numeric::navigation`), and every other
+//! T from the closed form (`rotmod::numeric::navigation`), with `[noise]`
+//! (and `[gyro_noise]`) their σ and 9×9 covariance, and every other
 //! command refuses such a scenario rather than answer for the open loop.
 
 use std::path::Path;
 
 use rotmod::Scenario;
 use rotmod::model::navigation::Navigation;
-use rotmod::numeric::navigation::run::navigation_errors;
+use rotmod::numeric::navigation::covariance::navigation_covariance;
+use rotmod::numeric::navigation::run::{NavigationRunError, navigation_errors};
 use rotmod::numeric::real::dd::DoubleDouble;
 use rotmod::numeric::real::scalar::Real;
 
 use super::Failure;
 use super::args::EvalFormat;
+use super::navigation_json::{
+    GyroNoiseJson, LoopJson, NavigationEvalJson, NavigationNoiseJson, SigmaJson, UNITS,
+};
 
 /// Reads a scenario for `command`, which integrates open loop: a
 /// `[navigation]` table is an error (exit 2), not a silent open loop.
@@ -56,6 +61,39 @@ fn describe(nav: &Navigation) -> String {
     )
 }
 
+/// The rows of φ = ψ − δθ in x = (ψ, δV, δS): J with φ = J·x, for the
+/// covariance J·P·Jᵀ (δθ = (δS_z/R, δS_z·tan L/R, −δS_x/R), tan L = 0
+/// without a latitude, as `true_frame_attitude` takes it).
+fn true_frame_rows(nav: &Navigation) -> nalgebra::SMatrix<f64, 3, 9> {
+    let r = nav.earth_radius;
+    let tan = nav.latitude.map_or(0.0, |l| l.to_radians().tan());
+    let mut j = nalgebra::SMatrix::<f64, 3, 9>::zeros();
+    for i in 0..3 {
+        j[(i, i)] = 1.0;
+    }
+    j[(0, 8)] = -1.0 / r;
+    j[(1, 8)] = -tan / r;
+    j[(2, 6)] = 1.0 / r;
+    j
+}
+
+/// 1σ of each of ψ, φ, δV, δS from the 9×9 covariance.
+fn sigmas(p: &nalgebra::SMatrix<f64, 9, 9>, nav: &Navigation) -> [[f64; 3]; 4] {
+    let j = true_frame_rows(nav);
+    let phi = j * p * j.transpose();
+    let root = |x: f64| x.max(0.0).sqrt();
+    [
+        std::array::from_fn(|i| root(p[(i, i)])),
+        std::array::from_fn(|i| root(phi[(i, i)])),
+        std::array::from_fn(|i| root(p[(3 + i, 3 + i)])),
+        std::array::from_fn(|i| root(p[(6 + i, 6 + i)])),
+    ]
+}
+
+const FRAME: &str = "P: x north, y up, z east; gyros on the block; psi relative to the computed frame (computed = (I + [psi x])·true), phi = psi - dtheta relative to the true frame";
+
+const MAXIMA_NOTE: &str = "the maxima over [0, T] are not computed with the navigation loop yet; only the values at T are given";
+
 /// `rotmod eval` of a scenario with `[navigation]`.
 pub fn eval_navigation(
     path: &Path,
@@ -63,24 +101,68 @@ pub fn eval_navigation(
     nav: &Navigation,
     format: EvalFormat,
 ) -> Result<String, Failure> {
-    if let EvalFormat::Json = format {
-        return Err(Failure::Input(anyhow::anyhow!(
-            "{}: [navigation]: `rotmod eval --format json` has no schema for the navigation loop yet; use --format text",
-            path.display()
-        )));
-    }
+    let failed = |e: NavigationRunError| Failure::Input(anyhow::anyhow!("{}: {e}", path.display()));
     // Double-double: the loop's maps are products of many near-unitary
     // matrices, and the value at T is printed to 7 digits.
-    let e = navigation_errors::<DoubleDouble>(scenario, nav)
-        .map_err(|e| Failure::Input(anyhow::anyhow!("{}: {e}", path.display())))?;
+    let e = navigation_errors::<DoubleDouble>(scenario, nav).map_err(failed)?;
+    // The covariance in f64: tests/navigation_noise.rs holds it to the
+    // double-double one within 1e-9 of each entry's scale through the
+    // 16-position scheme, far below the 4 digits σ is printed to.
+    let covariance = navigation_covariance::<f64>(scenario, nav).map_err(failed)?;
     let f = |v: [DoubleDouble; 3]| v.map(|x| x.to_f64());
     let psi = f(e.attitude);
     let phi = f(e.true_frame_attitude(nav));
-    let arcsec = |v: [f64; 3]| v.map(|x| x.to_degrees() * 3600.0);
+    let (dv, ds) = (f(e.velocity), f(e.position));
     super::output::note(&format!(
-        "warning: {}: [navigation]: the maxima over [0, T] and the noise sigma are not computed with the navigation loop yet; only the values at T are given",
+        "warning: {}: [navigation]: {MAXIMA_NOTE}",
         path.display()
     ));
+    if let EvalFormat::Json = format {
+        let noise = covariance.map(|p| {
+            let [s_psi, s_phi, s_dv, s_ds] = sigmas(&p, nav);
+            NavigationNoiseJson {
+                covariance: (0..9).map(|i| std::array::from_fn(|j| p[(i, j)])).collect(),
+                covariance_order: "psi x y z, dV x y z, dS x y z",
+                gyro_noise: scenario.gyro_noise.as_ref().map(|g| GyroNoiseJson {
+                    angle_random_walk: g.angle_random_walk.into(),
+                    bias_instability: g.bias_instability.into(),
+                    correlation_time: g.correlation_time.into(),
+                }),
+                sigma: SigmaJson {
+                    dS: s_ds,
+                    dV: s_dv,
+                    phi: s_phi,
+                    psi: s_psi,
+                },
+            }
+        });
+        let json = NavigationEvalJson {
+            dS: ds,
+            dV: dv,
+            duration: scenario.duration,
+            frame: FRAME,
+            maxima_note: MAXIMA_NOTE,
+            navigation: LoopJson {
+                earth_radius: nav.earth_radius,
+                earth_rate: nav.earth_rate,
+                gravity: nav.gravity,
+                latitude: nav.latitude,
+                schuler: nav.schuler,
+                schuler_period: std::f64::consts::TAU / nav.schuler_frequency(),
+                vertical: nav.vertical.name(),
+            },
+            noise,
+            phi,
+            psi,
+            scenario: scenario.name.clone(),
+            scenario_file: path.display().to_string(),
+            units: UNITS,
+        };
+        return Ok(serde_json::to_string_pretty(&json)
+            .expect("JSON of numbers and strings serialises")
+            + "\n");
+    }
+    let arcsec = |v: [f64; 3]| v.map(|x| x.to_degrees() * 3600.0);
     let mut out = format!(
         "scenario: {}\nnavigation: {}\nvalues at T = {} s, frame P: x north, y up, z east; gyros on the block\n",
         scenario.name,
@@ -92,7 +174,52 @@ pub fn eval_navigation(
     out += &row("psi", "arcsec", arcsec(psi));
     out += &row("phi = psi - dtheta", "rad", phi);
     out += &row("phi = psi - dtheta", "arcsec", arcsec(phi));
-    out += &row("dV", "m/s", f(e.velocity));
-    out += &row("dS", "m", f(e.position));
+    out += &row("dV", "m/s", dv);
+    out += &row("dS", "m", ds);
+    if let Some(p) = covariance {
+        let [s_psi, s_phi, s_dv, s_ds] = sigmas(&p, nav);
+        out += &format!(
+            "noise: 1 sigma at T of the noise alone, closed-form covariance through the loop\n  ({})\n",
+            noise_line(scenario)
+        );
+        out += &row("sigma psi", "rad", s_psi);
+        out += &row("sigma psi", "arcsec", arcsec(s_psi));
+        out += &row("sigma phi", "rad", s_phi);
+        out += &row("sigma dV", "m/s", s_dv);
+        out += &row("sigma dS", "m", s_ds);
+        out += "covariance of (psi x y z, dV x y z, dS x y z), rad, m/s, m:\n";
+        for i in 0..9 {
+            out += " ";
+            for j in 0..9 {
+                out += &format!(" {:>11.4e}", p[(i, j)]);
+            }
+            out += "\n";
+        }
+    }
     Ok(out)
+}
+
+/// The noise's inputs in one line.
+fn noise_line(scenario: &Scenario) -> String {
+    let v = |x: &nalgebra::Vector3<f64>| format!("[{}, {}, {}]", x.x, x.y, x.z);
+    let mut parts = Vec::new();
+    if let Some(n) = &scenario.noise {
+        parts.push(format!(
+            "accelerometers: VRW {} m/s/sqrt(h), bias instability {} m/s^2, tau {} s, bias random walk {} m/s^2.5",
+            v(&n.velocity_random_walk),
+            v(&n.bias_instability),
+            v(&n.correlation_time),
+            v(&n.bias_random_walk)
+        ));
+    }
+    match &scenario.gyro_noise {
+        Some(g) => parts.push(format!(
+            "gyros: ARW {} deg/sqrt(h), bias instability {} deg/h, tau {} s",
+            v(&g.angle_random_walk),
+            v(&g.bias_instability),
+            v(&g.correlation_time)
+        )),
+        None => parts.push("gyros: no [gyro_noise]".to_string()),
+    }
+    parts.join("; ")
 }

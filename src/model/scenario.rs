@@ -45,8 +45,11 @@ use crate::model::symbols::{ANGLE_ERROR, MEASURED_ACCELERATION, is_kind};
 use nalgebra::{Matrix3, Vector3};
 
 mod file;
+mod gyro_noise;
 mod mount;
 mod navigation;
+
+pub use gyro_noise::GyroNoise;
 
 /// A value of a scenario built in code that a scenario file could not
 /// hold ([`Scenario::validate`]).
@@ -163,6 +166,10 @@ pub struct Scenario {
     /// `None` without one, and then the gyro families are zero. Their
     /// values are in [`Scenario::errors`] with the accelerometers'.
     pub gyro_mount: Option<Mount>,
+    /// The gyros' noise ([`GyroNoise`], issue 19); `None` without a
+    /// `[gyro_noise]` table. Only with [`Scenario::navigation`] and
+    /// [`Scenario::noise`].
+    pub gyro_noise: Option<GyroNoise>,
 }
 
 /// Why Δφ must be 0 with the gyros on the block.
@@ -310,6 +317,13 @@ impl Scenario {
                     .map_err(|e| syntax_at(text, file, e.offset, e.to_string()))?,
             ),
         };
+        let gyro_noise = match &raw.gyro_noise {
+            None => None,
+            Some(table) => Some(
+                gyro_noise::settings(table, raw.noise.is_some(), raw.navigation.is_some())
+                    .map_err(|e| syntax_at(text, file, e.offset, e.to_string()))?,
+            ),
+        };
         let platform = platform(raw.platform.rate, raw.platform.stage, file)?;
         let gyro_mount = raw.gyroscopes.as_ref().and_then(|g| g.1);
         if gyro_mount == Some(Mount::Block) && angle_error != 0.0 {
@@ -340,6 +354,9 @@ impl Scenario {
             noise: None,
             navigation,
             gyro_mount,
+            // Set below with the noise: validate's rule for a code-built
+            // scenario wants the [noise] table beside it.
+            gyro_noise: None,
         };
         scenario.validate().map_err(|e| ScenarioError::Invalid {
             file: file.to_string(),
@@ -355,6 +372,7 @@ impl Scenario {
                 reason: e.reason.to_string(),
             })?);
         }
+        scenario.gyro_noise = gyro_noise;
         Ok(scenario)
     }
 
@@ -476,6 +494,10 @@ impl Scenario {
         }
         if let Some(nav) = &self.navigation {
             navigation::check_built(nav, self.angle_error)
+                .map_err(|(key, value, reason)| invalid(key, value, &reason))?;
+        }
+        if let Some(g) = &self.gyro_noise {
+            gyro_noise::check_built(g, self.noise.is_some(), self.navigation.is_some())
                 .map_err(|(key, value, reason)| invalid(key, value, &reason))?;
         }
         if let Platform::Schedule(schedule) = &self.platform

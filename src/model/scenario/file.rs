@@ -15,6 +15,7 @@ use crate::algebra::symbol::{Axis, Index, Var};
 use crate::model::gyro::Mount;
 use crate::model::noise::NoiseFile;
 use crate::model::scenario::mount::MountOf;
+use crate::model::scenario::gyro_noise::GyroNoiseFile;
 use crate::model::scenario::navigation::NavigationFile;
 use crate::model::schedule::{Schedule, ScheduleError, Stage};
 use crate::model::sources::{FAMILIES, Layout, Source, SourceFamily};
@@ -30,6 +31,7 @@ pub(super) struct File {
     pub(super) run: Run,
     pub(super) noise: Option<NoiseFile>,
     pub(super) navigation: Option<toml::Spanned<NavigationFile>>,
+    pub(super) gyro_noise: Option<toml::Spanned<GyroNoiseFile>>,
     #[serde(default, deserialize_with = "gyroscopes")]
     pub(super) gyroscopes: Option<SourceTable>,
 }

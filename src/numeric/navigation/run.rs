@@ -98,24 +98,87 @@ pub enum NavigationRunError {
         /// [`MAX_CYCLES_WALKED`].
         limit: u64,
     },
+    /// A turn too long for the noise's pieces (the covariance's work grows
+    /// with the turn's length over the shortest correlation time).
+    #[error(
+        "a turn of {length} s would be cut into {pieces} pieces of 4 correlation times of the fastest noise bias, above the {limit} computed"
+    )]
+    TooManyPieces {
+        /// The turn's length, s.
+        length: f64,
+        /// The pieces it needs.
+        pieces: f64,
+        /// [`MAX_PIECES_PER_TURN`](crate::numeric::navigation::covariance::MAX_PIECES_PER_TURN).
+        limit: u64,
+    },
     /// A `[navigation]` value out of range.
     #[error(transparent)]
     Settings(#[from] NavigationError),
 }
 
 /// One segment of a cycle, in the working type.
-struct Piece<R: Number> {
-    axis: Option<Axis>,
+pub(crate) struct Piece<R: Number> {
+    pub(crate) axis: Option<Axis>,
     /// rad/s.
-    rate: R,
+    pub(crate) rate: R,
     /// s.
-    length: R,
+    pub(crate) length: R,
     /// C at its start in cycle 0.
-    start: Matrix3<R>,
+    pub(crate) start: Matrix3<R>,
+}
+
+/// What a run composes: the maps of its pieces (the mean's affine maps,
+/// or the covariance's), so that one walk over the cycles serves both.
+pub(crate) trait PieceMaps<R: Number> {
+    /// A piece's map (or of the whole run, composed).
+    type Map: Clone;
+    /// The map that changes nothing.
+    fn identity(&self) -> Self::Map;
+    /// `first`, then `next`.
+    fn then(&self, first: &Self::Map, next: &Self::Map) -> Self::Map;
+    /// The map of `piece` over its first `length` s, from C_s·`shift`.
+    fn piece_map(
+        &mut self,
+        piece: &Piece<R>,
+        length: R,
+        shift: &Matrix3<R>,
+    ) -> Result<Self::Map, NavigationRunError>;
+
+    /// `map` applied `n` times, by squaring (2·log₂ n compositions).
+    fn power(&self, map: &Self::Map, mut n: u64) -> Self::Map {
+        let mut out = self.identity();
+        let mut square = map.clone();
+        while n > 0 {
+            if n & 1 == 1 {
+                out = self.then(&out, &square);
+            }
+            n >>= 1;
+            if n > 0 {
+                square = self.then(&square, &square);
+            }
+        }
+        out
+    }
+
+    /// The map of a whole cycle starting at `shift`.
+    fn cycle_map(
+        &mut self,
+        pieces: &[Piece<R>],
+        shift: &Matrix3<R>,
+    ) -> Result<Self::Map, NavigationRunError> {
+        let mut map = self.identity();
+        for p in pieces {
+            let next = self.piece_map(p, p.length, shift)?;
+            map = self.then(&map, &next);
+        }
+        Ok(map)
+    }
 }
 
 /// The pieces of one cycle and the orientation after it.
-fn cycle_pieces<R: Number>(platform: &Platform) -> (Vec<Piece<R>>, Matrix3<R>, R, Option<u64>) {
+pub(crate) fn cycle_pieces<R: Number>(
+    platform: &Platform,
+) -> (Vec<Piece<R>>, Matrix3<R>, R, Option<u64>) {
     match platform {
         Platform::Continuous(w) => {
             let w = *w;
@@ -187,9 +250,23 @@ struct Inputs<R: Number> {
     shapes: Vec<ShapeResponse<R>>,
 }
 
-impl<R: Number> Inputs<R> {
-    /// The map of `piece` over its first `length` s, from C_s·`shift`.
-    fn piece_map(&mut self, piece: &Piece<R>, length: R, shift: &Matrix3<R>) -> AffineMap<R> {
+impl<R: Number> PieceMaps<R> for Inputs<R> {
+    type Map = AffineMap<R>;
+
+    fn identity(&self) -> AffineMap<R> {
+        AffineMap::identity()
+    }
+
+    fn then(&self, first: &AffineMap<R>, next: &AffineMap<R>) -> AffineMap<R> {
+        first.then(next)
+    }
+
+    fn piece_map(
+        &mut self,
+        piece: &Piece<R>,
+        length: R,
+        shift: &Matrix3<R>,
+    ) -> Result<AffineMap<R>, NavigationRunError> {
         let start = piece.start * shift;
         let mut h = segment_forcing(
             piece.axis,
@@ -217,16 +294,7 @@ impl<R: Number> Inputs<R> {
                 self.shapes.len() - 1
             }
         };
-        self.shapes[index].map(&h)
-    }
-
-    /// The map of a whole cycle starting at `shift`.
-    fn cycle_map(&mut self, pieces: &[Piece<R>], shift: &Matrix3<R>) -> AffineMap<R> {
-        let mut map = AffineMap::identity();
-        for p in pieces {
-            map = map.then(&self.piece_map(p, p.length, shift));
-        }
-        map
+        Ok(self.shapes[index].map(&h))
     }
 }
 
@@ -263,10 +331,11 @@ pub fn navigation_errors<R: Number>(
             start: Matrix3::identity(),
         };
         inputs
-            .piece_map(&dwell, duration, &Matrix3::identity())
+            .piece_map(&dwell, duration, &Matrix3::identity())?
             .apply(&SVector::zeros())
     } else {
         walk(&mut inputs, &scenario.platform, duration, scenario.duration)?
+            .apply(&SVector::zeros())
     };
     let part = |i: usize| [x[i], x[i + 1], x[i + 2]];
     Ok(NavigationErrors {
@@ -276,13 +345,15 @@ pub fn navigation_errors<R: Number>(
     })
 }
 
-/// The state at T of a moving platform.
-fn walk<R: Number>(
-    inputs: &mut Inputs<R>,
+/// The map of [0, T] of a moving platform: whole cycles (powered where
+/// the orientation returns after n ≤ 4 cycles, else one by one up to
+/// [`MAX_CYCLES_WALKED`]), then the part cycle.
+pub(crate) fn walk<R: Number, S: PieceMaps<R>>(
+    inputs: &mut S,
     platform: &Platform,
     duration: R,
     seconds: f64,
-) -> Result<SVector<R, 9>, NavigationRunError> {
+) -> Result<S::Map, NavigationRunError> {
     let (pieces, turn, cycle, order) = cycle_pieces::<R>(platform);
     let mut whole = (duration / cycle).to_f64().floor().max(0.0) as u64;
     let mut rest = duration - cycle * R::from_f64(whole as f64);
@@ -295,21 +366,23 @@ fn walk<R: Number>(
         whole += 1;
         rest -= cycle;
     }
-    let mut x = SVector::<R, 9>::zeros();
+    let mut map = inputs.identity();
     let mut shift = Matrix3::<R>::identity();
     match order {
         Some(n) => {
             if whole >= n {
-                let mut group = AffineMap::identity();
+                let mut group = inputs.identity();
                 for _ in 0..n {
-                    group = group.then(&inputs.cycle_map(&pieces, &shift));
+                    let next = inputs.cycle_map(&pieces, &shift)?;
+                    group = inputs.then(&group, &next);
                     shift = next_cycle(&shift, &turn);
                 }
                 // R_cⁿ = I: every group of n cycles has the same map.
-                x = group.power(whole / n).apply(&x);
+                map = inputs.power(&group, whole / n);
             }
             for _ in 0..whole % n {
-                x = inputs.cycle_map(&pieces, &shift).apply(&x);
+                let next = inputs.cycle_map(&pieces, &shift)?;
+                map = inputs.then(&map, &next);
                 shift = next_cycle(&shift, &turn);
             }
         }
@@ -322,7 +395,8 @@ fn walk<R: Number>(
                 });
             }
             for _ in 0..whole {
-                x = inputs.cycle_map(&pieces, &shift).apply(&x);
+                let next = inputs.cycle_map(&pieces, &shift)?;
+                map = inputs.then(&map, &next);
                 shift = next_cycle(&shift, &turn);
             }
         }
@@ -334,10 +408,11 @@ fn walk<R: Number>(
             break;
         }
         let run = if left < p.length { left } else { p.length };
-        x = inputs.piece_map(p, run, &shift).apply(&x);
+        let next = inputs.piece_map(p, run, &shift)?;
+        map = inputs.then(&map, &next);
         left -= run;
     }
-    Ok(x)
+    Ok(map)
 }
 
 /// The start of the next cycle: C(t) = C₀(τ)·R_cᵏ, so R_c^{k+1}.

@@ -354,6 +354,35 @@ fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
                 with(&["eval", "--scenario", &refused]),
             ],
         ),
+        (
+            "eval with [navigation]",
+            vec![
+                with(&[
+                    "eval",
+                    "--scenario",
+                    &crate::navigation_eval::navigating(
+                        crate::navigation_eval::NOISY,
+                        "schema-noisy.toml",
+                    ),
+                ]),
+                with(&[
+                    "eval",
+                    "--scenario",
+                    &crate::navigation_eval::navigating(
+                        "[navigation]\nschuler = false\n",
+                        "schema-quiet.toml",
+                    ),
+                ]),
+                with(&[
+                    "eval",
+                    "--scenario",
+                    &crate::navigation_eval::navigating(
+                        "[noise]\nvelocity_random_walk = 0.06\nbias_instability = 0.0\ncorrelation_time = 0.0\nbias_random_walk = 0.0\nseed = 1\n[navigation]\n",
+                        "schema-no-gyro-noise.toml",
+                    ),
+                ]),
+            ],
+        ),
         ("derive", vec![with(&["derive"])]),
         ("derive --scenario", derive_scenario(true)),
         (

@@ -1,0 +1,111 @@
+//! `rotmod eval` of a scenario with `[navigation]`, `[noise]` and
+//! `[gyro_noise]` (issue 19): the `[gyro_noise]` table's errors on the
+//! command line, and the noise's σ and covariance in the text and the JSON.
+
+/// rins-tactical.toml (gyros on the block) with `extra` appended.
+pub fn navigating(extra: &str, name: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("rotmod-nav-eval-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    let text = include_str!("../scenarios/rins-tactical.toml");
+    std::fs::write(&path, format!("{text}{extra}")).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
+/// The tables of a navigating INS with every noise process on.
+pub const NOISY: &str = "[noise]\nvelocity_random_walk = 0.06\nbias_instability = 4.9e-4\ncorrelation_time = 600.0\nbias_random_walk = 0.0\nseed = 1\n\
+[navigation]\nlatitude = 50.45\n\
+[gyro_noise]\nangle_random_walk = 0.15\nbias_instability = 0.5\ncorrelation_time = 300.0\n";
+
+fn lines_of(text: &str) -> usize {
+    text.lines().count()
+}
+
+#[test]
+fn a_bad_gyro_noise_value_exits_2_at_its_place() {
+    let base = include_str!("../scenarios/rins-tactical.toml");
+    let noise = "[noise]\nvelocity_random_walk = 0.0\nbias_instability = 0.0\ncorrelation_time = 0.0\nbias_random_walk = 0.0\nseed = 1\n[navigation]\n";
+    let path = navigating(
+        &format!("{noise}[gyro_noise]\nangle_random_walk = [0.1, -0.2, 0.1]\nbias_instability = 0\ncorrelation_time = 0\n"),
+        "bad-gyro-noise.toml",
+    );
+    let (code, out, err) = crate::cli::rotmod(&["eval", "--scenario", &path]);
+    assert_eq!(code, 2, "{err}");
+    assert!(out.is_empty());
+    let want = format!(
+        "bad-gyro-noise.toml:{}:21: `gyro_noise.angle_random_walk[y]` = -0.2: must be a finite number >= 0 of deg/sqrt(h)",
+        lines_of(base) + lines_of(noise) + 2
+    );
+    assert!(err.contains(&want), "{want}\n in {err}");
+    // Without [noise] beside it: at the table's header.
+    let path = navigating(
+        "[navigation]\n[gyro_noise]\nangle_random_walk = 0.1\nbias_instability = 0\ncorrelation_time = 0\n",
+        "lonely-gyro-noise.toml",
+    );
+    let (code, _, err) = crate::cli::rotmod(&["eval", "--scenario", &path]);
+    assert_eq!(code, 2, "{err}");
+    let want = format!(
+        "lonely-gyro-noise.toml:{}:1: `gyro_noise` = {{ ... }}: needs a [noise] table beside it",
+        lines_of(base) + 2
+    );
+    assert!(err.contains(&want), "{want}\n in {err}");
+    // A missing key names its dotted path.
+    let path = navigating(
+        &format!("{noise}[gyro_noise]\nangle_random_walk = 0.1\nbias_instability = 0\n"),
+        "short-gyro-noise.toml",
+    );
+    let (code, _, err) = crate::cli::rotmod(&["eval", "--scenario", &path]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("missing key `gyro_noise.correlation_time`"),
+        "{err}"
+    );
+}
+
+#[test]
+fn eval_gives_sigma_and_covariance_in_text_and_json() {
+    let path = navigating(NOISY, "noisy.toml");
+    let (code, text, err) = crate::cli::rotmod(&["eval", "--scenario", &path]);
+    assert_eq!(code, 0, "{err}");
+    for line in [
+        "  sigma psi ",
+        "  sigma phi ",
+        "  sigma dV ",
+        "  sigma dS ",
+        "covariance of (psi x y z, dV x y z, dS x y z)",
+        "gyros: ARW [0.15, 0.15, 0.15] deg/sqrt(h)",
+    ] {
+        assert!(text.contains(line), "{line} in {text}");
+    }
+    let (code, out, err) =
+        crate::cli::rotmod(&["eval", "--scenario", &path, "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let noise = &v["noise"];
+    let p = |i: usize, j: usize| noise["covariance"][i][j].as_f64().unwrap();
+    for i in 0..9 {
+        for j in 0..9 {
+            // Symmetric to the last bit: the map symmetrises each segment's
+            // added covariance and Φ·Σ·Φᵀ keeps it so up to rounding, 1e-12
+            // of the entry's scale.
+            let scale = (p(i, i) * p(j, j)).sqrt();
+            assert!((p(i, j) - p(j, i)).abs() <= 1e-12 * scale, "{i} {j}");
+        }
+    }
+    for (k, name) in ["psi", "dV", "dS"].iter().enumerate() {
+        for i in 0..3 {
+            let sigma = noise["sigma"][name][i].as_f64().unwrap();
+            // serde_json reads a float to within an ulp or two (no
+            // float_roundtrip feature): 1e-15 relative.
+            let want = p(3 * k + i, 3 * k + i).sqrt();
+            assert!((sigma - want).abs() <= 1e-15 * want, "{name} {i}");
+        }
+    }
+    // The held vertical: no σ on δV_y, δS_y.
+    assert_eq!(p(4, 4), 0.0);
+    assert_eq!(p(7, 7), 0.0);
+    // ψ at T is the text's, to its 7 digits.
+    let psi_x = v["psi"][0].as_f64().unwrap();
+    assert!(text.contains(&format!("{psi_x:>14.6e}")), "{psi_x} in {text}");
+    assert_eq!(v["navigation"]["latitude"].as_f64(), Some(50.45));
+}

@@ -85,9 +85,16 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
             model,
             format,
             max_quadrature_work,
+            max_cycles_walked,
+            max_scan_samples,
         } => {
             let variant = Variant::new(model.into(), dphi.into(), Periods::Any);
-            cli::eval(&scenario, variant, format, max_quadrature_work)
+            cli::eval(
+                &scenario,
+                variant,
+                format,
+                (max_quadrature_work, max_cycles_walked, max_scan_samples),
+            )
         }
         Command::Derive {
             scenario,

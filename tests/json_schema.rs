@@ -372,6 +372,9 @@ fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
                         "[navigation]\nschuler = false\n",
                         "schema-quiet.toml",
                     ),
+                    // The maxima refused for their scan: `max_abs` null.
+                    "--max-scan-samples",
+                    "10",
                 ]),
                 with(&[
                     "eval",

@@ -97,6 +97,7 @@ mod layers;
 mod navigation_efficiency;
 mod navigation_eval;
 mod navigation_forms;
+mod navigation_maxima;
 mod navigation_noise;
 mod navigation_noise_monte_carlo;
 mod navigation_proof;

@@ -74,6 +74,8 @@ fn eval_gives_sigma_and_covariance_in_text_and_json() {
         "  sigma dS ",
         "covariance of (psi x y z, dV x y z, dS x y z)",
         "gyros: ARW [0.15, 0.15, 0.15] deg/sqrt(h)",
+        "  max |psi| ",
+        "  max |phi| ",
     ] {
         assert!(text.contains(line), "{line} in {text}");
     }
@@ -108,4 +110,29 @@ fn eval_gives_sigma_and_covariance_in_text_and_json() {
     let psi_x = v["psi"][0].as_f64().unwrap();
     assert!(text.contains(&format!("{psi_x:>14.6e}")), "{psi_x} in {text}");
     assert_eq!(v["navigation"]["latitude"].as_f64(), Some(50.45));
+    assert!(v["max_abs"]["dS"][0]["time"].as_f64().unwrap() > 0.0);
+    assert!(v["max_abs_note"].is_null());
+}
+
+#[test]
+fn the_cycles_walked_one_by_one_are_limited_by_a_flag() {
+    // indexing-8 (45° steps: no return to the start after 4 cycles), one
+    // hour: 53 cycles of 67.5 s composed one by one.
+    let dir = std::env::temp_dir().join(format!("rotmod-nav-eval-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("indexing-8-nav.toml");
+    let text = include_str!("../scenarios/examples/indexing-8.toml");
+    std::fs::write(&path, format!("{text}[navigation]\n")).unwrap();
+    let path = path.to_str().unwrap();
+    let run = |limit: &str| crate::cli::rotmod(&["eval", "--scenario", path, "--max-cycles-walked", limit]);
+    let (code, out, err) = run("50");
+    assert_eq!(code, 2, "{err}");
+    assert!(out.is_empty());
+    assert!(
+        err.contains("duration = 3600: 53 cycles of a schedule whose orientation does not return to the start after 4 cycles, above the 50 composed one by one (--max-cycles-walked lifts the limit"),
+        "{err}"
+    );
+    let (code, out, err) = run("53");
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("  dS "), "{out}");
 }

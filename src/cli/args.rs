@@ -33,6 +33,14 @@ pub enum Command {
     /// attitude error psi at T in rad and arcsec and max |psi| over [0, T]
     /// with its time; ΔV and ΔS then include the gyro terms (psi × A_P),
     /// and their maxima over [0, T] are not searched.
+    ///
+    /// With a `[navigation]` table (the Schuler loop, the Earth rate, a held
+    /// or open vertical; frame P x north, y up, z east, gyros on the block),
+    /// psi, phi = psi - dtheta, ΔV and ΔS at T through the loop, in closed
+    /// form; with `[noise]` (and `[gyro_noise]` for the gyros: angle random
+    /// walk, Gauss–Markov bias) their 1σ and the 9×9 covariance of (psi, ΔV,
+    /// ΔS) at T; and max |psi|, |phi|, |ΔV|, |ΔS| over [0, T] with their
+    /// times (a scan and golden section: the loop is not periodic).
     Eval {
         /// Scenario file (TOML).
         #[arg(long)]
@@ -51,6 +59,17 @@ pub enum Command {
         /// that gives its values at T instead.
         #[arg(long, default_value_t = rotmod::numeric::proof::quadrature_fallback::MAX_QUADRATURE_WORK)]
         max_quadrature_work: f64,
+        /// With [navigation]: the most cycles of a schedule composed one by
+        /// one (its orientation does not return to the start after 4
+        /// cycles: a stage angle not a multiple of 90 deg); the work grows
+        /// with them.
+        #[arg(long, default_value_t = rotmod::numeric::navigation::run::MAX_CYCLES_WALKED)]
+        max_cycles_walked: u64,
+        /// With [navigation]: the most grid points of the scan for the
+        /// maxima over [0, T] (8 per period of the fastest frequency; the
+        /// work grows with T).
+        #[arg(long, default_value_t = rotmod::numeric::navigation::maxima::MAX_SCAN_SAMPLES)]
+        max_scan_samples: u64,
     },
     /// Print the derived error matrices; with --scenario of a rotation
     /// schedule, the errors after one cycle and the growth law over N cycles

@@ -16,11 +16,17 @@ pub fn eval(
     path: &Path,
     variant: Variant,
     format: EvalFormat,
-    max_quadrature_work: f64,
+    (max_quadrature_work, max_cycles_walked, max_scan_samples): (f64, u64, u64),
 ) -> Result<String, Failure> {
     let scenario = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
     if let Some(nav) = &scenario.navigation {
-        return super::navigation::eval_navigation(path, &scenario, nav, format);
+        return super::navigation::eval_navigation(
+            path,
+            &scenario,
+            nav,
+            format,
+            (max_cycles_walked, max_scan_samples),
+        );
     }
     let options = Options {
         model: variant.model,

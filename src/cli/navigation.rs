@@ -8,15 +8,17 @@ use std::path::Path;
 
 use rotmod::Scenario;
 use rotmod::model::navigation::Navigation;
-use rotmod::numeric::navigation::covariance::navigation_covariance;
-use rotmod::numeric::navigation::run::{NavigationRunError, navigation_errors};
+use rotmod::numeric::navigation::covariance::navigation_covariance_within;
+use rotmod::numeric::navigation::maxima::{Maximum, navigation_maxima};
+use rotmod::numeric::navigation::run::{NavigationRunError, navigation_errors_within};
 use rotmod::numeric::real::dd::DoubleDouble;
 use rotmod::numeric::real::scalar::Real;
 
 use super::Failure;
 use super::args::EvalFormat;
 use super::navigation_json::{
-    GyroNoiseJson, LoopJson, NavigationEvalJson, NavigationNoiseJson, SigmaJson, UNITS,
+    GyroNoiseJson, LoopJson, MaximumJson, NavigationEvalJson, NavigationMaximaJson,
+    NavigationNoiseJson, SigmaJson, UNITS,
 };
 
 /// Reads a scenario for `command`, which integrates open loop: a
@@ -92,7 +94,6 @@ fn sigmas(p: &nalgebra::SMatrix<f64, 9, 9>, nav: &Navigation) -> [[f64; 3]; 4] {
 
 const FRAME: &str = "P: x north, y up, z east; gyros on the block; psi relative to the computed frame (computed = (I + [psi x])·true), phi = psi - dtheta relative to the true frame";
 
-const MAXIMA_NOTE: &str = "the maxima over [0, T] are not computed with the navigation loop yet; only the values at T are given";
 
 /// `rotmod eval` of a scenario with `[navigation]`.
 pub fn eval_navigation(
@@ -100,23 +101,47 @@ pub fn eval_navigation(
     scenario: &Scenario,
     nav: &Navigation,
     format: EvalFormat,
+    (max_cycles_walked, max_scan_samples): (u64, u64),
 ) -> Result<String, Failure> {
-    let failed = |e: NavigationRunError| Failure::Input(anyhow::anyhow!("{}: {e}", path.display()));
+    let failed = |e: NavigationRunError| {
+        let hint = match e {
+            NavigationRunError::TooManyCycles { .. } => {
+                " (--max-cycles-walked lifts the limit; the work grows with the cycles)"
+            }
+            _ => "",
+        };
+        Failure::Input(anyhow::anyhow!("{}: {e}{hint}", path.display()))
+    };
     // Double-double: the loop's maps are products of many near-unitary
     // matrices, and the value at T is printed to 7 digits.
-    let e = navigation_errors::<DoubleDouble>(scenario, nav).map_err(failed)?;
+    let e = navigation_errors_within::<DoubleDouble>(scenario, nav, max_cycles_walked)
+        .map_err(failed)?;
     // The covariance in f64: tests/navigation_noise.rs holds it to the
     // double-double one within 1e-9 of each entry's scale through the
     // 16-position scheme, far below the 4 digits σ is printed to.
-    let covariance = navigation_covariance::<f64>(scenario, nav).map_err(failed)?;
+    let covariance =
+        navigation_covariance_within::<f64>(scenario, nav, max_cycles_walked).map_err(failed)?;
     let f = |v: [DoubleDouble; 3]| v.map(|x| x.to_f64());
     let psi = f(e.attitude);
     let phi = f(e.true_frame_attitude(nav));
     let (dv, ds) = (f(e.velocity), f(e.position));
-    super::output::note(&format!(
-        "warning: {}: [navigation]: {MAXIMA_NOTE}",
-        path.display()
-    ));
+    // The maxima in f64: the scan's steps are near-unitary maps of a few
+    // thousand to millions of points, printed to 7 digits (the test against
+    // a dense scan holds them to 1e-9).
+    let maxima = match navigation_maxima(scenario, nav, max_scan_samples) {
+        Ok(m) => Ok(m),
+        Err(e @ NavigationRunError::TooManySamples { .. }) => {
+            let note = format!(
+                "{e}: max |x| over [0, T] not computed (--max-scan-samples lifts the limit; the work grows with T)"
+            );
+            super::output::note(&format!(
+                "warning: {}: [navigation]: {note}",
+                path.display()
+            ));
+            Err(note)
+        }
+        Err(e) => return Err(failed(e)),
+    };
     if let EvalFormat::Json = format {
         let noise = covariance.map(|p| {
             let [s_psi, s_phi, s_dv, s_ds] = sigmas(&p, nav);
@@ -141,7 +166,21 @@ pub fn eval_navigation(
             dV: dv,
             duration: scenario.duration,
             frame: FRAME,
-            maxima_note: MAXIMA_NOTE,
+            max_abs: maxima.as_ref().ok().map(|m| {
+                let each = |v: &[Maximum; 3]| {
+                    v.map(|m| MaximumJson {
+                        time: m.time,
+                        value: m.value,
+                    })
+                };
+                NavigationMaximaJson {
+                    dS: each(&m.position),
+                    dV: each(&m.velocity),
+                    phi: each(&m.true_frame_attitude),
+                    psi: each(&m.attitude),
+                }
+            }),
+            max_abs_note: maxima.as_ref().err().cloned(),
             navigation: LoopJson {
                 earth_radius: nav.earth_radius,
                 earth_rate: nav.earth_rate,
@@ -176,6 +215,18 @@ pub fn eval_navigation(
     out += &row("phi = psi - dtheta", "arcsec", arcsec(phi));
     out += &row("dV", "m/s", dv);
     out += &row("dS", "m", ds);
+    if let Ok(m) = &maxima {
+        out += "max |x| over [0, T], value and time (s):\n";
+        for (name, unit, v) in [
+            ("max |psi|", "rad", &m.attitude),
+            ("max |phi|", "rad", &m.true_frame_attitude),
+            ("max |dV|", "m/s", &m.velocity),
+            ("max |dS|", "m", &m.position),
+        ] {
+            out += &row(name, unit, v.map(|m| m.value));
+            out += &row("  at t", "s", v.map(|m| m.time));
+        }
+    }
     if let Some(p) = covariance {
         let [s_psi, s_phi, s_dv, s_ds] = sigmas(&p, nav);
         out += &format!(

@@ -43,6 +43,23 @@ pub struct GyroNoiseJson {
     pub correlation_time: [f64; 3],
 }
 
+/// One maximum over [0, T].
+#[derive(Serialize)]
+pub struct MaximumJson {
+    pub time: f64,
+    pub value: f64,
+}
+
+/// max |x_i| over [0, T] with its time, x y z of each.
+#[derive(Serialize)]
+#[allow(non_snake_case)]
+pub struct NavigationMaximaJson {
+    pub dS: [MaximumJson; 3],
+    pub dV: [MaximumJson; 3],
+    pub phi: [MaximumJson; 3],
+    pub psi: [MaximumJson; 3],
+}
+
 /// The units of the output's numbers.
 #[derive(Serialize)]
 #[allow(non_snake_case)]
@@ -59,6 +76,7 @@ pub struct NavigationUnitsJson {
     pub phi: &'static str,
     pub psi: &'static str,
     pub schuler_period: &'static str,
+    pub time: &'static str,
 }
 
 /// The whole output.
@@ -69,7 +87,8 @@ pub struct NavigationEvalJson {
     pub dV: [f64; 3],
     pub duration: f64,
     pub frame: &'static str,
-    pub maxima_note: &'static str,
+    pub max_abs: Option<NavigationMaximaJson>,
+    pub max_abs_note: Option<String>,
     pub navigation: LoopJson,
     pub noise: Option<NavigationNoiseJson>,
     pub phi: [f64; 3],
@@ -93,4 +112,5 @@ pub const UNITS: NavigationUnitsJson = NavigationUnitsJson {
     phi: "rad",
     psi: "rad",
     schuler_period: "s",
+    time: "s",
 };

@@ -54,7 +54,9 @@ use crate::model::schedule::shapes::rotation;
 use crate::numeric::navigation::exponential::exponential;
 use crate::numeric::navigation::forcing::{relative_rate, rotation_parts};
 use crate::numeric::navigation::noise_input::{NoiseInputs, rotated_harmonics};
-use crate::numeric::navigation::run::{NavigationRunError, Piece, PieceMaps, walk};
+use crate::numeric::navigation::run::{
+    MAX_CYCLES_WALKED, NavigationRunError, Piece, PieceMaps, walk,
+};
 use crate::numeric::navigation::system::{cross, held_rows, state_matrix};
 use crate::numeric::real::scalar::Number;
 
@@ -281,6 +283,17 @@ pub fn navigation_covariance<R: Number>(
     scenario: &Scenario,
     nav: &Navigation,
 ) -> Result<Option<SMatrix<R, 9, 9>>, NavigationRunError> {
+    navigation_covariance_within(scenario, nav, MAX_CYCLES_WALKED)
+}
+
+/// [`navigation_covariance`] with the limit on cycles composed one by one
+/// lifted to `max_cycles_walked` (see
+/// [`navigation_errors_within`](crate::numeric::navigation::run::navigation_errors_within)).
+pub fn navigation_covariance_within<R: Number>(
+    scenario: &Scenario,
+    nav: &Navigation,
+    max_cycles_walked: u64,
+) -> Result<Option<SMatrix<R, 9, 9>>, NavigationRunError> {
     nav.check()?;
     let Some(noise) = &scenario.noise else {
         return Ok(None);
@@ -310,7 +323,12 @@ pub fn navigation_covariance<R: Number>(
             };
             inputs.piece_map(&dwell, duration, &Matrix3::identity())?
         }
-        _ => walk(&mut inputs, &scenario.platform, duration, scenario.duration)?,
+        _ => walk(
+            &mut inputs,
+            &scenario.platform,
+            (duration, scenario.duration),
+            max_cycles_walked,
+        )?,
     };
     let sigma = map.apply(&sigma);
     Ok(Some(SMatrix::from_fn(|i, j| sigma[(i, j)])))

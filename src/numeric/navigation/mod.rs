@@ -6,6 +6,7 @@
 pub mod covariance;
 pub mod exponential;
 pub mod forcing;
+pub mod maxima;
 pub mod noise_input;
 pub mod run;
 pub mod segment;

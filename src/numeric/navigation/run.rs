@@ -38,7 +38,7 @@ use crate::model::scenario::Scenario;
 use crate::model::schedule::shapes::rotation;
 use crate::model::schedule::{Motion, Platform, Schedule};
 use crate::model::sources::SensedQuantity;
-use crate::numeric::navigation::forcing::segment_forcing;
+use crate::numeric::navigation::forcing::{Harmonics, segment_forcing};
 use crate::numeric::navigation::segment::{AffineMap, ShapeResponse};
 use crate::numeric::navigation::system::{
     Matrix9, SensorErrors, cos_sin_degrees, earth_rate_vector, held_rows, sensor_errors,
@@ -95,7 +95,7 @@ pub enum NavigationRunError {
         duration: f64,
         /// Whole cycles in T.
         cycles: u64,
-        /// [`MAX_CYCLES_WALKED`].
+        /// The limit ([`MAX_CYCLES_WALKED`] unless lifted).
         limit: u64,
     },
     /// A turn too long for the noise's pieces (the covariance's work grows
@@ -109,6 +109,19 @@ pub enum NavigationRunError {
         /// The pieces it needs.
         pieces: f64,
         /// [`MAX_PIECES_PER_TURN`](crate::numeric::navigation::covariance::MAX_PIECES_PER_TURN).
+        limit: u64,
+    },
+    /// A maxima scan too long (its work grows with T over the step the
+    /// fastest frequency allows).
+    #[error(
+        "duration = {duration}: the maxima over [0, T] need a scan of about {samples:.0} points, above the {limit} computed"
+    )]
+    TooManySamples {
+        /// T, s.
+        duration: f64,
+        /// The estimated grid points.
+        samples: f64,
+        /// The limit ([`MAX_SCAN_SAMPLES`](crate::numeric::navigation::maxima::MAX_SCAN_SAMPLES) unless lifted).
         limit: u64,
     },
     /// A `[navigation]` value out of range.
@@ -240,14 +253,72 @@ fn schedule_pieces<R: Number>(s: &Schedule) -> (Vec<Piece<R>>, Matrix3<R>, R, Op
 }
 
 /// The inputs a run needs besides its pieces.
-struct Inputs<R: Number> {
-    f: Matrix9<R>,
+pub(crate) struct Inputs<R: Number> {
+    pub(crate) f: Matrix9<R>,
     accelerometers: SensorErrors<R>,
     gyros: SensorErrors<R>,
     specific_force: Vector3<R>,
     earth_rate: Vector3<R>,
     held: Vec<usize>,
     shapes: Vec<ShapeResponse<R>>,
+}
+
+impl<R: Number> Inputs<R> {
+    /// The inputs of `scenario` under `nav`, the settings checked.
+    pub(crate) fn new(scenario: &Scenario, nav: &Navigation) -> Result<Inputs<R>, NavigationRunError> {
+        nav.check()?;
+        if scenario.angle_error != 0.0 {
+            return Err(NavigationRunError::AngleError {
+                value: scenario.angle_error,
+            });
+        }
+        let a = scenario.acceleration.map(R::from_f64);
+        Ok(Inputs {
+            f: state_matrix(nav, &a),
+            accelerometers: sensor_errors(scenario, SensedQuantity::SpecificForce),
+            gyros: sensor_errors(scenario, SensedQuantity::AngularRate),
+            specific_force: a,
+            earth_rate: earth_rate_vector(nav),
+            held: held_rows(nav),
+            shapes: Vec::new(),
+        })
+    }
+
+    /// The harmonics of a segment from `start` about `axis` at `rate`, the
+    /// held vertical's rows zero.
+    pub(crate) fn forcing(&self, axis: Option<Axis>, rate: R, start: &Matrix3<R>) -> Harmonics<R> {
+        let mut h = segment_forcing(
+            axis,
+            rate,
+            start,
+            &self.accelerometers,
+            &self.gyros,
+            &self.specific_force,
+            &self.earth_rate,
+        );
+        for k in h.iter_mut() {
+            for &row in &self.held {
+                k[row] = R::zero();
+            }
+        }
+        h
+    }
+
+    /// The responses of the shape (`rate`, `length`), computed once.
+    pub(crate) fn shape(&mut self, rate: R, length: R) -> &ShapeResponse<R> {
+        let found = self
+            .shapes
+            .iter()
+            .position(|s| s.rate == rate && s.length == length);
+        let index = match found {
+            Some(i) => i,
+            None => {
+                self.shapes.push(ShapeResponse::new(&self.f, rate, length));
+                self.shapes.len() - 1
+            }
+        };
+        &self.shapes[index]
+    }
 }
 
 impl<R: Number> PieceMaps<R> for Inputs<R> {
@@ -267,34 +338,8 @@ impl<R: Number> PieceMaps<R> for Inputs<R> {
         length: R,
         shift: &Matrix3<R>,
     ) -> Result<AffineMap<R>, NavigationRunError> {
-        let start = piece.start * shift;
-        let mut h = segment_forcing(
-            piece.axis,
-            piece.rate,
-            &start,
-            &self.accelerometers,
-            &self.gyros,
-            &self.specific_force,
-            &self.earth_rate,
-        );
-        for k in h.iter_mut() {
-            for &row in &self.held {
-                k[row] = R::zero();
-            }
-        }
-        let found = self
-            .shapes
-            .iter()
-            .position(|s| s.rate == piece.rate && s.length == length);
-        let index = match found {
-            Some(i) => i,
-            None => {
-                self.shapes
-                    .push(ShapeResponse::new(&self.f, piece.rate, length));
-                self.shapes.len() - 1
-            }
-        };
-        Ok(self.shapes[index].map(&h))
+        let h = self.forcing(piece.axis, piece.rate, &(piece.start * shift));
+        Ok(self.shape(piece.rate, length).map(&h))
     }
 }
 
@@ -304,22 +349,18 @@ pub fn navigation_errors<R: Number>(
     scenario: &Scenario,
     nav: &Navigation,
 ) -> Result<NavigationErrors<R>, NavigationRunError> {
-    nav.check()?;
-    if scenario.angle_error != 0.0 {
-        return Err(NavigationRunError::AngleError {
-            value: scenario.angle_error,
-        });
-    }
-    let a = scenario.acceleration.map(R::from_f64);
-    let mut inputs = Inputs {
-        f: state_matrix(nav, &a),
-        accelerometers: sensor_errors(scenario, SensedQuantity::SpecificForce),
-        gyros: sensor_errors(scenario, SensedQuantity::AngularRate),
-        specific_force: a,
-        earth_rate: earth_rate_vector(nav),
-        held: held_rows(nav),
-        shapes: Vec::new(),
-    };
+    navigation_errors_within(scenario, nav, MAX_CYCLES_WALKED)
+}
+
+/// [`navigation_errors`] composing at most `max_cycles_walked` cycles one by
+/// one (a schedule whose orientation does not return after 4 cycles; the
+/// work grows with them), in place of [`MAX_CYCLES_WALKED`].
+pub fn navigation_errors_within<R: Number>(
+    scenario: &Scenario,
+    nav: &Navigation,
+    max_cycles_walked: u64,
+) -> Result<NavigationErrors<R>, NavigationRunError> {
+    let mut inputs = Inputs::new(scenario, nav)?;
     let duration = R::from_f64(scenario.duration);
     let x = if let Platform::Continuous(w) = scenario.platform
         && w == 0.0
@@ -334,8 +375,13 @@ pub fn navigation_errors<R: Number>(
             .piece_map(&dwell, duration, &Matrix3::identity())?
             .apply(&SVector::zeros())
     } else {
-        walk(&mut inputs, &scenario.platform, duration, scenario.duration)?
-            .apply(&SVector::zeros())
+        walk(
+            &mut inputs,
+            &scenario.platform,
+            (duration, scenario.duration),
+            max_cycles_walked,
+        )?
+        .apply(&SVector::zeros())
     };
     let part = |i: usize| [x[i], x[i + 1], x[i + 2]];
     Ok(NavigationErrors {
@@ -351,8 +397,8 @@ pub fn navigation_errors<R: Number>(
 pub(crate) fn walk<R: Number, S: PieceMaps<R>>(
     inputs: &mut S,
     platform: &Platform,
-    duration: R,
-    seconds: f64,
+    (duration, seconds): (R, f64),
+    max_cycles_walked: u64,
 ) -> Result<S::Map, NavigationRunError> {
     let (pieces, turn, cycle, order) = cycle_pieces::<R>(platform);
     let mut whole = (duration / cycle).to_f64().floor().max(0.0) as u64;
@@ -387,11 +433,11 @@ pub(crate) fn walk<R: Number, S: PieceMaps<R>>(
             }
         }
         None => {
-            if whole > MAX_CYCLES_WALKED {
+            if whole > max_cycles_walked {
                 return Err(NavigationRunError::TooManyCycles {
                     duration: seconds,
                     cycles: whole,
-                    limit: MAX_CYCLES_WALKED,
+                    limit: max_cycles_walked,
                 });
             }
             for _ in 0..whole {

@@ -61,9 +61,15 @@ fn main() {
         ..Navigation::default()
     };
     let mean_dd = time(3, || navigation_errors::<D>(&s, &nav).expect("a valid run"));
-    let mean_f64 = time(20, || navigation_errors::<f64>(&s, &nav).expect("a valid run"));
-    let cov_f64 = time(5, || navigation_covariance::<f64>(&s, &nav).expect("a valid run"));
-    let cov_dd = time(1, || navigation_covariance::<D>(&s, &nav).expect("a valid run"));
+    let mean_f64 = time(20, || {
+        navigation_errors::<f64>(&s, &nav).expect("a valid run")
+    });
+    let cov_f64 = time(5, || {
+        navigation_covariance::<f64>(&s, &nav).expect("a valid run")
+    });
+    let cov_dd = time(1, || {
+        navigation_covariance::<D>(&s, &nav).expect("a valid run")
+    });
     let p = navigation_covariance::<f64>(&s, &nav)
         .expect("a valid run")
         .expect("noise");

@@ -26,7 +26,9 @@ fn a_bad_gyro_noise_value_exits_2_at_its_place() {
     let base = include_str!("../scenarios/rins-tactical.toml");
     let noise = "[noise]\nvelocity_random_walk = 0.0\nbias_instability = 0.0\ncorrelation_time = 0.0\nbias_random_walk = 0.0\nseed = 1\n[navigation]\n";
     let path = navigating(
-        &format!("{noise}[gyro_noise]\nangle_random_walk = [0.1, -0.2, 0.1]\nbias_instability = 0\ncorrelation_time = 0\n"),
+        &format!(
+            "{noise}[gyro_noise]\nangle_random_walk = [0.1, -0.2, 0.1]\nbias_instability = 0\ncorrelation_time = 0\n"
+        ),
         "bad-gyro-noise.toml",
     );
     let (code, out, err) = crate::cli::rotmod(&["eval", "--scenario", &path]);
@@ -79,8 +81,7 @@ fn eval_gives_sigma_and_covariance_in_text_and_json() {
     ] {
         assert!(text.contains(line), "{line} in {text}");
     }
-    let (code, out, err) =
-        crate::cli::rotmod(&["eval", "--scenario", &path, "--format", "json"]);
+    let (code, out, err) = crate::cli::rotmod(&["eval", "--scenario", &path, "--format", "json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let noise = &v["noise"];
@@ -108,7 +109,10 @@ fn eval_gives_sigma_and_covariance_in_text_and_json() {
     assert_eq!(p(7, 7), 0.0);
     // ψ at T is the text's, to its 7 digits.
     let psi_x = v["psi"][0].as_f64().unwrap();
-    assert!(text.contains(&format!("{psi_x:>14.6e}")), "{psi_x} in {text}");
+    assert!(
+        text.contains(&format!("{psi_x:>14.6e}")),
+        "{psi_x} in {text}"
+    );
     assert_eq!(v["navigation"]["latitude"].as_f64(), Some(50.45));
     assert!(v["max_abs"]["dS"][0]["time"].as_f64().unwrap() > 0.0);
     assert!(v["max_abs_note"].is_null());
@@ -124,7 +128,9 @@ fn the_cycles_walked_one_by_one_are_limited_by_a_flag() {
     let text = include_str!("../scenarios/examples/indexing-8.toml");
     std::fs::write(&path, format!("{text}[navigation]\n")).unwrap();
     let path = path.to_str().unwrap();
-    let run = |limit: &str| crate::cli::rotmod(&["eval", "--scenario", path, "--max-cycles-walked", limit]);
+    let run = |limit: &str| {
+        crate::cli::rotmod(&["eval", "--scenario", path, "--max-cycles-walked", limit])
+    };
     let (code, out, err) = run("50");
     assert_eq!(code, 2, "{err}");
     assert!(out.is_empty());

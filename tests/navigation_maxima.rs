@@ -6,7 +6,7 @@
 use rotmod::Scenario;
 use rotmod::model::navigation::Navigation;
 use rotmod::model::schedule::schemes::shipped_scheme;
-use rotmod::numeric::navigation::maxima::{Maximum, navigation_maxima, MAX_SCAN_SAMPLES};
+use rotmod::numeric::navigation::maxima::{MAX_SCAN_SAMPLES, Maximum, navigation_maxima};
 use rotmod::numeric::navigation::run::{NavigationRunError, navigation_errors};
 
 fn scenario(platform: &str, duration: f64) -> Scenario {
@@ -41,8 +41,7 @@ fn check(platform: &str, duration: f64, dense_step: f64) {
     };
     let s = scenario(platform, duration);
     let m = navigation_maxima(&s, &nav, MAX_SCAN_SAMPLES).unwrap();
-    let found: Vec<Maximum> = [m.attitude, m.true_frame_attitude, m.velocity, m.position]
-        .concat();
+    let found: Vec<Maximum> = [m.attitude, m.true_frame_attitude, m.velocity, m.position].concat();
     let mut dense = [0.0_f64; 12];
     let points = (duration / dense_step).round() as usize;
     for k in 1..=points {
@@ -89,6 +88,9 @@ fn a_scan_past_its_limit_is_refused() {
     let nav = Navigation::default();
     let s = scenario("continuous", 5400.0);
     let e = navigation_maxima(&s, &nav, 1000).unwrap_err();
-    assert!(matches!(e, NavigationRunError::TooManySamples { limit: 1000, .. }), "{e}");
+    assert!(
+        matches!(e, NavigationRunError::TooManySamples { limit: 1000, .. }),
+        "{e}"
+    );
     assert!(navigation_maxima(&s, &nav, 100_000).is_ok());
 }

@@ -148,7 +148,12 @@ fn the_gyros_noise_through_the_specific_force() {
         correlation_time: Vector3::zeros(),
     };
     let p = covariance(
-        &scenario(Platform::Continuous(0.0), t, zero.clone(), Some(white.clone())),
+        &scenario(
+            Platform::Continuous(0.0),
+            t,
+            zero.clone(),
+            Some(white.clone()),
+        ),
         &nav,
     );
     let q = white.white_density();
@@ -173,7 +178,11 @@ fn the_gyros_noise_through_the_specific_force() {
     for i in 0..3 {
         let tau = markov.correlation_time[i];
         let want = 2.0 * sigma[i] * sigma[i] * tau * tau * (t / tau - 1.0 + (-t / tau).exp());
-        assert!(rel(p[(i, i)], want) < 1e-12, "psi {i}: {} vs {want}", p[(i, i)]);
+        assert!(
+            rel(p[(i, i)], want) < 1e-12,
+            "psi {i}: {} vs {want}",
+            p[(i, i)]
+        );
     }
 }
 

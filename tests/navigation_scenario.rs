@@ -183,7 +183,10 @@ fn the_command_line_exits_2_on_a_bad_value_and_evaluates_a_good_table() {
     }
     // The maxima over [0, T] with their times (issue 19; before, a warning
     // that they were not computed).
-    assert!(out.contains("  max |dS| ") && out.contains("    at t "), "{out}");
+    assert!(
+        out.contains("  max |dS| ") && out.contains("    at t "),
+        "{out}"
+    );
     assert!(!err.contains("warning:"), "{err}");
     // The commands that integrate open loop refuse the table.
     for args in [

@@ -94,7 +94,6 @@ fn sigmas(p: &nalgebra::SMatrix<f64, 9, 9>, nav: &Navigation) -> [[f64; 3]; 4] {
 
 const FRAME: &str = "P: x north, y up, z east; gyros on the block; psi relative to the computed frame (computed = (I + [psi x])·true), phi = psi - dtheta relative to the true frame";
 
-
 /// `rotmod eval` of a scenario with `[navigation]`.
 pub fn eval_navigation(
     path: &Path,

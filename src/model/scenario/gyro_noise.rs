@@ -144,11 +144,15 @@ impl GyroNoiseFile {
     /// The noise, each key checked; the first bad value is the error.
     pub(super) fn settings(&self) -> Result<GyroNoise, GyroNoiseValueError> {
         let noise = GyroNoise {
-            angle_random_walk: per_axis("angle_random_walk", &self.angle_random_walk, "deg/sqrt(h)")?,
+            angle_random_walk: per_axis(
+                "angle_random_walk",
+                &self.angle_random_walk,
+                "deg/sqrt(h)",
+            )?,
             bias_instability: per_axis("bias_instability", &self.bias_instability, "deg/h")?,
             correlation_time: per_axis("correlation_time", &self.correlation_time, "s")?,
         };
-        for i in 0..3 {
+        for (i, axis) in AXES.iter().enumerate() {
             if noise.bias_instability[i] > 0.0 && noise.correlation_time[i] == 0.0 {
                 let scalar = !matches!(self.correlation_time.get_ref(), toml::Value::Array(_));
                 return Err(GyroNoiseValueError {
@@ -156,13 +160,13 @@ impl GyroNoiseFile {
                     key: if scalar {
                         "gyro_noise.correlation_time".to_string()
                     } else {
-                        format!("gyro_noise.correlation_time[{}]", AXES[i])
+                        format!("gyro_noise.correlation_time[{axis}]")
                     },
                     value: "0".to_string(),
                     reason: format!(
                         "must be > 0 s where bias_instability is set ({} deg/h on {}): a Gauss-Markov bias needs a correlation time",
                         crate::model::schedule::exact::short(noise.bias_instability[i]),
-                        AXES[i]
+                        axis
                     ),
                 });
             }
@@ -257,7 +261,8 @@ mod tests {
         settings(&file.gyro_noise, noise, navigation).map_err(|e| e.to_string())
     }
 
-    const GOOD: &str = "angle_random_walk = 0.15\nbias_instability = [0.5, 0.4, 0.3]\ncorrelation_time = 300";
+    const GOOD: &str =
+        "angle_random_walk = 0.15\nbias_instability = [0.5, 0.4, 0.3]\ncorrelation_time = 300";
 
     #[test]
     fn a_good_table_is_read_per_axis() {

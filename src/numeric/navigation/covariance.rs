@@ -250,7 +250,9 @@ impl<R: Number> PieceMaps<R> for Inputs<R> {
             .iter()
             .map(|c| c.inverse_time.to_f64())
             .fold(0.0, f64::max);
-        let cuts = (length.to_f64() * fastest / DECAYS_PER_PIECE).ceil().max(1.0);
+        let cuts = (length.to_f64() * fastest / DECAYS_PER_PIECE)
+            .ceil()
+            .max(1.0);
         let part = length / R::from_f64(cuts);
         if piece.rate == R::zero() {
             // Equal pieces of a dwell have one map: a power.
@@ -314,7 +316,7 @@ pub fn navigation_covariance_within<R: Number>(
     }
     let duration = R::from_f64(scenario.duration);
     let map = match scenario.platform {
-        Platform::Continuous(w) if w == 0.0 => {
+        Platform::Continuous(0.0) => {
             let dwell = Piece {
                 axis: None,
                 rate: R::zero(),

@@ -140,7 +140,7 @@ pub fn navigation_maxima(
         f64::INFINITY
     };
     let cycles = match scenario.platform {
-        Platform::Continuous(w) if w == 0.0 => 1.0,
+        Platform::Continuous(0.0) => 1.0,
         _ => (duration / cycle).ceil(),
     };
     let estimate = duration / step + cycles * pieces.len() as f64 + 1.0;
@@ -191,7 +191,8 @@ pub fn navigation_maxima(
     }
     let f = inputs.f;
     let grid: Vec<[f64; 12]> = samples.iter().map(|s| components(&s.state, nav)).collect();
-    let best: [Maximum; 12] = std::array::from_fn(|i| refine(&samples, &grid, i, &f, &mut inputs, nav));
+    let best: [Maximum; 12] =
+        std::array::from_fn(|i| refine(&samples, &grid, i, &f, &mut inputs, nav));
     Ok(NavigationMaxima {
         attitude: [best[0], best[1], best[2]],
         true_frame_attitude: [best[3], best[4], best[5]],
@@ -224,7 +225,10 @@ fn refine(
         time: samples[peaks[0]].time,
     };
     if best.value == 0.0 {
-        return Maximum { value: 0.0, time: 0.0 };
+        return Maximum {
+            value: 0.0,
+            time: 0.0,
+        };
     }
     for k in peaks {
         // From the point before (or this one at t = 0), over the steps to
@@ -240,7 +244,9 @@ fn refine(
             if tau <= 0.0 {
                 return components(&s.state, nav)[i].abs();
             }
-            let x = ShapeResponse::new(f, s.rate, tau).map(&forcing).apply(&s.state);
+            let x = ShapeResponse::new(f, s.rate, tau)
+                .map(&forcing)
+                .apply(&s.state);
             components(&x, nav)[i].abs()
         };
         let (mut a, mut b) = (0.0, span);

@@ -265,7 +265,10 @@ pub(crate) struct Inputs<R: Number> {
 
 impl<R: Number> Inputs<R> {
     /// The inputs of `scenario` under `nav`, the settings checked.
-    pub(crate) fn new(scenario: &Scenario, nav: &Navigation) -> Result<Inputs<R>, NavigationRunError> {
+    pub(crate) fn new(
+        scenario: &Scenario,
+        nav: &Navigation,
+    ) -> Result<Inputs<R>, NavigationRunError> {
         nav.check()?;
         if scenario.angle_error != 0.0 {
             return Err(NavigationRunError::AngleError {

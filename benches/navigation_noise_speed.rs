@@ -10,7 +10,7 @@ use std::time::Instant;
 use nalgebra::{Matrix3, Vector3};
 use rotmod::model::navigation::Navigation;
 use rotmod::model::noise::Noise;
-use rotmod::model::scenario::GyroNoise;
+use rotmod::model::scenario::gyro_noise::GyroNoise;
 use rotmod::model::schedule::schemes::shipped_scheme;
 use rotmod::model::sources::Source;
 use rotmod::numeric::navigation::covariance::navigation_covariance;

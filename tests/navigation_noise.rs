@@ -8,7 +8,7 @@ use nalgebra::{SMatrix, Vector3};
 use rotmod::Scenario;
 use rotmod::model::navigation::{Navigation, Vertical};
 use rotmod::model::noise::Noise;
-use rotmod::model::scenario::GyroNoise;
+use rotmod::model::scenario::gyro_noise::GyroNoise;
 use rotmod::model::schedule::Platform;
 use rotmod::model::schedule::schemes::shipped_schemes;
 use rotmod::numeric::navigation::covariance::navigation_covariance;

@@ -14,7 +14,7 @@ use rand_distr::{Distribution, Normal};
 use rotmod::Scenario;
 use rotmod::model::navigation::{Navigation, Vertical};
 use rotmod::model::noise::Noise;
-use rotmod::model::scenario::GyroNoise;
+use rotmod::model::scenario::gyro_noise::GyroNoise;
 use rotmod::model::schedule::Platform;
 use rotmod::numeric::navigation::covariance::navigation_covariance;
 use rotmod::numeric::proof::navigation_model::{NavigationSettings, Vertical as ProofVertical};

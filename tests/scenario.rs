@@ -40,7 +40,7 @@ fn bad_input_messages() {
     insta::assert_snapshot!(error(("rate = 0.63", "rate = -0.63")), @"paper.toml: key `platform.rate` = -0.63: must be >= 0 (reverse the axis to rotate the other way)");
     insta::assert_snapshot!(error(("rate = 0.63", "rate = \"fast\"")), @r#"paper.toml:3:8: invalid type: string "fast", expected f64 in [platform]: `rate = "fast"`"#);
     insta::assert_snapshot!(error(("[0.023, 0.0, 0.013]", "[0.023, 0.0]")), @"paper.toml:6:8: `accelerometers.bias` = [0.023, 0.0]: 2 values, expected exactly 3 numbers [x, y, z] in [accelerometers]: `bias = [0.023, 0.0]`");
-    insta::assert_snapshot!(error(("[run]", "[runn]")), @"paper.toml:11:2: unknown field `runn`, expected one of `name`, `platform`, `accelerometers`, `motion`, `run`, `noise`, `navigation`, `gyroscopes` in [runn]");
+    insta::assert_snapshot!(error(("[run]", "[runn]")), @"paper.toml:11:2: unknown field `runn`, expected one of `name`, `platform`, `accelerometers`, `motion`, `run`, `noise`, `navigation`, `gyro_noise`, `gyroscopes` in [runn]");
     insta::assert_snapshot!(error(("name = ", "name == ")), @r#"paper.toml:1:7: extra `=`, expected nothing: `name == "STIM300 on a turntable (the paper's experiment; mode 1 is the same with rate 0)"`"#);
 }
 
@@ -74,7 +74,7 @@ fn nonorthogonality_is_only_the_named_table() {
 
 #[test]
 fn unknown_keys_are_named_in_every_table() {
-    insta::assert_snapshot!(error(("name = ", "title = 'x'\nname = ")), @"paper.toml:1:1: unknown field `title`, expected one of `name`, `platform`, `accelerometers`, `motion`, `run`, `noise`, `navigation`, `gyroscopes`: `title = 'x'`");
+    insta::assert_snapshot!(error(("name = ", "title = 'x'\nname = ")), @"paper.toml:1:1: unknown field `title`, expected one of `name`, `platform`, `accelerometers`, `motion`, `run`, `noise`, `navigation`, `gyro_noise`, `gyroscopes`: `title = 'x'`");
     insta::assert_snapshot!(error(("bias = ", "biass = [0.0, 0.0, 0.0]\nbias = ")), @"paper.toml:6:1: unknown field `biass`, expected one of `bias`, `scale`, `nonorthogonality` in [accelerometers]: `biass = [0.0, 0.0, 0.0]`");
     insta::assert_snapshot!(error(("xy = 0.0", "xx = 0.0, xy = 0.0")), @"paper.toml:8:22: unknown field `xx`, expected one of `xy`, `xz`, `yx`, `yz`, `zx`, `zy` in [accelerometers]: `nonorthogonality = { xx = 0.0, xy = 0.0, xz = 0.0, yx = 0.0, yz = 0.0, zx = 0.0, zy = 0.0 }`");
     insta::assert_snapshot!(error(("duration = 5400.0", "duration = 5400.0\nlength = 1.0")), @"paper.toml:13:1: unknown field `length`, expected `duration` in [run]: `length = 1.0`");

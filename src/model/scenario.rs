@@ -39,17 +39,16 @@ use crate::model::navigation::Navigation;
 use crate::model::noise::Noise;
 use crate::model::noise::parameter::NoiseParameter;
 use crate::model::scenario::file::{File, context, source_line, table_at};
+use crate::model::scenario::gyro_noise::GyroNoise;
 use crate::model::schedule::{Platform, Schedule, ScheduleError};
 use crate::model::sources::{FAMILIES, SensedQuantity, Source};
 use crate::model::symbols::{ANGLE_ERROR, MEASURED_ACCELERATION, is_kind};
 use nalgebra::{Matrix3, Vector3};
 
 mod file;
-mod gyro_noise;
+pub mod gyro_noise;
 mod mount;
 mod navigation;
-
-pub use gyro_noise::GyroNoise;
 
 /// A value of a scenario built in code that a scenario file could not
 /// hold ([`Scenario::validate`]).
@@ -166,9 +165,8 @@ pub struct Scenario {
     /// `None` without one, and then the gyro families are zero. Their
     /// values are in [`Scenario::errors`] with the accelerometers'.
     pub gyro_mount: Option<Mount>,
-    /// The gyros' noise ([`GyroNoise`], issue 19); `None` without a
-    /// `[gyro_noise]` table. Only with [`Scenario::navigation`] and
-    /// [`Scenario::noise`].
+    /// The gyros' noise ([`GyroNoise`], issue 19): `[gyro_noise]`, only
+    /// with [`Scenario::navigation`] and [`Scenario::noise`].
     pub gyro_noise: Option<GyroNoise>,
 }
 
@@ -317,13 +315,10 @@ impl Scenario {
                     .map_err(|e| syntax_at(text, file, e.offset, e.to_string()))?,
             ),
         };
-        let gyro_noise = match &raw.gyro_noise {
-            None => None,
-            Some(table) => Some(
-                gyro_noise::settings(table, raw.noise.is_some(), raw.navigation.is_some())
-                    .map_err(|e| syntax_at(text, file, e.offset, e.to_string()))?,
-            ),
-        };
+        let gyro_noise = (raw.gyro_noise.as_ref())
+            .map(|t| gyro_noise::settings(t, raw.noise.is_some(), raw.navigation.is_some()))
+            .transpose()
+            .map_err(|e| syntax_at(text, file, e.offset, e.to_string()))?;
         let platform = platform(raw.platform.rate, raw.platform.stage, file)?;
         let gyro_mount = raw.gyroscopes.as_ref().and_then(|g| g.1);
         if gyro_mount == Some(Mount::Block) && angle_error != 0.0 {
@@ -354,9 +349,7 @@ impl Scenario {
             noise: None,
             navigation,
             gyro_mount,
-            // Set below with the noise: validate's rule for a code-built
-            // scenario wants the [noise] table beside it.
-            gyro_noise: None,
+            gyro_noise: None, // set with the noise: validate wants [noise] first
         };
         scenario.validate().map_err(|e| ScenarioError::Invalid {
             file: file.to_string(),

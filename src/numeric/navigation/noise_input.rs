@@ -23,7 +23,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::model::noise::Noise;
-use crate::model::scenario::GyroNoise;
+use crate::model::scenario::gyro_noise::GyroNoise;
 use crate::numeric::real::scalar::Number;
 
 /// White noise entering three rows of x = (ψ, δV, δS).

@@ -39,12 +39,14 @@ use crate::model::navigation::Navigation;
 use crate::model::noise::Noise;
 use crate::model::noise::parameter::NoiseParameter;
 use crate::model::scenario::file::{File, context, source_line, table_at};
+use crate::model::scenario::gyro_noise::GyroNoise;
 use crate::model::schedule::{Platform, Schedule, ScheduleError};
 use crate::model::sources::{FAMILIES, SensedQuantity, Source};
 use crate::model::symbols::{ANGLE_ERROR, MEASURED_ACCELERATION, is_kind};
 use nalgebra::{Matrix3, Vector3};
 
 mod file;
+pub mod gyro_noise;
 mod mount;
 mod navigation;
 
@@ -163,6 +165,9 @@ pub struct Scenario {
     /// `None` without one, and then the gyro families are zero. Their
     /// values are in [`Scenario::errors`] with the accelerometers'.
     pub gyro_mount: Option<Mount>,
+    /// The gyros' noise ([`GyroNoise`], issue 19): `[gyro_noise]`, only
+    /// with [`Scenario::navigation`] and [`Scenario::noise`].
+    pub gyro_noise: Option<GyroNoise>,
 }
 
 /// Why Δφ must be 0 with the gyros on the block.
@@ -310,6 +315,10 @@ impl Scenario {
                     .map_err(|e| syntax_at(text, file, e.offset, e.to_string()))?,
             ),
         };
+        let gyro_noise = (raw.gyro_noise.as_ref())
+            .map(|t| gyro_noise::settings(t, raw.noise.is_some(), raw.navigation.is_some()))
+            .transpose()
+            .map_err(|e| syntax_at(text, file, e.offset, e.to_string()))?;
         let platform = platform(raw.platform.rate, raw.platform.stage, file)?;
         let gyro_mount = raw.gyroscopes.as_ref().and_then(|g| g.1);
         if gyro_mount == Some(Mount::Block) && angle_error != 0.0 {
@@ -340,6 +349,7 @@ impl Scenario {
             noise: None,
             navigation,
             gyro_mount,
+            gyro_noise: None, // set with the noise: validate wants [noise] first
         };
         scenario.validate().map_err(|e| ScenarioError::Invalid {
             file: file.to_string(),
@@ -355,6 +365,7 @@ impl Scenario {
                 reason: e.reason.to_string(),
             })?);
         }
+        scenario.gyro_noise = gyro_noise;
         Ok(scenario)
     }
 
@@ -477,6 +488,10 @@ impl Scenario {
         }
         if let Some(nav) = &self.navigation {
             navigation::check_built(nav, self.angle_error)
+                .map_err(|(key, value, reason)| invalid(key, value, &reason))?;
+        }
+        if let Some(g) = &self.gyro_noise {
+            gyro_noise::check_built(g, self.noise.is_some(), self.navigation.is_some())
                 .map_err(|(key, value, reason)| invalid(key, value, &reason))?;
         }
         if let Platform::Schedule(schedule) = &self.platform

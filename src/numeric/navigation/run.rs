@@ -38,7 +38,7 @@ use crate::model::scenario::Scenario;
 use crate::model::schedule::shapes::rotation;
 use crate::model::schedule::{Motion, Platform, Schedule};
 use crate::model::sources::SensedQuantity;
-use crate::numeric::navigation::forcing::segment_forcing;
+use crate::numeric::navigation::forcing::{Harmonics, segment_forcing};
 use crate::numeric::navigation::segment::{AffineMap, ShapeResponse};
 use crate::numeric::navigation::system::{
     Matrix9, SensorErrors, cos_sin_degrees, earth_rate_vector, held_rows, sensor_errors,
@@ -95,7 +95,33 @@ pub enum NavigationRunError {
         duration: f64,
         /// Whole cycles in T.
         cycles: u64,
-        /// [`MAX_CYCLES_WALKED`].
+        /// The limit ([`MAX_CYCLES_WALKED`] unless lifted).
+        limit: u64,
+    },
+    /// A turn too long for the noise's pieces (the covariance's work grows
+    /// with the turn's length over the shortest correlation time).
+    #[error(
+        "a turn of {length} s would be cut into {pieces} pieces of 4 correlation times of the fastest noise bias, above the {limit} computed"
+    )]
+    TooManyPieces {
+        /// The turn's length, s.
+        length: f64,
+        /// The pieces it needs.
+        pieces: f64,
+        /// [`MAX_PIECES_PER_TURN`](crate::numeric::navigation::covariance::MAX_PIECES_PER_TURN).
+        limit: u64,
+    },
+    /// A maxima scan too long (its work grows with T over the step the
+    /// fastest frequency allows).
+    #[error(
+        "duration = {duration}: the maxima over [0, T] need a scan of about {samples:.0} points, above the {limit} computed"
+    )]
+    TooManySamples {
+        /// T, s.
+        duration: f64,
+        /// The estimated grid points.
+        samples: f64,
+        /// The limit ([`MAX_SCAN_SAMPLES`](crate::numeric::navigation::maxima::MAX_SCAN_SAMPLES) unless lifted).
         limit: u64,
     },
     /// A `[navigation]` value out of range.
@@ -104,18 +130,68 @@ pub enum NavigationRunError {
 }
 
 /// One segment of a cycle, in the working type.
-struct Piece<R: Number> {
-    axis: Option<Axis>,
+pub(crate) struct Piece<R: Number> {
+    pub(crate) axis: Option<Axis>,
     /// rad/s.
-    rate: R,
+    pub(crate) rate: R,
     /// s.
-    length: R,
+    pub(crate) length: R,
     /// C at its start in cycle 0.
-    start: Matrix3<R>,
+    pub(crate) start: Matrix3<R>,
+}
+
+/// What a run composes: the maps of its pieces (the mean's affine maps,
+/// or the covariance's), so that one walk over the cycles serves both.
+pub(crate) trait PieceMaps<R: Number> {
+    /// A piece's map (or of the whole run, composed).
+    type Map: Clone;
+    /// The map that changes nothing.
+    fn identity(&self) -> Self::Map;
+    /// `first`, then `next`.
+    fn then(&self, first: &Self::Map, next: &Self::Map) -> Self::Map;
+    /// The map of `piece` over its first `length` s, from C_s·`shift`.
+    fn piece_map(
+        &mut self,
+        piece: &Piece<R>,
+        length: R,
+        shift: &Matrix3<R>,
+    ) -> Result<Self::Map, NavigationRunError>;
+
+    /// `map` applied `n` times, by squaring (2·log₂ n compositions).
+    fn power(&self, map: &Self::Map, mut n: u64) -> Self::Map {
+        let mut out = self.identity();
+        let mut square = map.clone();
+        while n > 0 {
+            if n & 1 == 1 {
+                out = self.then(&out, &square);
+            }
+            n >>= 1;
+            if n > 0 {
+                square = self.then(&square, &square);
+            }
+        }
+        out
+    }
+
+    /// The map of a whole cycle starting at `shift`.
+    fn cycle_map(
+        &mut self,
+        pieces: &[Piece<R>],
+        shift: &Matrix3<R>,
+    ) -> Result<Self::Map, NavigationRunError> {
+        let mut map = self.identity();
+        for p in pieces {
+            let next = self.piece_map(p, p.length, shift)?;
+            map = self.then(&map, &next);
+        }
+        Ok(map)
+    }
 }
 
 /// The pieces of one cycle and the orientation after it.
-fn cycle_pieces<R: Number>(platform: &Platform) -> (Vec<Piece<R>>, Matrix3<R>, R, Option<u64>) {
+pub(crate) fn cycle_pieces<R: Number>(
+    platform: &Platform,
+) -> (Vec<Piece<R>>, Matrix3<R>, R, Option<u64>) {
     match platform {
         Platform::Continuous(w) => {
             let w = *w;
@@ -177,8 +253,8 @@ fn schedule_pieces<R: Number>(s: &Schedule) -> (Vec<Piece<R>>, Matrix3<R>, R, Op
 }
 
 /// The inputs a run needs besides its pieces.
-struct Inputs<R: Number> {
-    f: Matrix9<R>,
+pub(crate) struct Inputs<R: Number> {
+    pub(crate) f: Matrix9<R>,
     accelerometers: SensorErrors<R>,
     gyros: SensorErrors<R>,
     specific_force: Vector3<R>,
@@ -188,13 +264,36 @@ struct Inputs<R: Number> {
 }
 
 impl<R: Number> Inputs<R> {
-    /// The map of `piece` over its first `length` s, from C_s·`shift`.
-    fn piece_map(&mut self, piece: &Piece<R>, length: R, shift: &Matrix3<R>) -> AffineMap<R> {
-        let start = piece.start * shift;
+    /// The inputs of `scenario` under `nav`, the settings checked.
+    pub(crate) fn new(
+        scenario: &Scenario,
+        nav: &Navigation,
+    ) -> Result<Inputs<R>, NavigationRunError> {
+        nav.check()?;
+        if scenario.angle_error != 0.0 {
+            return Err(NavigationRunError::AngleError {
+                value: scenario.angle_error,
+            });
+        }
+        let a = scenario.acceleration.map(R::from_f64);
+        Ok(Inputs {
+            f: state_matrix(nav, &a),
+            accelerometers: sensor_errors(scenario, SensedQuantity::SpecificForce),
+            gyros: sensor_errors(scenario, SensedQuantity::AngularRate),
+            specific_force: a,
+            earth_rate: earth_rate_vector(nav),
+            held: held_rows(nav),
+            shapes: Vec::new(),
+        })
+    }
+
+    /// The harmonics of a segment from `start` about `axis` at `rate`, the
+    /// held vertical's rows zero.
+    pub(crate) fn forcing(&self, axis: Option<Axis>, rate: R, start: &Matrix3<R>) -> Harmonics<R> {
         let mut h = segment_forcing(
-            piece.axis,
-            piece.rate,
-            &start,
+            axis,
+            rate,
+            start,
             &self.accelerometers,
             &self.gyros,
             &self.specific_force,
@@ -205,28 +304,45 @@ impl<R: Number> Inputs<R> {
                 k[row] = R::zero();
             }
         }
+        h
+    }
+
+    /// The responses of the shape (`rate`, `length`), computed once.
+    pub(crate) fn shape(&mut self, rate: R, length: R) -> &ShapeResponse<R> {
         let found = self
             .shapes
             .iter()
-            .position(|s| s.rate == piece.rate && s.length == length);
+            .position(|s| s.rate == rate && s.length == length);
         let index = match found {
             Some(i) => i,
             None => {
-                self.shapes
-                    .push(ShapeResponse::new(&self.f, piece.rate, length));
+                self.shapes.push(ShapeResponse::new(&self.f, rate, length));
                 self.shapes.len() - 1
             }
         };
-        self.shapes[index].map(&h)
+        &self.shapes[index]
+    }
+}
+
+impl<R: Number> PieceMaps<R> for Inputs<R> {
+    type Map = AffineMap<R>;
+
+    fn identity(&self) -> AffineMap<R> {
+        AffineMap::identity()
     }
 
-    /// The map of a whole cycle starting at `shift`.
-    fn cycle_map(&mut self, pieces: &[Piece<R>], shift: &Matrix3<R>) -> AffineMap<R> {
-        let mut map = AffineMap::identity();
-        for p in pieces {
-            map = map.then(&self.piece_map(p, p.length, shift));
-        }
-        map
+    fn then(&self, first: &AffineMap<R>, next: &AffineMap<R>) -> AffineMap<R> {
+        first.then(next)
+    }
+
+    fn piece_map(
+        &mut self,
+        piece: &Piece<R>,
+        length: R,
+        shift: &Matrix3<R>,
+    ) -> Result<AffineMap<R>, NavigationRunError> {
+        let h = self.forcing(piece.axis, piece.rate, &(piece.start * shift));
+        Ok(self.shape(piece.rate, length).map(&h))
     }
 }
 
@@ -236,22 +352,18 @@ pub fn navigation_errors<R: Number>(
     scenario: &Scenario,
     nav: &Navigation,
 ) -> Result<NavigationErrors<R>, NavigationRunError> {
-    nav.check()?;
-    if scenario.angle_error != 0.0 {
-        return Err(NavigationRunError::AngleError {
-            value: scenario.angle_error,
-        });
-    }
-    let a = scenario.acceleration.map(R::from_f64);
-    let mut inputs = Inputs {
-        f: state_matrix(nav, &a),
-        accelerometers: sensor_errors(scenario, SensedQuantity::SpecificForce),
-        gyros: sensor_errors(scenario, SensedQuantity::AngularRate),
-        specific_force: a,
-        earth_rate: earth_rate_vector(nav),
-        held: held_rows(nav),
-        shapes: Vec::new(),
-    };
+    navigation_errors_within(scenario, nav, MAX_CYCLES_WALKED)
+}
+
+/// [`navigation_errors`] composing at most `max_cycles_walked` cycles one by
+/// one (a schedule whose orientation does not return after 4 cycles; the
+/// work grows with them), in place of [`MAX_CYCLES_WALKED`].
+pub fn navigation_errors_within<R: Number>(
+    scenario: &Scenario,
+    nav: &Navigation,
+    max_cycles_walked: u64,
+) -> Result<NavigationErrors<R>, NavigationRunError> {
+    let mut inputs = Inputs::new(scenario, nav)?;
     let duration = R::from_f64(scenario.duration);
     let x = if let Platform::Continuous(w) = scenario.platform
         && w == 0.0
@@ -263,10 +375,16 @@ pub fn navigation_errors<R: Number>(
             start: Matrix3::identity(),
         };
         inputs
-            .piece_map(&dwell, duration, &Matrix3::identity())
+            .piece_map(&dwell, duration, &Matrix3::identity())?
             .apply(&SVector::zeros())
     } else {
-        walk(&mut inputs, &scenario.platform, duration, scenario.duration)?
+        walk(
+            &mut inputs,
+            &scenario.platform,
+            (duration, scenario.duration),
+            max_cycles_walked,
+        )?
+        .apply(&SVector::zeros())
     };
     let part = |i: usize| [x[i], x[i + 1], x[i + 2]];
     Ok(NavigationErrors {
@@ -276,13 +394,15 @@ pub fn navigation_errors<R: Number>(
     })
 }
 
-/// The state at T of a moving platform.
-fn walk<R: Number>(
-    inputs: &mut Inputs<R>,
+/// The map of [0, T] of a moving platform: whole cycles (powered where
+/// the orientation returns after n ≤ 4 cycles, else one by one up to
+/// [`MAX_CYCLES_WALKED`]), then the part cycle.
+pub(crate) fn walk<R: Number, S: PieceMaps<R>>(
+    inputs: &mut S,
     platform: &Platform,
-    duration: R,
-    seconds: f64,
-) -> Result<SVector<R, 9>, NavigationRunError> {
+    (duration, seconds): (R, f64),
+    max_cycles_walked: u64,
+) -> Result<S::Map, NavigationRunError> {
     let (pieces, turn, cycle, order) = cycle_pieces::<R>(platform);
     let mut whole = (duration / cycle).to_f64().floor().max(0.0) as u64;
     let mut rest = duration - cycle * R::from_f64(whole as f64);
@@ -295,34 +415,37 @@ fn walk<R: Number>(
         whole += 1;
         rest -= cycle;
     }
-    let mut x = SVector::<R, 9>::zeros();
+    let mut map = inputs.identity();
     let mut shift = Matrix3::<R>::identity();
     match order {
         Some(n) => {
             if whole >= n {
-                let mut group = AffineMap::identity();
+                let mut group = inputs.identity();
                 for _ in 0..n {
-                    group = group.then(&inputs.cycle_map(&pieces, &shift));
+                    let next = inputs.cycle_map(&pieces, &shift)?;
+                    group = inputs.then(&group, &next);
                     shift = next_cycle(&shift, &turn);
                 }
                 // R_cⁿ = I: every group of n cycles has the same map.
-                x = group.power(whole / n).apply(&x);
+                map = inputs.power(&group, whole / n);
             }
             for _ in 0..whole % n {
-                x = inputs.cycle_map(&pieces, &shift).apply(&x);
+                let next = inputs.cycle_map(&pieces, &shift)?;
+                map = inputs.then(&map, &next);
                 shift = next_cycle(&shift, &turn);
             }
         }
         None => {
-            if whole > MAX_CYCLES_WALKED {
+            if whole > max_cycles_walked {
                 return Err(NavigationRunError::TooManyCycles {
                     duration: seconds,
                     cycles: whole,
-                    limit: MAX_CYCLES_WALKED,
+                    limit: max_cycles_walked,
                 });
             }
             for _ in 0..whole {
-                x = inputs.cycle_map(&pieces, &shift).apply(&x);
+                let next = inputs.cycle_map(&pieces, &shift)?;
+                map = inputs.then(&map, &next);
                 shift = next_cycle(&shift, &turn);
             }
         }
@@ -334,10 +457,11 @@ fn walk<R: Number>(
             break;
         }
         let run = if left < p.length { left } else { p.length };
-        x = inputs.piece_map(p, run, &shift).apply(&x);
+        let next = inputs.piece_map(p, run, &shift)?;
+        map = inputs.then(&map, &next);
         left -= run;
     }
-    Ok(x)
+    Ok(map)
 }
 
 /// The start of the next cycle: C(t) = C₀(τ)·R_cᵏ, so R_c^{k+1}.

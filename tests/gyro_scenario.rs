@@ -128,21 +128,19 @@ fn the_command_line_exits_2_on_a_bad_gyro_table() {
     );
 }
 
-/// The commands that leave the gyros out refuse a `[gyroscopes]` table
-/// rather than answer without it (`schemes` and `reproduce` take it:
+/// The one command that leaves the gyros out, `derive --scenario`, refuses
+/// a `[gyroscopes]` table rather than answer without it (`simulate`,
+/// `schemes` and `reproduce` take it: tests/simulate,
 /// tests/schemes_gyro_comparison.rs, tests/reproduce/gyro.rs).
 #[test]
-fn commands_that_leave_the_gyros_out_refuse_the_table() {
+fn derive_of_a_scenario_refuses_the_gyro_table() {
     let file = "scenarios/rins-tactical.toml";
-    for args in [vec!["derive", "--scenario", file]] {
-        let (code, out, err) = crate::cli::rotmod(&args);
-        assert_eq!((code, out.as_str()), (2, ""), "{args:?}: {err}");
-        assert!(
-            err.contains(&format!(
-                "{file}: [gyroscopes] mount = \"block\": `rotmod {}",
-                args[0]
-            )),
-            "{args:?}: {err}"
-        );
-    }
+    let (code, out, err) = crate::cli::rotmod(&["derive", "--scenario", file]);
+    assert_eq!((code, out.as_str()), (2, ""), "{err}");
+    assert!(
+        err.contains(&format!(
+            "{file}: [gyroscopes] mount = \"block\": `rotmod derive"
+        )),
+        "{err}"
+    );
 }

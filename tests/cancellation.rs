@@ -83,3 +83,35 @@ fn an_acceleration_that_cancels_past_double_double_is_refused() {
     // The paper's model has no A_P term: the same run is answered.
     assert!(evaluate(&bias_run(1e100, 7200.0), &with(Model::Paper)).is_ok());
 }
+
+/// Accelerometers without error, the natural way to look at one gyro
+/// parameter alone: their part is 0 (to a rounding of 1e-26), and the run
+/// is answered with the gyros' part (it was refused, "dV_x at T = 0 may be
+/// off by up to 1.6e-26": hostile try of issue 18), with and without gyros.
+#[test]
+fn accelerometers_without_error_are_answered() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/rins-tactical.toml");
+    let mut scenario = Scenario::load(std::path::Path::new(path)).unwrap();
+    for source in rotmod::model::sources::Source::ALL {
+        scenario.errors.insert(source, nalgebra::Matrix3::zeros());
+    }
+    let with_gyros = evaluate(&scenario, &Options::default()).unwrap();
+    let gyro = with_gyros.gyro.as_ref().unwrap();
+    for i in 0..3 {
+        // 1e-12: the accelerometers' part is a rounding of 1e-26 m/s.
+        let (total, part) = (with_gyros.velocity_error[i], gyro.velocity_error[i]);
+        assert!(
+            (total - part).abs() <= 1e-12 * part.abs().max(1e-12),
+            "dV[{i}] {total} vs {part}"
+        );
+    }
+    scenario.gyro_mount = None;
+    for source in rotmod::model::sources::Source::GYROSCOPES {
+        scenario.errors.remove(&source);
+    }
+    let without = evaluate(&scenario, &Options::default()).unwrap();
+    assert!(
+        without.velocity_error.iter().all(|v| v.abs() < 1e-20),
+        "{without:?}"
+    );
+}

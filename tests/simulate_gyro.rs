@@ -263,14 +263,18 @@ fn eval_warns_past_the_small_attitude_bound_and_refuses_an_overflow() {
         let path = write(name, text);
         rotmod(&["eval", "--scenario", path.to_str().unwrap()])
     };
-    // A gyro bias of 1e300 rad/s: psi of 1.6e300 rad, stated, not silent.
+    // A gyro bias of 1e300 rad/s: psi of 1.6e300 rad, stated, not silent,
+    // its numbers readable (the degrees were a 300-digit integer and the
+    // time 17 digits: hostile try of issue 18).
     let (code, _, err) = run(
         "huge.toml",
         &rins.replace("bias = [4.8481368e-6,", "bias = [1e300,"),
     );
     assert_eq!(code, 0, "{err}");
     assert!(
-        err.contains("warning:") && err.contains("|psi| reaches 3.1831e300 rad"),
+        err.contains("warning:")
+            && err.contains("|psi| reaches 3.183e300 rad (1.824e302 deg) at t = 5 s")
+            && err.contains("(more than that effect itself;"),
         "{err}"
     );
     // Past the largest f64: exit 2.

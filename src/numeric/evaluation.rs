@@ -194,9 +194,15 @@ impl fmt::Display for Warning {
             ),
             Warning::LargeAttitude { value, time } => write!(
                 f,
-                "|psi| reaches {value:.4e} rad ({:.3} deg) at t = {time} s, over {ATTITUDE_BOUND} rad: the first-order model takes exp([psi x]) as I + [psi x], whose neglected [psi x]^2/2 is up to |psi|/2 = {:.0}% of the attitude's effect on dV and dS (less when psi is about A_P); `rotmod simulate` gives the nonlinear run beside it",
-                value.to_degrees(),
-                50.0 * value
+                "|psi| reaches {} rad ({} deg) at t = {} s, over {ATTITUDE_BOUND} rad: the first-order model takes exp([psi x]) as I + [psi x], whose neglected [psi x]^2/2 is up to |psi|/2 of the attitude's effect on dV and dS ({}; less when psi is about A_P); `rotmod simulate` gives the nonlinear run beside it",
+                plain(*value, 4),
+                plain(value.to_degrees(), 4),
+                plain(*time, 6),
+                if *value < 2.0 {
+                    format!("{:.0}%", 50.0 * value)
+                } else {
+                    "more than that effect itself".to_string()
+                }
             ),
             Warning::NoiseAccuracy(why) => f.write_str(why),
             Warning::Rounding(r) => write!(f, "{r}"),
@@ -502,7 +508,9 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         )?;
     }
     if let Some(r) = &resolved {
-        warnings.extend(r.check()?.into_iter().map(Warning::Rounding));
+        let totals = [velocity_error, position_error].concat();
+        let totals: [f64; 6] = std::array::from_fn(|c| totals[c]);
+        warnings.extend(r.check(&totals)?.into_iter().map(Warning::Rounding));
     }
     // After the overflow checks, which name a cause more precisely (the
     // T² of a bias at 1e160 s); before the noise, which would be wasted.

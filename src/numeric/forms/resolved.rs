@@ -34,6 +34,13 @@ pub const WARN_FROM: f64 = 1e-9;
 /// left it would mislead more than it tells.
 pub const REFUSE_FROM: f64 = 1e-3;
 
+/// The least scale a bound is read against, in m/s for ΔV and m for ΔS:
+/// where every component is 0 (accelerometers without error, the natural
+/// way to look at one gyro parameter alone), a rounding of 1e-26 is not a
+/// lost digit of anything (it refused such runs: hostile try of issue 18).
+/// 1e-12 m/s and 1e-12 m are far below what any inertial sensor resolves.
+pub const SCALE_FLOOR: f64 = 1e-12;
+
 /// A value at T whose rounding bound passes [`WARN_FROM`] of its scale.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error(
@@ -64,33 +71,30 @@ pub struct Resolved {
 }
 
 impl Resolved {
-    /// The scale the bound of component `c` (0..6) is read against: the
-    /// largest |value| of its quantity (ΔV for c < 3, ΔS otherwise).
-    pub fn scale(&self, c: usize) -> f64 {
+    /// The bound of component `c` (0..6) relative to the scale of its
+    /// quantity in `values` (ΔV for c < 3, ΔS otherwise): its largest
+    /// |component|, and at least [`SCALE_FLOOR`]; 0 for an exact 0.
+    pub fn relative_bound(&self, c: usize, values: &[f64; 6]) -> f64 {
         let first = if c < 3 { 0 } else { 3 };
-        self.values[first..first + 3]
+        let scale = values[first..first + 3]
             .iter()
-            .fold(0.0, |m: f64, v| m.max(v.abs()))
-    }
-
-    /// The bound of component `c` relative to its quantity's scale; 0 for
-    /// an exact 0 (no term, no rounding).
-    pub fn relative_bound(&self, c: usize) -> f64 {
+            .fold(SCALE_FLOOR, |m: f64, v| m.max(v.abs()));
         if self.bounds[c] == 0.0 {
             0.0
         } else {
-            self.bounds[c] / self.scale(c)
+            self.bounds[c] / scale
         }
     }
 }
 
 impl Resolved {
-    /// The values whose bounds pass [`WARN_FROM`] of their scale, to be
-    /// said; `Err` with the first past [`REFUSE_FROM`].
-    pub fn check(&self) -> Result<Vec<Rounding>, Rounding> {
+    /// The values whose bounds pass [`WARN_FROM`] of their scale in
+    /// `totals` (what is reported: these values with the gyros' part), to
+    /// be said; `Err` with the first past [`REFUSE_FROM`].
+    pub fn check(&self, totals: &[f64; 6]) -> Result<Vec<Rounding>, Rounding> {
         let mut said = Vec::new();
         for c in 0..6 {
-            let relative = self.relative_bound(c);
+            let relative = self.relative_bound(c, totals);
             if relative <= WARN_FROM {
                 continue;
             }
@@ -134,7 +138,7 @@ pub fn resolve(
     // An overflow is left to the caller's finiteness check, which names
     // its cause (double-double would only turn inf into NaN).
     if single.values.iter().any(|v| !v.is_finite())
-        || (0..6).all(|c| single.relative_bound(c) <= RESOLVED_TO)
+        || (0..6).all(|c| single.relative_bound(c, &single.values) <= RESOLVED_TO)
     {
         return Some(single);
     }
@@ -224,7 +228,10 @@ mod tests {
                 paper.bounds[c],
                 complete.bounds[c]
             );
-            assert!(complete.relative_bound(c) < RESOLVED_TO, "{complete:?}");
+            assert!(
+                complete.relative_bound(c, &complete.values) < RESOLVED_TO,
+                "{complete:?}"
+            );
         }
     }
 
@@ -233,8 +240,8 @@ mod tests {
         // 1e100 m/s² cancels past double-double too: the bound says so.
         let r = bias_run(1e100, 3600.0, Model::Complete);
         assert!(r.double_double);
-        assert!(r.relative_bound(0) > 1.0, "{r:?}");
-        let refused = r.check().unwrap_err();
+        assert!(r.relative_bound(0, &r.values) > 1.0, "{r:?}");
+        let refused = r.check(&r.values).unwrap_err();
         assert_eq!((refused.quantity, refused.axis), ("dV", 'x'));
         // And one it must let through: tactical-grade's 0.05 m/s² resolves.
         assert_eq!(

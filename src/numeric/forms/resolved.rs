@@ -244,9 +244,7 @@ mod tests {
         let refused = r.check(&r.values).unwrap_err();
         assert_eq!((refused.quantity, refused.axis), ("dV", 'x'));
         // And one it must let through: tactical-grade's 0.05 m/s² resolves.
-        assert_eq!(
-            bias_run(0.05, 3600.0, Model::Complete).check(),
-            Ok(Vec::new())
-        );
+        let small = bias_run(0.05, 3600.0, Model::Complete);
+        assert_eq!(small.check(&small.values), Ok(Vec::new()));
     }
 }

@@ -86,6 +86,7 @@ mod gyro;
 mod gyro_cancels;
 mod gyro_claims;
 mod gyro_eval;
+mod gyro_run_maximum;
 mod gyro_scenario;
 mod gyro_schemes;
 mod gyro_static;

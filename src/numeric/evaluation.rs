@@ -32,10 +32,11 @@ use crate::model::scenario::{InvalidValue, Scenario};
 use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::model::sources::FAMILIES;
 use crate::numeric::forms::evaluate::ClosedForms;
+use crate::numeric::forms::gyro::run_maxima_with_gyros;
 use crate::numeric::forms::resolved::{Rounding, resolve, resolve_maxima};
 use crate::numeric::forms::run_maximum::{RunMaximum, RunMaximumError, run_maxima};
 use crate::numeric::forms::schedule::PlatformForms;
-use crate::numeric::gyro_evaluation::{GyroEvaluation, GyroEvaluationError, evaluate_gyro};
+use crate::numeric::gyro_evaluation::{GyroEvaluation, GyroEvaluationError, evaluate_gyro_forms};
 use crate::numeric::noise::covariance::{NoiseCovariance, noise_covariance};
 use crate::numeric::noise::error::NoiseError;
 use crate::numeric::proof::quadrature_fallback::{
@@ -112,9 +113,8 @@ pub enum NotScanned {
     /// The schedule's exact forms are refused, and the quadrature gives the
     /// values at T only ([`Evaluation::quadrature`]).
     Quadrature,
-    /// With the gyros, ΔV and ΔS grow by n² and n³ per period (ψ × A_P),
-    /// past the search's growth law (affine and quadratic in n); max |ψ|
-    /// is given ([`GyroEvaluation::attitude_maxima`]).
+    /// The gyro channel's exact forms are refused for their size, and its
+    /// quadrature gives the values at T only ([`GyroEvaluation`]).
     Gyroscopes,
 }
 
@@ -126,7 +126,7 @@ impl fmt::Display for NotScanned {
                 "max |error| over [0, T] not computed: the schedule's exact forms are refused, and the quadrature gives the values at T only",
             ),
             NotScanned::Gyroscopes => f.write_str(
-                "max |dV|, |dS| over [0, T] not computed with [gyroscopes]: the gyro terms grow as n^2 and n^3 in the periods, past the search's growth law (max |psi| is given)",
+                "max |dV|, |dS| over [0, T] not computed with [gyroscopes]: the gyro channel's exact forms are refused for their size, and its quadrature gives the values at T only",
             ),
         }
     }
@@ -402,11 +402,16 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         (None, Some(r)) => r.values,
         (None, None) => all(scenario.duration),
     };
-    let gyro = evaluate_gyro(scenario).map_err(|e| match e {
-        GyroEvaluationError::Forms(e) => EvaluationError::Forms(e),
-        GyroEvaluationError::MissingValue => EvaluationError::MissingValue,
-        GyroEvaluationError::Quadrature(e) => EvaluationError::GyroQuadrature(e),
-    })?;
+    let (gyro, gyro_forms) = evaluate_gyro_forms(scenario)
+        .map_err(|e| match e {
+            GyroEvaluationError::Forms(e) => EvaluationError::Forms(e),
+            GyroEvaluationError::MissingValue => EvaluationError::MissingValue,
+            GyroEvaluationError::Quadrature(e) => EvaluationError::GyroQuadrature(e),
+        })?
+        .map_or((None, None), |(g, forms)| (Some(g), forms));
+    let gyro_bound = gyro_forms.as_ref().and_then(|f| f.bind(&value_of));
+    // The gyros' ΔV, ΔS at t, added to the accelerometers' (zero without).
+    let gyro_at = |t: f64| gyro_bound.as_ref().map_or([0.0; 6], |g| g.errors_at(t));
     // The errors are linear in the sources: the gyros' part is added.
     let (dv, ds) = gyro.as_ref().map_or(([0.0; 3], [0.0; 3]), |g| {
         (g.velocity_error, g.position_error)
@@ -467,21 +472,24 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         }
     };
     let maxima = match platform_forms {
-        _ if gyro.is_some() => Err(NotScanned::Gyroscopes),
-        Some(forms) => run_maxima(forms, &value_of, scenario.duration)
-            .map(|mut m| {
-                // Each maximum's value resolved at its time as the values
-                // at T are (its time, from the f64 search, is kept).
-                if let (Some(forms), Some(d)) = (&continuous, &derivation) {
-                    resolve_maxima(&mut m, forms, d, &at);
-                }
-                m
-            })
-            .map(|m| Maxima {
-                velocity_error: [m[0], m[1], m[2]],
-                position_error: [m[3], m[4], m[5]],
-            })
-            .map_err(NotScanned::Search),
+        _ if gyro.is_some() && gyro_bound.is_none() => Err(NotScanned::Gyroscopes),
+        Some(forms) => match &gyro_bound {
+            Some(g) => run_maxima_with_gyros(forms, &value_of, scenario.duration, g),
+            None => run_maxima(forms, &value_of, scenario.duration),
+        }
+        .map(|mut m| {
+            // Each maximum's value resolved at its time as the values at T
+            // are (its time, from the f64 search, is kept).
+            if let (Some(forms), Some(d)) = (&continuous, &derivation) {
+                resolve_maxima(&mut m, forms, d, &at, &gyro_at);
+            }
+            m
+        })
+        .map(|m| Maxima {
+            velocity_error: [m[0], m[1], m[2]],
+            position_error: [m[3], m[4], m[5]],
+        })
+        .map_err(NotScanned::Search),
         None => Err(NotScanned::Quadrature),
     };
     if let Ok(m) = &maxima {

@@ -54,6 +54,17 @@ pub enum GyroEvaluationError {
 /// The gyro part of `scenario`'s evaluation at its T; `None` without a
 /// `[gyroscopes]` table.
 pub fn evaluate_gyro(scenario: &Scenario) -> Result<Option<GyroEvaluation>, GyroEvaluationError> {
+    evaluate_gyro_forms(scenario).map(|g| g.map(|(g, _)| g))
+}
+
+/// [`evaluate_gyro`] with the gyro channel's forms it used, for the
+/// maxima of ΔV, ΔS over [0, T] with the gyros
+/// ([`run_maxima_with_gyros`](crate::numeric::forms::gyro::run_maxima_with_gyros));
+/// `None` for the forms where they are refused for their size and the
+/// values at T are the quadrature's.
+pub fn evaluate_gyro_forms(
+    scenario: &Scenario,
+) -> Result<Option<(GyroEvaluation, Option<GyroForms>)>, GyroEvaluationError> {
     let Some(mount) = scenario.gyro_mount else {
         return Ok(None);
     };
@@ -65,7 +76,7 @@ pub fn evaluate_gyro(scenario: &Scenario) -> Result<Option<GyroEvaluation>, Gyro
         // `evaluate` has bounded before it comes here.
         Err(refused) if refused.is_size_limit() => {
             return by_quadrature(scenario, mount)
-                .map(Some)
+                .map(|g| Some((g, None)))
                 .map_err(|e| e.unwrap_or(GyroEvaluationError::Forms(refused)));
         }
         Err(e) => return Err(GyroEvaluationError::Forms(e)),
@@ -75,13 +86,14 @@ pub fn evaluate_gyro(scenario: &Scenario) -> Result<Option<GyroEvaluation>, Gyro
         .bind(&value)
         .ok_or(GyroEvaluationError::MissingValue)?;
     let [psi, v, s] = bound.eval(scenario.duration);
-    Ok(Some(GyroEvaluation {
+    let evaluation = GyroEvaluation {
         mount,
         attitude_error: psi.into(),
         attitude_maxima: bound.attitude_maxima(scenario.duration),
         velocity_error: v.into(),
         position_error: s.into(),
-    }))
+    };
+    Ok(Some((evaluation, Some(forms))))
 }
 
 /// The gyro part at T by the double-double gyro quadrature of a schedule,

@@ -37,8 +37,9 @@ use crate::model::signal::Signal;
 use crate::model::symbols::acceleration;
 use crate::numeric::forms::evaluate::eval_direct;
 use crate::numeric::forms::run_maximum::{
-    Periodic, Piece, RunMaximum, RunMaximumError, search_first,
+    Periodic, Piece, RunMaximum, RunMaximumError, periodic, search, search_first,
 };
+use crate::numeric::forms::schedule::PlatformForms;
 use crate::numeric::forms::shapes::{BoundShape, ShapeForms};
 use crate::numeric::real::dd::DoubleDouble;
 
@@ -85,12 +86,13 @@ pub struct GyroForms(Kind);
 
 #[derive(Clone, Debug)]
 enum Kind {
-    /// ψ, ΔV, ΔS in t (and ω = `rate`); ψ at whole periods, exact in T
-    /// and ω, whose value at T = one period is ψ's exact drift per period.
+    /// ψ, ΔV, ΔS in t (and ω = `rate`); ψ, ΔV, ΔS at whole periods,
+    /// exact in T and ω, whose values at T = one period are the exact
+    /// drifts per period.
     Closed {
         forms: Box<Triple>,
         rate: f64,
-        whole: Box<Vector3<Expr>>,
+        whole: Box<[Vector3<Expr>; 3]>,
     },
     /// A schedule with the gyros on the block: per shape ψ_shape, Ψ₁, Ψ₂
     /// in the local time and the rate; the segments of one super-cycle;
@@ -136,7 +138,9 @@ impl GyroForms {
     pub fn new(platform: &Platform, mount: Mount) -> Result<GyroForms, ScheduleDerivationError> {
         let closed = |rate: f64| {
             let d = GyroDerivation::continuous(mount, Periods::Any);
-            let whole = Box::new(d.attitude.map(|s| s.at_whole_periods()));
+            let whole = Box::new(
+                [&d.attitude, &d.velocity, &d.position].map(|q| q.map(|s| s.at_whole_periods())),
+            );
             GyroForms(Kind::Closed {
                 forms: Box::new(prepared(&[d.attitude, d.velocity, d.position])),
                 rate,
@@ -214,6 +218,7 @@ impl GyroForms {
         };
         // ψ's drift per period from its exact form: exactly 0 where every
         // term has a zero factor, whatever the roundings of the walk.
+        let mut closed_end = None;
         let drift = match &self.0 {
             Kind::Closed { rate, whole, .. } if *rate != 0.0 => {
                 let period = std::f64::consts::TAU / rate.abs();
@@ -222,8 +227,13 @@ impl GyroForms {
                     Var::Rate => Some(*rate),
                     other => with_pi(other),
                 };
-                let d = whole.map(|e| eval_direct(&e, &at_period));
-                Some(Vector3::new(d[0]?, d[1]?, d[2]?))
+                let mut end = [Vector3::zeros(); 3];
+                for (e, w) in end.iter_mut().zip(whole.iter()) {
+                    let d = w.map(|e| eval_direct(&e, &at_period));
+                    *e = Vector3::new(d[0]?, d[1]?, d[2]?);
+                }
+                closed_end = Some(end);
+                Some(end[0])
             }
             Kind::Closed { .. } => None,
             Kind::Schedule { drift, .. } => {
@@ -247,6 +257,12 @@ impl GyroForms {
             }
             bound.end = x;
         }
+        if let Some([psi, v, s]) = closed_end {
+            let system = ErrorStateSystem::GYROSCOPES;
+            bound.end[system.index(ErrorState::Attitude)] = psi;
+            bound.end[system.index(ErrorState::Velocity)] = v;
+            bound.end[system.index(ErrorState::Position)] = s;
+        }
         Some(bound)
     }
 }
@@ -262,7 +278,9 @@ pub struct BoundGyro<'a> {
     acceleration: Vector3<f64>,
     /// A schedule's states at each segment's start, from zero.
     starts: Vec<GyroState>,
-    /// A schedule's states at the super-cycle's end, x_P.
+    /// The states at the end of one period, x_P (a schedule's super-cycle;
+    /// continuous rotation's from the exact forms at whole periods; zero
+    /// on a static platform).
     end: GyroState,
 }
 
@@ -365,6 +383,7 @@ impl BoundGyro<'_> {
                 Periodic {
                     period,
                     drift: ([psi_p[0], psi_p[1], psi_p[2]], [0.0; 3]),
+                    growth: [0.0; 3],
                     pieces: vec![Piece {
                         start: 0.0,
                         length,
@@ -383,6 +402,7 @@ impl BoundGyro<'_> {
                 Periodic {
                     period: Some(DoubleDouble::from(*period)),
                     drift: ([psi_p[0], psi_p[1], psi_p[2]], [0.0; 3]),
+                    growth: [0.0; 3],
                     pieces: segments
                         .iter()
                         .zip(&self.segments)
@@ -400,4 +420,110 @@ impl BoundGyro<'_> {
         };
         search_first::<3>(&periodic, duration)
     }
+}
+
+impl BoundGyro<'_> {
+    /// The gyros' ΔV x y z, ΔS x y z at t, m/s and m.
+    pub(crate) fn errors_at(&self, t: f64) -> [f64; 6] {
+        let [_, v, s] = self.eval(t);
+        [v[0], v[1], v[2], s[0], s[1], s[2]]
+    }
+
+    /// ψ, ΔV, ΔS (in this order) over one period of `period` s from zero:
+    /// from the exact forms where the gyros have a period of their own (it
+    /// is the accelerometers' too: one turn, a schedule's super-cycle),
+    /// else (ψ̇ = G0 alone, no period of its own) the forms at `period`.
+    fn period_end(&self, period: f64) -> [Vector3<f64>; 3] {
+        let system = ErrorStateSystem::GYROSCOPES;
+        let state = |s: ErrorState| self.end[system.index(s)];
+        match (&self.forms.0, self.drift) {
+            (Kind::Closed { rate, .. }, Some(psi)) if *rate != 0.0 => [
+                psi,
+                state(ErrorState::Velocity),
+                state(ErrorState::Position),
+            ],
+            (Kind::Schedule { .. }, Some(psi)) => [
+                psi,
+                state(ErrorState::Velocity),
+                state(ErrorState::Position),
+            ],
+            _ => self.eval(period),
+        }
+    }
+
+    /// The accelerometers' run `accel` (one period's errors and the drift
+    /// law) with the gyros' part added: their first period's ΔV, ΔS, their
+    /// V_P, S_P, and the growth W = ψ_P × A_P that ψ's drift gives ΔV
+    /// ([`run_maximum`](crate::numeric::forms::run_maximum)'s law). The
+    /// gyros' drive repeats over the accelerometers' period: one turn of
+    /// the same rate, the same super-cycle, or (ψ̇ = G0) any.
+    pub(crate) fn add_to<'p>(&'p self, accel: Periodic<'p>) -> Periodic<'p> {
+        let Periodic {
+            period,
+            drift: (mut vp, mut sp),
+            mut growth,
+            mut pieces,
+            errors,
+        } = accel;
+        if let Some(p) = period {
+            let [psi, v, s] = self.period_end(p.leading());
+            let w = psi.cross(&self.acceleration);
+            for i in 0..3 {
+                vp[i] += v[i];
+                sp[i] += s[i];
+                growth[i] += w[i];
+            }
+        }
+        // The gyros' harmonics may be faster than the accelerometers' on a
+        // piece: the samples follow the faster.
+        let gyro_segments: Vec<(f64, f64, f64)> = match &self.forms.0 {
+            Kind::Closed { .. } => vec![(0.0, f64::INFINITY, self.fastest(0))],
+            Kind::Schedule { segments, .. } => segments
+                .iter()
+                .enumerate()
+                .map(|(j, s)| (s.start, s.start + s.length, self.fastest(j)))
+                .collect(),
+        };
+        for piece in &mut pieces {
+            let (from, to) = (piece.start, piece.start + piece.length);
+            for &(start, end, frequency) in &gyro_segments {
+                if start < to && end > from {
+                    piece.frequency = piece.frequency.max(frequency);
+                }
+            }
+        }
+        let starts: Vec<f64> = pieces.iter().map(|p| p.start).collect();
+        Periodic {
+            period,
+            drift: (vp, sp),
+            growth,
+            pieces,
+            errors: Box::new(move |j, tau| {
+                let (mut e, g) = (errors(j, tau), self.errors_at(starts[j] + tau));
+                for (e, g) in e.iter_mut().zip(g) {
+                    *e += g;
+                }
+                e
+            }),
+        }
+    }
+
+    /// The fastest harmonic of segment `j`'s ψ, Ψ₁, Ψ₂, rad/s.
+    fn fastest(&self, j: usize) -> f64 {
+        let [a, b] = &self.segments[j];
+        a.fastest_frequency().max(b.fastest_frequency())
+    }
+}
+
+/// max |ΔV_i|, |ΔS_i| over [0, `duration`] of the accelerometers' `forms`
+/// and the gyros' `gyro` together (the evaluation's ΔV, ΔS are their sum),
+/// by [`run_maximum`](crate::numeric::forms::run_maximum)'s search with the
+/// gyros' growth in its law.
+pub fn run_maxima_with_gyros(
+    forms: &PlatformForms,
+    value: &dyn Fn(&Var) -> Option<f64>,
+    duration: f64,
+    gyro: &BoundGyro,
+) -> Result<[RunMaximum; 6], RunMaximumError> {
+    search(&gyro.add_to(periodic(forms, value, duration)?), duration)
 }

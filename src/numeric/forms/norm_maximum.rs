@@ -316,6 +316,7 @@ mod tests {
         Periodic {
             period: Some(DoubleDouble::from(1.0)),
             drift: ([2.0, 0.0, 0.0], [-1999.0, 0.0, 0.0]),
+            growth: [0.0; 3],
             pieces: vec![Piece {
                 start: 0.0,
                 length: 1.0,

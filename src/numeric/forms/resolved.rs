@@ -154,12 +154,14 @@ pub fn resolve(
 /// whose values there lost digits; the time it found is kept (at a smooth
 /// maximum an error in t moves the value at second order only). A value
 /// unresolved in double-double too is refused at T already, whose terms
-/// are the largest.
+/// are the largest. `added(t)` is a part of the six errors evaluated apart
+/// (the gyros', which the search maximised with them; zero without).
 pub fn resolve_maxima<F, V>(
     maxima: &mut [RunMaximum; 6],
     forms: &ClosedForms<f64>,
     derivation: &Derivation,
     at: &F,
+    added: &dyn Fn(f64) -> [f64; 6],
 ) where
     F: Fn(f64) -> V,
     V: Fn(&Var) -> Option<f64>,
@@ -168,7 +170,7 @@ pub fn resolve_maxima<F, V>(
         if let Some(r) = resolve(forms, derivation, &at(m.time))
             && r.double_double
         {
-            m.value = r.values[c].abs();
+            m.value = (r.values[c] + added(m.time)[c]).abs();
         }
     }
 }

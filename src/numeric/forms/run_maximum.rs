@@ -18,6 +18,18 @@
 //! the last, up to three at the vertex), plus the partial period that ends
 //! the run; each is searched over its r alone.
 //!
+//! With the gyros, ψ(nP + r) = ψ_c(r) + n·ψ_P, so ΔV gains
+//! W = ψ_P × A_P more each period (W = 0 without them):
+//!
+//! $$ ΔV(t) = g_V(r) + n·V_P + (P·n(n−1)/2 + n·r)·W, $$
+//! $$ ΔS(t) = g_S(r) + n·S_P + P·n(n−1)/2·V_P + n·V_P·r
+//!    + (P²·n(n−1)(2n−1)/12 + P·r·n(n−1)/2 + n·r²/2)·W. $$
+//!
+//! In u = n + r/P the derivatives in n do not depend on r:
+//! ∂ΔV/∂n = P·W·u + V_P − P·W/2 and ∂ΔS/∂n = P²W/2·u² + (P·V_P − P²W/2)·u
+//! + S_P − P·V_P/2 + P²W/12, so each critical u* (at most two) gives the
+//! whole periods n ∈ [u* − 1, u*], one more each side, as the vertex does.
+//!
 //! One period's search: each segment (its piece of the period, on which the
 //! errors are smooth) is sampled at [`SAMPLES_PER_TURN`] per turn of its
 //! fastest harmonic (at least [`MIN_SEGMENT_SAMPLES`], both ends included,
@@ -127,6 +139,9 @@ pub(crate) struct Periodic<'a> {
     pub(crate) period: Option<DoubleDouble>,
     /// V_P, S_P: the errors at the end of the first period.
     pub(crate) drift: ErrorVectors,
+    /// W = ψ_P × A_P, m/s²: ΔV's increment per period grows by P·W each
+    /// period (the gyros' ψ drifts by ψ_P a period); zero without gyros.
+    pub(crate) growth: [f64; 3],
     pub(crate) pieces: Vec<Piece>,
     /// The first period's errors, piece j at local time τ.
     pub(crate) errors: Box<dyn Fn(usize, f64) -> [f64; 6] + 'a>,
@@ -187,6 +202,7 @@ pub(crate) fn periodic<'a>(
             let periodic = Periodic {
                 period,
                 drift,
+                growth: [0.0; 3],
                 pieces: vec![Piece {
                     start: 0.0,
                     length,
@@ -206,6 +222,7 @@ pub(crate) fn periodic<'a>(
             let periodic = Periodic {
                 period: Some(DoubleDouble::from(s.period())),
                 drift: bound.super_cycle_end(),
+                growth: [0.0; 3],
                 pieces: bound.segments().map(piece).collect(),
                 errors: Box::new(move |j, tau| bound.in_first_super_cycle(j, tau)),
             };
@@ -266,10 +283,52 @@ pub(crate) fn in_period(p: &Periodic, c: usize, n: f64, r: f64, g: &[f64; 6]) ->
     let period = p.period.map_or(0.0, DoubleDouble::leading);
     let (vp, sp) = p.drift;
     let i = c % 3;
-    if c < 3 {
+    let w = p.growth[i];
+    let base = if c < 3 {
         g[c] + n * vp[i]
     } else {
         g[c] + n * sp[i] + period * n * (n - 1.0) / 2.0 * vp[i] + n * vp[i] * r
+    };
+    // Without the gyros' growth, exactly the law without it (0·∞ at n past
+    // 1e100 would be NaN).
+    if w == 0.0 {
+        return base;
+    }
+    let pairs = period * n * (n - 1.0) / 2.0;
+    if c < 3 {
+        base + (pairs + n * r) * w
+    } else {
+        let cubic = period * period * n * (n - 1.0) * (2.0 * n - 1.0) / 12.0;
+        base + (cubic + pairs * r + n * r * r / 2.0) * w
+    }
+}
+
+/// The critical u = n + r/P of component `c`'s law in n (module docs):
+/// none where it is affine in n; for a quadratic ΔS' with no real root, its
+/// vertex (a rounding may have hidden two close roots).
+fn critical_periods(p: &Periodic, c: usize, length: f64) -> Vec<f64> {
+    let (vp, sp) = p.drift;
+    let i = c % 3;
+    let (v, s, w, period) = (vp[i], sp[i], p.growth[i], length);
+    match (c < 3, w != 0.0, v != 0.0) {
+        (true, true, _) => vec![0.5 - v / (period * w)],
+        (true, false, _) | (false, false, false) => Vec::new(),
+        (false, false, true) => vec![-(s - period * v / 2.0) / (period * v)],
+        (false, true, _) => {
+            let a = period * period * w / 2.0;
+            let b = period * v - period * period * w / 2.0;
+            let k = s - period * v / 2.0 + period * period * w / 12.0;
+            let vertex = -b / (2.0 * a);
+            let discriminant = b * b - 4.0 * a * k;
+            if discriminant < 0.0 {
+                return vec![vertex];
+            }
+            // The root away from the vertex without cancellation, the
+            // other from the product of the roots.
+            let far = -(b + b.signum() * discriminant.sqrt()) / (2.0 * a);
+            let near = if far == 0.0 { 0.0 } else { k / (a * far) };
+            vec![far, near, vertex]
+        }
     }
 }
 
@@ -390,13 +449,10 @@ pub(crate) fn search_first<const N: usize>(
         let mut periods = Vec::new();
         if full >= 1.0 {
             periods.extend([0.0, full - 1.0]);
-            if c >= 3 && vp[i] != 0.0 {
-                let period = length;
-                let vertex =
-                    |r: f64| -(sp[i] - period * vp[i] / 2.0 + vp[i] * r) / (period * vp[i]);
-                let (a, b) = (vertex(0.0), vertex(period));
-                // One more each side for rounding; a count, as n + 1 = n past 2^53.
-                let (low, high) = (a.min(b).floor() - 1.0, a.max(b).ceil() + 1.0);
+            for u in critical_periods(p, c, length) {
+                // n* = u − r/P over [u − 1, u]; one more each side for
+                // rounding; a count, as n + 1 = n past 2^53.
+                let (low, high) = ((u - 1.0).floor() - 1.0, u.ceil() + 1.0);
                 for k in 0..6u8 {
                     let n = low + f64::from(k);
                     // NaN ends it too.
@@ -436,7 +492,7 @@ pub(crate) fn search_first<const N: usize>(
             Some(period) => (DoubleDouble::from(n) * period + DoubleDouble::from(r)).leading(),
             None => r,
         };
-        let periodic = vp[i] == 0.0 && (c < 3 || sp[i] == 0.0);
+        let periodic = vp[i] == 0.0 && p.growth[i] == 0.0 && (c < 3 || sp[i] == 0.0);
         let repeats_every =
             (periodic && time + length <= duration && p.period.is_some()).then_some(length);
         RunMaximum {

@@ -150,3 +150,24 @@ fn schedules_and_a_static_platform_agree_with_a_dense_scan() {
         }
     }
 }
+
+/// Where the gyro channel's forms are refused for their size (a stage of
+/// 25.1°, no return to I in a few cycles) and its quadrature gives the
+/// values at T only, the maxima stay not computed, and eval says why.
+#[test]
+fn refused_gyro_forms_keep_the_note() {
+    // rins-tactical with its rate (the rest of the line a comment) replaced
+    // by the stage.
+    let stage = "[[platform.stage]]\naxis = 'y'\nangle = 25.1\nduration = 10.0\ndwell_before = 0.0\ndwell_after = 0.0\n[accelerometers]";
+    let text = RINS
+        .replace("rate = 0.6283185307179586", "")
+        .replace("[accelerometers]", stage);
+    let platform = Scenario::parse(&text, "stage.toml").unwrap().platform;
+    let s = scenario(&platform, Mount::Block, 3600.0, true);
+    let e = evaluate(&s, &Options::default()).unwrap();
+    let why = e.maxima.unwrap_err().to_string();
+    assert!(
+        why.contains("gyro channel's exact forms are refused for their size"),
+        "{why}"
+    );
+}

@@ -26,9 +26,10 @@
 //!    + (P²·n(n−1)(2n−1)/12 + P·r·n(n−1)/2 + n·r²/2)·W. $$
 //!
 //! In u = n + r/P the derivatives in n do not depend on r:
-//! ∂ΔV/∂n = P·W·u + V_P − P·W/2 and ∂ΔS/∂n = P²W/2·u² + (P·V_P − P²W/2)·u
-//! + S_P − P·V_P/2 + P²W/12, so each critical u* (at most two) gives the
-//! whole periods n ∈ [u* − 1, u*], one more each side, as the vertex does.
+//! ∂ΔV/∂n = P·W·u + V_P − P·W/2 and
+//! ∂ΔS/∂n = P²W/2·u² + (P·V_P − P²W/2)·u + S_P − P·V_P/2 + P²W/12,
+//! so each critical u* (at most two) gives the whole periods
+//! n ∈ [u* − 1, u*], one more each side, as the vertex does.
 //!
 //! One period's search: each segment (its piece of the period, on which the
 //! errors are smooth) is sampled at [`SAMPLES_PER_TURN`] per turn of its

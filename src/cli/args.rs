@@ -32,7 +32,9 @@ pub enum Command {
     /// With a `[gyroscopes]` table (mount "block" or "platform"), also the
     /// attitude error psi at T in rad and arcsec and max |psi| over [0, T]
     /// with its time; ΔV and ΔS then include the gyro terms (psi × A_P),
-    /// and their maxima over [0, T] are not searched.
+    /// and their maxima over [0, T] are the sum's, for any T (not given,
+    /// with a note, where the gyro channel's forms are refused for their
+    /// size and its quadrature gives the values at T only).
     Eval {
         /// Scenario file (TOML).
         #[arg(long)]

@@ -138,6 +138,20 @@ fn the_gyro_comparison_of_rins_tactical() {
         crate::cli::rotmod(&["schemes", "--scenario", "scenarios/rins-tactical.toml"]);
     assert_eq!(code, 0, "{err}");
     snapshot!("schemes-gyro-comparison", zeros_as_zero(gyro_table(&out)));
+    // A row whose |psi| passes eval's small-angle bound is said as eval says
+    // it: continuous (psi_y = (G0y - G1y*w)*T: 0.20935 rad at the scheme's
+    // rate, the table's figure; 0.2087 at the scenario's own), not reversing
+    // (G0y*T, 0.0175 rad). It was silent (hostile try of issue 18).
+    for row in [
+        "continuous: |psi| reaches 0.2093 rad",
+        "(this scenario's own platform): |psi| reaches 0.2087 rad",
+    ] {
+        assert!(
+            err.contains(&format!("warning: scenarios/rins-tactical.toml: {row}")),
+            "{row}: {err}"
+        );
+    }
+    assert!(!err.contains(": reversing: |psi|"), "{err}");
     for (format, marker) in [("markdown", "| reversing |"), ("latex", "\\toprule")] {
         let (code, out, err) = crate::cli::rotmod(&[
             "schemes",

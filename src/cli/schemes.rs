@@ -152,6 +152,15 @@ pub fn schemes(
         table.caption += "; the accelerometers' errors alone: the gyros' part is the next table";
     }
     out += &render(&table, format);
+    // A row whose ψ leaves the small angles is said, as `eval` says it
+    // (it was silent here at 3.18 rad: hostile try of issue 18).
+    for (row, part) in &gyro_rows {
+        let (value, time) = part.largest_attitude(scenario.duration);
+        if value > rotmod::numeric::evaluation::ATTITUDE_BOUND {
+            let warning = rotmod::numeric::evaluation::Warning::LargeAttitude { value, time };
+            super::output::note(&format!("warning: {file}: {row}: {warning}"));
+        }
+    }
     if !gyro_rows.is_empty() {
         let mut gyro = rotmod::output::reports::schemes_gyro_comparison::gyro_comparison_table(
             &scenario, &gyro_rows,

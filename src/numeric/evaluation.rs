@@ -442,19 +442,10 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
     let end = [scenario.duration; 3];
     if let Some(g) = &gyro {
         finite("psi", false, g.attitude_error, end)?;
-        let largest = match &g.attitude_maxima {
-            Ok(m) => {
-                finite("psi", false, m.map(|m| m.value), m.map(|m| m.time))?;
-                m.iter().map(|m| (m.value, m.time)).collect::<Vec<_>>()
-            }
-            Err(_) => g
-                .attitude_error
-                .map(|x| (x.abs(), scenario.duration))
-                .to_vec(),
-        };
-        let (value, time) = largest
-            .into_iter()
-            .fold((0.0, 0.0), |best, x| if x.0 > best.0 { x } else { best });
+        if let Ok(m) = &g.attitude_maxima {
+            finite("psi", false, m.map(|m| m.value), m.map(|m| m.time))?;
+        }
+        let (value, time) = g.largest_attitude(scenario.duration);
         if value > ATTITUDE_BOUND {
             warnings.push(Warning::LargeAttitude { value, time });
         }

@@ -38,6 +38,20 @@ pub struct GyroEvaluation {
     pub position_error: [f64; 3],
 }
 
+impl GyroEvaluation {
+    /// The largest |ψ_i| over [0, T] and its time: from the maxima, or
+    /// at T (`duration`) where they were not computed.
+    pub fn largest_attitude(&self, duration: f64) -> (f64, f64) {
+        let candidates: Vec<(f64, f64)> = match &self.attitude_maxima {
+            Ok(m) => m.iter().map(|m| (m.value, m.time)).collect(),
+            Err(_) => self.attitude_error.map(|x| (x.abs(), duration)).to_vec(),
+        };
+        candidates
+            .into_iter()
+            .fold((0.0, 0.0), |best, x| if x.0 > best.0 { x } else { best })
+    }
+}
+
 /// Why the gyro part could not be evaluated.
 #[derive(Clone, Debug, PartialEq)]
 pub enum GyroEvaluationError {

@@ -201,6 +201,13 @@ mod tests {
     #[test]
     fn a_failed_compile_is_an_error_that_keeps_the_log() {
         if Command::new("pdflatex").arg("--version").output().is_err() {
+            // Skipped on a developer's machine, a failure in CI, as every
+            // test that needs a tool (it passed in silence there).
+            assert_ne!(
+                std::env::var("CI").as_deref(),
+                Ok("true"),
+                "CI=true: pdflatex is not available, and the failed-compile test needs it"
+            );
             eprintln!("notice: pdflatex is not on PATH: the failed-compile test is skipped");
             return;
         }

@@ -148,7 +148,7 @@ pub struct Scenario {
     pub platform: Platform,
     /// Δφ, rad.
     pub angle_error: f64,
-    /// The values of the error sources, by family ([`FAMILIES`]):
+    /// The values of the error sources, by family ([`FAMILIES`](crate::model::sources::FAMILIES)):
     /// the value of a family's symbol at its (row, column), (i, i) for a
     /// symbol of one axis, so K0 (m/s²) and K1 on the diagonal, K2 (rad)
     /// off it. A family absent from the map is zero ([`Scenario::error`]).

@@ -129,6 +129,29 @@ fn carry(x: &GyroState, d: f64, a: &Vector3<f64>) -> GyroState {
     [out[0], out[1], out[2]]
 }
 
+/// Φ(d)·x = Σ_p d^p·c_p for the gyro system: the c_p = F^p·x/p! (p < 3,
+/// by power then state), from the system's description once, so that a
+/// sample of the maxima's search (thousands per run) walks no system.
+fn carry_powers(x: &GyroState, a: &Vector3<f64>) -> [GyroState; 3] {
+    let by_state = ErrorStateSystem::GYROSCOPES.weighted_response(
+        x,
+        |gain, y| apply(gain, y, a),
+        |y, p| {
+            let factorial = [1.0, 1.0, 2.0][p as usize];
+            let mut c: GyroState = [Vector3::zeros(); 3];
+            c[p as usize] = y / factorial;
+            c
+        },
+        add,
+    );
+    std::array::from_fn(|p| [by_state[0][p], by_state[1][p], by_state[2][p]])
+}
+
+/// Σ_p d^p·c_p ([`carry_powers`]).
+fn carried(c: &[GyroState; 3], d: f64) -> GyroState {
+    std::array::from_fn(|s| c[0][s] + c[1][s] * d + c[2][s] * (d * d))
+}
+
 fn add(p: &GyroState, q: &GyroState) -> GyroState {
     [p[0] + q[0], p[1] + q[1], p[2] + q[2]]
 }
@@ -247,12 +270,14 @@ impl GyroForms {
             drift,
             acceleration: a,
             starts: Vec::new(),
+            start_powers: Vec::new(),
             end: [Vector3::zeros(); 3],
         };
         if let Kind::Schedule { segments, .. } = &self.0 {
             let mut x: GyroState = [Vector3::zeros(); 3];
             for (j, s) in segments.iter().enumerate() {
                 bound.starts.push(x);
+                bound.start_powers.push(carry_powers(&x, &a));
                 x = add(&carry(&x, s.length, &a), &bound.own(j, s.length));
             }
             bound.end = x;
@@ -278,6 +303,8 @@ pub struct BoundGyro<'a> {
     acceleration: Vector3<f64>,
     /// A schedule's states at each segment's start, from zero.
     starts: Vec<GyroState>,
+    /// Their free responses as powers of the local time ([`carry_powers`]).
+    start_powers: Vec<[GyroState; 3]>,
     /// The states at the end of one period, x_P (a schedule's super-cycle;
     /// continuous rotation's from the exact forms at whole periods; zero
     /// on a static platform).
@@ -301,10 +328,7 @@ impl BoundGyro<'_> {
 
     /// The states at local time τ of segment `j` of the first super-cycle.
     fn in_first_super_cycle(&self, j: usize, tau: f64) -> GyroState {
-        add(
-            &carry(&self.starts[j], tau, &self.acceleration),
-            &self.own(j, tau),
-        )
+        add(&carried(&self.start_powers[j], tau), &self.own(j, tau))
     }
 
     /// ψ alone at local time τ of segment `j` of the first super-cycle:
@@ -329,8 +353,14 @@ impl BoundGyro<'_> {
                 let r = (t - n * period).clamp(0.0, *period);
                 let j = segments.iter().rposition(|s| s.start <= r).unwrap_or(0);
                 let within = self.in_first_super_cycle(j, r - segments[j].start);
-                let whole = self.after_super_cycles(n, *period);
-                add(&carry(&whole, r, &self.acceleration), &within)
+                // In the first super-cycle (where the maxima's search
+                // samples) nothing is carried: x(0) = 0, and Φ·0 = 0.
+                if n == 0.0 {
+                    within
+                } else {
+                    let whole = self.after_super_cycles(n, *period);
+                    add(&carry(&whole, r, &self.acceleration), &within)
+                }
             }
         };
         let state = |s: ErrorState| x[ErrorStateSystem::GYROSCOPES.index(s)];
@@ -526,4 +556,34 @@ pub fn run_maxima_with_gyros(
     gyro: &BoundGyro,
 ) -> Result<[RunMaximum; 6], RunMaximumError> {
     search(&gyro.add_to(periodic(forms, value, duration)?), duration)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The precomputed powers give the system's own free response: the
+    /// same sums in another order, so to a few ulps (1e-14 of the scale).
+    #[test]
+    fn the_carried_powers_are_the_free_response() {
+        let a = Vector3::new(0.3, 9.81, -0.2);
+        let x: GyroState = [
+            Vector3::new(1e-3, -2e-3, 5e-4),
+            Vector3::new(0.5, -0.25, 2.0),
+            Vector3::new(30.0, 7.0, -12.0),
+        ];
+        let powers = carry_powers(&x, &a);
+        for d in [0.0, 0.37, 12.5, 320.0] {
+            let (walked, fast) = (carry(&x, d, &a), carried(&powers, d));
+            for s in 0..3 {
+                let scale = walked[s].norm().max(1.0);
+                assert!(
+                    (walked[s] - fast[s]).norm() <= 1e-14 * scale,
+                    "d = {d}, state {s}: {} vs {}",
+                    walked[s],
+                    fast[s]
+                );
+            }
+        }
+    }
 }

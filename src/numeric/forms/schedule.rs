@@ -348,13 +348,19 @@ fn combine(
         Gain::CrossAcceleration => unreachable!("the accelerometer system has no ψ × A_P"),
     };
     let add = |a: &[f64; 3], b: &[f64; 3]| std::array::from_fn(|i| a[i] + b[i]);
-    let levers = lever_powers(r, period, n, system.states.len());
-    let cycles = system.weighted_response(
-        &states(vp, sp),
-        gain,
-        |y, p| y.map(|x| x * levers[p as usize]),
-        add,
-    );
+    // In the first super-cycle (n = 0, where the maxima's search samples)
+    // no cycle is carried: every Λ_p is an empty sum.
+    let cycles = if n == 0.0 {
+        vec![[0.0; 3]; system.states.len()]
+    } else {
+        let levers = lever_powers(r, period, n, system.states.len());
+        system.weighted_response(
+            &states(vp, sp),
+            gain,
+            |y, p| y.map(|x| x * levers[p as usize]),
+            add,
+        )
+    };
     let start = system.free_response(&states(v0, s0), add, |g, y, k| {
         gain(g, y).map(|x| x * tau / f64::from(k))
     });

@@ -15,6 +15,15 @@ pub fn rotmod(args: &[&str]) -> (i32, String, String) {
     )
 }
 
+/// `rotmod COMMAND --scenario PATH --format json` that must succeed: its
+/// JSON (the exit code and stderr in the failure message otherwise).
+pub fn rotmod_json(command: &str, scenario: &std::path::Path) -> serde_json::Value {
+    let path = scenario.to_str().unwrap();
+    let (code, out, err) = rotmod(&[command, "--scenario", path, "--format", "json"]);
+    assert_eq!(code, 0, "{command} {path}: {err}");
+    serde_json::from_str(&out).unwrap_or_else(|e| panic!("{command} {path}: {e}: {out}"))
+}
+
 #[test]
 fn eval_json_has_velocity_and_position() {
     let (code, out, _) = rotmod(&[
@@ -742,15 +751,7 @@ fn a_static_run_of_1e12_seconds_is_a_number() {
     );
     let path = dir.join("static.toml");
     std::fs::write(&path, text).unwrap();
-    let (code, out, err) = rotmod(&[
-        "eval",
-        "--scenario",
-        path.to_str().unwrap(),
-        "--format",
-        "json",
-    ]);
-    assert_eq!(code, 0, "{err}");
-    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let v = rotmod_json("eval", &path);
     let dv = v["dV"][1].as_f64().unwrap();
     let ds = v["dS"][1].as_f64().unwrap();
     // Static: dS = dV·T/2 exactly in the model (a constant error), to the

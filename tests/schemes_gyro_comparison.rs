@@ -62,15 +62,7 @@ fn a_row_of_the_gyro_comparison_is_what_eval_gives_for_that_scheme() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("rins-reversing.toml");
     std::fs::write(&path, rins_on_reversing()).unwrap();
-    let (code, json, err) = crate::cli::rotmod(&[
-        "eval",
-        "--scenario",
-        path.to_str().unwrap(),
-        "--format",
-        "json",
-    ]);
-    assert_eq!(code, 0, "{err}");
-    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let v = crate::cli::rotmod_json("eval", &path);
     let three = |key: &serde_json::Value| -> Vec<f64> {
         key.as_array()
             .unwrap()

@@ -94,16 +94,7 @@ fn write(name: &str, text: &str) -> std::path::PathBuf {
 
 /// |difference| of psi, dV, dS from `simulate --format json`.
 fn gaps(name: &str, text: &str) -> [f64; 3] {
-    let path = write(name, text);
-    let (code, out, err) = rotmod(&[
-        "simulate",
-        "--scenario",
-        path.to_str().unwrap(),
-        "--format",
-        "json",
-    ]);
-    assert_eq!(code, 0, "{err}");
-    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let v = crate::cli::rotmod_json("simulate", &write(name, text));
     ["psi", "dV", "dS"].map(|q| {
         let d = v[q]["difference"].as_array().unwrap();
         d.iter()

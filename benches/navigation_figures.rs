@@ -127,23 +127,16 @@ fn measure_the_coriolis_case_search() {
     // tactical gyro; printed when the feed (open − held, east) or the east
     // position is within 5 % of 551 m or 2647 m.
     let degree_per_hour = std::f64::consts::PI / 180.0 / 3600.0;
+    let mut one_degree = GyroErrors::<f64>::zero();
+    one_degree.set_axes(Source::GyroBias, [degree_per_hour; 3]);
+    let mut tactical = one_degree.clone();
+    tactical.set_axes(Source::GyroScale, [1e-4; 3]);
+    let gamma = [[0.0, 5e-5, 5e-5], [5e-5, 0.0, 5e-5], [5e-5, 5e-5, 0.0]];
+    tactical.set_matrix(Source::GyroNonOrthogonality, gamma);
     let gyros = [
         ("no gyro", GyroErrors::<f64>::zero()),
-        (
-            "1 deg/h",
-            GyroErrors {
-                bias: [degree_per_hour; 3],
-                ..GyroErrors::zero()
-            },
-        ),
-        (
-            "tactical gyro",
-            GyroErrors {
-                bias: [degree_per_hour; 3],
-                scale: [1e-4; 3],
-                nonorthogonality: [[0.0, 5e-5, 5e-5], [5e-5, 0.0, 5e-5], [5e-5, 5e-5, 0.0]],
-            },
-        ),
+        ("1 deg/h", one_degree),
+        ("tactical gyro", tactical),
     ];
     let near = |x: f64, y: f64| (x.abs() / y - 1.0).abs() < 0.05;
     for case in &CASES {

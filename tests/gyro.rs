@@ -17,6 +17,7 @@ use rotmod::Platform;
 use rotmod::model::frames::{AngleTreatment, Model};
 use rotmod::model::schedule::Schedule;
 use rotmod::model::schedule::schemes::shipped_scheme;
+use rotmod::model::sources::Source;
 use rotmod::numeric::proof::gyro_quadrature::{
     AttitudeErrors, integrate_gyro, integrate_gyro_schedule,
 };
@@ -99,7 +100,7 @@ fn a_static_bias_tilts_linearly() {
     // ΔV = (G0 T²/2) × A_P, ΔS = (G0 T³/6) × A_P. The same for either mount.
     let g0 = [1e-6, -2e-6, 3e-6];
     let mut g = GyroErrors::<D>::zero();
-    g.bias = g0.map(d);
+    g.set_axes(Source::GyroBias, g0.map(d));
     let t = 1234.5;
     let td = d(t);
     let expected = [
@@ -130,7 +131,7 @@ fn a_horizontal_bias_under_continuous_rotation_averages_to_a_tilt() {
     // ∫(T − t)ψ = ((g_x T/ω − g_z T²/2)/ω, 0, (g_x T²/2 + g_z T/ω)/ω).
     let (gx, gz, w) = (2e-6, -1e-6, 0.63);
     let mut g = GyroErrors::<D>::zero();
-    g.bias = [d(gx), d(0.0), d(gz)];
+    g.set_axes(Source::GyroBias, [d(gx), d(0.0), d(gz)]);
     let periods = 361.0;
     let t = periods * std::f64::consts::TAU / w;
     // T in f64 is off from 361 periods by a rounding, ~4e-13 s: ψ then
@@ -186,7 +187,7 @@ fn the_rotation_axis_scale_error_grows_with_the_angle_turned() {
     // ΔV = (0, −G1y ω T²/2, 0) × A_P, ΔS = (0, −G1y ω T³/6, 0) × A_P.
     let (g1y, w, t) = (1e-4, 0.63, 1000.3);
     let mut g = GyroErrors::<D>::zero();
-    g.scale[1] = d(g1y);
+    g.set_axis(Source::GyroScale, 1, d(g1y));
     let (o, rate) = (d(0.0), -d(g1y) * d(w));
     let td = d(t);
     let expected = [
@@ -202,7 +203,7 @@ fn the_rotation_axis_scale_error_grows_with_the_angle_turned() {
     );
     // The other scale errors see no rate: G1x, G1z leave nothing.
     let mut other = GyroErrors::<D>::zero();
-    other.scale = [d(1e-4), d(0.0), d(1e-4)];
+    other.set_axes(Source::GyroScale, [d(1e-4), d(0.0), d(1e-4)]);
     assert_close(
         &block(&accelerometers(w), &other, t),
         zero3(),
@@ -223,8 +224,8 @@ fn a_non_orthogonality_is_seen_through_the_table_rate() {
     let t_dd = d(periods) * D::tau() / d(w);
     let t = t_dd.to_f64();
     let mut g = GyroErrors::<D>::zero();
-    g.nonorthogonality[0][1] = d(xy);
-    g.nonorthogonality[2][1] = d(zy);
+    g.set(Source::GyroNonOrthogonality, 0, 1, d(xy));
+    g.set(Source::GyroNonOrthogonality, 2, 1, d(zy));
     let p = accelerometers(w);
     let e = integrate_gyro(
         &p,
@@ -247,7 +248,7 @@ fn a_non_orthogonality_is_seen_through_the_table_rate() {
     }
     let mut unseen = GyroErrors::<D>::zero();
     for (i, j) in [(1, 0), (1, 2), (0, 2), (2, 0)] {
-        unseen.nonorthogonality[i][j] = d(1e-4);
+        unseen.set(Source::GyroNonOrthogonality, i, j, d(1e-4));
     }
     assert_close(&block(&p, &unseen, 777.0), zero3(), [1.0; 3], "unseen");
 }
@@ -257,7 +258,7 @@ fn a_non_orthogonality_is_seen_through_the_table_rate() {
 /// model: the case the schemes cancel or leave.
 fn rotation_axis_scale(scheme: &str, g1y: f64, p: &Parameters<D>, t: f64) -> AttitudeErrors<D> {
     let mut g = GyroErrors::<D>::zero();
-    g.scale[1] = d(g1y);
+    g.set_axis(Source::GyroScale, 1, d(g1y));
     integrate_gyro_schedule(
         p,
         &g,

@@ -49,11 +49,7 @@ fn proof_inputs(s: &Scenario) -> (Parameters<D>, GyroErrors<D>) {
     p.set_matrix(Source::NonOrthogonality, full(Source::NonOrthogonality));
     p.angle_error = d(s.angle_error);
     p.acceleration = [0, 1, 2].map(|i| d(s.acceleration[i]));
-    let g = GyroErrors {
-        bias: diagonal(Source::GyroBias),
-        scale: diagonal(Source::GyroScale),
-        nonorthogonality: full(Source::GyroNonOrthogonality),
-    };
+    let g = GyroErrors::of_scenario(s);
     (p, g)
 }
 

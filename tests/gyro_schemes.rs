@@ -8,6 +8,7 @@
 use rotmod::Platform;
 use rotmod::model::frames::{AngleTreatment, Model};
 use rotmod::model::schedule::schemes::shipped_scheme;
+use rotmod::model::sources::Source;
 use rotmod::numeric::proof::gyro_quadrature::{
     AttitudeErrors, integrate_gyro, integrate_gyro_schedule,
 };
@@ -30,12 +31,12 @@ fn parameters() -> Vec<(String, GyroErrors<D>)> {
     let mut out = Vec::new();
     for (i, axis) in ["x", "y", "z"].iter().enumerate() {
         let mut g = GyroErrors::<D>::zero();
-        g.bias[i] = D::from(1.0);
+        g.set_axis(Source::GyroBias, i, D::from(1.0));
         out.push((format!("G0{axis}"), g));
     }
     for (i, axis) in ["x", "y", "z"].iter().enumerate() {
         let mut g = GyroErrors::<D>::zero();
-        g.scale[i] = D::from(1.0);
+        g.set_axis(Source::GyroScale, i, D::from(1.0));
         out.push((format!("G1{axis}"), g));
     }
     for (i, j, name) in [
@@ -47,7 +48,7 @@ fn parameters() -> Vec<(String, GyroErrors<D>)> {
         (2, 1, "zy"),
     ] {
         let mut g = GyroErrors::<D>::zero();
-        g.nonorthogonality[i][j] = D::from(1.0);
+        g.set(Source::GyroNonOrthogonality, i, j, D::from(1.0));
         out.push((format!("gamma_{name}"), g));
     }
     out

@@ -11,6 +11,7 @@
 use rotmod::algebra::expr::Expr;
 use rotmod::algebra::symbol::Var;
 use rotmod::model::frames::{AngleTreatment, Model};
+use rotmod::model::sources::Source;
 use rotmod::numeric::forms::evaluate::eval_direct;
 use rotmod::numeric::proof::gyro_quadrature::integrate_gyro;
 use rotmod::numeric::proof::gyro_rate::{GyroErrors, GyroMount};
@@ -57,9 +58,14 @@ fn unit_error(symbol: &str) -> GyroErrors<D> {
     let axis = |c: u8| usize::from(c - b'x');
     let b = symbol.as_bytes();
     match &symbol[..2] {
-        "G0" => g.bias[axis(b[2])] = D::from(1.0),
-        "G1" => g.scale[axis(b[2])] = D::from(1.0),
-        _ => g.nonorthogonality[axis(b[6])][axis(b[7])] = D::from(1.0),
+        "G0" => g.set_axis(Source::GyroBias, axis(b[2]), D::from(1.0)),
+        "G1" => g.set_axis(Source::GyroScale, axis(b[2]), D::from(1.0)),
+        _ => g.set(
+            Source::GyroNonOrthogonality,
+            axis(b[6]),
+            axis(b[7]),
+            D::from(1.0),
+        ),
     }
     g
 }

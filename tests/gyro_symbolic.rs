@@ -17,6 +17,7 @@ use rotmod::model::frames::Model;
 use rotmod::model::frames::Periods;
 use rotmod::model::gyro::GyroDerivation;
 use rotmod::model::gyro::Mount;
+use rotmod::model::sources::Source;
 use rotmod::numeric::forms::evaluate::eval_direct;
 use rotmod::numeric::proof::gyro_quadrature::integrate_gyro;
 use rotmod::numeric::proof::gyro_rate::GyroErrors;
@@ -50,12 +51,8 @@ fn symbolic(
             _ => return None,
         })
     };
-    let gyro_value = |v: &Var| match v {
-        symbol!("G0#", i) => gyro.bias[i.index()],
-        symbol!("G1#", i) => gyro.scale[i.index()],
-        symbol!("gamma_##", i, j) => gyro.nonorthogonality[i.index()][j.index()],
-        other => panic!("{other} is not a gyro parameter"),
-    };
+    let gyro_value =
+        |v: &Var| (gyro.value(v)).unwrap_or_else(|| panic!("{v} is not a gyro parameter"));
     let mut out = [[d(0.0); 3]; 3];
     for (v, forms) in derivation.per_parameter() {
         let g = gyro_value(&v);
@@ -92,11 +89,8 @@ fn check(mount: Mount, periods: Periods, gyro: &GyroErrors<D>, rate: f64, t: D) 
     .unwrap();
     // The size of the terms: the largest error times ωT (the most a
     // closed form's terms cancel), at least 1.
-    let largest = gyro
-        .bias
-        .iter()
-        .chain(&gyro.scale)
-        .chain(gyro.nonorthogonality.iter().flatten())
+    let largest = (gyro.errors.values())
+        .flat_map(|m| m.iter().flatten())
         .map(|x| x.to_f64().abs())
         .fold(0.0, f64::max);
     let tf = t.to_f64();
@@ -126,14 +120,14 @@ fn check(mount: Mount, periods: Periods, gyro: &GyroErrors<D>, rate: f64, t: D) 
 fn gyro_errors(values: &[f64; 12]) -> GyroErrors<D> {
     let mut g = GyroErrors::<D>::zero();
     for i in 0..3 {
-        g.bias[i] = d(values[i] * 1e-5);
-        g.scale[i] = d(values[3 + i] * 1e-4);
+        g.set_axis(Source::GyroBias, i, d(values[i] * 1e-5));
+        g.set_axis(Source::GyroScale, i, d(values[3 + i] * 1e-4));
     }
     let mut k = 6;
     for i in 0..3 {
         for j in 0..3 {
             if i != j {
-                g.nonorthogonality[i][j] = d(values[k] * 5e-5);
+                g.set(Source::GyroNonOrthogonality, i, j, d(values[k] * 5e-5));
                 k += 1;
             }
         }
@@ -248,10 +242,7 @@ fn evaluate_states(
         Some(match v {
             Var::Pi => D::tau() * d(0.5),
             symbol!("a_#", i) => d(a[i.index()]),
-            symbol!("G0#", i) => gyro.bias[i.index()],
-            symbol!("G1#", i) => gyro.scale[i.index()],
-            symbol!("gamma_##", i, j) => gyro.nonorthogonality[i.index()][j.index()],
-            _ => return None,
+            other => return gyro.value(other),
         })
     };
     [0, 1, 2]

@@ -86,11 +86,6 @@ fn proof_inputs(s: &Scenario) -> (Parameters<D>, GyroErrors<D>, RatePlan<D>) {
         e(Source::ScaleFactor),
         e(Source::NonOrthogonality),
     );
-    let (g0, g1, g2) = (
-        e(Source::GyroBias),
-        e(Source::GyroScale),
-        e(Source::GyroNonOrthogonality),
-    );
     p.set_axes(Source::Bias, std::array::from_fn(|i| k0[(i, i)]));
     p.set_axes(Source::ScaleFactor, std::array::from_fn(|i| k1[(i, i)]));
     p.set_matrix(
@@ -98,11 +93,7 @@ fn proof_inputs(s: &Scenario) -> (Parameters<D>, GyroErrors<D>, RatePlan<D>) {
         std::array::from_fn(|i| std::array::from_fn(|j| k2[(i, j)])),
     );
     p.acceleration = std::array::from_fn(|i| D::from(s.acceleration[i]));
-    let g = GyroErrors {
-        bias: std::array::from_fn(|i| g0[(i, i)]),
-        scale: std::array::from_fn(|i| g1[(i, i)]),
-        nonorthogonality: std::array::from_fn(|i| std::array::from_fn(|j| g2[(i, j)])),
-    };
+    let g = GyroErrors::of_scenario(s);
     let plan = match &s.platform {
         Platform::Continuous(w) => RatePlan::continuous(D::from(*w), D::from(s.duration)),
         Platform::Schedule(schedule) => RatePlan::schedule(schedule).unwrap(),

@@ -183,12 +183,11 @@ fn every_error() -> (Parameters<D>, GyroErrors<D>) {
         ]
         .map(|row| row.map(d)),
     );
-    let g = GyroErrors {
-        bias: [3e-6, -2e-6, 4e-6].map(d),
-        scale: [1e-4, -2e-4, 1.5e-4].map(d),
-        nonorthogonality: [[0.0, 5e-5, -3e-5], [4e-5, 0.0, 2e-5], [-6e-5, 1e-5, 0.0]]
-            .map(|row| row.map(d)),
-    };
+    let mut g = GyroErrors::zero();
+    g.set_axes(Source::GyroBias, [3e-6, -2e-6, 4e-6].map(d));
+    g.set_axes(Source::GyroScale, [1e-4, -2e-4, 1.5e-4].map(d));
+    let gamma = [[0.0, 5e-5, -3e-5], [4e-5, 0.0, 2e-5], [-6e-5, 1e-5, 0.0]];
+    g.set_matrix(Source::GyroNonOrthogonality, gamma.map(|row| row.map(d)));
     (p, g)
 }
 

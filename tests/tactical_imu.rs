@@ -25,10 +25,10 @@ pub fn tactical_errors(s: f64, acceleration: [f64; 3]) -> (Parameters<f64>, Gyro
         .map(|row| row.map(|x| x * s)),
     );
     p.acceleration = acceleration;
-    let g = GyroErrors {
-        bias: [3e-6, -2e-6, 4e-6],
-        scale: [1e-4, -2e-4, 1.5e-4],
-        nonorthogonality: [[0.0, 5e-5, -3e-5], [4e-5, 0.0, 2e-5], [-6e-5, 1e-5, 0.0]],
-    };
+    let mut g = GyroErrors::zero();
+    g.set_axes(Source::GyroBias, [3e-6, -2e-6, 4e-6]);
+    g.set_axes(Source::GyroScale, [1e-4, -2e-4, 1.5e-4]);
+    let gamma = [[0.0, 5e-5, -3e-5], [4e-5, 0.0, 2e-5], [-6e-5, 1e-5, 0.0]];
+    g.set_matrix(Source::GyroNonOrthogonality, gamma);
     (p, g.scaled(s))
 }

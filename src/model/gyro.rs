@@ -128,8 +128,10 @@ impl GyroDerivation {
                 let rate = relative_rate(c).expect("(12) and I are rotations");
                 c.transpose() * angular_rate_error(&rate)
             }
+            // Fixed in P, the gyros see no rate: of every gyro family only
+            // the terms that need none (the biases) remain.
             Mount::Platform => block_error(
-                &[Source::GyroBias],
+                &Source::GYROSCOPES,
                 &Vector3::from_element(Signal::default()),
             ),
         };

@@ -12,7 +12,6 @@ use crate::model::gyro::Mount;
 use crate::model::scenario::Scenario;
 use crate::model::schedule::Platform;
 use crate::model::schedule::exact::ScheduleDerivationError;
-use crate::model::sources::Source;
 use crate::numeric::forms::gyro::GyroForms;
 use crate::numeric::forms::run_maximum::{RunMaximum, RunMaximumError};
 use crate::numeric::proof::gyro_quadrature::{GyroRunError, integrate_gyro_schedule};
@@ -123,14 +122,7 @@ fn by_quadrature(
     type D = DoubleDouble;
     let mut accel = Parameters::<D>::zero(0.0);
     accel.acceleration = [0, 1, 2].map(|i| D::from_f64(scenario.acceleration[i]));
-    let m = |source| scenario.error(source).map(D::from_f64);
-    let (bias, scale) = (m(Source::GyroBias), m(Source::GyroScale));
-    let nonorthogonality = m(Source::GyroNonOrthogonality);
-    let gyro = GyroErrors {
-        bias: [0, 1, 2].map(|i| bias[(i, i)]),
-        scale: [0, 1, 2].map(|i| scale[(i, i)]),
-        nonorthogonality: [0, 1, 2].map(|i| [0, 1, 2].map(|j| nonorthogonality[(i, j)])),
-    };
+    let gyro = GyroErrors::<D>::of_scenario(scenario);
     let proof_mount = match mount {
         Mount::Block => GyroMount::Block,
         Mount::Platform => GyroMount::Platform,

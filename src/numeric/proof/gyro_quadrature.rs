@@ -27,13 +27,14 @@
 //!
 //! ```
 //! use rotmod::model::frames::{AngleTreatment, Model};
+//! use rotmod::model::sources::Source;
 //! use rotmod::numeric::proof::gyro_rate::{GyroErrors, GyroMount};
 //! use rotmod::numeric::proof::parameters::Parameters;
 //! use rotmod::numeric::proof::gyro_quadrature::integrate_gyro;
 //! let mut p = Parameters::<f64>::zero(0.0); // static
 //! p.acceleration = [0.0, 9.81, 0.0];
 //! let mut g = GyroErrors::<f64>::zero();
-//! g.bias[0] = 1e-6;
+//! g.set_axis(Source::GyroBias, 0, 1e-6);
 //! let e = integrate_gyro(&p, &g, GyroMount::Block, Model::Complete, AngleTreatment::Exact, 100.0).unwrap();
 //! assert!((e.attitude[0] - 1e-4).abs() < 1e-18); // ψ = G0·T
 //! assert!((e.velocity[2] - 1e-6 * 5000.0 * 9.81).abs() < 1e-15); // (G0 T²/2) × A_P
@@ -98,7 +99,7 @@ fn moments<R: Number>(plan: &RatePlan<R>, gyro: &GyroErrors<R>, upto: R) -> [Vec
         let segment = &segments[j];
         // On a dwell ω_rel = 0: the rate of ψ is C_sᵀ·G0 throughout.
         let rate = match segment.axis {
-            None => Vector3::from(gyro.bias),
+            None => gyro.bias(),
             Some(_) => gyro.rate_error(&segment.relative_rate(local)),
         };
         let value = segment.orientation(local).transpose() * rate;
@@ -187,7 +188,7 @@ fn block_states<R: Number>(
 /// ψ = G0·T and the gyro-induced ΔV, ΔS for gyros fixed in P: the whole
 /// run one stretch of constant drive G0 (moments G0·T^{i+1}/(i+1)).
 fn platform_states<R: Number>(gyro: &GyroErrors<R>, a: &Vector3<R>, duration: R) -> Levers<R> {
-    let g0 = Vector3::from(gyro.bias);
+    let g0 = gyro.bias();
     let t = duration;
     let moments = (0..3)
         .map(|i| g0 * (t.powi(i + 1) / R::from_f64(f64::from(i + 1))))

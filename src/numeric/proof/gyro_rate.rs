@@ -21,10 +21,15 @@
 //! assert!((w - nalgebra::Vector3::new(0.0, -0.5, 0.0)).norm() < 1e-15);
 //! ```
 
+use std::collections::BTreeMap;
+
 use nalgebra::{Matrix3, Vector3};
 
-use crate::algebra::symbol::Axis;
+use crate::algebra::symbol::{Axis, Var};
+use crate::model::scenario::Scenario;
+use crate::model::sources::{FAMILIES, Layout, SensedQuantity, Source, SourceFamily};
 use crate::numeric::proof::orientation::rotation_about;
+use crate::numeric::proof::sources::layout_term;
 use crate::numeric::real::scalar::Number;
 
 /// Where the gyros sit.
@@ -37,52 +42,153 @@ pub enum GyroMount {
     Platform,
 }
 
-/// The gyro errors, plain numbers (`f64` or double-double).
+/// The gyro errors, plain numbers (`f64` or double-double): one matrix per
+/// family that corrupts the angular rate, keyed by its tag and read
+/// through its declaration ([`FAMILIES`]), as [`Parameters`] holds the
+/// accelerometers'. A new gyro family needs no edit here: its layout
+/// ([`layout_term`]) makes its term of Δω_O.
+///
+/// [`Parameters`]: crate::numeric::proof::parameters::Parameters
 #[derive(Clone, Debug, PartialEq)]
 pub struct GyroErrors<R> {
-    /// G0x, G0y, G0z, rad/s.
-    pub bias: [R; 3],
-    /// G1x, G1y, G1z, dimensionless.
-    pub scale: [R; 3],
-    /// γ_ij at (i, j) (row = output axis), rad; the diagonal is ignored.
-    pub nonorthogonality: [[R; 3]; 3],
+    /// Each gyro family's values at (row, column), keyed by its tag, in
+    /// its symbols' units (a bias in rad/s; a scale factor or a
+    /// non-orthogonality dimensionless): a bias or scale factor on the
+    /// diagonal, a non-orthogonality off it (the family's layout ignores
+    /// the rest). A family absent is zero.
+    pub errors: BTreeMap<Source, [[R; 3]; 3]>,
 }
 
 impl<R: Number> GyroErrors<R> {
     /// No gyro error.
     pub fn zero() -> GyroErrors<R> {
-        let z = R::zero();
         GyroErrors {
-            bias: [z; 3],
-            scale: [z; 3],
-            nonorthogonality: [[z; 3]; 3],
+            errors: BTreeMap::new(),
         }
     }
 
-    /// G1 + G2: the scale error on the diagonal, γ_ij off it.
-    pub fn rate_matrix(&self) -> Matrix3<R> {
-        Matrix3::from_fn(|i, j| {
-            if i == j {
-                self.scale[i]
-            } else {
-                self.nonorthogonality[i][j]
-            }
-        })
+    /// A scenario's gyro errors (zero without a `[gyroscopes]` table): the
+    /// one copy of a scenario's gyro families into these numbers.
+    pub fn of_scenario(scenario: &Scenario) -> GyroErrors<R> {
+        let mut g = GyroErrors::zero();
+        for family in gyro_families() {
+            let m = scenario.error(family.source);
+            let matrix = std::array::from_fn(|i| std::array::from_fn(|j| R::from_f64(m[(i, j)])));
+            g.set_matrix(family.source, matrix);
+        }
+        g
     }
 
-    /// Δω_O = (G1 + G2)·ω_rel + G0, block coordinates, rad/s.
+    /// The values of `source` at (row, column), zero if it is not set.
+    pub fn matrix(&self, source: Source) -> [[R; 3]; 3] {
+        (self.errors.get(&source).copied()).unwrap_or([[R::zero(); 3]; 3])
+    }
+
+    /// The value of a gyro symbol (`G0x`, `gamma_xy`); `None` for any
+    /// other variable.
+    pub fn value(&self, v: &Var) -> Option<R> {
+        let source =
+            Source::of(v).filter(|s| s.family().corrupts == SensedQuantity::AngularRate)?;
+        let (i, j) = v.symbol()?.pair();
+        Some(self.matrix(source)[i.index()][j.index()])
+    }
+
+    /// Sets the value of `source` at (row `i`, column `j`).
+    ///
+    /// **Panics** if `source` does not corrupt the angular rate (the
+    /// accelerometers' values are [`Parameters`]': here they would be read
+    /// by nothing), or if `i` or `j` is not an axis (0 to 2).
+    ///
+    /// [`Parameters`]: crate::numeric::proof::parameters::Parameters
+    pub fn set(&mut self, source: Source, i: usize, j: usize, value: R) {
+        assert_gyro(source);
+        let z = R::zero();
+        self.errors.entry(source).or_insert([[z; 3]; 3])[i][j] = value;
+    }
+
+    /// Sets the value of `source` on axis `i` (a bias or scale factor).
+    pub fn set_axis(&mut self, source: Source, i: usize, value: R) {
+        self.set(source, i, i, value);
+    }
+
+    /// Sets the values of `source` on the diagonal, per axis.
+    pub fn set_axes(&mut self, source: Source, values: [R; 3]) {
+        for (i, v) in values.into_iter().enumerate() {
+            self.set_axis(source, i, v);
+        }
+    }
+
+    /// Sets every value of `source`, at (row, column).
+    ///
+    /// **Panics** if `source` does not corrupt the angular rate, as
+    /// [`GyroErrors::set`].
+    pub fn set_matrix(&mut self, source: Source, values: [[R; 3]; 3]) {
+        assert_gyro(source);
+        self.errors.insert(source, values);
+    }
+
+    /// The part of Δω_O proportional to the rate, as a matrix: the sum of
+    /// the gyro families' terms of the diagonal and off-diagonal layouts
+    /// (G1 + G2: the scale error on the diagonal, γ_ij off it).
+    pub fn rate_matrix(&self) -> Matrix3<R> {
+        let basis = |j: usize| Vector3::from_fn(|i, _| if i == j { R::one() } else { R::zero() });
+        let mut m = Matrix3::zeros();
+        for family in gyro_families().filter(|f| f.layout != Layout::Added) {
+            let values = self.matrix(family.source);
+            for j in 0..3 {
+                let column = layout_term(family.layout, &values, &basis(j));
+                m.set_column(j, &(m.column(j) + column));
+            }
+        }
+        m
+    }
+
+    /// The part of Δω_O that sees no rate: the sum of the added layouts'
+    /// terms (G0, rad/s).
+    pub fn bias(&self) -> Vector3<R> {
+        let mut sum = Vector3::zeros();
+        for family in gyro_families().filter(|f| f.layout == Layout::Added) {
+            sum += layout_term(
+                family.layout,
+                &self.matrix(family.source),
+                &Vector3::zeros(),
+            );
+        }
+        sum
+    }
+
+    /// Δω_O = (G1 + G2)·ω_rel + G0, block coordinates, rad/s: the sum of
+    /// every gyro family's term, by its layout.
     pub fn rate_error(&self, relative_rate: &Vector3<R>) -> Vector3<R> {
-        self.rate_matrix() * relative_rate + Vector3::from(self.bias)
+        let mut sum = Vector3::zeros();
+        for family in gyro_families() {
+            sum += layout_term(family.layout, &self.matrix(family.source), relative_rate);
+        }
+        sum
     }
 
     /// Every error multiplied by `factor` (the nonlinear test's scaling).
     pub fn scaled(&self, factor: R) -> GyroErrors<R> {
-        GyroErrors {
-            bias: self.bias.map(|x| x * factor),
-            scale: self.scale.map(|x| x * factor),
-            nonorthogonality: self.nonorthogonality.map(|row| row.map(|x| x * factor)),
-        }
+        let errors = (self.errors.iter())
+            .map(|(&source, m)| (source, m.map(|row| row.map(|x| x * factor))))
+            .collect();
+        GyroErrors { errors }
     }
+}
+
+/// The families that corrupt the angular rate, in [`FAMILIES`]' order.
+fn gyro_families() -> impl Iterator<Item = &'static SourceFamily> {
+    FAMILIES
+        .iter()
+        .filter(|f| f.corrupts == SensedQuantity::AngularRate)
+}
+
+/// Refuses a family whose values [`GyroErrors`] would hold for nothing.
+fn assert_gyro(source: Source) {
+    assert!(
+        source.family().corrupts == SensedQuantity::AngularRate,
+        "{source:?} does not corrupt the angular rate: its values are the proof's Parameters"
+    );
 }
 
 /// A piece of time on which the block is still or turns at one rate about
@@ -231,15 +337,55 @@ mod tests {
         assert_eq!(still.relative_rate(2.0), Vector3::zeros());
     }
 
+    /// Every symbol of every gyro family, set in a scenario to a value of
+    /// its own, reads back where the scenario holds it, through
+    /// [`GyroErrors::of_scenario`] and [`GyroErrors::value`], and enters
+    /// Δω_O by its layout: a family that drops, or lands at the wrong
+    /// place, fails here.
+    #[test]
+    fn every_gyro_symbol_reads_back_and_enters_the_rate_error() {
+        let mut scenario = Scenario::paper_experiment();
+        let mut expected = Vec::new();
+        for family in gyro_families() {
+            let mut m = Matrix3::zeros();
+            for v in family.symbols() {
+                let (i, j) = v.symbol().expect("a symbol").pair();
+                let x = expected.len() as f64 + 1.0;
+                m[(i.index(), j.index())] = x;
+                expected.push((v, x));
+            }
+            scenario.errors.insert(family.source, m);
+        }
+        let g = GyroErrors::<f64>::of_scenario(&scenario);
+        for (v, x) in &expected {
+            assert_eq!(g.value(v), Some(*x), "{v}");
+        }
+        assert_eq!(g.value(&Source::Bias.at(Axis::X)), None);
+        // Δω_O = (G1 + G2)·ω + G0, by hand from the scenario's matrices.
+        let w = Vector3::new(0.5, -2.0, 3.0);
+        let (g0, g1) = (
+            scenario.error(Source::GyroBias),
+            scenario.error(Source::GyroScale),
+        );
+        let mut gamma = scenario.error(Source::GyroNonOrthogonality);
+        gamma.fill_diagonal(0.0);
+        let by_hand = (Matrix3::from_diagonal(&g1.diagonal()) + gamma) * w + g0.diagonal();
+        assert_eq!(g.rate_error(&w), by_hand);
+    }
+
     #[test]
     fn the_rate_error_reads_row_as_output_axis() {
         // Δω_x gets γ_xy·ω_y: row x, column y, as the accelerometers' α_xy.
         let mut g = GyroErrors::<f64>::zero();
-        g.nonorthogonality[0][1] = 2.0;
-        g.nonorthogonality[1][1] = 7.0; // the diagonal is ignored
-        g.scale[1] = 3.0;
-        g.bias = [0.0, 0.0, 5.0];
+        g.set(Source::GyroNonOrthogonality, 0, 1, 2.0);
+        g.set(Source::GyroNonOrthogonality, 1, 1, 7.0); // the diagonal is ignored
+        g.set_axis(Source::GyroScale, 1, 3.0);
+        g.set_axes(Source::GyroBias, [0.0, 0.0, 5.0]);
         let error = g.rate_error(&Vector3::new(0.0, 1.0, 0.0));
         assert_eq!(error, Vector3::new(2.0, 3.0, 5.0));
+        // The matrix and the bias are the same terms, split by layout.
+        let w = Vector3::new(0.3, 1.0, -2.0);
+        assert_eq!(g.rate_matrix() * w + g.bias(), g.rate_error(&w));
+        assert_eq!(g.bias(), Vector3::new(0.0, 0.0, 5.0));
     }
 }

@@ -67,13 +67,22 @@ impl<R: Number> BoundFamily<R> {
     }
 
     fn error(&self, force: &Vector3<R>) -> Vector3<R> {
-        let v = &self.values;
-        match self.layout {
-            Layout::Added => Vector3::from_fn(|i, _| v[i][i]),
-            Layout::Diagonal => Vector3::from_fn(|i, _| v[i][i] * force[i]),
-            Layout::OffDiagonal => {
-                Matrix3::from_fn(|i, j| if i == j { R::zero() } else { v[i][j] }) * force
-            }
+        layout_term(self.layout, &self.values, force)
+    }
+}
+
+/// A family's term for the sensed quantity `q` (block frame), from its
+/// values at (row, column), by its layout (row i the output axis): the
+/// one numeric reading of [`Layout`], for the specific force here and the
+/// angular rate in the proof's `GyroErrors`. Values the layout does not
+/// use (the diagonal of a non-orthogonality) are ignored.
+pub fn layout_term<R: Number>(layout: Layout, values: &[[R; 3]; 3], q: &Vector3<R>) -> Vector3<R> {
+    let v = values;
+    match layout {
+        Layout::Added => Vector3::from_fn(|i, _| v[i][i]),
+        Layout::Diagonal => Vector3::from_fn(|i, _| v[i][i] * q[i]),
+        Layout::OffDiagonal => {
+            Matrix3::from_fn(|i, j| if i == j { R::zero() } else { v[i][j] }) * q
         }
     }
 }

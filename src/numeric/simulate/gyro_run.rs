@@ -34,7 +34,6 @@ use crate::model::frames::Model;
 use crate::model::gyro::Mount;
 use crate::model::scenario::Scenario;
 use crate::model::schedule::Platform;
-use crate::model::sources::Source;
 use crate::numeric::proof::gyro_quadrature::GyroRunError;
 use crate::numeric::proof::gyro_rate::GyroErrors;
 use crate::numeric::proof::parameters::Parameters;
@@ -90,27 +89,12 @@ pub enum GyroSimulateError {
     },
 }
 
-/// The scenario's gyro errors as the numeric side holds them.
-pub fn gyro_errors_of(scenario: &Scenario) -> GyroErrors<f64> {
-    let (bias, scale) = (
-        scenario.error(Source::GyroBias),
-        scenario.error(Source::GyroScale),
-    );
-    let gamma = scenario.error(Source::GyroNonOrthogonality);
-    GyroErrors {
-        bias: [0, 1, 2].map(|i| bias[(i, i)]),
-        scale: [0, 1, 2].map(|i| scale[(i, i)]),
-        nonorthogonality: [0, 1, 2].map(|i| [0, 1, 2].map(|j| gamma[(i, j)])),
-    }
-}
-
 /// d = (I + G1 + G2)⁻¹·G0, rad/s: the rate at which a platform held by
 /// gyros with these errors turns the navigation frame as P sees it;
 /// `None` when I + G1 + G2 is singular.
 pub fn platform_drift_rate(gyro: &GyroErrors<f64>) -> Option<Vector3<f64>> {
     let m = Matrix3::identity() + gyro.rate_matrix();
-    m.try_inverse()
-        .map(|inverse| inverse * Vector3::from(gyro.bias))
+    m.try_inverse().map(|inverse| inverse * gyro.bias())
 }
 
 /// The plan of the block's motion over [0, `duration`].
@@ -130,7 +114,7 @@ pub fn strapdown_work(scenario: &Scenario) -> Result<Option<f64>, GyroSimulateEr
     let plan = plan_of(scenario)?;
     Ok(Some(step_count(
         &plan,
-        &gyro_errors_of(scenario),
+        &GyroErrors::of_scenario(scenario),
         scenario.duration,
         StrapdownSteps::default(),
     )))
@@ -150,7 +134,7 @@ pub fn run_gyros(
     if scenario.noise.is_some() {
         return Err(GyroSimulateError::Noise);
     }
-    let gyro = gyro_errors_of(scenario);
+    let gyro = GyroErrors::of_scenario(scenario);
     let run = match mount {
         Mount::Block => {
             let accel = Parameters::<f64>::of_scenario(scenario);

@@ -24,6 +24,7 @@
 //!   differs by |ψ|³/6, which the scaling test sees as third order.)
 //!
 //! ```
+//! use rotmod::model::sources::Source;
 //! use rotmod::numeric::proof::gyro_rate::GyroErrors;
 //! use rotmod::numeric::proof::parameters::Parameters;
 //! use rotmod::numeric::proof::rate_plan::RatePlan;
@@ -31,7 +32,7 @@
 //! let mut p = Parameters::<f64>::zero(0.0);
 //! p.acceleration = [0.0, 9.81, 0.0];
 //! let mut g = GyroErrors::<f64>::zero();
-//! g.bias[2] = 1e-6;
+//! g.set_axis(Source::GyroBias, 2, 1e-6);
 //! let plan = RatePlan::continuous(0.0, 100.0);
 //! let e = simulate_strapdown(&p, &g, &plan, 100.0, StrapdownSteps::default()).unwrap();
 //! assert!((e.attitude[2] - 1e-4).abs() < 1e-15);

@@ -48,7 +48,20 @@ fn cancelling_accelerations_give_the_paper_models_values_and_maxima() {
             let (p, c) = (paper.position_error[i], complete.position_error[i]);
             assert!(close(p, c, 1e-11), "{case}: dS[{i}] {c} vs {p}");
         }
-        let (p, c) = (paper.maxima.unwrap(), complete.maxima.unwrap());
+        if duration == 1e12 {
+            // The search of the maxima in double precision compares values
+            // whose bound is 9.5e-2 of their scale there, and 1.6e9 periods
+            // are past the double-double search: refused, with the reason
+            // (before, they were given with exit 0 from the same blind search
+            // that gave hostile-17b's 817 m for 8985 m).
+            let reason = complete.maxima.unwrap_err().to_string();
+            assert!(reason.contains("cannot see them"), "{case}: {reason}");
+            continue;
+        }
+        let (p, c) = (
+            paper.maxima.unwrap(),
+            complete.maxima.unwrap_or_else(|e| panic!("{case}: {e}")),
+        );
         for i in 0..3 {
             // The maxima's values at the f64 search's times: 1e-9, the
             // search's own refinement of the time.
@@ -114,4 +127,39 @@ fn accelerometers_without_error_are_answered() {
         without.velocity_error.iter().all(|v| v.abs() < 1e-20),
         "{without:?}"
     );
+}
+
+#[test]
+fn a_maximum_the_double_precision_search_cannot_see_is_searched_in_double_double() {
+    // Before: max |dS_x| = 816.81 m at 628.3 s, below |dS_x(T)| = 8874.5 m
+    // beside it, with exit 0 and no warning, where the paper's model, equal
+    // to the complete one at Δφ = 0 and with no A_P term to cancel, gives
+    // 8984.95 m at 6911.5 s (hostile try of issue 17).
+    let scenario = bias_run(5e13, 7200.0);
+    let paper = evaluate(&scenario, &with(Model::Paper)).unwrap();
+    let complete = evaluate(&scenario, &with(Model::Complete)).unwrap();
+    let (p, c) = (paper.maxima.unwrap(), complete.maxima.unwrap());
+    for i in 0..3 {
+        // 1e-9: the golden-section refinement of each search's time.
+        let (pv, cv) = (p.velocity_error[i].value, c.velocity_error[i].value);
+        assert!(close(pv, cv, 1e-9), "max |dV[{i}]| {cv} vs {pv}");
+        let (ps, cs) = (p.position_error[i].value, c.position_error[i].value);
+        assert!(close(ps, cs, 1e-9), "max |dS[{i}]| {cs} vs {ps}");
+    }
+}
+
+#[test]
+fn a_maximum_neither_search_can_give_is_refused_with_its_reason() {
+    // 1e9 s at 0.01 rad/s: 1.6e6 periods, past the double-double search's
+    // limit, at an A_P whose terms the double precision search cannot see.
+    let scenario = bias_run(5e13, 1e9);
+    match evaluate(&scenario, &with(Model::Complete)) {
+        Ok(e) => {
+            let reason = e.maxima.unwrap_err().to_string();
+            assert!(reason.contains("cannot see them"), "{reason}");
+        }
+        // Refused at T already is also no silent answer.
+        Err(EvaluationError::Unresolved(_)) => {}
+        Err(other) => panic!("{other}"),
+    }
 }

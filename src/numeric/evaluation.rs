@@ -33,7 +33,9 @@ use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::model::sources::FAMILIES;
 use crate::numeric::forms::evaluate::ClosedForms;
 use crate::numeric::forms::gyro::run_maxima_with_gyros;
-use crate::numeric::forms::resolved::{Rounding, resolve, resolve_maxima};
+use crate::numeric::forms::resolved::{
+    MaximumRounding, Rounding, UnresolvedMaximum, resolve, resolve_maxima,
+};
 use crate::numeric::forms::run_maximum::{RunMaximum, RunMaximumError, run_maxima};
 use crate::numeric::forms::schedule::PlatformForms;
 use crate::numeric::gyro_evaluation::{GyroEvaluation, GyroEvaluationError, evaluate_gyro_forms};
@@ -116,6 +118,9 @@ pub enum NotScanned {
     /// The gyro channel's exact forms are refused for their size, and its
     /// quadrature gives the values at T only ([`GyroEvaluation`]).
     Gyroscopes,
+    /// The search, in double precision, cannot see the maximum for the
+    /// cancellation of the terms ([`UnresolvedMaximum`]).
+    Rounding(UnresolvedMaximum),
 }
 
 impl fmt::Display for NotScanned {
@@ -125,6 +130,7 @@ impl fmt::Display for NotScanned {
             NotScanned::Quadrature => f.write_str(
                 "max |error| over [0, T] not computed: the schedule's exact forms are refused, and the quadrature gives the values at T only",
             ),
+            NotScanned::Rounding(e) => write!(f, "max |error| over [0, T] not computed: {e}"),
             NotScanned::Gyroscopes => f.write_str(
                 "max |dV|, |dS| over [0, T] not computed with [gyroscopes]: the gyro channel's exact forms are refused for their size, and its quadrature gives the values at T only",
             ),
@@ -178,6 +184,9 @@ pub enum Warning {
     /// A value at T whose rounding bound passes
     /// [`WARN_FROM`](crate::numeric::forms::resolved::WARN_FROM) of its scale.
     Rounding(Rounding),
+    /// A maximum over [0, T] whose search compared values that lost digits
+    /// ([`MaximumRounding`]).
+    MaximumRounding(MaximumRounding),
 }
 
 impl fmt::Display for Warning {
@@ -206,6 +215,7 @@ impl fmt::Display for Warning {
             ),
             Warning::NoiseAccuracy(why) => f.write_str(why),
             Warning::Rounding(r) => write!(f, "{r}"),
+            Warning::MaximumRounding(r) => write!(f, "{r}"),
         }
     }
 }
@@ -474,19 +484,23 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
             Some(g) => run_maxima_with_gyros(forms, &value_of, scenario.duration, g),
             None => run_maxima(forms, &value_of, scenario.duration),
         }
-        .map(|mut m| {
+        .map_err(NotScanned::Search)
+        .and_then(|mut m| {
             // Each maximum's value resolved at its time as the values at T
-            // are (its time, from the f64 search, is kept).
+            // are (its time, from the f64 search, is kept where the search
+            // could see it).
             if let (Some(forms), Some(d)) = (&continuous, &derivation) {
-                resolve_maxima(&mut m, forms, d, &at, &gyro_at);
+                let rate = scenario.rate().unwrap_or(0.0);
+                let said = resolve_maxima(&mut m, forms, d, &at, &gyro_at, scenario.duration, rate)
+                    .map_err(NotScanned::Rounding)?;
+                warnings.extend(said.into_iter().map(Warning::MaximumRounding));
             }
-            m
+            Ok(m)
         })
         .map(|m| Maxima {
             velocity_error: [m[0], m[1], m[2]],
             position_error: [m[3], m[4], m[5]],
-        })
-        .map_err(NotScanned::Search),
+        }),
         None => Err(NotScanned::Quadrature),
     };
     if let Ok(m) = &maxima {

@@ -14,7 +14,10 @@
 
 use crate::algebra::symbol::Var;
 use crate::model::derivation::Derivation;
+use std::f64::consts::TAU;
+
 use crate::numeric::forms::evaluate::ClosedForms;
+use crate::numeric::forms::maximum::{MIN_SAMPLES, SAMPLES_PER_PERIOD, maximum_abs_each};
 use crate::numeric::forms::run_maximum::RunMaximum;
 use crate::numeric::real::dd::DoubleDouble;
 use crate::numeric::real::scalar::Real;
@@ -68,6 +71,10 @@ pub struct Resolved {
     pub bounds: [f64; 6],
     /// Whether the values are from the double-double evaluation.
     pub double_double: bool,
+    /// Each bound of the `f64` evaluation relative to its quantity's scale
+    /// ([`Resolved::relative_bound`]): what a search in double precision
+    /// could trust at this point.
+    pub single_relative: [f64; 6],
 }
 
 impl Resolved {
@@ -131,10 +138,12 @@ pub fn resolve(
         values: [0.0; 6],
         bounds: [0.0; 6],
         double_double: false,
+        single_relative: [0.0; 6],
     };
     for (c, form) in forms.forms().enumerate() {
         (single.values[c], single.bounds[c]) = form.eval_with_rounding(value)?;
     }
+    single.single_relative = std::array::from_fn(|c| single.relative_bound(c, &single.values));
     // An overflow is left to the caller's finiteness check, which names
     // its cause (double-double would only turn inf into NaN).
     if single.values.iter().any(|v| !v.is_finite())
@@ -157,30 +166,138 @@ pub fn resolve(
     Some(double)
 }
 
+/// The most samples of a search of the maxima in double-double, where the
+/// search in double precision could not see them: about a second of work
+/// (hostile try of issue 17's A_P = 5e13 m/s² run needs 4096).
+pub const WIDE_SCAN_LIMIT: f64 = 1e5;
+
+/// Maxima over [0, T] that neither search could give: the one in double
+/// precision could not see them (its terms cancel past [`REFUSE_FROM`] of
+/// their scale, so it compared rounding, not values: a hostile try of issue
+/// 17 got max |dS_x| = 817 m at 628 s, below |dS_x(T)| = 8874 m, where the
+/// paper's model, equal there, gives 8985 m at 6912 s), and the one in
+/// double-double would take more than [`WIDE_SCAN_LIMIT`] samples.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error(
+    "the search in double precision cannot see them (the terms cancel to within {relative:.1e} of their scale at t = {time} s), and the one in double-double would take {samples:.1e} samples, past its limit of {WIDE_SCAN_LIMIT:.0e}"
+)]
+pub struct UnresolvedMaximum {
+    /// The time the search in double precision found.
+    pub time: f64,
+    /// The `f64` rounding bound there, relative to its quantity's scale.
+    pub relative: f64,
+    /// The samples a search in double-double would take.
+    pub samples: f64,
+}
+
+/// A maximum found by the search in double precision where its terms
+/// cancel past [`WARN_FROM`] of their scale (but within [`REFUSE_FROM`]):
+/// its value is resolved at the time found, but the search compared values
+/// each off by up to `bound`, so a larger one elsewhere may be up to twice
+/// that above it.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error(
+    "max |{quantity}_{axis}| over [0, T] = {value:e} at t = {time} s may be up to {:.1e} below the true maximum: the search ran in double precision, where the terms cancel to within {bound:.1e}", 2.0 * bound
+)]
+pub struct MaximumRounding {
+    /// `dV` or `dS`.
+    pub quantity: &'static str,
+    /// `x`, `y` or `z`.
+    pub axis: char,
+    /// The maximum given.
+    pub value: f64,
+    /// Its time.
+    pub time: f64,
+    /// The `f64` rounding bound of the values the search compared, in
+    /// the quantity's unit.
+    pub bound: f64,
+}
+
 /// Each of the six maxima (ΔV then ΔS) given the value at its time by
 /// [`resolve`], where that went to double-double: the search ran in f64,
-/// whose values there lost digits; the time it found is kept (at a smooth
-/// maximum an error in t moves the value at second order only). A value
-/// unresolved in double-double too is refused at T already, whose terms
-/// are the largest. `added(t)` is a part of the six errors evaluated apart
-/// (the gyros', which the search maximised with them; zero without).
+/// whose values there lost digits. Its time is kept (at a smooth maximum an
+/// error in t moves the value at second order only) while the `f64` bound
+/// there stays within [`WARN_FROM`] of the scale, and said
+/// ([`MaximumRounding`]) within [`REFUSE_FROM`]. Past it, the search could
+/// not tell the maximum from rounding: the maxima are searched again over
+/// [0, `duration`] in double-double (the platform turning at `rate`), or
+/// refused past [`WIDE_SCAN_LIMIT`] samples. A value unresolved in
+/// double-double too is refused at T already, whose terms are the largest.
+/// `added(t)` is a part of the six errors evaluated apart (the gyros',
+/// which the search maximised with them; zero without).
+#[allow(clippy::too_many_arguments)]
 pub fn resolve_maxima<F, V>(
     maxima: &mut [RunMaximum; 6],
     forms: &ClosedForms<f64>,
     derivation: &Derivation,
     at: &F,
     added: &dyn Fn(f64) -> [f64; 6],
-) where
+    duration: f64,
+    rate: f64,
+) -> Result<Vec<MaximumRounding>, UnresolvedMaximum>
+where
     F: Fn(f64) -> V,
     V: Fn(&Var) -> Option<f64>,
 {
+    let mut said = Vec::new();
+    let mut blind = None;
     for (c, m) in maxima.iter_mut().enumerate() {
         if let Some(r) = resolve(forms, derivation, &at(m.time))
             && r.double_double
         {
+            let relative = r.single_relative[c];
+            if relative > REFUSE_FROM {
+                blind = Some((m.time, relative));
+                break;
+            }
             m.value = (r.values[c] + added(m.time)[c]).abs();
+            if relative > WARN_FROM {
+                let first = if c < 3 { 0 } else { 3 };
+                let scale = (first..first + 3).fold(SCALE_FLOOR, |s, k| s.max(r.values[k].abs()));
+                said.push(MaximumRounding {
+                    quantity: if c < 3 { "dV" } else { "dS" },
+                    axis: ['x', 'y', 'z'][c % 3],
+                    value: m.value,
+                    time: m.time,
+                    bound: relative * scale,
+                });
+            }
         }
     }
+    let Some((time, relative)) = blind else {
+        return Ok(said);
+    };
+    let periods = if rate > 0.0 {
+        duration * rate / TAU
+    } else {
+        0.0
+    };
+    let samples = (periods * SAMPLES_PER_PERIOD).max(MIN_SAMPLES);
+    if samples > WIDE_SCAN_LIMIT {
+        return Err(UnresolvedMaximum {
+            time,
+            relative,
+            samples,
+        });
+    }
+    let wide = ClosedForms::<DoubleDouble>::new(derivation);
+    let values = |t: f64| -> [f64; 6] {
+        let value = at(t);
+        let wide_value = |v: &Var| value(v).map(DoubleDouble::from_f64);
+        let extra = added(t);
+        let mut out = [f64::NAN; 6];
+        for (c, form) in wide.forms().enumerate() {
+            if let Some((v, _)) = form.eval_with_rounding(&wide_value) {
+                out[c] = v.to_f64() + extra[c];
+            }
+        }
+        out
+    };
+    let found = maximum_abs_each(&values, &|c, t| values(t)[c], 0.0, duration, rate);
+    for (m, f) in maxima.iter_mut().zip(found) {
+        (m.value, m.time) = (f.value, f.time);
+    }
+    Ok(Vec::new())
 }
 
 #[cfg(test)]

@@ -200,17 +200,26 @@ fn exported_script_catches_planted_errors() {
         "a form that a flip changes"
     );
     flip(&mut block["parameters"][k]["dS"][0]);
+    // Forms of a gyro parameter the script's own model lacks (a family
+    // declared in rotmod but not written in G_RATE or G_BIAS): before, the
+    // script checked only its own list and passed such a family unchecked
+    // (hostile try of issue 17, with a second gyro bias G9#).
+    let k = parameter(block, "G0x");
+    let mut unknown = block["parameters"][k].clone();
+    unknown["symbol"] = "G9x".into();
+    block["parameters"].as_array_mut().unwrap().push(unknown);
     std::fs::write(&path, script_with_data(&data)).unwrap();
 
     let (code, failures, (passed, failed)) = run(&path);
     assert_eq!(code, 1);
-    assert!(failed >= 5, "{failures:#?}");
+    assert!(failed >= 6, "{failures:#?}");
     assert!(passed > 1000, "only {passed} checks passed");
-    // A planted error fails a check; it does not add or remove one.
+    // A planted error fails a check; it does not add or remove one, but
+    // for the unknown parameter, which is one check more.
     let checks = readme_script_counts()[2];
     assert_eq!(
         passed + failed,
-        checks,
+        checks + 1,
         "the README says the script makes {checks} checks: update its line on `rotmod export --format sympy`"
     );
     // Everything else agrees: rotmod and SymPy differ only where planted.
@@ -222,6 +231,7 @@ fn exported_script_catches_planted_errors() {
             || l.starts_with(
                 "FAIL gyro schedule four-stage-180: one cycle, mount block, ddS/dG1y: [x]",
             )
+            || l.starts_with("FAIL gyro schedule four-stage-180: one cycle, mount block, G9x")
     };
     assert!(failures.iter().all(planted), "{failures:#?}");
     let named = |parts: &[&str]| failures.iter().any(|l| parts.iter().all(|p| l.contains(p)));
@@ -236,6 +246,10 @@ fn exported_script_catches_planted_errors() {
     );
     assert!(
         named(&["gyro schedule four-stage-180: one cycle, mount block, ddS/dG1y"]),
+        "{failures:#?}"
+    );
+    assert!(
+        named(&["mount block, G9x", "does not have"]),
         "{failures:#?}"
     );
     assert!(

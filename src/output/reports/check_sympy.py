@@ -848,9 +848,12 @@ GAMMA = {
     for j in range(3)
     if i != j
 }
-GYRO_PARAMETERS = G1 + [GAMMA[k] for k in sorted(GAMMA)] + G0
 G_RATE = sp.diag(*G1) + sp.Matrix(3, 3, lambda i, j: GAMMA.get((i, j), 0))
 G_BIAS = sp.Matrix(G0)
+# The parameters checked are those of this script's own gyro model, read off
+# its matrices: a family added to G_RATE or G_BIAS is checked without another
+# edit, and one rotmod exports that the model lacks fails (check_gyro_forms).
+GYRO_PARAMETERS = sorted(G_RATE.free_symbols | G_BIAS.free_symbols, key=lambda x: x.name)
 _u = sp.Symbol("u", nonnegative=True)
 
 
@@ -919,6 +922,12 @@ def check_gyro_forms(subject, mine, record, compare):
     """One check per parameter and quantity: the coefficient of the
     parameter in SymPy's psi, dV, dS against rotmod's three entries."""
     listed = {p["symbol"]: p for p in record["parameters"]}
+    known = {p.name for p in GYRO_PARAMETERS}
+    for name in sorted(set(listed) - known):
+        CHECKS.run(
+            f"{subject} {name}",
+            lambda name=name: f"rotmod exports forms of {name}, which this script's gyro model (G_RATE, G_BIAS) does not have",
+        )
     for parameter in GYRO_PARAMETERS:
         for q, vector in zip(("psi", "dV", "dS"), mine):
 

@@ -15,6 +15,7 @@ use crate::model::gyro::{GyroDerivation, Mount};
 use crate::model::schedule::Platform;
 use crate::model::schedule::gyro::GyroScheduleDerivation;
 use crate::model::schedule::schemes::{example_schemes, shipped_schemes};
+use crate::model::sources::Source;
 
 /// `DATA["gyro"]`.
 #[derive(Serialize)]
@@ -55,8 +56,12 @@ struct ParameterForms {
 const MOUNTS: [Mount; 2] = [Mount::Block, Mount::Platform];
 
 /// How many forms (entries of ψ, ΔV, ΔS per parameter) the data holds for
-/// each mount and stretch: 12 parameters × 3 quantities, one check each.
-pub const CHECKS_PER_MOUNT: usize = 12 * 3;
+/// each mount and stretch: every gyro parameter (12: G0, G1, γ) × 3
+/// quantities, one check each.
+pub fn checks_per_mount() -> usize {
+    let parameters: usize = Source::GYROSCOPES.iter().map(|s| s.symbols().len()).sum();
+    parameters * 3
+}
 
 fn forms(mount: Mount, periods: Periods, parameters: Vec<(Var, [Vector3<Expr>; 3])>) -> GyroForms {
     let strings = |v: &Vector3<Expr>| [0, 1, 2].map(|i| v[i].to_string());
@@ -129,5 +134,5 @@ pub fn gyro_data() -> GyroData {
 /// and the static platform (any T, whole periods, static), and one cycle of
 /// each of `schedules` exported schemes.
 pub fn exported_gyro_checks(schedules: usize) -> usize {
-    MOUNTS.len() * CHECKS_PER_MOUNT * (3 + schedules)
+    MOUNTS.len() * checks_per_mount() * (3 + schedules)
 }

@@ -1,8 +1,10 @@
 //! The speed of issue 19's target run: 90 minutes of the 16-position scheme
 //! with every accelerometer and gyro error, the loop closed at 50.45°, and
 //! the accelerometers' and gyros' noise (every process): the values at T
-//! (double-double, as `rotmod eval`) and the 9×9 covariance (f64, as
-//! `rotmod eval`; and in double-double). Target: under 5 ms.
+//! (double-double, as `rotmod eval`; and f64), the maxima over [0, T] with their
+//! times (f64, as `rotmod eval`) and the 9×9 covariance (f64, as
+//! `rotmod eval`; and in double-double): the whole of eval's numeric work.
+//! Target: under 5 ms. Each figure is the median of several timings.
 //! `cargo bench --bench navigation_noise_speed`.
 
 use std::time::Instant;
@@ -14,16 +16,22 @@ use rotmod::model::scenario::gyro_noise::GyroNoise;
 use rotmod::model::schedule::schemes::shipped_scheme;
 use rotmod::model::sources::Source;
 use rotmod::numeric::navigation::covariance::navigation_covariance;
+use rotmod::numeric::navigation::maxima::{MAX_SCAN_SAMPLES, navigation_maxima};
 use rotmod::numeric::navigation::run::navigation_errors;
 use rotmod::numeric::real::dd::DoubleDouble as D;
 
-/// The mean time of `runs` calls of `f`, ms.
+/// The median time of `runs` calls of `f`, ms (the median, so that another
+/// process taking the shared machine for one call does not move it).
 fn time<T>(runs: u32, mut f: impl FnMut() -> T) -> f64 {
-    let start = Instant::now();
-    for _ in 0..runs {
-        std::hint::black_box(f());
-    }
-    start.elapsed().as_secs_f64() * 1e3 / f64::from(runs)
+    let mut times: Vec<f64> = (0..runs)
+        .map(|_| {
+            let start = Instant::now();
+            std::hint::black_box(f());
+            start.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
 }
 
 fn main() {
@@ -60,11 +68,16 @@ fn main() {
         latitude: Some(50.45),
         ..Navigation::default()
     };
-    let mean_dd = time(3, || navigation_errors::<D>(&s, &nav).expect("a valid run"));
+    let maxima = time(11, || {
+        navigation_maxima(&s, &nav, MAX_SCAN_SAMPLES).expect("a valid run")
+    });
+    let mean_dd = time(11, || {
+        navigation_errors::<D>(&s, &nav).expect("a valid run")
+    });
     let mean_f64 = time(20, || {
         navigation_errors::<f64>(&s, &nav).expect("a valid run")
     });
-    let cov_f64 = time(5, || {
+    let cov_f64 = time(11, || {
         navigation_covariance::<f64>(&s, &nav).expect("a valid run")
     });
     let cov_dd = time(1, || {
@@ -74,8 +87,8 @@ fn main() {
         .expect("a valid run")
         .expect("noise");
     println!(
-        "dual-axis-16, 5400 s, gyros, loop closed at 50.45 deg, noise: values at T {mean_dd:.1} ms (dd, as eval; {mean_f64:.2} ms in f64), covariance {cov_f64:.1} ms (f64, as eval; {cov_dd:.0} ms in dd); eval's total {:.1} ms; sigma dS = {:.4e} {:.4e} m",
-        mean_dd + cov_f64,
+        "dual-axis-16, 5400 s, gyros, loop closed at 50.45 deg, noise: values at T {mean_dd:.2} ms (dd, as eval; {mean_f64:.2} ms in f64), maxima {maxima:.2} ms (f64), covariance {cov_f64:.2} ms (f64, as eval; {cov_dd:.0} ms in dd); eval's total {:.2} ms; sigma dS = {:.4e} {:.4e} m",
+        mean_dd + maxima + cov_f64,
         p[(6, 6)].sqrt(),
         p[(8, 8)].sqrt()
     );

@@ -9,16 +9,16 @@
 //!
 //! $$S = \int_0^d e^{A(d-\tau)}\,Q(\tau)\,e^{A^\mathsf{T}(d-\tau)}\,d\tau,$$
 //!
-//! each frequency ν (0, w, 2w) from one exponential (Van Loan's, with the
-//! oscillation carried on the left): the top-right block of
-//! exp([[X, Y], [0, −Aᵀ]]·d), X = [[A, −νI], [νI, A]], is
-//! ∫ e^{X(d−s)}·Y·e^{−Aᵀs} ds, and its first block row times e^{Aᵀd} is
-//! the harmonic pair's part of S when Y stacks Q_c cos νd + Q_s sin νd over
-//! Q_s cos νd − Q_c sin νd. Nothing divides by ν: a dwell, a slow turn
-//! and resonance with the Schuler or Earth-rate frequencies take the same
-//! path. Van Loan's e^{−Aᵀs} grows as e^{s/τ} on a bias's decay, which
-//! e^{Aᵀd} then cancels: a segment is cut into pieces of at most
-//! [`DECAYS_PER_PIECE`]·τ so that the loss stays below e⁴ ≈ 55 roundings.
+//! each frequency ν (0, w, 2w) by doubling a short piece's series
+//! ([`harmonic_covariance`](super::harmonic_covariance)): nothing divides
+//! by ν, so a dwell, a slow turn and resonance with the Schuler or
+//! Earth-rate frequencies take the same path. A segment is still cut into
+//! pieces of at most [`DECAYS_PER_PIECE`]·τ (Van Loan's exponential, which
+//! this replaced, lost e^{d/τ} roundings on a bias's decay; the cut keeps
+//! the pieces, and so the numbers, as they were, and costs little: a
+//! dwell's equal pieces are one map raised to a power). A piece's map is
+//! computed once per (A, Q's harmonics, rate, length), which the
+//! 16-position scheme's 192 pieces in a group of four cycles repeat.
 //! The segments compose as the mean's do (the same walk over the cycles,
 //! powered where the orientation returns).
 //!
@@ -51,8 +51,8 @@ use crate::model::navigation::Navigation;
 use crate::model::scenario::Scenario;
 use crate::model::schedule::Platform;
 use crate::model::schedule::shapes::rotation;
-use crate::numeric::navigation::exponential::exponential;
 use crate::numeric::navigation::forcing::{relative_rate, rotation_parts};
+use crate::numeric::navigation::harmonic_covariance::{Harmonic, covariance_map};
 use crate::numeric::navigation::noise_input::{NoiseInputs, rotated_harmonics};
 use crate::numeric::navigation::run::{
     MAX_CYCLES_WALKED, NavigationRunError, Piece, PieceMaps, walk,
@@ -84,20 +84,21 @@ impl<R: Number> CovarianceMap<R> {
     }
 }
 
-/// The run's inputs: F, the noise, the held rows.
+/// The run's inputs: F, the noise, the held rows, the pieces computed.
 struct Inputs<R: Number> {
     f: SMatrix<R, 9, 9>,
     noise: NoiseInputs<R>,
     held: Vec<usize>,
+    known: Vec<KnownPiece<R>>,
 }
 
-/// A power of two near `x` (> 0), so that scaling by it is exact.
-fn power_of_two(x: f64) -> f64 {
-    2f64.powi(x.log2().round() as i32)
-}
-
-fn largest<R: Number>(m: &DMatrix<R>) -> f64 {
-    m.iter().map(|x| x.to_f64().abs()).fold(0.0, f64::max)
+/// A piece's map and what it was computed from.
+struct KnownPiece<R: Number> {
+    rate: R,
+    length: R,
+    generator: DMatrix<R>,
+    diffusion: [DMatrix<R>; 5],
+    map: CovarianceMap<R>,
 }
 
 impl<R: Number> Inputs<R> {
@@ -154,9 +155,12 @@ impl<R: Number> Inputs<R> {
         q
     }
 
-    /// The map of one piece short enough for Van Loan (see the module).
+    /// The map of one piece (see the module), computed once per
+    /// (A, Q's harmonics, rate, length): the pieces of a schedule whose
+    /// bias states turn alike and whose diffusion is the same (the noise of
+    /// equal density on the axes a turn mixes) share it.
     fn short_piece(
-        &self,
+        &mut self,
         axis: Option<crate::algebra::symbol::Axis>,
         rate: R,
         length: R,
@@ -165,57 +169,51 @@ impl<R: Number> Inputs<R> {
         let parts = rotation_parts::<R>(axis);
         let a = self.generator(&(start.transpose() * relative_rate(&parts, rate)));
         let q = self.diffusion(&parts, start);
-        let n = a.nrows();
-        let ad = &a * length;
-        let back = -ad.transpose();
-        // The constant part (a dwell: cos 0 = cos 0·2 = 1, sin = 0).
-        let constant = if rate == R::zero() {
-            &q[0] + &q[1] + &q[3]
-        } else {
-            q[0].clone()
-        };
-        let scale = |m: &DMatrix<R>| match largest(m) {
-            0.0 => 1.0,
-            x => power_of_two(x),
-        };
-        let s0 = scale(&constant);
-        let mut m = DMatrix::<R>::zeros(2 * n, 2 * n);
-        m.view_mut((0, 0), (n, n)).copy_from(&ad);
-        m.view_mut((0, n), (n, n))
-            .copy_from(&(&constant * (length / R::from_f64(s0))));
-        m.view_mut((n, n), (n, n)).copy_from(&back);
-        let e = exponential(&m);
-        let transition = e.view((0, 0), (n, n)).into_owned();
-        let forward = transition.transpose();
-        let mut added = e.view((0, n), (n, n)) * &forward * R::from_f64(s0);
-        if rate != R::zero() {
-            for order in 1..=2 {
-                let (qc, qs) = (&q[2 * order - 1], &q[2 * order]);
-                let nu = rate * R::from_f64(order as f64);
-                let (c, s) = (nu * length).cos_sin();
-                let upper = qc * c + qs * s;
-                let lower = qs * c - qc * s;
-                let sy = scale(&upper).max(scale(&lower));
-                if largest(&upper) == 0.0 && largest(&lower) == 0.0 {
-                    continue;
-                }
-                let k = length / R::from_f64(sy);
-                let mut m = DMatrix::<R>::zeros(3 * n, 3 * n);
-                m.view_mut((0, 0), (n, n)).copy_from(&ad);
-                m.view_mut((n, n), (n, n)).copy_from(&ad);
-                for i in 0..n {
-                    m[(i, n + i)] = -(nu * length);
-                    m[(n + i, i)] = nu * length;
-                }
-                m.view_mut((0, 2 * n), (n, n)).copy_from(&(upper * k));
-                m.view_mut((n, 2 * n), (n, n)).copy_from(&(lower * k));
-                m.view_mut((2 * n, 2 * n), (n, n)).copy_from(&back);
-                let e = exponential(&m);
-                added += e.view((0, 2 * n), (n, n)) * &forward * R::from_f64(sy);
-            }
+        if let Some(known) = self
+            .known
+            .iter()
+            .find(|k| k.rate == rate && k.length == length && k.generator == a && k.diffusion == q)
+        {
+            return known.map.clone();
         }
-        let added = (&added + added.transpose()) * R::from_f64(0.5);
-        CovarianceMap { transition, added }
+        let n = a.nrows();
+        let zero = DMatrix::<R>::zeros(n, n);
+        let harmonics = if rate == R::zero() {
+            // A dwell (or a turn by 0°): cos 0 = cos 0·2 = 1, sin = 0.
+            vec![Harmonic {
+                frequency: R::zero(),
+                cosine: &q[0] + &q[1] + &q[3],
+                sine: zero,
+            }]
+        } else {
+            vec![
+                Harmonic {
+                    frequency: R::zero(),
+                    cosine: q[0].clone(),
+                    sine: zero,
+                },
+                Harmonic {
+                    frequency: rate,
+                    cosine: q[1].clone(),
+                    sine: q[2].clone(),
+                },
+                Harmonic {
+                    frequency: rate * R::from_f64(2.0),
+                    cosine: q[3].clone(),
+                    sine: q[4].clone(),
+                },
+            ]
+        };
+        let (transition, added) = covariance_map(&a, &harmonics, length);
+        let map = CovarianceMap { transition, added };
+        self.known.push(KnownPiece {
+            rate,
+            length,
+            generator: a,
+            diffusion: q,
+            map: map.clone(),
+        });
+        map
     }
 }
 
@@ -306,6 +304,7 @@ pub fn navigation_covariance_within<R: Number>(
         f: state_matrix(nav, &a),
         noise,
         held: held_rows(nav),
+        known: Vec::new(),
     };
     let n = inputs.noise.dimension();
     let mut sigma = DMatrix::<R>::zeros(n, n);

@@ -8,9 +8,13 @@
 //! fastest turn rate, the forcing's second harmonic, plus ω_s and 2Ω, the
 //! free response's), each step the closed-form map of that step (the
 //! shape's exponential once, the harmonics from the step's start
-//! orientation). The [`CANDIDATES`] largest local maxima of each |x_i| on
-//! the grid are refined by golden section over the two steps around them,
-//! each trial the closed form from the step before. The work grows with T
+//! orientation; the steps of a segment share one map, their forcings the
+//! segment's shifted in angle). The [`CANDIDATES`] largest local maxima of
+//! each |x_i| on the grid are refined by golden section over the two steps
+//! around them, each trial the state's Taylor series about the point
+//! before, summed to f64's precision (the closed form of that step where
+//! the series would not converge in [`SERIES_TERMS`] terms or cancels).
+//! The work grows with T
 //! (one step per grid point): it is estimated first and refused past a
 //! limit ([`MAX_SCAN_SAMPLES`] unless lifted).
 
@@ -166,13 +170,34 @@ pub fn navigation_maxima(
         let h = length / n;
         let n = n as u64;
         let mut c = start;
+        // Every step of a segment has its shape; step j's forcing is the
+        // segment's with θ shifted by θⱼ = w·j·h, so its offset is
+        // W₀h₀ + Σₘ cos mθⱼ·(Wₘᶜhₘᶜ + Wₘˢhₘˢ) + sin mθⱼ·(Wₘᶜhₘˢ − Wₘˢhₘᶜ),
+        // five vectors formed once per segment.
+        let shape = inputs.shape(rate, h);
+        let forcing = inputs.forcing(axis, rate, &start);
+        let w = &shape.responses;
+        let constant = w[0] * forcing[0];
+        let parts: [(SVector<f64, 9>, SVector<f64, 9>); 2] = std::array::from_fn(|m| {
+            let (wc, ws, hc, hs) = (
+                &w[2 * m + 1],
+                &w[2 * m + 2],
+                &forcing[2 * m + 1],
+                &forcing[2 * m + 2],
+            );
+            (wc * hc + ws * hs, wc * hs - ws * hc)
+        });
         for j in 0..n {
             // The point this step starts from carries the step's segment.
             let last = samples.last_mut().expect("the start");
             (last.axis, last.rate, last.orientation) = (axis, rate, c);
             last.left = length - j as f64 * h;
-            let forcing = inputs.forcing(axis, rate, &c);
-            x = inputs.shape(rate, h).map(&forcing).apply(&x);
+            let mut offset = constant;
+            for (m, (cosine, sine)) in parts.iter().enumerate() {
+                let (sin, cos) = (rate * (m + 1) as f64 * j as f64 * h).sin_cos();
+                offset += cosine * cos + sine * sin;
+            }
+            x = shape.transition * x + offset;
             let angle = rate * (j + 1) as f64 * h;
             c = match axis {
                 Some(a) => rotation(a, angle.cos(), angle.sin()) * start,
@@ -240,13 +265,18 @@ fn refine(
             continue;
         }
         let forcing = inputs.forcing(s.axis, s.rate, &s.orientation);
+        let series = local_series(f, &s.state, &forcing, s.rate, span);
         let at = |tau: f64| -> f64 {
             if tau <= 0.0 {
                 return components(&s.state, nav)[i].abs();
             }
-            let x = ShapeResponse::new(f, s.rate, tau)
-                .map(&forcing)
-                .apply(&s.state);
+            let x = match &series {
+                // Horner's rule on the state's Taylor coefficients.
+                Some(a) => a.iter().rev().fold(SVector::zeros(), |x, c| x * tau + c),
+                None => ShapeResponse::new(f, s.rate, tau)
+                    .map(&forcing)
+                    .apply(&s.state),
+            };
             components(&x, nav)[i].abs()
         };
         let (mut a, mut b) = (0.0, span);
@@ -274,4 +304,114 @@ fn refine(
         }
     }
     best
+}
+
+/// The most Taylor terms of a state over a step.
+pub const SERIES_TERMS: usize = 80;
+
+/// The Taylor coefficients aₙ of x(τ) = Σ aₙτⁿ on a step from `x0` (the
+/// state's own series: x′ = F·x + g(τ) with g the harmonics `forcing` of
+/// `rate`·τ, so (n+1)·aₙ₊₁ = F·aₙ + g⁽ⁿ⁾(0)/n!), summed until each
+/// component's terms at τ = `span` have fallen below 1e-3·u of its largest
+/// for three in a row. A golden-section trial is then a polynomial in τ,
+/// where the closed form would take a new exponential per trial. `None`
+/// (the caller takes the closed form) when the terms do not fall within
+/// [`SERIES_TERMS`], or grow past 1e6 of the component's values at the
+/// step's ends (a cancellation that would cost more than 6 of f64's 16
+/// digits; the maxima are held to 1e-9).
+fn local_series(
+    f: &crate::numeric::navigation::system::Matrix9<f64>,
+    x0: &SVector<f64, 9>,
+    forcing: &crate::numeric::navigation::forcing::Harmonics<f64>,
+    rate: f64,
+    span: f64,
+) -> Option<Vec<SVector<f64, 9>>> {
+    let mut coefficients = vec![*x0];
+    let mut largest = x0.map(f64::abs);
+    let mut quiet = [0usize; 9];
+    let mut power = span;
+    // (m·w)ⁿ/n! for m = 1, 2.
+    let mut carrier = [1.0, 1.0];
+    for n in 0..SERIES_TERMS {
+        let mut g = if n == 0 { forcing[0] } else { SVector::zeros() };
+        for m in 0..2 {
+            // dⁿ/dτⁿ of cos and sin at 0: cos and sin of nπ/2.
+            let (c, s) = [(1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0)][n % 4];
+            g += forcing[2 * m + 1] * (carrier[m] * c) + forcing[2 * m + 2] * (carrier[m] * s);
+            carrier[m] *= rate * (m + 1) as f64 / (n + 1) as f64;
+        }
+        let last = coefficients.last().expect("the start");
+        let next = (f * last + g) / (n + 1) as f64;
+        for i in 0..9 {
+            let size = next[i].abs() * power;
+            largest[i] = largest[i].max(size);
+            if size <= 1e-3 * f64::EPSILON / 2.0 * largest[i] {
+                quiet[i] += 1;
+            } else {
+                quiet[i] = 0;
+            }
+        }
+        coefficients.push(next);
+        power *= span;
+        if quiet.iter().all(|&q| q >= 3) {
+            let end = coefficients
+                .iter()
+                .rev()
+                .fold(SVector::<f64, 9>::zeros(), |x, c| x * span + c);
+            let cancels = (0..9)
+                .any(|i| largest[i] > 1e6 * x0[i].abs().max(end[i].abs()) && largest[i] > 0.0);
+            return (!cancels).then_some(coefficients);
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::navigation::Vertical;
+    use crate::numeric::navigation::system::state_matrix;
+    use nalgebra::Vector3;
+
+    #[test]
+    fn the_local_series_is_the_closed_form_and_refuses_a_long_step() {
+        // The loop's F (closed, 50.45°, vertical open), a tilted start and a
+        // forcing in every harmonic, a step of 2.5 s at 0.314 rad/s: the
+        // polynomial within 1e-13 of the closed-form map's scale per
+        // component at five times (two f64 evaluations of one function).
+        let nav = Navigation {
+            latitude: Some(50.45),
+            vertical: Vertical::Open,
+            ..Navigation::default()
+        };
+        let f = state_matrix(&nav, &Vector3::new(0.0, 9.80665, 0.0));
+        let x0 = SVector::<f64, 9>::from_fn(|i, _| {
+            ((i as f64) * 1.3).sin() * 10f64.powi(i as i32 / 3 * 2 - 4)
+        });
+        let forcing: crate::numeric::navigation::forcing::Harmonics<f64> =
+            std::array::from_fn(|k| {
+                SVector::from_fn(|i, _| ((i * 5 + k) as f64 * 0.7).cos() * 1e-5)
+            });
+        let (rate, span) = (0.314, 2.5);
+        let a = local_series(&f, &x0, &forcing, rate, span).expect("a short step");
+        for tau in [0.1, 0.7, 1.3, 2.0, 2.5] {
+            let want = ShapeResponse::new(&f, rate, tau).map(&forcing).apply(&x0);
+            let got = a
+                .iter()
+                .rev()
+                .fold(SVector::<f64, 9>::zeros(), |x, c| x * tau + c);
+            for i in 0..9 {
+                let scale = want[i].abs().max(x0[i].abs()).max(1e-300);
+                assert!(
+                    (got[i] - want[i]).abs() <= 1e-13 * scale,
+                    "{i} at {tau}: {} vs {}",
+                    got[i],
+                    want[i]
+                );
+            }
+        }
+        // 20 rad/s over 100 s: the terms peak near n = 2000, past the
+        // series' 80; the caller takes the closed form.
+        assert!(local_series(&f, &x0, &forcing, 10.0, 100.0).is_none());
+    }
 }

@@ -5,7 +5,9 @@
 
 pub mod covariance;
 pub mod exponential;
+pub mod forced_exponential;
 pub mod forcing;
+pub mod harmonic_covariance;
 pub mod maxima;
 pub mod noise_input;
 pub mod run;

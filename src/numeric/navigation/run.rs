@@ -261,6 +261,11 @@ pub(crate) struct Inputs<R: Number> {
     earth_rate: Vector3<R>,
     held: Vec<usize>,
     shapes: Vec<ShapeResponse<R>>,
+    /// The walk's forcings by (axis, rate, start): the pieces of a group of
+    /// cycles start from few orientations (a dwell after a turn from the
+    /// one the next turn starts from), and a forcing costs more than the
+    /// piece's map.
+    forcings: Vec<(Option<Axis>, R, Matrix3<R>, Harmonics<R>)>,
 }
 
 impl<R: Number> Inputs<R> {
@@ -284,6 +289,7 @@ impl<R: Number> Inputs<R> {
             earth_rate: earth_rate_vector(nav),
             held: held_rows(nav),
             shapes: Vec::new(),
+            forcings: Vec::new(),
         })
     }
 
@@ -307,20 +313,29 @@ impl<R: Number> Inputs<R> {
         h
     }
 
-    /// The responses of the shape (`rate`, `length`), computed once.
-    pub(crate) fn shape(&mut self, rate: R, length: R) -> &ShapeResponse<R> {
+    /// The responses of the shape (`rate`, `length`), computed once per
+    /// (|rate|, length): at −w, cos is the same and sin changes sign, so
+    /// W₁ˢ and W₂ˢ are negated (exactly) and the rest kept.
+    pub(crate) fn shape(&mut self, rate: R, length: R) -> ShapeResponse<R> {
+        let speed = rate.abs();
         let found = self
             .shapes
             .iter()
-            .position(|s| s.rate == rate && s.length == length);
+            .position(|s| s.rate == speed && s.length == length);
         let index = match found {
             Some(i) => i,
             None => {
-                self.shapes.push(ShapeResponse::new(&self.f, rate, length));
+                self.shapes.push(ShapeResponse::new(&self.f, speed, length));
                 self.shapes.len() - 1
             }
         };
-        &self.shapes[index]
+        let mut shape = self.shapes[index].clone();
+        if rate < R::zero() {
+            shape.rate = rate;
+            shape.responses[2] = -shape.responses[2];
+            shape.responses[4] = -shape.responses[4];
+        }
+        shape
     }
 }
 
@@ -341,7 +356,22 @@ impl<R: Number> PieceMaps<R> for Inputs<R> {
         length: R,
         shift: &Matrix3<R>,
     ) -> Result<AffineMap<R>, NavigationRunError> {
-        let h = self.forcing(piece.axis, piece.rate, &(piece.start * shift));
+        let start = piece.start * shift;
+        let known = self
+            .forcings
+            .iter()
+            .find(|(axis, rate, from, _)| {
+                *axis == piece.axis && *rate == piece.rate && *from == start
+            })
+            .map(|k| k.3);
+        let h = match known {
+            Some(h) => h,
+            None => {
+                let h = self.forcing(piece.axis, piece.rate, &start);
+                self.forcings.push((piece.axis, piece.rate, start, h));
+                h
+            }
+        };
         Ok(self.shape(piece.rate, length).map(&h))
     }
 }

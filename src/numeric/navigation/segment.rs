@@ -6,16 +6,18 @@
 //!
 //! are blocks of the exponential of an augmented system: x′ = F·x + c,
 //! c′ = −mw·s, s′ = mw·c (c, s each 9×9 identities at the start). This is
-//! the harmonic solve (F − imwI)⁻¹ written so that it has no singularity:
+//! the harmonic solve (F − imwI)⁻¹ written so that it has no singularity
+//! (taken blockwise, one exponential for all five responses:
+//! [`forced_exponential`](crate::numeric::navigation::forced_exponential)):
 //! at resonance (mw an eigenvalue of F, ω = ω_s) and at w → 0 the same
 //! exponential is taken, and nothing divides by mw − ν. The responses
 //! depend on (F, w, d) only, so a schedule computes them once per shape;
 //! each segment then costs five 9×9 products with its own harmonics
 //! ([`forcing`](crate::numeric::navigation::forcing)).
 
-use nalgebra::{DMatrix, SVector};
+use nalgebra::SVector;
 
-use crate::numeric::navigation::exponential::exponential;
+use crate::numeric::navigation::forced_exponential::forced_responses;
 use crate::numeric::navigation::forcing::Harmonics;
 use crate::numeric::navigation::system::Matrix9;
 use crate::numeric::real::scalar::Number;
@@ -81,51 +83,10 @@ pub struct ShapeResponse<R: Number> {
     pub responses: [Matrix9<R>; 5],
 }
 
-/// The 9×9 block at (row, column) of 9×9 blocks.
-fn block<R: Number>(e: &DMatrix<R>, row: usize, column: usize) -> Matrix9<R> {
-    Matrix9::from_fn(|i, j| e[(9 * row + i, 9 * column + j)])
-}
-
 impl<R: Number> ShapeResponse<R> {
     /// The responses of F over `length` s turning at `rate` rad/s.
     pub fn new(f: &Matrix9<R>, rate: R, length: R) -> ShapeResponse<R> {
-        let fd = f * length;
-        // [[F, I], [0, 0]]·d: Φ and W₀.
-        let mut a = DMatrix::<R>::zeros(18, 18);
-        for i in 0..9 {
-            for j in 0..9 {
-                a[(i, j)] = fd[(i, j)];
-            }
-            a[(i, 9 + i)] = length;
-        }
-        let e = exponential(&a);
-        let transition = block(&e, 0, 0);
-        let mut responses = [Matrix9::zeros(); 5];
-        responses[0] = block(&e, 0, 1);
-        if rate == R::zero() {
-            // A turn by 0° (or a dwell): cos 0 = 1 and sin 0 = 0.
-            responses[1] = responses[0];
-            responses[3] = responses[0];
-        } else {
-            for m in 1..=2 {
-                let turn = rate * R::from_f64(f64::from(m)) * length;
-                let mut a = DMatrix::<R>::zeros(27, 27);
-                for i in 0..9 {
-                    for j in 0..9 {
-                        a[(i, j)] = fd[(i, j)];
-                    }
-                    a[(i, 9 + i)] = length;
-                    a[(9 + i, 18 + i)] = -turn;
-                    a[(18 + i, 9 + i)] = turn;
-                }
-                let e = exponential(&a);
-                let k = 2 * m as usize - 1;
-                responses[k] = block(&e, 0, 1);
-                // The s-block starts at s = I, c = 0: c = −sin, s = cos,
-                // so its response is −W ˢ.
-                responses[k + 1] = -block(&e, 0, 2);
-            }
-        }
+        let (transition, responses) = forced_responses(f, rate, length);
         ShapeResponse {
             rate,
             length,

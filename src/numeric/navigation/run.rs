@@ -265,8 +265,11 @@ pub(crate) struct Inputs<R: Number> {
     /// cycles start from few orientations (a dwell after a turn from the
     /// one the next turn starts from), and a forcing costs more than the
     /// piece's map.
-    forcings: Vec<(Option<Axis>, R, Matrix3<R>, Harmonics<R>)>,
+    forcings: Vec<KnownForcing<R>>,
 }
+
+/// A piece's forcing and what it was computed from: (axis, rate, start).
+type KnownForcing<R> = (Option<Axis>, R, Matrix3<R>, Harmonics<R>);
 
 impl<R: Number> Inputs<R> {
     /// The inputs of `scenario` under `nav`, the settings checked.

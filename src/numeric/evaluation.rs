@@ -29,14 +29,17 @@ use crate::algebra::symbol::Var;
 use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::scenario::{InvalidValue, Scenario};
+use crate::model::schedule::derivation::derive_schedule;
 use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::model::sources::FAMILIES;
 use crate::numeric::forms::evaluate::ClosedForms;
-use crate::numeric::forms::gyro::run_maxima_with_gyros;
+use crate::numeric::forms::gyro_maxima::run_maxima_with_gyros;
 use crate::numeric::forms::resolved::{Rounding, resolve, resolve_maxima};
 use crate::numeric::forms::run_maximum::{RunMaximum, RunMaximumError, run_maxima};
 use crate::numeric::forms::schedule::PlatformForms;
-use crate::numeric::gyro_evaluation::{GyroEvaluation, GyroEvaluationError, evaluate_gyro_forms};
+use crate::numeric::gyro_evaluation::{
+    GyroEvaluation, GyroEvaluationError, evaluate_gyro_forms_with,
+};
 use crate::numeric::noise::covariance::{NoiseCovariance, noise_covariance};
 use crate::numeric::noise::error::NoiseError;
 use crate::numeric::proof::quadrature_fallback::{
@@ -322,36 +325,38 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         }
     };
     let mut quadrature = None;
-    // Continuous rotation: each form alone; a schedule: its piecewise
-    // forms, all six at a time.
+    // Continuous rotation: each form alone; a schedule: its piecewise forms,
+    // all six at a time, derived once for the accelerometers and the gyros.
     let derivation = scenario.schedule().is_none().then(|| derive(variant));
-    let (continuous, scheduled) = match &derivation {
-        Some(d) => (Some(ClosedForms::new(d)), None),
-        None => match PlatformForms::new(
-            &scenario.platform,
-            variant.model,
-            variant.angle,
-            scenario.angle_error,
-        ) {
-            Ok(forms) => (None, Some(forms)),
-            // The exact forms are refused for their size, not for the
-            // scenario: the values at T by the double-double quadrature.
-            Err(refused) if refused.is_size_limit() => {
-                let values = quadrature_at_end(
-                    scenario,
-                    variant.model,
-                    variant.angle,
-                    options.max_quadrature_work,
-                )
-                .map_err(|quadrature| EvaluationError::Quadrature {
-                    refused: refused.clone(),
-                    quadrature,
-                })?;
-                quadrature = Some(ByQuadrature { values, refused });
-                (None, None)
+    let mut schedule_derivation = None;
+    let (continuous, scheduled) = match scenario.schedule() {
+        None => (derivation.as_ref().map(ClosedForms::new), None),
+        Some(schedule) => {
+            match derive_schedule(schedule, variant.model, variant.angle, scenario.angle_error) {
+                Ok(d) => {
+                    let forms = PlatformForms::of_schedule(&d);
+                    schedule_derivation = Some(d);
+                    (None, Some(forms))
+                }
+                // The exact forms are refused for their size, not for the
+                // scenario: the values at T by the double-double quadrature.
+                Err(refused) if refused.is_size_limit() => {
+                    let values = quadrature_at_end(
+                        scenario,
+                        variant.model,
+                        variant.angle,
+                        options.max_quadrature_work,
+                    )
+                    .map_err(|quadrature| EvaluationError::Quadrature {
+                        refused: refused.clone(),
+                        quadrature,
+                    })?;
+                    quadrature = Some(ByQuadrature { values, refused });
+                    (None, None)
+                }
+                Err(e) => return Err(e.into()),
             }
-            Err(e) => return Err(e.into()),
-        },
+        }
     };
     // A schedule's forms bound to the values once.
     let bound = match &scheduled {
@@ -408,7 +413,7 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         (None, Some(r)) => r.values,
         (None, None) => all(scenario.duration),
     };
-    let (gyro, gyro_forms) = evaluate_gyro_forms(scenario)
+    let (gyro, gyro_forms) = evaluate_gyro_forms_with(scenario, schedule_derivation.as_ref())
         .map_err(|e| match e {
             GyroEvaluationError::Forms(e) => EvaluationError::Forms(e),
             GyroEvaluationError::MissingValue => EvaluationError::MissingValue,

@@ -11,6 +11,7 @@ use crate::model::frames::{AngleTreatment, Model};
 use crate::model::gyro::Mount;
 use crate::model::scenario::Scenario;
 use crate::model::schedule::Platform;
+use crate::model::schedule::derivation::ScheduleDerivation;
 use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::model::sources::Source;
 use crate::numeric::forms::gyro::GyroForms;
@@ -73,16 +74,31 @@ pub fn evaluate_gyro(scenario: &Scenario) -> Result<Option<GyroEvaluation>, Gyro
 
 /// [`evaluate_gyro`] with the gyro channel's forms it used, for the
 /// maxima of ΔV, ΔS over [0, T] with the gyros
-/// ([`run_maxima_with_gyros`](crate::numeric::forms::gyro::run_maxima_with_gyros));
+/// ([`run_maxima_with_gyros`](crate::numeric::forms::gyro_maxima::run_maxima_with_gyros));
 /// `None` for the forms where they are refused for their size and the
 /// values at T are the quadrature's.
 pub fn evaluate_gyro_forms(
     scenario: &Scenario,
 ) -> Result<Option<(GyroEvaluation, Option<GyroForms>)>, GyroEvaluationError> {
+    evaluate_gyro_forms_with(scenario, None)
+}
+
+/// [`evaluate_gyro_forms`] given the derivation of the scenario's schedule
+/// where the caller has it (for the accelerometers' forms, any model):
+/// the gyros' forms take its segments' geometry rather than derive the
+/// schedule again.
+pub fn evaluate_gyro_forms_with(
+    scenario: &Scenario,
+    schedule: Option<&ScheduleDerivation>,
+) -> Result<Option<(GyroEvaluation, Option<GyroForms>)>, GyroEvaluationError> {
     let Some(mount) = scenario.gyro_mount else {
         return Ok(None);
     };
-    let forms = match GyroForms::new(&scenario.platform, mount) {
+    let derived = match (schedule, &scenario.platform, mount) {
+        (Some(d), Platform::Schedule(_), Mount::Block) => Ok(GyroForms::of_schedule(d)),
+        _ => GyroForms::new(&scenario.platform, mount),
+    };
+    let forms = match derived {
         Ok(forms) => forms,
         // Refused for their size, not for the scenario (a stage of 25.1°):
         // the values at T by the double-double quadrature. Its work is that

@@ -162,21 +162,24 @@ fn carry(
     );
     let mut start = vec![v.clone(); system.states.len()];
     start[is] = s.clone();
-    let out = system.free_response(
+    let mut out = system.free_response(
         &start,
         |a, b| a + b,
         |gain, y, k| {
-            let d = Expr::constant(length / Rational::from_integer(k.into()));
+            // A rational factor scales each coefficient: the product by
+            // the constant expression, without a product of monomials.
+            let d = length / Rational::from_integer(k.into());
             match gain {
-                Gain::Identity => y.map(|x| x * &d),
+                Gain::Identity => y.map(|x| x.scale(&d)),
                 Gain::CrossAcceleration => {
                     let a = crate::model::frames::acceleration_vector();
-                    y.cross(&a).map(|x| x * &d)
+                    y.cross(&a).map(|x| x.scale(&d))
                 }
             }
         },
     );
-    (out[iv].clone(), out[is].clone())
+    let mut take = |i: usize| std::mem::replace(&mut out[i], Vector3::from_element(Expr::zero()));
+    (take(iv), take(is))
 }
 
 /// The exact errors of `schedule`, for the model and Δφ treatment given;
@@ -328,8 +331,8 @@ pub fn derive_schedule(
             // The start carried over the segment by the error-state
             // system's free response, plus the segment's own errors.
             let carried = carry(&v, &s, length);
-            let next_v = &carried.0 + &end_v;
-            let next_s = &carried.1 + &end_s;
+            let next_v = carried.0 + &end_v;
+            let next_s = carried.1 + &end_s;
             segments.push(ExactSegment {
                 stage: *stage,
                 start: start.clone(),

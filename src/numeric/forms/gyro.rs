@@ -1,6 +1,7 @@
 //! The gyro channel's closed forms as numbers at any t (issue 18): ψ(t)
 //! and the gyro-induced ΔV(t), ΔS(t), in O(1) per call, and max |ψ_i|
-//! over [0, T] for any T.
+//! over [0, T] for any T; their part of the run's maxima of ΔV, ΔS is
+//! [`gyro_maxima`](crate::numeric::forms::gyro_maxima)'s.
 //!
 //! - Continuous rotation (ω ≥ 0, static included) and the platform mount
 //!   under any motion: the forms of [`GyroDerivation::continuous`] in t
@@ -30,16 +31,15 @@ use crate::model::frames::{AngleTreatment, Model, Periods};
 use crate::model::gyro::{GyroDerivation, Mount};
 use crate::model::propagation::{ErrorState, ErrorStateSystem, Gain};
 use crate::model::schedule::Platform;
-use crate::model::schedule::derivation::derive_schedule;
+use crate::model::schedule::derivation::{ScheduleDerivation, derive_schedule};
 use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::model::schedule::gyro::{segment_end_in_p, shape_signals};
 use crate::model::signal::Signal;
 use crate::model::symbols::acceleration;
 use crate::numeric::forms::evaluate::eval_direct;
 use crate::numeric::forms::run_maximum::{
-    Periodic, Piece, RunMaximum, RunMaximumError, periodic, search, search_first,
+    Periodic, Piece, RunMaximum, RunMaximumError, search_first,
 };
-use crate::numeric::forms::schedule::PlatformForms;
 use crate::numeric::forms::shapes::{BoundShape, ShapeForms};
 use crate::numeric::real::dd::DoubleDouble;
 
@@ -47,14 +47,16 @@ use crate::numeric::real::dd::DoubleDouble;
 pub type GyroState = [Vector3<f64>; 3];
 
 /// ψ and its first and second integrals (or ψ, ΔV, ΔS) as the prepared
-/// forms of a segment shape, two at a time: (ψ, Ψ₁) and (Ψ₂, 0).
+/// forms of a segment shape, two at a time: (ψ, 0) and (Ψ₁, Ψ₂), so that
+/// the search for max |ψ| evaluates ψ alone and the search for max |ΔV|,
+/// |ΔS| the integrals alone.
 type Triple = [ShapeForms; 2];
 
 fn prepared([psi, first, second]: &[Vector3<Signal>; 3]) -> Triple {
     let zero = Vector3::from_element(Signal::default());
     [
-        ShapeForms::from_signals(psi, first),
-        ShapeForms::from_signals(second, &zero),
+        ShapeForms::from_signals(psi, &zero),
+        ShapeForms::from_signals(first, second),
     ]
 }
 
@@ -65,8 +67,8 @@ fn eval_triple(b: &BoundTriple, tau: f64) -> [Vector3<f64>; 3] {
     let (p, q) = (b[0].eval(tau), b[1].eval(tau));
     [
         Vector3::new(p[0], p[1], p[2]),
-        Vector3::new(p[3], p[4], p[5]),
         Vector3::new(q[0], q[1], q[2]),
+        Vector3::new(q[3], q[4], q[5]),
     ]
 }
 
@@ -179,6 +181,15 @@ impl GyroForms {
         // The block mount has no angle sensor (Δφ = 0); the accelerometers'
         // model does not enter the segments' geometry used here.
         let d = derive_schedule(schedule, Model::Complete, AngleTreatment::Exact, 0.0)?;
+        Ok(GyroForms::of_schedule(&d))
+    }
+
+    /// The forms of a schedule with the gyros on the block, from its
+    /// derivation `d` for the accelerometers (any model and Δφ treatment:
+    /// only its segments' geometry is read, the start, length, rate, shape
+    /// axis and orientation of each, which the model does not change), so
+    /// that `evaluate` derives a schedule once for both channels.
+    pub fn of_schedule(d: &ScheduleDerivation) -> GyroForms {
         let number = |e: &crate::algebra::expr::Expr| {
             eval_direct(e, &|v: &Var| pi_or(&|_| None, v)).unwrap_or(f64::NAN)
         };
@@ -209,12 +220,12 @@ impl GyroForms {
         let shapes = signals.iter().map(prepared).collect();
         #[allow(clippy::cast_precision_loss)] // a few cycles
         let period = d.cycle.to_f64().unwrap_or(f64::NAN) * d.cycles_to_identity as f64;
-        Ok(GyroForms(Kind::Schedule {
+        GyroForms(Kind::Schedule {
             shapes,
             segments,
             period,
             drift: Box::new(drift),
-        }))
+        })
     }
 
     /// The forms bound to the scenario's values (`value`: the error symbols
@@ -455,7 +466,25 @@ impl BoundGyro<'_> {
 impl BoundGyro<'_> {
     /// The gyros' ΔV x y z, ΔS x y z at t, m/s and m.
     pub(crate) fn errors_at(&self, t: f64) -> [f64; 6] {
+        // Continuous rotation's forms are ΔV, ΔS themselves: ψ unread.
+        if let Kind::Closed { .. } = &self.forms.0 {
+            return self.segments[0][1].eval(t);
+        }
         let [_, v, s] = self.eval(t);
+        [v[0], v[1], v[2], s[0], s[1], s[2]]
+    }
+
+    /// [`errors_at`](Self::errors_at) at local time τ of segment `j` of a schedule's first
+    /// super-cycle: the start carried, and (C_sᵀΨ₁, C_sᵀΨ₂) × A_P, without ψ.
+    pub(crate) fn errors_in_first_super_cycle(&self, j: usize, tau: f64) -> [f64; 6] {
+        let system = ErrorStateSystem::GYROSCOPES;
+        let carried = carried(&self.start_powers[j], tau);
+        let q = self.segments[j][1].eval(tau);
+        let a = &self.acceleration;
+        let v =
+            carried[system.index(ErrorState::Velocity)] + Vector3::new(q[0], q[1], q[2]).cross(a);
+        let s =
+            carried[system.index(ErrorState::Position)] + Vector3::new(q[3], q[4], q[5]).cross(a);
         [v[0], v[1], v[2], s[0], s[1], s[2]]
     }
 
@@ -463,7 +492,7 @@ impl BoundGyro<'_> {
     /// from the exact forms where the gyros have a period of their own (it
     /// is the accelerometers' too: one turn, a schedule's super-cycle),
     /// else (ψ̇ = G0 alone, no period of its own) the forms at `period`.
-    fn period_end(&self, period: f64) -> [Vector3<f64>; 3] {
+    pub(crate) fn period_end(&self, period: f64) -> [Vector3<f64>; 3] {
         let system = ErrorStateSystem::GYROSCOPES;
         let state = |s: ErrorState| self.end[system.index(s)];
         match (&self.forms.0, self.drift) {
@@ -481,61 +510,33 @@ impl BoundGyro<'_> {
         }
     }
 
-    /// The accelerometers' run `accel` (one period's errors and the drift
-    /// law) with the gyros' part added: their first period's ΔV, ΔS, their
-    /// V_P, S_P, and the growth W = ψ_P × A_P that ψ's drift gives ΔV
-    /// ([`run_maximum`](crate::numeric::forms::run_maximum)'s law). The
-    /// gyros' drive repeats over the accelerometers' period: one turn of
-    /// the same rate, the same super-cycle, or (ψ̇ = G0) any.
-    pub(crate) fn add_to<'p>(&'p self, accel: Periodic<'p>) -> Periodic<'p> {
-        let Periodic {
-            period,
-            drift: (mut vp, mut sp),
-            mut growth,
-            mut pieces,
-            errors,
-        } = accel;
-        if let Some(p) = period {
-            let [psi, v, s] = self.period_end(p.leading());
-            let w = psi.cross(&self.acceleration);
-            for i in 0..3 {
-                vp[i] += v[i];
-                sp[i] += s[i];
-                growth[i] += w[i];
-            }
-        }
-        // The gyros' harmonics may be faster than the accelerometers' on a
-        // piece: the samples follow the faster.
-        let gyro_segments: Vec<(f64, f64, f64)> = match &self.forms.0 {
+    /// Per segment (one for closed forms): start, end (s), fastest harmonic (rad/s).
+    pub(crate) fn segment_spans(&self) -> Vec<(f64, f64, f64)> {
+        match &self.forms.0 {
             Kind::Closed { .. } => vec![(0.0, f64::INFINITY, self.fastest(0))],
             Kind::Schedule { segments, .. } => segments
                 .iter()
                 .enumerate()
                 .map(|(j, s)| (s.start, s.start + s.length, self.fastest(j)))
                 .collect(),
-        };
-        for piece in &mut pieces {
-            let (from, to) = (piece.start, piece.start + piece.length);
-            for &(start, end, frequency) in &gyro_segments {
-                if start < to && end > from {
-                    piece.frequency = piece.frequency.max(frequency);
-                }
+        }
+    }
+
+    /// Whether `pieces` are a schedule's segments here: piece j is segment j.
+    pub(crate) fn has_segments(&self, pieces: &[Piece]) -> bool {
+        match &self.forms.0 {
+            Kind::Schedule { segments, .. } => {
+                segments.len() == pieces.len()
+                    && (segments.iter().zip(pieces))
+                        .all(|(s, p)| s.start == p.start && s.length == p.length)
             }
+            Kind::Closed { .. } => false,
         }
-        let starts: Vec<f64> = pieces.iter().map(|p| p.start).collect();
-        Periodic {
-            period,
-            drift: (vp, sp),
-            growth,
-            pieces,
-            errors: Box::new(move |j, tau| {
-                let (mut e, g) = (errors(j, tau), self.errors_at(starts[j] + tau));
-                for (e, g) in e.iter_mut().zip(g) {
-                    *e += g;
-                }
-                e
-            }),
-        }
+    }
+
+    /// A_P, m/s².
+    pub(crate) fn acceleration(&self) -> Vector3<f64> {
+        self.acceleration
     }
 
     /// The fastest harmonic of segment `j`'s ψ, Ψ₁, Ψ₂, rad/s.
@@ -545,22 +546,32 @@ impl BoundGyro<'_> {
     }
 }
 
-/// max |ΔV_i|, |ΔS_i| over [0, `duration`] of the accelerometers' `forms`
-/// and the gyros' `gyro` together (the evaluation's ΔV, ΔS are their sum),
-/// by [`run_maximum`](crate::numeric::forms::run_maximum)'s search with the
-/// gyros' growth in its law.
-pub fn run_maxima_with_gyros(
-    forms: &PlatformForms,
-    value: &dyn Fn(&Var) -> Option<f64>,
-    duration: f64,
-    gyro: &BoundGyro,
-) -> Result<[RunMaximum; 6], RunMaximumError> {
-    search(&gyro.add_to(periodic(forms, value, duration)?), duration)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The search for max |ψ| samples each segment at the fastest harmonic
+    /// of ψ alone, since ψ is prepared apart from Ψ₁, Ψ₂; it sampled at
+    /// that of (ψ, Ψ₁) together before: the same, for every shape and
+    /// mount, so the search takes the same samples.
+    #[test]
+    fn psi_alone_has_the_fastest_harmonic_of_psi_and_its_integral() {
+        let zero = Vector3::from_element(Signal::default());
+        let one = |_: &Var| Some(1.0);
+        for mount in [Mount::Block, Mount::Platform] {
+            for axis in [None, Some(Axis::X), Some(Axis::Y), Some(Axis::Z)] {
+                let [psi, first, _] = shape_signals(axis, mount);
+                let fastest = |f: &ShapeForms| {
+                    f.bind(&Matrix3::identity(), 1.0, &one)
+                        .expect("every value is 1")
+                        .fastest_frequency()
+                };
+                let alone = fastest(&ShapeForms::from_signals(&psi, &zero));
+                let together = fastest(&ShapeForms::from_signals(&psi, &first));
+                assert_eq!(alone, together, "{mount:?}, axis {axis:?}");
+            }
+        }
+    }
 
     /// The precomputed powers give the system's own free response: the
     /// same sums in another order, so to a few ulps (1e-14 of the scale).

@@ -117,9 +117,11 @@ impl ScheduleForms {
         let bound = (0..self.segments.len())
             .map(|j| self.bind_segment(j, value))
             .collect::<Option<Vec<_>>>()?;
+        let start_powers = starts.iter().map(start_powers).collect();
         Some(BoundSchedule {
             forms: self,
             starts,
+            start_powers,
             bound,
             end: (numbers(&self.velocity_end)?, numbers(&self.position_end)?),
         })
@@ -249,10 +251,15 @@ impl PlatformForms {
                 }
             }
             Platform::Schedule(s) => {
-                let d = derive_schedule(s, model, angle, angle_error)?;
-                PlatformForms::Schedule(Box::new(ScheduleForms::new(&d)))
+                PlatformForms::of_schedule(&derive_schedule(s, model, angle, angle_error)?)
             }
         })
+    }
+
+    /// The forms of a schedule's derivation `d` (for a caller that reads
+    /// `d` for more: the gyros' forms take its segments' geometry).
+    pub fn of_schedule(d: &ScheduleDerivation) -> PlatformForms {
+        PlatformForms::Schedule(Box::new(ScheduleForms::new(d)))
     }
 
     /// ΔV(t), ΔS(t), x y z.
@@ -399,10 +406,63 @@ fn lever_powers(first: f64, step: f64, count: f64, powers: usize) -> Vec<f64> {
         .collect()
 }
 
+/// The free response Φ(τ)·x₀ of a segment's start x₀ = (ΔV, ΔS) as
+/// powers of the local time, per state (velocity, position): c_p =
+/// F^p·x₀/p!, from the system's description once per segment, so that a
+/// sample of the maxima's search (thousands per run) allocates nothing and
+/// walks no system. The sums are [`combine`]'s, term for term: the same
+/// numbers.
+fn start_powers(&(v0, s0): &ErrorVectors) -> [Vec<[f64; 3]>; 2] {
+    let system = ErrorStateSystem::ACCELEROMETERS;
+    let (iv, is) = (
+        system.index(ErrorState::Velocity),
+        system.index(ErrorState::Position),
+    );
+    let powers = system.states.len();
+    let mut x = vec![v0; powers];
+    x[is] = s0;
+    let by_state = system.weighted_response(
+        &x,
+        |gain, y| match gain {
+            Gain::Identity => *y,
+            Gain::CrossAcceleration => unreachable!("the accelerometer system has no ψ × A_P"),
+        },
+        |y, p| {
+            let factorial: f64 = (1..=p).map(f64::from).product();
+            let mut c = vec![[0.0; 3]; powers];
+            c[p as usize] = y.map(|x| x / factorial);
+            c
+        },
+        |a, b| {
+            a.iter()
+                .zip(b)
+                .map(|(a, b)| std::array::from_fn(|i| a[i] + b[i]))
+                .collect()
+        },
+    );
+    [by_state[iv].clone(), by_state[is].clone()]
+}
+
+/// Σ_p c_p·τ^p of [`start_powers`].
+fn started(powers: &[[f64; 3]], tau: f64) -> [f64; 3] {
+    let mut out = powers[0];
+    let mut power = 1.0;
+    for c in &powers[1..] {
+        power *= tau;
+        for (o, c) in out.iter_mut().zip(c) {
+            *o += c * power;
+        }
+    }
+    out
+}
+
 /// A schedule's forms with the error values bound ([`ScheduleForms::bind`]).
 pub struct BoundSchedule<'a> {
     forms: &'a ScheduleForms,
     starts: Vec<ErrorVectors>,
+    /// Each start's free response as powers of the local time
+    /// ([`start_powers`]), velocity then position.
+    start_powers: Vec<[Vec<[f64; 3]>; 2]>,
     bound: Vec<BoundShape>,
     end: ErrorVectors,
 }
@@ -425,17 +485,15 @@ impl BoundSchedule<'_> {
     /// ΔV x y z, ΔS x y z of the first super-cycle at local time τ of
     /// segment `j`, as [`BoundSchedule::eval`] computes them.
     pub fn in_first_super_cycle(&self, j: usize, tau: f64) -> [f64; 6] {
-        let start = self.forms.segments[j].start;
-        let (v, s) = combine(
-            self.forms.period,
-            0.0,
-            start + tau,
-            tau,
-            self.starts[j],
-            self.end,
-            self.bound[j].eval(tau),
-        );
-        [v[0], v[1], v[2], s[0], s[1], s[2]]
+        let local = self.bound[j].eval(tau);
+        let [v_powers, s_powers] = &self.start_powers[j];
+        let (v, s) = (started(v_powers, tau), started(s_powers, tau));
+        // combine's sums at n = 0, in its order: no cycle (0), the start
+        // carried, the segment's own errors.
+        std::array::from_fn(|c| {
+            let start = if c < 3 { v[c] } else { s[c - 3] };
+            0.0 + start + local[c]
+        })
     }
 
     /// ΔV(t), ΔS(t), x y z: the same numbers as [`ScheduleForms::eval`].
@@ -454,5 +512,62 @@ impl BoundSchedule<'_> {
             self.end,
             local,
         ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::symbol::Axis;
+    use crate::model::schedule::schemes::shipped_scheme;
+    use crate::model::symbols::acceleration;
+
+    /// The search's path through a segment (the start's powers of τ) and
+    /// the evaluation's ([`combine`] at n = 0) give the same numbers, bit
+    /// for bit: the same sums in the same order. Two paths compared, on
+    /// every segment of the 16-position scheme with every error nonzero.
+    #[test]
+    fn the_search_path_gives_combines_numbers() {
+        let Platform::Schedule(s) = shipped_scheme("dual-axis-16").expect("shipped").platform
+        else {
+            panic!("a schedule")
+        };
+        let d = derive_schedule(&s, Model::Complete, AngleTreatment::Exact, 0.0).expect("derives");
+        let forms = ScheduleForms::new(&d);
+        let value = |v: &Var| {
+            let a = [0.3, 9.81, -0.2];
+            Some(match v {
+                v if *v == acceleration(Axis::X) => a[0],
+                v if *v == acceleration(Axis::Y) => a[1],
+                v if *v == acceleration(Axis::Z) => a[2],
+                // Every error source's symbol a distinct small value.
+                other => 1e-4 * (1.0 + (format!("{other:?}").len() % 7) as f64),
+            })
+        };
+        let bound = forms.bind(&value).expect("every value");
+        let mut compared = 0;
+        for (j, segment) in forms.segments.iter().enumerate() {
+            for k in 0..=8 {
+                let tau = segment.length * f64::from(k) / 8.0;
+                let (v, s) = combine(
+                    forms.period,
+                    0.0,
+                    segment.start + tau,
+                    tau,
+                    bound.starts[j],
+                    bound.end,
+                    bound.bound[j].eval(tau),
+                );
+                let fast = bound.in_first_super_cycle(j, tau);
+                let slow = [v[0], v[1], v[2], s[0], s[1], s[2]];
+                assert_eq!(
+                    fast.map(f64::to_bits),
+                    slow.map(f64::to_bits),
+                    "segment {j}, tau {tau}"
+                );
+                compared += 1;
+            }
+        }
+        assert!(compared > 400, "{compared} times compared");
     }
 }

@@ -18,6 +18,28 @@ const PDFLATEX_RUNS: usize = 4;
 /// bytes two whole runs give.
 const WITHOUT_FIGURES: &str = "\\def\\rotmodnofigures{}\\input{report.tex}";
 
+/// The job names of the figure jobs are this and the figure's name: each
+/// figure of `report.tex` (`\rotmodfigure{name}`) is compiled alone, beside
+/// the first run and each other, to `report-figure-name.pdf`, which the
+/// whole runs include rather than typeset the figure again. So a whole
+/// run costs about the first run's time however many figures the report
+/// has, and the figures share the cores.
+pub(crate) const FIGURE_JOB_PREFIX: &str = "report-figure-";
+
+/// The names of the figures `tex` declares, in order.
+fn figure_names(tex: &str) -> Vec<String> {
+    tex.split("\\rotmodfigure{")
+        .skip(1)
+        .filter_map(|rest| rest.split_once('}').map(|(name, _)| name.to_string()))
+        .collect()
+}
+
+/// One pdflatex run in `dir`: its job name and its input.
+struct Job {
+    name: String,
+    input: String,
+}
+
 /// An overfull box up to this much (pt) is invisible; over it, text runs
 /// into the margin or off the page.
 const OVERFULL_PT: f64 = 1.0;
@@ -61,94 +83,174 @@ fn overfull(log: &str) -> Vec<String> {
 
 /// Runs `program` (pdflatex) on report.tex in `dir` until its references
 /// settle: the PDF, `None` when `program` is not on PATH (a notice, not an
-/// error: report.tex is complete), or an error when it fails. report.aux
-/// is removed, and report.log unless it records an overfull box. Files
-/// are named in messages by their place in `shown`, the folder `dir`
-/// becomes.
+/// error: report.tex is complete), or an error when it fails. The first
+/// run and the figure jobs ([`FIGURE_JOB_PREFIX`]) go in parallel (rayon's
+/// pool). report.aux and the figure jobs' files are removed, and a log
+/// unless it records an overfull box. Files are named in messages by their
+/// place in `shown`, the folder `dir` becomes.
 pub(crate) fn compile_pdf(
     dir: &Path,
     shown: &Path,
     program: &str,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Option<Pdf>, ReproduceError> {
-    let (aux, log_file) = (dir.join("report.aux"), dir.join("report.log"));
-    let (tex, log_path) = (shown.join("report.tex"), shown.join("report.log"));
-    let failed = |reason: String| ReproduceError::Pdf {
+    let tex = shown.join("report.tex");
+    let failed = |job: &str, reason: String| ReproduceError::Pdf {
         tex: tex.display().to_string(),
         reason,
-        log: log_path.display().to_string(),
+        log: shown.join(format!("{job}.log")).display().to_string(),
     };
-    // A stale .aux would make this run depend on the last one.
-    let _ = std::fs::remove_file(&aux);
-    // No date and no ID in the PDF (the preamble says so too, for pdfTeX);
-    // a SOURCE_DATE_EPOCH of the caller's is kept.
-    let epoch = std::env::var_os("SOURCE_DATE_EPOCH").unwrap_or_else(|| "0".into());
-    let mut log = String::new();
-    for run in 0..=PDFLATEX_RUNS {
-        let input = if run == 0 {
-            WITHOUT_FIGURES
-        } else {
-            "report.tex"
-        };
-        let status = Command::new(program)
-            .args([
-                "-interaction=nonstopmode",
-                "-halt-on-error",
-                "-no-shell-escape",
-                input,
-            ])
-            .env("SOURCE_DATE_EPOCH", &epoch)
-            .env("FORCE_SOURCE_DATE", "1")
-            .current_dir(dir)
-            .stdin(Stdio::null())
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .status();
-        let status = match status {
+    let report = std::fs::read_to_string(dir.join("report.tex")).unwrap_or_default();
+    let figures: Vec<Job> = figure_names(&report)
+        .into_iter()
+        .map(|figure| Job {
+            name: format!("{FIGURE_JOB_PREFIX}{figure}"),
+            input: format!("\\def\\rotmodonly{{{figure}}}\\input{{report.tex}}"),
+        })
+        .collect();
+    let whole = Job {
+        name: "report".into(),
+        input: "report.tex".into(),
+    };
+    let first = Job {
+        name: "report".into(),
+        input: WITHOUT_FIGURES.into(),
+    };
+    let remove = |job: &Job, extension: &str| {
+        let _ = std::fs::remove_file(dir.join(format!("{}.{extension}", job.name)));
+    };
+    // The auxiliary files and the figures' PDFs go, and the logs but those
+    // of the jobs named in `keep` (a failed one, one with an overfull box).
+    let clean = |keep: &[&str]| {
+        for job in figures.iter().chain([&whole]) {
+            remove(job, "aux");
+            if !std::ptr::eq(job, &whole) {
+                remove(job, "pdf");
+            }
+            if !keep.contains(&job.name.as_str()) {
+                remove(job, "log");
+            }
+        }
+    };
+    // Stale files would make this run depend on the last one.
+    clean(&[]);
+    // The figures first, in the report's order (Fig. 3, the longest, leads
+    // a half of rayon's split), the first run last; its result is read
+    // first, as a document's error stops every job.
+    let mut parallel: Vec<&Job> = figures.iter().collect();
+    parallel.push(&first);
+    let mut statuses: Vec<(&Job, std::io::Result<bool>)> = {
+        use rayon::prelude::*;
+        parallel
+            .par_iter()
+            .map(|job| (*job, run_job(dir, program, job)))
+            .collect()
+    };
+    statuses.rotate_right(1);
+    let mut logs = Vec::new();
+    for (job, status) in statuses {
+        let log = read_log(dir, job);
+        match status {
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                clean(&[]);
                 progress(&format!(
                     "notice: {program} is not on PATH, so report.pdf was not made; {} is complete (install texlive-latex-base texlive-latex-recommended texlive-pictures for the PDF)",
                     tex.display()
                 ));
                 return Ok(None);
             }
-            Err(e) => return Err(failed(format!("cannot run {program}: {e}"))),
-            Ok(status) => status,
-        };
-        log = std::fs::read(&log_file)
-            .map(|b| String::from_utf8_lossy(&b).into_owned())
-            .unwrap_or_default();
-        if !status.success() {
-            let _ = std::fs::remove_file(&aux);
-            return Err(failed(first_error(&log)));
+            Err(e) => {
+                clean(&[&job.name]);
+                return Err(failed(&job.name, format!("cannot run {program}: {e}")));
+            }
+            Ok(false) => {
+                clean(&[&job.name]);
+                return Err(failed(&job.name, first_error(&log)));
+            }
+            Ok(true) => {}
         }
-        if run > 0 && !log.contains("Rerun") {
+        // A figure's boxes are in its own log; the first run has no figure.
+        if !std::ptr::eq(job, &first) {
+            logs.push((job, log));
+        }
+    }
+    let mut log = String::new();
+    for run in 1..=PDFLATEX_RUNS {
+        let status = run_job(dir, program, &whole)
+            .map_err(|e| failed("report", format!("cannot run {program}: {e}")))?;
+        log = read_log(dir, &whole);
+        if !status {
+            clean(&["report"]);
+            return Err(failed("report", first_error(&log)));
+        }
+        if !log.contains("Rerun") {
             break;
         }
         if run == PDFLATEX_RUNS {
-            return Err(failed(format!(
-                "the references still moved after {PDFLATEX_RUNS} runs (the log asks for a rerun)"
-            )));
+            clean(&["report"]);
+            return Err(failed(
+                "report",
+                format!(
+                    "the references still moved after {PDFLATEX_RUNS} runs (the log asks for a rerun)"
+                ),
+            ));
         }
     }
-    let _ = std::fs::remove_file(&aux);
-    let boxes = overfull(&log);
-    if boxes.is_empty() {
-        let _ = std::fs::remove_file(&log_file);
-    } else {
-        for b in &boxes {
+    logs.push((&whole, log));
+    let mut boxes = Vec::new();
+    let mut keep = Vec::new();
+    for (job, log) in &logs {
+        let found = overfull(log);
+        let log_path = shown.join(format!("{}.log", job.name));
+        for b in &found {
             progress(&format!(
                 "warning: report.pdf: {b}: something runs off the page (see {})",
                 log_path.display()
             ));
         }
+        if !found.is_empty() {
+            keep.push(job.name.as_str());
+        }
+        boxes.extend(found);
     }
+    // The figures' PDFs are in report.pdf now.
+    clean(&keep);
     let path = shown.join("report.pdf");
     progress(&format!("wrote {}", path.display()));
     Ok(Some(Pdf {
         path,
         overfull: boxes,
     }))
+}
+
+/// Runs `program` on `job` in `dir`: whether it succeeded.
+fn run_job(dir: &Path, program: &str, job: &Job) -> std::io::Result<bool> {
+    // No date and no ID in the PDF (the preamble says so too, for pdfTeX);
+    // a SOURCE_DATE_EPOCH of the caller's is kept.
+    let epoch = std::env::var_os("SOURCE_DATE_EPOCH").unwrap_or_else(|| "0".into());
+    let status = Command::new(program)
+        .args([
+            "-interaction=nonstopmode",
+            "-halt-on-error",
+            "-no-shell-escape",
+            &format!("-jobname={}", job.name),
+            &job.input,
+        ])
+        .env("SOURCE_DATE_EPOCH", &epoch)
+        .env("FORCE_SOURCE_DATE", "1")
+        .current_dir(dir)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()?;
+    Ok(status.success())
+}
+
+/// The log of `job`'s last run (empty when there is none).
+fn read_log(dir: &Path, job: &Job) -> String {
+    std::fs::read(dir.join(format!("{}.log", job.name)))
+        .map(|b| String::from_utf8_lossy(&b).into_owned())
+        .unwrap_or_default()
 }
 
 #[cfg(test)]

@@ -219,11 +219,38 @@ pub(crate) struct SchemesSection<'a> {
     pub gyro: &'a GyroSection,
 }
 
-/// A figure that a first pdflatex run may leave out: with
-/// `\rotmodnofigures` defined, it only settles the references (see
-/// [`compile_pdf`](super::pdf)).
-fn figure(tex: &str) -> String {
-    format!("\\ifdefined\\rotmodnofigures\\else\n{tex}\\fi\n")
+/// A figure of the report, `name`d: typeset in place, or included from the
+/// PDF a figure job made of it, or left out by a first run that only
+/// settles the references ([`figure_macros`], [`compile_pdf`](super::pdf)).
+fn figure(name: &str, tex: &str) -> String {
+    format!("\\rotmodfigure{{{name}}}\\ifrotmodtypeset\n{tex}\\fi\\rotmodfigureend\n")
+}
+
+/// The macros of [`figure`], for the preamble (`#1` is the figure's
+/// name). In a figure job (`\rotmodonly` defined: `\def\rotmodonly{name}
+/// \input{report.tex}`) the body is typeset into a box that is dropped, the
+/// tables are not read, and the figure named is shipped out alone, as one
+/// page of its own size, at the text width. Otherwise a figure is left out
+/// where `\rotmodnofigures` is defined (a first run), included where its
+/// job's PDF is there, and typeset in place where not (pdflatex run by
+/// hand on report.tex gives the same pages).
+fn figure_macros() -> String {
+    let prefix = super::pdf::FIGURE_JOB_PREFIX;
+    format!(
+        "\\newif\\ifrotmodtypeset\n\\newbox\\rotmodfigurebox\n\\makeatletter\n\\ifdefined\\rotmodonly\n\
+         \\newcommand\\rotmodbody{{\\setbox\\z@\\vbox\\bgroup\\renewcommand\\input[1]{{}}\\renewcommand\\resizebox[3]{{}}}}\n\
+         \\newcommand\\rotmodbodyend{{\\egroup}}\n\
+         \\newcommand\\rotmodfigure[1]{{\\def\\rotmod@this{{#1}}\\ifx\\rotmod@this\\rotmodonly\\rotmodtypesettrue\n\
+         \\setbox\\rotmodfigurebox\\vbox\\bgroup\\hsize\\textwidth\\linewidth\\textwidth\\else\\rotmodtypesetfalse\\fi}}\n\
+         \\newcommand\\rotmodfigureend{{\\ifx\\rotmod@this\\rotmodonly\\egroup{{\\hoffset-\\pdfhorigin\\voffset-\\pdfvorigin\n\
+         \\pdfpagewidth\\wd\\rotmodfigurebox\\pdfpageheight\\dimexpr\\ht\\rotmodfigurebox+\\dp\\rotmodfigurebox\\relax\n\
+         \\shipout\\box\\rotmodfigurebox}}\\fi}}\n\
+         \\else\n\\let\\rotmodbody\\relax\\let\\rotmodbodyend\\relax\n\
+         \\newcommand\\rotmodfigure[1]{{\\def\\rotmod@file{{{prefix}#1.pdf}}\\let\\rotmod@after\\relax\n\
+         \\ifdefined\\rotmodnofigures\\rotmodtypesetfalse\\else\\IfFileExists{{\\rotmod@file}}{{\\rotmodtypesetfalse\n\
+         \\def\\rotmod@after{{\\noindent\\includegraphics{{\\rotmod@file}}\\par}}}}{{\\rotmodtypesettrue}}\\fi}}\n\
+         \\newcommand\\rotmodfigureend{{\\rotmod@after}}\n\\fi\n\\makeatother\n"
+    )
 }
 
 /// The report that inputs every artifact, with `summary` as its abstract
@@ -251,24 +278,25 @@ pub(crate) fn report_tex(
          \\usepackage[margin=2cm]{{geometry}}\n\
          % An inline fraction is taller than a line: keep 3pt between it and the next.\n\
          \\setlength{{\\lineskiplimit}}{{2pt}}\\setlength{{\\lineskip}}{{3pt}}\n\\usepackage{{amsmath,booktabs,graphicx,longtable}}\n\\allowdisplaybreaks\n\
-         \\usepackage{{pgfplots}}\n\\pgfplotsset{{compat=1.16}}\n{}{}\
-         \\title{{Auto-compensation of accelerometer errors: the paper re-derived by rotmod}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n\
+         \\usepackage{{pgfplots}}\n\\pgfplotsset{{compat=1.16}}\n{}{}{}\
+         \\title{{Auto-compensation of accelerometer errors: the paper re-derived by rotmod}}\n\\date{{}}\n\\begin{{document}}\n\\rotmodbody\n\\maketitle\n\
          \\noindent {}\n\n\\section*{{Table 1}}\n{}\n\n\\section*{{Table 2}}\n{{\\small {}}}\n\n{}\
-         \\clearpage\n\\section*{{Fig. 3}}\n{}\n\\clearpage\n\\section*{{Rotation schemes compared}}\n\\noindent {}\n\n\\noindent{{\\small {}}}\n\n\\medskip\n{}\n\\clearpage\n\\section*{{Gyro errors under each scheme}}\n\\noindent {}\n\n\\noindent{{\\small {}}}\n\n\\medskip\n{}\n\\medskip\n{}\n\\clearpage\n\\section*{{Derived matrices}}\n\\input{{matrices.tex}}\n\n\\section*{{Verdicts that differ or needed solving}}\n\\input{{verdicts.tex}}\n\\end{{document}}\n",
+         \\clearpage\n\\section*{{Fig. 3}}\n{}\n\\clearpage\n\\section*{{Rotation schemes compared}}\n\\noindent {}\n\n\\noindent{{\\small {}}}\n\n\\medskip\n{}\n\\clearpage\n\\section*{{Gyro errors under each scheme}}\n\\noindent {}\n\n\\noindent{{\\small {}}}\n\n\\medskip\n{}\n\\medskip\n{}\n\\clearpage\n\\section*{{Derived matrices}}\n\\input{{matrices.tex}}\n\n\\section*{{Verdicts that differ or needed solving}}\n\\input{{verdicts.tex}}\n\\rotmodbodyend\n\\end{{document}}\n",
         pgfplots::PREAMBLE,
         growth_preamble(),
+        figure_macros(),
         escape(summary),
         fit("table1.tex"),
         fit("table2.tex"),
         noise,
-        figure(&fig3_tex(fig)),
+        figure("fig3", &fig3_tex(fig)),
         schemes.text,
         fit("schemes.tex"),
-        figure(&growth_tex(schemes.growth)),
+        figure("schemes-growth", &growth_tex(schemes.growth)),
         schemes.gyro.text,
         fit("gyro-schemes.tex"),
-        figure(&growth_tex(&schemes.gyro.attitude)),
-        figure(&growth_tex(&schemes.gyro.position))
+        figure("gyro-psi", &growth_tex(&schemes.gyro.attitude)),
+        figure("gyro-position", &growth_tex(&schemes.gyro.position))
     )
 }
 
@@ -276,6 +304,71 @@ pub(crate) fn report_tex(
 mod tests {
     use super::*;
     use crate::paper::claims::verify_paper;
+
+    /// Each figure is typeset once, by its own job, and the whole runs
+    /// include its PDF: a figure that writes a file named after the job
+    /// typesetting it leaves one per figure job and none of the report's,
+    /// the report's PDF has the figures' text, and no job file is left.
+    #[test]
+    fn each_figure_is_typeset_by_its_own_job_and_included() {
+        use std::process::Command;
+        if Command::new("pdflatex").arg("--version").output().is_err() {
+            assert_ne!(
+                std::env::var("CI").as_deref(),
+                Ok("true"),
+                "CI=true: pdflatex is not available, and the figure-job test needs it"
+            );
+            eprintln!("notice: pdflatex is not on PATH: the figure-job test is skipped");
+            return;
+        }
+        let dir = std::env::temp_dir().join(format!("rotmod-figure-jobs-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let marked = |text: &str| {
+            format!(
+                "\\immediate\\openout15=typeset-\\jobname.txt\\immediate\\write15{{x}}\\immediate\\closeout15\n\\noindent {text}\\par\n"
+            )
+        };
+        let tex = format!(
+            "\\documentclass{{article}}\\usepackage{{graphicx}}\n{}\\begin{{document}}\n\\rotmodbody\nSome text.\n\n{}{}\\rotmodbodyend\n\\end{{document}}\n",
+            figure_macros(),
+            figure("first", &marked("Figure one.")),
+            figure("second", &marked("Figure two."))
+        );
+        std::fs::write(dir.join("report.tex"), tex).unwrap();
+        let pdf = super::super::pdf::compile_pdf(&dir, &dir, "pdflatex", &mut |_| {})
+            .expect("compiles")
+            .expect("pdflatex is there");
+        let mut names: Vec<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        assert_eq!(
+            names,
+            [
+                "report.pdf",
+                "report.tex",
+                "typeset-report-figure-first.txt",
+                "typeset-report-figure-second.txt"
+            ],
+            "overfull: {:?}",
+            pdf.overfull
+        );
+        if let Ok(out) = Command::new("pdftotext")
+            .arg("report.pdf")
+            .arg("-")
+            .current_dir(&dir)
+            .output()
+        {
+            let text = String::from_utf8_lossy(&out.stdout);
+            assert!(
+                text.contains("Figure one.") && text.contains("Figure two."),
+                "{text}"
+            );
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 
     #[test]
     fn verdicts_are_typeset_as_mathematics() {

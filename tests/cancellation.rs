@@ -5,7 +5,7 @@
 //! paper's model has no A_P term to cancel.
 
 use rotmod::model::frames::Model;
-use rotmod::numeric::evaluation::Warning;
+use rotmod::numeric::warnings::Warning;
 use rotmod::{EvaluationError, Options, Scenario, evaluate};
 
 /// slow-rotation.toml (a bias, Δφ = 0), its noise left out, with a_x and T.

@@ -156,8 +156,8 @@ pub fn schemes(
     // (it was silent here at 3.18 rad: hostile try of issue 18).
     for (row, part) in &gyro_rows {
         let (value, time) = part.largest_attitude(scenario.duration);
-        if value > rotmod::numeric::evaluation::ATTITUDE_BOUND {
-            let warning = rotmod::numeric::evaluation::Warning::LargeAttitude { value, time };
+        if value > rotmod::numeric::warnings::ATTITUDE_BOUND {
+            let warning = rotmod::numeric::warnings::Warning::LargeAttitude { value, time };
             super::output::note(&format!("warning: {file}: {row}: {warning}"));
         }
     }

@@ -23,28 +23,28 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use std::fmt;
-
 use crate::algebra::symbol::Var;
 use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::model::scenario::{InvalidValue, Scenario};
+use crate::model::schedule::derivation::derive_schedule;
 use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::model::sources::FAMILIES;
 use crate::numeric::forms::evaluate::ClosedForms;
-use crate::numeric::forms::gyro::run_maxima_with_gyros;
-use crate::numeric::forms::resolved::{
-    MaximumRounding, Rounding, UnresolvedMaximum, resolve, resolve_maxima,
-};
-use crate::numeric::forms::run_maximum::{RunMaximum, RunMaximumError, run_maxima};
+use crate::numeric::forms::gyro_maxima::run_maxima_with_gyros;
+use crate::numeric::forms::resolved::{Rounding, resolve, resolve_maxima};
+use crate::numeric::forms::run_maximum::{RunMaximum, run_maxima};
 use crate::numeric::forms::schedule::PlatformForms;
-use crate::numeric::gyro_evaluation::{GyroEvaluation, GyroEvaluationError, evaluate_gyro_forms};
+use crate::numeric::gyro_evaluation::{
+    GyroEvaluation, GyroEvaluationError, evaluate_gyro_forms_with,
+};
 use crate::numeric::noise::covariance::{NoiseCovariance, noise_covariance};
 use crate::numeric::noise::error::NoiseError;
 use crate::numeric::proof::quadrature_fallback::{
     MAX_QUADRATURE_WORK, QuadratureError, QuadratureValues, quadrature_at_end,
 };
 use crate::numeric::readable::plain;
+use crate::numeric::warnings::{ATTITUDE_BOUND, NotScanned, Warning};
 
 /// Past this phase ωT of the fastest turn, in rad, the value at T carries a
 /// phase error worth a warning: double-double resolves it to about
@@ -100,44 +100,6 @@ pub struct Maxima {
     pub position_error: [RunMaximum; 3],
 }
 
-/// The largest |ψ_i| over [0, T] past which `evaluate` warns, rad (5.7°):
-/// the first-order model replaces the attitude's rotation exp([ψ×]) by
-/// I + [ψ×], and the term it drops, [ψ×]²/2, is up to |ψ|/2 of the one it
-/// keeps; past 0.1 rad that is 5%, more than the model's other neglected
-/// terms (products of the errors, 1e-4 relative for a tactical IMU).
-pub const ATTITUDE_BOUND: f64 = 0.1;
-
-/// Why the maxima over [0, T] were not computed.
-#[derive(Clone, Debug, PartialEq)]
-pub enum NotScanned {
-    /// The search of one period is refused ([`RunMaximumError`]).
-    Search(RunMaximumError),
-    /// The schedule's exact forms are refused, and the quadrature gives the
-    /// values at T only ([`Evaluation::quadrature`]).
-    Quadrature,
-    /// The gyro channel's exact forms are refused for their size, and its
-    /// quadrature gives the values at T only ([`GyroEvaluation`]).
-    Gyroscopes,
-    /// The search, in double precision, cannot see the maximum for the
-    /// cancellation of the terms ([`UnresolvedMaximum`]).
-    Rounding(UnresolvedMaximum),
-}
-
-impl fmt::Display for NotScanned {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            NotScanned::Search(e) => write!(f, "max |error| over [0, T] not computed: {e}"),
-            NotScanned::Quadrature => f.write_str(
-                "max |error| over [0, T] not computed: the schedule's exact forms are refused, and the quadrature gives the values at T only",
-            ),
-            NotScanned::Rounding(e) => write!(f, "max |error| over [0, T] not computed: {e}"),
-            NotScanned::Gyroscopes => f.write_str(
-                "max |dV|, |dS| over [0, T] not computed with [gyroscopes]: the gyro channel's exact forms are refused for their size, and its quadrature gives the values at T only",
-            ),
-        }
-    }
-}
-
 /// The values at T by the double-double schedule quadrature, where the
 /// exact forms are refused for their size.
 #[derive(Clone, Debug, PartialEq)]
@@ -147,77 +109,6 @@ pub struct ByQuadrature {
     /// Why the exact forms were refused
     /// ([`ScheduleDerivationError::is_size_limit`]).
     pub refused: ScheduleDerivationError,
-}
-
-/// What the caller should know about a result that is still given.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Warning {
-    /// The phase ωT of the fastest turn at T is past 1e21 rad: the periodic
-    /// parts of the values at T carry an error of about ωT·1e-31 rad.
-    Phase {
-        /// ωT, rad.
-        phase: f64,
-    },
-    /// `platform.rate` is used as the nearest double, not the exact decimal
-    /// written (a stage angle is read as its exact decimal), and the phase
-    /// at T differs from the decimal's by more than 1e-9 rad
-    /// ([`Scenario::rate_phase_rounding`]).
-    RateRounding {
-        /// The rate, rad/s.
-        rate: f64,
-        /// (ω_f64 − ω_decimal)·T, rad.
-        rounding: f64,
-    },
-    /// max |ψ_i| over [0, T] (or |ψ_i(T)| where the maximum is not
-    /// computed) exceeds [`ATTITUDE_BOUND`]: the first-order model's
-    /// I + [ψ×] is off by about |ψ|/2 relative, at worst.
-    LargeAttitude {
-        /// The largest |ψ_i|, rad.
-        value: f64,
-        /// Its time, s.
-        time: f64,
-    },
-    /// The noise covariance is less accurate than
-    /// [`NOISE_ACCURACY`](crate::numeric::noise::error::NOISE_ACCURACY)
-    /// ([`NoiseCovariance::warning`]).
-    NoiseAccuracy(String),
-    /// A value at T whose rounding bound passes
-    /// [`WARN_FROM`](crate::numeric::forms::resolved::WARN_FROM) of its scale.
-    Rounding(Rounding),
-    /// A maximum over [0, T] whose search compared values that lost digits
-    /// ([`MaximumRounding`]).
-    MaximumRounding(MaximumRounding),
-}
-
-impl fmt::Display for Warning {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Warning::Phase { phase } => write!(
-                f,
-                "the phase at T, w*T = {phase:.3e} rad, is resolved to about {:.1e} rad: the periodic parts of the values at T carry that error",
-                phase * 1e-31
-            ),
-            Warning::RateRounding { rate, rounding } => write!(
-                f,
-                "platform.rate = {rate} is used as the nearest double, {rate:.25}, not the exact decimal: at T the phase differs from the decimal's by {rounding:.2e} rad, which the periodic parts of the values carry"
-            ),
-            Warning::LargeAttitude { value, time } => write!(
-                f,
-                "|psi| reaches {} rad ({} deg) at t = {} s, over {ATTITUDE_BOUND} rad: the first-order model takes exp([psi x]) as I + [psi x], whose neglected [psi x]^2/2 is up to |psi|/2 of the attitude's effect on dV and dS ({}; less when psi is about A_P); `rotmod simulate` gives the nonlinear run beside it",
-                plain(*value, 4),
-                plain(value.to_degrees(), 4),
-                plain(*time, 6),
-                if *value < 2.0 {
-                    format!("{:.0}%", 50.0 * value)
-                } else {
-                    "more than that effect itself".to_string()
-                }
-            ),
-            Warning::NoiseAccuracy(why) => f.write_str(why),
-            Warning::Rounding(r) => write!(f, "{r}"),
-            Warning::MaximumRounding(r) => write!(f, "{r}"),
-        }
-    }
 }
 
 /// A scenario that cannot be evaluated.
@@ -332,36 +223,38 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         }
     };
     let mut quadrature = None;
-    // Continuous rotation: each form alone; a schedule: its piecewise
-    // forms, all six at a time.
+    // Continuous rotation: each form alone; a schedule: its piecewise forms,
+    // all six at a time, derived once for the accelerometers and the gyros.
     let derivation = scenario.schedule().is_none().then(|| derive(variant));
-    let (continuous, scheduled) = match &derivation {
-        Some(d) => (Some(ClosedForms::new(d)), None),
-        None => match PlatformForms::new(
-            &scenario.platform,
-            variant.model,
-            variant.angle,
-            scenario.angle_error,
-        ) {
-            Ok(forms) => (None, Some(forms)),
-            // The exact forms are refused for their size, not for the
-            // scenario: the values at T by the double-double quadrature.
-            Err(refused) if refused.is_size_limit() => {
-                let values = quadrature_at_end(
-                    scenario,
-                    variant.model,
-                    variant.angle,
-                    options.max_quadrature_work,
-                )
-                .map_err(|quadrature| EvaluationError::Quadrature {
-                    refused: refused.clone(),
-                    quadrature,
-                })?;
-                quadrature = Some(ByQuadrature { values, refused });
-                (None, None)
+    let mut schedule_derivation = None;
+    let (continuous, scheduled) = match scenario.schedule() {
+        None => (derivation.as_ref().map(ClosedForms::new), None),
+        Some(schedule) => {
+            match derive_schedule(schedule, variant.model, variant.angle, scenario.angle_error) {
+                Ok(d) => {
+                    let forms = PlatformForms::of_schedule(&d);
+                    schedule_derivation = Some(d);
+                    (None, Some(forms))
+                }
+                // The exact forms are refused for their size, not for the
+                // scenario: the values at T by the double-double quadrature.
+                Err(refused) if refused.is_size_limit() => {
+                    let values = quadrature_at_end(
+                        scenario,
+                        variant.model,
+                        variant.angle,
+                        options.max_quadrature_work,
+                    )
+                    .map_err(|quadrature| EvaluationError::Quadrature {
+                        refused: refused.clone(),
+                        quadrature,
+                    })?;
+                    quadrature = Some(ByQuadrature { values, refused });
+                    (None, None)
+                }
+                Err(e) => return Err(e.into()),
             }
-            Err(e) => return Err(e.into()),
-        },
+        }
     };
     // A schedule's forms bound to the values once.
     let bound = match &scheduled {
@@ -418,7 +311,7 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         (None, Some(r)) => r.values,
         (None, None) => all(scenario.duration),
     };
-    let (gyro, gyro_forms) = evaluate_gyro_forms(scenario)
+    let (gyro, gyro_forms) = evaluate_gyro_forms_with(scenario, schedule_derivation.as_ref())
         .map_err(|e| match e {
             GyroEvaluationError::Forms(e) => EvaluationError::Forms(e),
             GyroEvaluationError::MissingValue => EvaluationError::MissingValue,

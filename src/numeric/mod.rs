@@ -18,3 +18,4 @@ pub mod readable;
 pub mod real;
 pub mod simulate;
 pub mod stats;
+pub mod warnings;

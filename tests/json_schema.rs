@@ -440,6 +440,31 @@ fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
                 ]),
             ],
         ),
+        (
+            "simulate with [navigation]",
+            vec![
+                with(&[
+                    "simulate",
+                    "--scenario",
+                    &crate::navigation_eval::navigating(
+                        "[navigation]\nlatitude = 50.45\ngravity = 9.81\n",
+                        "schema-simulate.toml",
+                    ),
+                    "--points",
+                    "3",
+                ]),
+                with(&[
+                    "simulate",
+                    "--scenario",
+                    &crate::navigation_eval::navigating(
+                        "[navigation]\ngravity = 9.81\n",
+                        "schema-simulate-no-latitude.toml",
+                    ),
+                    "--points",
+                    "2",
+                ]),
+            ],
+        ),
         ("verify", vec![with(&["verify"])]),
         (
             "verify --numeric",

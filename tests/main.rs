@@ -104,6 +104,7 @@ mod navigation_noise;
 mod navigation_noise_monte_carlo;
 mod navigation_proof;
 mod navigation_scenario;
+mod navigation_simulate;
 mod navigation_strapdown;
 mod noise;
 mod noise_cli;

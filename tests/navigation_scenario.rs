@@ -188,9 +188,9 @@ fn the_command_line_exits_2_on_a_bad_value_and_evaluates_a_good_table() {
         "{out}"
     );
     assert!(!err.contains("warning:"), "{err}");
-    // The commands that integrate open loop refuse the table.
+    // The commands that integrate open loop refuse the table (simulate
+    // runs the nonlinear navigation: tests/navigation_simulate.rs).
     for args in [
-        vec!["simulate", "--scenario", path],
         vec!["schemes", "--scenario", path],
         vec!["derive", "--scenario", path],
         vec![

@@ -9,6 +9,7 @@
 mod closed_form;
 mod describe;
 mod gyro;
+mod navigation;
 mod work;
 
 use std::io::{self, BufWriter, Write};
@@ -125,7 +126,10 @@ fn explain(e: SimulateError, args: &SimulateArgs) -> Failure {
 /// computed, so the returned text is empty.
 pub fn simulate(args: &SimulateArgs) -> Result<String, Failure> {
     let path = args.scenario.as_path();
-    let scenario = super::navigation::load_open_loop(path, "simulate")?;
+    let scenario = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+    if let Some(nav) = &scenario.navigation {
+        return navigation::simulate_navigation(&scenario, nav, path, args);
+    }
     if scenario.gyro_mount.is_some() {
         return gyro::simulate_gyros(&scenario, path, args);
     }

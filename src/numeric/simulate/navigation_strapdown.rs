@@ -63,6 +63,7 @@ use crate::numeric::proof::navigation_ode::{
 };
 use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::rate_plan::{Piece, RatePlan};
+use crate::numeric::proof::schedule_orientation::ScheduleRunError;
 use crate::numeric::proof::sources::block_error_numeric;
 use crate::numeric::real::scalar::Number;
 use crate::numeric::simulate::strapdown::{StrapdownSteps, rotation_vector};
@@ -217,6 +218,20 @@ pub fn simulate_navigation<R: Number>(
     duration: R,
     steps: StrapdownSteps,
 ) -> Result<SimulatedNavigation<R>, NavigationRunError> {
+    let mut last = None;
+    simulate_navigation_at(accel, gyro, settings, plan, &[duration], steps, |_, r| {
+        last = Some(*r)
+    })?;
+    Ok(last.expect("one time asked, one result"))
+}
+
+/// The vehicle at rest: its specific force must be (0, g, 0), and the
+/// common checks of a run ([`check_run`]), before any step.
+pub fn check_navigation_run<R: Number>(
+    accel: &Parameters<R>,
+    settings: &NavigationSettings,
+    duration: R,
+) -> Result<(), NavigationRunError> {
     check_run(accel, settings, duration)?;
     let gravity = R::from_f64(settings.gravity);
     let at_rest = Vector3::new(R::zero(), gravity, R::zero());
@@ -227,6 +242,49 @@ pub fn simulate_navigation<R: Number>(
             gravity: settings.gravity,
         });
     }
+    Ok(())
+}
+
+/// The steps [`simulate_navigation_at`] takes over [0, `duration`] (each
+/// output time inside a segment adds at most one): the work of a run,
+/// known before it starts.
+pub fn navigation_steps<R: Number>(plan: &RatePlan<R>, duration: R, steps: StrapdownSteps) -> f64 {
+    let within = OdeSteps {
+        degrees: steps.degrees,
+        seconds: steps.seconds,
+    };
+    plan.pieces(duration)
+        .map(|p| step_count(p.run.to_f64(), p.segment.angular_rate().to_f64(), within) as f64)
+        .sum()
+}
+
+/// [`simulate_navigation`] reporting the errors at each of `times`
+/// (ascending, in [0, T], T the last of them) as `each(index, errors)`,
+/// in order, from one run: a step never straddles an output time, so each
+/// is reached exactly, not interpolated. An error for times that are not
+/// ascending, negative or not finite (reported as the duration).
+pub fn simulate_navigation_at<R: Number>(
+    accel: &Parameters<R>,
+    gyro: &GyroErrors<R>,
+    settings: &NavigationSettings,
+    plan: &RatePlan<R>,
+    times: &[R],
+    steps: StrapdownSteps,
+    mut each: impl FnMut(usize, &SimulatedNavigation<R>),
+) -> Result<(), NavigationRunError> {
+    let Some(&duration) = times.last() else {
+        return Ok(());
+    };
+    check_navigation_run(accel, settings, duration)?;
+    for (i, t) in times.iter().enumerate() {
+        let t = t.to_f64();
+        let before = if i == 0 { 0.0 } else { times[i - 1].to_f64() };
+        if !(t.is_finite() && t >= before) {
+            return Err(ScheduleRunError::Duration { value: t }.into());
+        }
+    }
+    let gravity = R::from_f64(settings.gravity);
+    let at_rest = Vector3::new(R::zero(), gravity, R::zero());
     let mech = Mechanisation {
         settings,
         earth_rate: settings.earth_rate_vector::<R>(),
@@ -243,46 +301,90 @@ pub fn simulate_navigation<R: Number>(
         attitude: truth.transpose(),
         ..State::zero()
     };
+    let mut next = 0;
+    let mut elapsed = R::zero();
     for Piece {
         start,
         segment,
         run,
     } in plan.pieces(duration)
     {
-        let count = step_count(run.to_f64(), segment.angular_rate().to_f64(), within);
-        let h = run / R::from_f64(count as f64);
-        for j in 0..count {
-            let from = R::from_f64(j as f64) * h;
-            let sensed: Vec<Sensed<R>> = tableau
-                .nodes
-                .iter()
-                .map(|&c| {
-                    let tau = from + c * h;
-                    let orientation = segment.orientation(tau) * start;
-                    let inertial = segment.relative_rate(tau) + orientation * mech.earth_rate;
-                    let force = orientation * at_rest;
-                    Sensed {
-                        rate: inertial + gyro.rate_error(&inertial),
-                        force: force + block_error_numeric(accel, &force),
-                    }
-                })
-                .collect();
-            y = step(&tableau, &mech, &y, &sensed, h);
+        let end = elapsed + run;
+        let mut from = R::zero();
+        loop {
+            // The next stop in this piece: an output time, or its end.
+            let cut = next < times.len() && times[next] <= end;
+            let to = if cut {
+                let at = times[next] - elapsed;
+                if at > from { at } else { from }
+            } else {
+                run
+            };
+            if to > from {
+                let count = step_count(
+                    (to - from).to_f64(),
+                    segment.angular_rate().to_f64(),
+                    within,
+                );
+                let h = (to - from) / R::from_f64(count as f64);
+                for j in 0..count {
+                    let offset = from + R::from_f64(j as f64) * h;
+                    let sensed: Vec<Sensed<R>> = tableau
+                        .nodes
+                        .iter()
+                        .map(|&c| {
+                            let tau = offset + c * h;
+                            let orientation = segment.orientation(tau) * start;
+                            let inertial =
+                                segment.relative_rate(tau) + orientation * mech.earth_rate;
+                            let force = orientation * at_rest;
+                            Sensed {
+                                rate: inertial + gyro.rate_error(&inertial),
+                                force: force + block_error_numeric(accel, &force),
+                            }
+                        })
+                        .collect();
+                    y = step(&tableau, &mech, &y, &sensed, h);
+                }
+            }
+            from = to;
+            truth = segment.orientation(to) * start;
+            if !cut {
+                break;
+            }
+            each(next, &errors_of(settings, &mech, &y, &truth));
+            next += 1;
         }
-        truth = segment.orientation(run) * start;
+        elapsed = end;
     }
+    // Times past the pieces' summed length by its rounding: the end state.
+    while next < times.len() {
+        each(next, &errors_of(settings, &mech, &y, &truth));
+        next += 1;
+    }
+    Ok(())
+}
+
+/// ψ, δV, δS and φ of the computed state `y` against the true attitude
+/// `truth`.
+fn errors_of<R: Number>(
+    settings: &NavigationSettings,
+    mech: &Mechanisation<R>,
+    y: &State<R>,
+    truth: &Matrix3<R>,
+) -> SimulatedNavigation<R> {
     let psi = rotation_vector(&(y.attitude * truth));
     let computed_frame = local_level(settings, &(mech.centre_to_truth + y.displacement));
     let phi = rotation_vector(&(computed_frame * y.attitude * truth));
     let arr = |v: Vector3<R>| [v[0], v[1], v[2]];
-    Ok(SimulatedNavigation {
+    SimulatedNavigation {
         errors: NavigationErrors {
             attitude: arr(psi),
             velocity: arr(y.velocity),
             position: arr(y.displacement),
         },
         true_frame_attitude: arr(phi),
-    })
+    }
 }
 
 /// The rows north, up, east at the point `r` of E, north toward the pole

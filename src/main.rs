@@ -132,12 +132,16 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
             model,
             format,
             max_quadrature_work,
-        } => cli::schemes(
-            scenario.as_deref(),
-            model.into(),
-            format,
-            max_quadrature_work,
-        ),
+            navigation,
+        } => match (navigation, scenario.as_deref()) {
+            (true, Some(path)) => cli::schemes_navigation(path, format),
+            _ => cli::schemes(
+                scenario.as_deref(),
+                model.into(),
+                format,
+                max_quadrature_work,
+            ),
+        },
         Command::Export { format, out } => cli::export(format, out.as_deref()),
     }
 }

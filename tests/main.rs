@@ -127,6 +127,7 @@ mod schedule_locate;
 mod schedule_numeric;
 mod schedule_schemes;
 mod schemes_gyro_comparison;
+mod schemes_navigation;
 mod signal;
 mod simulate;
 mod simulate_gyro;

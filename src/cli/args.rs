@@ -184,6 +184,13 @@ pub enum Command {
         /// `eval --max-quadrature-work`).
         #[arg(long, default_value_t = rotmod::numeric::proof::quadrature_fallback::MAX_QUADRATURE_WORK)]
         max_quadrature_work: f64,
+        /// Compare the schemes through the navigation loop instead: needs
+        /// --scenario with a `[navigation]` table, whose settings (loop,
+        /// latitude, vertical) are used; psi, dV, dS at T and their maxima
+        /// over [0, T] under each shipped scheme and the scenario's own
+        /// platform, as `rotmod eval` gives them.
+        #[arg(long, requires = "scenario")]
+        navigation: bool,
     },
     /// Export the derivation and the verdicts for an independent re-check.
     Export {

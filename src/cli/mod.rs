@@ -14,6 +14,7 @@ pub mod navigation;
 mod navigation_json;
 pub mod output;
 mod schemes;
+mod schemes_navigation;
 mod simulate;
 mod verify;
 
@@ -25,6 +26,7 @@ pub use eval::eval;
 pub use export::export;
 pub use gyro_refusal::refuse_gyroscopes;
 pub use schemes::schemes;
+pub use schemes_navigation::schemes_navigation;
 pub use simulate::simulate;
 pub use verify::{verify, verify_numeric};
 

@@ -14,7 +14,7 @@ use super::args::TableFormat;
 /// The scenario the schemes are compared on when none is given.
 const DEFAULT_SCENARIO: &str = include_str!("../../scenarios/tactical-grade.toml");
 
-fn render(t: &Table, format: TableFormat) -> String {
+pub(super) fn render(t: &Table, format: TableFormat) -> String {
     match format {
         TableFormat::Text => t.text(),
         TableFormat::Markdown => format!("{}\n\n{}", t.caption, t.markdown()),
@@ -32,7 +32,13 @@ pub fn schemes(
     let own = scenario.is_some();
     let (scenario, file) = match scenario {
         Some(path) => {
-            let s = super::navigation::load_open_loop(path, "schemes")?;
+            let s = Scenario::load(path).map_err(|e| Failure::Input(e.into()))?;
+            if s.navigation.is_some() {
+                return Err(Failure::Input(anyhow::anyhow!(
+                    "{}: [navigation]: `rotmod schemes` compares the schemes open loop and does not model the navigation loop; `rotmod schemes --navigation --scenario FILE` compares them under the loop (remove the table for the paper's open loop)",
+                    path.display()
+                )));
+            }
             (s, path.display().to_string())
         }
         None => {

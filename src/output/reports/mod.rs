@@ -14,6 +14,7 @@ pub mod schemes;
 pub mod schemes_gyro;
 pub mod schemes_gyro_comparison;
 pub mod schemes_gyro_section;
+pub mod schemes_navigation;
 pub mod schemes_section;
 pub mod sympy;
 pub mod sympy_gyro;

@@ -103,6 +103,7 @@ mod navigation_maxima;
 mod navigation_noise;
 mod navigation_noise_monte_carlo;
 mod navigation_proof;
+mod navigation_reproduce;
 mod navigation_scenario;
 mod navigation_simulate;
 mod navigation_strapdown;

@@ -4,6 +4,7 @@
 
 pub(crate) mod entry_tex;
 pub mod errata;
+pub mod navigation_section;
 pub mod out_folder;
 pub(crate) mod pdf;
 pub mod reproduce;

@@ -21,7 +21,7 @@ pub struct FolderError {
 /// The names of the files a run may leave in `--out`: those of the
 /// README's table "What `reproduce` writes", and pdflatex's log (kept when
 /// a box runs off the page or the compile fails). `*` stands for any text.
-pub const ARTIFACTS: [&str; 29] = [
+pub const ARTIFACTS: [&str; 32] = [
     "table1.tex",
     "table1.md",
     "table2.tex",
@@ -29,6 +29,9 @@ pub const ARTIFACTS: [&str; 29] = [
     "table2-noise.tex",
     "table2-maximum.tex",
     "table2-noise.md",
+    "navigation.tex",
+    "navigation.md",
+    "navigation-efficiency.dat",
     "matrices.tex",
     "errata.md",
     "verdicts.tex",

@@ -170,6 +170,28 @@ fn write_all(
     for (name, text) in noise.iter().flat_map(|n| &n.files) {
         write(out, name, text, &mut summary, progress)?;
     }
+    // The same IMU in a navigating INS: for the paper's experiment, whose
+    // Table 2 and noise it weighs.
+    let navigation = match (is_paper, &noise) {
+        (true, Some(_)) => {
+            use crate::output::reports::navigation_section as nav;
+            let f = nav::navigation_figures(scenario, &rows)
+                .map_err(|e| ReproduceError::Navigation(e.to_string()))?;
+            let files = [
+                (
+                    nav::NAVIGATION_TEX,
+                    nav::navigation_table(&rows, &f).latex(),
+                ),
+                (nav::NAVIGATION_MD, nav::navigation_markdown(&rows, &f)),
+                (nav::EFFICIENCY_DATA, nav::efficiency_data(&f)),
+            ];
+            for (name, text) in &files {
+                write(out, name, text, &mut summary, progress)?;
+            }
+            nav::navigation_section_tex(&rows, &f)
+        }
+        _ => String::new(),
+    };
     write(out, "matrices.tex", &matrices_tex(), &mut summary, progress)?;
 
     let findings = verify_paper();
@@ -298,7 +320,7 @@ fn write_all(
                 growth: &growth,
                 gyro: &gyro,
             },
-            noise.as_ref().map_or("", |n| &n.section),
+            &format!("{}{navigation}", noise.as_ref().map_or("", |n| &n.section)),
         ),
         &mut summary,
         progress,

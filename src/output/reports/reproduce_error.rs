@@ -39,6 +39,9 @@ pub enum ReproduceError {
     /// Table 2's figures against the sensor noise could not be computed.
     #[error(transparent)]
     Noise(#[from] crate::paper::table2_noise::Table2NoiseError),
+    /// The section "the same IMU in a navigating INS" could not be made.
+    #[error("the navigating INS's section: {0}")]
+    Navigation(String),
     /// pdflatex ran and did not make the PDF.
     #[error("{tex}: pdflatex failed: {reason} (log: {log})")]
     Pdf {

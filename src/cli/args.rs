@@ -146,6 +146,18 @@ pub enum Command {
     /// values and their difference (second order in the errors); --runs,
     /// --points and a [noise] table are refused with it (exit 2), and over
     /// 1e8 strapdown steps needs --force.
+    ///
+    /// With a `[navigation]` table it runs the nonlinear strapdown
+    /// navigation on a rotating spherical Earth (gravity toward the centre,
+    /// at the computed position with the loop closed; the vertical held on
+    /// the sphere or open; gyros on the block; steps of at most 2° and 5 s,
+    /// --rate unused) and prints, at --points times evenly spaced over
+    /// [0, T] (default 200), ψ, φ, ΔV, ΔS computed minus true, the linear
+    /// closed form of `rotmod eval` at that time (`linear_*`) and their
+    /// gap (`gap_*`, second order in the errors). The vehicle is at rest:
+    /// motion.acceleration must be [0, g, 0] with g = navigation.gravity;
+    /// --runs, a [noise] table and mount = "platform" are refused (exit 2);
+    /// over 1e8 steps or 10 000 rows needs --force.
     Simulate(SimulateArgs),
     /// Reproduce the paper: tables, matrices, errata, figures, report.
     Reproduce {

@@ -143,7 +143,7 @@ fn reproduce_writes_every_artifact_the_readme_lists() {
         let first = text.lines().next().unwrap();
         assert!(
             first.starts_with("# t: time (minutes); ")
-                && ["(m/s)", "(km)", "(arcsec)"]
+                && ["(m/s)", "(km)", "(arcsec)", "(ratio)"]
                     .iter()
                     .any(|u| first.contains(u)),
             "{name}: {first}"

@@ -236,7 +236,7 @@ fn rows_duration_minutes(f: &NavigationFigures) -> f64 {
 /// The efficiency figure's data for pgfplots.
 pub fn efficiency_data(f: &NavigationFigures) -> String {
     let mut text = String::from(
-        "# t: run length T (minutes); open, closed: |dS_xz| static / |dS_xz| rotating at T, loop open and closed\nt open closed\n",
+        "# t: time (minutes); the run length T; open, closed: the efficiency |dS_xz| static / |dS_xz| rotating at T, loop open and closed (ratio)\nt open closed\n",
     );
     for (t, open, closed) in &f.efficiency {
         text.push_str(&format!("{t:.6e} {open:.6e} {closed:.6e}\n"));

@@ -4,6 +4,7 @@
 
 pub(crate) mod entry_tex;
 pub mod errata;
+pub mod navigation_section;
 pub mod out_folder;
 pub(crate) mod pdf;
 pub mod reproduce;
@@ -14,6 +15,7 @@ pub mod schemes;
 pub mod schemes_gyro;
 pub mod schemes_gyro_comparison;
 pub mod schemes_gyro_section;
+pub mod schemes_navigation;
 pub mod schemes_section;
 pub mod sympy;
 pub mod sympy_gyro;

@@ -105,6 +105,7 @@ mod navigation_noise_monte_carlo;
 mod navigation_proof;
 mod navigation_scenario;
 mod navigation_strapdown;
+mod navigation_symbolic;
 mod noise;
 mod noise_cli;
 mod noise_derivation;

@@ -58,7 +58,7 @@ fn atoms(m: &Monomial) -> String {
                 t.multiple.to_string()
             };
             match angle {
-                Angle::RateTime => format!("{f}({k}{})", angle.latex()),
+                Angle::RateTime | Angle::SchulerTime => format!("{f}({k}{})", angle.latex()),
                 Angle::Symbol(_) if k.is_empty() => format!("{f}{}", angle.latex()),
                 Angle::Symbol(_) => format!("{f}({k}{})", angle.latex()),
                 Angle::PiOver(m) => {

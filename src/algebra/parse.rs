@@ -345,7 +345,9 @@ impl<'a> Parser<'a> {
         let angles: Vec<&'static SymbolKind> =
             self.kinds.iter().copied().filter(|k| k.angle).collect();
         match angle_sum(&arg, &angles) {
-            Some(Ok((rate_time, others))) => Ok(trig_of_sum(func, rate_time, &others)),
+            Some(Ok((rate_time, schuler_time, others))) => {
+                Ok(trig_of_sum(func, rate_time, schuler_time, &others))
+            }
             Some(Err(e)) => self.error_at(at, e),
             None => match pi_multiple(&arg) {
                 Some((k, m)) => Ok(Expr::trig(func, k, Angle::PiOver(m))),
@@ -373,6 +375,8 @@ impl<'a> Parser<'a> {
 
 /// `` `w*T` and `dphi` ``: the angles cos and sin may combine.
 fn angle_names(angles: &[&'static SymbolKind]) -> String {
+    // `w_s*T` is accepted but not listed: the message predates it, and
+    // outputs without the navigation loop stay as they were.
     let mut names: Vec<String> = vec!["`w*T`".to_string()];
     names.extend(angles.iter().map(|k| format!("`{}`", k.text)));
     match names.split_last() {

@@ -1,6 +1,6 @@
 //! The arguments cos and sin take in the syntax: an integer combination of
-//! `w*T` and the declared angle symbols (`dphi`), or a rational multiple
-//! of `pi`.
+//! `w*T`, `w_s*T` and the declared angle symbols (`dphi`), or a rational
+//! multiple of `pi`.
 
 use num_bigint::BigInt;
 use num_traits::{One, ToPrimitive};
@@ -12,9 +12,9 @@ use crate::algebra::rational::Rational;
 use crate::algebra::symbol::{Angle, Symbol, SymbolKind, Var};
 use crate::algebra::trig::Func;
 
-/// An argument of cos or sin as the integer multiple of `w*T` and those
-/// of the angle symbols it adds up.
-pub(crate) type Multiples = (i64, Vec<(i64, Symbol)>);
+/// An argument of cos or sin as the integer multiples of `w*T`, of
+/// `w_s*T` and of the angle symbols it adds up.
+pub(crate) type Multiples = (i64, i64, Vec<(i64, Symbol)>);
 
 /// The integer multiples of `w*T` and of each angle symbol (of a kind in
 /// `angles`) that `arg` adds up: `None` for another argument, an error
@@ -24,7 +24,9 @@ pub(crate) fn angle_sum(
     angles: &[&'static SymbolKind],
 ) -> Option<Result<Multiples, LimitError>> {
     let rate_time = Expr::var(Var::Rate) * Expr::var(Var::Time);
+    let schuler_time = Expr::var(Var::SchulerRate) * Expr::var(Var::Time);
     let mut a = BigInt::default();
+    let mut schuler = BigInt::default();
     let mut others: Vec<(BigInt, Symbol)> = Vec::new();
     for (m, c) in arg.terms() {
         let term = Expr::term(c.clone(), m.clone());
@@ -36,6 +38,10 @@ pub(crate) fn angle_sum(
         };
         if let Some(k) = k(&rate_time) {
             a += k;
+            continue;
+        }
+        if let Some(k) = k(&schuler_time) {
+            schuler += k;
             continue;
         }
         // A term of degree one in a single angle symbol.
@@ -59,11 +65,12 @@ pub(crate) fn angle_sum(
     };
     let multiples = (|| {
         let a = small(a)?;
+        let schuler = small(schuler)?;
         let others = others
             .into_iter()
             .map(|(b, s)| Ok((small(b)?, s)))
             .collect::<Result<Vec<_>, LimitError>>()?;
-        Ok((a, others))
+        Ok((a, schuler, others))
     })();
     Some(multiples)
 }
@@ -84,15 +91,16 @@ pub(crate) fn pi_multiple(arg: &Expr) -> Option<(i64, u32)> {
     Some((k.to_i64()?, m))
 }
 
-/// cos or sin of `a·ωT + Σ b·s` (s an angle symbol), by the angle-sum
-/// formulas.
-pub(crate) fn trig_of_sum(func: Func, a: i64, others: &[(i64, Symbol)]) -> Expr {
+/// cos or sin of `a·ωT + a_s·ω_sT + Σ b·s` (s an angle symbol), by the
+/// angle-sum formulas.
+pub(crate) fn trig_of_sum(func: Func, a: i64, schuler: i64, others: &[(i64, Symbol)]) -> Expr {
     let c = |m, angle| Expr::trig(Func::Cos, m, angle);
     let s = |m, angle| Expr::trig(Func::Sin, m, angle);
     let x = Angle::RateTime;
     let (mut cos, mut sin) = (c(a, x), s(a, x));
-    for &(b, symbol) in others {
-        let y = Angle::Symbol(symbol);
+    let angles = std::iter::once((schuler, Angle::SchulerTime))
+        .chain(others.iter().map(|&(b, symbol)| (b, Angle::Symbol(symbol))));
+    for (b, y) in angles {
         (cos, sin) = (
             cos.clone() * c(b, y) - sin.clone() * s(b, y),
             sin * c(b, y) + cos * s(b, y),

@@ -244,6 +244,10 @@ pub enum Var {
     Time,
     /// ω, platform rate, rad/s.
     Rate,
+    /// ω_s, a second rate with atoms of its own (`cos(m*w_s*T)`): the
+    /// navigation loop's Schuler rate, rad/s. The algebra treats it as ω's
+    /// twin and knows nothing of what it stands for.
+    SchulerRate,
     /// π, kept exact: a schedule's rates are angle·π/(180·duration).
     Pi,
     /// An explicit unknown of a claim (an illegible factor), dimensionless.
@@ -256,7 +260,7 @@ impl Var {
         match self {
             Var::Symbol(s) => s.kind.dimension,
             Var::Pi | Var::Unknown(_) => Dimension::NONE,
-            Var::Rate => Dimension::new(0, -1),
+            Var::Rate | Var::SchulerRate => Dimension::new(0, -1),
             Var::Time => Dimension::new(0, 1),
         }
     }
@@ -275,6 +279,7 @@ impl Var {
     pub fn algebraic(name: &str) -> Option<Var> {
         match name {
             "w" => Some(Var::Rate),
+            "w_s" => Some(Var::SchulerRate),
             "T" => Some(Var::Time),
             "pi" => Some(Var::Pi),
             _ => None,
@@ -286,6 +291,7 @@ impl Var {
         match self {
             Var::Symbol(s) => s.latex(),
             Var::Rate => "\\omega".to_string(),
+            Var::SchulerRate => "\\omega_s".to_string(),
             Var::Time => "T".to_string(),
             Var::Pi => "\\pi".to_string(),
             // `kappa_A` → κ_A; other names marked as unknown: `T2_y` → ?T2_y.
@@ -310,6 +316,7 @@ impl fmt::Display for Var {
         match self {
             Var::Symbol(s) => s.fmt(f),
             Var::Rate => f.write_str("w"),
+            Var::SchulerRate => f.write_str("w_s"),
             Var::Time => f.write_str("T"),
             Var::Pi => f.write_str("pi"),
             Var::Unknown(name) => write!(f, "?{name}"),
@@ -317,11 +324,13 @@ impl fmt::Display for Var {
     }
 }
 
-/// The argument of a trigonometric atom: `m*w*T`, `m*dphi` or `k*pi/M`.
+/// The argument of a trigonometric atom: `m*w*T`, `m*w_s*T`, `m*dphi` or `k*pi/M`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Angle {
     /// ωT, the platform angle at the end of the run.
     RateTime,
+    /// ω_s·T, the second rate's angle (the Schuler loop's phase at T).
+    SchulerTime,
     /// A declared symbol whose kind is an angle (`dphi`, eq. (14)).
     Symbol(Symbol),
     /// π/M for an even M ≤ [`MAX_PI_DENOMINATOR`](crate::algebra::cyclotomic::MAX_PI_DENOMINATOR):
@@ -335,6 +344,7 @@ impl Angle {
     pub(crate) fn text(self) -> String {
         match self {
             Angle::RateTime => "w*T".to_string(),
+            Angle::SchulerTime => "w_s*T".to_string(),
             Angle::Symbol(s) => s.to_string(),
             Angle::PiOver(m) => format!("pi/{m}"),
         }
@@ -343,6 +353,7 @@ impl Angle {
     pub(crate) fn latex(self) -> String {
         match self {
             Angle::RateTime => "\\omega T".to_string(),
+            Angle::SchulerTime => "\\omega_s T".to_string(),
             Angle::Symbol(s) => s.latex(),
             Angle::PiOver(m) => format!("\\pi/{m}"),
         }
@@ -446,7 +457,7 @@ mod tests {
         assert_eq!(s.to_string(), "q_zx");
         assert_eq!(s.latex(), "q_{zx}");
         assert_eq!(KIND.index_of("q_zx"), Some(s.index));
-        for v in [Var::Rate, Var::Time, Var::Pi] {
+        for v in [Var::Rate, Var::SchulerRate, Var::Time, Var::Pi] {
             assert_eq!(Var::algebraic(&v.to_string()), Some(v));
         }
     }

@@ -371,7 +371,8 @@ impl Scenario {
     }
 
     /// The value of a model variable in this scenario (`None` for unknowns,
-    /// and for a noise parameter when the scenario has no `[noise]`).
+    /// for a noise parameter when the scenario has no `[noise]` and for ω_s
+    /// when it has no `[navigation]`).
     pub fn value(&self, var: &Var) -> Option<f64> {
         Some(match var {
             Var::Symbol(s) => {
@@ -389,6 +390,8 @@ impl Scenario {
                 }
             }
             Var::Rate => self.rate()?,
+            // ω_s = √(g/R) of the `[navigation]` table; none without it.
+            Var::SchulerRate => self.navigation.as_ref()?.schuler_frequency(),
             Var::Time => self.duration,
             Var::Pi => std::f64::consts::PI,
             Var::Unknown(_) => return None,

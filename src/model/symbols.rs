@@ -67,13 +67,14 @@ pub fn is_kind(v: &Var, kind: &SymbolKind) -> bool {
 }
 
 /// Every kind of symbol the model declares: the source families', Δφ,
-/// a_iP and the noise parameters'.
+/// a_iP, the noise parameters' and the Schuler loop's resonance factors.
 pub fn vocabulary() -> Vec<&'static SymbolKind> {
     const ANGLE: &SymbolKind = &ANGLE_ERROR;
     const FORCE: &SymbolKind = &MEASURED_ACCELERATION;
     let mut kinds: Vec<&'static SymbolKind> = FAMILIES.iter().map(|f| f.symbols).collect();
     kinds.extend([ANGLE, FORCE]);
     kinds.extend(NoiseParameter::kinds());
+    kinds.extend(crate::model::schuler::resonance_kinds());
     kinds
 }
 

@@ -19,7 +19,7 @@ use crate::algebra::trig::{Func, Trig};
 use crate::model::symbols::{angle_error, angle_error_argument};
 
 impl Expr {
-    /// d/dT, with the chain rule on the `w*T` atoms.
+    /// d/dT, with the chain rule on the `w*T` and `w_s*T` atoms.
     pub fn derivative_time(&self) -> Expr {
         self.map_terms(|m, c| {
             let p = m.power(&Var::Time);
@@ -28,16 +28,22 @@ impl Expr {
                 let k = c * Rational::from_integer(BigInt::from(p));
                 out.add_term(k, m.clone().with_power(Var::Time, p - 1));
             }
-            if let Some(t) = m.trig_of(Angle::RateTime) {
-                let rest = Expr::term(c.clone(), m.clone().with_trig(Angle::RateTime, None));
+            for (angle, rate) in [
+                (Angle::RateTime, Var::Rate),
+                (Angle::SchulerTime, Var::SchulerRate),
+            ] {
+                let Some(t) = m.trig_of(angle) else {
+                    continue;
+                };
+                let rest = Expr::term(c.clone(), m.clone().with_trig(angle, None));
                 let k = Rational::from_integer(BigInt::from(t.multiple));
                 let (sign, func) = match t.func {
                     Func::Cos => (-k, Func::Sin),
                     Func::Sin => (k, Func::Cos),
                 };
                 let atom = Some(Trig { func, ..t });
-                let d = Expr::term(sign, Monomial::default().with_trig(Angle::RateTime, atom));
-                out += rest * d * Expr::var(Var::Rate);
+                let d = Expr::term(sign, Monomial::default().with_trig(angle, atom));
+                out += rest * d * Expr::var(rate);
             }
             out
         })

@@ -72,6 +72,7 @@ pub fn eval_direct<R: Real>(e: &Expr, value: &dyn Fn(&Var) -> Option<R>) -> Opti
             let k = R::from_f64(multiple_f64(atom.multiple));
             let x = match angle {
                 Angle::RateTime => R::phase(value(&Var::Rate)?, value(&Var::Time)?, k),
+                Angle::SchulerTime => R::phase(value(&Var::SchulerRate)?, value(&Var::Time)?, k),
                 Angle::Symbol(s) => value(&Var::Symbol(s))? * k,
                 Angle::PiOver(_) => {
                     t = t * pi_atom(angle, atom);
@@ -94,7 +95,7 @@ struct CompiledTerm<R> {
     coefficient: R,
     powers: Vec<(usize, i32)>,
     /// Each atom: its angle, the number of its angle symbol's variable
-    /// (unused for ωT), its function and its multiple.
+    /// (of ω_s for ω_sT; unused for ωT), its function and its multiple.
     trig: Vec<(Angle, usize, Func, R)>,
 }
 
@@ -132,6 +133,7 @@ impl<R: Real> Compiled<R> {
                     .map(|(a, t)| {
                         let symbol = match a {
                             Angle::Symbol(s) => index(&Var::Symbol(s)),
+                            Angle::SchulerTime => index(&Var::SchulerRate),
                             _ => 0,
                         };
                         (a, symbol, t.func, R::from_f64(multiple_f64(t.multiple)))
@@ -204,6 +206,7 @@ impl<R: Real> Compiled<R> {
                         R::phase(values[0]?, values[1]?, k)
                     }
                     Angle::Symbol(_) => values[symbol]? * k,
+                    Angle::SchulerTime => R::phase(values[symbol]?, values[1]?, k),
                     Angle::PiOver(_) => unreachable!("folded into the coefficient"),
                 };
                 t = t * match func {

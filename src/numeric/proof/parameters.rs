@@ -137,7 +137,8 @@ impl<R: Number> Parameters<R> {
             }
             Var::Rate => self.rate,
             Var::Pi => R::tau() * R::from_f64(0.5),
-            Var::Time | Var::Unknown(_) => return None,
+            // The proof's loop takes ω_s from its own navigation settings.
+            Var::Time | Var::SchulerRate | Var::Unknown(_) => return None,
         })
     }
 }

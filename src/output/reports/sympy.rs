@@ -234,7 +234,13 @@ pub fn declared_symbols() -> Vec<String> {
         .into_iter()
         .flat_map(|i| Axis::ALL.into_iter().map(move |j| (i, j)));
     let mut names = Vec::new();
-    for kind in vocabulary() {
+    // The Schuler loop's resonance factors are the navigation forms' own
+    // (`model::schuler`); the script's claims and models have none.
+    let resonance: Vec<u16> = rotmod_resonance_orders();
+    for kind in vocabulary()
+        .into_iter()
+        .filter(|k| !resonance.contains(&k.order))
+    {
         let indices: Vec<Index> = match kind.arity() {
             0 => vec![Index::None],
             1 => Axis::ALL.into_iter().map(Index::One).collect(),
@@ -251,6 +257,12 @@ pub fn declared_symbols() -> Vec<String> {
         }
     }
     names
+}
+
+fn rotmod_resonance_orders() -> Vec<u16> {
+    crate::model::schuler::resonance_kinds()
+        .map(|k| k.order)
+        .collect()
 }
 
 /// The script's checks of one scheme: T_c, then the 9 + 3 entries of ΔV(T_c)

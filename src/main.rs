@@ -107,6 +107,12 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
         } => cli::derive_noise(scenario.as_deref(), format),
         Command::Derive {
             scenario,
+            format,
+            navigation: true,
+            ..
+        } => cli::derive_navigation(scenario.as_deref(), format),
+        Command::Derive {
+            scenario,
             periods,
             format,
             gyro: true,
@@ -121,6 +127,7 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
             format,
             noise: false,
             gyro: false,
+            navigation: false,
         } => cli::derive(
             scenario.as_deref(),
             Variant::new(model.into(), dphi.into(), periods.into()),

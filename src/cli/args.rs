@@ -111,6 +111,15 @@ pub enum Command {
         /// super-cycle (both mounts), with the growth law over super-cycles.
         #[arg(long, conflicts_with_all = ["noise", "dphi", "model", "group"])]
         gyro: bool,
+        /// psi(T), dV(T), dS(T) per accelerometer and gyro parameter under
+        /// the Schuler loop (issue 19): loop closed, no Earth rate, vertical
+        /// held, gyros on the block, continuous rotation; exact, with w,
+        /// w_s (the Schuler rate), T and A_P symbolic and the resonance
+        /// factors Q_m = 1/(m^2 w^2 - w_s^2). With --scenario: of its
+        /// platform (rate 0: C = I); a schedule, or a [navigation] table
+        /// with a latitude, schuler = false or an open vertical, is refused.
+        #[arg(long, conflicts_with_all = ["noise", "gyro", "periods", "dphi", "model", "group"])]
+        navigation: bool,
     },
     /// Give a verdict on every printed formula of the paper; with
     /// --numeric, check every closed form against quadrature instead.

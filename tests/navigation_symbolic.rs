@@ -187,3 +187,38 @@ fn the_comparison_rejects_a_dropped_free_response_and_an_open_loop() {
         (numeric.position[0] - symbolic[2][0]).to_f64().abs() / numeric.position[0].to_f64().abs();
     assert!(gap_open > 1e-3, "{gap_open:e}");
 }
+
+#[test]
+fn the_schuler_derivation_holds() {
+    let text = include_str!("../derivations/12-schuler.md");
+    let results = rotmod::paper::check::check_text(text, "12-schuler.md").unwrap();
+    assert!(results.len() >= 19, "{} claims", results.len());
+    let failed: Vec<String> = (results.iter())
+        .filter(|r| r.failure.is_some())
+        .map(|r| r.to_string())
+        .collect();
+    assert!(failed.is_empty(), "{failed:#?}");
+}
+
+#[test]
+fn a_false_schuler_claim_fails() {
+    // The unstable sign of ω_s², a dropped free response, the open loop's
+    // T²/2, an unknown platform; then a true claim spelt another way
+    // (Q_1·(ω² − ω_s²) = 1 applied by the comparison).
+    let text = "```claim\n\
+        navigation(static).dS[x].D0x = (cos(w_s*T) - 1)/w_s^2\n\
+        navigation(rotating).dS[x].D0x = -Q_1*cos(w*T)\n\
+        navigation(static).dS[x].D0x = T^2/2\n\
+        navigation(sideways).dS[x].D0x = 0\n\
+        navigation(rotating).dS[z].D0x = Q_1*w*sin(w_s*T)/w_s - Q_1*sin(w*T) + (w^2*Q_1 - w_s^2*Q_1 - 1)*Q_1*cos(w*T)\n\
+        ```\n";
+    let reports: Vec<(bool, String)> = (rotmod::paper::check::check_text(text, "t.md")
+        .unwrap()
+        .iter())
+    .map(|r| (r.failure.is_some(), r.to_string()))
+    .collect();
+    let failed: Vec<bool> = reports.iter().map(|(f, _)| *f).collect();
+    assert_eq!(failed, [true, true, true, true, false], "{reports:#?}");
+    assert!(reports[1].1.contains("Q_1*cos(w_s*T)"), "{}", reports[1].1);
+    assert!(reports[3].1.contains("unknown target"), "{}", reports[3].1);
+}

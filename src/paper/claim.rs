@@ -17,7 +17,8 @@
 //! `noise(walk, rotating)[dVx, dSz]`, an entry of the covariance of (ΔV, ΔS)
 //! at T under sensor noise ([`Target::Noise`]); `gyro(block).psi[y]`,
 //! `gyro(platform, four-stage-180).dS[x]`, the gyro-induced ψ, ΔV, ΔS
-//! ([`gyro_target`]).
+//! ([`gyro_target`]); `navigation(rotating).dS[x].D0x`, ψ, δV, δS under
+//! the Schuler loop ([`navigation_target`]).
 //!
 //! Assumptions: `whole` or `any` periods (default `any`), `exact` or
 //! `first-order` in Δφ (default `exact`), `paper` or `complete` model
@@ -44,6 +45,7 @@ pub mod assumptions;
 pub mod error;
 pub mod eval;
 pub mod gyro_target;
+pub mod navigation_target;
 
 /// Which quantity of the model a claim is about.
 #[derive(Clone, Debug, PartialEq)]
@@ -98,6 +100,9 @@ pub enum Target {
     /// `gyro(MOUNT).psi[i]`, `gyro(MOUNT, SCHEME).dV[i]`, …: the
     /// gyro-induced ψ, ΔV or ΔS (issue 18).
     Gyro(gyro_target::GyroTarget),
+    /// `navigation(rotating).dS[x]`, `navigation(static).dV[z].D0z`, …: ψ,
+    /// δV or δS under the Schuler loop (issue 19).
+    Navigation(navigation_target::NavigationTarget),
 }
 
 /// Which error a [`Target::Error`] is about.
@@ -264,6 +269,11 @@ impl FromStr for Target {
         }
         if let Some(rest) = s.strip_prefix("noise") {
             return noise_target(rest).ok_or_else(bad);
+        }
+        if let Some(rest) = s.strip_prefix("navigation(") {
+            return navigation_target::parse(rest)
+                .map(Target::Navigation)
+                .ok_or_else(bad);
         }
         if let Some(rest) = s.strip_prefix("gyro(") {
             return gyro_target::parse(rest).map(Target::Gyro).ok_or_else(bad);

@@ -176,7 +176,9 @@ fn holds(v: &Verdict) -> Option<BTreeMap<String, Expr>> {
 pub fn verdict(claim: &ClaimLine) -> Result<Verdict, DeriveError> {
     // A Gauss–Markov form spelled with L_x = 1/(1 + ω²τ_x²) in another way
     // is the same function: compare in the canonical form.
-    let printed = lorentz_reduced(&claim.formula);
+    // Likewise a Schuler form with Q_m = 1/(m²ω² − ω_s²) (no claim holds
+    // both L and Q).
+    let printed = crate::model::schuler::resonance_reduced(&lorentz_reduced(&claim.formula));
     let mut found = compare(&printed, claim.derived(Convention::default())?);
     if holds(&found).is_some() {
         return Ok(found);

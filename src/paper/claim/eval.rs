@@ -213,6 +213,13 @@ impl ClaimLine {
                     scheme: g.scheme.clone().unwrap_or_else(|| "continuous".into()),
                     reason,
                 })?,
+            Target::Navigation(n) => {
+                n.value(variant.periods)
+                    .map_err(|reason| DeriveError::Scheme {
+                        scheme: "navigation".into(),
+                        reason,
+                    })?
+            }
             Target::Integral(f, times) => {
                 let mut s = integrand(f)?;
                 for _ in 0..*times {
@@ -263,6 +270,7 @@ impl ClaimLine {
                 .times(Dimension::VELOCITY, 2)
                 .times(second, i32::from(*row >= 3) + i32::from(*column >= 3)),
             Target::Gyro(g) => g.dimension(),
+            Target::Navigation(n) => n.dimension(),
             Target::PlatformError(_) | Target::ErrorVector(..) => acc,
             Target::Transform(..) | Target::ErrorMatrix(..) => Dimension::NONE,
             Target::Integral(f, times) => {

@@ -422,6 +422,18 @@ fn sections() -> Vec<(&'static str, Vec<Vec<String>>)> {
             ],
         ),
         (
+            "derive --navigation",
+            vec![
+                with(&["derive", "--navigation"]),
+                with(&[
+                    "derive",
+                    "--navigation",
+                    "--scenario",
+                    "scenarios/rins-tactical.toml",
+                ]),
+            ],
+        ),
+        (
             "derive --gyro --scenario, a schedule",
             ["block", "platform"]
                 .map(|m| with(&["derive", "--gyro", "--scenario", &gyro_schedule(m)]))

@@ -103,7 +103,7 @@ fn summed(forms: &[ParameterForms], s: &Scenario, nav: &Navigation) -> [[D; 3]; 
         let x = value(s, nav, v).expect("a parameter's value");
         for (q, column) in quantities.iter().enumerate() {
             for i in 0..3 {
-                out[q][i] = out[q][i] + x * at(&column[i]);
+                out[q][i] += x * at(&column[i]);
             }
         }
     }
@@ -221,4 +221,52 @@ fn a_false_schuler_claim_fails() {
     assert_eq!(failed, [true, true, true, true, false], "{reports:#?}");
     assert!(reports[1].1.contains("Q_1*cos(w_s*T)"), "{}", reports[1].1);
     assert!(reports[3].1.contains("unknown target"), "{}", reports[3].1);
+}
+
+#[test]
+fn derive_navigation_prints_the_per_parameter_forms() {
+    // Exact forms (rationals and symbols): no float to round.
+    let (code, out, err) = crate::cli::rotmod(&["derive", "--navigation"]);
+    assert_eq!(code, 0, "{err}");
+    snapshot!("derive_navigation_continuous", out);
+    let static_scenario =
+        std::env::temp_dir().join(format!("rotmod-nav-static-{}.toml", std::process::id()));
+    let text = std::fs::read_to_string("scenarios/rins-tactical.toml")
+        .unwrap()
+        .replace("rate = 0.6283185307179586", "rate = 0.0");
+    std::fs::write(&static_scenario, text).unwrap();
+    let (code, out, err) = crate::cli::rotmod(&[
+        "derive",
+        "--navigation",
+        "--scenario",
+        static_scenario.to_str().unwrap(),
+        "--format",
+        "latex",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    // The header's first line names a temporary file: not snapshotted.
+    assert!(out.contains("static platform (rate 0)"), "{out}");
+    assert!(out.contains("\\cos(\\omega_s T)"), "{out}");
+    // A loop these forms are not is refused, naming the key.
+    let open = text_with_navigation("[navigation]\nlatitude = 50.45\n");
+    let (code, _, err) = crate::cli::rotmod(&[
+        "derive",
+        "--navigation",
+        "--scenario",
+        open.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("[navigation] latitude = 50.45: the forms have no Earth rate"),
+        "{err}"
+    );
+    let _ = std::fs::remove_file(static_scenario);
+    let _ = std::fs::remove_file(open);
+}
+
+fn text_with_navigation(table: &str) -> std::path::PathBuf {
+    let path = std::env::temp_dir().join(format!("rotmod-nav-open-{}.toml", std::process::id()));
+    let text = std::fs::read_to_string("scenarios/paper-stim300.toml").unwrap();
+    std::fs::write(&path, format!("{text}\n{table}")).unwrap();
+    path
 }

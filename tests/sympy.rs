@@ -38,8 +38,9 @@ fn number_after(text: &str, before: &str) -> usize {
 }
 
 /// What the README says of the script: (shipped schemes with a schedule,
-/// examples, checks, checks of the schemes, checks of the gyro channel).
-fn readme_script_counts() -> [usize; 5] {
+/// examples, checks, checks of the schemes, checks of the gyro channel,
+/// checks of the navigation forms).
+fn readme_script_counts() -> [usize; 6] {
     let readme = include_str!("../README.md");
     let line = (readme.lines())
         .find(|l| l.starts_with("- `rotmod export --format sympy"))
@@ -50,12 +51,20 @@ fn readme_script_counts() -> [usize; 5] {
         number_after(line, "compared ("),
         number_after(line, " checks, "),
         number_after(line, " of them the schemes', "),
+        number_after(line, " the gyro channel's, "),
     ]
 }
 
 #[test]
 fn the_readme_quotes_the_scripts_scheme_counts() {
-    let [shipped, examples, _, scheme_checks, gyro_checks] = readme_script_counts();
+    let [
+        shipped,
+        examples,
+        _,
+        scheme_checks,
+        gyro_checks,
+        navigation_checks,
+    ] = readme_script_counts();
     let fix = "update the README's line on `rotmod export --format sympy`";
     assert_eq!(
         shipped,
@@ -79,6 +88,11 @@ fn the_readme_quotes_the_scripts_scheme_counts() {
         rotmod::output::reports::sympy_gyro::exported_gyro_checks(
             rotmod::output::reports::sympy::exported_schedules()
         ),
+        "{fix}"
+    );
+    assert_eq!(
+        navigation_checks,
+        rotmod::output::reports::sympy_navigation::exported_navigation_checks(),
         "{fix}"
     );
 }
@@ -200,11 +214,24 @@ fn exported_script_catches_planted_errors() {
         "a form that a flip changes"
     );
     flip(&mut block["parameters"][k]["dS"][0]);
+    // Two Schuler forms: D0x's dS_x under rotation without its free
+    // response (the oscillator holds, the start is not at rest), and D0z's
+    // static dS_z flipped (the unstable oscillator's sign).
+    let navigation = |data: &Value, platform: &str, symbol: &str| -> usize {
+        (data["navigation"][platform].as_array().unwrap())
+            .iter()
+            .position(|p| p["symbol"] == symbol)
+            .unwrap()
+    };
+    let k = navigation(&data, "continuous", "D0x");
+    data["navigation"]["continuous"][k]["dS"][0] = "-Q_1*cos(w*T)".into();
+    let k = navigation(&data, "static", "D0z");
+    flip(&mut data["navigation"]["static"][k]["dS"][2]);
     std::fs::write(&path, script_with_data(&data)).unwrap();
 
     let (code, failures, (passed, failed)) = run(&path);
     assert_eq!(code, 1);
-    assert!(failed >= 5, "{failures:#?}");
+    assert!(failed >= 7, "{failures:#?}");
     assert!(passed > 1000, "only {passed} checks passed");
     // A planted error fails a check; it does not add or remove one.
     let checks = readme_script_counts()[2];
@@ -222,6 +249,8 @@ fn exported_script_catches_planted_errors() {
             || l.starts_with(
                 "FAIL gyro schedule four-stage-180: one cycle, mount block, ddS/dG1y: [x]",
             )
+            || l.starts_with("FAIL navigation (continuous) D0x: [x]: ")
+            || l.starts_with("FAIL navigation (static) D0z: [z]: dS'' + w_s^2 dS - f")
     };
     assert!(failures.iter().all(planted), "{failures:#?}");
     let named = |parts: &[&str]| failures.iter().any(|l| parts.iter().all(|p| l.contains(p)));
@@ -243,6 +272,14 @@ fn exported_script_catches_planted_errors() {
             "schedule four-stage-180: one cycle, dS(T_c).b[x]",
             "3*D0y*pi^-1"
         ]),
+        "{failures:#?}"
+    );
+    assert!(
+        named(&["navigation (continuous) D0x: [x]: "]),
+        "{failures:#?}"
+    );
+    assert!(
+        named(&["navigation (static) D0z: [z]: dS'' + w_s^2 dS - f"]),
         "{failures:#?}"
     );
 }

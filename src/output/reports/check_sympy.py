@@ -87,7 +87,11 @@ ALPHA = {
     if i != j
 }
 ACC = [declared("a_" + a) for a in AXES]  # A_P
-NAMES = {"w": w, "T": T, **DECLARED}
+# The Schuler loop's (DATA["navigation"]): its rate and resonance factors,
+# Q_m = 1/(m^2 w^2 - w_s^2), symbols of rotmod's forms, not of its vocabulary.
+W_S = sp.Symbol("w_s", positive=True)
+RESONANCE = {m: sp.Symbol(f"Q_{m}", real=True) for m in range(1, 5)}
+NAMES = {"w": w, "T": T, "w_s": W_S, **{str(q): q for q in RESONANCE.values()}, **DECLARED}
 UNKNOWN = "U_"  # `?name` of rotmod is the symbol U_name here
 X, Y = sp.symbols("X Y")  # e^(i*w*T), e^(i*dphi)
 
@@ -968,6 +972,62 @@ def check_gyro():
             check_gyro_forms(subject, mine, record, structurally_equal)
 
 
+# ---------------------------------------------------------------- the Schuler loop
+
+
+def is_zero(e):
+    """True when e (cos, sin of w*T and w_s*T, rational in w, w_s) is 0:
+    over a common denominator, its numerator with the atoms as exponentials
+    expands to 0; simplify() only where that is not conclusive."""
+    numerator = sp.numer(sp.together(sp.expand(e)))
+    if sp.expand(sp.expand(numerator.rewrite(sp.exp)), power_exp=True) == 0:
+        return True
+    return sp.simplify(e) == 0
+
+
+def check_navigation():
+    """Each form of `derive --navigation`, by substitution into the
+    oscillator its channel obeys: the loop closed, no Earth rate, the
+    vertical held, so on x and z dS'' + w_s^2 dS = f with f this script's
+    own dV' of the open loop (dA_P = C^T dA_B(C A_P) + psi x A_P, the gyros
+    on the block), dS' = dV and dS(0) = dV(0) = 0; y is 0; psi is the gyro
+    channel's."""
+    resonance = {q: 1 / (m**2 * w**2 - W_S**2) for m, q in RESONANCE.items()}
+    platforms = {
+        "continuous": axis_rotation("y", sp.cos(w * t), sp.sin(w * t)),  # (12)
+        "static": sp.eye(3),
+    }
+    accelerometers = D1 + [ALPHA[k] for k in sorted(ALPHA)] + D0
+    for platform, c in platforms.items():
+        psi = gyro_at_end("block", c)[0]
+        force = ((c.T * sensor_error(c * A_P)) + psi.subs(T, t).cross(A_P)).applyfunc(sp.expand)
+        listed = {p["symbol"]: p for p in DATA["navigation"][platform]}
+        for parameter in accelerometers + GYRO_PARAMETERS:
+
+            def check(parameter=parameter, psi=psi, force=force, listed=listed):
+                stated = listed.get(parameter.name)
+                if stated is None:
+                    return f"rotmod exports no forms of {parameter.name}"
+                for i in range(3):
+                    p, v, s = (parse(stated[q][i]).subs(resonance) for q in ("psi", "dV", "dS"))
+                    if not is_zero(p - sp.diff(psi[i], parameter)):
+                        return f"psi[{AXES[i]}]: SymPy gives {show(sp.diff(psi[i], parameter))}, rotmod {stated['psi'][i]}"
+                    f = sp.diff(force[i], parameter).subs(t, T) if i != 1 else sp.Integer(0)
+                    if i == 1 and (s != 0 or v != 0):
+                        return "[y]: the held vertical's dV, dS are not 0"
+                    for what, r in (
+                        ("dS'' + w_s^2 dS - f", sp.diff(s, T, 2) + W_S**2 * s - f),
+                        ("dS' - dV", sp.diff(s, T) - v),
+                        ("dS(0)", s.subs(T, 0)),
+                        ("dV(0)", v.subs(T, 0)),
+                    ):
+                        if i != 1 and not is_zero(r):
+                            return f"[{AXES[i]}]: {what} = {show(sp.simplify(r))}, not 0"
+                return None
+
+            CHECKS.run(f"navigation ({platform}) {parameter.name}", check)
+
+
 # ---------------------------------------------------------------- run
 
 
@@ -988,6 +1048,7 @@ def main():
     for record in DATA.get("schedules", []):
         CHECKS.guard(f"schedule {record.get('scheme')}", lambda record=record: check_schedule(record))
     CHECKS.guard("gyro", check_gyro)
+    CHECKS.guard("navigation", check_navigation)
     for text in CHECKS.notes:
         print(f"note: {text}")
     print(

@@ -17,6 +17,7 @@ pub mod schemes_gyro_section;
 pub mod schemes_section;
 pub mod sympy;
 pub mod sympy_gyro;
+pub mod sympy_navigation;
 pub mod table2_noise;
 pub mod tables;
 pub mod tex;

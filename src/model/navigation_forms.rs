@@ -14,11 +14,11 @@
 //! use rotmod::model::navigation_forms::navigation_forms;
 //! use rotmod::algebra::expr::Expr;
 //! let forms = navigation_forms(true).unwrap();
-//! let (symbol, [psi, _, position]) = &forms[0];
-//! assert_eq!(symbol.to_string(), "D0x");
+//! let (_, [psi, _, position]) = forms.iter().find(|(v, _)| v.to_string() == "D0x").unwrap();
 //! assert!(psi[0].is_empty());
-//! // The block's x bias turns at ω: the forced cos ωT and the free cos ω_sT.
-//! let by_hand: Expr = "D0x*Q_1*(cos(w_s*T) - cos(w*T))".parse().unwrap();
+//! // The block's x bias turns at ω: the forced cos ωT and the free cos ω_sT
+//! // (per unit of D0x).
+//! let by_hand: Expr = "Q_1*(cos(w_s*T) - cos(w*T))".parse().unwrap();
 //! assert_eq!(position[0], by_hand);
 //! ```
 

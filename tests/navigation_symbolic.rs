@@ -260,6 +260,21 @@ fn derive_navigation_prints_the_per_parameter_forms() {
         err.contains("[navigation] latitude = 50.45: the forms have no Earth rate"),
         "{err}"
     );
+    let platform = text_with_navigation(
+        "[gyroscopes]\nmount = \"platform\"\nbias = [1e-6, 1e-6, 1e-6]\nscale = [0.0, 0.0, 0.0]\nnonorthogonality = { xy = 0.0, xz = 0.0, yx = 0.0, yz = 0.0, zx = 0.0, zy = 0.0 }\n",
+    );
+    let (code, _, err) = crate::cli::rotmod(&[
+        "derive",
+        "--navigation",
+        "--scenario",
+        platform.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("mount = \"platform\": the forms are the block mount's"),
+        "{err}"
+    );
+    let _ = std::fs::remove_file(platform);
     let _ = std::fs::remove_file(static_scenario);
     let _ = std::fs::remove_file(open);
 }

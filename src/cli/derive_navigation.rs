@@ -154,6 +154,9 @@ fn platform_of(path: &Path) -> Result<(bool, Option<String>), Failure> {
             );
         }
     }
+    if s.gyro_mount == Some(rotmod::model::gyro::Mount::Platform) {
+        return refuse("[gyroscopes] mount = \"platform\": the forms are the block mount's (a navigating strapdown INS)".to_string());
+    }
     let rate = match &s.platform {
         Platform::Continuous(rate) => *rate,
         Platform::Schedule(_) => {

@@ -107,6 +107,7 @@ mod navigation_reproduce;
 mod navigation_scenario;
 mod navigation_simulate;
 mod navigation_strapdown;
+mod navigation_symbolic;
 mod noise;
 mod noise_cli;
 mod noise_derivation;

@@ -131,6 +131,7 @@ pub fn data() -> Value {
         claims: claims(&findings, &records),
         derivations,
         gyro: crate::output::reports::sympy_gyro::gyro_data(),
+        navigation: crate::output::reports::sympy_navigation::navigation_data(),
         rotmod: env!("CARGO_PKG_VERSION"),
         schedules: schedules(),
         symbols: declared_symbols(),
@@ -146,6 +147,7 @@ struct Data {
     claims: Vec<ClaimData>,
     derivations: Vec<DerivationData>,
     gyro: crate::output::reports::sympy_gyro::GyroData,
+    navigation: crate::output::reports::sympy_navigation::NavigationData,
     rotmod: &'static str,
     schedules: Vec<ScheduleData>,
     symbols: Vec<String>,
@@ -234,7 +236,13 @@ pub fn declared_symbols() -> Vec<String> {
         .into_iter()
         .flat_map(|i| Axis::ALL.into_iter().map(move |j| (i, j)));
     let mut names = Vec::new();
-    for kind in vocabulary() {
+    // The Schuler loop's resonance factors are the navigation forms' own
+    // (`model::schuler`); the script's claims and models have none.
+    let resonance: Vec<u16> = rotmod_resonance_orders();
+    for kind in vocabulary()
+        .into_iter()
+        .filter(|k| !resonance.contains(&k.order))
+    {
         let indices: Vec<Index> = match kind.arity() {
             0 => vec![Index::None],
             1 => Axis::ALL.into_iter().map(Index::One).collect(),
@@ -251,6 +259,12 @@ pub fn declared_symbols() -> Vec<String> {
         }
     }
     names
+}
+
+fn rotmod_resonance_orders() -> Vec<u16> {
+    crate::model::schuler::resonance_kinds()
+        .map(|k| k.order)
+        .collect()
 }
 
 /// The script's checks of one scheme: T_c, then the 9 + 3 entries of ΔV(T_c)

@@ -142,3 +142,27 @@ fn the_cycles_walked_one_by_one_are_limited_by_a_flag() {
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("  dS "), "{out}");
 }
+
+#[test]
+fn eval_refuses_the_loop_with_the_gyros_on_the_platform() {
+    // Before: exit 0, "gyros on the block" printed, the block's numbers
+    // given for a file that says mount = "platform" (nav19's note).
+    let text = include_str!("../scenarios/rins-tactical.toml");
+    assert!(text.contains("mount = \"block\""));
+    let dir = std::env::temp_dir().join(format!("rotmod-nav-eval-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("platform-loop.toml");
+    let platform = text.replace("mount = \"block\"", "mount = \"platform\"");
+    std::fs::write(&path, format!("{platform}[navigation]\nlatitude = 50.45\n")).unwrap();
+    let path = path.to_string_lossy().into_owned();
+    for format in ["text", "json"] {
+        let (code, out, err) =
+            crate::cli::rotmod(&["eval", "--scenario", &path, "--format", format]);
+        assert_eq!(code, 2, "{format}: {err}");
+        assert!(out.is_empty(), "{format}: {out}");
+        assert!(
+            err.contains("gyroscopes.mount = \"platform\" with [navigation]"),
+            "{err}"
+        );
+    }
+}

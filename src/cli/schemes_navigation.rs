@@ -42,9 +42,9 @@ pub fn schemes_navigation(path: &Path, format: TableFormat) -> Result<String, Fa
     for (name, row) in &rows {
         if let Ok(m) = &row.maxima
             && let Some(worst) = (m.attitude.iter()).max_by(|a, b| a.value.total_cmp(&b.value))
-            && worst.value > rotmod::numeric::evaluation::ATTITUDE_BOUND
+            && worst.value > rotmod::numeric::warnings::ATTITUDE_BOUND
         {
-            let warning = rotmod::numeric::evaluation::Warning::LargeAttitude {
+            let warning = rotmod::numeric::warnings::Warning::LargeAttitude {
                 value: worst.value,
                 time: worst.time,
             };

@@ -19,10 +19,10 @@ use rotmod::model::gyro::Mount;
 use rotmod::model::navigation::{Navigation, Vertical};
 use rotmod::model::schedule::Platform;
 use rotmod::numeric::navigation::run::navigation_errors;
+use rotmod::numeric::proof::gyro_rate::GyroErrors;
 use rotmod::numeric::proof::navigation_model::{NavigationSettings, Vertical as ProofVertical};
 use rotmod::numeric::proof::parameters::Parameters;
 use rotmod::numeric::proof::rate_plan::RatePlan;
-use rotmod::numeric::simulate::gyro_run::gyro_errors_of;
 use rotmod::numeric::simulate::navigation_strapdown::{
     SimulatedNavigation, check_navigation_run, navigation_steps, simulate_navigation_at,
 };
@@ -202,7 +202,7 @@ pub fn simulate_navigation(
     let mut not_finite = None;
     simulate_navigation_at(
         &accel,
-        &gyro_errors_of(scenario),
+        &GyroErrors::<f64>::of_scenario(scenario),
         &settings,
         &plan,
         &times,

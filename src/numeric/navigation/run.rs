@@ -33,6 +33,7 @@
 use nalgebra::{Matrix3, SVector, Vector3};
 
 use crate::algebra::symbol::Axis;
+use crate::model::gyro::Mount;
 use crate::model::navigation::{Navigation, NavigationError};
 use crate::model::scenario::Scenario;
 use crate::model::schedule::shapes::rotation;
@@ -86,6 +87,14 @@ pub enum NavigationRunError {
         /// Δφ, rad.
         value: f64,
     },
+    /// The gyros fixed in P (`mount = "platform"`): the loop's equations
+    /// are the strapdown block's (issue 19: the gyros sense the Earth rate
+    /// and the table rate through C); before, eval answered for the block
+    /// in silence.
+    #[error(
+        "gyroscopes.mount = \"platform\" with [navigation]: the navigation loop is modelled for the gyros on the block (mount = \"block\"), which sense the Earth rate and the table rate"
+    )]
+    PlatformMount,
     /// Too many cycles to compose one by one.
     #[error(
         "duration = {duration}: {cycles} cycles of a schedule whose orientation does not return to the start after 4 cycles, above the {limit} composed one by one"
@@ -282,6 +291,9 @@ impl<R: Number> Inputs<R> {
             return Err(NavigationRunError::AngleError {
                 value: scenario.angle_error,
             });
+        }
+        if scenario.gyro_mount == Some(Mount::Platform) {
+            return Err(NavigationRunError::PlatformMount);
         }
         let a = scenario.acceleration.map(R::from_f64);
         Ok(Inputs {

@@ -411,3 +411,30 @@ fn eval_takes_720_stages_by_the_quadrature() {
         "{out}"
     );
 }
+
+#[test]
+fn schemes_refuses_and_warns_of_its_own_platform_as_eval_does() {
+    // Before: rate = 1e27 printed the own-platform row with exit 0, where
+    // eval exits 2 (the phase at T resolved to about 0.36 rad), and 1e19
+    // gave no warning of its phase (hostile-17b item 6).
+    let text = include_str!("../scenarios/tactical-grade.toml");
+    let rate = |r: &str| {
+        let line = text.lines().find(|l| l.starts_with("rate =")).expect("a rate line");
+        write(&format!("rate-{r}.toml"), &text.replace(line, &format!("rate = {r}")))
+    };
+    let path = rate("1e27");
+    for command in ["eval", "schemes"] {
+        let (code, out, err) = rotmod(&[command, "--scenario", &path]);
+        assert_eq!(code, 2, "{command}: {err}");
+        assert!(out.is_empty(), "{command}: {out}");
+        assert!(err.contains("the phase at T"), "{command}: {err}");
+    }
+    let path = rate("1e19");
+    let (code, _, eval_err) = rotmod(&["eval", "--scenario", &path]);
+    assert_eq!(code, 0, "{eval_err}");
+    let (code, _, err) = rotmod(&["schemes", "--scenario", &path]);
+    assert_eq!(code, 0, "{err}");
+    let phase = |e: &str| e.lines().any(|l| l.contains("warning") && l.contains("the phase at T"));
+    assert!(phase(&eval_err), "{eval_err}");
+    assert!(phase(&err), "{err}");
+}

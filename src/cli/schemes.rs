@@ -113,6 +113,19 @@ pub fn schemes(
     // falls back to it.
     let mut by_quadrature = None;
     if own {
+        // eval's own refusals and warnings of this platform (a phase it
+        // cannot resolve, a rounding it must say): the row was printed
+        // where eval exits 2 (hostile-17b item 6: rate = 1e27).
+        let options = rotmod::Options {
+            model,
+            max_quadrature_work,
+            ..rotmod::Options::default()
+        };
+        let evaluation = rotmod::evaluate(&scenario, &options)
+            .map_err(|e| Failure::Input(anyhow::anyhow!("{file}: its own platform: {e}")))?;
+        for warning in &evaluation.warnings {
+            super::output::note(&format!("warning: {file}: its own platform: {warning}"));
+        }
         let (figures, quadrature) = rotmod::output::reports::schemes::own_platform_figures(
             &scenario,
             model,

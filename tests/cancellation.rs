@@ -163,3 +163,26 @@ fn a_maximum_neither_search_can_give_is_refused_with_its_reason() {
         Err(other) => panic!("{other}"),
     }
 }
+
+#[test]
+fn a_simulation_whose_subtraction_loses_the_errors_is_refused() {
+    // Before: A_P = 1e14 m/s² gave dV_x 0.2809 for 0.4310 and 1e100 gave
+    // 9.9e83 m/s, exit 0 and no warning (hostile try of issue 17); the
+    // library's simulate returned Ok at 1e300.
+    use rotmod::numeric::simulate::sampling::SimulateError;
+    use rotmod::numeric::simulate::{SeriesRequest, simulate};
+    for a_x in [1e14, 1e100, 1e300] {
+        let mut scenario = bias_run(a_x, 20.0);
+        scenario.noise = None;
+        let request = SeriesRequest { points: 2, run: 0 };
+        let refused = simulate(&scenario, Model::Complete, 100.0, request).unwrap_err();
+        assert!(
+            matches!(refused, SimulateError::Cancellation { .. }),
+            "{a_x}: {refused}"
+        );
+    }
+    // A_P = 10 m/s²: the rounding is 4e-12 of the bias simulated; run.
+    let scenario = bias_run(10.0, 20.0);
+    let request = SeriesRequest { points: 2, run: 0 };
+    assert!(simulate(&scenario, Model::Complete, 100.0, request).is_ok());
+}

@@ -419,8 +419,14 @@ fn schemes_refuses_and_warns_of_its_own_platform_as_eval_does() {
     // gave no warning of its phase (hostile-17b item 6).
     let text = include_str!("../scenarios/tactical-grade.toml");
     let rate = |r: &str| {
-        let line = text.lines().find(|l| l.starts_with("rate =")).expect("a rate line");
-        write(&format!("rate-{r}.toml"), &text.replace(line, &format!("rate = {r}")))
+        let line = text
+            .lines()
+            .find(|l| l.starts_with("rate ="))
+            .expect("a rate line");
+        write(
+            &format!("rate-{r}.toml"),
+            &text.replace(line, &format!("rate = {r}")),
+        )
     };
     let path = rate("1e27");
     for command in ["eval", "schemes"] {
@@ -434,7 +440,10 @@ fn schemes_refuses_and_warns_of_its_own_platform_as_eval_does() {
     assert_eq!(code, 0, "{eval_err}");
     let (code, _, err) = rotmod(&["schemes", "--scenario", &path]);
     assert_eq!(code, 0, "{err}");
-    let phase = |e: &str| e.lines().any(|l| l.contains("warning") && l.contains("the phase at T"));
+    let phase = |e: &str| {
+        e.lines()
+            .any(|l| l.contains("warning") && l.contains("the phase at T"))
+    };
     assert!(phase(&eval_err), "{eval_err}");
     assert!(phase(&err), "{err}");
 }

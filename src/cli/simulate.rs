@@ -117,6 +117,7 @@ fn explain(e: SimulateError, args: &SimulateArgs) -> Failure {
         SimulateError::NotFinite { .. }
         | SimulateError::NoNoise
         | SimulateError::Schedule(_)
+        | SimulateError::Cancellation { .. }
         | SimulateError::Invalid(_) => format!("{path}: {e}"),
         SimulateError::SeedOverflow { .. } => format!("{path}: {e}; or lower --runs"),
     })
@@ -163,7 +164,24 @@ pub fn simulate(args: &SimulateArgs) -> Result<String, Failure> {
         ),
         _ => None,
     };
-    let warnings = coarseness(&scenario, &sampling);
+    let mut warnings = coarseness(&scenario, &sampling);
+    let (rounding, share) =
+        rotmod::numeric::simulate::cancellation_share(&scenario, sampling.step());
+    if share > rotmod::numeric::simulate::REFUSE_FROM {
+        let acceleration = scenario.acceleration.norm();
+        let e = SimulateError::Cancellation {
+            acceleration,
+            rounding,
+            share,
+        };
+        return Err(explain(e, args));
+    }
+    if share > rotmod::numeric::simulate::WARN_FROM {
+        warnings.push(format!(
+            "|A_P| = {:e} m/s^2: each sample's error is formed by subtracting the true specific force from the measured one, and its rounding (about {rounding:.1e} m/s^2) is {share:.1e} of the sensor errors simulated",
+            scenario.acceleration.norm()
+        ));
+    }
     for w in &warnings {
         eprintln!("warning: {w}");
     }

@@ -47,6 +47,7 @@ use nalgebra::{Matrix3, Vector3};
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::scenario::Scenario;
 use crate::model::schedule::Platform;
+use crate::model::sources::{FAMILIES, Layout, SensedQuantity};
 use crate::numeric::proof::orientation::Turntable;
 use crate::numeric::proof::parameters::Parameters;
 use crate::numeric::proof::sources::BoundSources;
@@ -114,6 +115,55 @@ impl Orientation {
     }
 }
 
+/// The rounding of one sample's error, m/s², and its share of the sensor
+/// errors the run simulates. A sample forms the measured specific force
+/// and subtracts the true one, f64 numbers of size |A_P|: its error is off
+/// by about 4·u·|A_P|, against the sensor errors' own size, the largest
+/// bias plus the largest scale or non-orthogonality times |A_P|, plus the
+/// noise's per-sample σ (white, N/√h; the Gauss–Markov σ; the random walk's
+/// K·√T). At A_P = 1e14 m/s² a bias run gave dV_x 0.2809 for 0.4310, at
+/// 1e100 9.9e83 m/s (hostile try of issue 17); past [`REFUSE_FROM`] the run
+/// is refused, past [`WARN_FROM`] `rotmod simulate` says so.
+pub fn cancellation_share(scenario: &Scenario, step: f64) -> (f64, f64) {
+    let a = scenario.acceleration.norm();
+    let rounding = 4.0 * f64::EPSILON / 2.0 * a;
+    let mut drive = 0.0f64;
+    for family in FAMILIES
+        .iter()
+        .filter(|f| f.corrupts == SensedQuantity::SpecificForce)
+    {
+        let largest = scenario.error(family.source).amax();
+        let size = match family.layout {
+            Layout::Added => largest,
+            Layout::Diagonal | Layout::OffDiagonal => largest * a,
+        };
+        drive = drive.max(size);
+    }
+    if let Some(n) = &scenario.noise {
+        let white = n.velocity_random_walk.amax() / 60.0 / step.sqrt();
+        let walk = n.bias_random_walk.amax() * scenario.duration.sqrt();
+        drive = drive.max(white).max(n.bias_instability.amax()).max(walk);
+    }
+    if rounding == 0.0 {
+        return (0.0, 0.0);
+    }
+    // No sensor error at all: nothing is lost but the exact 0 (a run of
+    // zeros); the floor is the closed forms' (1e-12 m/s in a second).
+    (rounding, rounding / drive.max(SCALE_FLOOR))
+}
+
+/// Past this share of the sensor errors, a run's rounding is refused: with
+/// fewer than three digits left it would mislead more than it tells (eval's
+/// threshold for its closed forms, kept here on the proof's side).
+pub const REFUSE_FROM: f64 = 1e-3;
+
+/// Past this share, `rotmod simulate` says the rounding: the closed forms
+/// are held to 1e-9 of their scale against this simulation.
+pub const WARN_FROM: f64 = 1e-9;
+
+/// The least size of the sensor errors a rounding is read against, m/s².
+const SCALE_FLOOR: f64 = 1e-12;
+
 /// One run, sample after sample: an iterator over every [`Sample`] of its
 /// [`Sampling`], t = 0 first and t = T last, in constant memory.
 pub struct Simulation {
@@ -147,6 +197,14 @@ impl Simulation {
         run: u64,
     ) -> Result<Simulation, SimulateError> {
         scenario.validate()?;
+        let (rounding, share) = cancellation_share(scenario, sampling.step());
+        if share > REFUSE_FROM {
+            return Err(SimulateError::Cancellation {
+                acceleration: scenario.acceleration.norm(),
+                rounding,
+                share,
+            });
+        }
         let seed = match &scenario.noise {
             Some(n) => Some(
                 n.seed

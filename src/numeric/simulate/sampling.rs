@@ -92,6 +92,20 @@ pub enum SimulateError {
         /// The index of the run (from 0).
         run: u64,
     },
+    /// A specific force so large that forming the measured one and
+    /// subtracting the true one in double precision loses the sensor
+    /// errors ([`cancellation_share`](crate::numeric::simulate::cancellation_share)).
+    #[error(
+        "motion.acceleration: |A_P| = {acceleration:e} m/s^2: the simulation forms the measured specific force and subtracts the true one in double precision, whose rounding (about {rounding:.1e} m/s^2 a sample) is {share:.1e} of the sensor errors simulated, past the 1e-3 taken; `rotmod eval` gives the closed form, which subtracts nothing"
+    )]
+    Cancellation {
+        /// |A_P|, m/s².
+        acceleration: f64,
+        /// The rounding of one sample's error, m/s².
+        rounding: f64,
+        /// Its share of the sensor errors.
+        share: f64,
+    },
     /// A Monte-Carlo of noise alone on a scenario without noise.
     #[error("the scenario has no [noise] table: there is no noise to simulate")]
     NoNoise,

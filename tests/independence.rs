@@ -20,14 +20,81 @@ const PROOF_FILES: [&str; 2] = [
 /// What the proof may not name: the symbolic types and their modules.
 const SYMBOLIC: [&str; 4] = ["Expr", "Signal", "expr::", "signal::"];
 
+/// `text` with its comments blanked (line comments and block comments,
+/// nested), the line breaks kept so that line numbers stay.
+fn without_comments(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut chars = text.chars().peekable();
+    let (mut depth, mut line_comment, mut in_string) = (0usize, false, false);
+    while let Some(c) = chars.next() {
+        if c == '\n' {
+            line_comment = false;
+            out.push(c);
+            continue;
+        }
+        if line_comment {
+            continue;
+        }
+        if depth > 0 {
+            if c == '*' && chars.peek() == Some(&'/') {
+                chars.next();
+                depth -= 1;
+            } else if c == '/' && chars.peek() == Some(&'*') {
+                chars.next();
+                depth += 1;
+            }
+            continue;
+        }
+        if in_string {
+            if c == '\\' {
+                out.push(c);
+                if let Some(n) = chars.next() {
+                    out.push(n);
+                }
+                continue;
+            }
+            in_string = c != '"';
+            out.push(c);
+            continue;
+        }
+        match (c, chars.peek()) {
+            ('/', Some('/')) => line_comment = true,
+            ('/', Some('*')) => {
+                chars.next();
+                depth += 1;
+            }
+            ('"', _) => {
+                in_string = true;
+                out.push(c);
+            }
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+/// A proof file's code before its unit tests: comments blanked first (a doc
+/// line that says `#[cfg(test)]` turned the whole file's check off: hostile
+/// try of issue 17), then cut at the first line that is `#[cfg(test)]`.
+fn code_before_tests(text: &str) -> String {
+    let code = without_comments(text);
+    let mut kept = Vec::new();
+    for line in code.lines() {
+        if line.trim() == "#[cfg(test)]" {
+            break;
+        }
+        kept.push(line);
+    }
+    kept.join("\n")
+}
+
 /// Where `text` (a proof file) names the symbolic engine: its code before
 /// the unit tests (`#[cfg(test)]`, which may compare with the symbolic
 /// side), comments left out (a doc may say what the file does not use).
 fn symbolic_uses(text: &str) -> Vec<String> {
-    let code = text.split("#[cfg(test)]").next().unwrap_or("");
+    let code = code_before_tests(text);
     let mut out = Vec::new();
     for (n, line) in code.lines().enumerate() {
-        let line = line.split("//").next().unwrap_or("");
         for word in SYMBOLIC {
             let hit = line.match_indices(word).any(|(i, _)| {
                 let before = line[..i].chars().next_back();
@@ -153,42 +220,159 @@ const SETTINGS: [&str; 6] = [
 /// symbolic forms to hold the proof's numbers against them.
 const COMPARISONS: [&str; 1] = ["crosscheck.rs"];
 
-/// Every `crate::` path in `code` (comments left out), with `use` groups
-/// `crate::a::{b, c::d}` expanded to `a::b` and `a::c::d`.
-fn crate_paths(code: &str) -> Vec<(usize, String)> {
-    let mut out = Vec::new();
-    let lines: Vec<&str> = code
-        .lines()
-        .map(|l| l.split("//").next().unwrap_or(""))
+/// The paths of a use tree `rest` (what follows `prefix::`), nested groups
+/// `{a, b::{c, d}}` expanded; the length of `rest` it spans.
+fn use_tree(prefix: &str, rest: &str, out: &mut Vec<String>) -> usize {
+    let ident = |c: char| c.is_alphanumeric() || c == '_' || c == ':';
+    let rest_trim = rest.trim_start();
+    let skipped = rest.len() - rest_trim.len();
+    if let Some(inner) = rest_trim.strip_prefix('{') {
+        let mut at = 0;
+        loop {
+            let item = &inner[at..];
+            let item_trim = item.trim_start();
+            at += item.len() - item_trim.len();
+            if item_trim.starts_with('}') || item_trim.is_empty() {
+                return skipped + 1 + at + 1;
+            }
+            at += use_tree(prefix, &inner[at..], out);
+            let after = inner[at..].trim_start();
+            at = inner.len() - after.len();
+            if let Some(a) = after.strip_prefix(',') {
+                at = inner.len() - a.len();
+            }
+        }
+    }
+    let end = rest_trim
+        .find(|c: char| !ident(c))
+        .unwrap_or(rest_trim.len());
+    let head = &rest_trim[..end];
+    let path = if prefix.is_empty() {
+        head.trim_end_matches(':').to_string()
+    } else if head.trim_end_matches(':').is_empty() {
+        prefix.to_string()
+    } else {
+        format!("{prefix}::{}", head.trim_end_matches(':'))
+    };
+    if head.ends_with("::") && rest_trim[end..].starts_with('{') {
+        return skipped + end + use_tree(&path, &rest_trim[end..], out);
+    }
+    // `x as y`: the path is x's.
+    out.push(path);
+    skipped + end
+}
+
+/// The module path of a source file: `src/numeric/proof/quadrature.rs` is
+/// `numeric::proof::quadrature`, a `mod.rs` its folder's.
+fn module_of(file: &Path) -> Vec<String> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let relative = file.strip_prefix(&root).unwrap_or(file);
+    let mut parts: Vec<String> = (relative.iter())
+        .map(|p| p.to_string_lossy().trim_end_matches(".rs").to_string())
         .collect();
-    let text = lines.join("\n");
-    for (at, _) in text.match_indices("crate::") {
-        let line = text[..at].matches('\n').count() + 1;
-        let rest = &text[at + "crate::".len()..];
-        let end = rest
-            .find(|c: char| !(c.is_alphanumeric() || c == '_' || c == ':'))
-            .unwrap_or(rest.len());
-        let head = rest[..end].trim_end_matches(':').to_string();
-        if rest[end..].starts_with('{') && rest[..end].ends_with("::") {
-            let close = rest[end..].find('}').map_or(rest.len(), |c| end + c);
-            for item in rest[end + 1..close].split(',') {
-                let item = item.trim().split(" as ").next().unwrap_or("").trim();
-                if !item.is_empty() {
-                    out.push((line, format!("{head}::{item}")));
+    if parts.last().is_some_and(|p| p == "mod") {
+        parts.pop();
+    }
+    parts
+}
+
+/// Every path into the crate in `code` (comments left out), as a path from
+/// the crate's root: `crate::` paths, and `super::` and `self::` paths
+/// resolved from `module` (a `super::super::forms` path got past a check of
+/// `crate::` alone: hostile try of issue 17), with `use` groups
+/// `crate::{a::b, c::{d, e}}` expanded.
+fn crate_paths_in(code: &str, module: &[String]) -> Vec<(usize, String)> {
+    let text = without_comments(code);
+    let mut out = Vec::new();
+    let bytes = text.as_bytes();
+    let mut at = 0;
+    while at < text.len() {
+        let rest = &text[at..];
+        let before_ok = at == 0 || {
+            let c = bytes[at - 1] as char;
+            !(c.is_alphanumeric() || c == '_' || c == ':')
+        };
+        let start = if !before_ok {
+            None
+        } else if rest.starts_with("crate::") {
+            Some((Vec::new(), "crate::".len()))
+        } else if rest.starts_with("super::") || rest.starts_with("self::") {
+            let mut base = module.to_vec();
+            let mut len = 0;
+            loop {
+                if rest[len..].starts_with("super::") {
+                    base.pop();
+                    len += "super::".len();
+                } else if rest[len..].starts_with("self::") {
+                    len += "self::".len();
+                } else {
+                    break;
                 }
             }
+            Some((base, len))
         } else {
-            out.push((line, head));
-        }
+            None
+        };
+        let Some((base, len)) = start else {
+            at += rest.chars().next().map_or(1, char::len_utf8);
+            continue;
+        };
+        let line = text[..at].matches('\n').count() + 1;
+        let mut paths = Vec::new();
+        let used = use_tree(&base.join("::"), &rest[len..], &mut paths);
+        out.extend(paths.into_iter().map(|p| (line, p)));
+        at += len + used.max(1);
     }
     out
 }
 
+/// The functions of the modules the proof may use (the declarations of
+/// `model::sources`, the settings of `model::frames`), that give signals or
+/// expressions: `Source::Bias.block_error(..)`, the symbolic term with its
+/// type inferred, named neither `Signal` nor a path (hostile try of issue
+/// 17). Read from their signatures.
+fn symbolic_functions() -> Vec<String> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut names = Vec::new();
+    for file in ["src/model/sources.rs", "src/model/frames.rs"] {
+        let text = code_before_tests(&std::fs::read_to_string(root.join(file)).unwrap());
+        for (i, _) in text.match_indices("fn ") {
+            let signature = &text[i..text[i..].find('{').map_or(text.len(), |e| i + e)];
+            let name: String = signature[3..]
+                .chars()
+                .take_while(|c| c.is_alphanumeric() || *c == '_')
+                .collect();
+            if signature.contains("Signal") || signature.contains("Expr") {
+                names.push(name);
+            }
+        }
+    }
+    names.sort();
+    names.dedup();
+    names
+}
+
 /// Where a proof file's code reaches the symbolic side by a path.
 fn symbolic_paths(text: &str) -> Vec<String> {
-    let code = text.split("#[cfg(test)]").next().unwrap_or("");
+    symbolic_paths_in(text, &[])
+}
+
+/// Where the code of the file of module `module` reaches the symbolic side
+/// by a path, or calls a function of an allowed module that gives signals.
+fn symbolic_paths_in(text: &str, module: &[String]) -> Vec<String> {
+    let code = code_before_tests(text);
     let mut out = Vec::new();
-    for (line, path) in crate_paths(code) {
+    for (n, line) in code.lines().enumerate() {
+        for name in symbolic_functions() {
+            for (i, _) in line.match_indices(&format!("{name}(")) {
+                let before = line[..i].chars().next_back();
+                if matches!(before, Some('.') | Some(':')) {
+                    out.push(format!("line {}: `{name}(` in `{}`", n + 1, line.trim()));
+                }
+            }
+        }
+    }
+    for (line, path) in crate_paths_in(&code, module) {
         let inside = |module: &str| path == module || path.starts_with(&format!("{module}::"));
         let symbolic = (SYMBOLIC_MODULES.iter().any(|m| inside(m)) || inside("model::frames"))
             && !SETTINGS.contains(&path.as_str());
@@ -208,7 +392,7 @@ fn the_numeric_proof_reaches_no_symbolic_module() {
             continue;
         }
         let text = std::fs::read_to_string(&path).unwrap();
-        for hit in symbolic_paths(&text) {
+        for hit in symbolic_paths_in(&text, &module_of(&path)) {
             bad.push(format!("{}: {hit}", path.display()));
         }
     }
@@ -246,4 +430,48 @@ fn the_path_check_rejects_the_symbolic_engine_under_other_names() {
         use crate::model::sources::Source; // crate::numeric::forms in a comment\n\
         #[cfg(test)]\nmod tests { use crate::model::derivation::derive; }\n";
     assert_eq!(symbolic_paths(allowed), Vec::<String>::new());
+}
+
+#[test]
+fn the_path_check_rejects_the_hostile_tries_bypasses() {
+    // hostile try of issue 17 (17b), item 5: four spellings that passed.
+    let module = ["numeric", "proof", "quadrature"].map(String::from);
+    let grouped =
+        "use crate::{model::derivation::derive, numeric::forms::evaluate::ClosedForms};\n";
+    assert_eq!(
+        symbolic_paths_in(grouped, &module),
+        [
+            "line 1: `crate::model::derivation::derive`",
+            "line 1: `crate::numeric::forms::evaluate::ClosedForms`",
+        ]
+    );
+    let relative = "use super::super::forms::evaluate::ClosedForms;\nfn f() { self::super::super::evaluation::evaluate(); }\n";
+    assert_eq!(
+        symbolic_paths_in(relative, &module),
+        [
+            "line 1: `crate::numeric::forms::evaluate::ClosedForms`",
+            "line 2: `crate::numeric::evaluation::evaluate`",
+        ]
+    );
+    let inferred =
+        "let e = Source::Bias.block_error(&Vector3::from_element(Default::default()));\n";
+    let hits = symbolic_paths_in(inferred, &module);
+    assert_eq!(hits.len(), 1, "{hits:#?}");
+    assert!(hits[0].starts_with("line 1: `block_error(`"), "{hits:#?}");
+    let hidden =
+        "//! the tests, under #[cfg(test)], compare\nuse crate::model::derivation::derive;\n";
+    assert_eq!(
+        symbolic_paths_in(hidden, &module),
+        ["line 2: `crate::model::derivation::derive`"]
+    );
+    assert_eq!(
+        symbolic_uses("/* #[cfg(test)] */\nfn f(e: Expr) {}\n").len(),
+        1
+    );
+    // Still allowed: the proof's own modules by a relative path, nested
+    // groups of settings, and a function of the same name as a field.
+    let allowed = "use super::orientation::{rotation_about, Turntable};\n\
+        use crate::model::{frames::{Model, Periods}, sources::Source};\n\
+        let block_error = 1.0;\n";
+    assert_eq!(symbolic_paths_in(allowed, &module), Vec::<String>::new());
 }

@@ -91,7 +91,9 @@ fn derive_gyro_at_rate_zero_gives_the_static_forms() {
             _ => GyroMount::Platform,
         };
         let parameters = m["parameters"].as_array().unwrap();
-        assert_eq!(parameters.len(), 12);
+        // Every gyro parameter (12: G0, G1, gamma), one form each.
+        let declared: usize = Source::GYROSCOPES.iter().map(|s| s.symbols().len()).sum();
+        assert_eq!(parameters.len(), declared);
         for p in parameters {
             let symbol = p["symbol"].as_str().unwrap();
             let mut accel = Parameters::<D>::zero(0.0);

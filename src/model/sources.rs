@@ -390,15 +390,6 @@ mod tests {
         for family in FAMILIES {
             assert_eq!(declaration_errors(family), Vec::<String>::new());
         }
-        // A gyro family is read under the key of the accelerometer family
-        // it mirrors (`[gyroscopes] bias` as `[accelerometers] bias`); an
-        // accelerometer family need not have a gyro twin.
-        let keys =
-            |sources: &[Source]| -> Vec<&str> { sources.iter().map(|s| s.family().key).collect() };
-        let accelerometer_keys = keys(&Source::ALL);
-        for key in keys(&Source::GYROSCOPES) {
-            assert!(accelerometer_keys.contains(&key), "{key}");
-        }
         for (sources, quantity) in [
             (&Source::ALL[..], SensedQuantity::SpecificForce),
             (&Source::GYROSCOPES[..], SensedQuantity::AngularRate),

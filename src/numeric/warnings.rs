@@ -58,7 +58,7 @@ pub enum Warning {
     /// `platform.rate` is used as the nearest double, not the exact decimal
     /// written (a stage angle is read as its exact decimal), and the phase
     /// at T differs from the decimal's by more than 1e-9 rad
-    /// ([`Scenario::rate_phase_rounding`]).
+    /// ([`Scenario::rate_phase_rounding`](crate::model::scenario::Scenario::rate_phase_rounding)).
     RateRounding {
         /// The rate, rad/s.
         rate: f64,
@@ -76,7 +76,7 @@ pub enum Warning {
     },
     /// The noise covariance is less accurate than
     /// [`NOISE_ACCURACY`](crate::numeric::noise::error::NOISE_ACCURACY)
-    /// ([`NoiseCovariance::warning`]).
+    /// ([`NoiseCovariance::warning`](crate::numeric::noise::covariance::NoiseCovariance::warning)).
     NoiseAccuracy(String),
     /// A value at T whose rounding bound passes
     /// [`WARN_FROM`](crate::numeric::forms::resolved::WARN_FROM) of its scale.

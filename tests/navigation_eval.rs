@@ -166,3 +166,45 @@ fn eval_refuses_the_loop_with_the_gyros_on_the_platform() {
         );
     }
 }
+
+#[test]
+fn eval_with_the_loop_warns_past_the_small_angle_bound() {
+    // Before: silent at any |psi| (schemes --navigation warned, eval did
+    // not). A gyro bias of 1e-4 rad/s on x over 5400 s tilts psi_x past
+    // 0.1 rad (the loop couples it only through the Earth rate).
+    let text = include_str!("../scenarios/rins-tactical.toml");
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("bias = [") && text.find(l) > text.find("[gyroscopes]"))
+        .expect("the gyro bias line");
+    let dir = std::env::temp_dir().join(format!("rotmod-nav-eval-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("large-psi.toml");
+    let big = text.replacen(line, "bias = [1e-4, 0.0, 0.0]", 1);
+    std::fs::write(&path, format!("{big}[navigation]\nlatitude = 50.45\n")).unwrap();
+    let path = path.to_string_lossy().into_owned();
+    let (code, _, err) = crate::cli::rotmod(&["eval", "--scenario", &path]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("warning") && err.contains("|psi| reaches"),
+        "{err}"
+    );
+    // rins-tactical's own gyros reach 0.2077 rad at 3600 s with the loop
+    // (0.209 open loop): said too. Under the bound, nothing is said.
+    let (code, _, err) = crate::cli::rotmod(&[
+        "eval",
+        "--scenario",
+        &navigating("[navigation]\nlatitude = 50.45\n", "tactical-psi.toml"),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("|psi| reaches 0.2077 rad"), "{err}");
+    let small = text.replacen(line, "bias = [1e-7, 0.0, 0.0]", 1);
+    let gyro_scale = "scale = [1.0e-4, -1.0e-4, 1.0e-4]";
+    assert_eq!(text.matches(gyro_scale).count(), 1);
+    let small = small.replacen(gyro_scale, "scale = [0.0, 0.0, 0.0]", 1);
+    let path = dir.join("small-psi.toml");
+    std::fs::write(&path, format!("{small}[navigation]\nlatitude = 50.45\n")).unwrap();
+    let (code, _, err) = crate::cli::rotmod(&["eval", "--scenario", &path.to_string_lossy()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!err.contains("|psi| reaches"), "{err}");
+}

@@ -13,6 +13,7 @@ use rotmod::numeric::navigation::maxima::{Maximum, navigation_maxima};
 use rotmod::numeric::navigation::run::{NavigationRunError, navigation_errors_within};
 use rotmod::numeric::real::dd::DoubleDouble;
 use rotmod::numeric::real::scalar::Real;
+use rotmod::numeric::warnings::{ATTITUDE_BOUND, Warning};
 
 use super::Failure;
 use super::args::EvalFormat;
@@ -141,6 +142,19 @@ pub fn eval_navigation(
         }
         Err(e) => return Err(failed(e)),
     };
+    // Past the small-angle bound the first-order model is not what it
+    // computes, as eval says of the gyros open loop (schemes --navigation
+    // said it; eval did not).
+    if let Ok(m) = &maxima
+        && let Some(worst) = (m.attitude.iter()).max_by(|a, b| a.value.total_cmp(&b.value))
+        && worst.value > ATTITUDE_BOUND
+    {
+        let warning = Warning::LargeAttitude {
+            value: worst.value,
+            time: worst.time,
+        };
+        super::output::note(&format!("warning: {}: {warning}", path.display()));
+    }
     if let EvalFormat::Json = format {
         let noise = covariance.map(|p| {
             let [s_psi, s_phi, s_dv, s_ds] = sigmas(&p, nav);

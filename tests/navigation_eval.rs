@@ -208,3 +208,38 @@ fn eval_with_the_loop_warns_past_the_small_angle_bound() {
     assert_eq!(code, 0, "{err}");
     assert!(!err.contains("|psi| reaches"), "{err}");
 }
+
+#[test]
+fn eval_with_the_loop_refuses_what_is_not_a_finite_number() {
+    // Before (hostile try of issue 19), each exit 0: an angle random walk
+    // of 1e150 deg/sqrt(h) printed every sigma as 0 (the square root clamped
+    // a NaN variance), earth_radius = 1e-300 printed NaN (null in the
+    // JSON), and latitude = 90 printed phi_y NaN and max |phi_y| inf.
+    let noise = "[noise]\nvelocity_random_walk = 0.06\nbias_instability = 4.9e-4\ncorrelation_time = 600.0\nbias_random_walk = 0.0\nseed = 1\n";
+    let cases = [
+        (
+            format!(
+                "{noise}[navigation]\nlatitude = 50.45\n[gyro_noise]\nangle_random_walk = 1e150\nbias_instability = 0.5\ncorrelation_time = 300.0\n"
+            ),
+            "the noise covariance at T is not a finite number",
+        ),
+        (
+            "[navigation]\nlatitude = 50.45\nearth_radius = 1e-300\n".to_string(),
+            "is not a finite number",
+        ),
+        (
+            "[navigation]\nlatitude = 90.0\n".to_string(),
+            "navigation.latitude = 90: at the pole",
+        ),
+    ];
+    for (k, (extra, want)) in cases.iter().enumerate() {
+        let path = navigating(extra, &format!("not-finite-{k}.toml"));
+        for format in ["text", "json"] {
+            let (code, out, err) =
+                crate::cli::rotmod(&["eval", "--scenario", &path, "--format", format]);
+            assert_eq!(code, 2, "case {k} {format}: {out}\n{err}");
+            assert!(out.is_empty(), "case {k} {format}: {out}");
+            assert!(err.contains(want), "case {k} {format}: {err}");
+        }
+    }
+}

@@ -112,6 +112,13 @@ pub fn eval_navigation(
         };
         Failure::Input(anyhow::anyhow!("{}: {e}{hint}", path.display()))
     };
+    if nav.latitude.is_some_and(|l| l.abs() == 90.0) {
+        return Err(Failure::Input(anyhow::anyhow!(
+            "{}: navigation.latitude = {}: at the pole the local-level frame's north (x) is undefined, and phi's dtheta_y = dS_z*tan(L)/R is infinite (NaN was printed); give a latitude off the pole",
+            path.display(),
+            nav.latitude.unwrap_or_default()
+        )));
+    }
     // Double-double: the loop's maps are products of many near-unitary
     // matrices, and the value at T is printed to 7 digits.
     let e = navigation_errors_within::<DoubleDouble>(scenario, nav, max_cycles_walked)
@@ -142,6 +149,40 @@ pub fn eval_navigation(
         }
         Err(e) => return Err(failed(e)),
     };
+    // A number that is not finite is refused, not printed (NaN as null in
+    // the JSON, or a σ of 0: the square root clamped a NaN variance to 0,
+    // hostile try of issue 19), naming the loop's values it comes from.
+    let settings = format!(
+        "navigation.earth_radius = {}, navigation.gravity = {}, navigation.earth_rate = {}, with the sensor errors and noise",
+        nav.earth_radius, nav.gravity, nav.earth_rate
+    );
+    let not_finite = |what: &str| {
+        Failure::Input(anyhow::anyhow!(
+            "{}: {what} is not a finite number: the loop's equations overflow with these inputs ({settings}); bring them back to physical sizes",
+            path.display()
+        ))
+    };
+    for (name, v) in [
+        ("psi at T", psi),
+        ("phi at T", phi),
+        ("dV at T", dv),
+        ("dS at T", ds),
+    ] {
+        if v.iter().any(|x| !x.is_finite()) {
+            return Err(not_finite(name));
+        }
+    }
+    if let Some(p) = &covariance
+        && p.iter().any(|x| !x.is_finite())
+    {
+        return Err(not_finite("the noise covariance at T"));
+    }
+    if let Ok(m) = &maxima {
+        let all = [m.attitude, m.true_frame_attitude, m.velocity, m.position];
+        if all.iter().flatten().any(|m| !m.value.is_finite()) {
+            return Err(not_finite("a maximum over [0, T]"));
+        }
+    }
     // Past the small-angle bound the first-order model is not what it
     // computes, as eval says of the gyros open loop (schemes --navigation
     // said it; eval did not).
@@ -154,6 +195,18 @@ pub fn eval_navigation(
             time: worst.time,
         };
         super::output::note(&format!("warning: {}: {warning}", path.display()));
+    }
+    if let Ok(m) = &maxima
+        && let Some(worst) =
+            (m.true_frame_attitude.iter()).max_by(|a, b| a.value.total_cmp(&b.value))
+        && worst.value > ATTITUDE_BOUND
+    {
+        super::output::note(&format!(
+            "warning: {}: |phi| reaches {:e} rad at t = {} s, over {ATTITUDE_BOUND} rad: phi = psi - dtheta is first order in the position error (dtheta = (dS_z/R, dS_z*tan(L)/R, -dS_x/R)), which at this size it no longer is",
+            path.display(),
+            worst.value,
+            worst.time
+        ));
     }
     if let EvalFormat::Json = format {
         let noise = covariance.map(|p| {

@@ -33,7 +33,7 @@ const AGREEMENT: f64 = 1e-20;
 const GRAVITY: f64 = 9.80665;
 
 /// The tactical IMU of tests/navigation_proof.rs, every family set.
-fn errors() -> BTreeMap<Source, Matrix3<f64>> {
+pub fn errors() -> BTreeMap<Source, Matrix3<f64>> {
     let mut m = BTreeMap::new();
     m.insert(
         Source::Bias,

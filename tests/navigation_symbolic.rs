@@ -32,36 +32,7 @@ const AGREEMENT: f64 = 1e-20;
 const GRAVITY: f64 = 9.80665;
 
 /// The tactical IMU of tests/navigation_forms.rs, every family set.
-fn errors() -> BTreeMap<Source, Matrix3<f64>> {
-    let mut m = BTreeMap::new();
-    m.insert(
-        Source::Bias,
-        Matrix3::from_diagonal(&Vector3::new(9.8e-3, 4.9e-3, -7.4e-3)),
-    );
-    m.insert(
-        Source::ScaleFactor,
-        Matrix3::from_diagonal(&Vector3::new(3.0e-4, -2.0e-4, 1.5e-4)),
-    );
-    m.insert(
-        Source::NonOrthogonality,
-        Matrix3::new(
-            0.0, 1.0e-4, -2.0e-4, 1.5e-4, 0.0, 0.5e-4, -1.0e-4, 2.0e-4, 0.0,
-        ),
-    );
-    m.insert(
-        Source::GyroBias,
-        Matrix3::from_diagonal(&Vector3::new(3e-6, -2e-6, 4e-6)),
-    );
-    m.insert(
-        Source::GyroScale,
-        Matrix3::from_diagonal(&Vector3::new(1e-4, -2e-4, 1.5e-4)),
-    );
-    m.insert(
-        Source::GyroNonOrthogonality,
-        Matrix3::new(0.0, 5e-5, -3e-5, 4e-5, 0.0, 2e-5, -6e-5, 1e-5, 0.0),
-    );
-    m
-}
+use crate::navigation_forms::errors;
 
 fn scenario(rate: f64, errors: BTreeMap<Source, Matrix3<f64>>, duration: f64) -> Scenario {
     Scenario {

@@ -49,7 +49,8 @@ fn the_table_reads_its_keys_and_defaults_the_rest() {
         (true, Vertical::Held, 7.292115e-5, 6_371_000.0, 9.80665)
     );
     let s = Scenario::parse(
-        &with("[navigation]\nschuler = false\nvertical = \"open\"\nearth_rate = 7e-5\nearth_radius = 6.4e6\ngravity = 9.8\n"),
+        // Every key read (an Earth rate needs a latitude to act on).
+        &with("[navigation]\nschuler = false\nlatitude = 10.0\nvertical = \"open\"\nearth_rate = 7e-5\nearth_radius = 6.4e6\ngravity = 9.8\n"),
         "nav.toml",
     )
     .unwrap();
@@ -57,7 +58,7 @@ fn the_table_reads_its_keys_and_defaults_the_rest() {
         s.navigation,
         Some(Navigation {
             schuler: false,
-            latitude: None,
+            latitude: Some(10.0),
             vertical: Vertical::Open,
             earth_rate: 7e-5,
             earth_radius: 6.4e6,

@@ -134,11 +134,21 @@ impl NavigationFile {
                 }
             },
         };
+        let earth_rate = positive("earth_rate", &self.earth_rate, default.earth_rate, "rad/s")?;
+        // Without a latitude there is no Earth rate (the issue's "absent: no
+        // Earth rate"): a rate given then would be dropped in silence.
+        if let (None, Some(v)) = (&latitude, &self.earth_rate) {
+            return Err(bad(
+                "earth_rate",
+                v,
+                "has no effect without navigation.latitude (without one there is no Earth rate): give the latitude, or leave earth_rate out",
+            ));
+        }
         Ok(Navigation {
             schuler,
             latitude,
             vertical,
-            earth_rate: positive("earth_rate", &self.earth_rate, default.earth_rate, "rad/s")?,
+            earth_rate,
             earth_radius: positive(
                 "earth_radius",
                 &self.earth_radius,
@@ -265,6 +275,11 @@ mod tests {
             (
                 "earth_rate = \"fast\"",
                 "`navigation.earth_rate` = \"fast\": must be a number",
+            ),
+            // Before: dropped in silence (hostile try of issue 19).
+            (
+                "earth_rate = 0.0001",
+                "`navigation.earth_rate` = 0.0001: has no effect without navigation.latitude (without one there is no Earth rate): give the latitude, or leave earth_rate out",
             ),
         ];
         for (body, message) in cases {

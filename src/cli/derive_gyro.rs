@@ -151,27 +151,44 @@ fn render(header: &[&str], parts: &[Part], latex: bool, at: &str) -> String {
         } else {
             out.push_str(&format!("\n{}\n", part.heading()));
         }
-        for (v, [psi, dv, ds]) in &part.parameters {
-            if latex {
-                for (name, f) in [("\\psi", psi), ("\\Delta V", dv), ("\\Delta S", ds)] {
-                    let column = f.iter().map(|e| e.latex()).collect::<Vec<_>>();
-                    out.push_str(&format!(
-                        "\\frac{{\\partial {name}{at}}}{{\\partial {}}} &= \\begin{{pmatrix}} {} \\end{{pmatrix}} \\\\\n",
-                        v.latex(),
-                        column.join(" \\\\ ")
-                    ));
-                }
-            } else {
-                out.push_str(&format!("{v}:\n"));
-                for (name, f) in [("psi", psi), ("dV", dv), ("dS", ds)] {
-                    for (axis, e) in ["x", "y", "z"].iter().zip(f.iter()) {
-                        out.push_str(&format!("  {name} {axis} = {e}\n"));
-                    }
-                }
-            }
+        for (v, forms) in &part.parameters {
+            let names = ["\\psi", "\\Delta V", "\\Delta S"];
+            out += &parameter_forms(v, forms, latex.then_some((names, at)));
         }
         if latex {
             out.push_str("\\end{align*}\n");
+        }
+    }
+    out
+}
+
+/// One parameter's ψ, ΔV, ΔS: as text, a line per axis, or with `latex`
+/// (the LaTeX names of the three and the time they are at), a row of
+/// `align*` each (shared with `derive --navigation`).
+pub(super) fn parameter_forms(
+    v: &Var,
+    [psi, dv, ds]: &[Vector3<Expr>; 3],
+    latex: Option<([&str; 3], &str)>,
+) -> String {
+    let mut out = String::new();
+    match latex {
+        Some((names, at)) => {
+            for (name, f) in names.into_iter().zip([psi, dv, ds]) {
+                let column = f.iter().map(|e| e.latex()).collect::<Vec<_>>();
+                out.push_str(&format!(
+                    "\\frac{{\\partial {name}{at}}}{{\\partial {}}} &= \\begin{{pmatrix}} {} \\end{{pmatrix}} \\\\\n",
+                    v.latex(),
+                    column.join(" \\\\ ")
+                ));
+            }
+        }
+        None => {
+            out.push_str(&format!("{v}:\n"));
+            for (name, f) in [("psi", psi), ("dV", dv), ("dS", ds)] {
+                for (axis, e) in ["x", "y", "z"].iter().zip(f.iter()) {
+                    out.push_str(&format!("  {name} {axis} = {e}\n"));
+                }
+            }
         }
     }
     out

@@ -11,7 +11,6 @@ use serde::Serialize;
 
 use rotmod::Platform;
 use rotmod::algebra::expr::Expr;
-use rotmod::algebra::latex::Latex;
 use rotmod::model::navigation::Vertical;
 use rotmod::model::navigation_forms::{ParameterForms, navigation_forms};
 
@@ -190,24 +189,9 @@ fn render(header: &[&str], forms: &[ParameterForms], latex: bool) -> String {
     } else {
         out.push('\n');
     }
-    for (v, [psi, dv, ds]) in forms {
-        if latex {
-            for (name, f) in [("\\psi", psi), ("\\delta V", dv), ("\\delta S", ds)] {
-                let column = f.iter().map(|e| e.latex()).collect::<Vec<_>>();
-                out.push_str(&format!(
-                    "\\frac{{\\partial {name}(T)}}{{\\partial {}}} &= \\begin{{pmatrix}} {} \\end{{pmatrix}} \\\\\n",
-                    v.latex(),
-                    column.join(" \\\\ ")
-                ));
-            }
-        } else {
-            out.push_str(&format!("{v}:\n"));
-            for (name, f) in [("psi", psi), ("dV", dv), ("dS", ds)] {
-                for (axis, e) in ["x", "y", "z"].iter().zip(f.iter()) {
-                    out.push_str(&format!("  {name} {axis} = {e}\n"));
-                }
-            }
-        }
+    for (v, f) in forms {
+        let names = ["\\psi", "\\delta V", "\\delta S"];
+        out += &super::derive_gyro::parameter_forms(v, f, latex.then_some((names, "(T)")));
     }
     if latex {
         out.push_str("\\end{align*}\n");

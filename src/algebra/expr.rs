@@ -195,6 +195,19 @@ impl Expr {
         self.terms.iter()
     }
 
+    /// −self, in place: the monomials stay, each coefficient changes sign.
+    pub(crate) fn negated(mut self) -> Expr {
+        for c in self.terms.values_mut() {
+            *c = -&*c;
+        }
+        self
+    }
+
+    /// The terms, moved out, in canonical order.
+    pub(crate) fn into_terms(self) -> impl Iterator<Item = (Monomial, Rational)> {
+        self.terms.into_iter()
+    }
+
     /// Number of terms.
     pub fn len(&self) -> usize {
         self.terms.len()

@@ -10,6 +10,29 @@ use num_traits::{One, Zero};
 use crate::algebra::expr::Expr;
 use crate::algebra::rational::Rational;
 
+impl AddAssign<&Expr> for Expr {
+    fn add_assign(&mut self, rhs: &Expr) {
+        for (m, c) in rhs.terms() {
+            self.add_term(c.clone(), m.clone());
+        }
+    }
+}
+
+/// An owned operand's terms move rather than copy, and the smaller sum
+/// goes into the larger: the symbolic core's long sums (a schedule's
+/// errors carried over every segment) would otherwise copy the running
+/// total at each step. The same canonical expression.
+impl AddAssign<Expr> for Expr {
+    fn add_assign(&mut self, mut rhs: Expr) {
+        if rhs.len() > self.len() {
+            std::mem::swap(self, &mut rhs);
+        }
+        for (m, c) in rhs.into_terms() {
+            self.add_term(c, m);
+        }
+    }
+}
+
 impl Add<&Expr> for &Expr {
     type Output = Expr;
     fn add(self, rhs: &Expr) -> Expr {
@@ -19,11 +42,27 @@ impl Add<&Expr> for &Expr {
     }
 }
 
-impl AddAssign<&Expr> for Expr {
-    fn add_assign(&mut self, rhs: &Expr) {
-        for (m, c) in rhs.terms() {
-            self.add_term(c.clone(), m.clone());
-        }
+impl Add<Expr> for Expr {
+    type Output = Expr;
+    fn add(mut self, rhs: Expr) -> Expr {
+        self += rhs;
+        self
+    }
+}
+
+impl Add<&Expr> for Expr {
+    type Output = Expr;
+    fn add(mut self, rhs: &Expr) -> Expr {
+        self += rhs;
+        self
+    }
+}
+
+impl Add<Expr> for &Expr {
+    type Output = Expr;
+    fn add(self, mut rhs: Expr) -> Expr {
+        rhs += self;
+        rhs
     }
 }
 
@@ -34,16 +73,56 @@ impl Neg for &Expr {
     }
 }
 
-impl Sub<&Expr> for &Expr {
+impl Neg for Expr {
     type Output = Expr;
-    fn sub(self, rhs: &Expr) -> Expr {
-        self + &-rhs
+    fn neg(self) -> Expr {
+        self.negated()
     }
 }
 
 impl SubAssign<&Expr> for Expr {
     fn sub_assign(&mut self, rhs: &Expr) {
-        *self += &-rhs;
+        for (m, c) in rhs.terms() {
+            self.add_term(-c, m.clone());
+        }
+    }
+}
+
+impl SubAssign<Expr> for Expr {
+    fn sub_assign(&mut self, rhs: Expr) {
+        *self += -rhs;
+    }
+}
+
+impl Sub<&Expr> for &Expr {
+    type Output = Expr;
+    fn sub(self, rhs: &Expr) -> Expr {
+        let mut out = self.clone();
+        out -= rhs;
+        out
+    }
+}
+
+impl Sub<Expr> for Expr {
+    type Output = Expr;
+    fn sub(mut self, rhs: Expr) -> Expr {
+        self -= rhs;
+        self
+    }
+}
+
+impl Sub<&Expr> for Expr {
+    type Output = Expr;
+    fn sub(mut self, rhs: &Expr) -> Expr {
+        self -= rhs;
+        self
+    }
+}
+
+impl Sub<Expr> for &Expr {
+    type Output = Expr;
+    fn sub(self, rhs: Expr) -> Expr {
+        -rhs + self
     }
 }
 
@@ -130,7 +209,32 @@ macro_rules! forward_ring_ops {
 }
 pub(crate) use forward_ring_ops;
 
-forward_ring_ops!(Expr);
+impl Mul<Expr> for Expr {
+    type Output = Expr;
+    fn mul(self, rhs: Expr) -> Expr {
+        &self * &rhs
+    }
+}
+
+impl Mul<&Expr> for Expr {
+    type Output = Expr;
+    fn mul(self, rhs: &Expr) -> Expr {
+        &self * rhs
+    }
+}
+
+impl Mul<Expr> for &Expr {
+    type Output = Expr;
+    fn mul(self, rhs: Expr) -> Expr {
+        self * &rhs
+    }
+}
+
+impl MulAssign<Expr> for Expr {
+    fn mul_assign(&mut self, rhs: Expr) {
+        *self *= &rhs;
+    }
+}
 
 impl Zero for Expr {
     fn zero() -> Expr {
@@ -170,6 +274,37 @@ mod tests {
     use super::*;
     use crate::algebra::rational::rational;
     use num_bigint::BigInt;
+
+    /// The owned forms move terms (and add the smaller sum into the
+    /// larger), the borrowed ones copy: the same canonical expressions
+    /// (two code paths compared), through a cancellation to zero and a
+    /// term that cancels to a new coefficient.
+    #[test]
+    fn owned_and_borrowed_sums_are_the_same_expression() {
+        use crate::algebra::symbol::Var;
+        let (t, w) = (Expr::var(Var::Time), Expr::var(Var::Rate));
+        let long = &(&(&t * &t) + &(&w * &t)) + &(&Expr::int(3) * &w) - Expr::int(7);
+        let short = &Expr::int(2) * &w - &t;
+        for (a, b) in [(&long, &short), (&short, &long), (&long, &long)] {
+            let sum = a + b;
+            assert_eq!(a.clone() + b.clone(), sum);
+            assert_eq!(a.clone() + b, sum);
+            assert_eq!(a + b.clone(), sum);
+            let mut assigned = a.clone();
+            assigned += b.clone();
+            assert_eq!(assigned, sum);
+            let difference = a - b;
+            assert_eq!(a.clone() - b.clone(), difference);
+            assert_eq!(a.clone() - b, difference);
+            assert_eq!(a - b.clone(), difference);
+            let mut assigned = a.clone();
+            assigned -= b.clone();
+            assert_eq!(assigned, difference);
+            assert_eq!(-a.clone(), -a);
+        }
+        assert!((long.clone() - long.clone()).is_empty());
+        assert_eq!((long.clone() + long.clone()).len(), long.len());
+    }
 
     #[test]
     fn times_is_the_canonical_product() {

@@ -26,7 +26,7 @@
 //! assert_eq!(system.integration_order(), Some(vec![ErrorState::Velocity, ErrorState::Position]));
 //! // From ΔV = 2, ΔS = 1 with no input, d = 3 s later: ΔV = 2, ΔS = 1 + 2·3.
 //! let d = 3.0;
-//! let end = system.free_response(&[2.0, 1.0], |a, b| a + b, |_, y: &f64, k| y * d / k as f64);
+//! let end = system.free_response(vec![2.0, 1.0], |a, b| *a += b, |_, y: &f64, k| y * d / k as f64);
 //! assert_eq!(end, vec![2.0, 7.0]);
 //! ```
 
@@ -202,46 +202,70 @@ impl ErrorStateSystem {
     /// Φ(d)·x = e^{F·d}·x, the states `x` carried d seconds on with no
     /// input: Σ_k F^k·x·d^k/k!, a finite sum while F is nilpotent (k below
     /// the number of states). `step(gain, y, k)` is gain·y·d/k, so the k-th
-    /// term is built from the one before; `add` sums.
+    /// term is built from the one before; `add(sum, term)` adds a term into
+    /// a sum in place. Each term is built once and moved into the sum (the
+    /// symbolic core's states are long sums, and a copy would cost as much
+    /// as the term): the terms are added in the order of k.
     ///
     /// **Panics** if F is not nilpotent ([`integration_order`](Self::integration_order)
     /// is `None`): the series would not end.
-    pub fn free_response<T: Clone>(
+    pub fn free_response<T>(
         &self,
-        x: &[T],
-        add: impl Fn(&T, &T) -> T,
+        x: Vec<T>,
+        add: impl Fn(&mut T, T),
         step: impl Fn(Gain, &T, u32) -> T,
     ) -> Vec<T> {
         assert!(
             self.integration_order().is_some(),
             "free_response needs a nilpotent coupling"
         );
-        let mut out = x.to_vec();
-        let mut term: Vec<Option<T>> = x.iter().cloned().map(Some).collect();
-        for k in 1..self.states.len() as u32 {
-            let mut next: Vec<Option<T>> = vec![None; self.states.len()];
-            for c in self.couplings {
-                if let Some(y) = &term[self.index(c.from)] {
-                    let t = step(c.gain, y, k);
-                    let slot = &mut next[self.index(c.to)];
-                    *slot = Some(match slot.take() {
-                        Some(sum) => add(&sum, &t),
-                        None => t,
-                    });
-                }
-            }
-            for (o, t) in out.iter_mut().zip(&next) {
+        let n = self.states.len();
+        let mut out = x;
+        if n < 2 {
+            return out;
+        }
+        // The first terms from x itself, which `out` still is.
+        let mut term = self.next_terms(|i| Some(&out[i]), 1, &add, &step);
+        for k in 2..u32::try_from(n).expect("a handful of states") {
+            let next = self.next_terms(|i| term[i].as_ref(), k, &add, &step);
+            for (o, t) in out.iter_mut().zip(std::mem::replace(&mut term, next)) {
                 if let Some(t) = t {
-                    *o = add(o, t);
+                    add(o, t);
                 }
             }
-            term = next;
+        }
+        for (o, t) in out.iter_mut().zip(term) {
+            if let Some(t) = t {
+                add(o, t);
+            }
         }
         out
     }
 }
 
 impl ErrorStateSystem {
+    /// The k-th terms of [`free_response`](Self::free_response) from the
+    /// (k−1)-th, `from(state)`, per coupling into its target.
+    fn next_terms<'a, T: 'a>(
+        &self,
+        from: impl Fn(usize) -> Option<&'a T>,
+        k: u32,
+        add: &impl Fn(&mut T, T),
+        step: &impl Fn(Gain, &T, u32) -> T,
+    ) -> Vec<Option<T>> {
+        let mut next: Vec<Option<T>> = self.states.iter().map(|_| None).collect();
+        for c in self.couplings {
+            if let Some(y) = from(self.index(c.from)) {
+                let t = step(c.gain, y, k);
+                match &mut next[self.index(c.to)] {
+                    Some(sum) => add(sum, t),
+                    slot @ None => *slot = Some(t),
+                }
+            }
+        }
+        next
+    }
+
     /// Σ_p w_p(F^p·x): the free response with the weight of each power of
     /// F left to the solver. Φ(d)·x is the case w_p(y) = y·d^p/p!; a sum
     /// over many cycles Σ_k Φ(d_k)·x takes w_p(y) = y·Σ_k d_k^p/p!, so the
@@ -408,7 +432,7 @@ mod tests {
         let many = s.weighted_response(&x, |_, y| *y, |y, p| y * levers[p as usize], add);
         let by = |d: f64| move |_: Gain, y: &f64, k: u32| y * d / f64::from(k);
         let separately: Vec<f64> = [0.5, 2.0, 4.0]
-            .map(|d| s.free_response(&x, add, by(d)))
+            .map(|d| s.free_response(x.to_vec(), |a, b| *a += b, by(d)))
             .iter()
             .fold(vec![0.0, 0.0], |acc, r| vec![acc[0] + r[0], acc[1] + r[1]]);
         assert_eq!(many, separately);
@@ -418,11 +442,17 @@ mod tests {
     fn the_free_response_is_the_exponential_of_f() {
         // With two states e^{F·d} = [[1, 0], [d, 1]]. Exact in f64 for
         // these small binary fractions.
-        let add = |a: &f64, b: &f64| a + b;
+        let add = |a: &mut f64, b: f64| *a += b;
         let by = |d: f64| move |_: Gain, y: &f64, k: u32| y * d / f64::from(k);
         let s = ErrorStateSystem::ACCELEROMETERS;
-        assert_eq!(s.free_response(&[3.0, -1.0], add, by(0.5)), vec![3.0, 0.5]);
-        assert_eq!(s.free_response(&[0.0, 4.0], add, by(9.0)), vec![0.0, 4.0]);
+        assert_eq!(
+            s.free_response(vec![3.0, -1.0], add, by(0.5)),
+            vec![3.0, 0.5]
+        );
+        assert_eq!(
+            s.free_response(vec![0.0, 4.0], add, by(9.0)),
+            vec![0.0, 4.0]
+        );
         // The states listed the other way round: the order is found, not
         // assumed, and Φ acts on the listed order.
         let reversed = ErrorStateSystem {
@@ -434,7 +464,7 @@ mod tests {
             Some(vec![ErrorState::Velocity, ErrorState::Position])
         );
         assert_eq!(
-            reversed.free_response(&[-1.0, 3.0], add, by(0.5)),
+            reversed.free_response(vec![-1.0, 3.0], add, by(0.5)),
             vec![0.5, 3.0]
         );
     }

@@ -150,36 +150,38 @@ impl ScheduleDerivation {
 
 /// (ΔV, ΔS) = (`v`, `s`) carried `length` s on with no input: Φ(length)
 /// of [`ErrorStateSystem::ACCELEROMETERS`], exactly.
-fn carry(
-    v: &Vector3<Expr>,
-    s: &Vector3<Expr>,
-    length: &Rational,
-) -> (Vector3<Expr>, Vector3<Expr>) {
+fn carry(v: Vector3<Expr>, s: Vector3<Expr>, length: &Rational) -> (Vector3<Expr>, Vector3<Expr>) {
     let system = ErrorStateSystem::ACCELEROMETERS;
     let (iv, is) = (
         system.index(ErrorState::Velocity),
         system.index(ErrorState::Position),
     );
-    let mut start = vec![v.clone(); system.states.len()];
-    start[is] = s.clone();
-    let mut out = system.free_response(
-        &start,
-        |a, b| a + b,
-        |gain, y, k| {
-            // A rational factor scales each coefficient: the product by
-            // the constant expression, without a product of monomials.
-            let d = length / Rational::from_integer(k.into());
-            match gain {
-                Gain::Identity => y.map(|x| x.scale(&d)),
-                Gain::CrossAcceleration => {
-                    let a = crate::model::frames::acceleration_vector();
-                    y.cross(&a).map(|x| x.scale(&d))
-                }
+    let zero = || Vector3::from_element(Expr::zero());
+    let mut start: Vec<Vector3<Expr>> = (0..system.states.len()).map(|_| zero()).collect();
+    start[iv] = v;
+    start[is] = s;
+    let mut out = system.free_response(start, add_into, |gain, y, k| {
+        // A rational factor scales each coefficient: the product by
+        // the constant expression, without a product of monomials.
+        let d = length / Rational::from_integer(k.into());
+        match gain {
+            Gain::Identity => y.map(|x| x.scale(&d)),
+            Gain::CrossAcceleration => {
+                let a = crate::model::frames::acceleration_vector();
+                y.cross(&a).map(|x| x.scale(&d))
             }
-        },
-    );
-    let mut take = |i: usize| std::mem::replace(&mut out[i], Vector3::from_element(Expr::zero()));
+        }
+    });
+    let mut take = |i: usize| std::mem::replace(&mut out[i], zero());
     (take(iv), take(is))
+}
+
+/// a += b, each entry's terms moved in (the running errors of a schedule
+/// are long sums: a copy per segment would cost more than the sum).
+fn add_into(a: &mut Vector3<Expr>, b: Vector3<Expr>) {
+    for (a, b) in a.iter_mut().zip(<[Expr; 3]>::from(b)) {
+        *a += b;
+    }
 }
 
 /// The exact errors of `schedule`, for the model and Δφ treatment given;
@@ -330,9 +332,6 @@ pub fn derive_schedule(
             };
             // The start carried over the segment by the error-state
             // system's free response, plus the segment's own errors.
-            let carried = carry(&v, &s, length);
-            let next_v = carried.0 + &end_v;
-            let next_s = carried.1 + &end_s;
             segments.push(ExactSegment {
                 stage: *stage,
                 start: start.clone(),
@@ -343,6 +342,9 @@ pub fn derive_schedule(
                 velocity_start: v.clone(),
                 position_start: s.clone(),
             });
+            let (mut next_v, mut next_s) = carry(v, s, length);
+            add_into(&mut next_v, end_v);
+            add_into(&mut next_s, end_s);
             if let Some((axis, k, _)) = turn {
                 let (c, sn) = (
                     Expr::trig(Func::Cos, *k, Angle::PiOver(m)),

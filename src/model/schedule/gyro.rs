@@ -77,8 +77,12 @@ pub fn shape_signals(axis: Option<Axis>, mount: Mount) -> [Vector3<Signal>; 3] {
 fn carry(x: &GyroStates, length: &Rational) -> GyroStates {
     let a = acceleration_vector();
     ErrorStateSystem::GYROSCOPES.free_response(
-        x,
-        |p, q| p + q,
+        x.clone(),
+        |p, q| {
+            for (p, q) in p.iter_mut().zip(<[Expr; 3]>::from(q)) {
+                *p += q;
+            }
+        },
         |gain, y, k| {
             let d = Expr::constant(length / Rational::from_integer(k.into()));
             let y = match gain {

@@ -29,7 +29,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::symbol::{Axis, Var};
 use crate::model::frames::{AngleTreatment, Model, Periods};
 use crate::model::gyro::{GyroDerivation, Mount};
-use crate::model::propagation::{ErrorState, ErrorStateSystem, Gain};
+use crate::model::propagation::{ErrorState, ErrorStateSystem};
 use crate::model::schedule::Platform;
 use crate::model::schedule::derivation::{ScheduleDerivation, derive_schedule};
 use crate::model::schedule::exact::ScheduleDerivationError;
@@ -37,14 +37,12 @@ use crate::model::schedule::gyro::{segment_end_in_p, shape_signals};
 use crate::model::signal::Signal;
 use crate::model::symbols::acceleration;
 use crate::numeric::forms::evaluate::eval_direct;
+use crate::numeric::forms::gyro_carry::{GyroState, add, apply, carried, carry, carry_powers};
 use crate::numeric::forms::run_maximum::{
     Periodic, Piece, RunMaximum, RunMaximumError, search_first,
 };
 use crate::numeric::forms::shapes::{BoundShape, ShapeForms};
 use crate::numeric::real::dd::DoubleDouble;
-
-/// ψ, ΔV, ΔS (rad, m/s, m), the gyros' part, in the system's order.
-pub type GyroState = [Vector3<f64>; 3];
 
 /// ψ and its first and second integrals (or ψ, ΔV, ΔS) as the prepared
 /// forms of a segment shape, two at a time: (ψ, 0) and (Ψ₁, Ψ₂), so that
@@ -112,50 +110,6 @@ fn pi_or(value: &dyn Fn(&Var) -> Option<f64>, v: &Var) -> Option<f64> {
         Var::Pi => Some(std::f64::consts::PI),
         other => value(other),
     }
-}
-
-fn apply(gain: Gain, y: &Vector3<f64>, a: &Vector3<f64>) -> Vector3<f64> {
-    match gain {
-        Gain::Identity => *y,
-        Gain::CrossAcceleration => y.cross(a),
-    }
-}
-
-/// Φ(d)·x for the gyro system, in numbers.
-fn carry(x: &GyroState, d: f64, a: &Vector3<f64>) -> GyroState {
-    let out = ErrorStateSystem::GYROSCOPES.free_response(
-        x,
-        |p, q| p + q,
-        |gain, y, k| apply(gain, y, a) * (d / f64::from(k)),
-    );
-    [out[0], out[1], out[2]]
-}
-
-/// Φ(d)·x = Σ_p d^p·c_p for the gyro system: the c_p = F^p·x/p! (p < 3,
-/// by power then state), from the system's description once, so that a
-/// sample of the maxima's search (thousands per run) walks no system.
-fn carry_powers(x: &GyroState, a: &Vector3<f64>) -> [GyroState; 3] {
-    let by_state = ErrorStateSystem::GYROSCOPES.weighted_response(
-        x,
-        |gain, y| apply(gain, y, a),
-        |y, p| {
-            let factorial = [1.0, 1.0, 2.0][p as usize];
-            let mut c: GyroState = [Vector3::zeros(); 3];
-            c[p as usize] = y / factorial;
-            c
-        },
-        add,
-    );
-    std::array::from_fn(|p| [by_state[0][p], by_state[1][p], by_state[2][p]])
-}
-
-/// Σ_p d^p·c_p ([`carry_powers`]).
-fn carried(c: &[GyroState; 3], d: f64) -> GyroState {
-    std::array::from_fn(|s| c[0][s] + c[1][s] * d + c[2][s] * (d * d))
-}
-
-fn add(p: &GyroState, q: &GyroState) -> GyroState {
-    [p[0] + q[0], p[1] + q[1], p[2] + q[2]]
 }
 
 impl GyroForms {
@@ -402,6 +356,11 @@ impl BoundGyro<'_> {
 
     /// max |ψ_i| over [0, `duration`] with its first time, x y z.
     pub fn attitude_maxima(&self, duration: f64) -> Result<[RunMaximum; 3], RunMaximumError> {
+        search_first::<3>(&self.attitude_periodic(duration), duration)
+    }
+
+    /// ψ's run as one period's values and its drift, for the search.
+    pub(crate) fn attitude_periodic(&self, duration: f64) -> Periodic<'_> {
         let system = ErrorStateSystem::GYROSCOPES;
         let attitude = system.index(ErrorState::Attitude);
         assert!(
@@ -414,7 +373,7 @@ impl BoundGyro<'_> {
         // ψ in the slots of ΔV (its law, affine in the period's count); the
         // slots of ΔS are zero and not searched.
         let widen = |psi: Vector3<f64>| [psi[0], psi[1], psi[2], 0.0, 0.0, 0.0];
-        let periodic = match &self.forms.0 {
+        match &self.forms.0 {
             Kind::Closed { rate, .. } => {
                 let rate = rate.abs();
                 let turn = DoubleDouble::tau() / DoubleDouble::from(rate);
@@ -434,6 +393,10 @@ impl BoundGyro<'_> {
                         let own = self.segments[0][0].eval(tau);
                         [own[0], own[1], own[2], 0.0, 0.0, 0.0]
                     }),
+                    component: Some(Box::new(move |_, c, tau| match c {
+                        0..3 => self.segments[0][0].component(c, tau),
+                        _ => 0.0,
+                    })),
                 }
             }
             Kind::Schedule {
@@ -456,10 +419,14 @@ impl BoundGyro<'_> {
                     errors: Box::new(move |j, tau| {
                         widen(self.attitude_in_first_super_cycle(j, tau))
                     }),
+                    // ψ_c's component alone, as attitude_in_first_super_cycle sums it.
+                    component: Some(Box::new(move |j, c, tau| match c {
+                        0..3 => self.starts[j][attitude][c] + self.segments[j][0].component(c, tau),
+                        _ => 0.0,
+                    })),
                 }
             }
-        };
-        search_first::<3>(&periodic, duration)
+        }
     }
 }
 
@@ -486,6 +453,24 @@ impl BoundGyro<'_> {
         let s =
             carried[system.index(ErrorState::Position)] + Vector3::new(q[3], q[4], q[5]).cross(a);
         [v[0], v[1], v[2], s[0], s[1], s[2]]
+    }
+
+    /// Component `c` of [`errors_in_first_super_cycle`](Self::errors_in_first_super_cycle)
+    /// alone, the same number bit for bit (the cross product's two terms
+    /// as nalgebra takes them): the search's refinement follows one.
+    pub(crate) fn error_component_in_first_super_cycle(&self, j: usize, c: usize, tau: f64) -> f64 {
+        let system = ErrorStateSystem::GYROSCOPES;
+        let (state, block) = match c {
+            0..3 => (ErrorState::Velocity, 0),
+            _ => (ErrorState::Position, 3),
+        };
+        let (i, s) = (c - block, system.index(state));
+        let p = &self.start_powers[j];
+        let carried = p[0][s][i] + p[1][s][i] * tau + p[2][s][i] * (tau * tau);
+        let (k, l) = ((i + 1) % 3, (i + 2) % 3);
+        let q = |m: usize| self.segments[j][1].component(block + m, tau);
+        let a = &self.acceleration;
+        carried + (q(k) * a[l] - q(l) * a[k])
     }
 
     /// ψ, ΔV, ΔS (in this order) over one period of `period` s from zero:
@@ -569,31 +554,6 @@ mod tests {
                 let alone = fastest(&ShapeForms::from_signals(&psi, &zero));
                 let together = fastest(&ShapeForms::from_signals(&psi, &first));
                 assert_eq!(alone, together, "{mount:?}, axis {axis:?}");
-            }
-        }
-    }
-
-    /// The precomputed powers give the system's own free response: the
-    /// same sums in another order, so to a few ulps (1e-14 of the scale).
-    #[test]
-    fn the_carried_powers_are_the_free_response() {
-        let a = Vector3::new(0.3, 9.81, -0.2);
-        let x: GyroState = [
-            Vector3::new(1e-3, -2e-3, 5e-4),
-            Vector3::new(0.5, -0.25, 2.0),
-            Vector3::new(30.0, 7.0, -12.0),
-        ];
-        let powers = carry_powers(&x, &a);
-        for d in [0.0, 0.37, 12.5, 320.0] {
-            let (walked, fast) = (carry(&x, d, &a), carried(&powers, d));
-            for s in 0..3 {
-                let scale = walked[s].norm().max(1.0);
-                assert!(
-                    (walked[s] - fast[s]).norm() <= 1e-14 * scale,
-                    "d = {d}, state {s}: {} vs {}",
-                    walked[s],
-                    fast[s]
-                );
             }
         }
     }

@@ -4,6 +4,7 @@
 
 pub mod evaluate;
 pub mod gyro;
+pub(crate) mod gyro_carry;
 pub mod gyro_maxima;
 pub mod maximum;
 pub mod norm_maximum;

@@ -326,6 +326,7 @@ mod tests {
                 let z = 3e5 * (std::f64::consts::TAU * r).sin() + 1e3 * r;
                 [2.0 * r, 0.0, 0.0, 0.0, 0.0, z]
             }),
+            component: None,
         }
     }
 

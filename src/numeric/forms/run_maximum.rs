@@ -146,6 +146,25 @@ pub(crate) struct Periodic<'a> {
     pub(crate) pieces: Vec<Piece>,
     /// The first period's errors, piece j at local time τ.
     pub(crate) errors: Box<dyn Fn(usize, f64) -> [f64; 6] + 'a>,
+    /// Component c of `errors` at piece j, τ alone, the same number bit
+    /// for bit, where the forms can give one for less than six (the
+    /// refinement evaluates one component thousands of times); `None`:
+    /// `errors`' c-th.
+    pub(crate) component: Option<Component<'a>>,
+}
+
+/// Component c of a [`Periodic`]'s errors at piece j, local time τ:
+/// `(j, c, τ)`.
+pub(crate) type Component<'a> = Box<dyn Fn(usize, usize, f64) -> f64 + 'a>;
+
+impl Periodic<'_> {
+    /// Component `c` of the first period's errors at piece `j`, τ.
+    pub(crate) fn error_component(&self, j: usize, c: usize, tau: f64) -> f64 {
+        match &self.component {
+            Some(component) => component(j, c, tau),
+            None => (self.errors)(j, tau)[c],
+        }
+    }
 }
 
 /// max |ΔV_x|, |ΔV_y|, |ΔV_z|, |ΔS_x|, |ΔS_y|, |ΔS_z| over [0, `duration`]
@@ -178,9 +197,11 @@ pub(crate) fn periodic<'a>(
             whole_periods,
             ..
         } => {
-            let bound = shape
-                .bind(&nalgebra::Matrix3::identity(), *rate, &with_pi)
-                .ok_or(RunMaximumError::MissingValue)?;
+            let bound = std::rc::Rc::new(
+                shape
+                    .bind(&nalgebra::Matrix3::identity(), *rate, &with_pi)
+                    .ok_or(RunMaximumError::MissingValue)?,
+            );
             let rate = rate.abs();
             let turn = DoubleDouble::tau() / DoubleDouble::from(rate);
             let period = (rate > 0.0 && turn.leading().is_finite()).then_some(turn);
@@ -209,12 +230,16 @@ pub(crate) fn periodic<'a>(
                     length,
                     frequency: bound.fastest_frequency(),
                 }],
-                errors: Box::new(move |_, tau| bound.eval(tau)),
+                errors: Box::new({
+                    let bound = bound.clone();
+                    move |_, tau| bound.eval(tau)
+                }),
+                component: Some(Box::new(move |_, c, tau| bound.component(c, tau))),
             };
             Ok(periodic)
         }
         PlatformForms::Schedule(s) => {
-            let bound = s.bind(value).ok_or(RunMaximumError::MissingValue)?;
+            let bound = std::rc::Rc::new(s.bind(value).ok_or(RunMaximumError::MissingValue)?);
             let piece = |(start, length, frequency)| Piece {
                 start,
                 length,
@@ -225,7 +250,13 @@ pub(crate) fn periodic<'a>(
                 drift: bound.super_cycle_end(),
                 growth: [0.0; 3],
                 pieces: bound.segments().map(piece).collect(),
-                errors: Box::new(move |j, tau| bound.in_first_super_cycle(j, tau)),
+                errors: Box::new({
+                    let bound = bound.clone();
+                    move |j, tau| bound.in_first_super_cycle(j, tau)
+                }),
+                component: Some(Box::new(move |j, c, tau| {
+                    bound.component_in_first_super_cycle(j, c, tau)
+                })),
             };
             Ok(periodic)
         }
@@ -278,17 +309,22 @@ pub(crate) fn sample(p: &Periodic, upto: f64) -> Vec<Sampled> {
 /// Component `c` of the errors in period `n` at r, from the first
 /// period's `g` there (the growth law of the module docs).
 pub(crate) fn in_period(p: &Periodic, c: usize, n: f64, r: f64, g: &[f64; 6]) -> f64 {
+    in_period_component(p, c, n, r, g[c])
+}
+
+/// [`in_period`] from the first period's component c alone, `g_c`.
+fn in_period_component(p: &Periodic, c: usize, n: f64, r: f64, g_c: f64) -> f64 {
     if n == 0.0 {
-        return g[c];
+        return g_c;
     }
     let period = p.period.map_or(0.0, DoubleDouble::leading);
     let (vp, sp) = p.drift;
     let i = c % 3;
     let w = p.growth[i];
     let base = if c < 3 {
-        g[c] + n * vp[i]
+        g_c + n * vp[i]
     } else {
-        g[c] + n * sp[i] + period * n * (n - 1.0) / 2.0 * vp[i] + n * vp[i] * r
+        g_c + n * sp[i] + period * n * (n - 1.0) / 2.0 * vp[i] + n * vp[i] * r
     };
     // Without the gyros' growth, exactly the law without it (0·∞ at n past
     // 1e100 would be NaN).
@@ -333,24 +369,36 @@ fn critical_periods(p: &Periodic, c: usize, length: f64) -> Vec<f64> {
     }
 }
 
-/// The largest |component c| in period `n` over the sampled range: its
-/// value and r; a non-finite value wins at once.
-fn period_maximum(p: &Periodic, samples: &[Sampled], c: usize, n: f64) -> (f64, f64) {
-    let abs_at =
-        |s: &Sampled, k: usize| in_period(p, c, n, s.start + s.taus[k], &s.values[k]).abs();
+/// The largest sampled |component c| in period `n`: its value and r; a
+/// non-finite value wins at once.
+fn sampled_maximum(p: &Periodic, samples: &[Sampled], c: usize, n: f64) -> (f64, f64) {
     let mut best = (f64::MIN, 0.0);
     for s in samples {
-        for k in 0..s.taus.len() {
-            let v = abs_at(s, k);
+        for (tau, g) in s.taus.iter().zip(&s.values) {
+            let v = in_period(p, c, n, s.start + tau, g).abs();
             if !v.is_finite() {
-                return (v, s.start + s.taus[k]);
+                return (v, s.start + tau);
             }
             if v > best.0 {
-                best = (v, s.start + s.taus[k]);
+                best = (v, s.start + tau);
             }
         }
     }
-    let threshold = best.0 * (1.0 - REFINE_MARGIN);
+    best
+}
+
+/// The largest |component c| in period `n` over the sampled range, from
+/// its sampled local maxima of at least `threshold` refined: its value
+/// and r (`f64::MIN` when none reaches `threshold`).
+fn period_maximum(
+    p: &Periodic,
+    samples: &[Sampled],
+    c: usize,
+    n: f64,
+    threshold: f64,
+) -> (f64, f64) {
+    let abs_at =
+        |s: &Sampled, k: usize| in_period(p, c, n, s.start + s.taus[k], &s.values[k]).abs();
     let mut found = (f64::MIN, 0.0);
     for s in samples {
         let last = s.taus.len() - 1;
@@ -361,7 +409,10 @@ fn period_maximum(p: &Periodic, samples: &[Sampled], c: usize, n: f64) -> (f64, 
             if v < threshold || v < left || v < right {
                 continue;
             }
-            let at = |tau: f64| in_period(p, c, n, s.start + tau, &(p.errors)(s.piece, tau)).abs();
+            let at = |tau: f64| {
+                in_period_component(p, c, n, s.start + tau, p.error_component(s.piece, c, tau))
+                    .abs()
+            };
             let middle =
                 golden_section(&at, s.taus[k.saturating_sub(1)], s.taus[(k + 1).min(last)]);
             let (value, tau) = if at(middle) > v {
@@ -477,15 +528,32 @@ pub(crate) fn search_first<const N: usize>(
         if let Some(s) = partial.as_deref() {
             candidates.push((full, s));
         }
+        // The sampled local maxima within REFINE_MARGIN of the best sample
+        // of every candidate period are refined: a period whose samples
+        // all fall short of that cannot hold the maximum (the samples are
+        // within 0.5 % of each peak), and is not refined at all.
+        let sampled: Vec<(f64, f64)> = candidates
+            .iter()
+            .map(|(n, s)| sampled_maximum(p, s, c, *n))
+            .collect();
         let mut best = (f64::MIN, 0.0, 0.0);
-        for (n, s) in candidates {
-            let (value, r) = period_maximum(p, s, c, n);
-            if !value.is_finite() {
-                best = (value, n, r);
-                break;
-            }
-            if value > best.0 * (1.0 + TIE) {
-                best = (value, n, r);
+        let infinite = candidates
+            .iter()
+            .zip(&sampled)
+            .find(|(_, (value, _))| !value.is_finite());
+        if let Some(((n, _), &(value, r))) = infinite {
+            best = (value, *n, r);
+        } else {
+            let top = sampled.iter().map(|s| s.0).fold(f64::MIN, f64::max);
+            let threshold = top * (1.0 - REFINE_MARGIN);
+            for ((n, s), &(most, _)) in candidates.into_iter().zip(&sampled) {
+                if most < threshold {
+                    continue;
+                }
+                let (value, r) = period_maximum(p, s, c, n, threshold);
+                if value > best.0 * (1.0 + TIE) {
+                    best = (value, n, r);
+                }
             }
         }
         let (value, n, r) = best;

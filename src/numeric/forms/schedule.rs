@@ -368,7 +368,8 @@ fn combine(
             add,
         )
     };
-    let start = system.free_response(&states(v0, s0), add, |g, y, k| {
+    let add_into = |a: &mut [f64; 3], b: [f64; 3]| *a = add(a, &b);
+    let start = system.free_response(states(v0, s0), add_into, |g, y, k| {
         gain(g, y).map(|x| x * tau / f64::from(k))
     });
     let velocity = std::array::from_fn(|i| cycles[iv][i] + start[iv][i] + local[i]);
@@ -456,6 +457,17 @@ fn started(powers: &[[f64; 3]], tau: f64) -> [f64; 3] {
     out
 }
 
+/// Component `i` of [`started`], the same sums in the same order.
+fn started_component(powers: &[[f64; 3]], i: usize, tau: f64) -> f64 {
+    let mut out = powers[0][i];
+    let mut power = 1.0;
+    for c in &powers[1..] {
+        power *= tau;
+        out += c[i] * power;
+    }
+    out
+}
+
 /// A schedule's forms with the error values bound ([`ScheduleForms::bind`]).
 pub struct BoundSchedule<'a> {
     forms: &'a ScheduleForms,
@@ -494,6 +506,20 @@ impl BoundSchedule<'_> {
             let start = if c < 3 { v[c] } else { s[c - 3] };
             0.0 + start + local[c]
         })
+    }
+
+    /// Component `c` (ΔV x y z, ΔS x y z) of
+    /// [`in_first_super_cycle`](Self::in_first_super_cycle) alone, the same
+    /// number bit for bit: the search's refinement follows one component.
+    pub fn component_in_first_super_cycle(&self, j: usize, c: usize, tau: f64) -> f64 {
+        let local = self.bound[j].component(c, tau);
+        let [v_powers, s_powers] = &self.start_powers[j];
+        let start = if c < 3 {
+            started_component(v_powers, c, tau)
+        } else {
+            started_component(s_powers, c - 3, tau)
+        };
+        0.0 + start + local
     }
 
     /// ΔV(t), ΔS(t), x y z: the same numbers as [`ScheduleForms::eval`].

@@ -353,44 +353,60 @@ impl BoundShape {
     /// ΔV_seg(τ) then ΔS_seg(τ), x y z: the series where |wτ| < 1 (and
     /// the form has a limit at w = 0), the closed form elsewhere.
     pub fn eval(&self, tau: f64) -> [f64; 6] {
+        // cos and sin of each harmonic once, shared by the six components.
+        let mut trig = Harmonics::default();
+        std::array::from_fn(|c| self.component_with(c, tau, &mut trig))
+    }
+
+    /// Component `c` of [`eval`](Self::eval) alone, the same number bit
+    /// for bit: a search's refinement follows one component (thousands of
+    /// evaluations), and the other five would be most of its cost.
+    pub fn component(&self, c: usize, tau: f64) -> f64 {
+        self.component_with(c, tau, &mut Harmonics::default())
+    }
+
+    fn component_with(&self, c: usize, tau: f64, trig: &mut Harmonics) -> f64 {
         let x = self.rate * tau;
-        let small = x.abs() < 1.0;
-        // cos and sin of each harmonic once, shared by the six components,
-        // on the stack (a shape has a handful of harmonics).
-        let mut trig = [0.0; MAX_HARMONICS];
-        let mut trig_done = false;
-        std::array::from_fn(|c| match (&self.series[c], small) {
+        match (&self.series[c], x.abs() < 1.0) {
             (Some(b), true) => {
                 let variable = if self.in_rate_time { x } else { tau };
                 b.iter().rev().fold(0.0, |acc, &b| acc * variable + b)
             }
             _ => {
-                if !trig_done {
-                    for (v, &(f, m)) in trig.iter_mut().zip(&self.harmonics) {
-                        *v = match f {
-                            Func::Cos => (x * m).cos(),
-                            Func::Sin => (x * m).sin(),
-                        };
-                    }
-                    trig_done = true;
-                }
-                let harmonic = |i: usize| match trig.get(i) {
-                    Some(v) => *v,
-                    None => {
-                        let (f, m) = self.harmonics[i];
-                        match f {
-                            Func::Cos => (x * m).cos(),
-                            Func::Sin => (x * m).sin(),
-                        }
-                    }
-                };
                 let mut sum = 0.0;
                 for &(k, h, a) in &self.closed[c] {
-                    sum += a * tau.powi(k) * h.map_or(1.0, harmonic);
+                    sum += a * tau.powi(k) * h.map_or(1.0, |i| trig.get(&self.harmonics, i, x));
                 }
                 sum
             }
-        })
+        }
+    }
+}
+
+/// cos or sin(m·x) of a shape's harmonics, each computed once when first
+/// needed, on the stack (a shape has a handful of harmonics; any past
+/// [`MAX_HARMONICS`] are computed per term).
+struct Harmonics([Option<f64>; MAX_HARMONICS]);
+
+impl Default for Harmonics {
+    fn default() -> Harmonics {
+        Harmonics([None; MAX_HARMONICS])
+    }
+}
+
+impl Harmonics {
+    fn get(&mut self, harmonics: &[(Func, f64)], i: usize, x: f64) -> f64 {
+        let value = || {
+            let (f, m) = harmonics[i];
+            match f {
+                Func::Cos => (x * m).cos(),
+                Func::Sin => (x * m).sin(),
+            }
+        };
+        match self.0.get_mut(i) {
+            Some(slot) => *slot.get_or_insert_with(value),
+            None => value(),
+        }
     }
 }
 

@@ -190,10 +190,10 @@ fn bad_schedules_name_the_key() {
     let err = Scenario::parse(&both, "s.toml").unwrap_err().to_string();
     insta::assert_snapshot!(err, @"s.toml: key `platform.rate` = 0.63: give either `rate` (continuous rotation about y) or `[[platform.stage]]` tables, not both");
     insta::assert_snapshot!(schedule_error(""), @"s.toml: platform: give `rate` (continuous rotation about y) or one or more `[[platform.stage]]` tables");
-    insta::assert_snapshot!(schedule_error(&STAGE.replace("\"y\"", "\"w\"")), @r#"s.toml: platform.stage[0].axis = "w": must be "x", "y" or "z""#);
-    insta::assert_snapshot!(schedule_error(&STAGE.replace("duration = 30.0", "duration = -1.0")), @"s.toml: platform.stage[0].duration = -1: must be a finite number of seconds >= 0");
-    insta::assert_snapshot!(schedule_error(&STAGE.replace("dwell_after = 30.0", "dwell_after = nan")), @"s.toml: platform.stage[0].dwell_after = NaN: must be a finite number of seconds >= 0");
-    insta::assert_snapshot!(schedule_error(&STAGE.replace("duration = 30.0", "duration = 0.0")), @"s.toml: platform.stage[0]: angle = 180 with duration = 0: a turn needs time (give a duration > 0, or angle = 0 for a pure dwell)");
+    insta::assert_snapshot!(schedule_error(&STAGE.replace("\"y\"", "\"w\"")), @r#"s.toml:6:8: platform.stage[0].axis = "w": must be "x", "y" or "z" in platform.stage[0]: `axis = "w"`"#);
+    insta::assert_snapshot!(schedule_error(&STAGE.replace("duration = 30.0", "duration = -1.0")), @"s.toml:8:12: platform.stage[0].duration = -1: must be a finite number of seconds >= 0 in platform.stage[0]: `duration = -1.0`");
+    insta::assert_snapshot!(schedule_error(&STAGE.replace("dwell_after = 30.0", "dwell_after = nan")), @"s.toml:10:15: platform.stage[0].dwell_after = NaN: must be a finite number of seconds >= 0 in platform.stage[0]: `dwell_after = nan`");
+    insta::assert_snapshot!(schedule_error(&STAGE.replace("duration = 30.0", "duration = 0.0")), @"s.toml:7:9: platform.stage[0]: angle = 180 with duration = 0: a turn needs time (give a duration > 0, or angle = 0 for a pure dwell) in platform.stage[0]: `angle = 180.0`");
     // Too many stages for the exact derivation (before its limit, 1000
     // stages took 2.3 GB): refused by the derivation, not by the schedule,
     // which `simulate` takes with any number of stages.

@@ -216,6 +216,7 @@ fn platform(
     rate: Option<f64>,
     stages: Option<Vec<file::StageFile>>,
     file: &str,
+    text: &str,
 ) -> Result<Platform, ScenarioError> {
     let schedule = |error| ScenarioError::Schedule {
         file: file.to_string(),
@@ -230,9 +231,13 @@ fn platform(
         }),
         (None, None) => Err(schedule(ScheduleError::Missing)),
         (Some(rate), None) => Ok(Platform::Continuous(rate)),
-        (None, Some(stages)) => Ok(Platform::Schedule(
-            file::schedule(stages).map_err(schedule)?,
-        )),
+        // A rule on one stage's value is said at the value's place.
+        (None, Some(stages)) => Ok(Platform::Schedule(file::schedule(&stages).map_err(
+            |error| match file::StageFile::offset_of(&stages, &error) {
+                Some(offset) => syntax_at(text, file, offset, error.to_string()),
+                None => schedule(error),
+            },
+        )?)),
     }
 }
 
@@ -320,7 +325,7 @@ impl Scenario {
             .map(|t| gyro_noise::settings(t, raw.noise.is_some(), raw.navigation.is_some()))
             .transpose()
             .map_err(|e| syntax_at(text, file, e.offset, e.to_string()))?;
-        let platform = platform(raw.platform.rate, raw.platform.stage, file)?;
+        let platform = platform(raw.platform.rate, raw.platform.stage, file, text)?;
         let gyro_mount = raw.gyroscopes.as_ref().and_then(|g| g.1);
         if gyro_mount == Some(Mount::Block) && angle_error != 0.0 {
             // A rule across two tables, said at the value's place.

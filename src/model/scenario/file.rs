@@ -46,15 +46,41 @@ pub(super) struct Platform {
     pub(super) stage: Option<Vec<StageFile>>,
 }
 
-/// One `[[platform.stage]]`: every key required.
+/// One `[[platform.stage]]`: every key required, each with its place in
+/// the file, so that a schedule's rule on a value points at it.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct StageFile {
-    pub(super) axis: String,
-    pub(super) angle: f64,
-    pub(super) duration: f64,
-    pub(super) dwell_before: f64,
-    pub(super) dwell_after: f64,
+    pub(super) axis: toml::Spanned<String>,
+    pub(super) angle: toml::Spanned<f64>,
+    pub(super) duration: toml::Spanned<f64>,
+    pub(super) dwell_before: toml::Spanned<f64>,
+    pub(super) dwell_after: toml::Spanned<f64>,
+}
+
+impl StageFile {
+    /// The byte offset in the file of the value `error` (of a schedule of
+    /// these stages) is about; `None` for a rule on the whole schedule.
+    pub(super) fn offset_of(stages: &[StageFile], error: &ScheduleError) -> Option<usize> {
+        let (stage, key) = match error {
+            ScheduleError::Axis { stage, .. } => (*stage, "axis"),
+            ScheduleError::Time { stage, key, .. } => (*stage, *key),
+            ScheduleError::Angle { stage, .. } | ScheduleError::InstantTurn { stage, .. } => {
+                (*stage, "angle")
+            }
+            _ => return None,
+        };
+        let s = stages.get(stage)?;
+        let span = match key {
+            "axis" => s.axis.span(),
+            "angle" => s.angle.span(),
+            "duration" => s.duration.span(),
+            "dwell_before" => s.dwell_before.span(),
+            "dwell_after" => s.dwell_after.span(),
+            _ => return None,
+        };
+        Some(span.start)
+    }
 }
 
 #[derive(Deserialize)]
@@ -340,26 +366,26 @@ pub(super) struct Run {
 }
 
 /// The stages of the file as a validated schedule.
-pub(super) fn schedule(stages: Vec<StageFile>) -> Result<Schedule, ScheduleError> {
+pub(super) fn schedule(stages: &[StageFile]) -> Result<Schedule, ScheduleError> {
     let mut out = Vec::new();
-    for (i, s) in stages.into_iter().enumerate() {
-        let axis = match s.axis.as_str() {
+    for (i, s) in stages.iter().enumerate() {
+        let axis = match s.axis.get_ref().as_str() {
             "x" => Axis::X,
             "y" => Axis::Y,
             "z" => Axis::Z,
-            _ => {
+            other => {
                 return Err(ScheduleError::Axis {
                     stage: i,
-                    value: s.axis,
+                    value: other.to_string(),
                 });
             }
         };
         out.push(Stage {
             axis,
-            angle: s.angle,
-            duration: s.duration,
-            dwell_before: s.dwell_before,
-            dwell_after: s.dwell_after,
+            angle: *s.angle.get_ref(),
+            duration: *s.duration.get_ref(),
+            dwell_before: *s.dwell_before.get_ref(),
+            dwell_after: *s.dwell_after.get_ref(),
         });
     }
     Schedule::new(out)

@@ -89,6 +89,7 @@ mod gyro_eval;
 mod gyro_run_maximum;
 mod gyro_scenario;
 mod gyro_schemes;
+mod gyro_second_order;
 mod gyro_static;
 mod gyro_strapdown;
 mod gyro_symbolic;

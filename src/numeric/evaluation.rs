@@ -26,12 +26,14 @@
 use crate::algebra::symbol::Var;
 use crate::model::derivation::derive;
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
+use crate::model::gyro::Mount;
 use crate::model::scenario::{InvalidValue, Scenario};
 use crate::model::schedule::derivation::derive_schedule;
 use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::model::sources::FAMILIES;
 use crate::numeric::forms::evaluate::ClosedForms;
 use crate::numeric::forms::gyro_maxima::run_maxima_with_gyros;
+use crate::numeric::forms::gyro_second_order::second_order_attitude;
 use crate::numeric::forms::resolved::{Rounding, resolve, resolve_maxima};
 use crate::numeric::forms::run_maximum::{RunMaximum, run_maxima};
 use crate::numeric::forms::schedule::PlatformForms;
@@ -44,7 +46,7 @@ use crate::numeric::proof::quadrature_fallback::{
     MAX_QUADRATURE_WORK, QuadratureError, QuadratureValues, quadrature_at_end,
 };
 use crate::numeric::readable::plain;
-use crate::numeric::warnings::{ATTITUDE_BOUND, NotScanned, Warning};
+use crate::numeric::warnings::{ATTITUDE_BOUND, NotScanned, SECOND_ORDER_SHARE, Warning};
 
 /// Past this phase ωT of the fastest turn, in rad, the value at T carries a
 /// phase error worth a warning: double-double resolves it to about
@@ -351,6 +353,27 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         let (value, time) = g.largest_attitude(scenario.duration);
         if value > ATTITUDE_BOUND {
             warnings.push(Warning::LargeAttitude { value, time });
+        }
+    }
+    // What the first order drops where a component is small beside it:
+    // with the gyros on the platform, ψ = G0·t turns about a fixed axis,
+    // and ½ψ×(ψ×A_P) is its whole term of second order in ψ (on the block
+    // the attitude's own ½∫ψ×ψ̇ joins it, which this does not estimate).
+    if let (Some(g), Some(Mount::Platform)) = (&gyro_bound, scenario.gyro_mount) {
+        let (v2, s2) = second_order_attitude(g, scenario.duration);
+        for (quantity, first, second) in [("dV", velocity_error, v2), ("dS", position_error, s2)] {
+            let largest = first.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            for ((axis, value), extra) in AXES.into_iter().zip(first).zip(second) {
+                let scale = value.abs().max(1e-6 * largest);
+                if extra.abs() > SECOND_ORDER_SHARE * scale {
+                    warnings.push(Warning::SecondOrder {
+                        quantity,
+                        axis,
+                        first_order: value,
+                        second_order: extra,
+                    });
+                }
+            }
         }
     }
     // ΔV at T is checked before the maxima, which would only repeat its overflow.

@@ -15,6 +15,13 @@ use crate::numeric::readable::plain;
 /// terms (products of the errors, 1e-4 relative for a tactical IMU).
 pub const ATTITUDE_BOUND: f64 = 0.1;
 
+/// The share of a component's first-order value at T past which the
+/// attitude's dropped term of second order in ψ is said (1 %: the value's
+/// second digit moves). A component whose value is below 1e-6 of the
+/// largest of its quantity is held to that instead (a first-order zero is
+/// not said for a round-off).
+pub const SECOND_ORDER_SHARE: f64 = 0.01;
+
 /// Why the maxima over [0, T] were not computed.
 #[derive(Clone, Debug, PartialEq)]
 pub enum NotScanned {
@@ -74,6 +81,19 @@ pub enum Warning {
         /// Its time, s.
         time: f64,
     },
+    /// The attitude's terms of second order in ψ, ½ψ×(ψ×A_P), add more
+    /// than [`SECOND_ORDER_SHARE`] of a component's first-order value at T
+    /// ([`second_order_attitude`](crate::numeric::forms::gyro_second_order::second_order_attitude)).
+    SecondOrder {
+        /// `dV` or `dS`.
+        quantity: &'static str,
+        /// `x`, `y` or `z`.
+        axis: char,
+        /// The first-order value at T, m/s or m.
+        first_order: f64,
+        /// The second-order term's part of it, m/s or m.
+        second_order: f64,
+    },
     /// The noise covariance is less accurate than
     /// [`NOISE_ACCURACY`](crate::numeric::noise::error::NOISE_ACCURACY)
     /// ([`NoiseCovariance::warning`](crate::numeric::noise::covariance::NoiseCovariance::warning)).
@@ -110,6 +130,25 @@ impl fmt::Display for Warning {
                     "more than that effect itself".to_string()
                 }
             ),
+            Warning::SecondOrder {
+                quantity,
+                axis,
+                first_order,
+                second_order,
+            } => {
+                let unit = if *quantity == "dV" { "m/s" } else { "m" };
+                let share = if *first_order == 0.0 {
+                    "all of it".to_string()
+                } else {
+                    format!("{:.0}% of it", 100.0 * (second_order / first_order).abs())
+                };
+                write!(
+                    f,
+                    "{quantity}_{axis} = {} {unit} at T, to first order in psi: the term of second order that the model drops, [psi x]^2/2 A_P (the computed attitude is exp([psi x]) C^T), adds about {} {unit} ({share}); `rotmod simulate` gives the nonlinear run",
+                    plain(*first_order, 4),
+                    plain(*second_order, 4),
+                )
+            }
             Warning::NoiseAccuracy(why) => f.write_str(why),
             Warning::Rounding(r) => write!(f, "{r}"),
             Warning::MaximumRounding(r) => write!(f, "{r}"),

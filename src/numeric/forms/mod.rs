@@ -6,6 +6,7 @@ pub mod evaluate;
 pub mod gyro;
 pub(crate) mod gyro_carry;
 pub mod gyro_maxima;
+pub mod gyro_second_order;
 pub mod maximum;
 pub mod norm_maximum;
 pub mod resolved;

@@ -21,7 +21,8 @@ pub struct Cli {
 #[derive(Subcommand)]
 pub enum Command {
     /// Evaluate the derived closed forms for a scenario: ΔV and ΔS at its
-    /// duration T, and the maximum of each |error| over [0, T] with its time.
+    /// duration T (and the attitude error psi with gyros), and the maximum
+    /// of each |error| over [0, T] with its time.
     ///
     /// With a `[noise]` table, also the 1σ of each error at T from the noise
     /// alone (± in the text), from the closed-form covariance of (ΔV(T),
@@ -33,8 +34,8 @@ pub enum Command {
     /// attitude error psi at T in rad and arcsec and max |psi| over [0, T]
     /// with its time; ΔV and ΔS then include the gyro terms (psi × A_P),
     /// and their maxima over [0, T] are the sum's, for any T (not given,
-    /// with a note, where the gyro channel's forms are refused for their
-    /// size and its quadrature gives the values at T only).
+    /// with a note, where the gyro channel's forms are refused (for their
+    /// size, or a cycle that never returns to C = I) and its quadrature gives the values at T only).
     ///
     /// With a `[navigation]` table (the Schuler loop, the Earth rate, a held
     /// or open vertical; frame P x north, y up, z east, gyros on the block),

@@ -395,7 +395,12 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         }
     };
     let maxima = match platform_forms {
-        _ if gyro.is_some() && gyro_bound.is_none() => Err(NotScanned::Gyroscopes),
+        // The gyros' forms are refused where the accelerometers' are (one
+        // schedule, one derivation): the reason is the quadrature's.
+        _ if gyro.is_some() && gyro_bound.is_none() => Err(match &quadrature {
+            Some(q) => NotScanned::Gyroscopes(Box::new(q.refused.clone())),
+            None => NotScanned::Quadrature,
+        }),
         Some(forms) => match &gyro_bound {
             Some(g) => run_maxima_with_gyros(forms, &value_of, scenario.duration, g),
             None => run_maxima(forms, &value_of, scenario.duration),

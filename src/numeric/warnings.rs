@@ -4,6 +4,7 @@
 
 use std::fmt;
 
+use crate::model::schedule::exact::ScheduleDerivationError;
 use crate::numeric::forms::resolved::{MaximumRounding, Rounding, UnresolvedMaximum};
 use crate::numeric::forms::run_maximum::RunMaximumError;
 use crate::numeric::readable::plain;
@@ -30,9 +31,10 @@ pub enum NotScanned {
     /// The schedule's exact forms are refused, and the quadrature gives the
     /// values at T only ([`Evaluation::quadrature`](crate::numeric::evaluation::Evaluation::quadrature)).
     Quadrature,
-    /// The gyro channel's exact forms are refused for their size, and its
-    /// quadrature gives the values at T only ([`GyroEvaluation`](crate::numeric::gyro_evaluation::GyroEvaluation)).
-    Gyroscopes,
+    /// The gyro channel's exact forms are refused (for their size, or a
+    /// cycle that never returns to C = I: the reason), and its quadrature
+    /// gives the values at T only ([`GyroEvaluation`](crate::numeric::gyro_evaluation::GyroEvaluation)).
+    Gyroscopes(Box<ScheduleDerivationError>),
     /// The search, in double precision, cannot see the maximum for the
     /// cancellation of the terms ([`UnresolvedMaximum`]).
     Rounding(UnresolvedMaximum),
@@ -46,8 +48,9 @@ impl fmt::Display for NotScanned {
                 "max |error| over [0, T] not computed: the schedule's exact forms are refused, and the quadrature gives the values at T only",
             ),
             NotScanned::Rounding(e) => write!(f, "max |error| over [0, T] not computed: {e}"),
-            NotScanned::Gyroscopes => f.write_str(
-                "max |dV|, |dS| over [0, T] not computed with [gyroscopes]: the gyro channel's exact forms are refused for their size, and its quadrature gives the values at T only",
+            NotScanned::Gyroscopes(refused) => write!(
+                f,
+                "max |dV|, |dS| over [0, T] not computed with [gyroscopes]: the gyro channel's exact forms are refused ({refused}), and its quadrature gives the values at T only"
             ),
         }
     }

@@ -105,8 +105,9 @@ pub enum RunMaximumError {
     /// A value the forms need is missing.
     #[error("a value of the model is missing")]
     MissingValue,
-    /// The schedule's exact forms are refused for their size, and the
-    /// double-double quadrature gives the values at T only.
+    /// The schedule's exact forms are refused (for their size, or a cycle
+    /// that never returns to C = I), and the double-double quadrature
+    /// gives the values at T only.
     #[error(
         "the schedule's exact forms are refused, and the quadrature gives the values at T only"
     )]

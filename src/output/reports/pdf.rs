@@ -34,10 +34,30 @@ fn figure_names(tex: &str) -> Vec<String> {
         .collect()
 }
 
-/// One pdflatex run in `dir`: its job name and its input.
+/// The input of figure `name`'s job: the preamble of `report` and the
+/// figure's block alone, in the body's group as in the report, so that the
+/// job reads and typesets only what it ships (the rest of the body, typeset
+/// into a dropped box, cost each job about a whole run). `None` when
+/// `report` has no such block or no `\begin{document}` (the job then reads
+/// the whole report, which ships the same page).
+fn figure_job_tex(report: &str, name: &str) -> Option<String> {
+    const BEGIN: &str = "\\begin{document}";
+    const END: &str = "\\rotmodfigureend";
+    let preamble = &report[..report.find(BEGIN)? + BEGIN.len()];
+    let start = report.find(&format!("\\rotmodfigure{{{name}}}"))?;
+    let block = &report[start..];
+    let block = &block[..block.find(END)? + END.len()];
+    Some(format!(
+        "\\def\\rotmodonly{{{name}}}{preamble}\n\\rotmodbody\n{block}\n\\rotmodbodyend\n\\end{{document}}\n"
+    ))
+}
+
+/// One pdflatex run in `dir`: its job name and its input, and the file
+/// written for it (`input` names it), when there is one.
 struct Job {
     name: String,
     input: String,
+    file: Option<String>,
 }
 
 /// An overfull box up to this much (pt) is invisible; over it, text runs
@@ -103,29 +123,46 @@ pub(crate) fn compile_pdf(
     let report = std::fs::read_to_string(dir.join("report.tex")).unwrap_or_default();
     let figures: Vec<Job> = figure_names(&report)
         .into_iter()
-        .map(|figure| Job {
-            name: format!("{FIGURE_JOB_PREFIX}{figure}"),
-            input: format!("\\def\\rotmodonly{{{figure}}}\\input{{report.tex}}"),
+        .map(|figure| {
+            let name = format!("{FIGURE_JOB_PREFIX}{figure}");
+            match figure_job_tex(&report, &figure) {
+                Some(text) => Job {
+                    input: format!("{name}.tex"),
+                    file: Some(text),
+                    name,
+                },
+                None => Job {
+                    name,
+                    input: format!("\\def\\rotmodonly{{{figure}}}\\input{{report.tex}}"),
+                    file: None,
+                },
+            }
         })
         .collect();
     let whole = Job {
         name: "report".into(),
         input: "report.tex".into(),
+        file: None,
     };
     let first = Job {
         name: "report".into(),
         input: WITHOUT_FIGURES.into(),
+        file: None,
     };
     let remove = |job: &Job, extension: &str| {
         let _ = std::fs::remove_file(dir.join(format!("{}.{extension}", job.name)));
     };
-    // The auxiliary files and the figures' PDFs go, and the logs but those
-    // of the jobs named in `keep` (a failed one, one with an overfull box).
+    // The auxiliary files, the figure jobs' inputs and PDFs go, and the
+    // logs but those of the jobs named in `keep` (a failed one, one with an
+    // overfull box).
     let clean = |keep: &[&str]| {
         for job in figures.iter().chain([&whole]) {
             remove(job, "aux");
             if !std::ptr::eq(job, &whole) {
                 remove(job, "pdf");
+            }
+            if job.file.is_some() {
+                remove(job, "tex");
             }
             if !keep.contains(&job.name.as_str()) {
                 remove(job, "log");
@@ -134,6 +171,14 @@ pub(crate) fn compile_pdf(
     };
     // Stale files would make this run depend on the last one.
     clean(&[]);
+    for job in &figures {
+        if let Some(text) = &job.file {
+            std::fs::write(dir.join(&job.input), text).map_err(|reason| ReproduceError::Write {
+                path: shown.join(&job.input).display().to_string(),
+                reason,
+            })?;
+        }
+    }
     // The figures first, in the report's order (Fig. 3, the longest, leads
     // a half of rayon's split), the first run last; its result is read
     // first, as a document's error stops every job.
@@ -269,6 +314,25 @@ mod tests {
                 "Overfull \\hbox (30.41666pt too wide) in paragraph at lines 2--17",
                 "Overfull \\vbox (277.8274pt too high) has occurred while \\output is active []"
             ]
+        );
+    }
+
+    /// A figure job reads the preamble and its own block, in the body's
+    /// group, and nothing else of the body; a figure without a block has
+    /// no job file (its job reads the whole report).
+    #[test]
+    fn a_figure_job_reads_only_its_figure() {
+        let report = "\\documentclass{article}\\newcommand\\rotmodfigureend{}\n\\begin{document}\n\\rotmodbody\nText.\n\\rotmodfigure{a}A\\rotmodfigureend\nMore.\n\\rotmodfigure{b}B\\rotmodfigureend\n\\rotmodbodyend\n\\end{document}\n";
+        assert_eq!(
+            figure_job_tex(report, "b").as_deref(),
+            Some(
+                "\\def\\rotmodonly{b}\\documentclass{article}\\newcommand\\rotmodfigureend{}\n\\begin{document}\n\\rotmodbody\n\\rotmodfigure{b}B\\rotmodfigureend\n\\rotmodbodyend\n\\end{document}\n"
+            )
+        );
+        assert_eq!(figure_job_tex(report, "c"), None);
+        assert_eq!(
+            figure_job_tex("\\rotmodfigure{a}A\\rotmodfigureend", "a"),
+            None
         );
     }
 

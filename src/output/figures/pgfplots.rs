@@ -281,10 +281,16 @@ fn plots(i: usize, panel: &Panel) -> String {
     out
 }
 
-/// Fig. 3 in pgfplots: A-D two a row, a detail panel full width, each
-/// with its legend and note beneath it.
-pub(crate) fn fig3_tex(fig: &Fig3) -> String {
+/// Fig. 3 in pgfplots, by rows: A-D two a row, a detail panel full width,
+/// each with its legend and note beneath it, and the note on the shading
+/// after the last. Each row is (its panels' letters, its LaTeX), so that
+/// the report can draw each row by its own job; each row's LaTeX ends with
+/// the space that follows it, so the rows one after the other are the
+/// figure.
+pub(crate) fn fig3_rows(fig: &Fig3) -> Vec<(String, String)> {
+    let mut rows: Vec<(String, String)> = Vec::new();
     let mut out = String::new();
+    let mut letters = String::new();
     for (i, p) in fig.panels.iter().enumerate() {
         let wide = i >= 4;
         let width = if wide {
@@ -305,15 +311,16 @@ pub(crate) fn fig3_tex(fig: &Fig3) -> String {
         if !p.sampling.is_empty() {
             let _ = writeln!(out, "\\\\[-0.5ex]{{\\tiny {}\\par}}", escape(&p.sampling));
         }
+        letters.push(panel_letter(i));
+        let row_ends = !(i % 2 == 0 && !wide && i + 1 < fig.panels.len().min(4));
         let _ = writeln!(
             out,
             "\\end{{minipage}}{}",
-            if i % 2 == 0 && !wide && i + 1 < fig.panels.len().min(4) {
-                "\\hfill"
-            } else {
-                "\n\n\\medskip"
-            }
+            if row_ends { "\n\n\\medskip" } else { "\\hfill" }
         );
+        if row_ends {
+            rows.push((std::mem::take(&mut letters), std::mem::take(&mut out)));
+        }
     }
     if !fig.noise.is_empty() {
         let _ = writeln!(
@@ -322,5 +329,9 @@ pub(crate) fn fig3_tex(fig: &Fig3) -> String {
             escape(&fig.noise)
         );
     }
-    out
+    match rows.last_mut() {
+        Some((_, last)) => last.push_str(&out),
+        None => rows.push((String::new(), out)),
+    }
+    rows
 }

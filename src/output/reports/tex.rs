@@ -11,7 +11,7 @@ use crate::algebra::symbol::Axis;
 use crate::model::derivation::{Derivation, ErrorMatrices, derive};
 use crate::model::frames::{AngleTreatment, Model, Periods, Variant};
 use crate::output::figures::data::Fig3;
-use crate::output::figures::pgfplots::{self, fig3_tex};
+use crate::output::figures::pgfplots::{self, fig3_rows};
 use crate::output::figures::scheme_growth::{SchemeGrowth, growth_preamble, growth_tex};
 use crate::output::format::escape::escape;
 use crate::output::format::inline_math::{self, Breaks, ConventionWording};
@@ -226,11 +226,24 @@ fn figure(name: &str, tex: &str) -> String {
     format!("\\rotmodfigure{{{name}}}\\ifrotmodtypeset\n{tex}\\fi\\rotmodfigureend\n")
 }
 
+/// Fig. 3 as one [`figure`] per row (`fig3-ab`, `fig3-cd`, `fig3-e`): a
+/// job per row shares its panels, the longest part of the figures'
+/// typesetting, between the cores. Each row ships with the space after
+/// it, and the space between rows is the one the report puts between two
+/// paragraphs as tall, so the rows included stack as the whole figure
+/// would.
+fn fig3_figures(fig: &Fig3) -> String {
+    (fig3_rows(fig).into_iter())
+        .map(|(letters, tex)| figure(&format!("fig3-{letters}"), &tex))
+        .collect()
+}
+
 /// The macros of [`figure`], for the preamble (`#1` is the figure's
-/// name). In a figure job (`\rotmodonly` defined: `\def\rotmodonly{name}
-/// \input{report.tex}`) the body is typeset into a box that is dropped, the
-/// tables are not read, and the figure named is shipped out alone, as one
-/// page of its own size, at the text width. Otherwise a figure is left out
+/// name). In a figure job (`\rotmodonly` defined: the job file that
+/// [`compile_pdf`](super::pdf) writes, the preamble and the figure's block,
+/// or `\def\rotmodonly{name}\input{report.tex}`) the body is typeset into
+/// a box that is dropped, the tables are not read, and the figure named is
+/// shipped out alone, as one page of its own size, at the text width. Otherwise a figure is left out
 /// where `\rotmodnofigures` is defined (a first run), included where its
 /// job's PDF is there, and typeset in place where not (pdflatex run by
 /// hand on report.tex gives the same pages).
@@ -289,7 +302,7 @@ pub(crate) fn report_tex(
         fit("table1.tex"),
         fit("table2.tex"),
         noise,
-        figure("fig3", &fig3_tex(fig)),
+        fig3_figures(fig),
         schemes.text,
         fit("schemes.tex"),
         figure("schemes-growth", &growth_tex(schemes.growth)),

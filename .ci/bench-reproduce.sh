@@ -42,14 +42,16 @@ end=$(date +%s.%N)
 at() { grep -m1 -F "$1" "$work/progress" | cut -d' ' -f1; }
 last_before() { grep -F "$1" "$work/progress" | tail -1 | cut -d' ' -f1; }
 span() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%6.2f", b - a }'; }
+# The Monte-Carlo and all that does not depend on it (Fig. 3 and its bands,
+# efficiency, verdicts, quadrature cross-check, schemes, gyros, SymPy text)
+# are computed side by side before the files after table2.md are written,
+# so they are one phase.
 t_table2=$(at "table2.md")
 t_matrices=$(at "matrices.tex")
-t_checked=$(at "closed-form entries against quadrature")
 t_report=$(at "report.tex")
 printf '%-58s %s s\n' "Table 1 and Table 2 (exact)" "$(span "$start" "$t_table2")"
-printf '%-58s %s s\n' "Table 2 noise (Monte-Carlo)" "$(span "$t_table2" "$t_matrices")"
-printf '%-58s %s s\n' "verdicts and quadrature cross-check" "$(span "$t_matrices" "$t_checked")"
-printf '%-58s %s s\n' "figures (Fig. 3 and its bands, efficiency, schemes)" "$(span "$t_checked" "$t_report")"
+printf '%-58s %s s\n' "Table 2 noise (Monte-Carlo), beside it the rest" "$(span "$t_table2" "$t_matrices")"
+printf '%-58s %s s\n' "the files written, the SVGs drawn" "$(span "$t_matrices" "$t_report")"
 if [ -s "$work/passes" ]; then
   n=0
   while read -r a b input; do

@@ -15,27 +15,33 @@ use std::cmp::Ordering::{Equal, Less};
 use std::path::{Path, PathBuf};
 
 use crate::model::scenario::Scenario;
+use crate::numeric::navigation::run::NavigationRunError;
 use crate::numeric::proof::crosscheck::{self, Comparison};
 use crate::numeric::real::scalar::Real as _;
-use crate::output::figures::data::{self, Efficiency};
+use crate::output::figures::data::{self, Efficiency, Fig3};
 use crate::output::figures::pgfplots::fig3_data;
-use crate::output::figures::scheme_growth::{GROWTH_DATA_FILE, growth_data, growth_svg};
+use crate::output::figures::scheme_growth::{
+    GROWTH_DATA_FILE, SchemeGrowth, growth_data, growth_svg,
+};
 use crate::output::figures::svg;
+use crate::output::format::table::Table;
 use crate::output::reports::errata;
+use crate::output::reports::navigation_section::{NavigationFigures, navigation_figures};
 use crate::output::reports::out_folder::{check_out, fresh_folder, install};
 use crate::output::reports::pdf::compile_pdf;
 use crate::output::reports::reproduce_error::ReproduceError;
-use crate::output::reports::schemes_gyro_section::gyro_section;
-use crate::output::reports::schemes_section::schemes_comparison;
+use crate::output::reports::schemes_gyro_section::{GyroSection, gyro_section};
+use crate::output::reports::schemes_section::{SchemesError, schemes_comparison};
 use crate::output::reports::sympy::{
     EXPORTED_SCHEDULE_CHECKS, exported_examples, exported_schedules, sympy_script,
 };
-use crate::output::reports::table2_noise::noise_artifacts;
+use crate::output::reports::table2_noise::{fig3_noise, noise_artifacts};
 use crate::output::reports::tables::{table1, table2_table};
 use crate::output::reports::tex::{SchemesSection, matrices_tex, report_tex, verdicts_tex};
-use crate::paper::claims::verify_paper;
+use crate::paper::claims::{Finding, verify_paper};
 use crate::paper::counts::Counts;
 use crate::paper::table2;
+use crate::paper::table2_noise::Table2NoiseError;
 
 /// Run length of the closed-form vs quadrature check, in periods: long
 /// enough that a secular error in a closed form shows (it grows with T).
@@ -149,6 +155,43 @@ pub fn reproduce(
     }
 }
 
+/// What a run computes beside Table 2's Monte-Carlo: all that does not
+/// depend on it, each result as its stage gives it.
+struct Beside {
+    /// The navigating INS's figures, for the paper's experiment.
+    navigation: Option<Result<NavigationFigures, NavigationRunError>>,
+    matrices: String,
+    findings: Vec<Finding>,
+    numeric: Vec<Comparison>,
+    /// Fig. 3 with its noise bands.
+    fig3: Result<Fig3, Table2NoiseError>,
+    efficiency: Efficiency,
+    sympy: String,
+    schemes: Result<(Table, SchemeGrowth, String), SchemesError>,
+    gyro: Result<GyroSection, SchemesError>,
+}
+
+impl Beside {
+    fn compute(scenario: &Scenario, rows: &[table2::Row], is_paper: bool) -> Beside {
+        let fig3 = {
+            let mut fig = data::fig3(scenario, FIG3_POINTS);
+            fig3_noise(&mut fig, scenario, is_paper).map(|()| fig)
+        };
+        Beside {
+            navigation: is_paper.then(|| navigation_figures(scenario, rows)),
+            matrices: matrices_tex(),
+            findings: verify_paper(),
+            numeric: crosscheck::compare(&crosscheck::cases(), CROSSCHECK_PERIODS)
+                .expect("CROSSCHECK_PERIODS periods of the built-in cases are a finite run"),
+            fig3,
+            efficiency: data::efficiency(scenario),
+            sympy: sympy_script(),
+            schemes: schemes_comparison(scenario),
+            gyro: gyro_section(scenario),
+        }
+    }
+}
+
 /// Writes every file of the run into `out.staging`.
 fn write_all(
     scenario: &Scenario,
@@ -166,7 +209,15 @@ fn write_all(
     let t2 = table2_table(&rows, is_paper);
     write(out, "table2.tex", &t2.latex(), &mut summary, progress)?;
     write(out, "table2.md", &t2.markdown(), &mut summary, progress)?;
-    let noise = noise_artifacts(scenario, &rows, is_paper)?;
+    // The Monte-Carlo of Table 2's noise, and beside it, on the core its
+    // runs leave to it in turns, what does not depend on it; the files are
+    // written after, in their order, and an error is the one the stages in
+    // order meet first.
+    let (noise, beside) = rayon::join(
+        || noise_artifacts(scenario, &rows, is_paper),
+        || Beside::compute(scenario, &rows, is_paper),
+    );
+    let noise = noise?;
     for (name, text) in noise.iter().flat_map(|n| &n.files) {
         write(out, name, text, &mut summary, progress)?;
     }
@@ -175,7 +226,8 @@ fn write_all(
     let navigation = match (is_paper, &noise) {
         (true, Some(_)) => {
             use crate::output::reports::navigation_section as nav;
-            let f = nav::navigation_figures(scenario, &rows)
+            let f = (beside.navigation)
+                .expect("the paper's experiment has its navigation figures computed")
                 .map_err(|e| ReproduceError::Navigation(e.to_string()))?;
             let files = [
                 (
@@ -192,9 +244,15 @@ fn write_all(
         }
         _ => String::new(),
     };
-    write(out, "matrices.tex", &matrices_tex(), &mut summary, progress)?;
+    write(
+        out,
+        "matrices.tex",
+        &beside.matrices,
+        &mut summary,
+        progress,
+    )?;
 
-    let findings = verify_paper();
+    let findings = beside.findings;
     summary.counts = Counts::of(&findings);
     write(
         out,
@@ -211,8 +269,7 @@ fn write_all(
         progress,
     )?;
 
-    let numeric = crosscheck::compare(&crosscheck::cases(), CROSSCHECK_PERIODS)
-        .expect("CROSSCHECK_PERIODS periods of the built-in cases are a finite run");
+    let numeric = beside.numeric;
     let tolerance = crosscheck::tolerance(CROSSCHECK_PERIODS);
     summary.worst_discrepancy = check_numeric(&numeric, tolerance)?;
     progress(&format!(
@@ -220,8 +277,7 @@ fn write_all(
         numeric.len(),
         summary.worst_discrepancy
     ));
-    let mut fig = data::fig3(scenario, FIG3_POINTS);
-    crate::output::reports::table2_noise::fig3_noise(&mut fig, scenario, is_paper)?;
+    let fig = beside.fig3?;
     let draw = |name: &str, r: Result<String, Box<dyn std::error::Error>>| {
         r.map_err(|e| ReproduceError::Draw {
             path: out.out.join(name).display().to_string(),
@@ -235,7 +291,7 @@ fn write_all(
         &mut summary,
         progress,
     )?;
-    let eff: Efficiency = data::efficiency(scenario);
+    let eff = beside.efficiency;
     write(
         out,
         "efficiency.svg",
@@ -246,14 +302,8 @@ fn write_all(
     for (name, text) in fig3_data(&fig) {
         write(out, &name, &text, &mut summary, progress)?;
     }
-    write(
-        out,
-        "check_sympy.py",
-        &sympy_script(),
-        &mut summary,
-        progress,
-    )?;
-    let (schemes, growth, schemes_text) = schemes_comparison(scenario)?;
+    write(out, "check_sympy.py", &beside.sympy, &mut summary, progress)?;
+    let (schemes, growth, schemes_text) = beside.schemes?;
     write(out, "schemes.tex", &schemes.latex(), &mut summary, progress)?;
     write(
         out,
@@ -271,7 +321,7 @@ fn write_all(
         &mut summary,
         progress,
     )?;
-    let gyro = gyro_section(scenario)?;
+    let gyro = beside.gyro?;
     write(
         out,
         "gyro-schemes.tex",

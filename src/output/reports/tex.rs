@@ -226,14 +226,19 @@ fn figure(name: &str, tex: &str) -> String {
     format!("\\rotmodfigure{{{name}}}\\ifrotmodtypeset\n{tex}\\fi\\rotmodfigureend\n")
 }
 
-/// Fig. 3 as one [`figure`] per row (`fig3-ab`, `fig3-cd`, `fig3-e`): a
-/// job per row shares its panels, the longest part of the figures'
-/// typesetting, between the cores. Each row ships with the space after
-/// it, and the space between rows is the one the report puts between two
-/// paragraphs as tall, so the rows included stack as the whole figure
-/// would.
+/// Fig. 3 as two [`figure`]s, its first row (`fig3-ab`) and the rest
+/// (`fig3-cde`): their jobs share the panels, the longest part of the
+/// figures' typesetting, between the cores. Two, not one a row: each job
+/// costs a pdflatex start-up, and the first row (panel B's envelopes and
+/// bands) is about as much work as the others together. Each part ships
+/// with the space after it, and the space between them is the one the
+/// report puts between two paragraphs as tall, so the parts included stack
+/// as the whole figure would.
 fn fig3_figures(fig: &Fig3) -> String {
-    (fig3_rows(fig).into_iter())
+    let mut rows = fig3_rows(fig).into_iter();
+    let first = rows.next();
+    let rest = rows.reduce(|(letters, tex), (more, next)| (letters + &more, tex + &next));
+    (first.into_iter().chain(rest))
         .map(|(letters, tex)| figure(&format!("fig3-{letters}"), &tex))
         .collect()
 }

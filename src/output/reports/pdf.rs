@@ -179,9 +179,9 @@ pub(crate) fn compile_pdf(
             })?;
         }
     }
-    // The figures first, in the report's order (Fig. 3, the longest, leads
-    // a half of rayon's split), the first run last; its result is read
-    // first, as a document's error stops every job.
+    // The figures first, in the report's order (Fig. 3's first row, the
+    // longest, leads a half of rayon's split), the first run last; its
+    // result is read first, as a document's error stops every job.
     let mut parallel: Vec<&Job> = figures.iter().collect();
     parallel.push(&first);
     let mut statuses: Vec<(&Job, std::io::Result<bool>)> = {

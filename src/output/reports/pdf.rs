@@ -180,17 +180,11 @@ pub(crate) fn compile_pdf(
         }
     }
     // The figures first, in the report's order (Fig. 3's first row, the
-    // longest, leads a half of rayon's split), the first run last; its
-    // result is read first, as a document's error stops every job.
+    // longest, first), the first run last; its result is read first, as a
+    // document's error stops every job.
     let mut parallel: Vec<&Job> = figures.iter().collect();
     parallel.push(&first);
-    let mut statuses: Vec<(&Job, std::io::Result<bool>)> = {
-        use rayon::prelude::*;
-        parallel
-            .par_iter()
-            .map(|job| (*job, run_job(dir, program, job)))
-            .collect()
-    };
+    let mut statuses = run_in_order(&parallel, |job| run_job(dir, program, job));
     statuses.rotate_right(1);
     let mut logs = Vec::new();
     for (job, status) in statuses {
@@ -268,6 +262,38 @@ pub(crate) fn compile_pdf(
     }))
 }
 
+/// `run` of every job, on as many threads as rayon's pool has, each
+/// thread taking the next job not yet started, in `jobs`' order: so the
+/// longest, put first, start first, and the short ones fill in behind
+/// them (rayon's halving of the list could leave the second longest for
+/// last). The results in `jobs`' order.
+fn run_in_order<'a, T: Send>(
+    jobs: &[&'a Job],
+    run: impl Fn(&Job) -> T + Sync,
+) -> Vec<(&'a Job, T)> {
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let threads = rayon::current_num_threads().clamp(1, jobs.len().max(1));
+    let mut done: Vec<(usize, T)> = std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..threads)
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut mine = Vec::new();
+                    loop {
+                        let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        let Some(job) = jobs.get(i) else { break mine };
+                        mine.push((i, run(job)));
+                    }
+                })
+            })
+            .collect();
+        (workers.into_iter())
+            .flat_map(|w| w.join().expect("a pdflatex job's thread does not panic"))
+            .collect()
+    });
+    done.sort_by_key(|(i, _)| *i);
+    done.into_iter().map(|(i, t)| (jobs[i], t)).collect()
+}
+
 /// Runs `program` on `job` in `dir`: whether it succeeded.
 fn run_job(dir: &Path, program: &str, job: &Job) -> std::io::Result<bool> {
     // No date and no ID in the PDF (the preamble says so too, for pdfTeX);
@@ -334,6 +360,31 @@ mod tests {
             figure_job_tex("\\rotmodfigure{a}A\\rotmodfigureend", "a"),
             None
         );
+    }
+
+    /// The results come back in the jobs' order, each with its own job,
+    /// however the threads finish them (the first finishes last here).
+    #[test]
+    fn the_jobs_results_are_in_the_jobs_order() {
+        let jobs: Vec<Job> = (0..5)
+            .map(|i| Job {
+                name: format!("job{i}"),
+                input: String::new(),
+                file: None,
+            })
+            .collect();
+        let refs: Vec<&Job> = jobs.iter().collect();
+        let results = run_in_order(&refs, |job| {
+            if job.name == "job0" {
+                std::thread::sleep(std::time::Duration::from_millis(50));
+            }
+            job.name.clone()
+        });
+        for (i, (job, result)) in results.iter().enumerate() {
+            assert!(std::ptr::eq(*job, &jobs[i]));
+            assert_eq!(result, &format!("job{i}"));
+        }
+        assert_eq!(results.len(), 5);
     }
 
     #[test]

@@ -34,10 +34,30 @@ fn figure_names(tex: &str) -> Vec<String> {
         .collect()
 }
 
-/// One pdflatex run in `dir`: its job name and its input.
+/// The input of figure `name`'s job: the preamble of `report` and the
+/// figure's block alone, in the body's group as in the report, so that the
+/// job reads and typesets only what it ships (the rest of the body, typeset
+/// into a dropped box, cost each job about a whole run). `None` when
+/// `report` has no such block or no `\begin{document}` (the job then reads
+/// the whole report, which ships the same page).
+fn figure_job_tex(report: &str, name: &str) -> Option<String> {
+    const BEGIN: &str = "\\begin{document}";
+    const END: &str = "\\rotmodfigureend";
+    let preamble = &report[..report.find(BEGIN)? + BEGIN.len()];
+    let start = report.find(&format!("\\rotmodfigure{{{name}}}"))?;
+    let block = &report[start..];
+    let block = &block[..block.find(END)? + END.len()];
+    Some(format!(
+        "\\def\\rotmodonly{{{name}}}{preamble}\n\\rotmodbody\n{block}\n\\rotmodbodyend\n\\end{{document}}\n"
+    ))
+}
+
+/// One pdflatex run in `dir`: its job name and its input, and the file
+/// written for it (`input` names it), when there is one.
 struct Job {
     name: String,
     input: String,
+    file: Option<String>,
 }
 
 /// An overfull box up to this much (pt) is invisible; over it, text runs
@@ -103,29 +123,46 @@ pub(crate) fn compile_pdf(
     let report = std::fs::read_to_string(dir.join("report.tex")).unwrap_or_default();
     let figures: Vec<Job> = figure_names(&report)
         .into_iter()
-        .map(|figure| Job {
-            name: format!("{FIGURE_JOB_PREFIX}{figure}"),
-            input: format!("\\def\\rotmodonly{{{figure}}}\\input{{report.tex}}"),
+        .map(|figure| {
+            let name = format!("{FIGURE_JOB_PREFIX}{figure}");
+            match figure_job_tex(&report, &figure) {
+                Some(text) => Job {
+                    input: format!("{name}.tex"),
+                    file: Some(text),
+                    name,
+                },
+                None => Job {
+                    name,
+                    input: format!("\\def\\rotmodonly{{{figure}}}\\input{{report.tex}}"),
+                    file: None,
+                },
+            }
         })
         .collect();
     let whole = Job {
         name: "report".into(),
         input: "report.tex".into(),
+        file: None,
     };
     let first = Job {
         name: "report".into(),
         input: WITHOUT_FIGURES.into(),
+        file: None,
     };
     let remove = |job: &Job, extension: &str| {
         let _ = std::fs::remove_file(dir.join(format!("{}.{extension}", job.name)));
     };
-    // The auxiliary files and the figures' PDFs go, and the logs but those
-    // of the jobs named in `keep` (a failed one, one with an overfull box).
+    // The auxiliary files, the figure jobs' inputs and PDFs go, and the
+    // logs but those of the jobs named in `keep` (a failed one, one with an
+    // overfull box).
     let clean = |keep: &[&str]| {
         for job in figures.iter().chain([&whole]) {
             remove(job, "aux");
             if !std::ptr::eq(job, &whole) {
                 remove(job, "pdf");
+            }
+            if job.file.is_some() {
+                remove(job, "tex");
             }
             if !keep.contains(&job.name.as_str()) {
                 remove(job, "log");
@@ -134,18 +171,20 @@ pub(crate) fn compile_pdf(
     };
     // Stale files would make this run depend on the last one.
     clean(&[]);
-    // The figures first, in the report's order (Fig. 3, the longest, leads
-    // a half of rayon's split), the first run last; its result is read
-    // first, as a document's error stops every job.
+    for job in &figures {
+        if let Some(text) = &job.file {
+            std::fs::write(dir.join(&job.input), text).map_err(|reason| ReproduceError::Write {
+                path: shown.join(&job.input).display().to_string(),
+                reason,
+            })?;
+        }
+    }
+    // The figures first, in the report's order (Fig. 3's first row, the
+    // longest, first), the first run last; its result is read first, as a
+    // document's error stops every job.
     let mut parallel: Vec<&Job> = figures.iter().collect();
     parallel.push(&first);
-    let mut statuses: Vec<(&Job, std::io::Result<bool>)> = {
-        use rayon::prelude::*;
-        parallel
-            .par_iter()
-            .map(|job| (*job, run_job(dir, program, job)))
-            .collect()
-    };
+    let mut statuses = run_in_order(&parallel, |job| run_job(dir, program, job));
     statuses.rotate_right(1);
     let mut logs = Vec::new();
     for (job, status) in statuses {
@@ -223,6 +262,38 @@ pub(crate) fn compile_pdf(
     }))
 }
 
+/// `run` of every job, on as many threads as rayon's pool has, each
+/// thread taking the next job not yet started, in `jobs`' order: so the
+/// longest, put first, start first, and the short ones fill in behind
+/// them (rayon's halving of the list could leave the second longest for
+/// last). The results in `jobs`' order.
+fn run_in_order<'a, T: Send>(
+    jobs: &[&'a Job],
+    run: impl Fn(&Job) -> T + Sync,
+) -> Vec<(&'a Job, T)> {
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let threads = rayon::current_num_threads().clamp(1, jobs.len().max(1));
+    let mut done: Vec<(usize, T)> = std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..threads)
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut mine = Vec::new();
+                    loop {
+                        let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        let Some(job) = jobs.get(i) else { break mine };
+                        mine.push((i, run(job)));
+                    }
+                })
+            })
+            .collect();
+        (workers.into_iter())
+            .flat_map(|w| w.join().expect("a pdflatex job's thread does not panic"))
+            .collect()
+    });
+    done.sort_by_key(|(i, _)| *i);
+    done.into_iter().map(|(i, t)| (jobs[i], t)).collect()
+}
+
 /// Runs `program` on `job` in `dir`: whether it succeeded.
 fn run_job(dir: &Path, program: &str, job: &Job) -> std::io::Result<bool> {
     // No date and no ID in the PDF (the preamble says so too, for pdfTeX);
@@ -270,6 +341,50 @@ mod tests {
                 "Overfull \\vbox (277.8274pt too high) has occurred while \\output is active []"
             ]
         );
+    }
+
+    /// A figure job reads the preamble and its own block, in the body's
+    /// group, and nothing else of the body; a figure without a block has
+    /// no job file (its job reads the whole report).
+    #[test]
+    fn a_figure_job_reads_only_its_figure() {
+        let report = "\\documentclass{article}\\newcommand\\rotmodfigureend{}\n\\begin{document}\n\\rotmodbody\nText.\n\\rotmodfigure{a}A\\rotmodfigureend\nMore.\n\\rotmodfigure{b}B\\rotmodfigureend\n\\rotmodbodyend\n\\end{document}\n";
+        assert_eq!(
+            figure_job_tex(report, "b").as_deref(),
+            Some(
+                "\\def\\rotmodonly{b}\\documentclass{article}\\newcommand\\rotmodfigureend{}\n\\begin{document}\n\\rotmodbody\n\\rotmodfigure{b}B\\rotmodfigureend\n\\rotmodbodyend\n\\end{document}\n"
+            )
+        );
+        assert_eq!(figure_job_tex(report, "c"), None);
+        assert_eq!(
+            figure_job_tex("\\rotmodfigure{a}A\\rotmodfigureend", "a"),
+            None
+        );
+    }
+
+    /// The results come back in the jobs' order, each with its own job,
+    /// however the threads finish them (the first finishes last here).
+    #[test]
+    fn the_jobs_results_are_in_the_jobs_order() {
+        let jobs: Vec<Job> = (0..5)
+            .map(|i| Job {
+                name: format!("job{i}"),
+                input: String::new(),
+                file: None,
+            })
+            .collect();
+        let refs: Vec<&Job> = jobs.iter().collect();
+        let results = run_in_order(&refs, |job| {
+            if job.name == "job0" {
+                std::thread::sleep(std::time::Duration::from_millis(50));
+            }
+            job.name.clone()
+        });
+        for (i, (job, result)) in results.iter().enumerate() {
+            assert!(std::ptr::eq(*job, &jobs[i]));
+            assert_eq!(result, &format!("job{i}"));
+        }
+        assert_eq!(results.len(), 5);
     }
 
     #[test]

@@ -156,34 +156,33 @@ fn schedules_and_a_static_platform_agree_with_a_dense_scan() {
 /// values at T only, the maxima stay not computed, and eval says why,
 /// with the derivation's own reason (it said "for their size" whatever
 /// the reason: a cycle that never returns to C = I too, hostile-18c).
-#[test]
-fn refused_gyro_forms_keep_the_note() {
-    // rins-tactical with its rate (the rest of the line a comment) replaced
-    // by the stage.
-    let stage = "[[platform.stage]]\naxis = 'y'\nangle = 25.1\nduration = 10.0\ndwell_before = 0.0\ndwell_after = 0.0\n[accelerometers]";
+/// Why eval's maxima are not computed for rins-tactical on `stages` (its
+/// rate, the rest of the line a comment, replaced by them), gyros on the
+/// block.
+fn refusal_on(stages: &str) -> String {
     let text = RINS
         .replace("rate = 0.6283185307179586", "")
-        .replace("[accelerometers]", stage);
-    let platform = Scenario::parse(&text, "stage.toml").unwrap().platform;
+        .replace("[accelerometers]", &format!("{stages}[accelerometers]"));
+    let platform = Scenario::parse(&text, "stages.toml").unwrap().platform;
     let s = scenario(&platform, Mount::Block, 3600.0, true);
     let e = evaluate(&s, &Options::default()).unwrap();
-    let why = e.maxima.unwrap_err().to_string();
+    e.maxima.unwrap_err().to_string()
+}
+
+#[test]
+fn refused_gyro_forms_keep_the_note() {
+    let stage = |axis: char, angle: f64| {
+        format!(
+            "[[platform.stage]]\naxis = '{axis}'\nangle = {angle:?}\nduration = 10.0\ndwell_before = 0.0\ndwell_after = 0.0\n"
+        )
+    };
+    let why = refusal_on(&stage('y', 25.1));
     assert!(
         why.contains("gyro channel's exact forms are refused (platform.stage[0].angle = 25.1: the exact forms need the stage angles to be multiples of 180/M degrees"),
         "{why}"
     );
     // Two turns by 45° about x and y: a net rotation of infinite order.
-    let stages = "[[platform.stage]]\naxis = 'x'\nangle = 45.0\nduration = 10.0\ndwell_before = 0.0\ndwell_after = 0.0\n[[platform.stage]]\naxis = 'y'\nangle = 45.0\nduration = 10.0\ndwell_before = 0.0\ndwell_after = 0.0\n[accelerometers]";
-    let text = RINS
-        .replace("rate = 0.6283185307179586", "")
-        .replace("[accelerometers]", stages);
-    let platform = Scenario::parse(&text, "never.toml").unwrap().platform;
-    let s = scenario(&platform, Mount::Block, 3600.0, true);
-    let why = evaluate(&s, &Options::default())
-        .unwrap()
-        .maxima
-        .unwrap_err()
-        .to_string();
+    let why = refusal_on(&(stage('x', 45.0) + &stage('y', 45.0)));
     assert!(
         why.contains("gyro channel's exact forms are refused (platform.stage: the cycle's net rotation does not return to C = I"),
         "{why}"

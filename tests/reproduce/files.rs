@@ -522,7 +522,16 @@ fn the_report_compares_the_shipped_schemes() {
 #[test]
 fn the_files_reproduce_may_replace_are_the_readmes() {
     let mut readme = readme_files();
-    readme.extend(["report.log", "report.aux", "report.out"].map(String::from));
+    readme.extend(
+        [
+            "report.log",
+            "report-figure-*.log",
+            "report-figure-*.tex",
+            "report.aux",
+            "report.out",
+        ]
+        .map(String::from),
+    );
     readme.sort();
     let mut artifacts: Vec<String> = rotmod::output::reports::out_folder::ARTIFACTS
         .iter()
@@ -535,6 +544,17 @@ fn the_files_reproduce_may_replace_are_the_readmes() {
     ));
     assert!(!rotmod::output::reports::out_folder::is_artifact(
         "notes.txt"
+    ));
+    // A figure job's log kept for an overfull box or a failure, and its job
+    // file: a run into that folder refused it before (hostile-18r).
+    for kept in ["report-figure-gyro-psi.log", "report-figure-fig3-cde.tex"] {
+        assert!(
+            rotmod::output::reports::out_folder::is_artifact(kept),
+            "{kept}"
+        );
+    }
+    assert!(!rotmod::output::reports::out_folder::is_artifact(
+        "report-figure-x.png"
     ));
     assert!(!rotmod::output::reports::out_folder::is_artifact(
         "fig3-.txt"

@@ -19,9 +19,10 @@ pub struct FolderError {
 }
 
 /// The names of the files a run may leave in `--out`: those of the
-/// README's table "What `reproduce` writes", and pdflatex's log (kept when
-/// a box runs off the page or the compile fails). `*` stands for any text.
-pub const ARTIFACTS: [&str; 32] = [
+/// README's table "What `reproduce` writes", and pdflatex's logs (kept when
+/// a box runs off the page or the compile fails), a figure job's with its
+/// job file. `*` stands for any text.
+pub const ARTIFACTS: [&str; 34] = [
     "table1.tex",
     "table1.md",
     "table2.tex",
@@ -52,6 +53,8 @@ pub const ARTIFACTS: [&str; 32] = [
     "report.tex",
     "report.pdf",
     "report.log",
+    "report-figure-*.log",
+    "report-figure-*.tex",
     "report.aux",
     "report.out",
 ];

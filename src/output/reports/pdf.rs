@@ -115,10 +115,25 @@ pub(crate) fn compile_pdf(
     progress: &mut dyn FnMut(&str),
 ) -> Result<Option<Pdf>, ReproduceError> {
     let tex = shown.join("report.tex");
-    let failed = |job: &str, reason: String| ReproduceError::Pdf {
-        tex: tex.display().to_string(),
-        reason,
-        log: shown.join(format!("{job}.log")).display().to_string(),
+    // The job's own input (a figure's job file, kept) and its log where
+    // pdflatex wrote one; and no PDF: a failed run's is not the report.
+    let failed = |job: &Job, reason: String| {
+        let _ = std::fs::remove_file(dir.join("report.pdf"));
+        let log = format!("{}.log", job.name);
+        ReproduceError::Pdf {
+            tex: match &job.file {
+                Some(_) => shown.join(&job.input),
+                None => tex.clone(),
+            }
+            .display()
+            .to_string(),
+            reason,
+            log: if dir.join(&log).is_file() {
+                format!("log: {}", shown.join(&log).display())
+            } else {
+                format!("{} wrote no log", job.name)
+            },
+        }
     };
     let report = std::fs::read_to_string(dir.join("report.tex")).unwrap_or_default();
     let figures: Vec<Job> = figure_names(&report)
@@ -152,19 +167,19 @@ pub(crate) fn compile_pdf(
     let remove = |job: &Job, extension: &str| {
         let _ = std::fs::remove_file(dir.join(format!("{}.{extension}", job.name)));
     };
-    // The auxiliary files, the figure jobs' inputs and PDFs go, and the
-    // logs but those of the jobs named in `keep` (a failed one, one with an
-    // overfull box).
+    // The auxiliary files and the figure jobs' PDFs go, and the logs and
+    // job files but those of the jobs named in `keep` (a failed one, one
+    // with an overfull box: its log's line numbers are its job file's).
     let clean = |keep: &[&str]| {
         for job in figures.iter().chain([&whole]) {
             remove(job, "aux");
             if !std::ptr::eq(job, &whole) {
                 remove(job, "pdf");
             }
-            if job.file.is_some() {
-                remove(job, "tex");
-            }
             if !keep.contains(&job.name.as_str()) {
+                if job.file.is_some() {
+                    remove(job, "tex");
+                }
                 remove(job, "log");
             }
         }
@@ -200,11 +215,11 @@ pub(crate) fn compile_pdf(
             }
             Err(e) => {
                 clean(&[&job.name]);
-                return Err(failed(&job.name, format!("cannot run {program}: {e}")));
+                return Err(failed(job, format!("cannot run {program}: {e}")));
             }
             Ok(false) => {
                 clean(&[&job.name]);
-                return Err(failed(&job.name, first_error(&log)));
+                return Err(failed(job, first_error(&log)));
             }
             Ok(true) => {}
         }
@@ -216,11 +231,11 @@ pub(crate) fn compile_pdf(
     let mut log = String::new();
     for run in 1..=PDFLATEX_RUNS {
         let status = run_job(dir, program, &whole)
-            .map_err(|e| failed("report", format!("cannot run {program}: {e}")))?;
+            .map_err(|e| failed(&whole, format!("cannot run {program}: {e}")))?;
         log = read_log(dir, &whole);
         if !status {
             clean(&["report"]);
-            return Err(failed("report", first_error(&log)));
+            return Err(failed(&whole, first_error(&log)));
         }
         if !log.contains("Rerun") {
             break;
@@ -228,7 +243,7 @@ pub(crate) fn compile_pdf(
         if run == PDFLATEX_RUNS {
             clean(&["report"]);
             return Err(failed(
-                "report",
+                &whole,
                 format!(
                     "the references still moved after {PDFLATEX_RUNS} runs (the log asks for a rerun)"
                 ),

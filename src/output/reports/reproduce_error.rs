@@ -43,13 +43,15 @@ pub enum ReproduceError {
     #[error("the navigating INS's section: {0}")]
     Navigation(String),
     /// pdflatex ran and did not make the PDF.
-    #[error("{tex}: pdflatex failed: {reason} (log: {log})")]
+    #[error("{tex}: pdflatex failed: {reason} ({log})")]
     Pdf {
-        /// The document compiled.
+        /// The document compiled: report.tex, or a figure's job file,
+        /// kept beside its log (the log's line numbers are its lines).
         tex: String,
         /// pdflatex's error message, or why the runs did not settle.
         reason: String,
-        /// The log, kept for the reader.
+        /// `log: PATH` of the log kept for the reader, or that pdflatex
+        /// wrote none.
         log: String,
     },
 }

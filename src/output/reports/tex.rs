@@ -388,6 +388,68 @@ mod tests {
         let _ = std::fs::remove_dir_all(&dir);
     }
 
+    /// A figure job that fails: the error names its job file, which is
+    /// kept beside its log (the log's `l.N` is a line of it, not of
+    /// report.tex), and no report.pdf is left (the first run's, without
+    /// the figures, is not the report). Before: the job file was removed,
+    /// and a 13-page PDF of a 14-page report stayed (hostile-18r).
+    #[test]
+    fn a_failed_figure_job_keeps_its_file_and_leaves_no_pdf() {
+        use std::process::Command;
+        if Command::new("pdflatex").arg("--version").output().is_err() {
+            assert_ne!(
+                std::env::var("CI").as_deref(),
+                Ok("true"),
+                "CI=true: pdflatex is not available, and the failed-figure test needs it"
+            );
+            eprintln!("notice: pdflatex is not on PATH: the failed-figure test is skipped");
+            return;
+        }
+        let dir = std::env::temp_dir().join(format!("rotmod-failed-figure-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let tex = format!(
+            "\\documentclass{{article}}\\usepackage{{graphicx}}\n{}\\begin{{document}}\n\\rotmodbody\nSome text.\n\n{}{}\\rotmodbodyend\n\\end{{document}}\n",
+            figure_macros(),
+            figure("good", "\\noindent Fine.\\par\n"),
+            figure("bad", "\\noindent\n\\undefinedcommand\n")
+        );
+        std::fs::write(dir.join("report.tex"), tex).unwrap();
+        let err = super::super::pdf::compile_pdf(&dir, &dir, "pdflatex", &mut |_| {})
+            .err()
+            .expect("a failed figure job fails the run")
+            .to_string();
+        let job = dir.join("report-figure-bad.tex");
+        assert!(
+            err.starts_with(&format!(
+                "{}: pdflatex failed: ! Undefined control sequence",
+                job.display()
+            )),
+            "{err}"
+        );
+        assert!(
+            err.contains("log: ") && err.contains("report-figure-bad.log"),
+            "{err}"
+        );
+        let log = std::fs::read_to_string(dir.join("report-figure-bad.log")).unwrap();
+        let line: usize = log
+            .lines()
+            .find_map(|l| l.strip_prefix("l.")?.split(' ').next()?.parse().ok())
+            .expect("the log gives the line");
+        let text = std::fs::read_to_string(&job).expect("the job file is kept");
+        assert_eq!(
+            text.lines().nth(line - 1),
+            Some("\\undefinedcommand"),
+            "{log}"
+        );
+        assert!(
+            !dir.join("report.pdf").exists(),
+            "a failed run left report.pdf"
+        );
+        assert!(!dir.join("report-figure-good.tex").exists());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
     #[test]
     fn verdicts_are_typeset_as_mathematics() {
         let tex = verdicts_tex(&verify_paper());

@@ -59,6 +59,7 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
                 )));
             }
             let started = std::time::Instant::now();
+            remove_staging_on_signal();
             let summary =
                 rotmod::output::reports::reproduce::reproduce(&scenario, &out, &mut |line| {
                     note(line)
@@ -151,6 +152,24 @@ fn run(cli: Cli, _out: &mut Out) -> Result<String, Failure> {
         },
         Command::Export { format, out } => cli::export(format, out.as_deref()),
     }
+}
+
+/// On SIGINT, SIGTERM or SIGHUP, reproduce's staging folder is removed
+/// before the process ends (exit 128 + the signal, as a shell reports a
+/// signal): the default action would end it at once and leave the folder
+/// beside `--out` (`--out` itself is only ever replaced whole). Where the
+/// handler cannot be installed the run goes on as before.
+fn remove_staging_on_signal() {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP]) else {
+        return;
+    };
+    std::thread::spawn(move || {
+        if let Some(signal) = signals.forever().next() {
+            rotmod::output::reports::out_folder::remove_staging_folders();
+            std::process::exit(128 + signal);
+        }
+    });
 }
 
 fn main() -> ExitCode {

@@ -3,6 +3,7 @@
 
 mod files;
 mod gyro;
+mod interrupted;
 mod schemes_table;
 
 use std::process::Command;

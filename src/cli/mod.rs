@@ -55,6 +55,8 @@ Exit codes:
   2  bad input: a scenario file, key or value, a flag or a combination of
      flags; the message on stderr names it
   3  the output could not be written (stdout, or a file of `reproduce`)
+  128+N  `reproduce` ended by signal N (SIGINT 130, SIGTERM 143, SIGHUP
+     129): its fresh folder removed, `--out` left as it was
 A reader that closes stdout early (`rotmod ... | head -1`) ends the command
 quietly with 0 (1 if it cuts short a failed check's report), not with a
 panic, nor with 141 as a process killed by SIGPIPE: the reader chose to

@@ -4,7 +4,7 @@
 //! one rename, so that no file of an earlier run stays and two runs at
 //! once each install a whole folder.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The output folder could not be made or replaced.
 #[derive(Debug, thiserror::Error)]
@@ -184,6 +184,32 @@ pub(crate) fn install(staging: tempfile::TempDir, out: &Path) -> Result<(), Fold
 
 /// A fresh, empty folder beside `out` (in its parent, made if need be),
 /// deleted when dropped unless [`install`]ed.
+/// The staging folders of the runs under way in this process: a signal
+/// ends the process before a folder's destructor runs, so the binary's
+/// handler removes them ([`remove_staging_folders`]).
+static STAGING: std::sync::Mutex<Vec<PathBuf>> = std::sync::Mutex::new(Vec::new());
+
+fn staging() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
+    // A panic while it was held leaves the list itself whole.
+    STAGING
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+/// Removes the staging folders of the runs under way, for a signal's
+/// handler that then ends the process: `--out` stays as it was, and no
+/// `.rotmod-new-*` folder is left beside it.
+pub fn remove_staging_folders() {
+    for path in staging().drain(..) {
+        let _ = std::fs::remove_dir_all(path);
+    }
+}
+
+/// The run whose staging folder is `path` is over (installed or dropped).
+pub(crate) fn staging_done(path: &Path) {
+    staging().retain(|p| p != path);
+}
+
 pub(crate) fn fresh_folder(out: &Path) -> Result<tempfile::TempDir, FolderError> {
     let parent = parent_of(out);
     std::fs::create_dir_all(parent).map_err(|e| {
@@ -193,7 +219,7 @@ pub(crate) fn fresh_folder(out: &Path) -> Result<tempfile::TempDir, FolderError>
             e,
         )
     })?;
-    tempfile::Builder::new()
+    let folder = tempfile::Builder::new()
         .prefix(".rotmod-new-")
         .tempdir_in(parent)
         .map_err(|e| {
@@ -202,5 +228,7 @@ pub(crate) fn fresh_folder(out: &Path) -> Result<tempfile::TempDir, FolderError>
                 &format!("making a fresh folder in {}", parent.display()),
                 e,
             )
-        })
+        })?;
+    staging().push(folder.path().to_path_buf());
+    Ok(folder)
 }

@@ -27,7 +27,7 @@ use crate::output::figures::svg;
 use crate::output::format::table::Table;
 use crate::output::reports::errata;
 use crate::output::reports::navigation_section::{NavigationFigures, navigation_figures};
-use crate::output::reports::out_folder::{check_out, fresh_folder, install};
+use crate::output::reports::out_folder::{check_out, fresh_folder, install, staging_done};
 use crate::output::reports::pdf::compile_pdf;
 use crate::output::reports::reproduce_error::ReproduceError;
 use crate::output::reports::schemes_gyro_section::{GyroSection, gyro_section};
@@ -137,22 +137,21 @@ pub fn reproduce(
 ) -> Result<Summary, ReproduceError> {
     check_out(out)?;
     let staging = fresh_folder(out)?;
+    let path = staging.path().to_path_buf();
     let folders = Folders {
-        staging: staging.path(),
+        staging: &path,
         out,
     };
-    match write_all(scenario, &folders, progress) {
-        Ok(summary) => {
-            install(staging, out)?;
-            Ok(summary)
-        }
+    let result = match write_all(scenario, &folders, progress) {
+        Ok(summary) => install(staging, out).map(|()| summary).map_err(Into::into),
         Err(e @ ReproduceError::Pdf { .. }) => {
-            install(staging, out)?;
-            Err(e)
+            install(staging, out).map_err(Into::into).and(Err(e))
         }
         // Dropping `staging` deletes what this run wrote.
         Err(e) => Err(e),
-    }
+    };
+    staging_done(&path);
+    result
 }
 
 /// What a run computes beside Table 2's Monte-Carlo: all that does not

@@ -339,6 +339,23 @@ fn read_log(dir: &Path, job: &Job) -> String {
         .unwrap_or_default()
 }
 
+/// Whether pdflatex is on PATH for the lib test `test`: skipped on a
+/// developer's machine without it (with a notice), a failure under
+/// `CI=true`, as every test that needs a tool (it passed in silence there).
+#[cfg(test)]
+pub(crate) fn pdflatex_for(test: &str) -> bool {
+    if Command::new("pdflatex").arg("--version").output().is_ok() {
+        return true;
+    }
+    assert_ne!(
+        std::env::var("CI").as_deref(),
+        Ok("true"),
+        "CI=true: pdflatex is not available, and the {test} test needs it"
+    );
+    eprintln!("notice: pdflatex is not on PATH: the {test} test is skipped");
+    false
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -432,15 +449,7 @@ mod tests {
 
     #[test]
     fn a_failed_compile_is_an_error_that_keeps_the_log() {
-        if Command::new("pdflatex").arg("--version").output().is_err() {
-            // Skipped on a developer's machine, a failure in CI, as every
-            // test that needs a tool (it passed in silence there).
-            assert_ne!(
-                std::env::var("CI").as_deref(),
-                Ok("true"),
-                "CI=true: pdflatex is not available, and the failed-compile test needs it"
-            );
-            eprintln!("notice: pdflatex is not on PATH: the failed-compile test is skipped");
+        if !pdflatex_for("failed-compile") {
             return;
         }
         let out = std::env::temp_dir().join(format!("rotmod-bad-tex-{}", std::process::id()));

@@ -330,13 +330,7 @@ mod tests {
     #[test]
     fn each_figure_is_typeset_by_its_own_job_and_included() {
         use std::process::Command;
-        if Command::new("pdflatex").arg("--version").output().is_err() {
-            assert_ne!(
-                std::env::var("CI").as_deref(),
-                Ok("true"),
-                "CI=true: pdflatex is not available, and the figure-job test needs it"
-            );
-            eprintln!("notice: pdflatex is not on PATH: the figure-job test is skipped");
+        if !super::super::pdf::pdflatex_for("figure-job") {
             return;
         }
         let dir = std::env::temp_dir().join(format!("rotmod-figure-jobs-{}", std::process::id()));
@@ -395,14 +389,7 @@ mod tests {
     /// and a 13-page PDF of a 14-page report stayed (hostile-18r).
     #[test]
     fn a_failed_figure_job_keeps_its_file_and_leaves_no_pdf() {
-        use std::process::Command;
-        if Command::new("pdflatex").arg("--version").output().is_err() {
-            assert_ne!(
-                std::env::var("CI").as_deref(),
-                Ok("true"),
-                "CI=true: pdflatex is not available, and the failed-figure test needs it"
-            );
-            eprintln!("notice: pdflatex is not on PATH: the failed-figure test is skipped");
+        if !super::super::pdf::pdflatex_for("failed-figure") {
             return;
         }
         let dir = std::env::temp_dir().join(format!("rotmod-failed-figure-{}", std::process::id()));

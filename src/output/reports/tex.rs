@@ -323,6 +323,14 @@ mod tests {
     use super::*;
     use crate::paper::claims::verify_paper;
 
+    /// A fresh, empty folder of the temporary directory for `tag`.
+    fn scratch(tag: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("rotmod-{tag}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
     /// Each figure is typeset once, by its own job, and the whole runs
     /// include its PDF: a figure that writes a file named after the job
     /// typesetting it leaves one per figure job and none of the report's,
@@ -333,9 +341,7 @@ mod tests {
         if !super::super::pdf::pdflatex_for("figure-job") {
             return;
         }
-        let dir = std::env::temp_dir().join(format!("rotmod-figure-jobs-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
+        let dir = scratch("figure-jobs");
         let marked = |text: &str| {
             format!(
                 "\\immediate\\openout15=typeset-\\jobname.txt\\immediate\\write15{{x}}\\immediate\\closeout15\n\\noindent {text}\\par\n"
@@ -392,9 +398,7 @@ mod tests {
         if !super::super::pdf::pdflatex_for("failed-figure") {
             return;
         }
-        let dir = std::env::temp_dir().join(format!("rotmod-failed-figure-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
+        let dir = scratch("failed-figure");
         let tex = format!(
             "\\documentclass{{article}}\\usepackage{{graphicx}}\n{}\\begin{{document}}\n\\rotmodbody\nSome text.\n\n{}{}\\rotmodbodyend\n\\end{{document}}\n",
             figure_macros(),

@@ -201,7 +201,15 @@ fn staging() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
 /// `.rotmod-new-*` folder is left beside it.
 pub fn remove_staging_folders() {
     for path in staging().drain(..) {
-        let _ = std::fs::remove_dir_all(path);
+        // A pdflatex job may still write into it (a child of this process,
+        // which the signal did not end): removed again until it is gone,
+        // for at most a second.
+        for _ in 0..50 {
+            if std::fs::remove_dir_all(&path).is_ok() || !path.exists() {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
     }
 }
 

@@ -69,3 +69,29 @@ fn the_second_order_attitude_term_is_said_where_it_matters() {
     assert_eq!(code, 0, "{err}");
     assert!(!err.contains("[psi x]^2/2 A_P"), "{err}");
 }
+
+/// The 0.1 rad bound is on the rotation's angle |ψ|, not on a component:
+/// a static platform with the gyros on it and G0 = (b, −b, b), b·T = 0.08
+/// rad, has every |ψ_i| at 0.08 but |ψ| = 0.08·√3 = 0.1386 rad at T, and
+/// eval said nothing (hostile-18f: ψ = (0.097, −0.097, 0.097) unwarned).
+#[test]
+fn the_attitude_bound_is_on_the_angle_not_a_component() {
+    let b = 0.08 / 3600.0;
+    let text = RINS
+        .replace("rate = 0.6283185307179586", "rate = 0.0")
+        .replace("mount = \"block\"", "mount = \"platform\"")
+        .replace(
+            "bias = [4.8481368e-6, -4.8481368e-6, 4.8481368e-6]",
+            &format!("bias = [{b:e}, {:e}, {b:e}]", -b),
+        );
+    let s = rotmod::Scenario::parse(&text, "static-platform.toml").unwrap();
+    let e = rotmod::evaluate(&s, &rotmod::Options::default()).unwrap();
+    let large = e.warnings.iter().find_map(|w| match w {
+        rotmod::numeric::warnings::Warning::LargeAttitude { value, time } => Some((*value, *time)),
+        _ => None,
+    });
+    let (value, time) = large.expect("the bound is passed: |psi| = 0.1386 rad");
+    // ψ = G0·t exactly (the platform mount): |ψ(T)| to a few ulps.
+    assert!((value - 0.08 * 3f64.sqrt()).abs() < 1e-12, "{value}");
+    assert_eq!(time, 3600.0);
+}

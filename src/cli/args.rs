@@ -177,8 +177,9 @@ pub enum Command {
         /// the paper's sections leave out.
         #[arg(long)]
         scenario: Option<PathBuf>,
-        /// Output folder: replaced as a whole when the run succeeds, so it
-        /// must be new, empty, or an earlier run's.
+        /// Output folder: replaced as a whole when the run succeeds (or when
+        /// pdflatex fails, for its log), so it must be new, empty, or an
+        /// earlier run's.
         #[arg(long, default_value = "out")]
         out: PathBuf,
         /// Run even when Fig. 3's work (the simulation over the whole run,

@@ -140,10 +140,12 @@ impl fmt::Display for Warning {
                 second_order,
             } => {
                 let unit = if *quantity == "dV" { "m/s" } else { "m" };
-                let share = if *first_order == 0.0 {
-                    "all of it".to_string()
+                let ratio = (second_order / first_order).abs();
+                let share = if ratio > 10.0 {
+                    // A first-order value near 0 (a round-off): no share.
+                    "more than 10 times it".to_string()
                 } else {
-                    format!("{:.0}% of it", 100.0 * (second_order / first_order).abs())
+                    format!("{:.0}% of it", 100.0 * ratio)
                 };
                 write!(
                     f,
@@ -156,5 +158,31 @@ impl fmt::Display for Warning {
             Warning::Rounding(r) => write!(f, "{r}"),
             Warning::MaximumRounding(r) => write!(f, "{r}"),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A first-order value that is a round-off of 0 gets no share of it
+    /// (it printed "431424567175649408% of it", hostile-18f).
+    #[test]
+    fn a_second_order_term_over_a_near_zero_value_has_no_percentage() {
+        let said = |first_order: f64| {
+            Warning::SecondOrder {
+                quantity: "dV",
+                axis: 'z',
+                first_order,
+                second_order: -1.793,
+            }
+            .to_string()
+        };
+        assert!(
+            said(-4.156e-16).contains("(more than 10 times it)"),
+            "{}",
+            said(-4.156e-16)
+        );
+        assert!(said(-5.518).contains("(32% of it)"), "{}", said(-5.518));
     }
 }

@@ -71,12 +71,15 @@ pub(crate) struct Pdf {
     pub(crate) overfull: Vec<String>,
 }
 
+/// [`first_error`] of a log without a `!` line.
+const NO_ERROR_IN_LOG: &str = "no error message in the log";
+
 /// The error pdflatex stopped on: the log's first `!` line and the lines
 /// that continue it.
 fn first_error(log: &str) -> String {
     let mut lines = log.lines().skip_while(|l| !l.starts_with('!'));
     let Some(first) = lines.next() else {
-        return "no error message in the log".into();
+        return NO_ERROR_IN_LOG.into();
     };
     let rest = lines
         .take_while(|l| !l.trim().is_empty() && !l.starts_with("l."))
@@ -127,11 +130,16 @@ pub(crate) fn compile_pdf(
             }
             .display()
             .to_string(),
-            reason,
             log: if dir.join(&log).is_file() {
                 format!("log: {}", shown.join(&log).display())
             } else {
                 format!("{} wrote no log", job.name)
+            },
+            // An empty log has no error to quote: pdflatex's exit says it.
+            reason: if dir.join(&log).is_file() || reason != NO_ERROR_IN_LOG {
+                reason
+            } else {
+                format!("{program} exited with an error")
             },
         }
     };
@@ -443,6 +451,30 @@ mod tests {
                 "notice: rotmod-no-such-pdflatex is not on PATH, so report.pdf was not made"
             ),
             "{lines:?}"
+        );
+        let _ = std::fs::remove_dir_all(&out);
+    }
+
+    /// A pdflatex that fails without writing a log: the error says so
+    /// rather than quote an empty log ("no error message in the log")
+    /// and name a log that is not there (hostile-18f). `false` stands for
+    /// it: it takes any arguments, writes nothing and exits 1.
+    #[test]
+    fn a_failure_without_a_log_says_so() {
+        let out = std::env::temp_dir().join(format!("rotmod-no-log-{}", std::process::id()));
+        std::fs::create_dir_all(&out).unwrap();
+        std::fs::write(out.join("report.tex"), "\\documentclass{article}\n").unwrap();
+        if Command::new("false").output().is_err() {
+            eprintln!("notice: no `false` on PATH: the no-log test is skipped");
+            return;
+        }
+        let err = compile_pdf(&out, &out, "false", &mut |_| {})
+            .err()
+            .expect("an error")
+            .to_string();
+        assert!(
+            err.ends_with("pdflatex failed: false exited with an error (report wrote no log)"),
+            "{err}"
         );
         let _ = std::fs::remove_dir_all(&out);
     }

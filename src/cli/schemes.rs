@@ -174,7 +174,7 @@ pub fn schemes(
     // A row whose ψ leaves the small angles is said, as `eval` says it
     // (it was silent here at 3.18 rad: hostile try of issue 18).
     for (row, part) in &gyro_rows {
-        let (value, time) = part.largest_attitude(scenario.duration);
+        let (value, time) = part.largest_attitude();
         if value > rotmod::numeric::warnings::ATTITUDE_BOUND {
             let warning = rotmod::numeric::warnings::Warning::LargeAttitude { value, time };
             super::output::note(&format!("warning: {file}: {row}: {warning}"));

@@ -350,29 +350,7 @@ pub fn evaluate(scenario: &Scenario, options: &Options) -> Result<Evaluation, Ev
         if let Ok(m) = &g.attitude_maxima {
             finite("psi", false, m.map(|m| m.value), m.map(|m| m.time))?;
         }
-        // The bound is on the rotation's angle |ψ|, not on a component:
-        // |ψ| itself where each component peaks and at T, at least the
-        // largest component (ψ = (0.097, −0.097, 0.097) is 0.168 rad).
-        let mut times = vec![scenario.duration];
-        if let Ok(m) = &g.attitude_maxima {
-            times.extend(m.iter().map(|m| m.time));
-        }
-        let (value, time) = times
-            .into_iter()
-            .filter_map(|t| {
-                let psi = gyro_bound.as_ref()?.eval(t)[0];
-                // Scaled: |ψ| of 1e300 rad is not an overflow.
-                let most = psi.amax();
-                let angle = if most > 0.0 {
-                    most * (psi / most).norm()
-                } else {
-                    0.0
-                };
-                angle.is_finite().then_some((angle, t))
-            })
-            .fold(g.largest_attitude(scenario.duration), |best, x| {
-                if x.0 > best.0 { x } else { best }
-            });
+        let (value, time) = g.largest_attitude();
         if value > ATTITUDE_BOUND {
             warnings.push(Warning::LargeAttitude { value, time });
         }

@@ -6,6 +6,8 @@
 //! forms are refused for their size, the values at T by the double-double
 //! gyro quadrature, as the accelerometers' evaluation does.
 
+use nalgebra::Vector3;
+
 use crate::algebra::symbol::Var;
 use crate::model::frames::{AngleTreatment, Model};
 use crate::model::gyro::Mount;
@@ -31,6 +33,8 @@ pub struct GyroEvaluation {
     pub attitude_error: [f64; 3],
     /// max |ψ_i| over [0, T], x y z, with its first time; or why not.
     pub attitude_maxima: Result<[RunMaximum; 3], RunMaximumError>,
+    /// [`largest_attitude`](Self::largest_attitude)'s angle and time.
+    largest_angle: (f64, f64),
     /// The gyro-induced part of ΔV(T), m/s (included in the evaluation's
     /// `velocity_error`).
     pub velocity_error: [f64; 3],
@@ -39,17 +43,49 @@ pub struct GyroEvaluation {
 }
 
 impl GyroEvaluation {
-    /// The largest |ψ_i| over [0, T] and its time: from the maxima, or
-    /// at T (`duration`) where they were not computed.
-    pub fn largest_attitude(&self, duration: f64) -> (f64, f64) {
-        let candidates: Vec<(f64, f64)> = match &self.attitude_maxima {
-            Ok(m) => m.iter().map(|m| (m.value, m.time)).collect(),
-            Err(_) => self.attitude_error.map(|x| (x.abs(), duration)).to_vec(),
-        };
-        candidates
-            .into_iter()
-            .fold((0.0, 0.0), |best, x| if x.0 > best.0 { x } else { best })
+    /// The largest |ψ| found over [0, T] and its time: the rotation's
+    /// angle (not a component's: ψ = (0.097, −0.097, 0.097) is 0.168 rad)
+    /// at T and where each component peaks, never less than the largest
+    /// component; at T alone where the maxima were not computed.
+    pub fn largest_attitude(&self) -> (f64, f64) {
+        self.largest_angle
     }
+}
+
+/// |ψ|, scaled so that 1e300 rad does not overflow; `None` when it is not
+/// a finite number.
+fn angle(psi: &Vector3<f64>) -> Option<f64> {
+    let most = psi.amax();
+    let angle = if most > 0.0 {
+        most * (psi / most).norm()
+    } else {
+        0.0
+    };
+    angle.is_finite().then_some(angle)
+}
+
+/// [`GyroEvaluation::largest_attitude`] from the maxima, ψ(T) and, where
+/// the forms give it, ψ at any t.
+fn largest_angle(
+    maxima: &Result<[RunMaximum; 3], RunMaximumError>,
+    at_end: [f64; 3],
+    duration: f64,
+    psi_at: Option<&dyn Fn(f64) -> Vector3<f64>>,
+) -> (f64, f64) {
+    let components: Vec<(f64, f64)> = match maxima {
+        Ok(m) => m.iter().map(|m| (m.value, m.time)).collect(),
+        Err(_) => at_end.map(|x| (x.abs(), duration)).to_vec(),
+    };
+    let mut angles: Vec<(f64, f64)> = Vec::new();
+    angles.extend(angle(&at_end.into()).map(|a| (a, duration)));
+    if let (Some(psi_at), Ok(m)) = (psi_at, maxima) {
+        angles.extend(
+            m.iter()
+                .filter_map(|m| Some((angle(&psi_at(m.time))?, m.time))),
+        );
+    }
+    (components.into_iter().chain(angles))
+        .fold((0.0, 0.0), |best, x| if x.0 > best.0 { x } else { best })
 }
 
 /// Why the gyro part could not be evaluated.
@@ -115,10 +151,18 @@ pub fn evaluate_gyro_forms_with(
         .bind(&value)
         .ok_or(GyroEvaluationError::MissingValue)?;
     let [psi, v, s] = bound.eval(scenario.duration);
+    let attitude_maxima = bound.attitude_maxima(scenario.duration);
+    let psi_at = |t: f64| bound.eval(t)[0];
     let evaluation = GyroEvaluation {
         mount,
         attitude_error: psi.into(),
-        attitude_maxima: bound.attitude_maxima(scenario.duration),
+        largest_angle: largest_angle(
+            &attitude_maxima,
+            psi.into(),
+            scenario.duration,
+            Some(&psi_at),
+        ),
+        attitude_maxima,
         velocity_error: v.into(),
         position_error: s.into(),
     };
@@ -156,10 +200,13 @@ fn by_quadrature(
     )
     .map_err(|e| Some(GyroEvaluationError::Quadrature(e)))?;
     let f = |v: [D; 3]| v.map(|x| x.to_f64());
+    let at_end = f(e.attitude);
+    let attitude_maxima = Err(RunMaximumError::ByQuadrature);
     Ok(GyroEvaluation {
         mount,
-        attitude_error: f(e.attitude),
-        attitude_maxima: Err(RunMaximumError::ByQuadrature),
+        attitude_error: at_end,
+        largest_angle: largest_angle(&attitude_maxima, at_end, scenario.duration, None),
+        attitude_maxima,
         velocity_error: f(e.velocity),
         position_error: f(e.position),
     })

@@ -247,15 +247,7 @@ pub fn eval_navigation(
                 }
             }),
             max_abs_note: maxima.as_ref().err().cloned(),
-            navigation: LoopJson {
-                earth_radius: nav.earth_radius,
-                earth_rate: nav.earth_rate,
-                gravity: nav.gravity,
-                latitude: nav.latitude,
-                schuler: nav.schuler,
-                schuler_period: std::f64::consts::TAU / nav.schuler_frequency(),
-                vertical: nav.vertical.name(),
-            },
+            navigation: LoopJson::of(nav),
             noise,
             phi,
             psi,

@@ -15,6 +15,21 @@ pub struct LoopJson {
     pub vertical: &'static str,
 }
 
+impl LoopJson {
+    /// The settings of `nav`, with the Schuler period they give.
+    pub fn of(nav: &rotmod::model::navigation::Navigation) -> LoopJson {
+        LoopJson {
+            earth_radius: nav.earth_radius,
+            earth_rate: nav.earth_rate,
+            gravity: nav.gravity,
+            latitude: nav.latitude,
+            schuler: nav.schuler,
+            schuler_period: std::f64::consts::TAU / nav.schuler_frequency(),
+            vertical: nav.vertical.name(),
+        }
+    }
+}
+
 /// 1σ at T of each 3-vector.
 #[derive(Serialize)]
 #[allow(non_snake_case)]

@@ -232,15 +232,7 @@ pub fn simulate_navigation(
         first_order: FIRST_ORDER,
         gap: GAP,
         method: METHOD,
-        navigation: LoopJson {
-            earth_radius: nav.earth_radius,
-            earth_rate: nav.earth_rate,
-            gravity: nav.gravity,
-            latitude: nav.latitude,
-            schuler: nav.schuler,
-            schuler_period: std::f64::consts::TAU / nav.schuler_frequency(),
-            vertical: nav.vertical.name(),
-        },
+        navigation: LoopJson::of(nav),
         rows,
         scenario: ScenarioJson {
             file: file.to_string(),
